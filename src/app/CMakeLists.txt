@@ -1,0 +1,1 @@
+# The Qt window arrives with the window issue.

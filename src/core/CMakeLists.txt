@@ -1,0 +1,11 @@
+# easytoy_core: the modelling library. No Qt, no OpenGL.
+# Sources are collected per module folder, so a new algorithm file pair needs no CMake edit.
+file(GLOB_RECURSE EASYTOY_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(easytoy_core STATIC ${EASYTOY_CORE_SOURCES})
+target_include_directories(easytoy_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(easytoy_core
+  PUBLIC CGAL::CGAL Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE easytoy_warnings PkgConfig::LIBZIP Threads::Threads)
+target_compile_definitions(easytoy_core PUBLIC CGAL_EIGEN3_ENABLED EASYTOY_VERSION="${PROJECT_VERSION}")
+# The Surface_mesh headers are the slow part of almost every core file: compile them once.
+target_precompile_headers(easytoy_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mesh/mesh.h)

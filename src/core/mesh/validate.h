@@ -1,0 +1,45 @@
+// src/core/mesh/validate.h — the validity report that every test calls after every mutation and
+// that `easytoy-cli check` prints.
+#pragma once
+#include <nlohmann/json_fwd.hpp>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+
+namespace easytoy {
+
+struct ValidateOptions {
+    bool check_self_intersections = true;  //!< O(n log n) with an AABB tree; the slow part
+    double degenerate_area_mm2 = 1e-12;    //!< faces at or below this area count as degenerate
+};
+
+//! What validate() found. `ok` means: non-empty, closed, 2-manifold, every component
+//! outward-oriented, no degenerate face, no self-intersection.
+struct MeshReport {
+    bool ok = false;
+    bool closed = false;
+    bool manifold = false;
+    bool outward = false;
+    std::size_t vertices = 0, edges = 0, faces = 0;
+    std::size_t border_edges = 0;
+    std::size_t boundary_loops = 0;
+    std::size_t non_manifold_vertices = 0;
+    std::size_t degenerate_faces = 0;
+    std::size_t self_intersections = 0;  //!< pairs of intersecting faces (capped at 1000)
+    std::size_t components = 0;
+    int genus = 0;  //!< total genus, from Euler's formula
+    double area = 0;
+    double volume = 0;  //!< signed, by the divergence theorem; meaningful when closed
+    std::vector<std::string> problems;  //!< one sentence per failed check
+
+    nlohmann::json to_json() const;
+};
+
+//! Checks a mesh. O(n) plus O(n log n) for self-intersections. Never throws on a bad mesh: the
+//! report says what is wrong.
+MeshReport validate(const Mesh& mesh, const ValidateOptions& options = {});
+
+}  // namespace easytoy

@@ -1,0 +1,217 @@
+#include "core/model/primitive.h"
+
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "core/util/errors.h"
+
+namespace easytoy {
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+PrimitiveShape parse_primitive_shape(const std::string& name) {
+    if (name == "sphere") return PrimitiveShape::Sphere;
+    if (name == "cylinder") return PrimitiveShape::Cylinder;
+    if (name == "cube") return PrimitiveShape::Cube;
+    if (name == "cone") return PrimitiveShape::Cone;
+    throw InvalidInput("unknown shape \"" + name + "\" (sphere, cylinder, cube or cone)");
+}
+
+std::string to_string(PrimitiveShape shape) {
+    switch (shape) {
+        case PrimitiveShape::Sphere: return "sphere";
+        case PrimitiveShape::Cylinder: return "cylinder";
+        case PrimitiveShape::Cube: return "cube";
+        case PrimitiveShape::Cone: return "cone";
+    }
+    return "sphere";
+}
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Unit icosphere subdivided `levels` times (radius 1, centred at the origin).
+TriangleSoup icosphere(int levels) {
+    const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+    TriangleSoup s;
+    s.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                  {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    for (Vec3& v : s.vertices) v = normalized(v);
+    s.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                   {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                   {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+    for (int l = 0; l < levels; ++l) {
+        std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
+        auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+            auto key = std::minmax(a, b);
+            auto it = mid.find(key);
+            if (it != mid.end()) return it->second;
+            s.vertices.push_back(normalized(0.5 * (s.vertices[a] + s.vertices[b])));
+            auto id = static_cast<std::uint32_t>(s.vertices.size() - 1);
+            mid.emplace(key, id);
+            return id;
+        };
+        std::vector<std::array<std::uint32_t, 3>> next;
+        for (auto [a, b, c] : s.triangles) {
+            auto ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+            next.push_back({a, ab, ca});
+            next.push_back({b, bc, ab});
+            next.push_back({c, ca, bc});
+            next.push_back({ab, bc, ca});
+        }
+        s.triangles = std::move(next);
+    }
+    return s;
+}
+
+// Ramanujan's approximation of an ellipse's perimeter (semi-axes a, b).
+double ellipse_perimeter(double a, double b) {
+    const double h = (a - b) * (a - b) / ((a + b) * (a + b));
+    return kPi * (a + b) * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
+}
+
+// A prism (cone when apex) over an n-gon in the xz plane, radii (a, b), from y0 to y1, with
+// centre vertices in both caps (the cone has only the base cap).
+TriangleSoup prism(int n, double a, double b, double y0, double y1, bool apex) {
+    TriangleSoup s;
+    for (int i = 0; i < n; ++i) {
+        const double phi = 2 * kPi * i / n;
+        s.vertices.push_back({a * std::cos(phi), y0, -b * std::sin(phi)});
+    }
+    const auto base_centre = static_cast<std::uint32_t>(s.vertices.size());
+    s.vertices.push_back({0, y0, 0});
+    const auto un = static_cast<std::uint32_t>(n);
+    if (apex) {
+        const auto top = static_cast<std::uint32_t>(s.vertices.size());
+        s.vertices.push_back({0, y1, 0});
+        for (std::uint32_t i = 0; i < un; ++i) {
+            const std::uint32_t j = (i + 1) % un;
+            s.triangles.push_back({i, j, top});
+            s.triangles.push_back({j, i, base_centre});
+        }
+        return s;
+    }
+    const auto ring1 = static_cast<std::uint32_t>(s.vertices.size());
+    for (int i = 0; i < n; ++i) {
+        const double phi = 2 * kPi * i / n;
+        s.vertices.push_back({a * std::cos(phi), y1, -b * std::sin(phi)});
+    }
+    const auto top_centre = static_cast<std::uint32_t>(s.vertices.size());
+    s.vertices.push_back({0, y1, 0});
+    for (std::uint32_t i = 0; i < un; ++i) {
+        const std::uint32_t j = (i + 1) % un;
+        s.triangles.push_back({i, j, ring1 + j});
+        s.triangles.push_back({i, ring1 + j, ring1 + i});
+        s.triangles.push_back({j, i, base_centre});
+        s.triangles.push_back({ring1 + i, ring1 + j, top_centre});
+    }
+    return s;
+}
+
+TriangleSoup box(Vec3 h) {
+    TriangleSoup s;
+    for (int i = 0; i < 8; ++i) s.vertices.push_back({i & 1 ? h.x : -h.x, i & 2 ? h.y : -h.y, i & 4 ? h.z : -h.z});
+    s.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                   {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+    return s;
+}
+
+// Isotropic remeshing to `edge`, keeping sharp creases (> 60°) and the flagged vertices fixed.
+void remesh(Mesh& mesh, double edge, const std::vector<VertexId>& fixed) {
+    SurfaceMesh& sm = mesh.surface();
+    auto crease = sm.add_property_map<EdgeId, bool>("e:_crease", false).first;
+    auto pinned = sm.add_property_map<VertexId, bool>("v:_pinned", false).first;
+    for (VertexId v : fixed) pinned[v] = true;
+    PMP::detect_sharp_edges(sm, 60.0, crease);
+    std::vector<EdgeId> creases;
+    for (EdgeId e : sm.edges())
+        if (crease[e]) creases.push_back(e);
+    if (!creases.empty()) PMP::split_long_edges(creases, edge, sm, CGAL::parameters::edge_is_constrained_map(crease));
+    PMP::isotropic_remeshing(faces(sm), edge, sm,
+                             CGAL::parameters::number_of_iterations(6)
+                                 .edge_is_constrained_map(crease)
+                                 .vertex_is_constrained_map(pinned)
+                                 .protect_constraints(true));
+    sm.remove_property_map(crease);
+    sm.remove_property_map(pinned);
+    sm.collect_garbage();
+}
+
+}  // namespace
+
+Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const PrimitiveOptions& options) {
+    for (int i = 0; i < 3; ++i)
+        if (!(size[i] > 0) || !std::isfinite(size[i]))
+            throw InvalidInput("a primitive's size must be three positive numbers (mm)");
+    if (!std::isfinite(center.x) || !std::isfinite(center.y) || !std::isfinite(center.z))
+        throw InvalidInput("a primitive's centre must be three finite numbers (mm)");
+    const double largest = std::max({size.x, size.y, size.z});
+    const double edge = options.edge_mm > 0 ? options.edge_mm : largest / 40.0;
+    if (!std::isfinite(edge) || options.edge_mm < 0) throw InvalidInput("edge_mm must be a positive number");
+    const Vec3 h = 0.5 * size;
+    // Surface area bound (the box around the shape) over the area of one equilateral triangle.
+    const double area = 2 * (size.x * size.y + size.y * size.z + size.x * size.z);
+    const double estimate = area / (0.433 * edge * edge);
+    if (estimate > static_cast<double>(options.max_faces))
+        throw InvalidInput("the primitive would need about " + std::to_string(static_cast<long long>(estimate)) +
+                           " triangles (limit " + std::to_string(options.max_faces) + "): use a larger edge_mm");
+
+    Mesh mesh;
+    std::vector<VertexId> fixed;
+    switch (shape) {
+        case PrimitiveShape::Sphere: {
+            TriangleSoup s = icosphere(3);
+            for (Vec3& v : s.vertices) v = {v.x * h.x, v.y * h.y, v.z * h.z};
+            mesh = Mesh::from_soup(s);
+            break;
+        }
+        case PrimitiveShape::Cube: mesh = Mesh::from_soup(box(h)); break;
+        case PrimitiveShape::Cylinder:
+        case PrimitiveShape::Cone: {
+            const int n = std::max(12, static_cast<int>(std::lround(ellipse_perimeter(h.x, h.z) / edge)));
+            const bool cone = shape == PrimitiveShape::Cone;
+            mesh = Mesh::from_soup(prism(n, h.x, h.z, -h.y, h.y, cone));
+            if (cone)
+                for (VertexId v : mesh.surface().vertices())
+                    if (mesh.position(v).y == h.y) fixed.push_back(v);
+            break;
+        }
+    }
+    remesh(mesh, edge, fixed);
+
+    // Put every vertex back on the analytic surface (remeshing works on the coarse facets).
+    for (VertexId v : mesh.surface().vertices()) {
+        Vec3 p = mesh.position(v);
+        switch (shape) {
+            case PrimitiveShape::Sphere: {
+                const double r = norm(Vec3{p.x / h.x, p.y / h.y, p.z / h.z});
+                if (r > 0) p = (1.0 / r) * p;
+                break;
+            }
+            case PrimitiveShape::Cube: break;
+            case PrimitiveShape::Cylinder:
+            case PrimitiveShape::Cone: {
+                // Cap vertices stay in their planes (the rim vertices are the n-gon's, already on
+                // the circle, and protected); side vertices move radially onto the surface.
+                const bool cone = shape == PrimitiveShape::Cone;
+                const double tol = 1e-9 * largest;
+                const bool on_cap = std::abs(p.y + h.y) < tol || (!cone && std::abs(p.y - h.y) < tol);
+                const double scale = cone ? (h.y - p.y) / size.y : 1.0;  // 0 at the apex, 1 at the base
+                const double r = std::hypot(p.x / h.x, p.z / h.z);
+                if (!on_cap && r > 0 && scale > 0) {
+                    p.x *= scale / r;
+                    p.z *= scale / r;
+                }
+                break;
+            }
+        }
+        mesh.set_position(v, p + center);
+    }
+    return mesh;
+}
+
+}  // namespace easytoy

@@ -1,0 +1,30 @@
+// src/core/model/primitive.h — the primitives toolbar's closed shapes.
+#pragma once
+#include <string>
+
+#include "core/mesh/mesh.h"
+
+namespace easytoy {
+
+enum class PrimitiveShape { Sphere, Cylinder, Cube, Cone };
+
+//! "sphere", "cylinder", "cube", "cone"; throws InvalidInput naming the text otherwise.
+PrimitiveShape parse_primitive_shape(const std::string& name);
+std::string to_string(PrimitiveShape shape);
+
+struct PrimitiveOptions {
+    //! Target edge length in mm; 0 means 1/40 of the largest size.
+    double edge_mm = 0;
+    //! Refuse shapes that would need more triangles than this (hostile sizes).
+    std::size_t max_faces = 2'000'000;
+};
+
+//! A closed, outward-oriented 2-manifold with near-uniform triangles (isotropic remeshing to the
+//! target edge; coefficient of variation of edge lengths ≲ 0.2), exactly on the analytic surface at
+//! every vertex. `size` is the full extent along x, y, z (diameters for the round ones). Cylinder
+//! and cone stand along y; the cone's apex is at the top. Cost: O(faces) with a remeshing
+//! constant, about 0.1–0.3 s for 10k faces.
+//! \throw InvalidInput for a non-positive or non-finite size or edge, or too many faces
+Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const PrimitiveOptions& options = {});
+
+}  // namespace easytoy

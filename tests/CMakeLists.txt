@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per core module: tests/core/<module>_test.cpp -> test_<module>.
+file(GLOB EASYTOY_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+foreach(src ${EASYTOY_CORE_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  string(REGEX REPLACE "_test$" "" module ${name})
+  add_executable(test_${module} ${src})
+  target_link_libraries(test_${module} PRIVATE easytoy_core easytoy_warnings GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${module} PRIVATE
+    EASYTOY_TESTDATA="${PROJECT_SOURCE_DIR}/../shared/testdata"
+    EASYTOY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    EASYTOY_CLI="$<TARGET_FILE:easytoy-cli>")
+  gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+endforeach()
+
+# Recipe tests: each tests/recipes/*.sh runs easytoy-cli on recipes and checks the outputs.
+file(GLOB EASYTOY_RECIPE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/recipes/*.sh)
+foreach(script ${EASYTOY_RECIPE_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME recipe.${name} COMMAND bash ${script} $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(recipe.${name} PROPERTIES LABELS recipe TIMEOUT 600)
+endforeach()
+
+if(EASYTOY_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
+  add_subdirectory(gui)
+endif()
