@@ -5,7 +5,9 @@ add_library(easytoy_core STATIC ${EASYTOY_CORE_SOURCES})
 target_include_directories(easytoy_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(easytoy_core
   PUBLIC CGAL::CGAL Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE easytoy_warnings PkgConfig::LIBZIP Threads::Threads)
+  PRIVATE easytoy_warnings PkgConfig::LIBZIP Threads::Threads TinyGLTF::TinyGLTF)
 target_compile_definitions(easytoy_core PUBLIC CGAL_EIGEN3_ENABLED EASYTOY_VERSION="${PROJECT_VERSION}")
 # The Surface_mesh headers are the slow part of almost every core file: compile them once.
 target_precompile_headers(easytoy_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mesh/mesh.h)
+# stb_image (reference images), from Debian's libstb-dev.
+target_link_libraries(easytoy_core PRIVATE PkgConfig::STB)

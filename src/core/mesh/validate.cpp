@@ -109,7 +109,14 @@ MeshReport validate(const Mesh& mesh, const ValidateOptions& options) {
         } catch (...) {
             pairs.resize(std::max<std::size_t>(pairs.size(), 1));
         }
-        r.self_intersections = std::min<std::size_t>(pairs.size(), 1000);
+        // Faces of two different components that cross are two solids overlapping (separate
+        // parts not merged yet), not a solid that intersects itself.
+        for (const auto& [f, g] : pairs) {
+            if (f == SurfaceMesh::null_face() || fcc[f.idx()] == fcc[g.idx()]) ++r.self_intersections;
+            else ++r.overlapping_faces;
+        }
+        r.self_intersections = std::min<std::size_t>(r.self_intersections, 1000);
+        r.overlapping_faces = std::min<std::size_t>(r.overlapping_faces, 1000);
     }
 
     if (r.faces == 0) r.problems.push_back("the mesh has no faces");
@@ -121,6 +128,9 @@ MeshReport validate(const Mesh& mesh, const ValidateOptions& options) {
     if (r.self_intersections)
         r.problems.push_back(std::to_string(r.self_intersections) + " pairs of self-intersecting faces");
     r.ok = r.problems.empty();
+    if (r.overlapping_faces)
+        r.notes.push_back(std::to_string(r.components) + " components overlap (" + std::to_string(r.overlapping_faces) +
+                          " pairs of crossing faces): separate parts, each checked as its own solid");
     return r;
 }
 
@@ -137,11 +147,13 @@ nlohmann::json MeshReport::to_json() const {
             {"non_manifold_vertices", non_manifold_vertices},
             {"degenerate_faces", degenerate_faces},
             {"self_intersections", self_intersections},
+            {"overlapping_faces", overlapping_faces},
             {"components", components},
             {"genus", genus},
             {"area_mm2", area},
             {"volume_mm3", volume},
-            {"problems", problems}};
+            {"problems", problems},
+            {"notes", notes}};
 }
 
 }  // namespace easytoy

@@ -17,7 +17,9 @@ struct ValidateOptions {
 };
 
 //! What validate() found. `ok` means: non-empty, closed, 2-manifold, every component
-//! outward-oriented, no degenerate face, no self-intersection.
+//! outward-oriented, no degenerate face, no component intersecting itself. Components are
+//! separate solids (a multi-part export holds one per object): two components that cross each
+//! other are reported in `overlapping_faces` and `notes`, and do not make the mesh invalid.
 struct MeshReport {
     bool ok = false;
     bool closed = false;
@@ -28,12 +30,14 @@ struct MeshReport {
     std::size_t boundary_loops = 0;
     std::size_t non_manifold_vertices = 0;
     std::size_t degenerate_faces = 0;
-    std::size_t self_intersections = 0;  //!< pairs of intersecting faces (capped at 1000)
+    std::size_t self_intersections = 0;  //!< pairs of crossing faces of one component (capped at 1000)
+    std::size_t overlapping_faces = 0;   //!< pairs of crossing faces of two components (capped at 1000)
     std::size_t components = 0;
     int genus = 0;  //!< total genus, from Euler's formula
     double area = 0;
     double volume = 0;  //!< signed, by the divergence theorem; meaningful when closed
     std::vector<std::string> problems;  //!< one sentence per failed check
+    std::vector<std::string> notes;     //!< facts worth telling that are not problems
 
     nlohmann::json to_json() const;
 };

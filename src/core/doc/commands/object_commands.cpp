@@ -1,0 +1,243 @@
+#include "core/doc/commands/object_commands.h"
+
+#include <stb/stb_image.h>
+
+#include <fstream>
+#include <iterator>
+
+#include "core/doc/command_registry.h"
+#include "core/mesh/io.h"
+#include "core/model/primitive.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+// --- AddObjectCommand ---
+
+AddObjectCommand::AddObjectCommand(SceneObject object, nlohmann::json step, std::string label)
+    : object_(std::move(object)), step_(std::move(step)), label_(std::move(label)) {}
+
+void AddObjectCommand::apply(Document& doc) { doc.insert_object(object_, doc.objects().size()); }
+
+void AddObjectCommand::revert(Document& doc) { doc.take_object(object_.id); }
+
+// --- RemoveObjectCommand ---
+
+RemoveObjectCommand::RemoveObjectCommand(const Document& doc, const std::string& id)
+    : object_(doc.object(id)), index_(doc.index_of(id)) {}
+
+void RemoveObjectCommand::apply(Document& doc) { doc.take_object(object_.id); }
+
+void RemoveObjectCommand::revert(Document& doc) { doc.insert_object(object_, index_); }
+
+// --- ReplaceObjectsCommand ---
+
+ReplaceObjectsCommand::ReplaceObjectsCommand(std::vector<SceneObject> before, std::vector<SceneObject> after,
+                                             nlohmann::json step, std::string label)
+    : before_(std::move(before)), after_(std::move(after)), step_(std::move(step)), label_(std::move(label)) {}
+
+namespace {
+const SceneObject* find_in(const std::vector<SceneObject>& list, const std::string& id) {
+    for (const SceneObject& o : list)
+        if (o.id == id) return &o;
+    return nullptr;
+}
+}  // namespace
+
+void ReplaceObjectsCommand::swap_in(Document& doc, const std::vector<SceneObject>& from,
+                                    const std::vector<SceneObject>& to, std::vector<std::size_t>& removed_at) {
+    // Check first, so that a failure changes nothing.
+    for (const SceneObject& o : from) doc.object(o.id);
+    for (const SceneObject& o : to)
+        if (!find_in(from, o.id) && doc.find_object(o.id))
+            throw InvalidInput("there is already an object named \"" + o.id + "\"");
+    removed_at.clear();
+    for (const SceneObject& o : from)
+        if (!find_in(to, o.id)) {
+            removed_at.push_back(doc.index_of(o.id));
+            doc.take_object(o.id);
+        }
+    for (const SceneObject& o : to) {
+        if (find_in(from, o.id)) doc.replace_object(o);
+        else doc.insert_object(o, doc.objects().size());
+    }
+}
+
+void ReplaceObjectsCommand::apply(Document& doc) { swap_in(doc, before_, after_, removed_at_before_); }
+
+void ReplaceObjectsCommand::revert(Document& doc) {
+    // Remove what apply added, restore what it removed at their old places, replace the rest.
+    for (const SceneObject& o : after_)
+        if (!find_in(before_, o.id)) doc.take_object(o.id);
+    std::size_t k = 0;
+    for (const SceneObject& o : before_) {
+        if (find_in(after_, o.id)) doc.replace_object(o);
+        else doc.insert_object(o, k < removed_at_before_.size() ? removed_at_before_[k++] : doc.objects().size());
+    }
+}
+
+void ReplaceObjectsCommand::held_meshes(std::vector<const Mesh*>& out) const {
+    for (const SceneObject& o : before_) out.push_back(o.mesh.get());
+    for (const SceneObject& o : after_) out.push_back(o.mesh.get());
+}
+
+// --- SetBackgroundCommand ---
+
+SetBackgroundCommand::SetBackgroundCommand(std::optional<Background> before, std::optional<Background> after,
+                                           nlohmann::json step)
+    : before_(std::move(before)), after_(std::move(after)), step_(std::move(step)) {}
+
+std::size_t SetBackgroundCommand::extra_bytes() const {
+    return 256 + (before_ ? before_->bytes.size() : 0) + (after_ ? after_->bytes.size() : 0);
+}
+
+// --- the transform op ---
+
+Affine transformed(const SceneObject& object, Vec3 translate, Vec3 rotate_deg, Vec3 scale) {
+    const Mesh world = object.world_mesh();
+    auto [lo, hi] = world.bounds();
+    const Vec3 c = 0.5 * (lo + hi);
+    const Affine about = Affine::translation(c + translate)
+                             .compose(Affine::rotation_deg(rotate_deg))
+                             .compose(Affine::scaling(scale))
+                             .compose(Affine::translation(-c));
+    return about.compose(object.transform);
+}
+
+// --- factories ---
+
+namespace {
+
+std::string check_new_id(const StepArgs& a, const Document& doc) {
+    const std::string id = a.string("id");
+    if (id.empty() || id.size() > 200) throw InvalidInput("field \"id\" must be a name of 1 to 200 characters");
+    if (doc.find_object(id)) throw InvalidInput("there is already an object named \"" + id + "\"");
+    return id;
+}
+
+std::unique_ptr<Command> make_primitive_command(const StepArgs& a, const Document& doc, const StepContext&) {
+    a.allow_only({"id", "shape", "center", "size", "edge_mm", "color"});
+    SceneObject o;
+    o.id = check_new_id(a, doc);
+    const PrimitiveShape shape = parse_primitive_shape(a.string("shape"));
+    PrimitiveOptions options;
+    options.edge_mm = a.number_or("edge_mm", 0.0);
+    if (a.has("edge_mm") && !(options.edge_mm > 0)) throw InvalidInput("field \"edge_mm\" must be positive");
+    o.mesh = std::make_shared<const Mesh>(make_primitive(shape, a.vec3_or("center", {}), a.vec3("size"), options));
+    if (a.has("color")) o.base_color = a.color("color");
+    return std::make_unique<AddObjectCommand>(std::move(o), a.json(), "Add " + to_string(shape));
+}
+
+std::unique_ptr<Command> make_import_command(const StepArgs& a, const Document& doc, const StepContext& ctx) {
+    a.allow_only({"id", "path", "scale_to_mm", "color"});
+    SceneObject o;
+    o.id = check_new_id(a, doc);
+    MeshReadResult r = read_mesh(ctx.resolve_input(a.string("path")));
+    for (const std::string& w : r.warnings) ctx.warn(a.string("path") + ": " + w);
+    if (a.has("scale_to_mm")) {
+        const double target = a.number("scale_to_mm");
+        if (!(target > 0)) throw InvalidInput("field \"scale_to_mm\" must be positive");
+        auto [lo, hi] = r.mesh.bounds();
+        const double largest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+        if (!(largest > 0)) throw InvalidInput("the imported mesh has no extent to scale");
+        r.mesh.transform(Affine::scaling({target / largest, target / largest, target / largest}));
+    }
+    o.mesh = std::make_shared<const Mesh>(std::move(r.mesh));
+    if (a.has("color")) o.base_color = a.color("color");
+    std::string label = "Import " + o.id;
+    return std::make_unique<AddObjectCommand>(std::move(o), a.json(), std::move(label));
+}
+
+std::unique_ptr<Command> make_transform_command(const StepArgs& a, const Document& doc, const StepContext&) {
+    a.allow_only({"object", "translate", "rotate_deg", "scale"});
+    SceneObject before = doc.object(a.string("object"));
+    Vec3 scale{1, 1, 1};
+    if (a.has("scale")) {
+        if (a.json()["scale"].is_number()) {
+            const double s = a.number("scale");
+            scale = {s, s, s};
+        } else {
+            scale = a.vec3("scale");
+        }
+        if (!(scale.x != 0 && scale.y != 0 && scale.z != 0))
+            throw InvalidInput("field \"scale\" must not be zero along any axis");
+    }
+    SceneObject after = before;
+    after.transform = transformed(before, a.vec3_or("translate", {}), a.vec3_or("rotate_deg", {}), scale);
+    std::vector<SceneObject> b{std::move(before)}, c{std::move(after)};
+    return std::make_unique<ReplaceObjectsCommand>(std::move(b), std::move(c), a.json(), "Move " + a.string("object"));
+}
+
+std::unique_ptr<Command> make_copy_command(const StepArgs& a, const Document& doc, const StepContext&) {
+    a.allow_only({"object", "id", "translate"});
+    SceneObject o = doc.object(a.string("object"));
+    o.id = check_new_id(a, doc);
+    o.transform = Affine::translation(a.vec3_or("translate", {})).compose(o.transform);
+    // The copy shares the mesh (copy-on-write): it costs nothing until one of them is edited.
+    return std::make_unique<AddObjectCommand>(std::move(o), a.json(), "Copy " + a.string("object"));
+}
+
+std::unique_ptr<Command> make_delete_command(const StepArgs& a, const Document& doc, const StepContext&) {
+    a.allow_only({"object"});
+    return std::make_unique<RemoveObjectCommand>(doc, a.string("object"));
+}
+
+std::vector<std::uint8_t> read_image_file(const std::filesystem::path& path) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec) throw IoError(path.string() + ": cannot read the image (" + ec.message() + ")");
+    if (size > (std::uintmax_t{256} << 20)) throw IoError(path.string() + ": the image is larger than 256 MB");
+    std::ifstream in(path, std::ios::binary);
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in.good() && !in.eof()) throw IoError(path.string() + ": cannot read the image");
+    return bytes;
+}
+
+std::unique_ptr<Command> make_background_command(const StepArgs& a, const Document& doc, const StepContext& ctx) {
+    a.allow_only({"image", "width_mm", "center", "visible"});
+    std::optional<Background> after;
+    const std::string image = a.string_or("image", "");
+    if (!image.empty()) {
+        Background b;
+        const auto path = ctx.resolve_input(image);
+        b.file_name = path.filename().string();
+        b.bytes = read_image_file(path);
+        int channels = 0;
+        const bool png = b.bytes.size() > 8 && b.bytes[0] == 0x89 && b.bytes[1] == 'P';
+        const bool jpeg = b.bytes.size() > 3 && b.bytes[0] == 0xFF && b.bytes[1] == 0xD8;
+        if ((!png && !jpeg) || b.bytes.size() > static_cast<std::size_t>(INT32_MAX) ||
+            !stbi_info_from_memory(b.bytes.data(), static_cast<int>(b.bytes.size()), &b.width_px, &b.height_px,
+                                   &channels))
+            throw IoError(path.string() + ": not a PNG or JPEG image");
+        if (b.width_px <= 0 || b.height_px <= 0 || static_cast<long long>(b.width_px) * b.height_px > 100'000'000LL)
+            throw IoError(path.string() + ": the image is empty or over 100 megapixels");
+        b.width_mm = a.number_or("width_mm", 200.0);
+        if (!(b.width_mm > 0)) throw InvalidInput("field \"width_mm\" must be positive");
+        b.center = a.has("center") ? a.vec2("center") : Vec2{};
+        b.visible = a.boolean_or("visible", true);
+        after = std::move(b);
+    } else if (doc.background()) {
+        // Without an image the step edits the current one (size, place, visibility).
+        after = doc.background();
+        after->width_mm = a.number_or("width_mm", after->width_mm);
+        if (!(after->width_mm > 0)) throw InvalidInput("field \"width_mm\" must be positive");
+        if (a.has("center")) after->center = a.vec2("center");
+        after->visible = a.boolean_or("visible", after->visible);
+    } else if (a.has("width_mm") || a.has("center") || a.has("visible")) {
+        throw InvalidInput("there is no reference image to change: give \"image\"");
+    }
+    return std::make_unique<SetBackgroundCommand>(doc.background(), std::move(after), a.json());
+}
+
+}  // namespace
+
+void register_object_commands(CommandRegistry& r) {
+    r.add("primitive", make_primitive_command);
+    r.add("import", make_import_command);
+    r.add("transform", make_transform_command);
+    r.add("copy", make_copy_command);
+    r.add("delete", make_delete_command);
+    r.add("background", make_background_command);
+}
+
+}  // namespace easytoy

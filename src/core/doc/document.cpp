@@ -1,0 +1,148 @@
+#include "core/doc/document.h"
+
+#include <algorithm>
+
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+Mesh SceneObject::world_mesh() const {
+    Mesh m = mesh ? *mesh : Mesh{};
+    if (!transform.is_identity()) m.transform(transform);
+    return m;
+}
+
+const SceneObject* Document::find_object(std::string_view id) const {
+    for (const SceneObject& o : objects_)
+        if (o.id == id) return &o;
+    return nullptr;
+}
+
+const SceneObject& Document::object(std::string_view id) const {
+    if (const SceneObject* o = find_object(id)) return *o;
+    std::string names;
+    for (const SceneObject& o : objects_) names += (names.empty() ? "" : ", ") + o.id;
+    throw InvalidInput("there is no object named \"" + std::string(id) + "\"" +
+                       (names.empty() ? std::string(" (the scene is empty)") : " (there are: " + names + ")"));
+}
+
+std::size_t Document::index_of(std::string_view id) const {
+    for (std::size_t i = 0; i < objects_.size(); ++i)
+        if (objects_[i].id == id) return i;
+    object(id);  // throws the helpful message
+    return objects_.size();
+}
+
+std::string Document::unique_id(std::string_view stem) const {
+    std::string base(stem.empty() ? "object" : stem);
+    if (!find_object(base)) return base;
+    for (int i = 2;; ++i) {
+        std::string candidate = base + "_" + std::to_string(i);
+        if (!find_object(candidate)) return candidate;
+    }
+}
+
+std::vector<const Mesh*> Document::current_meshes() const {
+    std::vector<const Mesh*> out;
+    for (const SceneObject& o : objects_) out.push_back(o.mesh.get());
+    return out;
+}
+
+void Document::execute(std::unique_ptr<Command> command) {
+    if (!command) throw InvalidInput("no command to execute");
+    command->apply(*this);
+    history_.push(std::move(command), current_meshes());
+    notify({ChangeKind::History, {}});
+}
+
+bool Document::undo() {
+    auto c = history_.take_undo();
+    if (!c) return false;
+    try {
+        c->revert(*this);
+    } catch (...) {
+        history_.put_done(std::move(c));
+        throw;
+    }
+    history_.put_undone(std::move(c));
+    notify({ChangeKind::History, {}});
+    return true;
+}
+
+bool Document::redo() {
+    auto c = history_.take_redo();
+    if (!c) return false;
+    try {
+        c->apply(*this);
+    } catch (...) {
+        history_.put_undone(std::move(c));
+        throw;
+    }
+    history_.put_done(std::move(c));
+    notify({ChangeKind::History, {}});
+    return true;
+}
+
+std::size_t Document::history_bytes() const { return history_.memory_bytes(current_meshes()); }
+
+void Document::set_camera(const Camera& camera) {
+    if (camera == camera_) return;
+    camera_ = camera;
+    notify({ChangeKind::CameraChanged, {}});
+}
+
+void Document::reset() {
+    objects_.clear();
+    camera_ = Camera{};
+    background_.reset();
+    history_.clear();
+    saved_state_ = history_.state();
+    notify({ChangeKind::Reset, {}});
+}
+
+int Document::subscribe(Listener listener) {
+    listeners_.emplace_back(next_token_, std::move(listener));
+    return next_token_++;
+}
+
+void Document::unsubscribe(int token) {
+    std::erase_if(listeners_, [token](const auto& p) { return p.first == token; });
+}
+
+void Document::notify(const ChangeEvent& event) {
+    // Copy: a listener may unsubscribe while being called.
+    auto listeners = listeners_;
+    for (auto& [token, fn] : listeners) fn(event);
+}
+
+void Document::insert_object(SceneObject object, std::size_t index) {
+    if (object.id.empty()) throw InvalidInput("an object needs a name");
+    if (find_object(object.id)) throw InvalidInput("there is already an object named \"" + object.id + "\"");
+    if (!object.mesh) throw InvalidInput("object \"" + object.id + "\" has no mesh");
+    const std::string id = object.id;
+    objects_.insert(objects_.begin() + static_cast<std::ptrdiff_t>(std::min(index, objects_.size())), std::move(object));
+    notify({ChangeKind::ObjectAdded, id});
+}
+
+SceneObject Document::take_object(std::string_view id) {
+    const std::size_t i = index_of(id);
+    SceneObject o = std::move(objects_[i]);
+    objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(i));
+    notify({ChangeKind::ObjectRemoved, o.id});
+    return o;
+}
+
+void Document::replace_object(SceneObject object) {
+    const std::size_t i = index_of(object.id);
+    if (!object.mesh) throw InvalidInput("object \"" + object.id + "\" has no mesh");
+    const std::string id = object.id;
+    objects_[i] = std::move(object);
+    notify({ChangeKind::ObjectChanged, id});
+}
+
+void Document::set_background(std::optional<Background> background) {
+    background_ = std::move(background);
+    notify({ChangeKind::BackgroundChanged, {}});
+}
+
+}  // namespace easytoy

@@ -1,0 +1,118 @@
+// src/core/doc/document.h — the scene a user designs: named objects, the camera, the reference
+// drawing, and the undo history. No Qt: the window observes it through change events.
+//
+// Only Commands mutate the scene (through the low-level mutators below), and only through
+// Document::execute / undo / redo, so every edit is undoable and replayable.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/doc/command.h"
+#include "core/doc/undo_stack.h"
+#include "core/mesh/mesh.h"
+#include "core/view/camera.h"
+
+namespace easytoy {
+
+struct SceneObject {
+    std::string id;
+    MeshPtr mesh;      //!< in the object's local coordinates; shared, never edited in place
+    Affine transform;  //!< local → world
+    Color base_color{236, 200, 150};
+    std::string source_curve;  //!< id of the curve it was inflated from; empty if none
+    double thickness = 1.0;    //!< the inflation's r when source_curve is set
+    bool visible = true;
+
+    //! The mesh with the transform applied (a copy).
+    Mesh world_mesh() const;
+};
+
+//! The reference drawing on the view plane: the encoded image file as it was opened.
+struct Background {
+    std::string file_name;             //!< original name, for messages and the project file
+    std::vector<std::uint8_t> bytes;   //!< PNG or JPEG, as read
+    int width_px = 0, height_px = 0;
+    double width_mm = 200;  //!< shown this wide on the view plane
+    Vec2 center{};          //!< view-plane position of the image centre (mm)
+    bool visible = true;
+    friend bool operator==(const Background&, const Background&) = default;
+};
+
+enum class ChangeKind { ObjectAdded, ObjectRemoved, ObjectChanged, CameraChanged, BackgroundChanged, Reset, History };
+
+struct ChangeEvent {
+    ChangeKind kind;
+    std::string id;  //!< the object concerned, when there is one
+};
+
+class Document {
+public:
+    Document() = default;
+    Document(const Document&) = delete;
+    Document& operator=(const Document&) = delete;
+
+    // --- reading the scene ---
+    const std::vector<SceneObject>& objects() const { return objects_; }
+    const SceneObject* find_object(std::string_view id) const;
+    //! \throw InvalidInput "there is no object named …" listing the names there are
+    const SceneObject& object(std::string_view id) const;
+    std::size_t index_of(std::string_view id) const;
+    //! `stem` if free, else stem_2, stem_3, …
+    std::string unique_id(std::string_view stem) const;
+    const Camera& camera() const { return camera_; }
+    const std::optional<Background>& background() const { return background_; }
+
+    // --- editing through commands ---
+    //! Applies the command and records it for undo. If apply() throws, nothing is recorded and
+    //! the scene is unchanged (the command's strong guarantee); the exception propagates.
+    void execute(std::unique_ptr<Command> command);
+    bool can_undo() const { return history_.can_undo(); }
+    bool can_redo() const { return history_.can_redo(); }
+    //! Undoes the newest command; false when there is none.
+    bool undo();
+    bool redo();
+    const UndoStack& history() const { return history_; }
+    void set_history_budget(std::size_t bytes) { history_.set_budget(bytes); }
+    //! Bytes held by the undo history beyond what the scene shows.
+    std::size_t history_bytes() const;
+
+    //! Camera changes are not edits (not undoable), as in every modelling program.
+    void set_camera(const Camera& camera);
+
+    //! Everything removed: empty scene, default camera, no background, empty history.
+    void reset();
+    //! True when the scene differs from the last mark_saved() (or from the empty start).
+    bool modified() const { return history_.state() != saved_state_; }
+    void mark_saved() { saved_state_ = history_.state(); notify({ChangeKind::History, {}}); }
+
+    // --- change notification ---
+    using Listener = std::function<void(const ChangeEvent&)>;
+    int subscribe(Listener listener);
+    void unsubscribe(int token);
+
+    // --- low-level mutators, for Commands and the project reader only ---
+    void insert_object(SceneObject object, std::size_t index);
+    SceneObject take_object(std::string_view id);
+    //! Replaces the object with the same id (mesh, transform, colour…).
+    void replace_object(SceneObject object);
+    void set_background(std::optional<Background> background);
+    void notify(const ChangeEvent& event);
+
+private:
+    std::vector<const Mesh*> current_meshes() const;
+
+    std::vector<SceneObject> objects_;
+    Camera camera_;
+    std::optional<Background> background_;
+    UndoStack history_;
+    std::uint64_t saved_state_ = 0;
+    std::vector<std::pair<int, Listener>> listeners_;
+    int next_token_ = 1;
+};
+
+}  // namespace easytoy

@@ -1,0 +1,187 @@
+#include "core/doc/recipe.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+
+#include "core/doc/command_registry.h"
+#include "core/doc/document.h"
+#include "core/doc/project_file.h"
+#include "core/mesh/io.h"
+
+namespace easytoy {
+
+RecipeError::RecipeError(int step, std::string op, const std::string& reason)
+    : InvalidInput(step == 0 ? reason : "step " + std::to_string(step) + " (" + op + "): " + reason),
+      step_(step),
+      op_(std::move(op)),
+      reason_(reason) {}
+
+nlohmann::json parse_recipe(const std::string& text, const std::string& source) {
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw RecipeError(0, "", source + ": not valid JSON (" + e.what() + ")");
+    }
+    if (!j.is_object()) throw RecipeError(0, "", source + ": a recipe is a JSON object");
+    if (!j.contains("easytoy_recipe") || j["easytoy_recipe"] != 1)
+        throw RecipeError(0, "", source + ": not an EasyToy recipe (it needs \"easytoy_recipe\": 1)");
+    if (!j.contains("steps") || !j["steps"].is_array())
+        throw RecipeError(0, "", source + ": a recipe needs a list \"steps\"");
+    return j;
+}
+
+std::filesystem::path resolve_output_path(const std::filesystem::path& out_dir, const std::string& path) {
+    if (path.empty()) throw InvalidInput("the output path is empty");
+    const std::filesystem::path p(path);
+    if (p.is_absolute() || p.has_root_name() || p.has_root_directory())
+        throw InvalidInput("output path \"" + path + "\" is absolute; outputs are written inside the --out folder");
+    for (const auto& part : p)
+        if (part == "..")
+            throw InvalidInput("output path \"" + path + "\" uses \"..\"; outputs stay inside the --out folder");
+    if (!p.has_filename()) throw InvalidInput("output path \"" + path + "\" names no file");
+    return out_dir / p.lexically_normal();
+}
+
+namespace {
+
+// The ops that are not document edits: they read or write files, move the camera or walk the
+// history. Each returns the files it wrote.
+using Action = std::function<void(Document&, const StepArgs&, const RecipeOptions&, StepReport&)>;
+
+void ensure_parent(const std::filesystem::path& p) {
+    std::error_code ec;
+    std::filesystem::create_directories(p.parent_path(), ec);
+    if (ec) throw IoError(p.parent_path().string() + ": cannot create the folder (" + ec.message() + ")");
+}
+
+void do_view(Document& doc, const StepArgs& a, const RecipeOptions&, StepReport&) {
+    a.allow_only({"preset", "yaw_deg", "pitch_deg", "zoom", "target"});
+    Camera c = doc.camera();
+    c.preset = parse_view_preset(a.string_or("preset", to_string(c.preset)));
+    c.yaw_deg = a.number_or("yaw_deg", a.has("preset") ? 0.0 : c.yaw_deg);
+    c.pitch_deg = a.number_or("pitch_deg", a.has("preset") ? 0.0 : c.pitch_deg);
+    c.zoom = a.number_or("zoom", c.zoom);
+    if (!(c.zoom > 0)) throw InvalidInput("field \"zoom\" must be positive");
+    c.target = a.vec3_or("target", c.target);
+    doc.set_camera(c);
+}
+
+void do_export(Document& doc, const StepArgs& a, const RecipeOptions& o, StepReport& report) {
+    a.allow_only({"path", "object"});
+    const std::string rel = a.string("path");
+    const auto path = resolve_output_path(o.out_dir, rel);
+    const std::string ext = mesh_format_of(path);
+    if (ext == "svg" || ext == "pdf" || ext == "dxf" || ext == "png" || ext == "json")
+        throw NotImplemented("not implemented yet: export to ." + ext + " (sewing patterns)");
+    if (ext != "obj" && ext != "stl" && ext != "ply" && ext != "glb" && ext != "off")
+        throw InvalidInput("cannot export to \"" + rel + "\": use .obj, .stl, .ply, .off or .glb");
+    std::vector<ExportObject> list;
+    if (a.has("object")) {
+        const SceneObject& obj = doc.object(a.string("object"));
+        list.push_back({obj.id, obj.mesh.get(), obj.transform, obj.base_color});
+    } else {
+        for (const SceneObject& obj : doc.objects())
+            if (obj.visible) list.push_back({obj.id, obj.mesh.get(), obj.transform, obj.base_color});
+    }
+    if (list.empty()) throw InvalidInput("there is nothing to export: the scene has no visible object");
+    ensure_parent(path);
+    write_objects(list, path);
+    report.wrote.push_back(rel);
+    if (ext == "obj") report.wrote.push_back(std::filesystem::path(rel).replace_extension(".mtl").string());
+}
+
+void do_save(Document& doc, const StepArgs& a, const RecipeOptions& o, StepReport& report) {
+    a.allow_only({"path"});
+    const std::string rel = a.string("path");
+    const auto path = resolve_output_path(o.out_dir, rel);
+    if (path.extension() != ".etoy") throw InvalidInput("a project is saved as .etoy, not \"" + rel + "\"");
+    ensure_parent(path);
+    save_project(doc, path);
+    report.wrote.push_back(rel);
+}
+
+void do_open(Document& doc, const StepArgs& a, const RecipeOptions& o, StepReport&) {
+    a.allow_only({"path"});
+    const std::string rel = a.string("path");
+    std::filesystem::path p(rel);
+    if (!p.is_absolute()) {
+        // Relative to the recipe's folder; a project this recipe saved earlier is found in --out.
+        const auto in_recipe = o.input_dir / p;
+        p = std::filesystem::exists(in_recipe) ? in_recipe : resolve_output_path(o.out_dir, rel);
+    }
+    load_project(doc, p);
+}
+
+void do_history(Document& doc, const StepArgs& a, bool undo) {
+    a.allow_only({"count"});
+    const long long n = a.integer_or("count", 1, 1'000'000);
+    for (long long i = 0; i < n; ++i) {
+        const bool ok = undo ? doc.undo() : doc.redo();
+        if (!ok)
+            throw InvalidInput(std::string("nothing to ") + (undo ? "undo" : "redo") + " (after " + std::to_string(i) +
+                               " of " + std::to_string(n) + ")");
+    }
+}
+
+const std::map<std::string, Action>& actions() {
+    static const std::map<std::string, Action> map = {
+        {"view", do_view},
+        {"export", do_export},
+        {"save", do_save},
+        {"open", do_open},
+        {"undo", [](Document& d, const StepArgs& a, const RecipeOptions&, StepReport&) { do_history(d, a, true); }},
+        {"redo", [](Document& d, const StepArgs& a, const RecipeOptions&, StepReport&) { do_history(d, a, false); }},
+    };
+    return map;
+}
+
+}  // namespace
+
+void run_recipe(Document& doc, const nlohmann::json& recipe, const RecipeOptions& options) {
+    const auto& steps = recipe.at("steps");
+    const CommandRegistry& registry = CommandRegistry::builtin();
+    const auto& planned = planned_ops();
+    // Check every op first: nothing runs if a step names an op this build cannot do.
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        const int n = static_cast<int>(i + 1);
+        const auto& s = steps[i];
+        if (!s.is_object() || !s.contains("op") || !s["op"].is_string())
+            throw RecipeError(n, "?", "a step must be an object with a string field \"op\"");
+        const std::string op = s["op"].get<std::string>();
+        if (actions().count(op) || registry.find(op)) continue;
+        if (std::find(planned.begin(), planned.end(), op) != planned.end())
+            throw RecipeError(n, op, "not implemented yet: " + op);
+        throw RecipeError(n, op, "unknown op \"" + op + "\"");
+    }
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        StepReport report;
+        report.step = static_cast<int>(i + 1);
+        report.op = steps[i]["op"].get<std::string>();
+        const auto start = std::chrono::steady_clock::now();
+        try {
+            auto it = actions().find(report.op);
+            if (it != actions().end()) {
+                it->second(doc, StepArgs(steps[i]), options, report);
+            } else {
+                StepContext ctx{options.input_dir, &report.warnings};
+                doc.execute(registry.make(steps[i], doc, ctx));
+            }
+        } catch (const RecipeError&) {
+            throw;
+        } catch (const Error& e) {
+            throw RecipeError(report.step, report.op, e.what());
+        } catch (const std::bad_alloc&) {
+            throw RecipeError(report.step, report.op, "out of memory");
+        } catch (const std::exception& e) {
+            throw RecipeError(report.step, report.op, std::string("internal error: ") + e.what());
+        }
+        report.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        if (options.on_step) options.on_step(report);
+    }
+}
+
+}  // namespace easytoy

@@ -1,0 +1,345 @@
+#include "core/model/inflate.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesh_vertex_base_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/boost/graph/selection.h>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <cmath>
+#include <list>
+#include <unordered_map>
+
+#include "core/util/errors.h"
+
+namespace easytoy {
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+
+using K = Kernel;
+using Point2 = K::Point_2;
+using Vb = CGAL::Delaunay_mesh_vertex_base_2<K>;
+using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds>;
+using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
+
+double signed_area(const std::vector<Vec2>& p) {
+    double a = 0;
+    for (std::size_t i = 0, n = p.size(); i < n; ++i) a += cross(p[i], p[(i + 1) % n]);
+    return 0.5 * a;
+}
+
+double perimeter(const std::vector<Vec2>& p) {
+    double l = 0;
+    for (std::size_t i = 0, n = p.size(); i < n; ++i) l += norm(p[(i + 1) % n] - p[i]);
+    return l;
+}
+
+// Points along the closed polyline at equal arc length, about `spacing` apart (at least 8).
+std::vector<Vec2> resample(const std::vector<Vec2>& p, double spacing) {
+    const double total = perimeter(p);
+    const auto n = static_cast<std::size_t>(std::max(8.0, std::round(total / spacing)));
+    std::vector<Vec2> out;
+    out.reserve(n);
+    const double step = total / static_cast<double>(n);
+    std::size_t seg = 0;
+    double seg_start = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const double s = step * static_cast<double>(k);
+        while (true) {
+            const double len = norm(p[(seg + 1) % p.size()] - p[seg]);
+            if (s <= seg_start + len || seg + 1 >= p.size()) {
+                const double t = len > 0 ? std::clamp((s - seg_start) / len, 0.0, 1.0) : 0.0;
+                out.push_back(p[seg] + t * (p[(seg + 1) % p.size()] - p[seg]));
+                break;
+            }
+            seg_start += len;
+            ++seg;
+        }
+    }
+    return out;
+}
+
+void check_polygon(const std::vector<Vec2>& p, const char* what) {
+    if (p.size() < 3) throw InvalidInput(std::string(what) + " needs at least 3 points");
+    for (Vec2 q : p)
+        if (!std::isfinite(q.x) || !std::isfinite(q.y)) throw InvalidInput(std::string(what) + " has a non-finite point");
+}
+
+bool inside(const std::vector<Vec2>& polygon, Vec2 q) {
+    bool in = false;
+    for (std::size_t i = 0, n = polygon.size(), j = n - 1; i < n; j = i++) {
+        const Vec2 a = polygon[i], b = polygon[j];
+        if ((a.y > q.y) != (b.y > q.y) && q.x < (b.x - a.x) * (q.y - a.y) / (b.y - a.y) + a.x) in = !in;
+    }
+    return in;
+}
+
+// Nesting depth of every finite face: 0 outside, 1 inside the outline, 2 inside a hole, …
+// (flood fill that increments the depth each time it crosses a constraint).
+std::unordered_map<CDT::Face_handle, int> nesting(const CDT& cdt) {
+    std::unordered_map<CDT::Face_handle, int> depth;
+    std::list<std::pair<CDT::Face_handle, int>> border{{cdt.infinite_face(), 0}};
+    std::unordered_map<CDT::Face_handle, int> all;
+    while (!border.empty()) {
+        auto [start, level] = border.front();
+        border.pop_front();
+        if (all.count(start)) continue;
+        std::list<CDT::Face_handle> queue{start};
+        all[start] = level;
+        while (!queue.empty()) {
+            CDT::Face_handle f = queue.front();
+            queue.pop_front();
+            for (int i = 0; i < 3; ++i) {
+                CDT::Face_handle n = f->neighbor(i);
+                if (all.count(n)) continue;
+                if (cdt.is_constrained({f, i})) border.emplace_back(n, level + 1);
+                else {
+                    all[n] = level;
+                    queue.push_back(n);
+                }
+            }
+        }
+    }
+    for (auto& [f, d] : all)
+        if (!cdt.is_infinite(f)) depth[f] = d;
+    return depth;
+}
+
+}  // namespace
+
+double default_inflate_edge(const InflateRegion& region) {
+    double area = std::abs(signed_area(region.outer));
+    for (const auto& h : region.holes) area -= std::abs(signed_area(h));
+    return std::max(std::sqrt(std::max(area, 0.0)) / 33.0, 1e-3);
+}
+
+Mesh inflate(const InflateRegion& region, const InflateOptions& options) {
+    check_polygon(region.outer, "the outline");
+    for (const auto& h : region.holes) check_polygon(h, "a hole");
+    if (!(options.thickness > 0) || !std::isfinite(options.thickness))
+        throw InvalidInput("the thickness must be a positive number");
+    const double area_outer = std::abs(signed_area(region.outer));
+    const double size = std::sqrt(area_outer);
+    if (!(area_outer > 1.0)) throw InvalidInput("the curve encloses almost nothing (less than 1 mm²): draw it larger");
+    for (const auto& h : region.holes) {
+        if (!inside(region.outer, h[0])) throw InvalidInput("a hole lies outside the outline");
+        for (const auto& other : region.holes)
+            if (&other != &h && inside(other, h[0])) throw InvalidInput("a hole lies inside another hole");
+    }
+    const double edge = options.edge_mm > 0 ? options.edge_mm : default_inflate_edge(region);
+    if (!std::isfinite(edge) || options.edge_mm < 0) throw InvalidInput("edge_mm must be a positive number");
+    const double estimate = 4.0 * area_outer / (0.433 * edge * edge);
+    if (estimate > static_cast<double>(options.max_faces))
+        throw InvalidInput("inflating at " + std::to_string(edge) + " mm would make about " +
+                           std::to_string(static_cast<long long>(estimate)) + " triangles: use a larger edge_mm");
+
+    // 1. Quality constrained Delaunay mesh of the region, the boundaries at the edge length.
+    CDT cdt;
+    std::size_t inserted = 0;
+    auto insert_loop = [&](const std::vector<Vec2>& loop) {
+        std::vector<Vec2> pts = resample(loop, edge);
+        if (std::abs(signed_area(pts)) < 1e-12 * size * size) throw InvalidInput("a curve encloses no area");
+        std::vector<Point2> cg;
+        for (Vec2 q : pts) cg.emplace_back(q.x, q.y);
+        if (!CGAL::is_simple_2(cg.begin(), cg.end(), K()))
+            throw InvalidInput("the curve crosses itself: draw the outline without loops");
+        cdt.insert_constraint(cg.begin(), cg.end(), true);
+        inserted += cg.size();
+    };
+    insert_loop(region.outer);
+    for (const auto& h : region.holes) insert_loop(h);
+    if (cdt.number_of_vertices() != inserted)
+        throw InvalidInput("the curves cross or touch each other: a hole must lie strictly inside the outline");
+
+    std::list<Point2> seeds;  // points in the regions not to mesh (outside and holes)
+    for (auto& [f, d] : nesting(cdt))
+        if (d % 2 == 0) seeds.push_back(CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()));
+    CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), Criteria(0.125, edge), false);
+
+    // An edge inside the region whose two ends are on a boundary (across a sharp tip or a narrow
+    // neck) would lie at z = 0 on both sides, shared by four triangles: split it. Insertions keep
+    // the constraints, so the domain is found again by nesting depth afterwards.
+    auto in_domain = nesting(cdt);
+    auto on_boundary = [&](CDT::Vertex_handle v) { return cdt.are_there_incident_constraints(v); };
+    for (int pass = 0; pass < 6; ++pass) {
+        std::vector<Point2> extra;
+        for (auto& [f, d] : in_domain) {
+            if (d % 2 == 0) continue;
+            for (int i = 0; i < 3; ++i) {
+                auto a = f->vertex(CDT::cw(i)), b = f->vertex(CDT::ccw(i));
+                if (!cdt.is_constrained({f, i}) && on_boundary(a) && on_boundary(b) && a->point() < b->point())
+                    extra.push_back(CGAL::midpoint(a->point(), b->point()));
+                else if (!cdt.is_constrained({f, i}) && on_boundary(a) && on_boundary(b)) {
+                    // Counted from the other side when that face is in the domain too.
+                    auto g = f->neighbor(i);
+                    auto it = in_domain.find(g);
+                    if (it == in_domain.end() || it->second % 2 == 0) extra.push_back(CGAL::midpoint(a->point(), b->point()));
+                }
+            }
+        }
+        if (extra.empty()) break;
+        for (const Point2& q : extra) cdt.insert(q);
+        in_domain = nesting(cdt);
+    }
+
+    // 2. Poisson height field: cotangent Laplacian, lumped source 4, h = 0 on the boundaries.
+    std::unordered_map<CDT::Vertex_handle, int> index;
+    std::vector<CDT::Vertex_handle> verts;
+    std::vector<std::array<int, 3>> tris;
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+        auto d = in_domain.find(f);
+        if (d == in_domain.end() || d->second % 2 == 0) continue;
+        std::array<int, 3> t{};
+        for (int i = 0; i < 3; ++i) {
+            auto v = f->vertex(i);
+            auto [it, fresh] = index.emplace(v, static_cast<int>(verts.size()));
+            if (fresh) verts.push_back(v);
+            t[static_cast<std::size_t>(i)] = it->second;
+        }
+        tris.push_back(t);
+    }
+    const int n = static_cast<int>(verts.size());
+    std::vector<bool> boundary(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) boundary[static_cast<std::size_t>(i)] = cdt.are_there_incident_constraints(verts[static_cast<std::size_t>(i)]);
+    std::vector<int> unknown(static_cast<std::size_t>(n), -1);
+    int m = 0;
+    for (int i = 0; i < n; ++i)
+        if (!boundary[static_cast<std::size_t>(i)]) unknown[static_cast<std::size_t>(i)] = m++;
+    auto pos = [&](int i) {
+        const Point2& p = verts[static_cast<std::size_t>(i)]->point();
+        return Vec2{p.x(), p.y()};
+    };
+    std::vector<double> h(static_cast<std::size_t>(n), 0.0);
+    if (m > 0) {
+        std::vector<Eigen::Triplet<double>> entries;
+        Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m);
+        for (const auto& t : tris) {
+            const Vec2 p[3] = {pos(t[0]), pos(t[1]), pos(t[2])};
+            const double area = 0.5 * cross(p[1] - p[0], p[2] - p[0]);
+            for (int k = 0; k < 3; ++k) {
+                const int a = t[static_cast<std::size_t>((k + 1) % 3)], b = t[static_cast<std::size_t>((k + 2) % 3)];
+                const Vec2 ea = p[(k + 1) % 3] - p[k], eb = p[(k + 2) % 3] - p[k];
+                const double w = 0.5 * dot(ea, eb) / std::max(std::abs(cross(ea, eb)), 1e-300);
+                const int ua = unknown[static_cast<std::size_t>(a)], ub = unknown[static_cast<std::size_t>(b)];
+                if (ua >= 0) entries.emplace_back(ua, ua, w);
+                if (ub >= 0) entries.emplace_back(ub, ub, w);
+                if (ua >= 0 && ub >= 0) {
+                    entries.emplace_back(ua, ub, -w);
+                    entries.emplace_back(ub, ua, -w);
+                }
+                const int uk = unknown[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])];
+                if (uk >= 0) rhs[uk] += 4.0 * area / 3.0;
+            }
+        }
+        Eigen::SparseMatrix<double> L(m, m);
+        L.setFromTriplets(entries.begin(), entries.end());
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
+        if (solver.info() != Eigen::Success) throw SolverError("inflate: the height field could not be solved");
+        Eigen::VectorXd x = solver.solve(rhs);
+        for (int i = 0; i < n; ++i)
+            if (unknown[static_cast<std::size_t>(i)] >= 0) h[static_cast<std::size_t>(i)] = std::max(0.0, x[unknown[static_cast<std::size_t>(i)]]);
+    }
+
+    // 3. Front and back halves sharing the silhouette.
+    const double r = options.thickness;
+    TriangleSoup soup;
+    std::vector<std::uint32_t> front(static_cast<std::size_t>(n)), back(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        const Vec2 p = pos(i);
+        const double z = r * std::sqrt(h[static_cast<std::size_t>(i)]);
+        front[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(soup.vertices.size());
+        soup.vertices.push_back({p.x, p.y, boundary[static_cast<std::size_t>(i)] ? 0.0 : z});
+        if (boundary[static_cast<std::size_t>(i)]) {
+            back[static_cast<std::size_t>(i)] = front[static_cast<std::size_t>(i)];
+        } else {
+            back[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(soup.vertices.size());
+            soup.vertices.push_back({p.x, p.y, -z});
+        }
+    }
+    for (const auto& t : tris) {
+        // CDT faces are counter-clockwise in (u, v): outward on the front (facing +z).
+        soup.triangles.push_back({front[static_cast<std::size_t>(t[0])], front[static_cast<std::size_t>(t[1])], front[static_cast<std::size_t>(t[2])]});
+        soup.triangles.push_back({back[static_cast<std::size_t>(t[0])], back[static_cast<std::size_t>(t[2])], back[static_cast<std::size_t>(t[1])]});
+    }
+    // A triangle with all three corners on the boundary lies flat at z = 0 on both sides: the two
+    // copies would coincide. Mesh_2 splits such faces away except in slivers of the region; the
+    // remeshing below reshapes what is left.
+    Mesh mesh;
+    try {
+        mesh = Mesh::from_soup(soup);
+    } catch (const TopologyError&) {
+        throw InvalidInput("the region is too thin somewhere to inflate at this resolution: draw it wider or use a smaller edge_mm");
+    }
+
+    // 4. Remesh the steep band along the silhouette, keeping the silhouette itself.
+    SurfaceMesh& sm = mesh.surface();
+    auto silhouette = sm.add_property_map<EdgeId, bool>("e:_silhouette", false).first;
+    for (EdgeId e : sm.edges())
+        silhouette[e] = sm.point(sm.vertex(e, 0)).z() == 0.0 && sm.point(sm.vertex(e, 1)).z() == 0.0;
+    auto selected = sm.add_property_map<FaceId, bool>("f:_band", false).first;
+    std::vector<FaceId> band;
+    for (FaceId f : sm.faces()) {
+        auto c = mesh.corners(f);
+        for (int k = 0; k < 3; ++k)
+            if (norm(mesh.position(c[static_cast<std::size_t>(k)]) - mesh.position(c[static_cast<std::size_t>((k + 1) % 3)])) > 1.4 * edge) {
+                band.push_back(f);
+                selected[f] = true;
+                break;
+            }
+    }
+    CGAL::expand_face_selection(band, sm, 1, selected, std::back_inserter(band));
+    if (!band.empty())
+        PMP::isotropic_remeshing(band, edge, sm,
+                                 CGAL::parameters::number_of_iterations(3)
+                                     .edge_is_constrained_map(silhouette)
+                                     .protect_constraints(false)
+                                     .face_patch_map(CGAL::Constant_property_map<FaceId, int>(0)));
+    sm.remove_property_map(silhouette);
+    sm.remove_property_map(selected);
+    sm.collect_garbage();
+
+    // 5. Put every vertex back on z = ±r√h(u, v), h interpolated in the triangulation.
+    CDT::Face_handle hint;
+    for (VertexId v : sm.vertices()) {
+        Vec3 p = mesh.position(v);
+        if (p.z == 0.0) continue;  // the silhouette
+        CDT::Face_handle f = cdt.locate(Point2(p.x, p.y), hint);
+        if (f == nullptr || cdt.is_infinite(f)) continue;
+        hint = f;
+        const Vec2 a = {f->vertex(0)->point().x(), f->vertex(0)->point().y()};
+        const Vec2 b = {f->vertex(1)->point().x(), f->vertex(1)->point().y()};
+        const Vec2 c = {f->vertex(2)->point().x(), f->vertex(2)->point().y()};
+        const double area = cross(b - a, c - a);
+        const Vec2 q{p.x, p.y};
+        const double wa = cross(b - q, c - q) / area, wb = cross(c - q, a - q) / area, wc = 1 - wa - wb;
+        auto hv = [&](int k) {
+            auto it = index.find(f->vertex(k));
+            return it == index.end() ? 0.0 : h[static_cast<std::size_t>(it->second)];
+        };
+        const double hh = std::max(0.0, wa * hv(0) + wb * hv(1) + wc * hv(2));
+        p.z = (p.z > 0 ? 1.0 : -1.0) * r * std::sqrt(hh);
+        mesh.set_position(v, p);
+    }
+    return mesh;
+}
+
+void rescale_thickness(Mesh& mesh, double r_old, double r_new) {
+    if (!(r_old > 0) || !(r_new > 0) || !std::isfinite(r_old) || !std::isfinite(r_new))
+        throw InvalidInput("the thickness must be a positive number");
+    const double s = r_new / r_old;
+    for (VertexId v : mesh.surface().vertices()) {
+        Point3& p = mesh.surface().point(v);
+        p = Point3(p.x(), p.y(), p.z() * s);
+    }
+}
+
+}  // namespace easytoy

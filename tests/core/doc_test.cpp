@@ -1,0 +1,225 @@
+// Document, commands, undo history, recipes and the project file.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "core/doc/command_registry.h"
+#include "core/doc/document.h"
+#include "core/doc/project_file.h"
+#include "core/doc/recipe.h"
+#include "core/mesh/validate.h"
+
+using namespace easytoy;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+void step(Document& doc, const json& s) {
+    StepContext ctx;
+    doc.execute(CommandRegistry::builtin().make(s, doc, ctx));
+    for (const SceneObject& o : doc.objects()) ASSERT_TRUE(validate(o.world_mesh()).ok) << o.id;
+}
+
+fs::path temp_dir(const std::string& name) {
+    fs::path p = fs::temp_directory_path() / ("easytoy_doc_test_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+}
+
+// The scene as bytes: equal bytes mean equal meshes (bit-exact), transforms, colours, camera.
+std::vector<std::uint8_t> snapshot(const Document& doc) { return project_to_bytes(doc); }
+
+}  // namespace
+
+TEST(Document, UndoAllGivesTheStartAndRedoAllTheEnd) {
+    Document doc;
+    const auto start = snapshot(doc);
+    std::vector<json> steps = {
+        {{"op", "primitive"}, {"id", "body"}, {"shape", "sphere"}, {"center", {0, 0, 0}}, {"size", {60, 70, 50}}, {"edge_mm", 4}},
+        {{"op", "primitive"}, {"id", "head"}, {"shape", "sphere"}, {"center", {0, 60, 0}}, {"size", {40, 40, 40}}, {"edge_mm", 4}},
+        {{"op", "transform"}, {"object", "head"}, {"translate", {0, 5, 0}}, {"rotate_deg", {0, 30, 0}}, {"scale", 1.1}},
+        {{"op", "copy"}, {"object", "head"}, {"id", "head2"}, {"translate", {50, 0, 0}}},
+        {{"op", "primitive"}, {"id", "leg"}, {"shape", "cylinder"}, {"center", {0, -40, 0}}, {"size", {15, 30, 15}}, {"edge_mm", 3}},
+        {{"op", "delete"}, {"object", "body"}},
+        {{"op", "transform"}, {"object", "leg"}, {"scale", {1, 2, 1}}},
+    };
+    for (const json& s : steps) step(doc, s);
+    const auto end = snapshot(doc);
+    ASSERT_EQ(doc.objects().size(), 3u);
+    EXPECT_EQ(doc.objects()[0].id, "head");
+    while (doc.undo()) {
+    }
+    EXPECT_EQ(snapshot(doc), start);
+    EXPECT_TRUE(doc.objects().empty());
+    while (doc.redo()) {
+    }
+    EXPECT_EQ(snapshot(doc), end);
+}
+
+TEST(Document, CopySharesTheMeshUntilEdited) {
+    Document doc;
+    step(doc, {{"op", "primitive"}, {"id", "a"}, {"shape", "cube"}, {"size", {10, 10, 10}}, {"edge_mm", 2}});
+    step(doc, {{"op", "copy"}, {"object", "a"}, {"id", "b"}, {"translate", {20, 0, 0}}});
+    EXPECT_EQ(doc.object("a").mesh.get(), doc.object("b").mesh.get());
+    // A transform does not copy the mesh either: only the object's placement changes.
+    step(doc, {{"op", "transform"}, {"object", "b"}, {"translate", {0, 5, 0}}});
+    EXPECT_EQ(doc.object("a").mesh.get(), doc.object("b").mesh.get());
+    auto [lo, hi] = doc.object("b").world_mesh().bounds();
+    EXPECT_NEAR(lo.x, 15, 1e-9);
+    EXPECT_NEAR(hi.y, 10, 1e-9);
+}
+
+TEST(Document, TransformRotatesAboutTheCentre) {
+    Document doc;
+    step(doc, {{"op", "primitive"}, {"id", "box"}, {"shape", "cube"}, {"center", {100, 0, 0}}, {"size", {40, 10, 10}}, {"edge_mm", 2}});
+    step(doc, {{"op", "transform"}, {"object", "box"}, {"rotate_deg", {0, 0, 90}}});
+    auto [lo, hi] = doc.object("box").world_mesh().bounds();
+    EXPECT_NEAR(lo.x, 95, 1e-9);
+    EXPECT_NEAR(hi.x, 105, 1e-9);
+    EXPECT_NEAR(lo.y, -20, 1e-9);
+    EXPECT_NEAR(hi.y, 20, 1e-9);
+    // A mirror keeps the surface outward.
+    step(doc, {{"op", "transform"}, {"object", "box"}, {"scale", {-1, 1, 1}}});
+    EXPECT_GT(validate(doc.object("box").world_mesh()).volume, 0);
+}
+
+TEST(Document, FailedCommandsChangeNothing) {
+    Document doc;
+    step(doc, {{"op", "primitive"}, {"id", "a"}, {"shape", "cube"}, {"size", {10, 10, 10}}, {"edge_mm", 2}});
+    const auto before = snapshot(doc);
+    StepContext ctx;
+    const auto& reg = CommandRegistry::builtin();
+    EXPECT_THROW(reg.make({{"op", "primitive"}, {"id", "a"}, {"shape", "cube"}, {"size", {1, 1, 1}}}, doc, ctx), InvalidInput);
+    EXPECT_THROW(reg.make({{"op", "primitive"}, {"id", "b"}, {"shape", "cube"}, {"size", {1, 1}}}, doc, ctx), InvalidInput);
+    EXPECT_THROW(reg.make({{"op", "primitive"}, {"id", "b"}, {"shape", "cube"}, {"size", {1, 1, 1}}, {"colour", "#fff"}}, doc, ctx),
+                 InvalidInput);
+    EXPECT_THROW(reg.make({{"op", "transform"}, {"object", "nope"}}, doc, ctx), InvalidInput);
+    EXPECT_THROW(reg.make({{"op", "transform"}, {"object", "a"}, {"scale", 0}}, doc, ctx), InvalidInput);
+    EXPECT_THROW(reg.make({{"op", "merge"}, {"stroke", {{0, 0}, {1, 1}}}}, doc, ctx), NotImplemented);
+    EXPECT_THROW(reg.make({{"op", "frobnicate"}}, doc, ctx), InvalidInput);
+    EXPECT_EQ(snapshot(doc), before);
+    EXPECT_EQ(doc.history().undo_count(), 1u);
+}
+
+TEST(Document, ModifiedFollowsUndoAndSave) {
+    Document doc;
+    EXPECT_FALSE(doc.modified());
+    step(doc, {{"op", "primitive"}, {"id", "a"}, {"shape", "cube"}, {"size", {10, 10, 10}}, {"edge_mm", 2}});
+    EXPECT_TRUE(doc.modified());
+    doc.undo();
+    EXPECT_FALSE(doc.modified());
+    doc.redo();
+    EXPECT_TRUE(doc.modified());
+    doc.mark_saved();
+    EXPECT_FALSE(doc.modified());
+    doc.undo();
+    EXPECT_TRUE(doc.modified());
+}
+
+TEST(Document, HistoryStaysWithinItsMemoryBudget) {
+    Document doc;
+    step(doc, {{"op", "primitive"}, {"id", "a"}, {"shape", "sphere"}, {"size", {40, 40, 40}}, {"edge_mm", 2}});
+    const std::size_t one_mesh = doc.object("a").mesh->memory_bytes();
+    doc.set_history_budget(3 * one_mesh);
+    for (int i = 0; i < 10; ++i) {
+        step(doc, {{"op", "delete"}, {"object", "a"}});
+        step(doc, {{"op", "primitive"}, {"id", "a"}, {"shape", "sphere"}, {"size", {40, 40, 40}}, {"edge_mm", 2}});
+        EXPECT_LE(doc.history_bytes(), 3 * one_mesh + 64 * 1024);
+    }
+    EXPECT_GT(doc.history().dropped(), 0u);
+    EXPECT_TRUE(doc.can_undo());
+}
+
+TEST(Document, ListenersHearEveryChange) {
+    Document doc;
+    std::vector<ChangeKind> heard;
+    const int token = doc.subscribe([&](const ChangeEvent& e) { heard.push_back(e.kind); });
+    step(doc, {{"op", "primitive"}, {"id", "a"}, {"shape", "cube"}, {"size", {10, 10, 10}}, {"edge_mm", 2}});
+    doc.undo();
+    doc.unsubscribe(token);
+    doc.redo();
+    ASSERT_EQ(heard.size(), 4u);
+    EXPECT_EQ(heard[0], ChangeKind::ObjectAdded);
+    EXPECT_EQ(heard[2], ChangeKind::ObjectRemoved);
+}
+
+TEST(ProjectFile, RoundTripIsExact) {
+    const fs::path dir = temp_dir("roundtrip");
+    Document doc;
+    step(doc, {{"op", "primitive"}, {"id", "body"}, {"shape", "sphere"}, {"size", {33.3, 41.7, 29.1}}, {"edge_mm", 3}, {"color", "#a05020"}});
+    step(doc, {{"op", "transform"}, {"object", "body"}, {"rotate_deg", {12.5, 7, 3}}});
+    Camera cam = doc.camera();
+    cam.preset = ViewPreset::Left;
+    cam.yaw_deg = 17.25;
+    doc.set_camera(cam);
+    save_project(doc, dir / "a.etoy");
+    EXPECT_FALSE(doc.modified());
+    Document back;
+    load_project(back, dir / "a.etoy");
+    ASSERT_EQ(back.objects().size(), 1u);
+    EXPECT_EQ(back.object("body").base_color, (Color{0xa0, 0x50, 0x20}));
+    EXPECT_EQ(back.object("body").transform, doc.object("body").transform);
+    EXPECT_EQ(back.camera(), doc.camera());
+    const TriangleSoup s1 = doc.object("body").mesh->to_soup(), s2 = back.object("body").mesh->to_soup();
+    EXPECT_EQ(s1.vertices, s2.vertices);  // bit-exact doubles
+    EXPECT_EQ(s1.triangles, s2.triangles);
+    save_project(back, dir / "b.etoy");
+    std::ifstream a(dir / "a.etoy", std::ios::binary), b(dir / "b.etoy", std::ios::binary);
+    std::string ba((std::istreambuf_iterator<char>(a)), {}), bb((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_EQ(ba, bb);  // save, open, save gives the same bytes
+    fs::remove_all(dir);
+}
+
+TEST(ProjectFile, RefusesBadFilesAndLeavesTheDocumentAlone) {
+    Document doc;
+    step(doc, {{"op", "primitive"}, {"id", "keep"}, {"shape", "cube"}, {"size", {10, 10, 10}}, {"edge_mm", 2}});
+    const auto before = snapshot(doc);
+    EXPECT_THROW(load_project_from_bytes(doc, "", "empty.etoy"), IoError);
+    EXPECT_THROW(load_project_from_bytes(doc, "PK\x03\x04garbage", "garbage.etoy"), IoError);
+    EXPECT_THROW(load_project(doc, "/nonexistent/x.etoy"), IoError);
+    // What project_to_bytes writes loads back (the version refusal is tested in recipes/project.sh,
+    // which builds an archive by hand).
+    Document other;
+    auto bytes = project_to_bytes(other);
+    EXPECT_NO_THROW(load_project_from_bytes(other, std::string(bytes.begin(), bytes.end()), "ok.etoy"));
+    EXPECT_EQ(snapshot(doc), before);
+}
+
+TEST(Recipe, RefusesPathsOutsideTheOutFolder) {
+    const fs::path out = "/tmp/out";
+    EXPECT_EQ(resolve_output_path(out, "a/b.glb"), out / "a/b.glb");
+    EXPECT_THROW(resolve_output_path(out, "/etc/passwd"), InvalidInput);
+    EXPECT_THROW(resolve_output_path(out, "../x.glb"), InvalidInput);
+    EXPECT_THROW(resolve_output_path(out, "a/../../x.glb"), InvalidInput);
+    EXPECT_THROW(resolve_output_path(out, ""), InvalidInput);
+}
+
+TEST(Recipe, ErrorsNameTheStepAndTheOp) {
+    Document doc;
+    RecipeOptions o;
+    o.out_dir = temp_dir("recipe_errors");
+    auto run = [&](const json& steps) { run_recipe(doc, {{"easytoy_recipe", 1}, {"steps", steps}}, o); };
+    try {
+        run(json::array({{{"op", "view"}, {"preset", "front"}}, {{"op", "primitive"}, {"id", "a"}, {"shape", "blob"}, {"size", {1, 1, 1}}}}));
+        FAIL();
+    } catch (const RecipeError& e) {
+        EXPECT_EQ(e.step(), 2);
+        EXPECT_STREQ(e.what(), "step 2 (primitive): unknown shape \"blob\" (sphere, cylinder, cube or cone)");
+    }
+    try {
+        run(json::array({{{"op", "primitive"}, {"id", "z"}, {"shape", "cube"}, {"size", {1, 1, 1}}}, {{"op", "merge"}, {"stroke", json::array()}}}));
+        FAIL();
+    } catch (const RecipeError& e) {
+        EXPECT_STREQ(e.what(), "step 2 (merge): not implemented yet: merge");
+        EXPECT_FALSE(doc.find_object("z"));  // checked before anything ran
+    }
+    EXPECT_THROW(parse_recipe("{\"steps\": []}", "r.json"), RecipeError);
+    EXPECT_THROW(parse_recipe("{\"easytoy_recipe\": 1, \"steps\": [", "r.json"), RecipeError);
+    fs::remove_all(o.out_dir);
+}

@@ -1,0 +1,201 @@
+// Mesh, validate(), normals, picking and the camera's view-plane mapping.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/mesh/normals.h"
+#include "core/mesh/pick.h"
+#include "core/mesh/validate.h"
+#include "core/model/primitive.h"
+#include "core/util/errors.h"
+#include "core/view/camera.h"
+
+using namespace easytoy;
+
+namespace {
+
+TriangleSoup tetra(Vec3 o = {}, double s = 1) {
+    return {{o, o + Vec3{s, 0, 0}, o + Vec3{0, s, 0}, o + Vec3{0, 0, s}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
+}
+
+TriangleSoup merged(const TriangleSoup& a, const TriangleSoup& b) {
+    TriangleSoup s = a;
+    const auto off = static_cast<std::uint32_t>(a.vertices.size());
+    s.vertices.insert(s.vertices.end(), b.vertices.begin(), b.vertices.end());
+    for (auto t : b.triangles) s.triangles.push_back({t[0] + off, t[1] + off, t[2] + off});
+    return s;
+}
+
+// A torus as a grid of n × m quads split into triangles: genus 1.
+TriangleSoup torus(int n, int m, double R, double r) {
+    TriangleSoup s;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < m; ++j) {
+            const double a = 2 * std::numbers::pi * i / n, b = 2 * std::numbers::pi * j / m;
+            s.vertices.push_back({(R + r * std::cos(b)) * std::cos(a), r * std::sin(b), (R + r * std::cos(b)) * std::sin(a)});
+        }
+    auto id = [&](int i, int j) { return static_cast<std::uint32_t>((i % n) * m + (j % m)); };
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < m; ++j) {
+            s.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
+            s.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
+        }
+    return s;
+}
+
+}  // namespace
+
+TEST(Validate, ClosedTetrahedron) {
+    MeshReport r = validate(Mesh::from_soup(tetra()));
+    EXPECT_TRUE(r.ok) << r.to_json().dump();
+    EXPECT_EQ(r.vertices, 4u);
+    EXPECT_EQ(r.faces, 4u);
+    EXPECT_EQ(r.components, 1u);
+    EXPECT_EQ(r.genus, 0);
+    EXPECT_NEAR(r.volume, 1.0 / 6.0, 1e-15);
+    EXPECT_NEAR(r.area, 1.5 + std::sqrt(3.0) / 2, 1e-12);
+}
+
+TEST(Validate, FindsEachProblem) {
+    TriangleSoup inward = tetra();
+    for (auto& t : inward.triangles) std::swap(t[1], t[2]);
+    MeshReport r = validate(Mesh::from_soup(inward));
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(r.closed);
+    EXPECT_FALSE(r.outward);
+    EXPECT_NEAR(r.volume, -1.0 / 6.0, 1e-15);
+
+    TriangleSoup open = tetra();
+    open.triangles.pop_back();
+    r = validate(Mesh::from_soup(open));
+    EXPECT_FALSE(r.closed);
+    EXPECT_EQ(r.border_edges, 3u);
+    EXPECT_EQ(r.boundary_loops, 1u);
+
+    r = validate(Mesh::from_soup(merged(tetra(), tetra({5, 0, 0}))));
+    EXPECT_TRUE(r.ok);
+    EXPECT_EQ(r.components, 2u);
+
+    // Two overlapping solids are two parts, not one broken solid.
+    r = validate(Mesh::from_soup(merged(tetra(), tetra({0.2, 0.2, 0.2}))));
+    EXPECT_TRUE(r.ok);
+    EXPECT_EQ(r.self_intersections, 0u);
+    EXPECT_GT(r.overlapping_faces, 0u);
+
+    // A torus whose tube is fatter than its ring passes through itself.
+    r = validate(Mesh::from_soup(torus(24, 12, 3, 5)));
+    EXPECT_FALSE(r.ok);
+    EXPECT_GT(r.self_intersections, 0u);
+
+    TriangleSoup flat = tetra();
+    flat.vertices[3] = {0.5, 0, 0};  // on the edge 0–1: faces using it are degenerate
+    r = validate(Mesh::from_soup(flat));
+    EXPECT_GT(r.degenerate_faces, 0u);
+    EXPECT_FALSE(r.ok);
+
+    r = validate(Mesh::from_soup(torus(24, 12, 10, 3)));
+    EXPECT_TRUE(r.ok) << r.to_json().dump();
+    EXPECT_EQ(r.genus, 1);
+    EXPECT_EQ(r.components, 1u);
+
+    EXPECT_FALSE(validate(Mesh{}).ok);
+}
+
+TEST(Mesh, FromSoupRefusesNonManifoldTriangles) {
+    TriangleSoup s = tetra();
+    s.triangles.push_back({0, 1, 2});  // an edge used three times
+    EXPECT_THROW(Mesh::from_soup(s), TopologyError);
+    TriangleSoup bad = tetra();
+    bad.triangles[0] = {0, 1, 9};
+    EXPECT_THROW(Mesh::from_soup(bad), TopologyError);
+}
+
+TEST(Mesh, SoupRoundTripAndTransform) {
+    const TriangleSoup s = torus(16, 8, 10, 3);
+    Mesh m = Mesh::from_soup(s);
+    const TriangleSoup back = m.to_soup();
+    EXPECT_EQ(back.vertices, s.vertices);
+    EXPECT_EQ(back.triangles, s.triangles);
+    m.transform(Affine::scaling({-2, 1, 1}));  // a mirror stays outward
+    MeshReport r = validate(m);
+    EXPECT_TRUE(r.ok);
+    EXPECT_NEAR(r.volume, 2 * validate(Mesh::from_soup(s)).volume, 1e-9);
+}
+
+TEST(Normals, SphereNormalsAreRadial) {
+    Mesh m = make_primitive(PrimitiveShape::Sphere, {}, {20, 20, 20}, {.edge_mm = 1.5});
+    auto n = vertex_normals(m);
+    for (VertexId v : m.surface().vertices()) EXPECT_GT(dot(n[v.idx()], normalized(m.position(v))), 0.995);
+    for (FaceId f : m.surface().faces()) EXPECT_GT(dot(face_normal(m, f), normalized(m.position(m.corners(f)[0]))), 0.95);
+}
+
+TEST(Camera, PresetsMatchTheRecipeConvention) {
+    auto frame = [](ViewPreset p) {
+        Camera c;
+        c.preset = p;
+        return std::array<Vec3, 3>{c.u_axis(), c.v_axis(), c.w_axis()};
+    };
+    using A = std::array<Vec3, 3>;
+    EXPECT_EQ(frame(ViewPreset::Front), (A{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}));
+    EXPECT_EQ(frame(ViewPreset::Back), (A{Vec3{-1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, -1}}));
+    EXPECT_EQ(frame(ViewPreset::Right), (A{Vec3{0, 0, -1}, Vec3{0, 1, 0}, Vec3{1, 0, 0}}));
+    EXPECT_EQ(frame(ViewPreset::Left), (A{Vec3{0, 0, 1}, Vec3{0, 1, 0}, Vec3{-1, 0, 0}}));
+    EXPECT_EQ(frame(ViewPreset::Top), (A{Vec3{1, 0, 0}, Vec3{0, 0, -1}, Vec3{0, 1, 0}}));
+    EXPECT_EQ(frame(ViewPreset::Bottom), (A{Vec3{1, 0, 0}, Vec3{0, 0, 1}, Vec3{0, -1, 0}}));
+}
+
+TEST(Camera, YawAndPitchTurnTheFrame) {
+    Camera yawed;
+    yawed.yaw_deg = 90;  // from the front, turning 90° about y is the right view
+    Camera right;
+    right.preset = ViewPreset::Right;
+    Camera pitched;
+    pitched.pitch_deg = 90;  // rising 90° over the front view looks down: the top view
+    Camera top;
+    top.preset = ViewPreset::Top;
+    for (auto [a, b] : {std::pair{yawed, right}, std::pair{pitched, top}}) {
+        EXPECT_LT(norm(a.u_axis() - b.u_axis()), 1e-15);
+        EXPECT_LT(norm(a.v_axis() - b.v_axis()), 1e-15);
+        EXPECT_LT(norm(a.w_axis() - b.w_axis()), 1e-15);
+    }
+}
+
+TEST(Camera, ViewPlaneMappingIsExactAndInvertible) {
+    Camera c;
+    c.preset = ViewPreset::Left;
+    c.yaw_deg = 23;
+    c.pitch_deg = -11;
+    c.target = {3, 4, 5};
+    const Vec2 uv{12.5, -7.25};
+    const Vec3 p = c.to_world(uv, 6.0);
+    const Vec2 back = c.to_view(p);
+    EXPECT_NEAR(back.x, uv.x, 1e-12);
+    EXPECT_NEAR(back.y, uv.y, 1e-12);
+    EXPECT_NEAR(c.depth(p), 6.0, 1e-12);
+    EXPECT_EQ(Camera::from_json(c.to_json()), c);
+    EXPECT_THROW(parse_view_preset("side"), InvalidInput);
+}
+
+TEST(Pick, FindsTheNearestVisiblePoint) {
+    Mesh sphere = make_primitive(PrimitiveShape::Sphere, {}, {40, 40, 40}, {.edge_mm = 1});
+    MeshPicker picker(sphere, Affine::translation({0, 0, 100}));
+    Camera front;
+    auto hit = picker.first_hit(front.ray({10, 5}));
+    ASSERT_TRUE(hit);
+    // The front of the sphere, not the back: z = 100 + sqrt(r² − u² − v²) up to the facets.
+    EXPECT_NEAR(hit->point.z, 100 + std::sqrt(400.0 - 125.0), 0.05);
+    EXPECT_NEAR(hit->point.x, 10, 1e-9);
+    EXPECT_NEAR(hit->barycentric.x + hit->barycentric.y + hit->barycentric.z, 1.0, 1e-12);
+    Camera back;
+    back.preset = ViewPreset::Back;
+    auto hit2 = picker.first_hit(back.ray({0, 0}));
+    ASSERT_TRUE(hit2);
+    EXPECT_NEAR(hit2->point.z, 80, 0.05);
+    EXPECT_FALSE(picker.first_hit(front.ray({30, 0})));
+    SurfaceHit near = picker.closest_point({0, 0, 200});
+    EXPECT_NEAR(near.point.z, 120, 0.05);  // a facet near the pole
+    EXPECT_LE(near.point.z, 120 + 1e-9);
+}

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The sample teddy: the recipe runs, the GLB is valid glTF (Khronos validator) and every object
+# in it is a closed, valid solid; the saved project opens again.
+set -euo pipefail
+cli=$1; src=$2
+out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
+"$cli" run "$src/examples/teddy.json" --out "$out" --timings > "$out/log.txt"
+grep -q '"op":"export"' "$out/log.txt"
+grep -q "wrote $out/teddy.glb" "$out/log.txt"
+test -s "$out/teddy.glb"
+node "$src/tools/validate-gltf.js" "$out/teddy.glb"
+report=$("$cli" check "$out/teddy.glb")
+echo "$report"
+python3 - "$report" <<'PY'
+import json, sys
+r = json.loads(sys.argv[1])
+assert r["valid"] and r["closed"] and r["outward"], r
+assert r["components"] == 9, r          # body, head, muzzle, 2 ears, 2 arms, 2 legs (GLB merges them)
+assert r["volume_mm3"] > 100000, r
+PY
+# The project reopens and exports the same objects.
+cat > "$out/reopen.json" <<JSON
+{"easytoy_recipe": 1, "steps": [{"op": "open", "path": "teddy.etoy"}, {"op": "export", "path": "again.stl"}]}
+JSON
+cp "$out/teddy.etoy" "$out/teddy2.etoy"
+"$cli" run "$out/reopen.json" --out "$out"
+"$cli" check "$out/again.stl" | grep -q '"valid":true'
