@@ -1,11 +1,11 @@
 // Tests of src/core/curve: B-spline evaluation, interpolation (against SciPy reference data),
 // stroke fitting, knot insertion/removal, control point moves, JSON.
-#include <gtest/gtest.h>
-
 #include <Eigen/Dense>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
 
@@ -24,7 +24,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-double dist(Vec2 a, Vec2 b) { return norm(a - b); }
+double dist(Vec2 a, Vec2 b) {
+    return norm(a - b);
+}
 
 // Max |a(u) - b(u)| over 1000 uniform parameters plus every knot of both curves.
 double max_difference(const BSplineCurve& a, const BSplineCurve& b) {
@@ -91,9 +93,13 @@ int curvature_sign_changes(const BSplineCurve& c, int n) {
     return changes;
 }
 
-double polygon_area(const BSplineCurve& c) { return signed_area(c.sample(2000)); }
+double polygon_area(const BSplineCurve& c) {
+    return signed_area(c.sample(2000));
+}
 
-Vec2 vec(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>()}; }
+Vec2 vec(const nlohmann::json& j) {
+    return {j[0].get<double>(), j[1].get<double>()};
+}
 
 }  // namespace
 
@@ -119,8 +125,10 @@ TEST(Tridiagonal, MatchesDenseSolve) {
             }
             if (cyclic) m(0, n - 1) = a[0], m(n - 1, 0) = c[n - 1];
             const Eigen::MatrixXd x = m.lu().solve(y);
-            if (cyclic) solve_cyclic_tridiagonal(a, b, c, r);
-            else solve_tridiagonal(a, b, c, r);
+            if (cyclic)
+                solve_cyclic_tridiagonal(a, b, c, r);
+            else
+                solve_tridiagonal(a, b, c, r);
             for (int i = 0; i < n; ++i) {
                 EXPECT_NEAR(r[i].x, x(i, 0), 1e-10) << n << " " << cyclic;
                 EXPECT_NEAR(r[i].y, x(i, 1), 1e-10);
@@ -478,6 +486,17 @@ TEST(Fit, SelfIntersectingClosedStrokesKeepTheOuterLoop) {
     const BSplineCurve c = fit_stroke(over, true);
     EXPECT_NEAR(std::abs(polygon_area(c)), kPi * 30.25 * 30.25, 0.03 * kPi * 900);
     EXPECT_FALSE(find_crossing(c.sample(2000), true));
+    for (int i = 0; i < 2000; ++i) EXPECT_LT(std::abs(c.curvature(i / 2000.0)) * 30, 2.0);  // no hairpin at the seam
+    // A jittery overshoot whose tail runs 1.5 mm beside its start (no crossing at all).
+    std::vector<Vec2> beside = jittery_circle(40, 1500, 0.25, 8, 1.1);
+    for (std::size_t i = 0; i < beside.size(); ++i) {
+        const double grow = 1.0 + 1.5 / 40 * i / beside.size() * 1.1;
+        beside[i] = grow * beside[i];
+    }
+    const BSplineCurve bc = fit_stroke(beside, true);
+    EXPECT_FALSE(find_crossing(bc.sample(2000), true));
+    for (int i = 0; i < 2000; ++i) EXPECT_LT(std::abs(bc.curvature(i / 2000.0)) * 40, 4.0);  // a step, no hairpin
+    EXPECT_NEAR(std::abs(polygon_area(bc)), kPi * 40.8 * 40.8, 0.03 * kPi * 1600);
     // A curl: a circle of radius 30 with a small cursive loop (a prolate trochoid) at the top.
     std::vector<Vec2> curl;
     for (int i = 0; i < 600; ++i) {
@@ -535,7 +554,7 @@ TEST(Fit, BadStrokesAreRefused) {
     expect_refused(line, true, "too little area");
 }
 
-TEST(Fit, TwoThousandSampleStrokeIsFittedFast) {
+TEST(Fit, TwoThousandSampleStrokes)  // timing: bench/curve_bench.cpp {
     const auto stroke = jittery_circle(50, 2000, 0.25, 99);
     const BSplineCurve c = fit_stroke(stroke, true);
     EXPECT_GE(c.control_point_count(), 8);
@@ -569,7 +588,8 @@ TEST(CurveJson, MalformedJsonIsRefused) {
     bad(json::array());
     bad(json{{"closed", true}});
     bad(json{{"closed", "yes"}, {"knots", json::array()}, {"control_points", json::array()}});
-    bad(json{{"degree", 2}, {"closed", false}, {"knots", {0, 0, 0, 1, 1, 1}}, {"control_points", {{0, 0}, {1, 1}, {2, 0}}}});
+    bad(json{
+        {"degree", 2}, {"closed", false}, {"knots", {0, 0, 0, 1, 1, 1}}, {"control_points", {{0, 0}, {1, 1}, {2, 0}}}});
     bad(json{{"closed", true}, {"knots", {0, 0.5, 1}}, {"control_points", {{0, 0}, {1, 1}, {2, 0}}}});
     bad(json{{"closed", true}, {"knots", {0, 0.3, 0.6, 1}}, {"control_points", {{0, 0}, {1}, {2, 0}}}});
 }

@@ -14,7 +14,9 @@ namespace {
 
 constexpr int kP = BSplineCurve::kDegree;
 
-bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+bool finite(Vec2 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y);
+}
 
 std::string num(double v) {
     char buf[40];
@@ -29,8 +31,7 @@ void check_points(const std::vector<Vec2>& pts, const char* what) {
 }
 
 // 5-point Gauss–Legendre on [-1, 1].
-constexpr double kGaussX[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
-                               0.9061798459386640};
+constexpr double kGaussX[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
 constexpr double kGaussW[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
                                0.2369268850561891};
 
@@ -114,7 +115,7 @@ void BSplineCurve::move_control_point(int i, Vec2 p) {
                            std::to_string(count) + ")");
     if (!finite(p)) throw InvalidInput("control point " + std::to_string(i) + " cannot move to a non-finite position");
     points_[static_cast<std::size_t>(i)] = p;
-    if (closed_ && i < kP) points_[static_cast<std::size_t>(i + count)] = p;
+    if (closed_ && i < kP) points_[static_cast<std::size_t>(i) + static_cast<std::size_t>(count)] = p;
 }
 
 double BSplineCurve::wrap(double u) const {
@@ -127,7 +128,8 @@ std::array<Vec2, 4> BSplineCurve::derivatives_in_span(int span, double u, int or
     const auto n = basis_derivatives(knots_.data(), span, u, order);
     std::array<Vec2, 4> d{};
     for (int k = 0; k <= order; ++k)
-        for (int j = 0; j <= kP; ++j) d[k] = d[k] + n[k][j] * points_[static_cast<std::size_t>(span - kP + j)];
+        for (int j = 0; j <= kP; ++j)
+            d[k] = d[k] + n[k][j] * points_[static_cast<std::size_t>(span) - kP + static_cast<std::size_t>(j)];
     return d;
 }
 
@@ -136,7 +138,8 @@ Vec2 BSplineCurve::point(double u) const {
     const int s = find_span(knots_, last_index(), u);
     const auto n = basis_functions(knots_.data(), s, u);
     Vec2 c;
-    for (int j = 0; j <= kP; ++j) c = c + n[j] * points_[static_cast<std::size_t>(s - kP + j)];
+    for (int j = 0; j <= kP; ++j)
+        c = c + n[j] * points_[static_cast<std::size_t>(s) - kP + static_cast<std::size_t>(j)];
     return c;
 }
 
@@ -239,7 +242,9 @@ double BSplineCurve::span_length(int span, double a, double b) const {
     return total;
 }
 
-double BSplineCurve::length() const { return length(0.0, 1.0); }
+double BSplineCurve::length() const {
+    return length(0.0, 1.0);
+}
 
 double BSplineCurve::length(double u0, double u1) const {
     u0 = std::clamp(u0, 0.0, 1.0);
@@ -271,8 +276,10 @@ double BSplineCurve::parameter_at_length(double s) const {
         for (int it = 0; it < 50; ++it) {
             const double f = span_length(k, a, u) - rest;
             if (std::abs(f) <= 1e-12 * (1.0 + s)) break;
-            if (f > 0) hi = u;
-            else lo = u;
+            if (f > 0)
+                hi = u;
+            else
+                lo = u;
             const double speed = norm(derivatives_in_span(k, u, 1)[1]);
             double next = speed > 0 ? u - f / speed : 0.5 * (lo + hi);
             if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
@@ -364,8 +371,10 @@ ClosestPoint BSplineCurve::closest_point(Vec2 p) const {
             const double fp = dot(d[2], diff) + dot(d[1], d[1]);
             if (!(fp > 0)) break;
             double next = u - f / fp;
-            if (closed_) next -= std::floor(next);
-            else next = std::clamp(next, 0.0, 1.0);
+            if (closed_)
+                next -= std::floor(next);
+            else
+                next = std::clamp(next, 0.0, 1.0);
             const double step = std::abs(next - u);
             u = next;
             if (step < 1e-15) break;

@@ -1,6 +1,7 @@
 #include "core/curve/curve_json.h"
 
 #include <nlohmann/json.hpp>
+
 #include <string>
 #include <vector>
 
@@ -11,8 +12,8 @@ namespace easytoy {
 void to_json(nlohmann::json& j, const BSplineCurve& curve) {
     nlohmann::json pts = nlohmann::json::array();
     for (const Vec2& p : curve.control_points()) pts.push_back({p.x, p.y});
-    std::vector<double> knots = curve.is_closed() ? curve.breakpoints()
-                                                  : std::vector<double>(curve.knots().begin(), curve.knots().end());
+    std::vector<double> knots =
+        curve.is_closed() ? curve.breakpoints() : std::vector<double>(curve.knots().begin(), curve.knots().end());
     j = nlohmann::json{{"degree", BSplineCurve::kDegree},
                        {"closed", curve.is_closed()},
                        {"knots", std::move(knots)},

@@ -114,8 +114,10 @@ Picked pick_points(const std::vector<Vec2>& p, bool closed, const FitOptions& o)
         budget[i] = budget[i - 1] + 0.5 * (rho[i - 1] + rho[i % static_cast<std::size_t>(n)]) * (s[i] - s[i - 1]);
     const double whole = budget.back();
     int spans = static_cast<int>(std::lround(whole));
-    if (closed) spans = std::clamp(spans, std::max(3, o.min_points), std::max(3, o.max_points));
-    else spans = std::clamp(spans, std::max(1, o.min_points - 1), std::max(1, o.max_points - 1));
+    if (closed)
+        spans = std::clamp(spans, std::max(3, o.min_points), std::max(3, o.max_points));
+    else
+        spans = std::clamp(spans, std::max(1, o.min_points - 1), std::max(1, o.max_points - 1));
     Picked out;
     const int count = closed ? spans : spans + 1;
     std::size_t i = 0;
@@ -173,8 +175,58 @@ void check_area(const std::vector<Vec2>& p, const FitOptions& o) {
 void check_fitted(const BSplineCurve& c) {
     if (!c.is_closed()) return;
     if (find_crossing(c.sample(8 * c.span_count()), true))
-        throw InvalidInput("the fitted closed curve crosses itself where the stroke comes very close to itself; "
-                           "draw the outline with more room there");
+        throw InvalidInput(
+            "the fitted closed curve crosses itself where the stroke comes very close to itself; "
+            "draw the outline with more room there");
+}
+
+// Jitter lengthens a polyline, so the spacing measured along it overstates the true one: smooth
+// with the pass count of the measured spacing, re-measure, add the passes still missing, and
+// resample by the now trustworthy arc length.
+void smooth_and_resample(std::vector<Vec2>& r, bool closed, double sigma, const FitOptions& o) {
+    const double segs = static_cast<double>(closed ? r.size() : r.size() - 1);
+    int done = 0;
+    for (int stage = 0; stage < 3; ++stage) {
+        const double h = arc_lengths(r, closed).back() / segs;
+        const int want = std::clamp(static_cast<int>(std::lround(2.0 * sigma * sigma / (h * h))), 0, 400);
+        if (want <= done) break;
+        smooth(r, closed, want - done);
+        done = want;
+    }
+    r = resample(r, closed, resample_count(arc_lengths(r, closed).back(), o));
+}
+
+// A closed stroke usually ends a little short of its start or a little past it. Past it, head
+// and tail run side by side and the closing chord would cut back across them. So cut the path
+// (open, not yet joined) at the head-tail pair (head: first quarter, tail: last quarter) that
+// minimises  gap + 0.25 * (length cut away);  not cutting costs the gap between the path's ends,
+// so only a real overshoot is cut. Returns whether it cut.
+bool trim_overshoot(std::vector<Vec2>& r) {
+    const int n = static_cast<int>(r.size());
+    if (n < 16) return false;
+    const std::vector<double> s = arc_lengths(r, false);
+    const double total = s.back(), tail_end = total;
+    const auto cost = [&](int i, int j) {
+        return norm(r[static_cast<std::size_t>(i)] - r[static_cast<std::size_t>(j)]) +
+               0.25 * (s[static_cast<std::size_t>(i)] + tail_end - s[static_cast<std::size_t>(j)]);
+    };
+    int head = 0, tail = n - 1;
+    while (head + 1 < n && s[static_cast<std::size_t>(head) + 1] <= 0.25 * total) ++head;
+    while (tail - 1 > head && s[static_cast<std::size_t>(tail) - 1] >= 0.75 * total) --tail;
+    // Coarse search on every step-th point, then the neighbourhood of the best pair.
+    const int step = std::max(1, (head + 1) / 64);
+    int bi = 0, bj = n - 1;
+    double best = cost(0, n - 1);
+    for (int i = 0; i <= head; i += step)
+        for (int j = n - 1; j >= tail; j -= step)
+            if (const double c = cost(i, j); c < best) best = c, bi = i, bj = j;
+    const int ci = bi, cj = bj;
+    for (int i = std::max(0, ci - step); i <= std::min(head, ci + step); ++i)
+        for (int j = std::max(tail, cj - step); j <= std::min(n - 1, cj + step); ++j)
+            if (const double c = cost(i, j); c < best) best = c, bi = i, bj = j;
+    if (bi == 0 && bj == n - 1) return false;
+    r = std::vector<Vec2>(r.begin() + bi, r.begin() + bj + 1);
+    return true;
 }
 
 std::vector<Vec2> clean(const std::vector<Vec2>& samples, bool closed, const FitOptions& o) {
@@ -217,30 +269,24 @@ BSplineCurve fit_stroke(const std::vector<Vec2>& samples, bool closed, const Fit
         return c;
     }
 
-    std::vector<Vec2> r = resample(p, closed, resample_count(length, o));
-    // Jitter lengthens a polyline, so the spacing measured along it overstates the true one: smooth
-    // with the pass count of the measured spacing, re-measure, add the passes still missing, and
-    // resample by the now trustworthy arc length.
-    const double segs_r = static_cast<double>(closed ? r.size() : r.size() - 1);
-    const double sigma = std::min(o.smoothing_mm, 0.02 * arc_lengths(r, closed).back());
-    int done = 0;
-    for (int stage = 0; stage < 3; ++stage) {
-        const double h = arc_lengths(r, closed).back() / segs_r;
-        const int want = std::clamp(static_cast<int>(std::lround(2.0 * sigma * sigma / (h * h))), 0, 400);
-        if (want <= done) break;
-        smooth(r, closed, want - done);
-        done = want;
-    }
-    r = resample(r, closed, resample_count(arc_lengths(r, closed).back(), o));
-    // Crossings are looked for only now: the little loops of jitter are gone, the real ones (an
-    // overshoot, a curl) are still there.
+    // A closed stroke is first treated as the open path it was drawn as, so that its overshoot
+    // (if any) can be cut before the ends are joined.
+    const double path_length = arc_lengths(p, false).back();
+    std::vector<Vec2> r = resample(p, false, resample_count(path_length, o));
+    const double sigma = std::min(o.smoothing_mm, 0.02 * path_length);
+    smooth_and_resample(r, false, sigma, o);
+    // Overshoots and crossings are looked for only now: the little loops of jitter are gone, the
+    // real ones are still there. The seams they leave are smoothed like the rest.
     if (closed) {
+        trim_overshoot(r);
+        smooth_and_resample(r, true, sigma, o);
         if (find_crossing(r, true)) {
             if (o.self_intersection == SelfIntersectionPolicy::refuse)
                 throw InvalidInput("the closed stroke crosses itself; draw an outline that does not");
             r = outer_loop(std::move(r));
             check_extent(r, true, o);
             r = resample(r, true, resample_count(arc_lengths(r, true).back(), o));
+            smooth_and_resample(r, true, sigma, o);
         }
         check_area(r, o);
     }

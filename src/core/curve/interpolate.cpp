@@ -11,7 +11,9 @@ namespace easytoy {
 
 namespace {
 
-bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+bool finite(Vec2 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y);
+}
 
 void check_input(const std::vector<Vec2>& points, bool closed) {
     const std::size_t need = closed ? 3 : 2;

@@ -24,16 +24,13 @@ int mod(int i, int k) {
 struct View {
     const BSplineCurve& c;
     bool closed;
-    int count;                    // distinct control points
-    std::vector<double> breaks;   // closed only
+    int count;                   // distinct control points
+    std::vector<double> breaks;  // closed only
 
-    explicit View(const BSplineCurve& curve)
-        : c(curve), closed(curve.is_closed()), count(curve.control_point_count()) {
+    explicit View(const BSplineCurve& curve) : c(curve), closed(curve.is_closed()), count(curve.control_point_count()) {
         if (closed) breaks = curve.breakpoints();
     }
-    double knot(int i) const {
-        return closed ? periodic_knot(breaks, i) : c.knots()[static_cast<std::size_t>(i)];
-    }
+    double knot(int i) const { return closed ? periodic_knot(breaks, i) : c.knots()[static_cast<std::size_t>(i)]; }
     Vec2 point(int i) const { return c.control_point(closed ? mod(i, count) : i); }
 };
 
@@ -86,7 +83,8 @@ Removal solve_removal(const View& v, int r) {
         for (int k = 0; k < 4; ++k) {
             const auto w = slot_basis(v, r, s, mid + half * kGx[k]);
             for (int p = 0; p < 3; ++p)
-                for (int q = 0; q < 3; ++q) g[p][q] += kGw[k] * half * w[static_cast<std::size_t>(p)] * w[static_cast<std::size_t>(q)];
+                for (int q = 0; q < 3; ++q)
+                    g[p][q] += kGw[k] * half * w[static_cast<std::size_t>(p)] * w[static_cast<std::size_t>(q)];
         }
     }
     // Re-inserting knot u_r into the new curve gives old-basis points c - M (A, B) (eq. 5.28).
@@ -118,7 +116,8 @@ Removal solve_removal(const View& v, int r) {
     for (int k = 0; k < 3; ++k) out.e[static_cast<std::size_t>(k)] = c[k] - (m[k][0] * out.a + m[k][1] * out.b);
     out.l2 = 0;
     for (int p = 0; p < 3; ++p)
-        for (int q = 0; q < 3; ++q) out.l2 += g[p][q] * dot(out.e[static_cast<std::size_t>(p)], out.e[static_cast<std::size_t>(q)]);
+        for (int q = 0; q < 3; ++q)
+            out.l2 += g[p][q] * dot(out.e[static_cast<std::size_t>(p)], out.e[static_cast<std::size_t>(q)]);
     return out;
 }
 
@@ -169,9 +168,8 @@ Removal plan_removal(const BSplineCurve& curve, int i) {
                            " is an end of the open curve and cannot be removed; remove an inner one");
     const int min_count = v.closed ? 3 : 4;
     if (v.count <= min_count)
-        throw InvalidInput(std::string("the curve has only ") + std::to_string(v.count) +
-                           " control points; a " + (v.closed ? "closed" : "open") + " curve needs at least " +
-                           std::to_string(min_count));
+        throw InvalidInput(std::string("the curve has only ") + std::to_string(v.count) + " control points; a " +
+                           (v.closed ? "closed" : "open") + " curve needs at least " + std::to_string(min_count));
     Removal best;
     // Candidates in order of preference on ties: the knot centred on P_i first.
     for (int r : {i + 2, i + 1, i + 3}) {
@@ -197,7 +195,8 @@ int insert_knot(BSplineCurve& curve, double u) {
     if (curve.empty()) throw InvalidInput("cannot insert a knot into an empty curve");
     if (!std::isfinite(u)) throw InvalidInput("the knot to insert is not a finite number");
     const View v(curve);
-    if (curve.is_closed()) u -= std::floor(u);
+    if (curve.is_closed())
+        u -= std::floor(u);
     else if (!(u > 0.0 && u < 1.0))
         throw InvalidInput("a knot inserted into an open curve must lie strictly between 0 and 1 (got " +
                            std::to_string(u) + ")");
@@ -214,11 +213,13 @@ int insert_knot(BSplineCurve& curve, double u) {
         std::vector<Vec2> pts(static_cast<std::size_t>(count) + 1);
         for (int i = 0; i <= count; ++i) {
             Vec2 q;
-            if (i <= k - 3) q = v.point(i);
+            if (i <= k - 3)
+                q = v.point(i);
             else if (i <= k) {
                 const double alpha = (u - v.knot(i)) / (v.knot(i + 3) - v.knot(i));
                 q = alpha * v.point(i) + (1.0 - alpha) * v.point(i - 1);
-            } else q = v.point(i - 1);
+            } else
+                q = v.point(i - 1);
             pts[static_cast<std::size_t>(i)] = q;
         }
         std::vector<double> knots(curve.knots().begin(), curve.knots().end());
@@ -234,7 +235,8 @@ int insert_knot(BSplineCurve& curve, double u) {
         if (i <= k) {
             const double alpha = (u - v.knot(i)) / (v.knot(i + 3) - v.knot(i));
             q = alpha * v.point(i) + (1.0 - alpha) * v.point(i - 1);
-        } else q = v.point(i - 1);
+        } else
+            q = v.point(i - 1);
         pts[static_cast<std::size_t>(mod(i, count + 1))] = q;
     }
     std::vector<double> nb = breaks;

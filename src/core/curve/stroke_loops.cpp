@@ -59,7 +59,7 @@ std::optional<SegmentCrossing> find_crossing(const std::vector<Vec2>& pts, bool 
         while (e < entries.size() && entries[e].first == entries[g].first) ++e;
         for (std::size_t p = g; p < e; ++p)
             for (std::size_t q = p + 1; q < e; ++q) {
-                const int i = entries[p].second, j = entries[q].second;  // i < j: sorted within a cell
+                const int i = entries[p].second, j = entries[q].second;           // i < j: sorted within a cell
                 if (j == i + 1 || (closed && i == 0 && j == segs - 1)) continue;  // adjacent segments
                 if (best && (i > best->i || (i == best->i && j >= best->j))) continue;
                 // Keep the first crossing along the polyline, so the result is deterministic.

@@ -20,7 +20,7 @@ void solve_tridiagonal(std::span<const double> sub, std::span<const double> diag
 //! Sherman–Morrison on top of solve_tridiagonal: two O(n) solves.
 //! \pre all spans have size n >= 3
 //! \throw SolverError if the system is singular or the result is not finite
-void solve_cyclic_tridiagonal(std::span<const double> sub, std::span<const double> diag,
-                              std::span<const double> sup, std::span<Vec2> rhs);
+void solve_cyclic_tridiagonal(std::span<const double> sub, std::span<const double> diag, std::span<const double> sup,
+                              std::span<Vec2> rhs);
 
 }  // namespace easytoy

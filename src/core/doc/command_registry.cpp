@@ -16,6 +16,7 @@ const CommandRegistry& CommandRegistry::builtin() {
     static const CommandRegistry registry = [] {
         CommandRegistry r;
         register_object_commands(r);
+        register_curve_commands(r);
         register_appearance_commands(r);
         return r;
     }();
@@ -48,7 +49,7 @@ std::unique_ptr<Command> CommandRegistry::make(const nlohmann::json& step, const
 
 const std::vector<std::string>& planned_ops() {
     static const std::vector<std::string> ops = {
-        "sketch", "curve_edit", "inflate", "cut", "merge", "symmetrize", "simplify", "smooth", "refine",
+        "cut", "merge", "symmetrize", "simplify", "smooth", "refine",
         "deform_disk", "deform_articulate", "deform_box", "paint_curve", "paint_stroke",
         "fill", "pick_color", "seam", "patterns"};
     return ops;

@@ -52,6 +52,7 @@ const std::vector<std::string>& planned_ops();
 
 // Registration functions of the command groups.
 void register_object_commands(CommandRegistry& registry);
+void register_curve_commands(CommandRegistry& registry);
 void register_appearance_commands(CommandRegistry& registry);
 
 }  // namespace easytoy

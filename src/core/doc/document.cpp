@@ -35,11 +35,50 @@ std::size_t Document::index_of(std::string_view id) const {
 
 std::string Document::unique_id(std::string_view stem) const {
     std::string base(stem.empty() ? "object" : stem);
-    if (!find_object(base)) return base;
+    if (!name_taken(base)) return base;
     for (int i = 2;; ++i) {
         std::string candidate = base + "_" + std::to_string(i);
-        if (!find_object(candidate)) return candidate;
+        if (!name_taken(candidate)) return candidate;
     }
+}
+
+const SceneCurve* Document::find_curve(std::string_view id) const {
+    for (const SceneCurve& c : curves_)
+        if (c.id == id) return &c;
+    return nullptr;
+}
+
+const SceneCurve& Document::curve(std::string_view id) const {
+    if (const SceneCurve* c = find_curve(id)) return *c;
+    std::string names;
+    for (const SceneCurve& c : curves_) names += (names.empty() ? "" : ", ") + c.id;
+    throw InvalidInput("there is no curve named \"" + std::string(id) + "\"" +
+                       (names.empty() ? std::string(" (no curve has been sketched)") : " (there are: " + names + ")"));
+}
+
+void Document::insert_curve(SceneCurve curve, std::size_t index) {
+    if (curve.id.empty()) throw InvalidInput("a curve needs a name");
+    if (name_taken(curve.id)) throw InvalidInput("the name \"" + curve.id + "\" is taken");
+    const std::string id = curve.id;
+    curves_.insert(curves_.begin() + static_cast<std::ptrdiff_t>(std::min(index, curves_.size())), std::move(curve));
+    notify({ChangeKind::CurveAdded, id});
+}
+
+SceneCurve Document::take_curve(std::string_view id) {
+    curve(id);
+    auto it = std::find_if(curves_.begin(), curves_.end(), [&](const SceneCurve& c) { return c.id == id; });
+    SceneCurve c = std::move(*it);
+    curves_.erase(it);
+    notify({ChangeKind::CurveRemoved, c.id});
+    return c;
+}
+
+void Document::replace_curve(SceneCurve c) {
+    curve(c.id);
+    auto it = std::find_if(curves_.begin(), curves_.end(), [&](const SceneCurve& x) { return x.id == c.id; });
+    const std::string id = c.id;
+    *it = std::move(c);
+    notify({ChangeKind::CurveChanged, id});
 }
 
 std::vector<const Mesh*> Document::current_meshes() const {
@@ -93,6 +132,7 @@ void Document::set_camera(const Camera& camera) {
 
 void Document::reset() {
     objects_.clear();
+    curves_.clear();
     camera_ = Camera{};
     background_.reset();
     history_.clear();
@@ -117,7 +157,7 @@ void Document::notify(const ChangeEvent& event) {
 
 void Document::insert_object(SceneObject object, std::size_t index) {
     if (object.id.empty()) throw InvalidInput("an object needs a name");
-    if (find_object(object.id)) throw InvalidInput("there is already an object named \"" + object.id + "\"");
+    if (name_taken(object.id)) throw InvalidInput("the name \"" + object.id + "\" is taken");
     if (!object.mesh) throw InvalidInput("object \"" + object.id + "\" has no mesh");
     const std::string id = object.id;
     objects_.insert(objects_.begin() + static_cast<std::ptrdiff_t>(std::min(index, objects_.size())), std::move(object));

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/curve/bspline.h"
 #include "core/doc/command.h"
 #include "core/doc/undo_stack.h"
 #include "core/mesh/mesh.h"
@@ -24,12 +25,22 @@ struct SceneObject {
     MeshPtr mesh;      //!< in the object's local coordinates; shared, never edited in place
     Affine transform;  //!< local → world
     Color base_color{236, 200, 150};
-    std::string source_curve;  //!< id of the curve it was inflated from; empty if none
-    double thickness = 1.0;    //!< the inflation's r when source_curve is set
+    std::string source_curve;              //!< id of the outline it was inflated from; empty if none
+    std::vector<std::string> hole_curves;  //!< ids of the holes' curves
+    double thickness = 1.0;                //!< the inflation's r when source_curve is set
+    double edge_mm = 0;                    //!< the inflation's edge length (0: automatic)
     bool visible = true;
 
     //! The mesh with the transform applied (a copy).
     Mesh world_mesh() const;
+};
+
+//! A sketched curve: an editable cubic B-spline on the view plane of `view`, the camera it was
+//! drawn with (its (u, v) are that view's plane coordinates).
+struct SceneCurve {
+    std::string id;
+    BSplineCurve curve;
+    Camera view;
 };
 
 //! The reference drawing on the view plane: the encoded image file as it was opened.
@@ -43,7 +54,18 @@ struct Background {
     friend bool operator==(const Background&, const Background&) = default;
 };
 
-enum class ChangeKind { ObjectAdded, ObjectRemoved, ObjectChanged, CameraChanged, BackgroundChanged, Reset, History };
+enum class ChangeKind {
+    ObjectAdded,
+    ObjectRemoved,
+    ObjectChanged,
+    CurveAdded,
+    CurveRemoved,
+    CurveChanged,
+    CameraChanged,
+    BackgroundChanged,
+    Reset,
+    History
+};
 
 struct ChangeEvent {
     ChangeKind kind;
@@ -64,6 +86,12 @@ public:
     std::size_t index_of(std::string_view id) const;
     //! `stem` if free, else stem_2, stem_3, …
     std::string unique_id(std::string_view stem) const;
+    const std::vector<SceneCurve>& curves() const { return curves_; }
+    const SceneCurve* find_curve(std::string_view id) const;
+    //! \throw InvalidInput "there is no curve named …"
+    const SceneCurve& curve(std::string_view id) const;
+    //! True when `id` names an object or a curve (they share one name space).
+    bool name_taken(std::string_view id) const { return find_object(id) || find_curve(id); }
     const Camera& camera() const { return camera_; }
     const std::optional<Background>& background() const { return background_; }
 
@@ -101,12 +129,16 @@ public:
     //! Replaces the object with the same id (mesh, transform, colour…).
     void replace_object(SceneObject object);
     void set_background(std::optional<Background> background);
+    void insert_curve(SceneCurve curve, std::size_t index);
+    SceneCurve take_curve(std::string_view id);
+    void replace_curve(SceneCurve curve);
     void notify(const ChangeEvent& event);
 
 private:
     std::vector<const Mesh*> current_meshes() const;
 
     std::vector<SceneObject> objects_;
+    std::vector<SceneCurve> curves_;
     Camera camera_;
     std::optional<Background> background_;
     UndoStack history_;

@@ -11,6 +11,7 @@
 #include <iterator>
 #include <memory>
 
+#include "core/curve/curve_json.h"
 #include "core/doc/document.h"
 #include "core/mesh/mesh.h"
 #include "core/util/atomic_file.h"
@@ -212,11 +213,22 @@ std::vector<std::uint8_t> project_to_bytes(const Document& doc) {
                              {"visible", o.visible}};
         if (!o.source_curve.empty()) {
             jo["source_curve"] = o.source_curve;
+            if (!o.hole_curves.empty()) jo["hole_curves"] = o.hole_curves;
             jo["thickness"] = o.thickness;
+            jo["edge_mm"] = o.edge_mm;
         }
         objects.push_back(std::move(jo));
     }
     j["objects"] = std::move(objects);
+    nlohmann::json curves = nlohmann::json::array();
+    for (const SceneCurve& c : doc.curves()) {
+        nlohmann::json jc;
+        jc["id"] = c.id;
+        jc["view"] = c.view.to_json();
+        jc["curve"] = c.curve;
+        curves.push_back(std::move(jc));
+    }
+    j["curves"] = std::move(curves);
     if (const auto& bg = doc.background()) {
         const std::string entry = "images/" + std::string(bg->bytes.size() > 1 && bg->bytes[0] == 0xFF ? "background.jpg" : "background.png");
         zip.add(entry, std::string(bg->bytes.begin(), bg->bytes.end()), false);
@@ -260,6 +272,7 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
         throw IoError(name + ": document.json is not valid JSON (" + e.what() + ")");
     }
     std::vector<SceneObject> objects;
+    std::vector<SceneCurve> curves;
     Camera camera;
     std::optional<Background> background;
     try {
@@ -283,9 +296,25 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
             o.transform = affine_from_json(jo.at("transform"));
             o.base_color = parse_color(jo.value("base_color", std::string("#ecc896")));
             o.source_curve = jo.value("source_curve", std::string());
+            o.hole_curves = jo.value("hole_curves", std::vector<std::string>{});
             o.thickness = jo.value("thickness", 1.0);
+            o.edge_mm = jo.value("edge_mm", 0.0);
             o.visible = jo.value("visible", true);
             objects.push_back(std::move(o));
+        }
+        if (j.contains("curves")) {
+            for (const auto& jc : j["curves"]) {
+                SceneCurve c;
+                c.id = jc.at("id").get<std::string>();
+                if (c.id.empty()) throw IoError(name + ": a curve has an empty id");
+                for (const SceneCurve& other : curves)
+                    if (other.id == c.id) throw IoError(name + ": two curves are named \"" + c.id + "\"");
+                for (const SceneObject& other : objects)
+                    if (other.id == c.id) throw IoError(name + ": a curve and an object are both named \"" + c.id + "\"");
+                c.view = Camera::from_json(jc.at("view"));
+                c.curve = jc.at("curve").get<BSplineCurve>();
+                curves.push_back(std::move(c));
+            }
         }
         if (j.contains("background")) {
             const auto& jb = j["background"];
@@ -309,6 +338,7 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
     }
     // Everything is read: only now is the document replaced.
     doc.reset();
+    for (SceneCurve& c : curves) doc.insert_curve(std::move(c), doc.curves().size());
     for (SceneObject& o : objects) doc.insert_object(std::move(o), doc.objects().size());
     doc.set_camera(camera);
     doc.set_background(std::move(background));

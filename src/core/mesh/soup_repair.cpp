@@ -6,6 +6,7 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/refine.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
@@ -165,15 +166,24 @@ void fill_small_holes(SurfaceMesh& sm, double fraction, std::vector<std::string>
     }
     std::size_t added = 0;
     for (const Hole& hole : holes) {
-        std::vector<FaceId> faces;
+        // triangulate_and_refine_hole in two steps, so that a failed triangulation (CGAL can leave
+        // a polygon behind for a boundary whose projection overlaps itself) is caught before
+        // refine(), whose precondition it would break. An n-gon takes exactly n - 2 triangles.
+        const std::string failed = "a hole with " + count_of(hole.edges, "edge", "edges") + " (boundary " +
+                                   millimetres(hole.length) + ") could not be filled";
+        if (hole.edges < 3) throw TopologyError(failed);
+        std::vector<FaceId> patch, faces;
         std::vector<VertexId> vertices;
-        PMP::triangulate_and_refine_hole(
-            sm, hole.h, std::back_inserter(faces), std::back_inserter(vertices),
-            CGAL::parameters::use_delaunay_triangulation(true).do_not_use_cubic_algorithm(hole.edges > 100));
-        if (faces.empty())
-            throw TopologyError("a hole with " + count_of(hole.edges, "edge", "edges") + " (boundary " +
-                                millimetres(hole.length) + ") could not be filled");
-        added += faces.size();
+        std::vector<HalfedgeId> boundary;
+        for (HalfedgeId h : CGAL::halfedges_around_face(hole.h, sm)) boundary.push_back(h);
+        PMP::triangulate_hole(sm, hole.h, std::back_inserter(patch),
+                              CGAL::parameters::use_delaunay_triangulation(true).do_not_use_cubic_algorithm(hole.edges > 100));
+        bool closed_by_triangles = patch.size() == hole.edges - 2;
+        for (HalfedgeId h : boundary)
+            closed_by_triangles = closed_by_triangles && !sm.is_border(h) && sm.next(sm.next(sm.next(h))) == h;
+        if (!closed_by_triangles) throw TopologyError(failed);
+        PMP::refine(sm, patch, std::back_inserter(faces), std::back_inserter(vertices));
+        added += patch.size() + faces.size();
     }
     warnings.push_back("filled " + count_of(holes.size(), "hole", "holes") + " (" +
                        count_of(added, "triangle", "triangles") + ")");

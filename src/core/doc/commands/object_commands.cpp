@@ -108,12 +108,16 @@ Affine transformed(const SceneObject& object, Vec3 translate, Vec3 rotate_deg, V
 
 namespace {
 
+}  // namespace
+
 std::string check_new_id(const StepArgs& a, const Document& doc) {
     const std::string id = a.string("id");
     if (id.empty() || id.size() > 200) throw InvalidInput("field \"id\" must be a name of 1 to 200 characters");
-    if (doc.find_object(id)) throw InvalidInput("there is already an object named \"" + id + "\"");
+    if (doc.name_taken(id)) throw InvalidInput("the name \"" + id + "\" is taken");
     return id;
 }
+
+namespace {
 
 std::unique_ptr<Command> make_primitive_command(const StepArgs& a, const Document& doc, const StepContext&) {
     a.allow_only({"id", "shape", "center", "size", "edge_mm", "color"});

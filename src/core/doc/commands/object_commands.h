@@ -10,6 +10,7 @@
 
 #include "core/doc/command.h"
 #include "core/doc/document.h"
+#include "core/doc/step_args.h"
 
 namespace easytoy {
 
@@ -83,6 +84,10 @@ private:
     std::optional<Background> before_, after_;
     nlohmann::json step_;
 };
+
+//! The step's "id", checked to be a free name (objects and curves share one name space).
+//! \throw InvalidInput
+std::string check_new_id(const StepArgs& args, const Document& doc);
 
 //! The transform op's map: translate, then rotate (Euler degrees x, y, z) and scale about the
 //! centre of the object's world bounding box. Returns the new local → world transform.
