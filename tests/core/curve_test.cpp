@@ -554,7 +554,8 @@ TEST(Fit, BadStrokesAreRefused) {
     expect_refused(line, true, "too little area");
 }
 
-TEST(Fit, TwoThousandSampleStrokes)  // timing: bench/curve_bench.cpp {
+// Timing is measured in bench/curve_bench.cpp.
+TEST(Fit, TwoThousandSampleStrokes) {
     const auto stroke = jittery_circle(50, 2000, 0.25, 99);
     const BSplineCurve c = fit_stroke(stroke, true);
     EXPECT_GE(c.control_point_count(), 8);

@@ -110,9 +110,17 @@ def main():
         "cases": cases,
     }
     path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "curve_reference.json")
+    # One line per field: readable diffs without a line per number. Python writes the shortest
+    # repr that round-trips, so the doubles are exact.
     with open(path, "w") as f:
-        json.dump(out, f, indent=1)
-        f.write("\n")
+        f.write("{\n")
+        for key in ("generator", "scipy_version", "numpy_version"):
+            f.write(" %s: %s,\n" % (json.dumps(key), json.dumps(out[key])))
+        f.write(' "cases": [\n')
+        for n, case in enumerate(out["cases"]):
+            fields = ["  %s: %s" % (json.dumps(k), json.dumps(v)) for k, v in case.items()]
+            f.write(" {\n" + ",\n".join(fields) + "\n }" + ("," if n + 1 < len(out["cases"]) else "") + "\n")
+        f.write(" ]\n}\n")
     print("wrote", path, "with", len(cases), "cases")
 
 

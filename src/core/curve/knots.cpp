@@ -47,29 +47,41 @@ struct Removal {
     double l2 = INFINITY;  // integral of |C_old - C_new|^2 du
 };
 
-// Spans (indices into the sequence) on which the change lives.
-std::vector<int> affected_spans(const View& v, int r) {
-    std::vector<int> spans;
+// A span on which the change lives, with its local knot window and, for each of its four basis
+// functions, the affected slot (0..2 for P(r-3), P(r-2), P(r-1)) or -1.
+struct Span {
+    double a = 0, b = 0;
+    double knots[6] = {};  // knot(s-2) .. knot(s+3)
+    int slot[4] = {};
+};
+
+std::vector<Span> affected_spans(const View& v, int r) {
+    std::vector<Span> spans;
     const int first = r - 3;
     const int last = (v.closed && v.count < 6) ? r - 4 + v.count : r + 2;
     for (int s = first; s <= last; ++s) {
         if (!v.closed && (s < 3 || s > v.count - 1)) continue;
-        if (v.knot(s + 1) > v.knot(s)) spans.push_back(s);
+        Span sp;
+        for (int j = 0; j < 6; ++j) sp.knots[j] = v.knot(s - 2 + j);
+        sp.a = sp.knots[2];
+        sp.b = sp.knots[3];
+        if (!(sp.b > sp.a)) continue;
+        for (int q = 0; q < 4; ++q) {
+            const int j = s - 3 + q;
+            const int slot = v.closed ? mod(j - (r - 3), v.count) : j - (r - 3);
+            sp.slot[q] = slot >= 0 && slot < 3 ? slot : -1;
+        }
+        spans.push_back(sp);
     }
     return spans;
 }
 
-// The affected-slot weights (basis functions of P(r-3), P(r-2), P(r-1)) at u in span s.
-std::array<double, 3> slot_basis(const View& v, int r, int s, double u) {
-    double local[6];
-    for (int j = 0; j < 6; ++j) local[j] = v.knot(s - 2 + j);
-    const auto n = basis_functions(local, 2, u);
+// The weights of the affected slots at u in the span.
+std::array<double, 3> slot_basis(const Span& sp, double u) {
+    const auto n = basis_functions(sp.knots, 2, u);
     std::array<double, 3> w{0, 0, 0};
-    for (int q = 0; q < 4; ++q) {
-        const int j = s - 3 + q;
-        const int slot = v.closed ? mod(j - (r - 3), v.count) : j - (r - 3);
-        if (slot >= 0 && slot < 3) w[static_cast<std::size_t>(slot)] += n[static_cast<std::size_t>(q)];
-    }
+    for (int q = 0; q < 4; ++q)
+        if (sp.slot[q] >= 0) w[static_cast<std::size_t>(sp.slot[q])] += n[static_cast<std::size_t>(q)];
     return w;
 }
 
@@ -78,10 +90,10 @@ Removal solve_removal(const View& v, int r) {
     out.r = r;
     // Gram matrix of the three affected basis functions over their support.
     double g[3][3] = {};
-    for (int s : affected_spans(v, r)) {
-        const double a = v.knot(s), b = v.knot(s + 1), half = 0.5 * (b - a), mid = 0.5 * (a + b);
+    for (const Span& sp : affected_spans(v, r)) {
+        const double half = 0.5 * (sp.b - sp.a), mid = 0.5 * (sp.a + sp.b);
         for (int k = 0; k < 4; ++k) {
-            const auto w = slot_basis(v, r, s, mid + half * kGx[k]);
+            const auto w = slot_basis(sp, mid + half * kGx[k]);
             for (int p = 0; p < 3; ++p)
                 for (int q = 0; q < 3; ++q)
                     g[p][q] += kGw[k] * half * w[static_cast<std::size_t>(p)] * w[static_cast<std::size_t>(q)];
@@ -121,13 +133,14 @@ Removal solve_removal(const View& v, int r) {
     return out;
 }
 
-// max_u |sum E_k N_k(u)|: 32 samples per span, then golden-section search around the best one.
+// max_u |sum E_k N_k(u)|: 32 samples per span, then golden-section search (30 steps, to ~1e-8 of
+// the span) around the best one; |.| is smooth there, so the value is exact to rounding.
 double max_deviation(const View& v, const Removal& rm) {
     double best = 0;
-    for (int s : affected_spans(v, rm.r)) {
-        const double a = v.knot(s), b = v.knot(s + 1);
+    for (const Span& sp : affected_spans(v, rm.r)) {
+        const double a = sp.a, b = sp.b;
         const auto dev = [&](double u) {
-            const auto w = slot_basis(v, rm.r, s, u);
+            const auto w = slot_basis(sp, u);
             return norm(w[0] * rm.e[0] + w[1] * rm.e[1] + w[2] * rm.e[2]);
         };
         constexpr int kSamples = 32;
@@ -142,7 +155,7 @@ double max_deviation(const View& v, const Removal& rm) {
         constexpr double kInvPhi = 0.6180339887498949;
         double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
         double f1 = dev(x1), f2 = dev(x2);
-        for (int it = 0; it < 40; ++it) {
+        for (int it = 0; it < 30; ++it) {
             if (f1 > f2) {
                 hi = x2, x2 = x1, f2 = f1;
                 x1 = hi - kInvPhi * (hi - lo), f1 = dev(x1);
