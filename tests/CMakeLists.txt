@@ -23,6 +23,8 @@ foreach(script ${EASYTOY_RECIPE_TESTS})
   set_tests_properties(recipe.${name} PROPERTIES LABELS recipe TIMEOUT 600)
 endforeach()
 
+add_subdirectory(fuzz)
+
 if(EASYTOY_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)
 endif()

@@ -91,7 +91,10 @@ TEST(Inflate, RescaleThicknessIsExact) {
 }
 
 TEST(Inflate, StarAndConcaveShapesAreValid) {
-    expect_valid(inflate({star(50, 20, 5, 20), {}}, {}));
+    Mesh s = inflate({star(50, 20, 5, 20), {}}, {});
+    expect_valid(s);
+    rescale_thickness(s, 1.0, 0.3);
+    expect_valid(s);
     // A letter-like C: a thick arc, concave on one side.
     std::vector<Vec2> c;
     for (int i = 0; i <= 60; ++i) {

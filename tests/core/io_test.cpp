@@ -1,147 +1,24 @@
-// Tests of src/core/mesh/io.h, soup_repair.h and util/atomic_file.h.
+// Tests of src/core/mesh/io.h: every reader and writer, spot.obj round trips, malformed input.
+#include "core/mesh/io.h"
+
 #include <gtest/gtest.h>
-#include <sys/resource.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <csignal>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <random>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
 
-#include "core/mesh/io.h"
-#include "core/mesh/soup_repair.h"
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <random>
+
 #include "core/mesh/validate.h"
-#include "core/util/atomic_file.h"
-#include "core/util/errors.h"
+
+#include "io_test_support.h"
 
 namespace easytoy {
 namespace {
 
-namespace fs = std::filesystem;
+using namespace easytoy::test;
 
-const fs::path kSpot = fs::path(EASYTOY_TESTDATA) / "spot.obj";
-const fs::path kData = fs::path(EASYTOY_SOURCE_DIR) / "tests" / "data" / "io";
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-void spit(const fs::path& p, std::string_view bytes) {
-    std::ofstream out(p, std::ios::binary);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-
-// A fresh folder per test, removed afterwards.
-class IoTest : public ::testing::Test {
-protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() /
-               ("easytoy_io_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
-        fs::remove_all(dir_, ec);
-    }
-    fs::path dir_;
-};
-
-// Expects `f` to throw E and returns its message.
-template <typename E, typename F>
-std::string error_of(F&& f) {
-    try {
-        f();
-    } catch (const E& e) {
-        return e.what();
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "wrong exception type: " << e.what();
-        return {};
-    }
-    ADD_FAILURE() << "no exception";
-    return {};
-}
-
-bool has_warning(const MeshReadResult& r, std::string_view text) {
-    for (const std::string& w : r.warnings)
-        if (w.find(text) != std::string::npos) return true;
-    return false;
-}
-
-std::string warnings_of(const MeshReadResult& r) {
-    std::string s;
-    for (const std::string& w : r.warnings) s += "[" + w + "] ";
-    return s;
-}
-
-// An axis-aligned cube of side `size` with n×n squares per side, each split into two triangles,
-// outward, vertices shared.
-TriangleSoup grid_cube(int n, double size = 10) {
-    TriangleSoup s;
-    std::map<std::array<int, 3>, std::uint32_t> index;
-    auto vertex = [&](std::array<int, 3> g) {
-        auto [it, inserted] = index.try_emplace(g, static_cast<std::uint32_t>(s.vertices.size()));
-        if (inserted) s.vertices.push_back({g[0] * size / n, g[1] * size / n, g[2] * size / n});
-        return it->second;
-    };
-    for (int axis = 0; axis < 3; ++axis)
-        for (int side = 0; side < 2; ++side) {
-            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-            for (int i = 0; i < n; ++i)
-                for (int j = 0; j < n; ++j) {
-                    auto corner = [&](int di, int dj) {
-                        std::array<int, 3> g{};
-                        g[static_cast<std::size_t>(axis)] = side * n;
-                        g[static_cast<std::size_t>(u)] = i + di;
-                        g[static_cast<std::size_t>(v)] = j + dj;
-                        return vertex(g);
-                    };
-                    const std::uint32_t a = corner(0, 0), b = corner(1, 0), c = corner(1, 1), d = corner(0, 1);
-                    // (u, v, axis) is right-handed: counter-clockwise in (u, v) faces +axis.
-                    if (side == 1) {
-                        s.triangles.push_back({a, b, c});
-                        s.triangles.push_back({a, c, d});
-                    } else {
-                        s.triangles.push_back({a, c, b});
-                        s.triangles.push_back({a, d, c});
-                    }
-                }
-        }
-    return s;
-}
-
-std::string to_obj(const TriangleSoup& s) {
-    std::string out;
-    char buf[128];
-    for (const Vec3& p : s.vertices) {
-        std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", p.x, p.y, p.z);
-        out += buf;
-    }
-    for (const auto& t : s.triangles) out += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
-    return out;
-}
-
-MeshReadResult read_obj_text(const std::string& text, const MeshReadOptions& options = {}) {
-    return read_mesh_from_memory(text, "obj", "test.obj", options);
-}
-
-void expect_valid(const Mesh& m) {
-    const MeshReport r = validate(m);
-    EXPECT_TRUE(r.closed);
-    EXPECT_TRUE(r.manifold);
-    EXPECT_TRUE(r.outward);
-    EXPECT_GT(r.volume, 0);
-}
+class IoTest : public TempDirTest {};
 
 // ------------------------------------------------------------------------------------------
 // spot.obj: load, validate, round-trip through every writer.
@@ -224,7 +101,8 @@ TEST_F(IoTest, SpotRoundTripsThroughGlbInMillimetres) {
 }
 
 int run_validator(const fs::path& file) {
-    const std::string cmd = "node '" + std::string(EASYTOY_SOURCE_DIR) + "/tools/validate-gltf.js' '" + file.string() + "'";
+    const std::string cmd =
+        "node '" + std::string(EASYTOY_SOURCE_DIR) + "/tools/validate-gltf.js' '" + file.string() + "'";
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -241,7 +119,10 @@ TEST_F(IoTest, MultiObjectExportsPlaceAndColourEachObject) {
     const Mesh cube = Mesh::from_soup(grid_cube(2));
     std::vector<ExportObject> objects = {
         {"spot", &spot, Affine::scaling({100, 100, 100}), {230, 180, 90}},
-        {"mirrored spot", &spot, Affine::translation({300, 0, 0}).compose(Affine::scaling({-100, 100, 100})), {10, 20, 30}},
+        {"mirrored spot",
+         &spot,
+         Affine::translation({300, 0, 0}).compose(Affine::scaling({-100, 100, 100})),
+         {10, 20, 30}},
         {"sheared cube", &cube, Affine{{1, 0.5, 0, 0, 1, 0, 0, 0, 2}, {0, -50, 0}}, {255, 0, 0}},
     };
     const fs::path glb = dir_ / "toy.glb";
@@ -273,21 +154,23 @@ TEST_F(IoTest, MultiObjectExportsPlaceAndColourEachObject) {
 // Every reader on well-formed small files.
 
 TEST(IoFormats, ReadsTheCubeInEveryFormat) {
-    for (const char* name : {"cube.obj", "cube_ascii.ply", "cube.off", "cube_ascii.stl"}) {
+    for (const char* name : {"cube.obj", "cube_ascii.ply", "cube_binary.ply", "cube.off", "cube_ascii.stl",
+                             "cube_binary.stl", "cube.glb"}) {
         SCOPED_TRACE(name);
         const MeshReadResult r = read_mesh(kData / name);
         EXPECT_TRUE(r.warnings.empty()) << warnings_of(r);
         EXPECT_EQ(r.mesh.num_faces(), 12u);
         EXPECT_EQ(r.mesh.num_vertices(), 8u);
         EXPECT_TRUE(validate(r.mesh).ok) << validate(r.mesh).to_json().dump();
-        EXPECT_NEAR(validate(r.mesh).volume, 1000, 1e-9);
+        EXPECT_NEAR(validate(r.mesh).volume, 1000, 1e-3);  // GLB: 10 mm went through 0.01f m
     }
 }
 
 TEST_F(IoTest, ReadsBigEndianAndFloatPly) {
     const TriangleSoup cube = grid_cube(1);
-    std::string ply = "ply\r\nformat binary_big_endian 1.0\r\nelement vertex 8\r\nproperty float x\r\nproperty float y\r\n"
-                      "property float z\r\nelement face 12\r\nproperty list uint8 uint32 vertex_indices\r\nend_header\r\n";
+    std::string ply =
+        "ply\r\nformat binary_big_endian 1.0\r\nelement vertex 8\r\nproperty float x\r\nproperty float y\r\n"
+        "property float z\r\nelement face 12\r\nproperty list uint8 uint32 vertex_indices\r\nend_header\r\n";
     auto put_be = [&](auto v) {
         unsigned char b[sizeof v];
         std::memcpy(b, &v, sizeof v);
@@ -328,7 +211,9 @@ TEST(IoMalformed, ObjBadIndexNamesLine7) {
               std::string::npos);
     EXPECT_NE(error_of<IoError>([] { read_obj_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n"); }).find("index 0"),
               std::string::npos);
-    EXPECT_NE(error_of<IoError>([] { read_obj_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n"); }).find("line 4: face corner 'x'"),
+    EXPECT_NE(error_of<IoError>([] {
+                  read_obj_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n");
+              }).find("line 4: face corner 'x'"),
               std::string::npos);
     EXPECT_NE(error_of<IoError>([] { read_obj_text("v 0 0\n"); }).find("line 1: a vertex needs three coordinates"),
               std::string::npos);
@@ -339,12 +224,14 @@ TEST(IoMalformed, NonFiniteCoordinates) {
     EXPECT_NE(msg.find("nan_line3.obj: line 3: coordinate 'nan' is not a finite number"), std::string::npos) << msg;
     msg = error_of<IoError>([] { read_obj_text("v 1e999 0 0\n"); });
     EXPECT_NE(msg.find("line 1"), std::string::npos) << msg;
-    msg = error_of<IoError>([] { read_mesh_from_memory("OFF\n3 1 0\n0 0 0\ninf 0 0\n0 1 0\n3 0 1 2\n", "off", "t.off"); });
+    msg = error_of<IoError>(
+        [] { read_mesh_from_memory("OFF\n3 1 0\n0 0 0\ninf 0 0\n0 1 0\n3 0 1 2\n", "off", "t.off"); });
     EXPECT_NE(msg.find("t.off: line 4"), std::string::npos) << msg;
     msg = error_of<IoError>([] {
-        read_mesh_from_memory("ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
-                              "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 -nan 0\n0 1 0\n3 0 1 2\n",
-                              "ply", "t.ply");
+        read_mesh_from_memory(
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
+            "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 -nan 0\n0 1 0\n3 0 1 2\n",
+            "ply", "t.ply");
     });
     EXPECT_NE(msg.find("t.ply: line 11"), std::string::npos) << msg;
     // Binary STL: a NaN corner in triangle 1, reported by byte offset.
@@ -353,7 +240,9 @@ TEST(IoMalformed, NonFiniteCoordinates) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     std::memcpy(&stl[84 + 50 + 12], &nan, 4);
     msg = error_of<IoError>([&] { read_mesh_from_memory(stl, "stl", "t.stl"); });
-    EXPECT_NE(msg.find("t.stl: byte offset 134: triangle 1 has a coordinate that is not a finite number"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("t.stl: byte offset 134: triangle 1 has a coordinate that is not a finite number"),
+              std::string::npos)
+        << msg;
 }
 
 TEST(IoMalformed, TruncatedBinaryStl) {
@@ -370,25 +259,35 @@ TEST(IoMalformed, TruncatedBinaryStl) {
     EXPECT_EQ(read_mesh_from_memory(stl, "stl", "cube.stl").mesh.num_faces(), 12u);
     const std::string cut = stl.substr(0, stl.size() - 20);
     const std::string msg = error_of<IoError>([&] { read_mesh_from_memory(cut, "stl", "cube.stl"); });
-    EXPECT_NE(msg.find("cube.stl: byte offset 80: the file is truncated: its header announces 12 triangles"), std::string::npos) << msg;
-    EXPECT_NE(error_of<IoError>([&] { read_mesh_from_memory(stl.substr(0, 50), "stl", "c.stl"); }).find("too short"), std::string::npos);
+    EXPECT_NE(msg.find("cube.stl: byte offset 80: the file is truncated: its header announces 12 triangles"),
+              std::string::npos)
+        << msg;
+    EXPECT_NE(error_of<IoError>([&] { read_mesh_from_memory(stl.substr(0, 50), "stl", "c.stl"); }).find("too short"),
+              std::string::npos);
     // Bytes after the last triangle are harmless but reported.
     EXPECT_FALSE(read_mesh_from_memory(stl + "xyz", "stl", "c.stl").warnings.empty());
 }
 
 TEST(IoMalformed, HugeCountsInTinyFilesAllocateNothing) {
     std::string msg = error_of<IoError>([] { read_mesh(kData / "huge_vertex_count.ply"); });
-    EXPECT_NE(msg.find("huge_vertex_count.ply: line 3: the file announces 1000000000 vertices, more than the limit"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("huge_vertex_count.ply: line 3: the file announces 1000000000 vertices, more than the limit"),
+              std::string::npos)
+        << msg;
     // Within the limit, but more than the 12 bytes that follow can hold.
     const std::string small_lie =
         "ply\nformat binary_little_endian 1.0\nelement vertex 19000000\nproperty float x\nproperty float y\n"
-        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" + std::string(12, '\0');
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" +
+        std::string(12, '\0');
     msg = error_of<IoError>([&] { read_mesh_from_memory(small_lie, "ply", "lie.ply"); });
-    EXPECT_NE(msg.find("lie.ply: line 3: the file announces 19000000 vertices, which need at least 228.0 MB, but only 12 bytes follow"),
-              std::string::npos) << msg;
+    EXPECT_NE(msg.find("lie.ply: line 3: the file announces 19000000 vertices, which need at least 228.0 MB, but only "
+                       "12 bytes follow"),
+              std::string::npos)
+        << msg;
     // A face list longer than the file.
-    std::string list = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                       "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n" + std::string(36, '\0');
+    std::string list =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n" +
+        std::string(36, '\0');
     const std::int32_t n = 2'000'000'000;
     list.append(reinterpret_cast<const char*>(&n), 4);
     msg = error_of<IoError>([&] { read_mesh_from_memory(list, "ply", "list.ply"); });
@@ -415,9 +314,11 @@ TEST_F(IoTest, EmptyAndMissingFiles) {
         const std::string msg = error_of<IoError>([&] { read_mesh(file); });
         EXPECT_NE(msg.find(file.string() + ": the file is empty"), std::string::npos) << msg;
     }
-    EXPECT_NE(error_of<IoError>([&] { read_mesh(dir_ / "missing.obj"); }).find("cannot open: No such file or directory"),
+    EXPECT_NE(
+        error_of<IoError>([&] { read_mesh(dir_ / "missing.obj"); }).find("cannot open: No such file or directory"),
+        std::string::npos);
+    EXPECT_NE(error_of<IoError>([&] { read_mesh(dir_ / "mesh.xyz"); }).find("cannot read '.xyz' files"),
               std::string::npos);
-    EXPECT_NE(error_of<IoError>([&] { read_mesh(dir_ / "mesh.xyz"); }).find("cannot read '.xyz' files"), std::string::npos);
     EXPECT_NE(error_of<IoError>([] { read_obj_text("# only a comment\n"); }).find("test.obj: no vertices and no faces"),
               std::string::npos);
     EXPECT_NE(error_of<IoError>([] { read_obj_text("v 0 0 0\n"); }).find("test.obj: no faces"), std::string::npos);
@@ -434,12 +335,29 @@ TEST(IoMalformed, GarbageBytesInEveryFormat) {
             EXPECT_EQ(msg.rfind("garbage: ", 0), 0u) << msg;
         }
     }
-    EXPECT_NE(error_of<IoError>([] { read_obj_text("v 0 0 0\n\x01\x02\x03\n"); }).find("line 2: this is not a text OBJ file"),
-              std::string::npos);
-    EXPECT_NE(error_of<IoError>([] { read_mesh_from_memory("plx\n", "ply", "a.ply"); }).find("a.ply: line 1: not a PLY file"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of<IoError>([] { read_obj_text("v 0 0 0\n\x01\x02\x03\n"); }).find("line 2: this is not a text OBJ file"),
+        std::string::npos);
+    EXPECT_NE(
+        error_of<IoError>([] { read_mesh_from_memory("plx\n", "ply", "a.ply"); }).find("a.ply: line 1: not a PLY file"),
+        std::string::npos);
     EXPECT_NE(error_of<IoError>([] { read_mesh_from_memory("glTF\x02\0\0\0", "glb", "a.glb"); }).find("too short"),
               std::string::npos);
+}
+
+// Inputs that once broke a reader or the repair (found by fuzzing; see the file names).
+TEST(IoMalformed, FuzzRegressions) {
+    for (const auto& entry : fs::directory_iterator(kData / "regress")) {
+        SCOPED_TRACE(entry.path().filename().string());
+        try {
+            read_mesh(entry.path());
+            ADD_FAILURE() << "read without complaint";
+        } catch (const IoError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind(entry.path().string() + ": ", 0), 0u) << e.what();
+        } catch (const TopologyError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind(entry.path().string() + ": ", 0), 0u) << e.what();
+        }
+    }
 }
 
 // Every prefix and many single-byte corruptions of real files: only IoError or TopologyError.
@@ -469,202 +387,6 @@ TEST_F(IoTest, TruncationsAndCorruptionsNeverCrash) {
             attempt(bad);
         }
     }
-}
-
-// ------------------------------------------------------------------------------------------
-// Repair.
-
-TEST(IoRepair, FlippedFaceIsReoriented) {
-    for (std::size_t which : {0u, 5u, 11u}) {
-        TriangleSoup cube = grid_cube(1);
-        std::swap(cube.triangles[which][1], cube.triangles[which][2]);
-        const MeshReadResult r = read_obj_text(to_obj(cube));
-        EXPECT_TRUE(has_warning(r, "reoriented 1 face to agree with their neighbours")) << warnings_of(r);
-        EXPECT_FALSE(has_warning(r, "turned")) << warnings_of(r);
-        EXPECT_EQ(r.mesh.num_faces(), 12u);
-        expect_valid(r.mesh);
-    }
-}
-
-TEST(IoRepair, InwardSurfaceIsTurnedOutward) {
-    TriangleSoup cube = grid_cube(3);
-    for (auto& t : cube.triangles) std::swap(t[1], t[2]);
-    const MeshReadResult r = read_obj_text(to_obj(cube));
-    ASSERT_EQ(r.warnings.size(), 1u) << warnings_of(r);
-    EXPECT_EQ(r.warnings[0], "turned the surface outward");
-    expect_valid(r.mesh);
-    EXPECT_NEAR(validate(r.mesh).volume, 1000, 1e-9);
-
-    // Inward with one face the other way: both are said.
-    std::swap(cube.triangles[4][1], cube.triangles[4][2]);
-    const MeshReadResult r2 = read_obj_text(to_obj(cube));
-    EXPECT_TRUE(has_warning(r2, "reoriented 1 face")) << warnings_of(r2);
-    EXPECT_TRUE(has_warning(r2, "turned the surface outward")) << warnings_of(r2);
-    expect_valid(r2.mesh);
-}
-
-TEST(IoRepair, SmallHoleIsFilled) {
-    TriangleSoup cube = grid_cube(4);
-    cube.triangles.erase(cube.triangles.begin() + 17);
-    const MeshReadResult r = read_obj_text(to_obj(cube));
-    EXPECT_TRUE(has_warning(r, "filled 1 hole")) << warnings_of(r);
-    expect_valid(r.mesh);
-    EXPECT_NEAR(validate(r.mesh).volume, 1000, 1e-6);
-}
-
-TEST(IoRepair, LargeHoleIsRefusedUnlessAllowed) {
-    TriangleSoup cube = grid_cube(1);
-    cube.triangles.erase(cube.triangles.begin(), cube.triangles.begin() + 2);  // a whole side
-    const std::string msg = error_of<TopologyError>([&] { read_obj_text(to_obj(cube)); });
-    EXPECT_NE(msg.find("test.obj: the mesh has a hole too large to fill safely (boundary 40 mm"), std::string::npos) << msg;
-    const MeshReadResult r = read_obj_text(to_obj(cube), {.max_hole_fill_fraction = 0.5});
-    EXPECT_TRUE(has_warning(r, "filled 1 hole")) << warnings_of(r);
-    expect_valid(r.mesh);
-    EXPECT_NEAR(validate(r.mesh).volume, 1000, 1e-6);
-}
-
-TEST(IoRepair, SplitVerticesAreStitched) {
-    // Every triangle with its own three vertices, as an OBJ without shared vertices.
-    const TriangleSoup cube = grid_cube(2);
-    TriangleSoup split;
-    for (const auto& t : cube.triangles) {
-        const auto base = static_cast<std::uint32_t>(split.vertices.size());
-        for (std::uint32_t v : t) split.vertices.push_back(cube.vertices[v]);
-        split.triangles.push_back({base, base + 1, base + 2});
-    }
-    const MeshReadResult r = read_obj_text(to_obj(split));
-    EXPECT_TRUE(has_warning(r, "stitched 72 border edges")) << warnings_of(r);
-    EXPECT_EQ(r.mesh.num_vertices(), cube.vertices.size());
-    expect_valid(r.mesh);
-}
-
-TEST(IoRepair, DuplicateVerticesAndTrianglesAreMerged) {
-    TriangleSoup cube = grid_cube(1);
-    cube.vertices.push_back(cube.vertices[0]);  // vertex 8 = vertex 0
-    for (auto& t : cube.triangles)
-        for (auto& v : t)
-            if (v == 0 && (&t - cube.triangles.data()) % 2 == 0) v = 8;
-    cube.triangles.push_back(cube.triangles[3]);                // a duplicate
-    cube.triangles.push_back({1, 1, 2});                        // uses a vertex twice
-    const MeshReadResult r = read_obj_text(to_obj(cube));
-    EXPECT_TRUE(has_warning(r, "dropped 1 face with fewer than three distinct corners")) << warnings_of(r);
-    EXPECT_TRUE(has_warning(r, "merged 1 duplicate vertex")) << warnings_of(r);
-    EXPECT_TRUE(has_warning(r, "removed 1 duplicate triangle")) << warnings_of(r);
-    EXPECT_EQ(r.mesh.num_faces(), 12u);
-    expect_valid(r.mesh);
-}
-
-TEST(IoRepair, NonManifoldEdgeIsSplit) {
-    // Two cubes sharing one edge (the same two vertices): four triangles meet at that edge.
-    const TriangleSoup a = grid_cube(1), b = grid_cube(1);
-    TriangleSoup s = a;
-    std::vector<std::uint32_t> index;
-    for (Vec3 p : b.vertices) {
-        p = p + Vec3{10, 10, 0};
-        const auto same = std::find(a.vertices.begin(), a.vertices.end(), p);
-        if (same != a.vertices.end()) {
-            index.push_back(static_cast<std::uint32_t>(same - a.vertices.begin()));
-        } else {
-            index.push_back(static_cast<std::uint32_t>(s.vertices.size()));
-            s.vertices.push_back(p);
-        }
-    }
-    ASSERT_EQ(s.vertices.size(), 14u);
-    for (auto t : b.triangles) s.triangles.push_back({index[t[0]], index[t[1]], index[t[2]]});
-    const MeshReadResult r = read_obj_text(to_obj(s));
-    EXPECT_TRUE(has_warning(r, "split 2 non-manifold vertices")) << warnings_of(r);
-    EXPECT_EQ(r.mesh.num_faces(), 24u);
-    EXPECT_EQ(r.mesh.num_vertices(), 16u);
-    const MeshReport report = validate(r.mesh, {.check_self_intersections = false});
-    EXPECT_TRUE(report.closed && report.manifold && report.outward) << report.to_json().dump();
-    EXPECT_EQ(report.components, 2u);
-}
-
-TEST(IoRepair, RepairOffTakesTheFileAsItIs) {
-    TriangleSoup cube = grid_cube(1);
-    cube.triangles.pop_back();
-    const MeshReadResult r = read_obj_text(to_obj(cube), {.repair = false});
-    EXPECT_TRUE(r.warnings.empty());
-    EXPECT_EQ(r.mesh.num_faces(), 11u);
-    EXPECT_FALSE(validate(r.mesh).closed);
-    std::swap(cube.triangles[0][1], cube.triangles[0][2]);
-    EXPECT_NE(error_of<TopologyError>([&] { read_obj_text(to_obj(cube), {.repair = false}); }).find("test.obj: triangle"),
-              std::string::npos);
-}
-
-TEST(IoRepair, OpenSheetIsRefused) {
-    const std::string msg = error_of<TopologyError>([] { read_obj_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"); });
-    EXPECT_NE(msg.find("hole too large to fill safely"), std::string::npos) << msg;
-}
-
-// ------------------------------------------------------------------------------------------
-// Atomic writes.
-
-TEST_F(IoTest, AtomicWriteReplacesTheFileWhole) {
-    const fs::path file = dir_ / "a.txt";
-    write_file_atomically(file, "first");
-    EXPECT_EQ(slurp(file), "first");
-    ::chmod(file.c_str(), 0640);
-    write_file_atomically(file, std::string(200'000, 'x'));  // beyond one buffer
-    EXPECT_EQ(slurp(file), std::string(200'000, 'x'));
-    EXPECT_EQ(fs::status(file).permissions() & fs::perms::all, fs::perms(0640));  // kept
-    EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
-}
-
-TEST_F(IoTest, AtomicWriteIntoAMissingFolderFails) {
-    const fs::path file = dir_ / "no" / "such" / "folder" / "cube.obj";
-    const std::string msg = error_of<IoError>([&] { write_mesh(Mesh::from_soup(grid_cube(1)), file); });
-    EXPECT_NE(msg.find(dir_.string()), std::string::npos) << msg;
-    EXPECT_NE(msg.find("No such file or directory"), std::string::npos) << msg;
-    // A path through a regular file.
-    spit(dir_ / "plain", "x");
-    EXPECT_NE(error_of<IoError>([&] { write_file_atomically(dir_ / "plain" / "x.stl", "y"); }).find("Not a directory"),
-              std::string::npos);
-    // A folder where the file should be.
-    fs::create_directory(dir_ / "taken.glb");
-    EXPECT_NE(error_of<IoError>([&] { write_file_atomically(dir_ / "taken.glb", "y"); }).find("Is a directory"),
-              std::string::npos);
-}
-
-TEST_F(IoTest, AtomicWriteIntoAReadOnlyFolderLeavesTheOldFile) {
-    const fs::path folder = dir_ / "ro", file = folder / "cube.stl";
-    fs::create_directory(folder);
-    write_file_atomically(file, "old");
-    ::chmod(folder.c_str(), 0555);
-    // root ignores permission bits; sysfs refuses even root, so that folder stands in for it.
-    const bool root = ::geteuid() == 0;
-    const fs::path target = root ? fs::path("/sys/easytoy_cube.stl") : file;
-    const std::string msg = error_of<IoError>([&] { write_mesh(Mesh::from_soup(grid_cube(1)), target); });
-    EXPECT_NE(msg.find(target.string()), std::string::npos) << msg;
-    EXPECT_TRUE(msg.find("Permission denied") != std::string::npos || msg.find("Read-only") != std::string::npos) << msg;
-    EXPECT_EQ(slurp(file), "old");
-}
-
-TEST_F(IoTest, AtomicWriteThatFailsMidwayLeavesTheOldFile) {
-    const fs::path file = dir_ / "spot.ply";
-    write_file_atomically(file, "old");
-    // A full disk, simulated with a file-size limit: write() fails with EFBIG halfway.
-    std::signal(SIGXFSZ, SIG_IGN);
-    rlimit old_limit{};
-    ::getrlimit(RLIMIT_FSIZE, &old_limit);
-    rlimit small = old_limit;
-    small.rlim_cur = 100'000;
-    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-    const std::string msg = error_of<IoError>([&] { write_mesh(read_mesh(kSpot).mesh, file); });
-    ::setrlimit(RLIMIT_FSIZE, &old_limit);
-    EXPECT_NE(msg.find("cannot write " + file.string() + ": File too large"), std::string::npos) << msg;
-    EXPECT_EQ(slurp(file), "old");
-    EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);  // no temp left
-
-    // A writer that throws: the same exception comes out, the old file stays.
-    EXPECT_THROW(write_file_atomically(file,
-                                       [](std::ostream& out) {
-                                           out << "half";
-                                           throw InvalidInput("writer gave up");
-                                       }),
-                 InvalidInput);
-    EXPECT_EQ(slurp(file), "old");
-    EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
 TEST(IoWrite, UnknownExtensionAndNullMesh) {

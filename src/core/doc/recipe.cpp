@@ -141,11 +141,12 @@ const std::map<std::string, Action>& actions() {
 
 }  // namespace
 
-void run_recipe(Document& doc, const nlohmann::json& recipe, const RecipeOptions& options) {
-    const auto& steps = recipe.at("steps");
+void check_recipe_ops(const nlohmann::json& recipe) {
+    if (!recipe.is_object() || !recipe.contains("steps") || !recipe["steps"].is_array())
+        throw RecipeError(0, "", "a recipe needs a list \"steps\"");
+    const auto& steps = recipe["steps"];
     const CommandRegistry& registry = CommandRegistry::builtin();
     const auto& planned = planned_ops();
-    // Check every op first: nothing runs if a step names an op this build cannot do.
     for (std::size_t i = 0; i < steps.size(); ++i) {
         const int n = static_cast<int>(i + 1);
         const auto& s = steps[i];
@@ -157,6 +158,13 @@ void run_recipe(Document& doc, const nlohmann::json& recipe, const RecipeOptions
             throw RecipeError(n, op, "not implemented yet: " + op);
         throw RecipeError(n, op, "unknown op \"" + op + "\"");
     }
+}
+
+void run_recipe(Document& doc, const nlohmann::json& recipe, const RecipeOptions& options) {
+    // Check every op first: nothing runs if a step names an op this build cannot do.
+    check_recipe_ops(recipe);
+    const auto& steps = recipe.at("steps");
+    const CommandRegistry& registry = CommandRegistry::builtin();
     for (std::size_t i = 0; i < steps.size(); ++i) {
         StepReport report;
         report.step = static_cast<int>(i + 1);

@@ -45,6 +45,10 @@ struct RecipeOptions {
 //! Parses recipe text. \throw RecipeError (step 0) naming `source` and the JSON error's place
 nlohmann::json parse_recipe(const std::string& text, const std::string& source);
 
+//! Checks that every step is an object with a known op that this build can run.
+//! \throw RecipeError naming the first step that is not
+void check_recipe_ops(const nlohmann::json& recipe);
+
 //! Runs every step in order. Before anything runs, every step is checked to be an object with a
 //! known op (so an unknown or not-yet-implemented op stops the run before anything is written).
 //! A failing step throws RecipeError; files written by earlier steps stay (each one complete),

@@ -41,7 +41,8 @@ MeshReadResult read_mesh_from_memory(std::string_view bytes, std::string_view fo
     using namespace io_detail;
     const std::string f = lower(format);
     if (f != "obj" && f != "ply" && f != "stl" && f != "off" && f != "glb")
-        throw IoError(std::string(name) + ": unknown mesh format '" + std::string(format) + "' (readable: " + kReadable + ")");
+        throw IoError(std::string(name) + ": unknown mesh format '" + std::string(format) +
+                      "' (readable: " + kReadable + ")");
     if (bytes.size() > options.max_file_bytes)
         throw IoError(std::string(name) + ": the file is " + byte_size(bytes.size()) + ", more than the limit of " +
                       byte_size(options.max_file_bytes));
@@ -51,11 +52,16 @@ MeshReadResult read_mesh_from_memory(std::string_view bytes, std::string_view fo
     ReadContext context{name, options, result.warnings};
     TriangleSoup soup;
     try {
-        if (f == "obj") soup = read_obj(bytes, context);
-        else if (f == "ply") soup = read_ply(bytes, context);
-        else if (f == "stl") soup = read_stl(bytes, context);
-        else if (f == "off") soup = read_off(bytes, context);
-        else soup = read_glb(bytes, context);
+        if (f == "obj")
+            soup = read_obj(bytes, context);
+        else if (f == "ply")
+            soup = read_ply(bytes, context);
+        else if (f == "stl")
+            soup = read_stl(bytes, context);
+        else if (f == "off")
+            soup = read_off(bytes, context);
+        else
+            soup = read_glb(bytes, context);
     } catch (const Error&) {
         throw;
     } catch (const std::bad_alloc&) {

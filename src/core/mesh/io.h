@@ -36,8 +36,9 @@ struct MeshReadOptions {
     //! Repair the soup where that is safe (merge duplicate vertices, drop degenerate and duplicate
     //! triangles, orient consistently, split non-manifold vertices, stitch borders, fill small
     //! holes, turn components outward), with one warning per kind of change; an open result is then
-    //! refused. false: the file is taken as it is (an open mesh is accepted) and TopologyError is
-    //! thrown when it is not an oriented 2-manifold.
+    //! refused. false: the file is taken as it is (an open mesh is accepted; only faces with fewer
+    //! than three distinct corners are dropped, with a warning) and TopologyError is thrown when it
+    //! is not an oriented 2-manifold.
     bool repair = true;
     //! A hole is filled when the disc its boundary of length L could span, L²/4π (the largest area
     //! a minimal surface with that boundary can have), is at most this fraction of the mesh's
@@ -57,20 +58,22 @@ struct MeshReadResult {
 //!        or no triangles
 //! \throw TopologyError: not repairable (e.g. a hole too large to fill), or not a manifold with
 //!        repair off
+//! Nothing else escapes: a std::exception from a reader (which would be a bug) becomes an IoError,
+//! except in builds with EASYTOY_FUZZING defined, where fuzz targets are meant to see it.
 MeshReadResult read_mesh(const std::filesystem::path& path, const MeshReadOptions& options = {});
 
 //! Same from bytes in memory. `format` is "obj", "ply", "stl", "off" or "glb" (any case);
 //! `name_for_messages` stands for the file in error messages. The fuzz targets call this.
-MeshReadResult read_mesh_from_memory(std::string_view bytes, std::string_view format, std::string_view name_for_messages,
-                                     const MeshReadOptions& options = {});
+MeshReadResult read_mesh_from_memory(std::string_view bytes, std::string_view format,
+                                     std::string_view name_for_messages, const MeshReadOptions& options = {});
 
 //! Lower-case extension without the dot ("obj"), the format key used above.
 std::string mesh_format_of(const std::filesystem::path& path);
 
 struct MeshWriteOptions {
-    std::string name;        //!< object name in OBJ/GLB; empty: the file's stem
-    Color base_color{};      //!< OBJ's .mtl Kd, PLY vertex colours, GLB baseColorFactor
-    bool obj_write_mtl = true;  //!< write NAME.mtl beside an .obj and refer to it
+    std::string name;               //!< object name in OBJ/GLB; empty: the file's stem
+    Color base_color{};             //!< OBJ's .mtl Kd, PLY vertex colours, GLB baseColorFactor
+    bool obj_write_mtl = true;      //!< write NAME.mtl beside an .obj and refer to it
     bool ply_vertex_colors = true;  //!< PLY: red/green/blue uchar per vertex from base_color
 };
 

@@ -218,6 +218,7 @@ void SoupBuilder::ear_clip(std::span<const std::uint32_t> poly, Place place) {
         }
         if (!clipped) {  // degenerate or self-crossing outline: a fan of what is left
             std::vector<std::uint32_t> rest;
+            rest.reserve(left.size());
             for (std::size_t j : left) rest.push_back(poly[j]);
             return fan(rest);
         }
@@ -272,7 +273,9 @@ bool LineReader::next(std::string_view& line) {
 }
 
 namespace {
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
+bool is_space(char c) {
+    return c == ' ' || c == '\t' || c == '\v' || c == '\f';
+}
 }  // namespace
 
 std::string_view Tokens::next() {

@@ -164,7 +164,8 @@ bool looks_binary(std::string_view bytes);
 //! Bounds-checked little/big-endian reads from bytes; fails with the byte offset.
 class ByteReader {
 public:
-    ByteReader(std::string_view bytes, std::string_view name, std::size_t pos = 0) : bytes_(bytes), name_(name), pos_(pos) {}
+    ByteReader(std::string_view bytes, std::string_view name, std::size_t pos = 0)
+        : bytes_(bytes), name_(name), pos_(pos) {}
     std::size_t position() const { return pos_; }
     std::size_t bytes_left() const { return pos_ < bytes_.size() ? bytes_.size() - pos_ : 0; }
     void need(std::size_t n, std::string_view what) const;

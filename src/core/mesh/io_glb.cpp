@@ -93,7 +93,8 @@ void write_glb(const std::vector<ExportObject>& objects, const std::filesystem::
             std::vector<float> positions, normals;
             positions.reserve(3 * s.vertices.size());
             normals.reserve(3 * s.vertices.size());
-            std::vector<double> lo(3, std::numeric_limits<double>::infinity()), hi(3, -std::numeric_limits<double>::infinity());
+            std::vector<double> lo(3, std::numeric_limits<double>::infinity()),
+                hi(3, -std::numeric_limits<double>::infinity());
             for (const Vec3& p : s.vertices)
                 for (int i = 0; i < 3; ++i) {
                     const float f = static_cast<float>(p[i] * kMetresPerMillimetre);
@@ -111,15 +112,17 @@ void write_glb(const std::vector<ExportObject>& objects, const std::filesystem::
             indices.reserve(3 * s.triangles.size());
             for (const auto& t : s.triangles) indices.insert(indices.end(), t.begin(), t.end());
 
-            const int pos = add_view_and_accessor(model, append(data, positions), positions.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
-                                                  TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, s.vertices.size());
+            const int pos = add_view_and_accessor(model, append(data, positions), positions.size() * 4,
+                                                  TINYGLTF_TARGET_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                                  TINYGLTF_TYPE_VEC3, s.vertices.size());
             model.accessors[static_cast<std::size_t>(pos)].minValues = lo;
             model.accessors[static_cast<std::size_t>(pos)].maxValues = hi;
-            const int nrm = add_view_and_accessor(model, append(data, normals), normals.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
-                                                  TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, s.vertices.size());
-            const int idx = add_view_and_accessor(model, append(data, indices), indices.size() * 4,
-                                                  TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
-                                                  TINYGLTF_TYPE_SCALAR, indices.size());
+            const int nrm =
+                add_view_and_accessor(model, append(data, normals), normals.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
+                                      TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, s.vertices.size());
+            const int idx = add_view_and_accessor(
+                model, append(data, indices), indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
+                TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, indices.size());
 
             tinygltf::Material material;
             material.name = part.name;

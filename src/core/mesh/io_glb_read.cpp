@@ -87,7 +87,8 @@ private:
             const json& a = get(node, key);
             if (!a.is_array() || a.size() != n) bad(what + ": " + key + " must have " + std::to_string(n) + " numbers");
             for (const json& x : a) {
-                if (!x.is_number() || !std::isfinite(x.get<double>())) bad(what + ": " + key + " holds a value that is not a finite number");
+                if (!x.is_number() || !std::isfinite(x.get<double>()))
+                    bad(what + ": " + key + " holds a value that is not a finite number");
                 v.push_back(x.get<double>());
             }
             return v;
@@ -95,8 +96,8 @@ private:
         Affine a;
         if (node.contains("matrix")) {
             const std::vector<double> m = numbers("matrix", 16);  // column-major
-            for (int r = 0; r < 3; ++r)
-                for (int c = 0; c < 3; ++c) a.m[static_cast<std::size_t>(r * 3 + c)] = m[static_cast<std::size_t>(c * 4 + r)];
+            for (std::size_t r = 0; r < 3; ++r)
+                for (std::size_t c = 0; c < 3; ++c) a.m[r * 3 + c] = m[c * 4 + r];
             a.t = {m[12], m[13], m[14]};
             return a;
         }
@@ -132,7 +133,8 @@ private:
             const json& children = get(node, "children");
             if (!children.is_array()) bad(what + ": children is not an array");
             for (const json& c : children) {
-                if (!c.is_number_unsigned() || c.get<std::uint64_t>() >= nodes.size()) bad(what + " has a child that does not exist");
+                if (!c.is_number_unsigned() || c.get<std::uint64_t>() >= nodes.size())
+                    bad(what + " has a child that does not exist");
                 visit(static_cast<std::size_t>(c.get<std::uint64_t>()), world, nodes, seen, depth + 1);
             }
         }
@@ -159,23 +161,42 @@ private:
         const json& buffers = array("buffers");
         const std::size_t b = index(view, "buffer", buffers.size(), vw);
         const json& buffer = object(buffers[b], "buffer " + std::to_string(b));
-        if (b != 0 || buffer.contains("uri")) bad("buffer " + std::to_string(b) + " is outside the GLB (external or data URI buffers are not supported)");
+        if (b != 0 || buffer.contains("uri"))
+            bad("buffer " + std::to_string(b) + " is outside the GLB (external or data URI buffers are not supported)");
         const std::size_t buffer_length = number(buffer, "byteLength", 0, "buffer 0");
-        if (buffer_length > bin_.size()) bad("buffer 0 is longer (" + byte_size(buffer_length) + ") than the BIN chunk (" + byte_size(bin_.size()) + ")");
-        const std::size_t view_offset = number(view, "byteOffset", 0, vw), view_length = number(view, "byteLength", 0, vw);
-        if (view_offset > buffer_length || view_length > buffer_length - view_offset) bad(vw + " lies outside its buffer");
+        if (buffer_length > bin_.size())
+            bad("buffer 0 is longer (" + byte_size(buffer_length) + ") than the BIN chunk (" + byte_size(bin_.size()) +
+                ")");
+        const std::size_t view_offset = number(view, "byteOffset", 0, vw),
+                          view_length = number(view, "byteLength", 0, vw);
+        if (view_offset > buffer_length || view_length > buffer_length - view_offset)
+            bad(vw + " lies outside its buffer");
 
         Strided s;
         s.component = static_cast<int>(number(acc, "componentType", 0, aw));
         std::size_t component_size = 0;
         switch (s.component) {
-            case 5120: case 5121: component_size = 1; break;
-            case 5122: case 5123: component_size = 2; break;
-            case 5125: case 5126: component_size = 4; break;
-            default: bad(aw + ": unknown componentType " + std::to_string(s.component));
+            case 5120:
+            case 5121:
+                component_size = 1;
+                break;
+            case 5122:
+            case 5123:
+                component_size = 2;
+                break;
+            case 5125:
+            case 5126:
+                component_size = 4;
+                break;
+            default:
+                bad(aw + ": unknown componentType " + std::to_string(s.component));
         }
         const json& type = get(acc, "type");
-        const std::size_t components = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 0;
+        const std::size_t components = type == "SCALAR" ? 1
+                                       : type == "VEC2" ? 2
+                                       : type == "VEC3" ? 3
+                                       : type == "VEC4" ? 4
+                                                        : 0;
         if (components == 0) bad(aw + ": type must be SCALAR or VEC2..4 here");
         const std::size_t element = component_size * components;
         s.count = number(acc, "count", 0, aw);
@@ -183,7 +204,8 @@ private:
         if (s.stride < element) bad(vw + ": byteStride is smaller than an element");
         const std::size_t offset = number(acc, "byteOffset", 0, aw);
         if (s.count == 0) bad(aw + " has no elements");
-        if (offset > view_length || element > view_length - offset || s.count - 1 > (view_length - offset - element) / s.stride)
+        if (offset > view_length || element > view_length - offset ||
+            s.count - 1 > (view_length - offset - element) / s.stride)
             bad(aw + " reaches beyond its bufferView");
         s.data = reinterpret_cast<const unsigned char*>(bin_.data()) + view_offset + offset;
         return s;
@@ -194,7 +216,8 @@ private:
         const json& mesh = object(array("meshes")[m], what);
         const json& prims = get(mesh, "primitives");
         if (!prims.is_array()) bad(what + " has no primitives");
-        const Affine to_mm = Affine::scaling({kMillimetresPerMetre, kMillimetresPerMetre, kMillimetresPerMetre}).compose(world);
+        const Affine to_mm =
+            Affine::scaling({kMillimetresPerMetre, kMillimetresPerMetre, kMillimetresPerMetre}).compose(world);
         const bool mirror = to_mm.determinant() < 0;
         for (std::size_t p = 0; p < prims.size(); ++p) {
             const std::string pw = what + " primitive " + std::to_string(p);
@@ -212,6 +235,11 @@ private:
             const Strided pos = accessor(index(attributes, "POSITION", array("accessors").size(), pw), pw);
             if (pos.component != 5126 || pos.stride < 12) bad(pw + ": POSITION must be float VEC3");
 
+            // Instancing could multiply a small file into a huge mesh: at most one position and one
+            // triangle per byte of the file, however often a mesh is used.
+            positions_read_ += pos.count;
+            if (positions_read_ > file_bytes_)
+                bad("the scene instantiates more vertices than a file of this size can hold");
             std::vector<std::uint32_t> corner;  // the welded vertex of each position
             corner.reserve(pos.count);
             for (std::size_t i = 0; i < pos.count; ++i) {
@@ -227,16 +255,22 @@ private:
             std::vector<std::uint32_t> order;
             if (prim.contains("indices")) {
                 const Strided idx = accessor(index(prim, "indices", array("accessors").size(), pw), pw);
-                if (idx.component != 5121 && idx.component != 5123 && idx.component != 5125) bad(pw + ": indices must be unsigned integers");
+                if (idx.component != 5121 && idx.component != 5123 && idx.component != 5125)
+                    bad(pw + ": indices must be unsigned integers");
                 if (idx.count > file_bytes_) bad(pw + " has more indices than the file can hold");
                 order.reserve(idx.count);
                 for (std::size_t i = 0; i < idx.count; ++i) {
                     const unsigned char* q = idx.data + i * idx.stride;
                     std::uint32_t k = 0;
-                    if (idx.component == 5121) k = q[0];
-                    else if (idx.component == 5123) k = static_cast<std::uint32_t>(q[0] | (q[1] << 8));
-                    else std::memcpy(&k, q, 4);
-                    if (k >= pos.count) bad(pw + ": index " + std::to_string(k) + " is out of range (" + std::to_string(pos.count) + " positions)");
+                    if (idx.component == 5121)
+                        k = q[0];
+                    else if (idx.component == 5123)
+                        k = static_cast<std::uint32_t>(q[0] | (q[1] << 8));
+                    else
+                        std::memcpy(&k, q, 4);
+                    if (k >= pos.count)
+                        bad(pw + ": index " + std::to_string(k) + " is out of range (" + std::to_string(pos.count) +
+                            " positions)");
                     order.push_back(k);
                 }
             } else {
@@ -246,17 +280,20 @@ private:
 
             const std::size_t n = order.size();
             const std::size_t triangles = mode == 4 ? n / 3 : (n >= 3 ? n - 2 : 0);
-            // Instancing could multiply a small file into a huge mesh: at most one triangle per byte.
-            if (builder_.num_triangles() + triangles > file_bytes_) bad("the scene instantiates more triangles than a file of this size can hold");
+            if (builder_.num_triangles() + triangles > file_bytes_)
+                bad("the scene instantiates more triangles than a file of this size can hold");
             auto add = [&](std::size_t a, std::size_t b, std::size_t c) {
                 std::uint32_t t[3] = {corner[order[a]], corner[order[b]], corner[order[c]]};
                 if (mirror) std::swap(t[1], t[2]);
                 builder_.add_triangle(t[0], t[1], t[2], {});
             };
             for (std::size_t i = 0; i < triangles; ++i) {
-                if (mode == 4) add(3 * i, 3 * i + 1, 3 * i + 2);
-                else if (mode == 5) (i % 2 == 0) ? add(i, i + 1, i + 2) : add(i + 1, i, i + 2);
-                else add(0, i + 1, i + 2);
+                if (mode == 4)
+                    add(3 * i, 3 * i + 1, 3 * i + 2);
+                else if (mode == 5)
+                    (i % 2 == 0) ? add(i, i + 1, i + 2) : add(i + 1, i, i + 2);
+                else
+                    add(0, i + 1, i + 2);
             }
         }
     }
@@ -268,6 +305,7 @@ private:
     Welder welder_;
     std::size_t file_bytes_;
     std::size_t skipped_primitives_ = 0;
+    std::size_t positions_read_ = 0;
 };
 
 // Deeply nested JSON could exhaust the stack of a recursive consumer: refuse it up front.
@@ -276,9 +314,12 @@ std::size_t json_depth(std::string_view text) {
     bool in_string = false, escape = false;
     for (char c : text) {
         if (in_string) {
-            if (escape) escape = false;
-            else if (c == '\\') escape = true;
-            else if (c == '"') in_string = false;
+            if (escape)
+                escape = false;
+            else if (c == '\\')
+                escape = true;
+            else if (c == '"')
+                in_string = false;
         } else if (c == '"') {
             in_string = true;
         } else if (c == '[' || c == '{') {
@@ -294,21 +335,29 @@ std::size_t json_depth(std::string_view text) {
 
 TriangleSoup read_glb(std::string_view bytes, const ReadContext& ctx) {
     ByteReader in(bytes, ctx.name);
-    if (bytes.size() < 12) fail(ctx.name, Place::offset(0), "too short for a GLB file (" + byte_size(bytes.size()) + ")");
-    if (in.read<std::uint32_t>(false, "the header") != kMagic) fail(ctx.name, Place::offset(0), "not a GLB file (no glTF magic)");
+    if (bytes.size() < 12)
+        fail(ctx.name, Place::offset(0), "too short for a GLB file (" + byte_size(bytes.size()) + ")");
+    if (in.read<std::uint32_t>(false, "the header") != kMagic)
+        fail(ctx.name, Place::offset(0), "not a GLB file (no glTF magic)");
     const std::uint32_t version = in.read<std::uint32_t>(false, "the header");
-    if (version != 2) fail(ctx.name, Place::offset(4), "GLB version " + std::to_string(version) + " is not supported (only 2)");
+    if (version != 2)
+        fail(ctx.name, Place::offset(4), "GLB version " + std::to_string(version) + " is not supported (only 2)");
     const std::uint32_t length = in.read<std::uint32_t>(false, "the header");
     if (length > bytes.size())
-        fail(ctx.name, Place::offset(8), "the file is truncated: its header says " + byte_size(length) + ", it has " + byte_size(bytes.size()));
-    if (length < 20) fail(ctx.name, Place::offset(8), "the header's length (" + std::to_string(length) + ") leaves no room for the JSON chunk");
-    if (length < bytes.size()) ctx.warnings.push_back("ignored " + byte_size(bytes.size() - length) + " after the GLB data");
+        fail(ctx.name, Place::offset(8),
+             "the file is truncated: its header says " + byte_size(length) + ", it has " + byte_size(bytes.size()));
+    if (length < 20)
+        fail(ctx.name, Place::offset(8),
+             "the header's length (" + std::to_string(length) + ") leaves no room for the JSON chunk");
+    if (length < bytes.size())
+        ctx.warnings.push_back("ignored " + byte_size(bytes.size() - length) + " after the GLB data");
     bytes = bytes.substr(0, length);
     in = ByteReader(bytes, ctx.name, 12);
 
     const std::size_t json_at = in.position();
     const std::uint32_t json_length = in.read<std::uint32_t>(false, "the JSON chunk header");
-    if (in.read<std::uint32_t>(false, "the JSON chunk header") != kJson) fail(ctx.name, Place::offset(json_at + 4), "the first chunk is not JSON");
+    if (in.read<std::uint32_t>(false, "the JSON chunk header") != kJson)
+        fail(ctx.name, Place::offset(json_at + 4), "the first chunk is not JSON");
     in.need(json_length, "the JSON chunk");
     const std::string_view text = bytes.substr(in.position(), json_length);
     in.skip(json_length, "the JSON chunk");
@@ -317,16 +366,20 @@ TriangleSoup read_glb(std::string_view bytes, const ReadContext& ctx) {
         const std::size_t at = in.position();
         const std::uint32_t chunk_length = in.read<std::uint32_t>(false, "a chunk header");
         const std::uint32_t type = in.read<std::uint32_t>(false, "a chunk header");
-        if (chunk_length > in.bytes_left()) fail(ctx.name, Place::offset(at), "a chunk reaches beyond the end of the file");
+        if (chunk_length > in.bytes_left())
+            fail(ctx.name, Place::offset(at), "a chunk reaches beyond the end of the file");
         if (type == kBin && bin.empty()) bin = bytes.substr(in.position(), chunk_length);
         in.skip(chunk_length, "a chunk");
     }
 
     if (json_depth(text) > kMaxJsonDepth) fail(ctx.name, Place::offset(json_at), "the JSON is nested too deeply");
     const json doc = json::parse(text.begin(), text.end(), nullptr, false);
-    if (doc.is_discarded() || !doc.is_object()) fail(ctx.name, Place::offset(json_at + 8), "the JSON chunk is not a valid JSON object");
+    if (doc.is_discarded() || !doc.is_object())
+        fail(ctx.name, Place::offset(json_at + 8), "the JSON chunk is not a valid JSON object");
     if (get(doc, "extensionsRequired").is_array() && !get(doc, "extensionsRequired").empty())
-        fail(ctx.name, {}, "the file requires glTF extensions EasyToy does not support (" + get(doc, "extensionsRequired").dump() + ")");
+        fail(ctx.name, {},
+             "the file requires glTF extensions EasyToy does not support (" + get(doc, "extensionsRequired").dump() +
+                 ")");
     return GlbReader(doc, bin, ctx, bytes.size()).run();
 }
 

@@ -8,7 +8,9 @@
 namespace easytoy::io_detail {
 namespace {
 
-bool is_text_byte(unsigned char c) { return c >= 0x20 || c == '\t' || c == '\v' || c == '\f'; }
+bool is_text_byte(unsigned char c) {
+    return c >= 0x20 || c == '\t' || c == '\v' || c == '\f';
+}
 
 }  // namespace
 
@@ -71,7 +73,8 @@ TriangleSoup read_obj(std::string_view bytes, const ReadContext& context) {
                     fail(context.name, here, "a face with more corners than the vertex limit");
             }
             if (corners.size() < 3)
-                fail(context.name, here, "a face needs at least three corners, this one has " + std::to_string(corners.size()));
+                fail(context.name, here,
+                     "a face needs at least three corners, this one has " + std::to_string(corners.size()));
             builder.add_polygon(corners, here);
             ++faces;
         }
@@ -82,7 +85,8 @@ TriangleSoup read_obj(std::string_view bytes, const ReadContext& context) {
         fail(context.name, Place::line(max_index_line),
              "vertex index " + std::to_string(max_index) + " is out of range (the file has " +
                  count_of(builder.num_vertices(), "vertex", "vertices") + ")");
-    if (faces == 0) fail(context.name, {}, builder.num_vertices() == 0 ? "no vertices and no faces (not an OBJ mesh)" : "no faces");
+    if (faces == 0)
+        fail(context.name, {}, builder.num_vertices() == 0 ? "no vertices and no faces (not an OBJ mesh)" : "no faces");
     return builder.finish();
 }
 
@@ -104,7 +108,8 @@ void write_obj(const std::vector<PlacedSoup>& parts, const std::filesystem::path
             for (std::size_t i = 0; i < parts.size(); ++i) {
                 const Color c = parts[i].color;
                 out << "newmtl " << names[i] << "\nKa 0 0 0\nKd " << format_double(c.r / 255.0) << ' '
-                    << format_double(c.g / 255.0) << ' ' << format_double(c.b / 255.0) << "\nKs 0 0 0\nd 1\nillum 1\n\n";
+                    << format_double(c.g / 255.0) << ' ' << format_double(c.b / 255.0)
+                    << "\nKs 0 0 0\nd 1\nillum 1\n\n";
             }
         });
     }

@@ -25,7 +25,8 @@ TriangleSoup read_off(std::string_view bytes, const ReadContext& ctx) {
     if (!next_content(lines, line)) fail(ctx.name, {}, "the file is empty");
     Tokens head(line);
     const std::string_view key = head.next();
-    if (key.size() < 3 || key.substr(key.size() - 3) != "OFF" || key.find_first_not_of("STCN4nOF") != std::string_view::npos)
+    if (key.size() < 3 || key.substr(key.size() - 3) != "OFF" ||
+        key.find_first_not_of("STCN4nOF") != std::string_view::npos)
         fail(ctx.name, Place::line(lines.line_number()), "not an OFF file (it must start with 'OFF')");
     if (key.find_first_of("4n") != std::string_view::npos)
         fail(ctx.name, Place::line(lines.line_number()), "only 3D OFF files are supported");
@@ -65,7 +66,9 @@ TriangleSoup read_off(std::string_view bytes, const ReadContext& ctx) {
         for (int k = 0; k < 3; ++k) {
             const std::string_view tok = t.next();
             const auto v = parse_double(tok, ctx.name, here);
-            if (!v) fail(ctx.name, here, "vertex coordinate " + (tok.empty() ? std::string("missing") : quoted(tok)) + " is not a number");
+            if (!v)
+                fail(ctx.name, here,
+                     "vertex coordinate " + (tok.empty() ? std::string("missing") : quoted(tok)) + " is not a number");
             p[k] = *v;
         }
         builder.add_vertex(p, here);
@@ -74,20 +77,23 @@ TriangleSoup read_off(std::string_view bytes, const ReadContext& ctx) {
     for (std::int64_t i = 0; i < *nf; ++i) {
         if (!next_content(lines, line))
             fail(ctx.name, Place::line(lines.line_number()),
-                 "the file ends after " + count_of(static_cast<std::size_t>(i), "face") + " of the " + std::to_string(*nf) +
-                     " announced");
+                 "the file ends after " + count_of(static_cast<std::size_t>(i), "face") + " of the " +
+                     std::to_string(*nf) + " announced");
         const Place here = Place::line(lines.line_number());
         Tokens t(line);
         const std::string_view first = t.next();
         const auto n = parse_int(first);
         if (!n) fail(ctx.name, here, "expected a face's corner count, found " + quoted(first));
         if (*n < 3) fail(ctx.name, here, "a face needs at least three corners, this one has " + std::to_string(*n));
-        if (static_cast<std::uint64_t>(*n) > line.size() / 2) fail(ctx.name, here, "the face announces " + std::to_string(*n) + " corners but the line is shorter");
+        if (static_cast<std::uint64_t>(*n) > line.size() / 2)
+            fail(ctx.name, here, "the face announces " + std::to_string(*n) + " corners but the line is shorter");
         corners.clear();
         for (std::int64_t k = 0; k < *n; ++k) {
             const std::string_view tok = t.next();
             const auto index = parse_int(tok);
-            if (!index) fail(ctx.name, here, "face corner " + (tok.empty() ? std::string("missing") : quoted(tok)) + " is not a vertex index");
+            if (!index)
+                fail(ctx.name, here,
+                     "face corner " + (tok.empty() ? std::string("missing") : quoted(tok)) + " is not a vertex index");
             if (*index < 0 || *index >= *nv)
                 fail(ctx.name, here,
                      "vertex index " + std::to_string(*index) + " is out of range (the file has " +

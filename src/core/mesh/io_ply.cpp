@@ -25,18 +25,24 @@ std::optional<PlyType> parse_type(std::string_view s) {
 std::size_t size_of(PlyType t) {
     switch (t) {
         case PlyType::kI8:
-        case PlyType::kU8: return 1;
+        case PlyType::kU8:
+            return 1;
         case PlyType::kI16:
-        case PlyType::kU16: return 2;
+        case PlyType::kU16:
+            return 2;
         case PlyType::kI32:
         case PlyType::kU32:
-        case PlyType::kF32: return 4;
-        case PlyType::kF64: return 8;
+        case PlyType::kF32:
+            return 4;
+        case PlyType::kF64:
+            return 8;
     }
     return 1;
 }
 
-bool is_integer(PlyType t) { return t != PlyType::kF32 && t != PlyType::kF64; }
+bool is_integer(PlyType t) {
+    return t != PlyType::kF32 && t != PlyType::kF64;
+}
 
 struct Property {
     std::string name;
@@ -76,10 +82,14 @@ Header parse_header(std::string_view bytes, const ReadContext& ctx) {
         if (key == "comment" || key == "obj_info" || key.empty()) continue;
         if (key == "format") {
             const std::string_view f = t.next();
-            if (f == "ascii") h.format = Format::kAscii;
-            else if (f == "binary_little_endian") h.format = Format::kLittle;
-            else if (f == "binary_big_endian") h.format = Format::kBig;
-            else fail(ctx.name, here, "unknown PLY format " + quoted(f));
+            if (f == "ascii")
+                h.format = Format::kAscii;
+            else if (f == "binary_little_endian")
+                h.format = Format::kLittle;
+            else if (f == "binary_big_endian")
+                h.format = Format::kBig;
+            else
+                fail(ctx.name, here, "unknown PLY format " + quoted(f));
             if (t.next() != "1.0") fail(ctx.name, here, "only PLY version 1.0 is supported");
             have_format = true;
         } else if (key == "element") {
@@ -87,7 +97,8 @@ Header parse_header(std::string_view bytes, const ReadContext& ctx) {
             e.name = std::string(t.next());
             const std::string_view count = t.next();
             const auto n = parse_int(count);
-            if (e.name.empty() || !n || *n < 0) fail(ctx.name, here, "an element needs a name and a count, not " + quoted(line));
+            if (e.name.empty() || !n || *n < 0)
+                fail(ctx.name, here, "an element needs a name and a count, not " + quoted(line));
             e.count = static_cast<std::size_t>(*n);
             e.line = lines.line_number();
             h.elements.push_back(std::move(e));
@@ -122,9 +133,14 @@ Header parse_header(std::string_view bytes, const ReadContext& ctx) {
 class ValueReader {
 public:
     ValueReader(std::string_view bytes, const Header& h, const ReadContext& ctx)
-        : ctx_(ctx), format_(h.format), bin_(bytes, ctx.name, h.data_offset), text_(bytes.substr(h.data_offset), h.data_line) {}
+        : ctx_(ctx),
+          format_(h.format),
+          bin_(bytes, ctx.name, h.data_offset),
+          text_(bytes.substr(h.data_offset), h.data_line) {}
 
-    Place place() const { return format_ == Format::kAscii ? Place::line(text_.line()) : Place::offset(bin_.position()); }
+    Place place() const {
+        return format_ == Format::kAscii ? Place::line(text_.line()) : Place::offset(bin_.position());
+    }
     std::size_t bytes_left() const { return format_ == Format::kAscii ? text_.bytes_left() : bin_.bytes_left(); }
     bool ascii() const { return format_ == Format::kAscii; }
 
@@ -147,15 +163,18 @@ public:
         return static_cast<std::int64_t>(binary(t));
     }
     void skip(PlyType t) {
-        if (format_ == Format::kAscii) next_token();
-        else bin_.skip(size_of(t), "a value");
+        if (format_ == Format::kAscii)
+            next_token();
+        else
+            bin_.skip(size_of(t), "a value");
     }
     //! Checks that `n` more values of type `t` can be in the rest of the file.
     void need(std::size_t n, PlyType t, std::string_view what) {
         const std::size_t each = ascii() ? 2 : size_of(t);
         if (n > bytes_left() / each)
             fail(ctx_.name, place(),
-                 std::string(what) + " announces " + std::to_string(n) + " values, more than the rest of the file holds");
+                 std::string(what) + " announces " + std::to_string(n) +
+                     " values, more than the rest of the file holds");
     }
 
 private:
@@ -167,14 +186,22 @@ private:
     double binary(PlyType t) {
         const bool big = format_ == Format::kBig;
         switch (t) {
-            case PlyType::kI8: return bin_.read<std::int8_t>(big, "a value");
-            case PlyType::kU8: return bin_.read<std::uint8_t>(big, "a value");
-            case PlyType::kI16: return bin_.read<std::int16_t>(big, "a value");
-            case PlyType::kU16: return bin_.read<std::uint16_t>(big, "a value");
-            case PlyType::kI32: return bin_.read<std::int32_t>(big, "a value");
-            case PlyType::kU32: return bin_.read<std::uint32_t>(big, "a value");
-            case PlyType::kF32: return bin_.read<float>(big, "a value");
-            case PlyType::kF64: return bin_.read<double>(big, "a value");
+            case PlyType::kI8:
+                return bin_.read<std::int8_t>(big, "a value");
+            case PlyType::kU8:
+                return bin_.read<std::uint8_t>(big, "a value");
+            case PlyType::kI16:
+                return bin_.read<std::int16_t>(big, "a value");
+            case PlyType::kU16:
+                return bin_.read<std::uint16_t>(big, "a value");
+            case PlyType::kI32:
+                return bin_.read<std::int32_t>(big, "a value");
+            case PlyType::kU32:
+                return bin_.read<std::uint32_t>(big, "a value");
+            case PlyType::kF32:
+                return bin_.read<float>(big, "a value");
+            case PlyType::kF64:
+                return bin_.read<double>(big, "a value");
         }
         return 0;
     }
@@ -199,11 +226,14 @@ TriangleSoup read_ply(std::string_view bytes, const ReadContext& ctx) {
         for (const Property& p : e.properties)
             each += h.format == Format::kAscii ? 2 : (p.is_list ? size_of(p.count_type) : size_of(p.type));
         if (each == 0) continue;
-        if (e.name == "vertex") builder.reserve_vertices(e.count, left, each, Place::line(e.line));
-        else if (e.name == "face") builder.reserve_faces(e.count, left, each, Place::line(e.line));
+        if (e.name == "vertex")
+            builder.reserve_vertices(e.count, left, each, Place::line(e.line));
+        else if (e.name == "face")
+            builder.reserve_faces(e.count, left, each, Place::line(e.line));
         else if (e.count > left / each)
             fail(ctx.name, Place::line(e.line),
-                 "the header announces " + std::to_string(e.count) + " " + e.name + " elements, more than the file holds");
+                 "the header announces " + std::to_string(e.count) + " " + e.name +
+                     " elements, more than the file holds");
         left -= e.count * each;
     }
 
@@ -219,8 +249,10 @@ TriangleSoup read_ply(std::string_view bytes, const ReadContext& ctx) {
         int list = -1;
         for (std::size_t i = 0; i < e.properties.size(); ++i) {
             const Property& p = e.properties[i];
-            if (is_vertex && !p.is_list && p.name.size() == 1 && p.name[0] >= 'x' && p.name[0] <= 'z') xyz[p.name[0] - 'x'] = static_cast<int>(i);
-            if (is_face && p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) list = static_cast<int>(i);
+            if (is_vertex && !p.is_list && p.name.size() == 1 && p.name[0] >= 'x' && p.name[0] <= 'z')
+                xyz[p.name[0] - 'x'] = static_cast<int>(i);
+            if (is_face && p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index"))
+                list = static_cast<int>(i);
         }
         if (is_vertex && (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0))
             fail(ctx.name, Place::line(e.line), "the vertex element has no scalar x, y and z");
@@ -247,19 +279,25 @@ TriangleSoup read_ply(std::string_view bytes, const ReadContext& ctx) {
                             continue;
                         }
                         const std::int64_t index = in.integer(prop.type);
-                        if (index < 0) fail(ctx.name, record, "face " + std::to_string(r) + " has a negative vertex index");
+                        if (index < 0)
+                            fail(ctx.name, record, "face " + std::to_string(r) + " has a negative vertex index");
                         if (index >= static_cast<std::int64_t>(ctx.options.max_vertices))
-                            fail(ctx.name, record, "face " + std::to_string(r) + " has vertex index " + std::to_string(index) + ", out of range");
+                            fail(ctx.name, record,
+                                 "face " + std::to_string(r) + " has vertex index " + std::to_string(index) +
+                                     ", out of range");
                         if (index > max_index) {
                             max_index = index;
                             max_index_place = record;
                         }
                         corners.push_back(static_cast<std::uint32_t>(index));
                     }
-                } else if (is_vertex && (static_cast<int>(i) == xyz[0] || static_cast<int>(i) == xyz[1] || static_cast<int>(i) == xyz[2])) {
+                } else if (is_vertex && (static_cast<int>(i) == xyz[0] || static_cast<int>(i) == xyz[1] ||
+                                         static_cast<int>(i) == xyz[2])) {
                     const Place at = in.place();
                     const double v = in.real(prop.type);
-                    if (!std::isfinite(v)) fail(ctx.name, at, "vertex " + std::to_string(r) + " has a coordinate that is not a finite number");
+                    if (!std::isfinite(v))
+                        fail(ctx.name, at,
+                             "vertex " + std::to_string(r) + " has a coordinate that is not a finite number");
                     p[prop.name[0] - 'x'] = v;
                 } else {
                     in.skip(prop.type);
@@ -268,13 +306,16 @@ TriangleSoup read_ply(std::string_view bytes, const ReadContext& ctx) {
             if (is_vertex) builder.add_vertex(p, record);
             if (is_face) {
                 if (corners.size() < 3)
-                    fail(ctx.name, record, "face " + std::to_string(r) + " has " + std::to_string(corners.size()) + " corners, a face needs three");
+                    fail(ctx.name, record,
+                         "face " + std::to_string(r) + " has " + std::to_string(corners.size()) +
+                             " corners, a face needs three");
                 builder.add_polygon(corners, record);
             }
         }
     }
     if (!have_vertices) fail(ctx.name, {}, "the PLY file has no vertex element");
-    if (!have_faces || builder.num_triangles() == 0) fail(ctx.name, {}, "the PLY file has no faces (a point cloud is not a mesh)");
+    if (!have_faces || builder.num_triangles() == 0)
+        fail(ctx.name, {}, "the PLY file has no faces (a point cloud is not a mesh)");
     if (max_index >= static_cast<std::int64_t>(builder.num_vertices()))
         fail(ctx.name, max_index_place,
              "vertex index " + std::to_string(max_index) + " is out of range (the file has " +

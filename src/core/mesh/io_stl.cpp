@@ -1,5 +1,6 @@
 #include "core/mesh/io_stl.h"
 
+#include <algorithm>
 #include <ostream>
 
 #include "core/util/atomic_file.h"
@@ -24,7 +25,8 @@ TriangleSoup read_binary(std::string_view bytes, const ReadContext& ctx) {
                  byte_size(kHeader + std::size_t{count} * kRecord) + ") but it has " + byte_size(bytes.size()));
     if (count == 0) fail(ctx.name, Place::offset(80), "the STL has no triangles");
     builder.reserve_faces(count, body, kRecord, Place::offset(80));
-    builder.reserve_vertices(std::min<std::size_t>(count / 2 + 8, ctx.options.max_vertices), body, 0, Place::offset(80));
+    builder.reserve_vertices(std::min<std::size_t>(count / 2 + 8, ctx.options.max_vertices), body, 0,
+                             Place::offset(80));
     if (const std::size_t extra = body - std::size_t{count} * kRecord; extra > 0)
         ctx.warnings.push_back("ignored " + byte_size(extra) + " after the last triangle");
     Welder welder(builder);
@@ -52,7 +54,10 @@ TriangleSoup read_ascii(std::string_view bytes, const ReadContext& ctx) {
     TokenStream in(bytes);
     auto expect = [&](std::string_view word) {
         const std::string_view t = in.next();
-        if (t != word) fail(ctx.name, Place::line(in.line()), "expected '" + std::string(word) + "', found " + (t.empty() ? std::string("the end of the file") : quoted(t)));
+        if (t != word)
+            fail(ctx.name, Place::line(in.line()),
+                 "expected '" + std::string(word) + "', found " +
+                     (t.empty() ? std::string("the end of the file") : quoted(t)));
     };
     expect("solid");
     in.rest_of_line();
@@ -65,7 +70,8 @@ TriangleSoup read_ascii(std::string_view bytes, const ReadContext& ctx) {
             in.rest_of_line();
             t = in.next();
             if (t.empty()) break;
-            if (t != "solid") fail(ctx.name, Place::line(in.line()), "expected 'solid' or the end of the file, found " + quoted(t));
+            if (t != "solid")
+                fail(ctx.name, Place::line(in.line()), "expected 'solid' or the end of the file, found " + quoted(t));
             in.rest_of_line();
             continue;
         }
@@ -83,14 +89,20 @@ TriangleSoup read_ascii(std::string_view bytes, const ReadContext& ctx) {
             for (int i = 0; i < 3; ++i) {
                 const std::string_view v = in.next();
                 const auto value = parse_double(v, ctx.name, here);
-                if (!value) fail(ctx.name, here, "vertex coordinate " + (v.empty() ? std::string("missing") : quoted(v)) + " is not a number");
+                if (!value)
+                    fail(ctx.name, here,
+                         "vertex coordinate " + (v.empty() ? std::string("missing") : quoted(v)) + " is not a number");
                 p[i] = *value;
             }
             corners.push_back(welder.add(p, here));
         }
-        if (t != "endloop") fail(ctx.name, Place::line(in.line()), "expected 'vertex' or 'endloop', found " + (t.empty() ? std::string("the end of the file") : quoted(t)));
+        if (t != "endloop")
+            fail(ctx.name, Place::line(in.line()),
+                 "expected 'vertex' or 'endloop', found " +
+                     (t.empty() ? std::string("the end of the file") : quoted(t)));
         expect("endfacet");
-        if (corners.size() < 3) fail(ctx.name, facet, "a facet needs three vertices, this one has " + std::to_string(corners.size()));
+        if (corners.size() < 3)
+            fail(ctx.name, facet, "a facet needs three vertices, this one has " + std::to_string(corners.size()));
         builder.add_polygon(corners, facet);
         ++facets;
     }
@@ -102,7 +114,9 @@ TriangleSoup read_ascii(std::string_view bytes, const ReadContext& ctx) {
 
 TriangleSoup read_stl(std::string_view bytes, const ReadContext& ctx) {
     std::size_t start = 0;
-    while (start < bytes.size() && (bytes[start] == ' ' || bytes[start] == '\t' || bytes[start] == '\r' || bytes[start] == '\n')) ++start;
+    while (start < bytes.size() &&
+           (bytes[start] == ' ' || bytes[start] == '\t' || bytes[start] == '\r' || bytes[start] == '\n'))
+        ++start;
     const bool solid = bytes.substr(start, 5) == "solid";
     bool exact_binary = false;
     if (bytes.size() >= kHeader) {
@@ -121,7 +135,7 @@ void write_stl(const TriangleSoup& soup, const std::filesystem::path& path) {
         // The header must not start with "solid", or readers take the file for ascii.
         char header[80] = {};
         const std::string text = std::string("EasyToy ") + EASYTOY_VERSION + " binary STL, units: millimetres";
-        std::memcpy(header, text.data(), std::min<std::size_t>(text.size(), sizeof header));
+        std::copy_n(text.begin(), std::min<std::size_t>(text.size(), sizeof header), header);  // not a C string
         LittleEndianWriter w(out);
         w.bytes(header, sizeof header);
         w.put(static_cast<std::uint32_t>(soup.triangles.size()));

@@ -6,12 +6,13 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/Polygon_mesh_processing/refine.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/refine.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -106,8 +107,10 @@ Mesh build_repaired(const TriangleSoup& soup, std::vector<char>& flipped, std::v
         kept.push_back(t);
     }
     if (degenerate > 0)
-        warnings.push_back("removed " + count_of(degenerate, "triangle", "triangles") + " that merging made degenerate");
-    if (duplicate > 0) warnings.push_back("removed " + count_of(duplicate, "duplicate triangle", "duplicate triangles"));
+        warnings.push_back("removed " + count_of(degenerate, "triangle", "triangles") +
+                           " that merging made degenerate");
+    if (duplicate > 0)
+        warnings.push_back("removed " + count_of(duplicate, "duplicate triangle", "duplicate triangles"));
     if (kept.empty()) throw TopologyError("no triangles are left after removing degenerate and duplicate ones");
 
     flipped.assign(kept.size(), 0);
@@ -132,7 +135,9 @@ bool has_border(const SurfaceMesh& sm) {
     return false;
 }
 
-// Step 4.
+// Step 4. The exhaustive hole triangulation takes O(n³) time and O(n²) memory in the boundary size.
+constexpr std::size_t kMaxHoleEdges = 200;
+
 void fill_small_holes(SurfaceMesh& sm, double fraction, std::vector<std::string>& warnings) {
     std::vector<HalfedgeId> cycles;
     PMP::extract_boundary_cycles(sm, std::back_inserter(cycles));
@@ -141,27 +146,43 @@ void fill_small_holes(SurfaceMesh& sm, double fraction, std::vector<std::string>
         HalfedgeId h;
         double length = 0;
         std::size_t edges = 0;
+        bool touches_itself = false;  // two boundary vertices at one position
     };
     std::vector<Hole> holes;
+    std::vector<Vec3> corners;
     for (HalfedgeId start : cycles) {
         Hole hole{start};
         HalfedgeId h = start;
+        corners.clear();
         do {
             hole.length += std::sqrt(CGAL::squared_distance(sm.point(sm.source(h)), sm.point(sm.target(h))));
+            corners.push_back(to_vec3(sm.point(sm.target(h))));
             ++hole.edges;
             h = sm.next(h);
         } while (h != start && hole.edges <= sm.number_of_halfedges());
+        std::sort(corners.begin(), corners.end(),
+                  [](Vec3 a, Vec3 b) { return a.x != b.x ? a.x < b.x : (a.y != b.y ? a.y < b.y : a.z < b.z); });
+        hole.touches_itself = std::adjacent_find(corners.begin(), corners.end()) != corners.end();
         holes.push_back(hole);
     }
     const double area = PMP::area(sm);
     const double limit = fraction * area;
     for (const Hole& hole : holes) {
+        // CGAL's hole filling takes coincident boundary points for a closed polyline and then reads
+        // past its arrays (an assertion in debug builds, found by fuzzing): refuse such holes.
+        if (hole.touches_itself)
+            throw TopologyError("the mesh has a hole whose boundary touches itself (boundary " +
+                                millimetres(hole.length) + "), which cannot be filled safely");
+        if (hole.edges > kMaxHoleEdges)
+            throw TopologyError("the mesh has a hole with " + count_of(hole.edges, "edge", "edges") + " (boundary " +
+                                millimetres(hole.length) + "), more than the " + std::to_string(kMaxHoleEdges) +
+                                " that can be filled safely");
         const double spans = hole.length * hole.length / (4 * std::numbers::pi);
         if (!(spans <= limit)) {
             const double max_length = std::sqrt(std::max(limit, 0.0) * 4 * std::numbers::pi);
-            throw TopologyError("the mesh has a hole too large to fill safely (boundary " + millimetres(hole.length) + ", " +
-                                count_of(hole.edges, "edge", "edges") + "; holes up to " + millimetres(max_length) +
-                                " of boundary are filled)");
+            throw TopologyError("the mesh has a hole too large to fill safely (boundary " + millimetres(hole.length) +
+                                ", " + count_of(hole.edges, "edge", "edges") + "; holes up to " +
+                                millimetres(max_length) + " of boundary are filled)");
         }
     }
     std::size_t added = 0;
@@ -176,8 +197,12 @@ void fill_small_holes(SurfaceMesh& sm, double fraction, std::vector<std::string>
         std::vector<VertexId> vertices;
         std::vector<HalfedgeId> boundary;
         for (HalfedgeId h : CGAL::halfedges_around_face(hole.h, sm)) boundary.push_back(h);
-        PMP::triangulate_hole(sm, hole.h, std::back_inserter(patch),
-                              CGAL::parameters::use_delaunay_triangulation(true).do_not_use_cubic_algorithm(hole.edges > 100));
+        // Only the exhaustive (cubic) search: CGAL 5.5's Delaunay-based variants trip internal
+        // assertions on some self-overlapping boundaries (found by fuzzing), and in a Release
+        // build those are compiled out.
+        PMP::triangulate_hole(
+            sm, hole.h, std::back_inserter(patch),
+            CGAL::parameters::use_delaunay_triangulation(false).use_2d_constrained_delaunay_triangulation(false));
         bool closed_by_triangles = patch.size() == hole.edges - 2;
         for (HalfedgeId h : boundary)
             closed_by_triangles = closed_by_triangles && !sm.is_border(h) && sm.next(sm.next(sm.next(h))) == h;
@@ -229,8 +254,9 @@ void orient_outward(SurfaceMesh& sm, const std::vector<char>& flipped, std::vect
     if (reoriented > 0)
         warnings.push_back("reoriented " + count_of(reoriented, "face", "faces") + " to agree with their neighbours");
     if (turned > 0)
-        warnings.push_back(turned == n ? std::string("turned the surface outward")
-                                       : "turned " + std::to_string(turned) + " of " + std::to_string(n) + " parts outward");
+        warnings.push_back(turned == n
+                               ? std::string("turned the surface outward")
+                               : "turned " + std::to_string(turned) + " of " + std::to_string(n) + " parts outward");
 }
 
 }  // namespace

@@ -28,18 +28,21 @@ struct SoupRepairOptions {
 //!     (CGAL orient_polygon_soup);
 //!  3. stitches border edges that coincide geometrically (CGAL stitch_borders) and splits any
 //!     non-manifold vertex that leaves;
-//!  4. fills the holes that are small enough (see max_hole_fill_fraction) with triangles of the
-//!     surrounding size (CGAL triangulate_and_refine_hole);
+//!  4. fills the holes that are small enough (see max_hole_fill_fraction; at most 200 boundary
+//!     edges each) with triangles of the surrounding size (CGAL triangulate_hole, exhaustive
+//!     search, then refine);
 //!  5. turns every closed component with negative volume outward.
 //! Warnings read like "stitched 12 border edges", "reoriented 40 faces", "filled 2 holes (18
 //! triangles)", "turned the surface outward". Vertices no triangle uses are dropped silently.
-//! Cost: O(n) for a good mesh; O(n log n) plus hole filling (about cubic in the hole's boundary
-//! size, capped by using the Delaunay-based method for holes of over 100 edges) otherwise.
+//! Cost: O(n) for a good mesh; O(n log n) plus hole filling (cubic in each hole's boundary size,
+//! at most 200 edges) otherwise.
 //! \post with repair: the mesh is closed, 2-manifold and every component has positive volume
 //!       (self-intersections and geometrically degenerate triangles are not repaired)
 //! \throw TopologyError with the reason: no triangles, an index out of range, a hole too large to
-//!        fill safely ("the mesh has a hole too large to fill safely (boundary 230 mm)"), a hole
-//!        that cannot be filled; without repair, whatever Mesh::from_soup refuses
+//!        fill safely ("the mesh has a hole too large to fill safely (boundary 230 mm, ...)"), a
+//!        hole of more than 200 edges, a hole whose boundary passes twice through one position
+//!        (CGAL's hole filling misreads those), a hole that cannot be filled; without repair,
+//!        whatever Mesh::from_soup refuses
 Mesh repair_soup(TriangleSoup soup, const SoupRepairOptions& options, std::vector<std::string>& warnings);
 
 }  // namespace easytoy

@@ -119,7 +119,7 @@ std::unordered_map<CDT::Face_handle, int> nesting(const CDT& cdt) {
 double default_inflate_edge(const InflateRegion& region) {
     double area = std::abs(signed_area(region.outer));
     for (const auto& h : region.holes) area -= std::abs(signed_area(h));
-    return std::max(std::sqrt(std::max(area, 0.0)) / 33.0, 1e-3);
+    return std::max(std::sqrt(std::max(area, 0.0)) / 28.0, 1e-3);
 }
 
 Mesh inflate(const InflateRegion& region, const InflateOptions& options) {
@@ -309,25 +309,74 @@ Mesh inflate(const InflateRegion& region, const InflateOptions& options) {
 
     // 5. Put every vertex back on z = ±r√h(u, v), h interpolated in the triangulation.
     CDT::Face_handle hint;
-    for (VertexId v : sm.vertices()) {
-        Vec3 p = mesh.position(v);
-        if (p.z == 0.0) continue;  // the silhouette
-        CDT::Face_handle f = cdt.locate(Point2(p.x, p.y), hint);
-        if (f == nullptr || cdt.is_infinite(f)) continue;
+    // The interpolated height at q, or −1 when q is outside the region.
+    auto height_at = [&](Vec2 q) {
+        CDT::Face_handle f = cdt.locate(Point2(q.x, q.y), hint);
+        if (f == nullptr || cdt.is_infinite(f)) return -1.0;
+        auto d = in_domain.find(f);
+        if (d == in_domain.end() || d->second % 2 == 0) return -1.0;
         hint = f;
         const Vec2 a = {f->vertex(0)->point().x(), f->vertex(0)->point().y()};
         const Vec2 b = {f->vertex(1)->point().x(), f->vertex(1)->point().y()};
         const Vec2 c = {f->vertex(2)->point().x(), f->vertex(2)->point().y()};
         const double area = cross(b - a, c - a);
-        const Vec2 q{p.x, p.y};
         const double wa = cross(b - q, c - q) / area, wb = cross(c - q, a - q) / area, wc = 1 - wa - wb;
         auto hv = [&](int k) {
             auto it = index.find(f->vertex(k));
             return it == index.end() ? 0.0 : h[static_cast<std::size_t>(it->second)];
         };
-        const double hh = std::max(0.0, wa * hv(0) + wb * hv(1) + wc * hv(2));
-        p.z = (p.z > 0 ? 1.0 : -1.0) * r * std::sqrt(hh);
-        mesh.set_position(v, p);
+        return std::max(0.0, wa * hv(0) + wb * hv(1) + wc * hv(2));
+    };
+    // Returns false (and leaves the vertex) when its (u, v) is outside the region.
+    auto lift = [&](VertexId v, Vec2 q) {
+        Vec3 p = mesh.position(v);
+        if (p.z == 0.0) return true;  // the silhouette
+        const double hh = height_at(q);
+        if (hh < 0) return false;
+        mesh.set_position(v, {q.x, q.y, (p.z > 0 ? 1.0 : -1.0) * r * std::sqrt(hh)});
+        return true;
+    };
+    for (VertexId v : sm.vertices()) lift(v, {mesh.position(v).x, mesh.position(v).y});
+
+    // 6. Each half must be a graph over (u, v), or changing the thickness later would fold it:
+    //    a face whose (u, v) projection turned over in the remeshing gets its free corners moved
+    //    to the mean of their neighbours and lifted again, until none is left.
+    auto folded = [&](FaceId f) {
+        auto c = mesh.corners(f);
+        const Vec3 a = mesh.position(c[0]), b = mesh.position(c[1]), d = mesh.position(c[2]);
+        const double side = a.z + b.z + d.z;
+        const double area = cross(Vec2{b.x - a.x, b.y - a.y}, Vec2{d.x - a.x, d.y - a.y});
+        return side > 0 ? area <= 0 : (side < 0 ? area >= 0 : false);
+    };
+    for (int pass = 0; pass < 20; ++pass) {
+        std::vector<VertexId> move;
+        for (FaceId f : sm.faces())
+            if (folded(f))
+                for (VertexId v : mesh.corners(f))
+                    if (mesh.position(v).z != 0.0) move.push_back(v);
+        if (move.empty()) break;
+        bool improved = false;
+        for (VertexId v : move) {
+            auto folds_around = [&] {
+                int folds = 0;
+                for (FaceId f : CGAL::faces_around_target(sm.halfedge(v), sm))
+                    if (f != SurfaceMesh::null_face() && folded(f)) ++folds;
+                return folds;
+            };
+            const int before = folds_around();
+            if (before == 0) continue;
+            Vec2 mean{};
+            int count = 0;
+            for (VertexId w : CGAL::vertices_around_target(sm.halfedge(v), sm)) {
+                mean = mean + Vec2{mesh.position(w).x, mesh.position(w).y};
+                ++count;
+            }
+            const Vec3 old = mesh.position(v);
+            if (count == 0 || !lift(v, (1.0 / count) * mean)) continue;
+            if (folds_around() >= before) mesh.set_position(v, old);  // no better: keep it
+            else improved = true;
+        }
+        if (!improved) break;
     }
     return mesh;
 }

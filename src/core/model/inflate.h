@@ -22,7 +22,7 @@ struct InflateRegion {
 
 struct InflateOptions {
     double thickness = 1.0;  //!< the paper's r: depth over half-width of the elliptic cross-section
-    //! Target edge length in mm; 0 chooses √(area)/33, about 10k triangles for any region.
+    //! Target edge length in mm; 0 chooses √(area)/28, about 10k triangles for any region.
     double edge_mm = 0;
     std::size_t max_faces = 2'000'000;  //!< refuse hostile resolutions
 };
@@ -39,7 +39,7 @@ Mesh inflate(const InflateRegion& region, const InflateOptions& options = {});
 //! \throw InvalidInput if either thickness is not positive
 void rescale_thickness(Mesh& mesh, double r_old, double r_new);
 
-//! The default edge length inflate() uses for a region (√area / 33).
+//! The default edge length inflate() uses for a region (√area / 28).
 double default_inflate_edge(const InflateRegion& region);
 
 }  // namespace easytoy

@@ -1,16 +1,15 @@
 #include "core/util/atomic_file.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <ostream>
 #include <random>
 #include <streambuf>
 #include <string>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 #include "core/util/errors.h"
@@ -18,7 +17,9 @@
 namespace easytoy {
 namespace {
 
-std::string reason(int err) { return std::strerror(err); }
+std::string reason(int err) {
+    return std::strerror(err);
+}
 
 [[noreturn]] void fail(const std::filesystem::path& target, const std::string& what, int err) {
     throw IoError("cannot write " + target.string() + ": " + what + (what.empty() ? "" : ": ") + reason(err));
@@ -28,7 +29,9 @@ std::string reason(int err) { return std::strerror(err); }
 // the iostream's badbit.
 class FdStreambuf : public std::streambuf {
 public:
-    explicit FdStreambuf(int fd) : fd_(fd), buffer_(64 * 1024) { setp(buffer_.data(), buffer_.data() + buffer_.size()); }
+    explicit FdStreambuf(int fd) : fd_(fd), buffer_(std::size_t{64} * 1024) {
+        setp(buffer_.data(), buffer_.data() + buffer_.size());
+    }
     int error() const { return error_; }
     bool flush_all() { return drain(); }
 
@@ -45,7 +48,8 @@ protected:
         if (error_) return 0;
         if (n > epptr() - pptr()) {
             if (!drain()) return 0;
-            if (n >= static_cast<std::streamsize>(buffer_.size())) return write_all(s, static_cast<std::size_t>(n)) ? n : 0;
+            if (n >= static_cast<std::streamsize>(buffer_.size()))
+                return write_all(s, static_cast<std::size_t>(n)) ? n : 0;
         }
         std::memcpy(pptr(), s, static_cast<std::size_t>(n));
         pbump(static_cast<int>(n));
@@ -120,7 +124,8 @@ std::string temp_name(const std::filesystem::path& target) {
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& target, const std::function<void(std::ostream&)>& writer) {
-    if (target.empty() || !target.has_filename()) throw IoError("cannot write '" + target.string() + "': not a file name");
+    if (target.empty() || !target.has_filename())
+        throw IoError("cannot write '" + target.string() + "': not a file name");
 
     mode_t mode = default_mode();
     struct stat old {};
@@ -170,7 +175,8 @@ void write_file_atomically(const std::filesystem::path& target, const std::funct
 }
 
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes) {
-    write_file_atomically(target, [bytes](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
+    write_file_atomically(
+        target, [bytes](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
 }
 
 }  // namespace easytoy
