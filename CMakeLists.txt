@@ -22,7 +22,8 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_library(easytoy_warnings INTERFACE)
-target_compile_options(easytoy_warnings INTERFACE -Wall -Wextra -Wshadow=local -Wnon-virtual-dtor)
+target_compile_options(easytoy_warnings INTERFACE -Wall -Wextra -Wnon-virtual-dtor
+  $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>)
 if(EASYTOY_WERROR)
   target_compile_options(easytoy_warnings INTERFACE -Werror)
 endif()

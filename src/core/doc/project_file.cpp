@@ -268,7 +268,7 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(zip.read("document.json"));
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
         throw IoError(name + ": document.json is not valid JSON (" + e.what() + ")");
     }
     std::vector<SceneObject> objects;

@@ -23,7 +23,7 @@ nlohmann::json parse_recipe(const std::string& text, const std::string& source) 
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
         throw RecipeError(0, "", source + ": not valid JSON (" + e.what() + ")");
     }
     if (!j.is_object()) throw RecipeError(0, "", source + ": a recipe is a JSON object");
