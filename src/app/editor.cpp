@@ -1,0 +1,76 @@
+#include "app/editor.h"
+
+#include "core/doc/command_registry.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+Editor::Editor(QObject* parent) : QObject(parent) {
+    token_ = doc_.subscribe([this](const ChangeEvent& e) {
+        // A removed object cannot stay selected (undo of an add, delete, reset, open).
+        if (!selected_.empty() && ((e.kind == ChangeKind::ObjectRemoved && e.id == selected_) || e.kind == ChangeKind::Reset)) {
+            selected_.clear();
+            emit selection_changed();
+        }
+        emit changed(e);
+    });
+}
+
+Editor::~Editor() { doc_.unsubscribe(token_); }
+
+bool Editor::run_step(const nlohmann::json& step) {
+    std::vector<std::string> warnings;
+    StepContext ctx;
+    ctx.warnings = &warnings;
+    try {
+        doc_.execute(CommandRegistry::builtin().make(step, doc_, ctx));
+    } catch (const Error& e) {
+        emit error(QString::fromStdString(e.what()));
+        return false;
+    } catch (const std::bad_alloc&) {
+        emit error(tr("Not enough memory for this operation"));
+        return false;
+    } catch (const std::exception& e) {
+        // Not one of ours (a library's): still an operation that failed, not a reason to crash.
+        emit error(tr("The operation failed: %1").arg(e.what()));
+        return false;
+    }
+    for (const std::string& w : warnings) emit warning(QString::fromStdString(w));
+    return true;
+}
+
+bool Editor::undo() {
+    try {
+        return doc_.undo();
+    } catch (const Error& e) {
+        emit error(QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+bool Editor::redo() {
+    try {
+        return doc_.redo();
+    } catch (const Error& e) {
+        emit error(QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+const SceneObject* Editor::selected_object() const {
+    return selected_.empty() ? nullptr : doc_.find_object(selected_);
+}
+
+void Editor::select(const std::string& id) {
+    if (id == selected_) return;
+    selected_ = id;
+    emit selection_changed();
+}
+
+const SceneObject* Editor::require_selection() {
+    const SceneObject* o = selected_object();
+    if (!o) emit error(tr("Select an object first (click it with the Select/Move tool)"));
+    return o;
+}
+
+}  // namespace easytoy

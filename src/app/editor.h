@@ -1,0 +1,56 @@
+// src/app/editor.h — the window's hold on the Document: runs recipe steps as commands, keeps the
+// selection, and relays the Document's change events as a Qt signal.
+//
+// Every GUI edit goes through run_step(): the tool builds the recipe step (the JSON of
+// ../shared/docs/RECIPES.md), the CommandRegistry makes the command, the Document executes it. So a
+// GUI session and a recipe share one code path and undo works for everything.
+#pragma once
+#include <QObject>
+#include <QString>
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "core/doc/document.h"
+
+namespace easytoy {
+
+class Editor : public QObject {
+    Q_OBJECT
+public:
+    explicit Editor(QObject* parent = nullptr);
+    ~Editor() override;
+
+    Document& doc() { return doc_; }
+    const Document& doc() const { return doc_; }
+
+    //! Makes and executes the step's command. On an easytoy::Error the scene is unchanged,
+    //! error() is emitted with the message and false is returned. Repair warnings (import) go to
+    //! warning().
+    bool run_step(const nlohmann::json& step);
+    bool undo();
+    bool redo();
+
+    //! The selected object's id, empty when nothing is selected.
+    const std::string& selected() const { return selected_; }
+    const SceneObject* selected_object() const;
+    void select(const std::string& id);
+    //! The selected object, or nullptr after emitting error("Select an object first…").
+    const SceneObject* require_selection();
+
+    //! Shows an error the way operation errors are shown (near the cursor and in the status bar).
+    void report_error(const QString& message) { emit error(message); }
+
+signals:
+    void changed(const easytoy::ChangeEvent& event);
+    void selection_changed();
+    void error(const QString& message);
+    void warning(const QString& message);
+
+private:
+    Document doc_;
+    int token_ = 0;
+    std::string selected_;
+};
+
+}  // namespace easytoy

@@ -1,0 +1,106 @@
+# Generates src/app/icons/*.svg: 24x24, one stroke colour, one warm accent, one cool accent.
+import os
+D = os.path.dirname(os.path.abspath(__file__))
+S = 'stroke="#33415c" stroke-width="1.5" stroke-linejoin="round" stroke-linecap="round"'
+A = "#f2a65a"   # warm accent (plush)
+B = "#8fb8de"   # cool accent (view/space)
+def dedupe_stroke_width(body):
+    # An element given the common style and its own width keeps only its own (SVG forbids repeats).
+    import re
+    def fix(m):
+        tag = m.group(0)
+        if tag.count('stroke-width=') > 1:
+            tag = re.sub(r' stroke-width="[^"]*"', '', tag, count=1)
+        return tag
+    return re.sub(r'<[^>]+>', fix, body)
+def svg(name, body):
+    body = dedupe_stroke_width(body)
+    open(os.path.join(D, name + ".svg"), "w").write(
+        '<svg xmlns="http://www.w3.org/2000/svg" width="24" height="24" viewBox="0 0 24 24">\n' + body + '\n</svg>\n')
+F = "3,8 15,8 15,20 3,20"; BK = "9,3 21,3 21,15 9,15"
+faces = {"front": F, "back": BK, "top": "3,8 9,3 21,3 15,8", "right": "15,8 21,3 21,15 15,20",
+         "left": "3,8 9,3 9,15 3,20", "bottom": "3,20 9,15 21,15 15,20"}
+hidden = {"back", "left", "bottom"}
+for n, f in faces.items():
+    if n in hidden:
+        body = (f'<polygon points="{f}" fill="{A}" stroke="#33415c" stroke-width="1.2" stroke-dasharray="2 1.5"/>'
+                f'<polyline points="3,8 9,3 21,3 21,15 15,20 3,20 3,8 15,8 21,3" fill="none" {S}/>'
+                f'<line x1="15" y1="8" x2="15" y2="20" {S}/>')
+    else:
+        body = (f'<polygon points="{f}" fill="{A}" stroke="none"/>'
+                f'<polyline points="3,8 9,3 21,3 21,15 15,20 3,20 3,8 15,8 21,3" fill="none" {S}/>'
+                f'<line x1="15" y1="8" x2="15" y2="20" {S}/>')
+    svg("view_" + n, body)
+svg("orbit", f'<ellipse cx="12" cy="12" rx="9" ry="4" fill="none" {S}/><circle cx="12" cy="12" r="3.5" fill="{A}" {S}/>'
+             f'<polyline points="17.5,5.5 21,8.2 17.2,9.4" fill="none" {S}/>')
+svg("pan", f'<line x1="12" y1="3" x2="12" y2="21" {S}/><line x1="3" y1="12" x2="21" y2="12" {S}/>'
+           f'<polyline points="9,6 12,3 15,6" fill="none" {S}/><polyline points="9,18 12,21 15,18" fill="none" {S}/>'
+           f'<polyline points="6,9 3,12 6,15" fill="none" {S}/><polyline points="18,9 21,12 18,15" fill="none" {S}/>'
+           f'<circle cx="12" cy="12" r="2.2" fill="{A}" {S}/>')
+svg("select", f'<polygon points="5,3 5,19 9.5,15 12.5,21.5 15,20.3 12,14 18,14" fill="{A}" {S}/>')
+svg("zoom_in", f'<circle cx="10" cy="10" r="6.5" fill="{B}" {S}/><line x1="15" y1="15" x2="21" y2="21" {S} stroke-width="2.5"/>'
+               f'<line x1="7" y1="10" x2="13" y2="10" {S}/><line x1="10" y1="7" x2="10" y2="13" {S}/>')
+svg("zoom_out", f'<circle cx="10" cy="10" r="6.5" fill="{B}" {S}/><line x1="15" y1="15" x2="21" y2="21" {S} stroke-width="2.5"/>'
+                f'<line x1="7" y1="10" x2="13" y2="10" {S}/>')
+svg("fit_all", f'<polyline points="3,8 3,3 8,3" fill="none" {S}/><polyline points="16,3 21,3 21,8" fill="none" {S}/>'
+               f'<polyline points="3,16 3,21 8,21" fill="none" {S}/><polyline points="16,21 21,21 21,16" fill="none" {S}/>'
+               f'<circle cx="12" cy="12" r="5" fill="{A}" {S}/>')
+svg("render_shaded", f'<defs><radialGradient id="g" cx="0.35" cy="0.35" r="0.7"><stop offset="0" stop-color="#fff1dc"/>'
+                     f'<stop offset="1" stop-color="#d07a2a"/></radialGradient></defs><circle cx="12" cy="12" r="9" fill="url(#g)" {S}/>')
+svg("render_wireframe", f'<circle cx="12" cy="12" r="9" fill="none" {S}/><ellipse cx="12" cy="12" rx="9" ry="3.5" fill="none" {S} stroke-width="1"/>'
+                        f'<ellipse cx="12" cy="12" rx="3.5" ry="9" fill="none" {S} stroke-width="1"/><line x1="3" y1="12" x2="21" y2="12" {S} stroke-width="1"/>')
+svg("render_wire_shaded", f'<defs><radialGradient id="g" cx="0.35" cy="0.35" r="0.7"><stop offset="0" stop-color="#fff1dc"/>'
+                          f'<stop offset="1" stop-color="#d07a2a"/></radialGradient></defs><circle cx="12" cy="12" r="9" fill="url(#g)" {S}/>'
+                          f'<ellipse cx="12" cy="12" rx="9" ry="3.5" fill="none" {S} stroke-width="1"/><ellipse cx="12" cy="12" rx="3.5" ry="9" fill="none" {S} stroke-width="1"/>')
+svg("render_translucent", f'<rect x="2.5" y="4" width="11" height="14" fill="{B}" {S}/>'
+                          f'<circle cx="14" cy="12.5" r="7.5" fill="{A}" fill-opacity="0.55" {S}/>')
+svg("reference_open", f'<rect x="2.5" y="4" width="19" height="16" rx="1.5" fill="#ffffff" {S}/>'
+                      f'<polyline points="4.5,17 9,11 12.5,15 15,12.5 19.5,17" fill="none" {S}/><circle cx="16.5" cy="8" r="1.8" fill="{A}" {S}/>')
+svg("reference_show", f'<rect x="2.5" y="4" width="19" height="16" rx="1.5" fill="{B}" {S}/>'
+                      f'<path d="M5 12 Q12 5.5 19 12 Q12 18.5 5 12 Z" fill="#ffffff" {S}/><circle cx="12" cy="12" r="2.3" fill="#33415c"/>')
+svg("reference_move", f'<rect x="2.5" y="4" width="13" height="11" rx="1.2" fill="{B}" {S}/>'
+                      f'<polyline points="5,13 8,9.5 10.5,12 13,10" fill="none" {S} stroke-width="1.1"/>'
+                      f'<line x1="14" y1="14" x2="21" y2="21" {S}/><polyline points="17,21 21,21 21,17" fill="none" {S}/>')
+svg("sphere", f'<defs><radialGradient id="g" cx="0.35" cy="0.35" r="0.7"><stop offset="0" stop-color="#fff1dc"/>'
+              f'<stop offset="1" stop-color="{A}"/></radialGradient></defs><circle cx="12" cy="12" r="9" fill="url(#g)" {S}/>'
+              f'<path d="M3 12 Q12 16.5 21 12" fill="none" {S} stroke-width="1"/>')
+svg("cylinder", f'<path d="M5 6 L5 18 A7 2.8 0 0 0 19 18 L19 6" fill="{A}" {S}/><ellipse cx="12" cy="6" rx="7" ry="2.8" fill="#fbd3a6" {S}/>')
+svg("cube", f'<polygon points="12,2.5 21,7 12,11.5 3,7" fill="#fbd3a6" {S}/><polygon points="3,7 12,11.5 12,21.5 3,17" fill="{A}" {S}/>'
+            f'<polygon points="21,7 12,11.5 12,21.5 21,17" fill="#d98a3d" {S}/>')
+svg("cone", f'<path d="M12 2.5 L20 18 A8 3 0 0 1 4 18 Z" fill="{A}" {S}/><path d="M4 18 A8 3 0 0 0 20 18" fill="none" {S}/>')
+svg("copy", f'<circle cx="9" cy="10" r="6" fill="{A}" {S}/><circle cx="15" cy="14" r="6" fill="#fbd3a6" fill-opacity="0.9" {S}/>'
+            f'<line x1="15" y1="11" x2="15" y2="17" {S}/><line x1="12" y1="14" x2="18" y2="14" {S}/>')
+svg("delete", f'<path d="M6 7 L7.2 21 L16.8 21 L18 7 Z" fill="{B}" {S}/><line x1="4" y1="7" x2="20" y2="7" {S}/>'
+              f'<path d="M9.5 7 L9.5 4 L14.5 4 L14.5 7" fill="none" {S}/><line x1="10" y1="10.5" x2="10.3" y2="18" {S} stroke-width="1.1"/>'
+              f'<line x1="14" y1="10.5" x2="13.7" y2="18" {S} stroke-width="1.1"/>')
+svg("rotate_ccw", f'<rect x="8" y="8" width="8" height="8" fill="{A}" {S} transform="rotate(-20 12 12)"/>'
+                  f'<path d="M19 8.5 A8 8 0 1 0 20 14" fill="none" {S}/><polyline points="15.5,8.8 19.3,8.7 19.6,4.9" fill="none" {S}/>')
+svg("rotate_cw", f'<rect x="8" y="8" width="8" height="8" fill="{A}" {S} transform="rotate(20 12 12)"/>'
+                 f'<path d="M5 8.5 A8 8 0 1 1 4 14" fill="none" {S}/><polyline points="8.5,8.8 4.7,8.7 4.4,4.9" fill="none" {S}/>')
+svg("grow", f'<rect x="8" y="8" width="8" height="8" fill="{A}" {S}/><polyline points="3,7 3,3 7,3" fill="none" {S}/>'
+            f'<polyline points="17,21 21,21 21,17" fill="none" {S}/><line x1="3" y1="3" x2="7.5" y2="7.5" {S}/><line x1="21" y1="21" x2="16.5" y2="16.5" {S}/>')
+svg("shrink", f'<rect x="3" y="3" width="18" height="18" fill="none" {S} stroke-dasharray="2 2"/><rect x="9" y="9" width="6" height="6" fill="{A}" {S}/>'
+              f'<polyline points="5,8 8,8 8,5" fill="none" {S}/><polyline points="19,16 16,16 16,19" fill="none" {S}/>')
+svg("palette", f'<path d="M12 3 C6.5 3 3 7 3 11.5 C3 16.5 7 21 11.5 21 C13.5 21 13.8 19.6 13 18.5 C12.2 17.3 13 16 14.5 16 L17 16 C19.5 16 21 14 21 11.5 C21 7 17 3 12 3 Z" fill="#fbe9d4" {S}/>'
+               f'<circle cx="7.5" cy="11" r="1.7" fill="#d94f4f"/><circle cx="10" cy="7" r="1.7" fill="#f2c14e"/>'
+               f'<circle cx="14.5" cy="7" r="1.7" fill="#4f9bd9"/><circle cx="17.3" cy="11" r="1.7" fill="#5fb36b"/>')
+svg("undo", f'<path d="M8 9 L16 9 A5 5 0 0 1 16 19 L10 19" fill="none" {S}/><polyline points="11,5 7,9 11,13" fill="none" {S}/>')
+svg("redo", f'<path d="M16 9 L8 9 A5 5 0 0 0 8 19 L14 19" fill="none" {S}/><polyline points="13,5 17,9 13,13" fill="none" {S}/>')
+svg("easytoy", f'<circle cx="6.5" cy="6.5" r="3.5" fill="#8a5a2b" {S}/><circle cx="17.5" cy="6.5" r="3.5" fill="#8a5a2b" {S}/>'
+               f'<circle cx="12" cy="13" r="8.5" fill="#b07840" {S}/><ellipse cx="12" cy="16" rx="4" ry="3" fill="#e8c89a" {S}/>'
+               f'<circle cx="9" cy="11" r="1.1" fill="#33415c"/><circle cx="15" cy="11" r="1.1" fill="#33415c"/>')
+svg("sketch", f'<path d="M3 19 C6 10 10 20 13.5 12" fill="none" {S}/>'
+              f'<rect x="1.8" y="17.8" width="2.4" height="2.4" fill="#ffffff" {S} stroke-width="1"/>'
+              f'<rect x="7.3" y="13.3" width="2.4" height="2.4" fill="#ffffff" {S} stroke-width="1"/>'
+              f'<path d="M13.5 12 L19.5 4 L22 6 L16 14 Z" fill="{A}" {S}/><line x1="18" y1="6" x2="20.5" y2="8" {S} stroke-width="1"/>'
+              f'<polygon points="13.5,12 16,14 13,15" fill="#33415c"/>')
+svg("edit_curve", f'<path d="M12 3.5 C18.5 3.5 21 8 20 13 C19 18.5 15 20.5 11 20.5 C6 20.5 3 17 3.5 12 C4 7 7 3.5 12 3.5 Z" fill="{A}" {S}/>'
+                  f'<rect x="10.8" y="2.3" width="2.4" height="2.4" fill="#ffffff" {S} stroke-width="1"/>'
+                  f'<rect x="18.8" y="11.8" width="2.4" height="2.4" fill="#ffffff" {S} stroke-width="1"/>'
+                  f'<rect x="9.8" y="19.3" width="2.4" height="2.4" fill="#ffffff" {S} stroke-width="1"/>'
+                  f'<rect x="2.3" y="10.8" width="2.4" height="2.4" fill="#2973f2" {S} stroke-width="1"/>'
+                  f'<ellipse cx="12" cy="12" rx="4" ry="2" fill="#fbd3a6" {S} stroke-width="1"/>')
+files = sorted(f for f in os.listdir(D) if f.endswith(".svg"))
+open(os.path.join(D, "icons.qrc"), "w").write('<RCC>\n  <qresource prefix="/icons">\n' +
+    "".join(f'    <file>{f}</file>\n' for f in files) + '  </qresource>\n</RCC>\n')
+print(len(files))

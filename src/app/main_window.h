@@ -1,0 +1,123 @@
+// src/app/main_window.h — the EasyToy window (the paper's Figure 2): the viewport in the centre,
+// four dockable toolbars (navigation top, primitives and modeling left, painting bottom), menus,
+// and the status bar with the active tool's hint.
+//
+// The class is split over three files: main_window.cpp (files, drops, errors, title),
+// main_window_actions.cpp (actions, tools and toolbars), main_window_menus.cpp (menus, recent
+// files, help).
+#pragma once
+#include <QByteArray>
+#include <QHash>
+#include <QKeySequence>
+#include <QList>
+#include <QMainWindow>
+#include <QString>
+
+#include <string>
+
+#include "core/model/primitive.h"
+#include "core/util/geometry.h"
+
+class QAction;
+class QActionGroup;
+class QDoubleSpinBox;
+class QLabel;
+class QMenu;
+class QSlider;
+class QToolBar;
+
+namespace easytoy {
+
+class CursorMessage;
+class Editor;
+class SketchTool;
+class Tool;
+class Viewport;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    Editor& editor() { return *editor_; }
+    Viewport& viewport() { return *viewport_; }
+    //! The action with this objectName ("add_sphere", "view_front"…), nullptr if none.
+    QAction* action(const QString& name) const { return actions_.value(name, nullptr); }
+
+    //! Opens a .etoy project, imports a mesh, or sets an image as the reference, by extension.
+    bool open_path(const QString& path);
+    bool open_project(const QString& path);
+    bool save_project_to(const QString& path);
+    //! Writes the toolbar layout and window geometry to QSettings (also done on close).
+    void save_layout() const;
+    //! Puts the toolbars back where they are on a first start.
+    void reset_layout();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    // main_window_actions.cpp
+    QAction* make_action(const QString& name, const QString& text, const QString& icon,
+                         const QList<QKeySequence>& shortcuts, const QString& what);
+    void build_actions();
+    void build_tool_actions();
+    void build_view_actions();
+    void build_object_actions();
+    void build_toolbars();
+    QToolBar* make_toolbar(const QString& name, const QString& title, Qt::ToolBarArea area);
+    void activate_tool(Tool* tool);
+    void add_primitive(PrimitiveShape shape);
+    void edit_selected_curve();
+    void transform_selected(double rotate_deg, double scale);
+    void copy_selected();
+    void delete_selected();
+    void paint_selected(Color color);
+    void sync_background_actions();
+
+    // main_window_menus.cpp
+    void build_menus();
+    void rebuild_recent_menu();
+    void add_recent(const QString& path);
+    void show_help();
+
+    // main_window.cpp
+    bool maybe_save();
+    void file_new();
+    void file_open();
+    bool file_save();
+    bool file_save_as();
+    void import_mesh();
+    bool import_mesh_path(const QString& path);
+    void export_scene();
+    void open_reference();
+    bool open_reference_path(const QString& path);
+    void show_error(const QString& message);
+    void update_title();
+    void update_undo_actions();
+
+    Editor* editor_ = nullptr;
+    Viewport* viewport_ = nullptr;
+    CursorMessage* message_ = nullptr;
+    QLabel* hint_label_ = nullptr;
+    QHash<QString, QAction*> actions_;
+    QActionGroup* tool_group_ = nullptr;
+    QActionGroup* render_group_ = nullptr;
+    Tool* select_tool_ = nullptr;
+    SketchTool* sketch_tool_ = nullptr;
+    QDoubleSpinBox* size_spin_ = nullptr;
+    QSlider* opacity_slider_ = nullptr;
+    QMenu* recent_menu_ = nullptr;
+    QString path_;                 //!< the project file, empty until saved or opened
+    QByteArray default_layout_;    //!< saveState() before the user's layout is restored
+};
+
+}  // namespace easytoy
+
+//! Registers the icons of the static app library (Q_INIT_RESOURCE must run outside a namespace).
+void easytoy_init_resources();
+//! OpenGL 3.3 core, depth buffer, 4× multisampling: call before the QApplication exists.
+void easytoy_set_surface_format();

@@ -1,0 +1,386 @@
+// The actions, tools and four toolbars of the window. Every action has an icon, a tooltip naming
+// it with its shortcut, and does something now: operations of later issues add their actions
+// here when they land.
+#include <QAction>
+#include <QActionGroup>
+#include <QColorDialog>
+#include <QDoubleSpinBox>
+#include <QIcon>
+#include <QLabel>
+#include <QPainter>
+#include <QSlider>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include <algorithm>
+
+#include "app/editor.h"
+#include "app/main_window.h"
+#include "app/tools/navigate_tool.h"
+#include "app/tools/reference_tool.h"
+#include "app/tools/select_tool.h"
+#include "app/tools/sketch_tool.h"
+#include "app/view_math.h"
+#include "app/viewport.h"
+#include "core/doc/step_args.h"
+
+namespace easytoy {
+
+namespace {
+
+QIcon swatch_icon(QColor color) {
+    QPixmap pixmap(64, 64);
+    pixmap.fill(Qt::transparent);
+    QPainter p(&pixmap);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(QPen(QColor(0x33, 0x41, 0x5c), 4));
+    p.setBrush(color);
+    p.drawRoundedRect(QRectF(6, 6, 52, 52), 12, 12);
+    return QIcon(pixmap);
+}
+
+struct Swatch {
+    const char* name;
+    const char* text;
+    const char* hex;
+};
+// Plush fabric colours: the teddy's browns and cream, then the usual felt colours.
+constexpr Swatch kSwatches[] = {
+    {"brown", "Brown", "#b07840"},  {"dark_brown", "Dark brown", "#8a5a2b"}, {"cream", "Cream", "#e8c89a"},
+    {"white", "White", "#f4f1ea"},  {"pink", "Pink", "#f2a7b8"},             {"red", "Red", "#d94f4f"},
+    {"yellow", "Yellow", "#f2c14e"}, {"green", "Green", "#5fb36b"},          {"blue", "Blue", "#4f9bd9"},
+    {"grey", "Grey", "#8c8c8c"},     {"black", "Black", "#2b2b2b"},
+};
+
+}  // namespace
+
+QAction* MainWindow::make_action(const QString& name, const QString& text, const QString& icon,
+                                 const QList<QKeySequence>& shortcuts, const QString& what) {
+    auto* a = new QAction(text, this);
+    a->setObjectName(name);
+    if (!icon.isEmpty()) a->setIcon(QIcon(":/icons/" + icon + ".svg"));
+    a->setShortcuts(shortcuts);
+    a->setShortcutContext(Qt::WindowShortcut);
+    QString tip = text;
+    tip.remove("…");
+    if (!shortcuts.isEmpty()) tip += " (" + shortcuts.front().toString(QKeySequence::NativeText) + ")";
+    a->setToolTip(tip);
+    a->setStatusTip(what);
+    addAction(a);  // shortcuts work even when the action's toolbar is hidden
+    actions_.insert(name, a);
+    return a;
+}
+
+void MainWindow::build_actions() {
+    build_tool_actions();
+    build_view_actions();
+    build_object_actions();
+}
+
+void MainWindow::build_tool_actions() {
+    tool_group_ = new QActionGroup(this);
+    tool_group_->setExclusive(true);
+    auto add_tool = [this](const QString& name, const QString& text, const QString& icon, QKeySequence key,
+                           Tool* tool) {
+        QAction* a = make_action(name, text, icon, {key}, tool->hint());
+        a->setCheckable(true);
+        tool_group_->addAction(a);
+        connect(a, &QAction::triggered, this, [this, tool] { activate_tool(tool); });
+        connect(tool, &Tool::status, this, [this](const QString& note) { statusBar()->showMessage(note, 8000); });
+        return a;
+    };
+    auto* select = new SelectTool(*editor_, *viewport_, this);
+    select_tool_ = select;
+    add_tool("tool_select", tr("Select/Move"), "select", Qt::Key_V, select);
+    add_tool("tool_orbit", tr("Orbit"), "orbit", Qt::Key_O,
+             new NavigateTool(NavigateTool::Mode::Orbit, *editor_, *viewport_, this));
+    add_tool("tool_pan", tr("Pan"), "pan", Qt::Key_H, new NavigateTool(NavigateTool::Mode::Pan, *editor_, *viewport_, this));
+    add_tool("tool_reference", tr("Move reference image"), "reference_move", QKeySequence(Qt::SHIFT | Qt::Key_B),
+             new ReferenceTool(*editor_, *viewport_, this));
+    sketch_tool_ = new SketchTool(*editor_, *viewport_, this);
+    add_tool("tool_sketch", tr("Sketch curve"), "sketch", Qt::Key_S, sketch_tool_);
+    connect(make_action("edit_curve", tr("Edit curve"), "edit_curve", {Qt::Key_E},
+                        tr("Get the curve of the selected inflated part back in the Sketch tool, in the view it was "
+                           "drawn in")),
+            &QAction::triggered, this, &MainWindow::edit_selected_curve);
+    action("tool_select")->setChecked(true);
+    activate_tool(select);
+}
+
+void MainWindow::build_view_actions() {
+    connect(make_action("zoom_in", tr("Zoom in"), "zoom_in", {Qt::Key_Plus, Qt::Key_Equal}, tr("Magnify the view")),
+            &QAction::triggered, this, [this] { viewport_->zoom_by(1.25); });
+    connect(make_action("zoom_out", tr("Zoom out"), "zoom_out", {Qt::Key_Minus}, tr("Show more of the scene")),
+            &QAction::triggered, this, [this] { viewport_->zoom_by(0.8); });
+    connect(make_action("fit_all", tr("Fit all"), "fit_all", {Qt::Key_Home, Qt::Key_F}, tr("Frame every object")),
+            &QAction::triggered, this, [this] { viewport_->fit_all(); });
+
+    // Blender's number-pad keys: 1 front, 3 right, 7 top, Ctrl for the opposite side. The plain
+    // digits do the same, for laptops without a number pad.
+    struct View {
+        const char* name;
+        QString text;
+        ViewPreset preset;
+        Qt::Key key;
+        bool ctrl;
+    };
+    const View views[] = {{"front", tr("Front view"), ViewPreset::Front, Qt::Key_1, false},
+                          {"back", tr("Back view"), ViewPreset::Back, Qt::Key_1, true},
+                          {"right", tr("Right view"), ViewPreset::Right, Qt::Key_3, false},
+                          {"left", tr("Left view"), ViewPreset::Left, Qt::Key_3, true},
+                          {"top", tr("Top view"), ViewPreset::Top, Qt::Key_7, false},
+                          {"bottom", tr("Bottom view"), ViewPreset::Bottom, Qt::Key_7, true}};
+    for (const View& v : views) {
+        const Qt::KeyboardModifiers mod = v.ctrl ? Qt::ControlModifier : Qt::NoModifier;
+        const QString name = QString("view_") + v.name;
+        QAction* a = make_action(name, v.text, name,
+                                 {QKeySequence(Qt::KeypadModifier | mod | v.key), QKeySequence(mod | v.key)},
+                                 tr("Look at the model from the %1").arg(v.name));
+        connect(a, &QAction::triggered, this, [this, p = v.preset] { viewport_->set_preset(p); });
+    }
+
+    render_group_ = new QActionGroup(this);
+    struct Mode {
+        const char* name;
+        QString text;
+        RenderMode mode;
+        Qt::Key key;
+    };
+    const Mode modes[] = {{"render_shaded", tr("Shaded"), RenderMode::Shaded, Qt::Key_F5},
+                          {"render_wireframe", tr("Wireframe"), RenderMode::Wireframe, Qt::Key_F6},
+                          {"render_wire_shaded", tr("Wireframe over shaded"), RenderMode::WireframeOverShaded, Qt::Key_F7},
+                          {"render_translucent", tr("Translucent"), RenderMode::Translucent, Qt::Key_F8}};
+    for (const Mode& m : modes) {
+        QAction* a = make_action(m.name, m.text, m.name, {m.key}, tr("Render mode: %1").arg(m.text));
+        a->setCheckable(true);
+        render_group_->addAction(a);
+        connect(a, &QAction::triggered, this, [this, mode = m.mode] {
+            viewport_->set_render_mode(mode);
+            opacity_slider_->setEnabled(mode == RenderMode::Translucent);
+        });
+    }
+    action("render_shaded")->setChecked(true);
+
+    opacity_slider_ = new QSlider(Qt::Horizontal, this);
+    opacity_slider_->setObjectName("opacity_slider");
+    opacity_slider_->setRange(5, 100);
+    opacity_slider_->setValue(int(viewport_->opacity() * 100));
+    opacity_slider_->setFixedWidth(90);
+    opacity_slider_->setEnabled(false);
+    opacity_slider_->setToolTip(tr("Opacity of objects in translucent mode (Shift+F8 more, Ctrl+F8 less)"));
+    connect(opacity_slider_, &QSlider::valueChanged, this, [this](int v) { viewport_->set_opacity(v / 100.0); });
+    auto* more = make_action("opacity_more", tr("More opaque"), "", {QKeySequence(Qt::SHIFT | Qt::Key_F8)},
+                             tr("Translucent objects hide more of the drawing"));
+    connect(more, &QAction::triggered, this, [this] { opacity_slider_->setValue(opacity_slider_->value() + 10); });
+    auto* less = make_action("opacity_less", tr("More transparent"), "", {QKeySequence(Qt::CTRL | Qt::Key_F8)},
+                             tr("Translucent objects show more of the drawing"));
+    connect(less, &QAction::triggered, this, [this] { opacity_slider_->setValue(opacity_slider_->value() - 10); });
+
+    connect(make_action("reference_open", tr("Open reference image…"), "reference_open",
+                        {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B)},
+                        tr("Put a PNG or JPEG drawing behind the model, on the view plane")),
+            &QAction::triggered, this, &MainWindow::open_reference);
+    QAction* show = make_action("reference_show", tr("Show reference image"), "reference_show", {Qt::Key_B},
+                                tr("Show or hide the reference drawing"));
+    show->setCheckable(true);
+    connect(show, &QAction::triggered, this, [this](bool on) {
+        if (!editor_->run_step({{"op", "background"}, {"visible", on}})) sync_background_actions();
+    });
+
+    QAction* overlay = make_action("debug_overlay", tr("Debug overlay"), "", {Qt::Key_F12},
+                                   tr("Frame time and triangle count over the view"));
+    overlay->setCheckable(true);
+    connect(overlay, &QAction::toggled, viewport_, &Viewport::set_overlay_visible);
+}
+
+void MainWindow::build_object_actions() {
+    const struct {
+        PrimitiveShape shape;
+        const char* name;
+        QString text;
+        Qt::Key key;
+    } prims[] = {{PrimitiveShape::Sphere, "sphere", tr("Sphere"), Qt::Key_1},
+                 {PrimitiveShape::Cylinder, "cylinder", tr("Cylinder"), Qt::Key_2},
+                 {PrimitiveShape::Cube, "cube", tr("Cube"), Qt::Key_3},
+                 {PrimitiveShape::Cone, "cone", tr("Cone"), Qt::Key_4}};
+    for (const auto& p : prims) {
+        QAction* a = make_action(QString("add_") + p.name, tr("Add %1").arg(p.text.toLower()), p.name,
+                                 {QKeySequence(Qt::ALT | p.key)},
+                                 tr("Add a %1 at the view centre; drag it with Select/Move").arg(p.text.toLower()));
+        connect(a, &QAction::triggered, this, [this, s = p.shape] { add_primitive(s); });
+    }
+    size_spin_ = new QDoubleSpinBox(this);
+    size_spin_->setObjectName("primitive_size");
+    size_spin_->setRange(2, 1000);
+    size_spin_->setValue(40);
+    size_spin_->setDecimals(0);
+    size_spin_->setSuffix(" mm");
+    size_spin_->setToolTip(tr("Size of new primitives (largest extent, mm)"));
+
+    connect(make_action("copy", tr("Copy"), "copy", {QKeySequence(Qt::CTRL | Qt::Key_D)},
+                        tr("Duplicate the selected object beside it")),
+            &QAction::triggered, this, &MainWindow::copy_selected);
+    connect(make_action("delete", tr("Delete"), "delete", {Qt::Key_Delete, Qt::Key_Backspace},
+                        tr("Remove the selected object")),
+            &QAction::triggered, this, &MainWindow::delete_selected);
+    connect(make_action("rotate_ccw", tr("Rotate left 15°"), "rotate_ccw", {Qt::Key_R},
+                        tr("Turn the selected object counter-clockwise in the screen plane")),
+            &QAction::triggered, this, [this] { transform_selected(15, 1); });
+    connect(make_action("rotate_cw", tr("Rotate right 15°"), "rotate_cw", {QKeySequence(Qt::SHIFT | Qt::Key_R)},
+                        tr("Turn the selected object clockwise in the screen plane")),
+            &QAction::triggered, this, [this] { transform_selected(-15, 1); });
+    connect(make_action("grow", tr("Scale up 10%"), "grow", {Qt::Key_BracketRight}, tr("Make the selected object larger")),
+            &QAction::triggered, this, [this] { transform_selected(0, 1.1); });
+    connect(make_action("shrink", tr("Scale down 10%"), "shrink", {Qt::Key_BracketLeft},
+                        tr("Make the selected object smaller")),
+            &QAction::triggered, this, [this] { transform_selected(0, 1 / 1.1); });
+
+    for (const Swatch& s : kSwatches) {
+        QAction* a = make_action(QString("paint_") + s.name, tr("Base colour: %1").arg(tr(s.text)), "", {},
+                                 tr("Paint the selected object's fabric %1").arg(QString(s.text).toLower()));
+        a->setIcon(swatch_icon(QColor(s.hex)));
+        connect(a, &QAction::triggered, this, [this, hex = std::string(s.hex)] { paint_selected(parse_color(hex)); });
+    }
+    connect(make_action("paint_custom", tr("Base colour…"), "palette", {Qt::Key_K},
+                        tr("Choose any fabric colour for the selected object")),
+            &QAction::triggered, this, [this] {
+                const SceneObject* o = editor_->require_selection();
+                if (!o) return;
+                const QColor c = QColorDialog::getColor(QColor(o->base_color.r, o->base_color.g, o->base_color.b), this,
+                                                        tr("Base colour"));
+                if (c.isValid()) paint_selected(Color{std::uint8_t(c.red()), std::uint8_t(c.green()), std::uint8_t(c.blue())});
+            });
+}
+
+QToolBar* MainWindow::make_toolbar(const QString& name, const QString& title, Qt::ToolBarArea area) {
+    auto* tb = new QToolBar(title, this);
+    tb->setObjectName(name);
+    tb->setMovable(true);
+    tb->setFloatable(true);
+    tb->setIconSize(QSize(28, 28));
+    addToolBar(area, tb);
+    return tb;
+}
+
+void MainWindow::build_toolbars() {
+    QToolBar* nav = make_toolbar("navigation_toolbar", tr("Navigation"), Qt::TopToolBarArea);
+    nav->addAction(action("undo"));
+    nav->addAction(action("redo"));
+    nav->addSeparator();
+    for (const char* n : {"tool_select", "tool_orbit", "tool_pan", "zoom_in", "zoom_out", "fit_all"}) nav->addAction(action(n));
+    nav->addSeparator();
+    for (const char* n : {"view_front", "view_back", "view_left", "view_right", "view_top", "view_bottom"})
+        nav->addAction(action(n));
+    nav->addSeparator();
+    for (const char* n : {"render_shaded", "render_wireframe", "render_wire_shaded", "render_translucent"})
+        nav->addAction(action(n));
+    nav->addWidget(opacity_slider_);
+    nav->addSeparator();
+    for (const char* n : {"reference_open", "reference_show", "tool_reference"}) nav->addAction(action(n));
+
+    QToolBar* prim = make_toolbar("primitives_toolbar", tr("Primitives"), Qt::LeftToolBarArea);
+    for (const char* n : {"add_sphere", "add_cylinder", "add_cube", "add_cone"}) prim->addAction(action(n));
+    prim->addWidget(size_spin_);
+
+    QToolBar* model = make_toolbar("modeling_toolbar", tr("Modeling"), Qt::LeftToolBarArea);
+    model->addAction(action("tool_sketch"));
+    model->addAction(action("edit_curve"));
+    model->addSeparator();
+    for (const char* n : {"copy", "delete", "rotate_ccw", "rotate_cw", "grow", "shrink"}) model->addAction(action(n));
+
+    QToolBar* paint = make_toolbar("painting_toolbar", tr("Painting"), Qt::BottomToolBarArea);
+    paint->setIconSize(QSize(22, 22));
+    auto* label = new QLabel(tr("  Base colour: "), paint);
+    paint->addWidget(label);
+    for (const Swatch& s : kSwatches) paint->addAction(action(QString("paint_") + s.name));
+    paint->addAction(action("paint_custom"));
+}
+
+void MainWindow::activate_tool(Tool* tool) {
+    viewport_->set_tool(tool);
+    hint_label_->setText(tool->hint());
+}
+
+void MainWindow::edit_selected_curve() {
+    const SceneObject* o = editor_->require_selection();
+    if (!o) return;
+    const SceneCurve* c = o->source_curve.empty() ? nullptr : editor_->doc().find_curve(o->source_curve);
+    if (!c) {
+        show_error(tr("%1 was not made from a curve (or has been merged, cut or deformed since): there is no curve to "
+                      "edit")
+                       .arg(QString::fromStdString(o->id)));
+        return;
+    }
+    std::vector<std::string> ids = o->hole_curves;
+    ids.push_back(o->source_curve);
+    const std::string object = o->id;
+    action("tool_sketch")->setChecked(true);
+    activate_tool(sketch_tool_);
+    // The curve's own view: its control points are edited on the plane they were drawn on.
+    editor_->doc().set_camera(c->view);
+    sketch_tool_->select_curves(std::move(ids));
+    editor_->select(object);
+    statusBar()->showMessage(tr("Editing the curve of %1: drag, click or right-click its control points; Up/Down "
+                                "change the thickness")
+                                 .arg(QString::fromStdString(object)),
+                             8000);
+}
+
+void MainWindow::add_primitive(PrimitiveShape shape) {
+    const std::string name = to_string(shape);
+    const std::string id = editor_->doc().unique_id(name);
+    const double s = size_spin_->value();
+    if (editor_->run_step({{"op", "primitive"},
+                           {"id", id},
+                           {"shape", name},
+                           {"center", to_json(editor_->doc().camera().target)},
+                           {"size", {s, s, s}}})) {
+        editor_->select(id);
+        // The new object is ready to be dragged into place.
+        action("tool_select")->trigger();
+    }
+}
+
+void MainWindow::transform_selected(double rotate_deg, double scale) {
+    const SceneObject* o = editor_->require_selection();
+    if (!o) return;
+    nlohmann::json step = {{"op", "transform"}, {"object", o->id}};
+    // Rotations turn about the view direction, so "left" is left as seen on screen.
+    if (rotate_deg != 0) step["rotate_deg"] = to_json(euler_deg_about_axis(editor_->doc().camera().w_axis(), rotate_deg));
+    if (scale != 1) step["scale"] = scale;
+    editor_->run_step(step);
+}
+
+void MainWindow::copy_selected() {
+    const SceneObject* o = editor_->require_selection();
+    if (!o) return;
+    // Put the copy just right of the original on screen, so both are visible and the copy can be
+    // dragged at once.
+    const Camera& c = editor_->doc().camera();
+    auto [lo, hi] = o->mesh->bounds();
+    double lo_u = 1e300, hi_u = -1e300;
+    for (int k = 0; k < 8; ++k) {
+        const Vec3 p{k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z};
+        const double u = c.to_view(o->transform.apply(p)).x;
+        lo_u = std::min(lo_u, u), hi_u = std::max(hi_u, u);
+    }
+    const std::string source = o->id, id = editor_->doc().unique_id(o->id);
+    if (editor_->run_step({{"op", "copy"}, {"object", source}, {"id", id}, {"translate", to_json((hi_u - lo_u) * 1.1 * c.u_axis())}}))
+        editor_->select(id);
+}
+
+void MainWindow::delete_selected() {
+    if (const SceneObject* o = editor_->require_selection()) editor_->run_step({{"op", "delete"}, {"object", o->id}});
+}
+
+void MainWindow::paint_selected(Color color) {
+    if (const SceneObject* o = editor_->require_selection())
+        editor_->run_step({{"op", "paint_base"}, {"object", o->id}, {"color", to_string(color)}});
+}
+
+void MainWindow::sync_background_actions() {
+    const auto& bg = editor_->doc().background();
+    action("reference_show")->setChecked(bg && bg->visible);
+}
+
+}  // namespace easytoy

@@ -1,0 +1,147 @@
+// Menus, recent files and the help guide. Menus repeat the toolbar actions (one level deep, no
+// nested panels needed) and add the file operations.
+#include <QAction>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QToolBar>
+
+#include "app/main_window.h"
+
+namespace easytoy {
+
+namespace {
+constexpr int kMaxRecent = 8;
+}
+
+void MainWindow::build_menus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    connect(make_action("file_new", tr("New"), "", {QKeySequence::New}, tr("Start an empty design")), &QAction::triggered,
+            this, &MainWindow::file_new);
+    connect(make_action("file_open", tr("Open…"), "", {QKeySequence::Open}, tr("Open a .etoy project")),
+            &QAction::triggered, this, &MainWindow::file_open);
+    connect(make_action("file_save", tr("Save"), "", {QKeySequence::Save}, tr("Save the project")), &QAction::triggered,
+            this, &MainWindow::file_save);
+    connect(make_action("file_save_as", tr("Save As…"), "", {QKeySequence::SaveAs}, tr("Save the project under a new name")),
+            &QAction::triggered, this, &MainWindow::file_save_as);
+    connect(make_action("file_import", tr("Import mesh…"), "", {QKeySequence(Qt::CTRL | Qt::Key_I)},
+                        tr("Add an OBJ, PLY, STL, OFF or GLB mesh as a new object")),
+            &QAction::triggered, this, &MainWindow::import_mesh);
+    connect(make_action("file_export", tr("Export…"), "", {QKeySequence(Qt::CTRL | Qt::Key_E)},
+                        tr("Write the visible objects as GLB, OBJ, STL or PLY")),
+            &QAction::triggered, this, &MainWindow::export_scene);
+    connect(make_action("file_quit", tr("Quit"), "", {QKeySequence::Quit}, tr("Close EasyToy")), &QAction::triggered, this,
+            &QWidget::close);
+    file->addActions({action("file_new"), action("file_open")});
+    recent_menu_ = file->addMenu(tr("Open recent"));
+    connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::rebuild_recent_menu);
+    file->addActions({action("file_save"), action("file_save_as")});
+    file->addSeparator();
+    file->addActions({action("file_import"), action("file_export")});
+    file->addSeparator();
+    file->addAction(action("file_quit"));
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addActions({action("undo"), action("redo")});
+    edit->addSeparator();
+    edit->addActions({action("copy"), action("delete"), action("rotate_ccw"), action("rotate_cw"), action("grow"),
+                      action("shrink"), action("paint_custom")});
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->addActions({action("zoom_in"), action("zoom_out"), action("fit_all")});
+    view->addSeparator();
+    for (const char* n : {"view_front", "view_back", "view_left", "view_right", "view_top", "view_bottom"})
+        view->addAction(action(n));
+    view->addSeparator();
+    for (const char* n : {"render_shaded", "render_wireframe", "render_wire_shaded", "render_translucent",
+                          "opacity_more", "opacity_less"})
+        view->addAction(action(n));
+    view->addSeparator();
+    view->addActions({action("reference_open"), action("reference_show")});
+    view->addSeparator();
+    for (QToolBar* tb : findChildren<QToolBar*>()) view->addAction(tb->toggleViewAction());
+    connect(make_action("reset_layout", tr("Reset layout"), "", {}, tr("Put the toolbars back where they started")),
+            &QAction::triggered, this, &MainWindow::reset_layout);
+    view->addAction(action("reset_layout"));
+    view->addAction(action("debug_overlay"));
+
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    for (const char* n : {"tool_select", "tool_orbit", "tool_pan", "tool_reference", "tool_sketch", "edit_curve"})
+        tools->addAction(action(n));
+    tools->addSeparator();
+    for (const char* n : {"add_sphere", "add_cylinder", "add_cube", "add_cone"}) tools->addAction(action(n));
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    connect(make_action("help_guide", tr("Guide to tools and shortcuts"), "", {QKeySequence::HelpContents},
+                        tr("How to use EasyToy")),
+            &QAction::triggered, this, &MainWindow::show_help);
+    help->addAction(action("help_guide"));
+}
+
+void MainWindow::rebuild_recent_menu() {
+    recent_menu_->clear();
+    const QStringList files = QSettings().value("recent_files").toStringList();
+    for (const QString& f : files) {
+        QAction* a = recent_menu_->addAction(QFileInfo(f).fileName());
+        a->setToolTip(f);
+        connect(a, &QAction::triggered, this, [this, f] {
+            if (maybe_save()) open_project(f);
+        });
+    }
+    if (files.isEmpty()) recent_menu_->addAction(tr("(none yet)"))->setEnabled(false);
+}
+
+void MainWindow::add_recent(const QString& path) {
+    QSettings settings;
+    QStringList files = settings.value("recent_files").toStringList();
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    files.removeAll(abs);
+    files.prepend(abs);
+    while (files.size() > kMaxRecent) files.removeLast();
+    settings.setValue("recent_files", files);
+}
+
+void MainWindow::show_help() {
+    QMessageBox box(this);
+    box.setWindowTitle(tr("EasyToy guide"));
+    box.setTextFormat(Qt::RichText);
+    box.setText(tr(
+        "<h3>EasyToy</h3>"
+        "<p>Design a plush toy from simple round parts. World units are millimetres.</p>"
+        "<b>Navigation toolbar (top)</b><table>"
+        "<tr><td>Select/Move <i>V</i></td><td>click selects, drag moves in the screen plane</td></tr>"
+        "<tr><td>Orbit <i>O</i>, Pan <i>H</i></td><td>left drag turns / slides the view</td></tr>"
+        "<tr><td>Any tool</td><td>Alt+drag orbits, Alt+Shift+drag pans (no middle button needed); "
+        "middle drag orbits, Shift+middle pans; the wheel zooms at the cursor</td></tr>"
+        "<tr><td>Zoom <i>+ / −</i>, Fit all <i>Home</i> or <i>F</i></td><td></td></tr>"
+        "<tr><td>Views</td><td>1 front, 3 right, 7 top (number pad or digits); Ctrl+1 back, Ctrl+3 left, "
+        "Ctrl+7 bottom</td></tr>"
+        "<tr><td>Render</td><td>F5 shaded, F6 wireframe, F7 wireframe over shaded, F8 translucent; "
+        "Shift+F8 / Ctrl+F8 opacity</td></tr>"
+        "<tr><td>Reference image</td><td>Ctrl+Shift+B open, B show/hide, Shift+B move (drag) and scale (wheel)</td></tr>"
+        "</table><b>Primitives toolbar (left)</b><p>Sphere Alt+1, cylinder Alt+2, cube Alt+3, cone Alt+4, added at "
+        "the view centre with the size in the box below them; then drag it where it belongs.</p>"
+        "<b>Modeling toolbar (left)</b><table>"
+        "<tr><td>Sketch curve <i>S</i></td><td>drag draws a curve on the screen plane; end near the start to close "
+        "it. Click a curve to add a control point, right-click a control point to delete it, drag one to move it "
+        "(an inflated part follows). Curves drawn in another view show dashed and are edited in their own view</td></tr>"
+        "<tr><td>Inflate <i>Enter</i></td><td>(or double-click inside a closed curve) makes a round part with the "
+        "curve as its outline; Shift+click curves inside it first to make holes</td></tr>"
+        "<tr><td>Thickness <i>Up / Down</i></td><td>(Shift: finer) or right drag: the thickness r of the selected "
+        "part, shown by the gauge's ellipse (1, r); r = 1 is round</td></tr>"
+        "<tr><td>Edit curve <i>E</i></td><td>gets the selected part's curve back in the Sketch tool, in the view it "
+        "was drawn in</td></tr>"
+        "</table><p>Copy Ctrl+D, Delete Del, rotate R / Shift+R (15° in the screen plane), "
+        "scale ] / [ (10%). They act on the selected object.</p>"
+        "<b>Painting toolbar (bottom)</b><p>Click a swatch to give the selected object that fabric colour; "
+        "K chooses any colour.</p>"
+        "<b>Edit</b><p>Undo Ctrl+Z, Redo Ctrl+Shift+Z or Ctrl+Y: every edit can be undone.</p>"
+        "<b>Files</b><p>Ctrl+N new, Ctrl+O open, Ctrl+S save (.etoy), Ctrl+I import mesh, Ctrl+E export "
+        "(GLB, OBJ, STL, PLY). Drop a project, mesh or image on the window to open or import it.</p>"
+        "<p>F12 shows the debug overlay (frame time, triangles).</p>"));
+    box.exec();
+}
+
+}  // namespace easytoy

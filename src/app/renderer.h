@@ -1,0 +1,88 @@
+// src/app/renderer.h — draws a Document with OpenGL 3.3 core: the reference image as a textured
+// quad on the view plane, the objects shaded / wireframe / wireframe over shaded / translucent,
+// and the selection outline. Parallel projection built from the core Camera's axes and
+// view_height_mm(), so what is drawn is exactly what recipes and picking compute.
+//
+// GPU buffers are kept per object id and uploaded again only when the object's mesh pointer
+// changes (meshes are copy-on-write, so a new pointer is the only way a mesh changes); moving or
+// recolouring an object only changes uniforms.
+#pragma once
+#include <QMatrix4x4>
+#include <QOpenGLFunctions_3_3_Core>
+#include <QOpenGLShaderProgram>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/doc/document.h"
+
+namespace easytoy {
+
+enum class RenderMode { Shaded, Wireframe, WireframeOverShaded, Translucent };
+
+//! What one frame shows besides the Document.
+struct RenderState {
+    Camera camera;
+    int width_px = 1, height_px = 1;  //!< framebuffer size in device pixels
+    RenderMode mode = RenderMode::Shaded;
+    float opacity = 0.5f;             //!< of objects in translucent mode
+    std::string selected;
+    //! A drag in progress: the object drawn moved by this world offset until the command lands.
+    std::string preview_id;
+    Vec3 preview_offset{};
+    //! Or drawn with this transform instead of its own (a thickness preview).
+    std::optional<Affine> preview_transform;
+    //! Objects drawn with another mesh than their own (an inflated part following a curve edit).
+    std::map<std::string, MeshPtr> preview_meshes;
+    //! The reference image being dragged / scaled by the reference tool.
+    Vec2 background_offset{};
+    double background_scale = 1;
+};
+
+class Renderer : protected QOpenGLFunctions_3_3_Core {
+public:
+    Renderer();
+    ~Renderer();
+    //! Needs the GL context current. Throws std::runtime_error when the shaders do not build.
+    void initialize();
+    //! Frees every GL object; needs the context current.
+    void release();
+    void render(const Document& doc, const RenderState& state);
+    //! The reference image must be decoded again (its bytes may have changed).
+    void background_changed() { background_dirty_ = true; }
+
+    std::size_t triangles_drawn() const { return triangles_drawn_; }
+    //! Mesh uploads since start: stays put while the scene only moves (checked by the tests).
+    std::size_t uploads() const { return uploads_; }
+
+    //! The world → clip matrix of the camera for a framebuffer of the given aspect (w / h).
+    static QMatrix4x4 view_projection(const Camera& camera, double aspect, double depth_range_mm);
+
+private:
+    struct GpuMesh {
+        MeshPtr source;
+        GLuint vao = 0, vbo = 0, ebo = 0;
+        GLsizei index_count = 0;
+    };
+    void sync_meshes(const Document& doc, const RenderState& state);
+    void upload(GpuMesh& gpu, const Mesh& mesh);
+    void free_mesh(GpuMesh& gpu);
+    void sync_background(const Document& doc);
+    void draw_background(const Document& doc, const RenderState& state);
+    void draw_objects(const Document& doc, const RenderState& state, const QMatrix4x4& view_proj);
+    void draw_object(const SceneObject& o, const RenderState& state, const QMatrix4x4& view_proj, QVector4D color,
+                     bool lit, float push_mm);
+
+    std::unique_ptr<QOpenGLShaderProgram> mesh_program_, image_program_;
+    std::map<std::string, GpuMesh> meshes_;
+    GLuint quad_vao_ = 0, quad_vbo_ = 0, texture_ = 0;
+    std::vector<std::uint8_t> texture_bytes_;  //!< the encoded image the texture was made from
+    bool background_dirty_ = true;
+    bool initialized_ = false;
+    std::size_t triangles_drawn_ = 0, uploads_ = 0;
+};
+
+}  // namespace easytoy

@@ -1,0 +1,92 @@
+// What the Sketch tool draws over the view: every curve with its control points, the stroke
+// being drawn, the point where a click would insert a control point, and the thickness gauge.
+#include <QPainter>
+#include <QPainterPath>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/curve_overlay.h"
+#include "app/editor.h"
+#include "app/tools/sketch_tool.h"
+#include "app/viewport.h"
+
+namespace easytoy {
+
+namespace {
+const QColor kInk(0x33, 0x41, 0x5c);          // the icons' stroke colour
+const QColor kActive(41, 115, 242);           // the selection outline's blue
+const QColor kStroke(0xe0, 0x7b, 0x20);       // the raw stroke: the icons' warm accent, darker
+}  // namespace
+
+void SketchTool::paint_overlay(QPainter& p) {
+    const Document& doc = editor_.doc();
+    const Camera& now = doc.camera();
+    auto selected = [&](const std::string& id) { return std::find(selection_.begin(), selection_.end(), id) != selection_.end(); };
+    // Unselected curves first, so the selection is drawn on top where curves cross.
+    for (int pass = 0; pass < 2; ++pass) {
+        for (const SceneCurve& c : doc.curves()) {
+            if (selected(c.id) != (pass == 1)) continue;
+            CurveLook look;
+            look.control_points = true;
+            look.color = pass == 1 ? kActive : kInk;
+            look.filled_points = !selection_.empty() && selection_.back() == c.id;
+            look.width_px = pass == 1 ? 2.5 : 2.0;
+            const bool dragging = gesture_ == Gesture::DragPoint && pressed_.curve == c.id;
+            if (dragging) look.hot_point = pressed_.point;
+            else if (hover_.curve == c.id) look.hot_point = hover_.point;
+            draw_curve(p, viewport_, now, c, dragging ? dragged_ : c.curve, look);
+        }
+    }
+    // On a curve (not on a control point) a click inserts a point: show where.
+    if (gesture_ == Gesture::None && !hover_.curve.empty() && hover_.point < 0) {
+        p.setPen(QPen(kActive, 1.5));
+        p.setBrush(Qt::white);
+        p.drawEllipse(hover_.at, 6, 6);
+        p.drawLine(hover_.at - QPointF(3.5, 0), hover_.at + QPointF(3.5, 0));
+        p.drawLine(hover_.at - QPointF(0, 3.5), hover_.at + QPointF(0, 3.5));
+    }
+    paint_stroke(p);
+    if (const SceneObject* o = thickness_target()) paint_gauge(p, o->id == thick_id_ ? thick_r_ : o->thickness);
+}
+
+void SketchTool::paint_stroke(QPainter& p) const {
+    if (gesture_ != Gesture::Stroke || stroke_px_.size() < 2) return;
+    p.setBrush(Qt::NoBrush);
+    p.setPen(QPen(kStroke, 2, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p.drawPolyline(QPolygonF(QList<QPointF>(stroke_px_.begin(), stroke_px_.end())));
+    // A ring around the start: releasing inside it closes the curve.
+    const QPointF start = stroke_px_.front();
+    const bool closing = stroke_closes();
+    p.setPen(QPen(kStroke, closing ? 2 : 1, closing ? Qt::SolidLine : Qt::DotLine));
+    if (closing) p.setBrush(QColor(kStroke.red(), kStroke.green(), kStroke.blue(), 60));
+    p.drawEllipse(start, kCloseRadiusPx, kCloseRadiusPx);
+    p.setBrush(Qt::NoBrush);
+}
+
+void SketchTool::paint_gauge(QPainter& p, double r) const {
+    // The cross-section of the part: an ellipse of radii (1, r), the paper's thickness widget.
+    const QRectF box(12, viewport_.height() - 12 - 118, 150, 118);
+    p.setPen(QPen(QColor(0, 0, 0, 60), 1));
+    p.setBrush(QColor(255, 255, 255, 215));
+    p.drawRoundedRect(box, 6, 6);
+    const QPointF c = box.center() + QPointF(0, 10);
+    const double unit = std::min(46.0, 40.0 / std::max(r, 1e-3));  // keep tall ellipses in the box
+    p.setPen(QPen(QColor(0x33, 0x41, 0x5c, 90), 1, Qt::DashLine));
+    p.setBrush(Qt::NoBrush);
+    p.drawEllipse(c, unit, unit);  // r = 1, round
+    p.drawLine(c - QPointF(unit + 6, 0), c + QPointF(unit + 6, 0));
+    p.setPen(QPen(kInk, 1.5));
+    p.setBrush(QColor(0xf2, 0xa6, 0x5a, 200));
+    p.drawEllipse(c, unit, unit * r);
+    p.setPen(kInk);
+    QFont f = p.font();
+    f.setBold(true);
+    p.setFont(f);
+    p.drawText(QRectF(box.left(), box.top() + 4, box.width(), 18), Qt::AlignHCenter,
+               tr("thickness r = %1").arg(r, 0, 'f', 2));
+    f.setBold(false);
+    p.setFont(f);
+}
+
+}  // namespace easytoy

@@ -1,0 +1,298 @@
+#include "app/viewport.h"
+
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QPainter>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "app/curve_overlay.h"
+#include "app/editor.h"
+#include "app/tools/tool.h"
+
+namespace easytoy {
+
+Viewport::Viewport(Editor& editor, QWidget* parent) : QOpenGLWidget(parent), editor_(editor) {
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(false);
+    // The right button edits (the Sketch tool deletes control points with it): no context menu.
+    setContextMenuPolicy(Qt::PreventContextMenu);
+    setMinimumSize(320, 240);
+    connect(&editor_, &Editor::changed, this, [this](const ChangeEvent& e) {
+        if (e.kind == ChangeKind::BackgroundChanged || e.kind == ChangeKind::Reset) renderer_.background_changed();
+        if (e.kind != ChangeKind::History) update();
+    });
+    connect(&editor_, &Editor::selection_changed, this, [this] { update(); });
+}
+
+Viewport::~Viewport() { cleanup_gl(); }
+
+void Viewport::cleanup_gl() {
+    if (!context()) return;
+    makeCurrent();
+    renderer_.release();
+    doneCurrent();
+}
+
+void Viewport::initializeGL() {
+    const QSurfaceFormat f = context()->format();
+    if (f.majorVersion() < 3 || (f.majorVersion() == 3 && f.minorVersion() < 3)) {
+        gl_error_ = tr("EasyToy needs OpenGL 3.3; this display offers %1.%2")
+                        .arg(f.majorVersion())
+                        .arg(f.minorVersion());
+        emit gl_failed(gl_error_);
+        return;
+    }
+    try {
+        renderer_.initialize();
+    } catch (const std::exception& e) {
+        gl_error_ = tr("OpenGL could not start: %1").arg(e.what());
+        emit gl_failed(gl_error_);
+        return;
+    }
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::cleanup_gl, Qt::UniqueConnection);
+}
+
+void Viewport::paintGL() {
+    if (!gl_error_.isEmpty()) {
+        QPainter p(this);
+        p.fillRect(rect(), QColor(60, 60, 60));
+        p.setPen(Qt::white);
+        p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, gl_error_);
+        return;
+    }
+    QElapsedTimer timer;
+    timer.start();
+    state_.camera = editor_.doc().camera();
+    state_.selected = editor_.selected();
+    state_.width_px = std::max(1, int(std::lround(width() * devicePixelRatioF())));
+    state_.height_px = std::max(1, int(std::lround(height() * devicePixelRatioF())));
+    renderer_.render(editor_.doc(), state_);
+    {
+        QPainter p(this);
+        p.setRenderHint(QPainter::Antialiasing);
+        if (!tool_ || !tool_->shows_curves()) draw_free_curves(p, *this, editor_.doc());
+        if (tool_) tool_->paint_overlay(p);
+    }
+    if (overlay_) {
+        // Wait for the GPU so the overlay shows the real cost of the frame, not just submission.
+        context()->functions()->glFinish();
+        last_frame_ms_ = double(timer.nsecsElapsed()) / 1e6;
+        draw_overlay(last_frame_ms_);
+    }
+}
+
+void Viewport::draw_overlay(double frame_ms) {
+    QPainter p(this);
+    auto* gl = context()->functions();
+    const QString gl_name = QString::fromLatin1(reinterpret_cast<const char*>(gl->glGetString(GL_RENDERER)));
+    const QString text = tr("frame %1 ms\n%2 triangles, %3 objects\nmesh uploads %4\n%5")
+                             .arg(frame_ms, 0, 'f', 2)
+                             .arg(renderer_.triangles_drawn())
+                             .arg(editor_.doc().objects().size())
+                             .arg(renderer_.uploads())
+                             .arg(gl_name);
+    QFont font = p.font();
+    font.setFamily("monospace");
+    p.setFont(font);
+    const QRect box = p.boundingRect(QRect(10, 10, 600, 200), Qt::AlignLeft | Qt::AlignTop, text).adjusted(-6, -4, 6, 4);
+    p.fillRect(box, QColor(0, 0, 0, 150));
+    p.setPen(Qt::white);
+    p.drawText(box.adjusted(6, 4, -6, -4), Qt::AlignLeft | Qt::AlignTop, text);
+}
+
+void Viewport::set_tool(Tool* tool) {
+    if (tool == tool_) return;
+    if (tool_) tool_->deactivate();
+    tool_ = tool;
+    if (tool_) {
+        tool_->activate();
+        setCursor(tool_->cursor());
+    }
+}
+
+void Viewport::set_render_mode(RenderMode mode) {
+    state_.mode = mode;
+    update();
+}
+
+void Viewport::set_opacity(double opacity) {
+    state_.opacity = float(std::clamp(opacity, 0.05, 1.0));
+    update();
+}
+
+void Viewport::set_overlay_visible(bool on) {
+    overlay_ = on;
+    update();
+}
+
+double Viewport::mm_per_pixel() const { return editor_.doc().camera().view_height_mm() / std::max(1, height()); }
+
+Vec2 Viewport::to_view_plane(QPointF px) const {
+    const double s = mm_per_pixel();
+    return {(px.x() - width() / 2.0) * s, (height() / 2.0 - px.y()) * s};
+}
+
+QPointF Viewport::to_pixel(Vec2 uv) const {
+    const double s = mm_per_pixel();
+    return {width() / 2.0 + uv.x / s, height() / 2.0 - uv.y / s};
+}
+
+void Viewport::orbit(QPointF d) {
+    Camera c = editor_.doc().camera();
+    // The surface under the cursor follows it: dragging right turns the model to the right.
+    c.yaw_deg = std::remainder(c.yaw_deg - 0.4 * d.x(), 360.0);
+    c.pitch_deg = std::clamp(c.pitch_deg + 0.4 * d.y(), -90.0, 90.0);
+    editor_.doc().set_camera(c);
+}
+
+void Viewport::pan(QPointF d) {
+    Camera c = editor_.doc().camera();
+    const double s = mm_per_pixel();
+    c.target = c.target - (d.x() * s) * c.u_axis() + (d.y() * s) * c.v_axis();
+    editor_.doc().set_camera(c);
+}
+
+void Viewport::zoom_by(double factor, std::optional<QPointF> about) {
+    Camera c = editor_.doc().camera();
+    const QPointF p = about.value_or(QPointF(width() / 2.0, height() / 2.0));
+    const Vec2 before = to_view_plane(p);
+    c.zoom = std::clamp(c.zoom * factor, 0.01, 1000.0);
+    const double s = c.view_height_mm() / std::max(1, height());
+    const Vec2 after{(p.x() - width() / 2.0) * s, (height() / 2.0 - p.y()) * s};
+    // Keep the point under the cursor where it is.
+    c.target = c.target + (before.x - after.x) * c.u_axis() + (before.y - after.y) * c.v_axis();
+    editor_.doc().set_camera(c);
+}
+
+void Viewport::set_preset(ViewPreset preset) {
+    Camera c = editor_.doc().camera();
+    c.preset = preset;
+    c.yaw_deg = 0;
+    c.pitch_deg = 0;
+    editor_.doc().set_camera(c);
+}
+
+void Viewport::fit_all() {
+    Camera c = editor_.doc().camera();
+    double lo_u = std::numeric_limits<double>::infinity(), lo_v = lo_u, hi_u = -lo_u, hi_v = -lo_u;
+    for (const SceneObject& o : editor_.doc().objects()) {
+        if (!o.visible || !o.mesh) continue;
+        for (VertexId v : o.mesh->surface().vertices()) {
+            const Vec2 uv = c.to_view(o.transform.apply(o.mesh->position(v)));
+            lo_u = std::min(lo_u, uv.x), hi_u = std::max(hi_u, uv.x);
+            lo_v = std::min(lo_v, uv.y), hi_v = std::max(hi_v, uv.y);
+        }
+    }
+    if (!(lo_u <= hi_u)) {
+        c.target = {};
+        c.zoom = 1;
+    } else {
+        const double aspect = double(std::max(1, width())) / std::max(1, height());
+        const double needed = std::max({hi_v - lo_v, (hi_u - lo_u) / aspect, 1.0}) * 1.15;
+        c.target = c.target + (0.5 * (lo_u + hi_u)) * c.u_axis() + (0.5 * (lo_v + hi_v)) * c.v_axis();
+        c.zoom = std::clamp(Camera::kDefaultViewHeightMm / needed, 0.01, 1000.0);
+    }
+    editor_.doc().set_camera(c);
+}
+
+std::string Viewport::pick(QPointF px) {
+    const Ray ray = editor_.doc().camera().ray(to_view_plane(px));
+    std::string best;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (auto it = pickers_.begin(); it != pickers_.end();)
+        it = editor_.doc().find_object(it->first) ? std::next(it) : pickers_.erase(it);
+    for (const SceneObject& o : editor_.doc().objects()) {
+        if (!o.visible || !o.mesh) continue;
+        PickEntry& e = pickers_[o.id];
+        // The AABB tree is built once per mesh and placement, not per click.
+        if (!e.picker || e.mesh != o.mesh || !(e.transform == o.transform)) {
+            e.picker = std::make_unique<MeshPicker>(*o.mesh, o.transform);
+            e.mesh = o.mesh;
+            e.transform = o.transform;
+        }
+        if (auto hit = e.picker->first_hit(ray); hit && hit->distance < best_distance) {
+            best_distance = hit->distance;
+            best = o.id;
+        }
+    }
+    return best;
+}
+
+void Viewport::set_preview(const std::string& id, Vec3 offset) {
+    state_.preview_id = id;
+    state_.preview_offset = offset;
+    state_.preview_transform.reset();
+    update();
+}
+
+void Viewport::set_preview_transform(const std::string& id, const Affine& transform) {
+    state_.preview_id = id;
+    state_.preview_offset = {};
+    state_.preview_transform = transform;
+    update();
+}
+
+void Viewport::set_preview_meshes(std::map<std::string, MeshPtr> meshes) {
+    state_.preview_meshes = std::move(meshes);
+    update();
+}
+
+void Viewport::set_background_preview(Vec2 offset, double scale) {
+    state_.background_offset = offset;
+    state_.background_scale = scale;
+    update();
+}
+
+void Viewport::mousePressEvent(QMouseEvent* event) {
+    const bool alt = event->modifiers() & Qt::AltModifier, shift = event->modifiers() & Qt::ShiftModifier;
+    if (nav_ == Drag::None && (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && alt))) {
+        nav_ = shift ? Drag::Pan : Drag::Orbit;
+        nav_last_ = event->position();
+        return;
+    }
+    setFocus();
+    if (tool_) tool_->mouse_press(event);
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* event) {
+    if (nav_ != Drag::None) {
+        const QPointF d = event->position() - nav_last_;
+        nav_last_ = event->position();
+        if (nav_ == Drag::Orbit) orbit(d);
+        else pan(d);
+        return;
+    }
+    if (tool_) tool_->mouse_move(event);
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* event) {
+    if (nav_ != Drag::None) {
+        if (!(event->buttons() & (Qt::MiddleButton | Qt::LeftButton))) nav_ = Drag::None;
+        return;
+    }
+    if (tool_) tool_->mouse_release(event);
+}
+
+void Viewport::mouseDoubleClickEvent(QMouseEvent* event) {
+    if (nav_ != Drag::None || event->button() == Qt::MiddleButton || (event->modifiers() & Qt::AltModifier)) {
+        mousePressEvent(event);  // navigation treats it as the press it is
+        return;
+    }
+    if (tool_) tool_->mouse_double_click(event);
+}
+
+void Viewport::wheelEvent(QWheelEvent* event) {
+    if (tool_ && tool_->wheel(event)) return;
+    const double steps = event->angleDelta().y() / 120.0;
+    if (steps != 0) zoom_by(std::pow(1.15, steps), event->position());
+}
+
+void Viewport::keyPressEvent(QKeyEvent* event) {
+    if (tool_ && tool_->key_press(event)) return;
+    QOpenGLWidget::keyPressEvent(event);
+}
+
+}  // namespace easytoy

@@ -1,0 +1,107 @@
+// src/app/viewport.h — the central 3D view: a QOpenGLWidget (OpenGL 3.3 core) that draws the
+// Document through the Renderer, maps the mouse to view-plane millimetres with the core Camera,
+// hands the left button to the active tool, and navigates (Alt+left orbits, Alt+Shift+left pans,
+// middle drag orbits, Shift+middle pans, the wheel zooms about the cursor) in every tool.
+#pragma once
+#include <QElapsedTimer>
+#include <QOpenGLWidget>
+#include <QPointF>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/renderer.h"
+#include "core/mesh/pick.h"
+
+namespace easytoy {
+
+class Editor;
+class Tool;
+
+class Viewport : public QOpenGLWidget {
+    Q_OBJECT
+public:
+    explicit Viewport(Editor& editor, QWidget* parent = nullptr);
+    ~Viewport() override;
+
+    void set_tool(Tool* tool);
+    Tool* tool() const { return tool_; }
+
+    void set_render_mode(RenderMode mode);
+    RenderMode render_mode() const { return state_.mode; }
+    void set_opacity(double opacity);
+    double opacity() const { return state_.opacity; }
+    void set_overlay_visible(bool on);
+    bool overlay_visible() const { return overlay_; }
+
+    // --- the one mapping between widget pixels (logical) and view-plane millimetres ---
+    double mm_per_pixel() const;
+    Vec2 to_view_plane(QPointF px) const;
+    QPointF to_pixel(Vec2 uv) const;
+
+    // --- camera moves (not edits: they do not enter the undo history) ---
+    void orbit(QPointF delta_px);
+    void pan(QPointF delta_px);
+    //! factor > 1 magnifies; about a widget point (that point stays put) or the centre.
+    void zoom_by(double factor, std::optional<QPointF> about = std::nullopt);
+    void set_preset(ViewPreset preset);
+    //! Frames every visible object (or the view centre's default when the scene is empty).
+    void fit_all();
+
+    //! The visible object under a widget point, empty if none.
+    std::string pick(QPointF px);
+
+    // --- previews of gestures in progress, drawn but not in the Document ---
+    void set_preview(const std::string& id, Vec3 offset);
+    //! The object drawn with this local → world transform instead of its own (a thickness being
+    //! set is a scale along the local z of an inflated object, so it previews without a new mesh).
+    void set_preview_transform(const std::string& id, const Affine& transform);
+    void clear_preview() { set_preview({}, {}); }
+    //! Objects drawn with these meshes instead of their own until called again (empty: none).
+    void set_preview_meshes(std::map<std::string, MeshPtr> meshes);
+    Vec3 preview_offset() const { return state_.preview_offset; }
+    void set_background_preview(Vec2 offset, double scale);
+    Vec2 background_preview_offset() const { return state_.background_offset; }
+
+    const Renderer& renderer() const { return renderer_; }
+    //! Set when OpenGL could not start (too old a driver); the message says what is missing.
+    const QString& gl_error() const { return gl_error_; }
+
+signals:
+    void gl_failed(const QString& message);
+
+protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+
+private:
+    void cleanup_gl();
+    void draw_overlay(double frame_ms);
+
+    struct PickEntry {
+        MeshPtr mesh;
+        Affine transform;
+        std::unique_ptr<MeshPicker> picker;
+    };
+
+    Editor& editor_;
+    Renderer renderer_;
+    RenderState state_;
+    Tool* tool_ = nullptr;
+    bool overlay_ = false;
+    QString gl_error_;
+    enum class Drag { None, Orbit, Pan } nav_ = Drag::None;
+    QPointF nav_last_;
+    std::map<std::string, PickEntry> pickers_;
+    double last_frame_ms_ = 0;
+};
+
+}  // namespace easytoy

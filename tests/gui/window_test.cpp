@@ -1,0 +1,178 @@
+// GUI tests of the EasyToy window: toolbars and their actions, primitives through actions, view
+// presets, undo, an offscreen render, and the toolbar layout surviving a restart. Run under Xvfb
+// with Mesa's software OpenGL (./test does this). Logic is tested in the core tests, not here.
+#include <QAction>
+#include <QApplication>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QToolBar>
+#include <QtTest>
+
+#include <memory>
+
+#include "app/editor.h"
+#include "app/main_window.h"
+#include "app/viewport.h"
+
+using namespace easytoy;
+
+class WindowTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() {
+        QVERIFY(settings_dir_.isValid());
+        // Keep the user's real settings out of it: every QSettings() goes to the temporary folder.
+        QSettings::setDefaultFormat(QSettings::IniFormat);
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir_.path());
+        QSettings().clear();
+    }
+
+    void toolbars_have_their_actions() {
+        MainWindow w;
+        const struct {
+            const char* toolbar;
+            Qt::ToolBarArea area;
+            QStringList actions;
+        } expected[] = {
+            {"navigation_toolbar", Qt::TopToolBarArea,
+             {"undo", "redo", "tool_select", "tool_orbit", "tool_pan", "zoom_in", "zoom_out", "fit_all", "view_front",
+              "view_back", "view_left", "view_right", "view_top", "view_bottom", "render_shaded", "render_wireframe",
+              "render_wire_shaded", "render_translucent", "reference_open", "reference_show", "tool_reference"}},
+            {"primitives_toolbar", Qt::LeftToolBarArea, {"add_sphere", "add_cylinder", "add_cube", "add_cone"}},
+            {"modeling_toolbar", Qt::LeftToolBarArea, {"tool_sketch", "edit_curve", "copy", "delete", "rotate_ccw", "rotate_cw", "grow", "shrink"}},
+            {"painting_toolbar", Qt::BottomToolBarArea, {"paint_brown", "paint_red", "paint_custom"}},
+        };
+        for (const auto& e : expected) {
+            auto* tb = w.findChild<QToolBar*>(e.toolbar);
+            QVERIFY2(tb, e.toolbar);
+            QCOMPARE(w.toolBarArea(tb), e.area);
+            QVERIFY(tb->isMovable() && tb->isFloatable());
+            QStringList names;
+            for (QAction* a : tb->actions()) {
+                if (a->isSeparator() || a->objectName().isEmpty()) continue;
+                names << a->objectName();
+                QVERIFY2(!a->icon().pixmap(24, 24).isNull(), qPrintable(a->objectName()));  // the SVG parses
+                QVERIFY2(!a->toolTip().isEmpty(), qPrintable(a->objectName()));
+            }
+            for (const QString& n : e.actions) QVERIFY2(names.contains(n), qPrintable(e.toolbar + (": " + n)));
+        }
+        // Exactly one tool is active at a time.
+        QVERIFY(w.action("tool_select")->isChecked());
+        w.action("tool_orbit")->trigger();
+        QVERIFY(w.action("tool_orbit")->isChecked() && !w.action("tool_select")->isChecked());
+    }
+
+    void primitive_action_adds_and_undo_removes() {
+        MainWindow w;
+        Document& doc = w.editor().doc();
+        w.action("add_sphere")->trigger();
+        QCOMPARE(doc.objects().size(), std::size_t{1});
+        QVERIFY(doc.objects()[0].id == "sphere");
+        QVERIFY(w.editor().selected() == "sphere");
+        QCOMPARE(w.action("undo")->text(), QString("Undo Add sphere"));
+        w.action("add_cone")->trigger();
+        QCOMPARE(doc.objects().size(), std::size_t{2});
+        w.action("undo")->trigger();
+        QCOMPARE(doc.objects().size(), std::size_t{1});
+        w.action("undo")->trigger();
+        QVERIFY(doc.objects().empty());
+        QVERIFY(w.editor().selected().empty());
+        QCOMPARE(w.action("redo")->text(), QString("Redo Add sphere"));
+        w.action("redo")->trigger();
+        QCOMPARE(doc.objects().size(), std::size_t{1});
+        // The painting toolbar's swatches paint the selected object through the paint_base command.
+        w.editor().select("sphere");
+        w.action("paint_red")->trigger();
+        QVERIFY(doc.objects()[0].base_color == parse_color("#d94f4f"));
+        QCOMPARE(w.action("undo")->text(), QString("Undo Paint sphere"));
+        w.action("undo")->trigger();
+        QVERIFY(!(doc.objects()[0].base_color == parse_color("#d94f4f")));
+        // An operation that fails leaves the scene alone (nothing selected: nothing to delete).
+        w.editor().select({});
+        w.action("delete")->trigger();
+        QCOMPARE(doc.objects().size(), std::size_t{1});
+    }
+
+    void view_presets_change_the_camera() {
+        MainWindow w;
+        const Camera& c = w.editor().doc().camera();
+        w.action("view_top")->trigger();
+        QVERIFY(c.preset == ViewPreset::Top);
+        QCOMPARE(c.w_axis().y, 1.0);
+        w.action("view_right")->trigger();
+        QVERIFY(c.preset == ViewPreset::Right);
+        w.action("view_back")->trigger();
+        QVERIFY(c.preset == ViewPreset::Back);
+        // Ctrl+number pad 1 is the back view, as in Blender.
+        QVERIFY(w.action("view_back")->shortcuts().contains(QKeySequence(Qt::KeypadModifier | Qt::ControlModifier | Qt::Key_1)));
+        w.action("view_front")->trigger();
+        QVERIFY(c.preset == ViewPreset::Front);
+        const double zoom = c.zoom;
+        w.action("zoom_in")->trigger();
+        QVERIFY(c.zoom > zoom);
+    }
+
+    void render_shows_the_object_where_expected() {
+        MainWindow w;
+        w.resize(900, 700);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        Editor& e = w.editor();
+        QVERIFY(e.run_step({{"op", "primitive"}, {"id", "ball"}, {"shape", "sphere"}, {"center", {60, 0, 0}},
+                            {"size", {40, 40, 40}}, {"color", "#d02020"}}));
+        Viewport& v = w.viewport();
+        const QImage image = v.grabFramebuffer();
+        QVERIFY(!image.isNull());
+        QVERIFY2(v.gl_error().isEmpty(), qPrintable(v.gl_error()));
+        const double px_per_mm = image.height() / e.doc().camera().view_height_mm();
+        const int cx = int(image.width() / 2 + 60 * px_per_mm), cy = image.height() / 2;
+        const QColor centre = image.pixelColor(cx, cy), mirror = image.pixelColor(image.width() - cx, cy);
+        // Lit red where the sphere is, the light grey background on the other side.
+        QVERIFY2(centre.red() > 120 && centre.green() < 90 && centre.blue() < 90, qPrintable(centre.name()));
+        QVERIFY2(std::abs(mirror.red() - mirror.green()) < 20, qPrintable(mirror.name()));
+        const int r = int(20 * px_per_mm);
+        QVERIFY(image.pixelColor(cx + r + 4, cy).red() < 240 && image.pixelColor(cx + r + 4, cy).green() > 150);
+
+        // Moving the object changes uniforms only: no new mesh upload.
+        const std::size_t uploads = v.renderer().uploads();
+        QVERIFY(e.run_step({{"op", "transform"}, {"object", "ball"}, {"translate", {-120, 0, 0}}}));
+        const QImage moved = v.grabFramebuffer();
+        QCOMPARE(v.renderer().uploads(), uploads);
+        QVERIFY(moved.pixelColor(image.width() - cx, cy).red() > 120);
+    }
+
+    void toolbar_layout_persists() {
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            auto* tb = w.findChild<QToolBar*>("painting_toolbar");
+            w.addToolBar(Qt::RightToolBarArea, tb);
+            QCOMPARE(w.toolBarArea(tb), Qt::RightToolBarArea);
+            QVERIFY(w.close());  // unmodified: no question, the layout is saved
+        }
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            auto* tb = w.findChild<QToolBar*>("painting_toolbar");
+            QCOMPARE(w.toolBarArea(tb), Qt::RightToolBarArea);
+            w.reset_layout();
+            QCOMPARE(w.toolBarArea(tb), Qt::BottomToolBarArea);
+        }
+    }
+
+private:
+    QTemporaryDir settings_dir_;
+};
+
+int main(int argc, char** argv) {
+    easytoy_set_surface_format();
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("EasyToyTest");
+    QApplication::setApplicationName("EasyToyGuiTest");
+    WindowTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "window_test.moc"
