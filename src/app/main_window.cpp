@@ -160,10 +160,7 @@ bool MainWindow::open_project(const QString& path) {
         show_error(QString::fromStdString(e.what()));
         return false;
     }
-    path_ = QFileInfo(path).absoluteFilePath();
-    add_recent(path_);
-    update_title();
-    statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 4000);
+    remember_project_path(path, tr("Opened %1"));
     return true;
 }
 
@@ -174,11 +171,15 @@ bool MainWindow::save_project_to(const QString& path) {
         show_error(QString::fromStdString(e.what()));
         return false;
     }
+    remember_project_path(path, tr("Saved %1"));
+    return true;
+}
+
+void MainWindow::remember_project_path(const QString& path, const QString& message) {
     path_ = QFileInfo(path).absoluteFilePath();
     add_recent(path_);
     update_title();
-    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 4000);
-    return true;
+    statusBar()->showMessage(message.arg(QFileInfo(path).fileName()), 4000);
 }
 
 bool MainWindow::file_save() { return path_.isEmpty() ? file_save_as() : save_project_to(path_); }

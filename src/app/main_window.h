@@ -49,6 +49,8 @@ public:
     bool open_path(const QString& path);
     bool open_project(const QString& path);
     bool save_project_to(const QString& path);
+    //! After a successful open or save: the window title, recent files, a status message.
+    void remember_project_path(const QString& path, const QString& message);
     //! Writes the toolbar layout and window geometry to QSettings (also done on close).
     void save_layout() const;
     //! Puts the toolbars back where they are on a first start.

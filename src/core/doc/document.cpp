@@ -12,6 +12,18 @@ Mesh SceneObject::world_mesh() const {
     return m;
 }
 
+namespace {
+// "there is no object named "x" (there are: a, b)": names the kinds of thing there are, so a typo
+// in a recipe is found at once.
+template <typename List>
+[[noreturn]] void throw_missing(const char* kind, std::string_view id, const List& list, const char* when_empty) {
+    std::string names;
+    for (const auto& item : list) names += (names.empty() ? "" : ", ") + item.id;
+    throw InvalidInput(std::string("there is no ") + kind + " named \"" + std::string(id) + "\"" +
+                       (names.empty() ? std::string(" (") + when_empty + ")" : " (there are: " + names + ")"));
+}
+}  // namespace
+
 const SceneObject* Document::find_object(std::string_view id) const {
     for (const SceneObject& o : objects_)
         if (o.id == id) return &o;
@@ -20,10 +32,7 @@ const SceneObject* Document::find_object(std::string_view id) const {
 
 const SceneObject& Document::object(std::string_view id) const {
     if (const SceneObject* o = find_object(id)) return *o;
-    std::string names;
-    for (const SceneObject& o : objects_) names += (names.empty() ? "" : ", ") + o.id;
-    throw InvalidInput("there is no object named \"" + std::string(id) + "\"" +
-                       (names.empty() ? std::string(" (the scene is empty)") : " (there are: " + names + ")"));
+    throw_missing("object", id, objects_, "the scene is empty");
 }
 
 std::size_t Document::index_of(std::string_view id) const {
@@ -50,10 +59,7 @@ const SceneCurve* Document::find_curve(std::string_view id) const {
 
 const SceneCurve& Document::curve(std::string_view id) const {
     if (const SceneCurve* c = find_curve(id)) return *c;
-    std::string names;
-    for (const SceneCurve& c : curves_) names += (names.empty() ? "" : ", ") + c.id;
-    throw InvalidInput("there is no curve named \"" + std::string(id) + "\"" +
-                       (names.empty() ? std::string(" (no curve has been sketched)") : " (there are: " + names + ")"));
+    throw_missing("curve", id, curves_, "no curve has been sketched");
 }
 
 void Document::insert_curve(SceneCurve curve, std::size_t index) {
