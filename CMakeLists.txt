@@ -18,7 +18,11 @@ option(EASYTOY_FUZZ     "Build the libFuzzer targets only (clang-14; ./test --fu
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # The precompiled header needs pch_defines/time_macros sloppiness, or ccache refuses every
+  # compile; base_dir makes hits work across clones and worktrees of the project.
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CMAKE_COMMAND}" -E env
+      "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime"
+      "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}" CCACHE_NOHASHDIR=1 "${CCACHE_PROGRAM}")
 endif()
 
 add_library(easytoy_warnings INTERFACE)
