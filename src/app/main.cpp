@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
 
     easytoy::MainWindow window;
     window.show();
+    // Work left by a crash or kill comes first: the user decides before anything else opens.
+    window.offer_recovery();
     // A file that cannot be opened is reported in the window, which stays open.
     for (const QString& f : parser.positionalArguments()) window.open_path(f);
     return app.exec();

@@ -21,6 +21,7 @@
 #include "app/tools/tool.h"
 #include "app/viewport.h"
 #include "core/doc/project_file.h"
+#include "core/doc/recovery.h"
 #include "core/doc/step_args.h"
 #include "core/mesh/io.h"
 #include "core/util/errors.h"
@@ -89,6 +90,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     update_undo_actions();
     update_title();
     sync_background_actions();
+    start_autosave();
 
     resize(1280, 860);
     default_layout_ = saveState();

@@ -13,6 +13,7 @@
 #include <QMainWindow>
 #include <QString>
 
+#include <memory>
 #include <string>
 
 #include "core/model/primitive.h"
@@ -24,11 +25,13 @@ class QDoubleSpinBox;
 class QLabel;
 class QMenu;
 class QSlider;
+class QTimer;
 class QToolBar;
 
 namespace easytoy {
 
 class CursorMessage;
+class RecoveryWriter;
 class Editor;
 class SketchTool;
 class Tool;
@@ -55,6 +58,11 @@ public:
     void save_layout() const;
     //! Puts the toolbars back where they are on a first start.
     void reset_layout();
+    //! At start: if an earlier EasyToy ended without closing (crash, kill), offers to recover its
+    //! design. True when a design was recovered.
+    bool offer_recovery();
+    //! Where recovery files go: $EASYTOY_RECOVERY_DIR, else the per-user data folder.
+    static QString recovery_dir();
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -86,6 +94,11 @@ private:
     void add_recent(const QString& path);
     void show_help();
 
+    // main_window_recovery.cpp
+    void start_autosave();
+    void schedule_autosave();
+    void write_autosave();
+
     // main_window.cpp
     bool maybe_save();
     void file_new();
@@ -115,6 +128,9 @@ private:
     QMenu* recent_menu_ = nullptr;
     QString path_;                 //!< the project file, empty until saved or opened
     QByteArray default_layout_;    //!< saveState() before the user's layout is restored
+    std::unique_ptr<RecoveryWriter> recovery_;  //!< null when the recovery folder is unusable
+    QTimer* autosave_timer_ = nullptr;
+    qint64 last_autosave_ms_ = -1;  //!< QDateTime::currentMSecsSinceEpoch() of the last write
 };
 
 }  // namespace easytoy

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "core/doc/document.h"
+#include "core/doc/project_file.h"
 #include "core/doc/recipe.h"
 #include "core/mesh/io.h"
 #include "core/mesh/validate.h"
@@ -28,7 +30,7 @@ const char* kUsage =
     "\n"
     "commands:\n"
     "  run RECIPE.json --out DIR [--timings]   replay a recipe; outputs go into DIR\n"
-    "  check FILE                              validate a mesh file; prints a JSON report\n"
+    "  check FILE                              validate a mesh file or a project; prints a JSON report\n"
     "  convert IN OUT                          read a mesh (repairing it) and write another format\n"
     "\n"
     "  easytoy-cli <command> --help            help for one command\n"
@@ -49,7 +51,9 @@ const char* kCheckUsage =
     "\n"
     "Reads a mesh (.obj .ply .stl .off .glb) as it is, without repairing it, and prints the validity\n"
     "report as one JSON object: closed, manifold, outward, degenerate faces, self-intersections,\n"
-    "components, genus, area (mm²), volume (mm³). Exit 0 valid, 1 invalid, 2 unreadable.\n";
+    "components, genus, area (mm²), volume (mm³). Exit 0 valid, 1 invalid, 2 unreadable.\n"
+    "A project (.etoy) is read whole and each object's mesh (as placed in the scene) is reported:\n"
+    "{\"file\":…, \"ok\":…, \"objects\":[{\"id\":…, …report…}], \"curves\":N}.\n";
 
 const char* kConvertUsage =
     "usage: easytoy-cli convert IN OUT\n"
@@ -126,6 +130,22 @@ int cmd_check(const std::vector<std::string>& args) {
     if (args.size() != 1) {
         std::cerr << kCheckUsage;
         return 2;
+    }
+    if (std::filesystem::path(args[0]).extension() == ".etoy") {
+        Document doc;
+        load_project(doc, args[0]);
+        nlohmann::json j = {{"file", args[0]}, {"objects", nlohmann::json::array()}, {"curves", doc.curves().size()}};
+        bool ok = true;
+        for (const SceneObject& o : doc.objects()) {
+            const MeshReport report = validate(o.world_mesh());
+            nlohmann::json r = report.to_json();
+            r["id"] = o.id;
+            j["objects"].push_back(r);
+            ok = ok && report.ok;
+        }
+        j["ok"] = ok;
+        std::cout << j.dump() << "\n";
+        return ok ? 0 : 1;
     }
     MeshReadOptions ro;
     ro.repair = false;

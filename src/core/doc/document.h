@@ -117,6 +117,8 @@ public:
     //! True when the scene differs from the last mark_saved() (or from the empty start).
     bool modified() const { return history_.state() != saved_state_; }
     void mark_saved() { saved_state_ = history_.state(); notify({ChangeKind::History, {}}); }
+    //! The scene counts as modified until the next mark_saved() (a recovered design).
+    void mark_unsaved() { saved_state_ = ~std::uint64_t{0}; notify({ChangeKind::History, {}}); }
 
     // --- change notification ---
     using Listener = std::function<void(const ChangeEvent&)>;
