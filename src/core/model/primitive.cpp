@@ -2,6 +2,7 @@
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <cmath>
 #include <map>
@@ -143,6 +144,10 @@ void remesh(Mesh& mesh, double edge, const std::vector<VertexId>& fixed) {
 
 }  // namespace
 
+namespace {
+Mesh build_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, double edge, double largest);
+}
+
 Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const PrimitiveOptions& options) {
     for (int i = 0; i < 3; ++i)
         if (!(size[i] > 0) || !std::isfinite(size[i]))
@@ -152,7 +157,6 @@ Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const Primitiv
     const double largest = std::max({size.x, size.y, size.z});
     const double edge = options.edge_mm > 0 ? options.edge_mm : largest / 40.0;
     if (!std::isfinite(edge) || options.edge_mm < 0) throw InvalidInput("edge_mm must be a positive number");
-    const Vec3 h = 0.5 * size;
     // Surface area bound (the box around the shape) over the area of one equilateral triangle.
     const double area = 2 * (size.x * size.y + size.y * size.z + size.x * size.z);
     const double estimate = area / (0.433 * edge * edge);
@@ -160,6 +164,23 @@ Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const Primitiv
         throw InvalidInput("the primitive would need about " + std::to_string(static_cast<long long>(estimate)) +
                            " triangles (limit " + std::to_string(options.max_faces) + "): use a larger edge_mm");
 
+    // Putting the vertices of a coarse remesh back on a strongly curved (or squashed) surface can
+    // fold triangles through each other, near a cone's apex for instance: then a finer mesh is
+    // made, at most three times.
+    double try_edge = edge;
+    for (int attempt = 0; attempt < 4; ++attempt, try_edge *= 0.6) {
+        if (attempt > 0 && area / (0.433 * try_edge * try_edge) > static_cast<double>(options.max_faces)) break;
+        Mesh mesh = build_primitive(shape, center, size, try_edge, largest);
+        if (!PMP::does_self_intersect(mesh.surface())) return mesh;
+    }
+    throw TopologyError("could not make a primitive of this shape without self-intersections: "
+                        "use a smaller edge_mm or a less flattened size");
+}
+
+namespace {
+
+Mesh build_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, double edge, double largest) {
+    const Vec3 h = 0.5 * size;
     Mesh mesh;
     std::vector<VertexId> fixed;
     switch (shape) {
@@ -213,5 +234,7 @@ Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const Primitiv
     }
     return mesh;
 }
+
+}  // namespace
 
 }  // namespace easytoy

@@ -1,0 +1,178 @@
+// Soak (issue #10): a long random recipe — every op that has landed, plus undo and redo — runs
+// without a crash; every intermediate mesh validates; a refused step leaves the scene exactly as
+// it was; the undo history stays under its memory budget (oldest steps dropped first).
+//
+// EASYTOY_SOAK_STEPS sets the length (default 10,000); the seed is fixed so a failure replays.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+
+#include "core/doc/command_registry.h"
+#include "core/doc/document.h"
+#include "core/mesh/validate.h"
+#include "core/util/errors.h"
+
+using namespace easytoy;
+using nlohmann::json;
+
+namespace {
+
+//! What identifies the scene: ids, mesh pointers (meshes are never edited in place), transforms,
+//! colours, curves' control points. Equal fingerprints: nothing changed.
+std::string fingerprint(const Document& doc) {
+    std::string s;
+    for (const SceneObject& o : doc.objects()) {
+        s += o.id + "@" + std::to_string(reinterpret_cast<std::uintptr_t>(o.mesh.get())) + ":";
+        for (double m : o.transform.m) s += std::to_string(m) + ",";
+        s += std::to_string(o.transform.t.x) + std::to_string(o.transform.t.y) + std::to_string(o.transform.t.z);
+        s += std::to_string(o.base_color.r) + std::to_string(o.base_color.g) + std::to_string(o.base_color.b) + ";";
+    }
+    for (const SceneCurve& c : doc.curves()) {
+        s += c.id + ":";
+        for (const Vec2& p : c.curve.control_points()) s += std::to_string(p.x) + "," + std::to_string(p.y) + ";";
+    }
+    return s;
+}
+
+class RandomRecipe {
+public:
+    explicit RandomRecipe(unsigned seed) : rng_(seed) {}
+
+    double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng_); }
+    int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
+
+    //! A random step for the current scene: mostly sensible, sometimes wrong on purpose (unknown
+    //! names, bad sizes) so the refusal paths are soaked too.
+    json next(const Document& doc) {
+        std::vector<std::string> objects, curves, closed;
+        for (const SceneObject& o : doc.objects()) objects.push_back(o.id);
+        for (const SceneCurve& c : doc.curves()) {
+            curves.push_back(c.id);
+            if (c.curve.is_closed()) closed.push_back(c.id);
+        }
+        auto any_object = [&]() -> std::string {
+            if (objects.empty() || pick(40) == 0) return "nobody";
+            return objects[pick(static_cast<int>(objects.size()))];
+        };
+        auto fresh = [&](const char* stem) { return doc.unique_id(std::string(stem) + std::to_string(counter_++)); };
+        const int kind = pick(100);
+        if (kind < 12 || objects.size() < 2) {
+            static const char* shapes[] = {"sphere", "cylinder", "cube", "cone"};
+            const double size = pick(50) == 0 ? -5 : uniform(10, 40);
+            return {{"op", "primitive"}, {"id", fresh("p")}, {"shape", shapes[pick(4)]},
+                    {"center", {uniform(-60, 60), uniform(-60, 60), uniform(-20, 20)}},
+                    {"size", {size, uniform(10, 40), uniform(10, 40)}}, {"edge_mm", uniform(4, 8)}};
+        }
+        if (kind < 20) {
+            // A blob: 6–9 points on a wobbly circle, or a figure-eight now and then (refused or
+            // resolved to its outer boundary).
+            const int n = 6 + pick(4);
+            const double r = uniform(12, 30), cx = uniform(-50, 50), cy = uniform(-50, 50);
+            const bool eight = pick(10) == 0;
+            json pts = json::array();
+            for (int i = 0; i < n; ++i) {
+                const double t = 2 * M_PI * i / n;
+                const double w = r * uniform(0.8, 1.2);
+                pts.push_back(eight ? json{cx + w * std::sin(t), cy + w * std::sin(2 * t) / 2}
+                                    : json{cx + w * std::cos(t), cy + w * std::sin(t)});
+            }
+            return {{"op", "sketch"}, {"id", fresh("c")}, {"closed", pick(5) != 0}, {"points", pts}};
+        }
+        if (kind < 28 && !closed.empty())
+            return {{"op", "inflate"}, {"id", fresh("b")}, {"curve", closed[pick(static_cast<int>(closed.size()))]},
+                    {"thickness", uniform(0.4, 1.2)}, {"edge_mm", uniform(3, 6)}};
+        if (kind < 34 && !curves.empty()) {
+            const std::string c = curves[pick(static_cast<int>(curves.size()))];
+            const int n = doc.curve(c).curve.control_point_count();
+            switch (pick(3)) {
+                case 0: return {{"op", "curve_edit"}, {"curve", c}, {"insert_at", uniform(0, 1)}};
+                case 1: return {{"op", "curve_edit"}, {"curve", c}, {"remove", pick(n + 1)}};
+                default: {
+                    const int i = pick(n);
+                    const Vec2 p = doc.curve(c).curve.control_point(i);
+                    return {{"op", "curve_edit"}, {"curve", c}, {"move", i},
+                            {"to", {p.x + uniform(-5, 5), p.y + uniform(-5, 5)}}};
+                }
+            }
+        }
+        if (kind < 44)
+            return {{"op", "transform"}, {"object", any_object()},
+                    {"translate", {uniform(-10, 10), uniform(-10, 10), uniform(-5, 5)}},
+                    {"rotate_deg", {0, 0, uniform(-30, 30)}}, {"scale", uniform(0.8, 1.25)}};
+        if (kind < 50) return {{"op", "copy"}, {"object", any_object()}, {"id", fresh("k")}, {"translate", {5, 0, 0}}};
+        if (kind < 55 && objects.size() > 3) return {{"op", "delete"}, {"object", any_object()}};
+        if (kind < 60) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "#%02x%02x%02x", pick(256), pick(256), pick(256));
+            return {{"op", "paint_base"}, {"object", any_object()}, {"color", hex}};
+        }
+        if (kind < 64) {
+            static const char* views[] = {"front", "back", "left", "right", "top", "bottom"};
+            return {{"op", "view"}, {"preset", views[pick(6)]}, {"yaw_deg", uniform(-40, 40)}};
+        }
+        if (kind < 82) return {{"op", "undo"}, {"count", 1 + pick(3)}};
+        return {{"op", "redo"}, {"count", 1 + pick(2)}};
+    }
+
+private:
+    std::mt19937 rng_;
+    int counter_ = 0;
+};
+
+//! Runs one step the way the recipe runner does (undo/redo are the document's own).
+void run(Document& doc, const json& step) {
+    const std::string op = step.at("op");
+    if (op == "undo" || op == "redo") {
+        for (int i = 0; i < step.at("count").get<int>(); ++i) (op == "undo" ? doc.undo() : doc.redo());
+        return;
+    }
+    StepContext ctx;
+    doc.execute(CommandRegistry::builtin().make(step, doc, ctx));
+}
+
+}  // namespace
+
+TEST(Soak, TenThousandRandomStepsNeverCrashOrBreakAMesh) {
+    const char* env = std::getenv("EASYTOY_SOAK_STEPS");
+    const int steps = env ? std::atoi(env) : 10000;
+    Document doc;
+    const std::size_t budget = std::size_t{64} << 20;  // small, so the oldest steps get dropped
+    doc.set_history_budget(budget);
+    RandomRecipe recipe(20261213);
+    std::set<const Mesh*> validated;
+    std::map<std::string, int> done, refused;
+    for (int i = 0; i < steps; ++i) {
+        const json step = recipe.next(doc);
+        const std::string op = step.at("op");
+        const std::string before = fingerprint(doc);
+        try {
+            run(doc, step);
+            ++done[op];
+        } catch (const Error& e) {
+            // A refusal is a clear message and an unchanged scene.
+            ++refused[op];
+            ASSERT_FALSE(std::string(e.what()).empty()) << "step " << i << ": " << step.dump();
+            ASSERT_EQ(fingerprint(doc), before) << "step " << i << " was refused but changed the scene: " << step.dump();
+        } catch (const std::exception& e) {
+            FAIL() << "step " << i << " threw a non-EasyToy exception (" << e.what() << "): " << step.dump();
+        }
+        for (const SceneObject& o : doc.objects()) {
+            if (!validated.insert(o.mesh.get()).second) continue;
+            const MeshReport r = validate(*o.mesh);
+            ASSERT_TRUE(r.ok) << "step " << i << " (" << step.dump() << ") left object " << o.id
+                              << " invalid: " << r.to_json().dump();
+        }
+        ASSERT_LE(doc.history_bytes(), budget + (std::size_t{8} << 20)) << "step " << i;
+    }
+    std::string summary;
+    for (const auto& [op, n] : done) summary += op + " " + std::to_string(n) + "/" + std::to_string(n + refused[op]) + "  ";
+    std::cout << "done/tried: " << summary << "\n";
+    EXPECT_GT(done["primitive"], 0);
+    EXPECT_GT(done["inflate"], 0);
+    EXPECT_GT(done["undo"], 0);
+}
