@@ -99,7 +99,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     restoreState(settings.value("window/state").toByteArray());
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    // The autosave worker uses the recovery writer: let it finish first.
+    if (autosave_job_.valid()) autosave_job_.wait();
+}
 
 void MainWindow::save_layout() const {
     QSettings settings;

@@ -13,6 +13,7 @@
 #include <QMainWindow>
 #include <QString>
 
+#include <future>
 #include <memory>
 #include <string>
 
@@ -98,6 +99,7 @@ private:
     void start_autosave();
     void schedule_autosave();
     void write_autosave();
+    void autosave_finished(const QString& error);
 
     // main_window.cpp
     bool maybe_save();
@@ -131,6 +133,8 @@ private:
     std::unique_ptr<RecoveryWriter> recovery_;  //!< null when the recovery folder is unusable
     QTimer* autosave_timer_ = nullptr;
     qint64 last_autosave_ms_ = -1;  //!< QDateTime::currentMSecsSinceEpoch() of the last write
+    std::future<void> autosave_job_;  //!< the write in progress on a worker thread
+    bool autosave_again_ = false;     //!< an edit came while a write was in progress
 };
 
 }  // namespace easytoy

@@ -12,6 +12,7 @@
 
 #include "app/editor.h"
 #include "app/main_window.h"
+#include "core/doc/project_file.h"
 #include "core/doc/recovery.h"
 #include "core/util/errors.h"
 
@@ -61,12 +62,30 @@ void MainWindow::schedule_autosave() {
 
 void MainWindow::write_autosave() {
     if (!recovery_ || !editor_->doc().modified()) return;
-    try {
-        recovery_->write(editor_->doc(), path_.toStdString());
-        last_autosave_ms_ = QDateTime::currentMSecsSinceEpoch();
-    } catch (const Error& e) {
-        statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())), 15000);
-        last_autosave_ms_ = QDateTime::currentMSecsSinceEpoch();  // retried after the interval
+    if (autosave_job_.valid() && autosave_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+        autosave_again_ = true;  // written when the current write is done
+        return;
+    }
+    // The snapshot shares the meshes (they are never edited in place), so taking it is cheap and
+    // the compression and fsync of a big design happen on a worker thread: no pause in the window.
+    autosave_job_ = std::async(std::launch::async, [this, snapshot = snapshot_of(editor_->doc()),
+                                                    generation = recovery_->generation(), path = path_.toStdString()] {
+        QString error;
+        try {
+            recovery_->write(snapshot, path, generation);
+        } catch (const Error& e) {
+            error = QString::fromStdString(e.what());
+        }
+        QMetaObject::invokeMethod(this, [this, error] { autosave_finished(error); }, Qt::QueuedConnection);
+    });
+}
+
+void MainWindow::autosave_finished(const QString& error) {
+    last_autosave_ms_ = QDateTime::currentMSecsSinceEpoch();  // a failure is retried after the interval
+    if (!error.isEmpty()) statusBar()->showMessage(tr("Autosave failed: %1").arg(error), 15000);
+    if (autosave_again_) {
+        autosave_again_ = false;
+        schedule_autosave();
     }
 }
 
@@ -99,7 +118,10 @@ bool MainWindow::offer_recovery() {
         }
         path_ = QString::fromStdString(info.original_path);
         // Written again under this program's name before the old copy goes, so it is never lost.
-        write_autosave();
+        try {
+            if (recovery_) recovery_->write(editor_->doc(), path_.toStdString());
+        } catch (const Error&) {
+        }
         if (recovery_ && recovery_->has_file()) discard_recovery(info);
         update_title();
         statusBar()->showMessage(tr("Recovered %1 from %2: save it to keep it").arg(name, when), 10000);

@@ -136,3 +136,18 @@ TEST(Recovery, AnUnusableFolderIsAClearError) {
         EXPECT_NE(std::string(e.what()).find("recovery folder"), std::string::npos) << e.what();
     }
 }
+
+TEST(Recovery, AWriteOvertakenByADiscardWritesNothing) {
+    const fs::path dir = temp_dir("overtaken");
+    Document doc;
+    two_spheres(doc);
+    RecoveryWriter writer(dir);
+    const ProjectSnapshot snapshot = snapshot_of(doc);  // taken before the user saved
+    const std::uint64_t generation = writer.generation();
+    writer.discard();                                     // the save
+    writer.write(snapshot, "", generation);               // the worker finishes late
+    EXPECT_FALSE(writer.has_file());
+    EXPECT_FALSE(fs::exists(writer.project_file()));
+    writer.write(snapshot, "", writer.generation());
+    EXPECT_TRUE(fs::exists(writer.project_file()));
+}

@@ -194,16 +194,22 @@ private:
 
 }  // namespace
 
-std::vector<std::uint8_t> project_to_bytes(const Document& doc) {
+ProjectSnapshot snapshot_of(const Document& doc) {
+    return {doc.objects(), doc.curves(), doc.camera(), doc.background()};
+}
+
+std::vector<std::uint8_t> project_to_bytes(const Document& doc) { return project_to_bytes(snapshot_of(doc)); }
+
+std::vector<std::uint8_t> project_to_bytes(const ProjectSnapshot& doc) {
     ZipWriter zip;
     nlohmann::json j;
     j["easytoy_project"] = kProjectFormatVersion;
     j["generator"] = std::string("EasyToy ") + EASYTOY_VERSION;
     j["units"] = "mm";
-    j["camera"] = doc.camera().to_json();
+    j["camera"] = doc.camera.to_json();
     nlohmann::json objects = nlohmann::json::array();
     std::size_t index = 0;
-    for (const SceneObject& o : doc.objects()) {
+    for (const SceneObject& o : doc.objects) {
         const std::string entry = "meshes/" + std::to_string(index++) + ".bin";
         zip.add(entry, mesh_to_bytes(*o.mesh), true);
         nlohmann::json jo = {{"id", o.id},
@@ -221,7 +227,7 @@ std::vector<std::uint8_t> project_to_bytes(const Document& doc) {
     }
     j["objects"] = std::move(objects);
     nlohmann::json curves = nlohmann::json::array();
-    for (const SceneCurve& c : doc.curves()) {
+    for (const SceneCurve& c : doc.curves) {
         nlohmann::json jc;
         jc["id"] = c.id;
         jc["view"] = c.view.to_json();
@@ -229,7 +235,7 @@ std::vector<std::uint8_t> project_to_bytes(const Document& doc) {
         curves.push_back(std::move(jc));
     }
     j["curves"] = std::move(curves);
-    if (const auto& bg = doc.background()) {
+    if (const auto& bg = doc.background) {
         const std::string entry = "images/" + std::string(bg->bytes.size() > 1 && bg->bytes[0] == 0xFF ? "background.jpg" : "background.png");
         zip.add(entry, std::string(bg->bytes.begin(), bg->bytes.end()), false);
         j["background"] = {{"image", entry},

@@ -5,20 +5,32 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace easytoy {
+#include "core/doc/document.h"
 
-class Document;
+namespace easytoy {
 
 //! The format version this build writes. Older versions are upgraded on reading; newer ones are
 //! refused with a message saying which version is needed.
 inline constexpr int kProjectFormatVersion = 1;
 
+//! What a project file holds, taken from a Document in a moment: meshes are shared, not copied,
+//! so the snapshot is cheap and can be written on another thread while the user goes on.
+struct ProjectSnapshot {
+    std::vector<SceneObject> objects;
+    std::vector<SceneCurve> curves;
+    Camera camera;
+    std::optional<Background> background;
+};
+ProjectSnapshot snapshot_of(const Document& doc);
+
 //! The project as bytes (a zip archive). Deterministic: the same document gives the same bytes.
 std::vector<std::uint8_t> project_to_bytes(const Document& doc);
+std::vector<std::uint8_t> project_to_bytes(const ProjectSnapshot& snapshot);
 
 //! Saves atomically (temporary file in the same folder, fsync, rename): a failed save leaves the
 //! old file untouched. Marks the document saved.

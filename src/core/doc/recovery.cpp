@@ -71,20 +71,38 @@ RecoveryWriter::~RecoveryWriter() {
 }
 
 void RecoveryWriter::write(const Document& doc, const std::string& original_path) {
-    const std::vector<std::uint8_t> bytes = project_to_bytes(doc);
+    write(snapshot_of(doc), original_path, generation());
+}
+
+std::uint64_t RecoveryWriter::generation() const {
+    std::lock_guard lock(mutex_);
+    return generation_;
+}
+
+bool RecoveryWriter::has_file() const {
+    std::lock_guard lock(mutex_);
+    return written_;
+}
+
+void RecoveryWriter::write(const ProjectSnapshot& snapshot, const std::string& original_path, std::uint64_t generation) {
+    const std::vector<std::uint8_t> bytes = project_to_bytes(snapshot);
+    std::lock_guard lock(mutex_);
+    if (generation != generation_) return;  // discarded since the snapshot was taken
     write_file_atomically(project_, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
     const auto now = std::chrono::duration_cast<std::chrono::seconds>(
                          std::chrono::system_clock::now().time_since_epoch()).count();
     const nlohmann::json meta = {{"easytoy_recovery", 1},
                                  {"original_path", original_path},
                                  {"written_at", now},
-                                 {"objects", doc.objects().size()},
+                                 {"objects", snapshot.objects.size()},
                                  {"project_bytes", bytes.size()}};
     write_file_atomically(metadata_, meta.dump(2) + "\n");
     written_ = true;
 }
 
 void RecoveryWriter::discard() {
+    std::lock_guard lock(mutex_);
+    ++generation_;
     std::error_code ec;
     // Metadata first: without it the project file is ignored, so a crash in between is harmless.
     fs::remove(metadata_, ec);

@@ -9,12 +9,14 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <mutex>
 #include <string>
 #include <vector>
 
 namespace easytoy {
 
 class Document;
+struct ProjectSnapshot;
 
 struct RecoveryInfo {
     std::filesystem::path project;   //!< the recovery .etoy
@@ -37,15 +39,22 @@ public:
     //! Writes the document (atomically: a crash during the write leaves the previous recovery file).
     //! \throw IoError naming the file and the reason
     void write(const Document& doc, const std::string& original_path);
+    //! Same from a snapshot; may run on another thread. `generation` is generation() read when
+    //! the snapshot was taken: a write that a discard() has overtaken meanwhile does nothing.
+    void write(const ProjectSnapshot& snapshot, const std::string& original_path, std::uint64_t generation);
     //! Removes the recovery files (after a save, or when the design is back to its saved state).
+    //! Thread-safe with write().
     void discard();
-    bool has_file() const { return written_; }
+    std::uint64_t generation() const;
+    bool has_file() const;
     const std::filesystem::path& project_file() const { return project_; }
 
 private:
     std::filesystem::path dir_, project_, metadata_, lock_;
     int lock_fd_ = -1;
+    mutable std::mutex mutex_;  //!< the files and the fields below
     bool written_ = false;
+    std::uint64_t generation_ = 0;  //!< incremented by discard()
 };
 
 //! Recovery files in `dir` left by programs that are no longer running, newest first. Files of a
