@@ -1,0 +1,103 @@
+#include "core/ops/deform_articulate.h"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+double articulate_angle(Vec2 joint, Vec2 bone_end, Vec2 to) {
+    const Vec2 a = bone_end - joint, b = to - joint;
+    if (!(norm(a) > 0) || !(norm(b) > 0)) return 0;
+    return std::atan2(cross(a, b), dot(a, b));
+}
+
+double articulate_weight(double s, double band) {
+    if (!(band > 0)) return s > 0 ? 1.0 : 0.0;
+    const double t = s / band + 0.5;
+    if (t <= 0) return 0;
+    if (t >= 1) return 1;
+    return t * t * t * (t * (6 * t - 15) + 10);  // C² smoothstep
+}
+
+ArticulateSelection::ArticulateSelection(const Mesh& mesh, const Affine& to_view, Vec2 joint, Vec2 bone_end,
+                                         std::optional<VertexId> seed, const std::vector<VertexId>* selection,
+                                         const ArticulateOptions& options)
+    : joint_(joint), bone_end_(bone_end), to_view_(to_view), from_view_(to_view.inverse()) {
+    const Vec2 bone = bone_end - joint;
+    const double length = norm(bone);
+    if (!(length > 1e-6))
+        throw InvalidInput("the bone is too short: its end must be away from the joint");
+    if (!(options.band_mm >= 0) || !std::isfinite(options.band_mm))
+        throw InvalidInput("the blending band must be zero or a positive width (mm)");
+    band_ = options.band_mm > 0 ? options.band_mm : 0.4 * length;
+    const Vec2 dir = (1.0 / length) * bone;
+    const SurfaceMesh& sm = mesh.surface();
+    const std::size_t n = sm.num_vertices();
+
+    auto view_of = [&](VertexId v) { return to_view_.apply(mesh.position(v)); };
+    auto along = [&](Vec3 p) { return dot(Vec2{p.x, p.y} - joint, dir); };
+    const double lower = -0.5 * band_;
+
+    std::vector<VertexId> part;
+    if (selection) {
+        for (VertexId v : *selection) {
+            if (v.idx() >= n || sm.is_removed(v))
+                throw InvalidInput("the selection names vertex " + std::to_string(v.idx()) + ", which is not in the mesh");
+            part.push_back(v);
+        }
+    } else {
+        // The side beyond the joint: the vertices past the band's near edge, and of those only the
+        // piece of surface connected to the bone end (not the other arm that the line also cuts).
+        std::vector<double> s(n, -std::numeric_limits<double>::infinity());
+        for (VertexId v : sm.vertices()) s[v.idx()] = along(view_of(v));
+        VertexId start;
+        bool have_start = seed && seed->idx() < n && !sm.is_removed(*seed) && s[seed->idx()] > lower;
+        if (have_start) start = *seed;
+        else {
+            double best = std::numeric_limits<double>::infinity();
+            for (VertexId v : sm.vertices()) {
+                if (!(s[v.idx()] > lower)) continue;
+                const Vec3 p = view_of(v);
+                const double d = norm(Vec2{p.x, p.y} - bone_end);
+                if (d < best) best = d, start = v, have_start = true;
+            }
+        }
+        if (!have_start) throw InvalidInput("no part of the object lies beyond the joint in the bone's direction");
+        std::vector<std::uint8_t> seen(n, 0);
+        seen[start.idx()] = 1;
+        part.push_back(start);
+        for (std::size_t i = 0; i < part.size(); ++i) {
+            if (sm.is_isolated(part[i])) continue;
+            for (VertexId w : CGAL::vertices_around_target(sm.halfedge(part[i]), sm))
+                if (!seen[w.idx()] && s[w.idx()] > lower) {
+                    seen[w.idx()] = 1;
+                    part.push_back(w);
+                }
+        }
+    }
+    for (VertexId v : part) {
+        const Vec3 p = view_of(v);
+        const double w = articulate_weight(along(p), band_);
+        if (!(w > 0)) continue;
+        vertices_.push_back(v);
+        weights_.push_back(w);
+        original_view_.push_back(p);
+    }
+    if (vertices_.empty()) throw InvalidInput("no vertex of the selection lies beyond the joint");
+}
+
+void ArticulateSelection::apply(Mesh& mesh, double angle) const {
+    for (std::size_t i = 0; i < vertices_.size(); ++i) {
+        const Vec3 p = original_view_[i];
+        const double a = weights_[i] * angle;
+        const double c = std::cos(a), s = std::sin(a);
+        const double x = p.x - joint_.x, y = p.y - joint_.y;
+        const Vec3 q{joint_.x + c * x - s * y, joint_.y + s * x + c * y, p.z};
+        mesh.set_position(vertices_[i], from_view_.apply(q));
+    }
+}
+
+}  // namespace easytoy

@@ -1,0 +1,22 @@
+// src/core/ops/deform_check.h — what the deformation tools check after a drag: does the part that
+// moved now cut through the surface? Not a refusal (the paper lets the user undo); a warning.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+
+namespace easytoy {
+
+//! The faces around the given vertices (each once).
+std::vector<FaceId> faces_around(const Mesh& mesh, const std::vector<VertexId>& vertices);
+
+//! The number of pairs of faces of `mesh` that cross each other with at least one face in
+//! `moved` (faces sharing an edge or a vertex only count when they overlap beyond it, as in
+//! CGAL's self_intersections), counted up to `cap`. Only the moved faces are tested against the
+//! whole mesh (box intersection), so a small deformation of a large mesh is checked quickly.
+//! Cost: O((n + k) log n) for n faces and k moved ones.
+std::size_t count_moved_self_intersections(const Mesh& mesh, const std::vector<FaceId>& moved,
+                                           std::size_t cap = 1000);
+
+}  // namespace easytoy
