@@ -78,16 +78,7 @@ DiskSelection::DiskSelection(const Mesh& mesh, VertexId center, double radius, c
     center_world_ = to_world.apply(mesh.position(center));
     direction_local_ = inv.apply_linear(normal_world_);
 
-    // The vertices whose normals change: the disk and every neighbour of it.
-    std::vector<std::uint8_t> mark(sm.num_vertices(), 0);
-    for (VertexId v : vertices_) mark[v.idx()] = 1;
-    normal_vertices_ = vertices_;
-    for (VertexId v : vertices_)
-        for (VertexId w : CGAL::vertices_around_target(sm.halfedge(v), sm))
-            if (!mark[w.idx()]) {
-                mark[w.idx()] = 1;
-                normal_vertices_.push_back(w);
-            }
+    normals_ = NormalPatch(mesh, with_one_ring(mesh, vertices_));
 }
 
 void DiskSelection::apply(Mesh& mesh, double magnitude) const {
@@ -96,8 +87,7 @@ void DiskSelection::apply(Mesh& mesh, double magnitude) const {
 }
 
 void DiskSelection::update_normals(const Mesh& mesh, std::vector<Vec3>& normals) const {
-    if (normals.size() < mesh.surface().num_vertices()) normals.resize(mesh.surface().num_vertices());
-    for (VertexId v : normal_vertices_) normals[v.idx()] = vertex_normal(mesh, v);
+    normals_.update(mesh, normals);
 }
 
 }  // namespace easytoy

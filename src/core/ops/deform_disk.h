@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/ops/deform_normals.h"
 
 namespace easytoy {
 
@@ -48,7 +49,7 @@ public:
     //! c(r') of each vertex of the disk.
     const std::vector<double>& weights() const { return weights_; }
     //! The disk and its one-ring: the vertices whose normals a drag changes.
-    const std::vector<VertexId>& normal_vertices() const { return normal_vertices_; }
+    const std::vector<VertexId>& normal_vertices() const { return normals_.vertices(); }
 
     //! Moves the disk's vertices of `mesh` (the mesh the selection was made on, or a copy with
     //! the same connectivity) to original + magnitude · c(r') · n, with n O's world normal
@@ -68,7 +69,7 @@ private:
     std::vector<VertexId> vertices_;
     std::vector<double> distances_, weights_;
     std::vector<Vec3> original_;
-    std::vector<VertexId> normal_vertices_;
+    NormalPatch normals_;
 };
 
 //! The vertex of `mesh` nearest to a point on face `face` (a pick's hit, in local coordinates).
