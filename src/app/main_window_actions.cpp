@@ -16,6 +16,7 @@
 
 #include "app/editor.h"
 #include "app/main_window.h"
+#include "app/tools/deform_tools.h"
 #include "app/tools/navigate_tool.h"
 #include "app/tools/reference_tool.h"
 #include "app/tools/select_tool.h"
@@ -103,6 +104,12 @@ void MainWindow::build_tool_actions() {
                         tr("Get the curve of the selected inflated part back in the Sketch tool, in the view it was "
                            "drawn in")),
             &QAction::triggered, this, &MainWindow::edit_selected_curve);
+    add_tool("tool_deform_disk", tr("Local disk deform"), "deform_disk", Qt::Key_D,
+             new DiskDeformTool(*editor_, *viewport_, this));
+    add_tool("tool_deform_articulate", tr("Articulate"), "deform_articulate", Qt::Key_J,
+             new ArticulateTool(*editor_, *viewport_, this));
+    add_tool("tool_deform_box", tr("Bounding-box deform"), "deform_box", Qt::Key_G,
+             new BoxDeformTool(*editor_, *viewport_, this));
     action("tool_select")->setChecked(true);
     activate_tool(select);
 }
@@ -287,6 +294,8 @@ void MainWindow::build_toolbars() {
     model->addAction(action("edit_curve"));
     model->addSeparator();
     for (const char* n : {"copy", "delete", "rotate_ccw", "rotate_cw", "grow", "shrink"}) model->addAction(action(n));
+    model->addSeparator();
+    for (const char* n : {"tool_deform_disk", "tool_deform_articulate", "tool_deform_box"}) model->addAction(action(n));
 
     QToolBar* paint = make_toolbar("painting_toolbar", tr("Painting"), Qt::BottomToolBarArea);
     paint->setIconSize(QSize(22, 22));

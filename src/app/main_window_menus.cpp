@@ -68,7 +68,8 @@ void MainWindow::build_menus() {
     view->addAction(action("debug_overlay"));
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
-    for (const char* n : {"tool_select", "tool_orbit", "tool_pan", "tool_reference", "tool_sketch", "edit_curve"})
+    for (const char* n : {"tool_select", "tool_orbit", "tool_pan", "tool_reference", "tool_sketch", "edit_curve",
+                          "tool_deform_disk", "tool_deform_articulate", "tool_deform_box"})
         tools->addAction(action(n));
     tools->addSeparator();
     for (const char* n : {"add_sphere", "add_cylinder", "add_cube", "add_cone"}) tools->addAction(action(n));
@@ -133,7 +134,14 @@ void MainWindow::show_help() {
         "part, shown by the gauge's ellipse (1, r); r = 1 is round</td></tr>"
         "<tr><td>Edit curve <i>E</i></td><td>gets the selected part's curve back in the Sketch tool, in the view it "
         "was drawn in</td></tr>"
-        "</table><p>Copy Ctrl+D, Delete Del, rotate R / Shift+R (15° in the screen plane), "
+        "<tr><td>Local disk <i>D</i></td><td>click a part: the arrow is the normal at the disk's centre, the coloured "
+        "disk what moves; Up/Down change its radius; drag along the arrow to extrude, against it to intrude</td></tr>"
+        "<tr><td>Articulate <i>J</i></td><td>click a joint, then the bone's end; drag the end to turn the part beyond "
+        "the joint (Up/Down: the width of the smooth bend)</td></tr>"
+        "<tr><td>Bounding box <i>G</i></td><td>click the part and a second point for the axis; drag the box's control "
+        "points; click a side to add one, right-click one to delete it</td></tr>"
+        "</table><p>A deformation that makes the surface cross itself is reported in the status bar: undo it. "
+        "Copy Ctrl+D, Delete Del, rotate R / Shift+R (15° in the screen plane), "
         "scale ] / [ (10%). They act on the selected object.</p>"
         "<b>Painting toolbar (bottom)</b><p>Click a swatch to give the selected object that fabric colour; "
         "K chooses any colour.</p>"

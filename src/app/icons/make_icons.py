@@ -100,6 +100,20 @@ svg("edit_curve", f'<path d="M12 3.5 C18.5 3.5 21 8 20 13 C19 18.5 15 20.5 11 20
                   f'<rect x="9.8" y="19.3" width="2.4" height="2.4" fill="#ffffff" {S} stroke-width="1"/>'
                   f'<rect x="2.3" y="10.8" width="2.4" height="2.4" fill="#2973f2" {S} stroke-width="1"/>'
                   f'<ellipse cx="12" cy="12" rx="4" ry="2" fill="#fbd3a6" {S} stroke-width="1"/>')
+# Deformation tools (the paper's Figure 6): a bump with its normal arrow, a bent arm at a joint,
+# a box with control points around a bulging shape.
+svg("deform_disk", f'<path d="M2 19 C7 19 8 9 12 9 C16 9 17 19 22 19" fill="{A}" {S}/>'
+                   f'<line x1="12" y1="9" x2="12" y2="2.5" {S}/><polyline points="9.5,5 12,2.5 14.5,5" fill="none" {S}/>'
+                   f'<circle cx="12" cy="9" r="1.6" fill="#ffffff" {S} stroke-width="1"/>')
+svg("deform_articulate", f'<path d="M4 21 L4 12 A3 3 0 0 1 10 12 L10 21 Z" fill="{A}" {S}/>'
+                         f'<path d="M5.5 10.2 L15.5 3 L19 7.5 L9.6 14" fill="{A}" {S}/>'
+                         f'<circle cx="7" cy="12" r="1.8" fill="#ffffff" {S} stroke-width="1"/>'
+                         f'<path d="M14 14 A7 7 0 0 0 19.5 10.5" fill="none" {S} stroke-dasharray="1.6 1.4"/>'
+                         f'<polyline points="17.8,9.6 19.5,10.5 19.6,12.4" fill="none" {S} stroke-width="1.2"/>')
+svg("deform_box", f'<rect x="3" y="4" width="18" height="16" fill="none" {S} stroke-dasharray="2 1.5"/>'
+                  f'<path d="M7 17 C5 12 7 6.5 12 6.5 C18.5 6.5 19 12 16.5 17 Z" fill="{A}" {S}/>'
+                  + "".join(f'<rect x="{x - 1.3}" y="{y - 1.3}" width="2.6" height="2.6" fill="#ffffff" {S} stroke-width="1"/>'
+                            for x, y in [(3, 4), (9, 4), (15, 4), (21, 4), (3, 20), (9, 20), (15, 20), (21, 20)]))
 files = sorted(f for f in os.listdir(D) if f.endswith(".svg"))
 open(os.path.join(D, "icons.qrc"), "w").write('<RCC>\n  <qresource prefix="/icons">\n' +
     "".join(f'    <file>{f}</file>\n' for f in files) + '  </qresource>\n</RCC>\n')
