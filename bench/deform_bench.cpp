@@ -108,9 +108,8 @@ static void BM_ArticulateSelect(benchmark::State& state) {
     std::size_t k = 0;
     for (auto _ : state) {
         ArticulateSelection part(m, {}, {0, 0}, {0, 40});
-        NormalPatch normals(m, with_one_ring(m, part.vertices()));
         k = part.vertices().size();
-        benchmark::DoNotOptimize(normals);
+        benchmark::DoNotOptimize(part);
     }
     state.counters["moving_vertices"] = static_cast<double>(k);
 }
@@ -119,13 +118,12 @@ BENCHMARK(BM_ArticulateSelect)->Unit(benchmark::kMillisecond);
 static void BM_ArticulateDragUpdate(benchmark::State& state) {
     Mesh m = ball_100k();
     const ArticulateSelection part(m, {}, {0, 0}, {0, 40});
-    const NormalPatch patch(m, with_one_ring(m, part.vertices()));
     std::vector<Vec3> normals = vertex_normals(m);
     double angle = 0;
     for (auto _ : state) {
         angle = angle > 1 ? 0 : angle + 0.05;
         part.apply(m, angle);
-        patch.update(m, normals);
+        part.update_normals(m, angle, normals);
         benchmark::DoNotOptimize(normals.data());
     }
     state.counters["moving_vertices"] = static_cast<double>(part.vertices().size());

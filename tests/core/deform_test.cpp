@@ -281,6 +281,23 @@ TEST(Articulate, BeyondTheBandIsRigidAndTheOtherSideStill) {
     (void)cam;
 }
 
+TEST(Articulate, NormalUpdateMatchesRecomputedNormals) {
+    // A turned and scaled object (the rigid part's normals turn without visiting faces), and one
+    // scaled unevenly (where turning is not rigid in local coordinates: everything is recomputed).
+    for (const Vec3 scale : {Vec3{1.5, 1.5, 1.5}, Vec3{1.5, 1, 0.8}}) {
+        Mesh m = make_primitive(PrimitiveShape::Cylinder, {}, {20, 100, 20}, {.edge_mm = 3});
+        const Affine to_view = Affine::rotation_deg({20, 10, 5}).compose(Affine::scaling(scale));
+        const ArticulateSelection part(m, to_view, {0, 0}, {0, 40}, std::nullopt, nullptr, {.band_mm = 20});
+        std::vector<Vec3> normals = vertex_normals(m);
+        part.apply(m, 0.7);
+        part.update_normals(m, 0.7, normals);
+        const std::vector<Vec3> fresh = vertex_normals(m);
+        double worst = 0;
+        for (VertexId v : m.surface().vertices()) worst = std::max(worst, norm(normals[v.idx()] - fresh[v.idx()]));
+        EXPECT_LT(worst, 1e-9) << scale.x << " " << scale.y << " " << scale.z;
+    }
+}
+
 TEST(Articulate, WeightsAreSmoothAndTheSeedPicksTheConnectedPart) {
     EXPECT_EQ(articulate_weight(-10, 10), 0.0);
     EXPECT_EQ(articulate_weight(-5, 10), 0.0);

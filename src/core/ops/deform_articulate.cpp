@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/ops/deform_disk.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
@@ -87,6 +88,51 @@ ArticulateSelection::ArticulateSelection(const Mesh& mesh, const Affine& to_view
         original_view_.push_back(p);
     }
     if (vertices_.empty()) throw InvalidInput("no vertex of the selection lies beyond the joint");
+
+    // Split the normals to keep: a vertex turning rigidly with its whole one-ring keeps its normal
+    // turned; every other vertex touched by the move is recomputed from its faces.
+    // That needs the turn to be rigid in local coordinates too: L a similarity (Lᵀ L = k I), as
+    // it is for unscaled or uniformly scaled objects; otherwise angles change and all recompute.
+    const auto& l = to_view_.m;
+    const Vec3 c0{l[0], l[3], l[6]}, c1{l[1], l[4], l[7]}, c2{l[2], l[5], l[8]};
+    const double k = dot(c0, c0), tol = 1e-12 * k;
+    const bool similar = std::abs(dot(c1, c1) - k) <= tol && std::abs(dot(c2, c2) - k) <= tol &&
+                         std::abs(dot(c0, c1)) <= tol && std::abs(dot(c0, c2)) <= tol && std::abs(dot(c1, c2)) <= tol;
+    std::vector<std::uint8_t> full(n, 0);
+    for (std::size_t i = 0; i < vertices_.size(); ++i)
+        if (similar && weights_[i] == 1.0) full[vertices_[i].idx()] = 1;
+    std::vector<VertexId> others;
+    for (VertexId v : with_one_ring(mesh, vertices_)) {
+        bool rigid = full[v.idx()] && !sm.is_isolated(v);
+        if (rigid)
+            for (VertexId w : CGAL::vertices_around_target(sm.halfedge(v), sm)) rigid = rigid && full[w.idx()];
+        if (rigid) {
+            rigid_.push_back(v);
+            rigid_normals_.push_back(vertex_normal(mesh, v));
+        } else {
+            others.push_back(v);
+        }
+    }
+    blended_normals_ = NormalPatch(mesh, std::move(others));
+}
+
+void ArticulateSelection::update_normals(const Mesh& mesh, double angle, std::vector<Vec3>& normals) const {
+    blended_normals_.update(mesh, normals);
+    // The local map of a rigid vertex is x ↦ L⁻¹ R L x (L: local → view, R: the turn about the
+    // view's depth axis); normals map by its inverse transpose, Lᵀ R L⁻ᵀ (R is orthogonal).
+    const double c = std::cos(angle), s = std::sin(angle);
+    const auto& l = to_view_.m;      // rows of L
+    const auto& li = from_view_.m;   // rows of L⁻¹
+    auto apply_n = [&](Vec3 n) {
+        // y = L⁻ᵀ n (columns of L⁻¹ dotted with n), then R y, then Lᵀ (R y).
+        const Vec3 y{li[0] * n.x + li[3] * n.y + li[6] * n.z, li[1] * n.x + li[4] * n.y + li[7] * n.z,
+                     li[2] * n.x + li[5] * n.y + li[8] * n.z};
+        const Vec3 r{c * y.x - s * y.y, s * y.x + c * y.y, y.z};
+        return normalized(Vec3{l[0] * r.x + l[3] * r.y + l[6] * r.z, l[1] * r.x + l[4] * r.y + l[7] * r.z,
+                               l[2] * r.x + l[5] * r.y + l[8] * r.z});
+    };
+    if (normals.size() < mesh.surface().num_vertices()) normals.resize(mesh.surface().num_vertices());
+    for (std::size_t i = 0; i < rigid_.size(); ++i) normals[rigid_[i].idx()] = apply_n(rigid_normals_[i]);
 }
 
 void ArticulateSelection::apply(Mesh& mesh, double angle) const {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/ops/deform_normals.h"
 
 namespace easytoy {
 
@@ -54,6 +55,12 @@ public:
     //! Rotates the part by `angle` radians about the joint (blended), starting from the original
     //! positions each time; other vertices are not written. Cost: O(k).
     void apply(Mesh& mesh, double angle) const;
+    //! After apply(mesh, angle): the unit vertex normals (local coordinates, indexed by idx()) of
+    //! every vertex whose normal the turn changed. Where a vertex and all its neighbours turn
+    //! rigidly its normal is the original one turned (no face is visited); the others — the band
+    //! and its rim — are recomputed from their faces. `normals` must hold the normals of the
+    //! unmoved mesh (vertex_normals()) the first time. Cost: O(band) plus O(1) a rigid vertex.
+    void update_normals(const Mesh& mesh, double angle, std::vector<Vec3>& normals) const;
 
 private:
     Vec2 joint_, bone_end_;
@@ -62,6 +69,9 @@ private:
     std::vector<VertexId> vertices_;
     std::vector<double> weights_;
     std::vector<Vec3> original_view_;
+    std::vector<VertexId> rigid_;          //!< weight 1 with every neighbour of weight 1
+    std::vector<Vec3> rigid_normals_;      //!< their original normals (local)
+    NormalPatch blended_normals_;          //!< the rest of the moving part and its one-ring
 };
 
 }  // namespace easytoy
