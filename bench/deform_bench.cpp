@@ -1,6 +1,7 @@
 // Deformation targets (issue 7), at 100k vertices: selecting a disk (geodesic front) ≤ 100 ms,
 // each drag update (positions and the normals that change) ≤ 5 ms; the same two phases for the
 // articulate and box tools, and the local self-intersection check that runs on release.
+#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -173,5 +174,22 @@ static void BM_DiskReleaseCheck(benchmark::State& state) {
     state.counters["moved_faces"] = static_cast<double>(faces.size());
 }
 BENCHMARK(BM_DiskReleaseCheck)->Unit(benchmark::kMillisecond);
+
+// The alternative the bounded front replaces: CGAL's heat method, whose precomputation factorises
+// the whole mesh's Laplacian (needed again after every deformation) before one solve per source.
+static void BM_HeatMethodReference(benchmark::State& state) {
+    Mesh m = ball_100k();
+    const VertexId o = vertex_near(m, {0, 0, 50});
+    auto distance = m.vertex_property<double>("heat_distance", 0.0);
+    double far = 0;
+    for (auto _ : state) {
+        CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<SurfaceMesh> heat(m.surface());
+        heat.add_source(o);
+        heat.estimate_geodesic_distances(distance);
+        far = distance[VertexId(0)];
+        benchmark::DoNotOptimize(far);
+    }
+}
+BENCHMARK(BM_HeatMethodReference)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 BENCHMARK_MAIN();

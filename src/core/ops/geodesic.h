@@ -2,8 +2,8 @@
 //
 // The disk deformation needs, for every click and every Up/Down press, the vertices within a
 // geodesic radius r of a vertex. A global solver (CGAL's Heat_method_3 factorises a Laplacian of
-// the whole mesh: about a second at 100k vertices) costs the same for a 5 mm disk as for the whole
-// toy; this one is a fast-marching front (Dijkstra order, with the classic triangle-unfolding
+// the whole mesh: 2.8 s of CPU at 100k vertices, bench/deform_bench BM_HeatMethodReference, and
+// again after every deformation) costs the same for a 5 mm disk as for the whole toy; this one is a fast-marching front (Dijkstra order, with the classic triangle-unfolding
 // update of Kimmel–Sethian / Novotni–Klein) that stops at r, so it only touches the disk and its
 // border ring.
 #pragma once
