@@ -321,11 +321,35 @@ TEST(Articulate, WeightsAreSmoothAndTheSeedPicksTheConnectedPart) {
         }
     }
 
-    // An explicit selection replaces the rule.
+    // An explicit selection replaces the rule; it fades in from its rim over one band width.
+    {
+        Mesh arm = make_primitive(PrimitiveShape::Cylinder, {}, {20, 100, 20}, {.edge_mm = 3});
+        std::vector<VertexId> upper;
+        for (VertexId v : arm.surface().vertices())
+            if (arm.position(v).y > 20) upper.push_back(v);
+        const ArticulateSelection sel(arm, {}, {0, 0}, {0, 40}, std::nullopt, &upper, {.band_mm = 10});
+        const std::vector<Vec3> rest = positions(arm);
+        sel.apply(arm, 0.5);
+        for (VertexId v : arm.surface().vertices()) {
+            const double y = rest[v.idx()].y, moved = norm(arm.position(v) - rest[v.idx()]);
+            if (y <= 20) {
+                EXPECT_EQ(moved, 0.0);
+            }
+            if (y > 20 && y < 22) {
+                EXPECT_LT(moved, 0.1 * 0.5 * std::hypot(10.0, y)) << y;  // hardly at the rim
+            }
+            if (y > 34) {  // past the rim (its vertices reach an edge above y = 20) and a band: rigid
+                const Vec3 p = rest[v.idx()];
+                const Vec3 e{std::cos(0.5) * p.x - std::sin(0.5) * p.y, std::sin(0.5) * p.x + std::cos(0.5) * p.y, p.z};
+                EXPECT_LT(norm(arm.position(v) - e), 1e-9) << y;
+            }
+        }
+        EXPECT_TRUE(validate(arm).ok);
+    }
     const std::vector<VertexId> chosen = {VertexId(0), VertexId(1)};
     Mesh m2 = two_spheres({30, 20, 0}, {30, -20, 0});
-    const ArticulateSelection sel(m2, {}, {0, 20}, {30, 20}, std::nullopt, &chosen, {.band_mm = 4});
-    EXPECT_LE(sel.vertices().size(), 2u);
+    // Two vertices are all rim: nothing would move.
+    EXPECT_THROW(ArticulateSelection(m2, {}, {0, 20}, {30, 20}, std::nullopt, &chosen, {.band_mm = 4}), InvalidInput);
     EXPECT_THROW(ArticulateSelection(m2, {}, {0, 0}, {0, 0}), InvalidInput);
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/ops/deform_disk.h"
+#include "core/ops/geodesic.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
@@ -79,9 +80,30 @@ ArticulateSelection::ArticulateSelection(const Mesh& mesh, const Affine& to_view
                 }
         }
     }
+    // An explicit selection may end beyond the band: its vertices then fade in over one band width
+    // of geodesic distance from its rim, so the turn does not fold the surface there either.
+    std::vector<double> fade;
+    if (selection && band_ > 0) {
+        std::vector<std::uint8_t> chosen(n, 0);
+        for (VertexId v : part) chosen[v.idx()] = 1;
+        std::vector<VertexId> rim;
+        for (VertexId v : part) {
+            if (sm.is_isolated(v)) continue;
+            bool on_rim = false;
+            for (VertexId w : CGAL::vertices_around_target(sm.halfedge(v), sm)) on_rim = on_rim || !chosen[w.idx()];
+            if (on_rim) rim.push_back(v);
+        }
+        if (!rim.empty()) {
+            fade.assign(n, 1.0);
+            // View coordinates are the world's, turned: the same millimetres.
+            const GeodesicDisk near_rim = geodesic_disk(mesh, rim, band_, to_view_);
+            for (std::size_t i = 0; i < near_rim.vertices.size(); ++i)
+                fade[near_rim.vertices[i].idx()] = articulate_weight(near_rim.distances[i] - 0.5 * band_, band_);
+        }
+    }
     for (VertexId v : part) {
         const Vec3 p = view_of(v);
-        const double w = articulate_weight(along(p), band_);
+        const double w = articulate_weight(along(p), band_) * (fade.empty() ? 1.0 : fade[v.idx()]);
         if (!(w > 0)) continue;
         vertices_.push_back(v);
         weights_.push_back(w);

@@ -37,7 +37,8 @@ public:
     //! coordinates (u, v, depth); it must be invertible. `seed` is a vertex on the part beyond the
     //! joint (the one under the bone end); without it the vertex nearest to the bone end on the
     //! screen among those beyond the joint is taken. `selection`, when given, replaces the
-    //! half-plane-and-connected-part rule: only its vertices move (still blended across the band).
+    //! half-plane-and-connected-part rule: only its vertices move, blended across the band and
+    //! faded in over one band width (geodesic) from the selection's rim, so no fold forms there.
     //! Cost: O(n) for the projection plus a breadth-first walk of the part.
     //! \throw InvalidInput when the bone is shorter than 1e-6 mm, the band is negative, no vertex
     //!        lies beyond the joint, or the selection names vertices not in the mesh
