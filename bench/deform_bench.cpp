@@ -175,6 +175,20 @@ static void BM_DiskReleaseCheck(benchmark::State& state) {
 }
 BENCHMARK(BM_DiskReleaseCheck)->Unit(benchmark::kMillisecond);
 
+// What the window does per mouse move today on top of the drag update: copy the mesh for the
+// preview, and the renderer's upload rebuilds the triangle list and every normal (not partial).
+static void BM_WindowPreviewOverhead(benchmark::State& state) {
+    const Mesh& m = ball_100k();
+    for (auto _ : state) {
+        auto copy = std::make_shared<Mesh>(m);
+        const TriangleSoup soup = copy->to_soup();
+        const std::vector<Vec3> normals = vertex_normals(*copy);
+        benchmark::DoNotOptimize(soup.vertices.data());
+        benchmark::DoNotOptimize(normals.data());
+    }
+}
+BENCHMARK(BM_WindowPreviewOverhead)->Unit(benchmark::kMillisecond);
+
 // The alternative the bounded front replaces: CGAL's heat method, whose precomputation factorises
 // the whole mesh's Laplacian (needed again after every deformation) before one solve per source.
 static void BM_HeatMethodReference(benchmark::State& state) {
