@@ -108,7 +108,7 @@ static void BM_ArticulateSelect(benchmark::State& state) {
     const Mesh& m = ball_100k();
     std::size_t k = 0;
     for (auto _ : state) {
-        ArticulateSelection part(m, {}, {0, 0}, {0, 40});
+        ArticulateSelection part(m, {}, {0, 0}, {0, 40}, std::nullopt, nullptr, {.band_mm = 16});
         k = part.vertices().size();
         benchmark::DoNotOptimize(part);
     }
@@ -118,7 +118,7 @@ BENCHMARK(BM_ArticulateSelect)->Unit(benchmark::kMillisecond);
 
 static void BM_ArticulateDragUpdate(benchmark::State& state) {
     Mesh m = ball_100k();
-    const ArticulateSelection part(m, {}, {0, 0}, {0, 40});
+    const ArticulateSelection part(m, {}, {0, 0}, {0, 40}, std::nullopt, nullptr, {.band_mm = 16});
     std::vector<Vec3> normals = vertex_normals(m);
     double angle = 0;
     for (auto _ : state) {

@@ -353,6 +353,14 @@ TEST(Articulate, WeightsAreSmoothAndTheSeedPicksTheConnectedPart) {
     EXPECT_THROW(ArticulateSelection(m2, {}, {0, 0}, {0, 0}), InvalidInput);
 }
 
+TEST(Articulate, DefaultBandIsAtLeastThePartsWidth) {
+    const Mesh arm = make_primitive(PrimitiveShape::Cylinder, {}, {20, 100, 20}, {.edge_mm = 3});
+    EXPECT_NEAR(ArticulateSelection(arm, {}, {0, 0}, {0, 40}).band(), 20, 0.5);   // 0.4 × 40 = 16 < 20 wide
+    EXPECT_NEAR(ArticulateSelection(arm, {}, {0, 0}, {0, 45}, std::nullopt, nullptr, {.band_mm = 7}).band(), 7, 0);
+    const Mesh thin = make_primitive(PrimitiveShape::Cylinder, {}, {6, 100, 6}, {.edge_mm = 1.5});
+    EXPECT_DOUBLE_EQ(ArticulateSelection(thin, {}, {0, 0}, {0, 40}).band(), 16);
+}
+
 TEST(Articulate, RecipeBendsAnArmBlendedAndValid) {
     Document doc;
     step(doc, {{"op", "primitive"}, {"id", "arm"}, {"shape", "cylinder"}, {"size", {20, 100, 20}}, {"edge_mm", 2.5}});

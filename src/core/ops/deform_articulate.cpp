@@ -41,8 +41,6 @@ ArticulateSelection::ArticulateSelection(const Mesh& mesh, const Affine& to_view
 
     auto view_of = [&](VertexId v) { return to_view_.apply(mesh.position(v)); };
     auto along = [&](Vec3 p) { return dot(Vec2{p.x, p.y} - joint, dir); };
-    const double lower = -0.5 * band_;
-
     std::vector<VertexId> part;
     if (selection) {
         for (VertexId v : *selection) {
@@ -55,31 +53,54 @@ ArticulateSelection::ArticulateSelection(const Mesh& mesh, const Affine& to_view
         // piece of surface connected to the bone end (not the other arm that the line also cuts).
         std::vector<double> s(n, -std::numeric_limits<double>::infinity());
         for (VertexId v : sm.vertices()) s[v.idx()] = along(view_of(v));
-        VertexId start;
-        bool have_start = seed && seed->idx() < n && !sm.is_removed(*seed) && s[seed->idx()] > lower;
-        if (have_start) start = *seed;
-        else {
-            double best = std::numeric_limits<double>::infinity();
-            for (VertexId v : sm.vertices()) {
-                if (!(s[v.idx()] > lower)) continue;
-                const Vec3 p = view_of(v);
-                const double d = norm(Vec2{p.x, p.y} - bone_end);
-                if (d < best) best = d, start = v, have_start = true;
+        auto part_for = [&](double band) {
+            const double lower = -0.5 * band;
+            std::vector<VertexId> out;
+            VertexId start;
+            bool have_start = seed && seed->idx() < n && !sm.is_removed(*seed) && s[seed->idx()] > lower;
+            if (have_start) start = *seed;
+            else {
+                double best = std::numeric_limits<double>::infinity();
+                for (VertexId v : sm.vertices()) {
+                    if (!(s[v.idx()] > lower)) continue;
+                    const Vec3 p = view_of(v);
+                    const double d = norm(Vec2{p.x, p.y} - bone_end);
+                    if (d < best) best = d, start = v, have_start = true;
+                }
+            }
+            if (!have_start) throw InvalidInput("no part of the object lies beyond the joint in the bone's direction");
+            std::vector<std::uint8_t> seen(n, 0);
+            seen[start.idx()] = 1;
+            out.push_back(start);
+            for (std::size_t i = 0; i < out.size(); ++i) {
+                if (sm.is_isolated(out[i])) continue;
+                for (VertexId w : CGAL::vertices_around_target(sm.halfedge(out[i]), sm))
+                    if (!seen[w.idx()] && s[w.idx()] > lower) {
+                        seen[w.idx()] = 1;
+                        out.push_back(w);
+                    }
+            }
+            return out;
+        };
+        part = part_for(band_);
+        if (!(options.band_mm > 0)) {
+            // A band much narrower than the limb folds its inner side: by default the band is at
+            // least as wide as the part is thick where the joint cuts it (on the screen).
+            double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+            const Vec2 across{-dir.y, dir.x};
+            for (VertexId v : part)
+                if (std::abs(s[v.idx()]) <= 0.5 * band_) {
+                    const Vec3 p = view_of(v);
+                    const double t = dot(Vec2{p.x, p.y} - joint, across);
+                    lo = std::min(lo, t), hi = std::max(hi, t);
+                }
+            if (hi - lo > band_) {
+                band_ = hi - lo;
+                part = part_for(band_);
             }
         }
-        if (!have_start) throw InvalidInput("no part of the object lies beyond the joint in the bone's direction");
-        std::vector<std::uint8_t> seen(n, 0);
-        seen[start.idx()] = 1;
-        part.push_back(start);
-        for (std::size_t i = 0; i < part.size(); ++i) {
-            if (sm.is_isolated(part[i])) continue;
-            for (VertexId w : CGAL::vertices_around_target(sm.halfedge(part[i]), sm))
-                if (!seen[w.idx()] && s[w.idx()] > lower) {
-                    seen[w.idx()] = 1;
-                    part.push_back(w);
-                }
-        }
     }
+
     // An explicit selection may end beyond the band: its vertices then fade in over one band width
     // of geodesic distance from its rim, so the turn does not fold the surface there either.
     std::vector<double> fade;

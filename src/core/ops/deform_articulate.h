@@ -18,8 +18,9 @@
 namespace easytoy {
 
 struct ArticulateOptions {
-    //! Full width (mm, along the bone) of the blending band centred on the joint; 0 means 0.4 ×
-    //! the bone's length.
+    //! Full width (mm, along the bone) of the blending band centred on the joint; 0 means the
+    //! larger of 0.4 × the bone's length and the part's width across the bone at the joint (a
+    //! narrower band folds the inner side of a thick limb).
     double band_mm = 0;
 };
 
