@@ -1,18 +1,18 @@
 # GUI tests: QtTest against easytoy_app_lib, run under Xvfb (./test) with Mesa's software OpenGL.
+# One executable per file: tests/gui/<name>_test.cpp -> test_gui_<name>, ctest gui.<name>. Each
+# gets its own recovery folder, so autosave never writes into the user's.
 find_package(Qt6 REQUIRED COMPONENTS Test)
-add_executable(test_gui_window window_test.cpp)
-set_target_properties(test_gui_window PROPERTIES AUTOMOC ON)
-target_link_libraries(test_gui_window PRIVATE easytoy_app_lib easytoy_warnings Qt6::Test)
-add_test(NAME gui.window COMMAND test_gui_window)
-set_tests_properties(gui.window PROPERTIES LABELS gui TIMEOUT 120
-  ENVIRONMENT EASYTOY_RECOVERY_DIR=${CMAKE_CURRENT_BINARY_DIR}/recovery-window)
-
-add_executable(test_gui_sketch sketch_test.cpp)
-set_target_properties(test_gui_sketch PROPERTIES AUTOMOC ON)
-target_link_libraries(test_gui_sketch PRIVATE easytoy_app_lib easytoy_warnings Qt6::Test)
-add_test(NAME gui.sketch COMMAND test_gui_sketch)
-set_tests_properties(gui.sketch PROPERTIES LABELS gui TIMEOUT 120
-  ENVIRONMENT EASYTOY_RECOVERY_DIR=${CMAKE_CURRENT_BINARY_DIR}/recovery-sketch)
+file(GLOB EASYTOY_GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src ${EASYTOY_GUI_TESTS})
+  get_filename_component(file ${src} NAME_WE)
+  string(REGEX REPLACE "_test$" "" name ${file})
+  add_executable(test_gui_${name} ${src})
+  set_target_properties(test_gui_${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(test_gui_${name} PRIVATE easytoy_app_lib easytoy_warnings Qt6::Test)
+  add_test(NAME gui.${name} COMMAND test_gui_${name})
+  set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 120
+    ENVIRONMENT EASYTOY_RECOVERY_DIR=${CMAKE_CURRENT_BINARY_DIR}/recovery-${name})
+endforeach()
 
 # Kill -9 in the middle of work, restart, recover (drives the real executable with xdotool).
 add_test(NAME gui.recovery COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recovery.sh
