@@ -20,6 +20,8 @@ class Document;
 struct StepContext {
     std::filesystem::path input_dir = ".";
     std::vector<std::string>* warnings = nullptr;
+    //! Long steps report their progress 0..1 here; returning false cancels (OperationCancelled).
+    std::function<bool(double)> progress = {};
     //! A path from a step resolved against input_dir (absolute paths are kept for inputs).
     std::filesystem::path resolve_input(const std::string& path) const;
     void warn(const std::string& message) const {
@@ -54,5 +56,6 @@ const std::vector<std::string>& planned_ops();
 void register_object_commands(CommandRegistry& registry);
 void register_curve_commands(CommandRegistry& registry);
 void register_appearance_commands(CommandRegistry& registry);
+void register_ops_commands(CommandRegistry& registry);  // simplify, smooth, refine
 
 }  // namespace easytoy
