@@ -7,3 +7,8 @@ foreach(src ${EASYTOY_BENCHES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE easytoy_core easytoy_warnings benchmark::benchmark)
 endforeach()
+# Benchmarks that read ../shared/testdata (ops_bench: spot.obj) find it here.
+foreach(src ${EASYTOY_BENCHES})
+  get_filename_component(name ${src} NAME_WE)
+  target_compile_definitions(${name} PRIVATE EASYTOY_TESTDATA="${PROJECT_SOURCE_DIR}/../shared/testdata")
+endforeach()

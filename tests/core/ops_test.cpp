@@ -327,3 +327,102 @@ TEST(Ops, CancelLeavesTheMeshAsItWas) {
     EXPECT_EQ(after.triangles, before.triangles);
     EXPECT_TRUE(after.vertices == before.vertices);
 }
+
+// --- the recipe ops ---
+
+#include "core/doc/command_registry.h"
+#include "core/doc/document.h"
+#include "core/doc/project_file.h"
+
+namespace {
+
+void run_step(Document& doc, const nlohmann::json& s) {
+    StepContext ctx;
+    doc.execute(CommandRegistry::builtin().make(s, doc, ctx));
+    for (const SceneObject& o : doc.objects()) ASSERT_TRUE(validate(o.world_mesh()).ok) << o.id;
+}
+
+void add_ball(Document& doc) {
+    SceneObject o;
+    o.id = "ball";
+    o.mesh = std::make_shared<const Mesh>(icosphere(4, 30));
+    o.transform = Affine::translation({40, 0, 0});
+    o.base_color = {10, 20, 30};
+    doc.insert_object(o, 0);
+}
+
+}  // namespace
+
+TEST(OpsCommands, EachOpKeepsTheObjectAndUndoes) {
+    Document doc;
+    add_ball(doc);
+    const auto start = project_to_bytes(doc);
+    const nlohmann::json lasso = nlohmann::json::array({{30, -10}, {50, -10}, {50, 10}, {30, 10}});
+    run_step(doc, {{"op", "refine"}, {"object", "ball"}, {"region", lasso}});
+    const std::size_t refined = doc.object("ball").mesh->num_faces();
+    EXPECT_GT(refined, 5120u);
+    run_step(doc, {{"op", "smooth"}, {"object", "ball"}, {"iterations", 5}, {"region", lasso}, {"through", true}});
+    run_step(doc, {{"op", "simplify"}, {"object", "ball"}, {"ratio", 0.5}});
+    EXPECT_NEAR(static_cast<double>(doc.object("ball").mesh->num_faces()), refined / 2.0, 2.0);
+    run_step(doc, {{"op", "refine"}, {"object", "ball"}, {"loop", true}});
+    run_step(doc, {{"op", "simplify"}, {"object", "ball"}, {"target_faces", 3000}, {"region", lasso}});
+    const SceneObject& o = doc.object("ball");
+    EXPECT_EQ(o.base_color, (Color{10, 20, 30}));
+    EXPECT_EQ(o.transform, Affine::translation({40, 0, 0}));
+    while (doc.undo()) {
+    }
+    EXPECT_EQ(project_to_bytes(doc), start);
+}
+
+TEST(OpsCommands, BadInputNamesTheProblemAndChangesNothing) {
+    Document doc;
+    add_ball(doc);
+    const auto start = project_to_bytes(doc);
+    auto refused = [&](const nlohmann::json& s, const std::string& words) {
+        StepContext ctx;
+        try {
+            doc.execute(CommandRegistry::builtin().make(s, doc, ctx));
+            ADD_FAILURE() << "accepted " << s.dump();
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+        }
+        EXPECT_EQ(project_to_bytes(doc), start) << s.dump();
+    };
+    refused({{"op", "smooth"}, {"object", "nope"}}, "nope");
+    refused({{"op", "smooth"}, {"object", "ball"}, {"iterations", 0}}, "iterations");
+    refused({{"op", "smooth"}, {"object", "ball"}, {"colour", "#ff0000"}}, "colour");
+    refused({{"op", "simplify"}, {"object", "ball"}}, "target_faces");
+    refused({{"op", "simplify"}, {"object", "ball"}, {"target_faces", 999999}}, "5120");
+    refused({{"op", "simplify"}, {"object", "ball"}, {"ratio", 1.5}}, "ratio");
+    refused({{"op", "refine"}, {"object", "ball"}, {"through", true}}, "region");
+    // A lasso beside the object (it sits at x = 40) selects nothing.
+    refused({{"op", "refine"}, {"object", "ball"}, {"region", {{-20, -5}, {-10, -5}, {-10, 5}}}}, "region");
+    refused({{"op", "smooth"}, {"object", "ball"}, {"region", {{0, 0}, {1, 1}}}}, "region");
+}
+
+TEST(OpsCommands, AnInflatedObjectIsBakedByTheEdit) {
+    Document doc;
+    run_step(doc, {{"op", "sketch"}, {"id", "c"}, {"closed", true},
+                   {"points", {{0, -30}, {30, 0}, {0, 30}, {-30, 0}}}});
+    run_step(doc, {{"op", "inflate"}, {"id", "body"}, {"curve", "c"}});
+    run_step(doc, {{"op", "smooth"}, {"object", "body"}, {"iterations", 3}});
+    EXPECT_TRUE(doc.object("body").source_curve.empty());
+    const auto after_smooth = doc.object("body").mesh;
+    // A later curve edit no longer regenerates (and so undoes) the smoothed shape.
+    run_step(doc, {{"op", "curve_edit"}, {"curve", "c"}, {"move", 0}, {"to", {0, -40}}});
+    EXPECT_EQ(doc.object("body").mesh, after_smooth);
+    doc.undo();
+    doc.undo();
+    EXPECT_EQ(doc.object("body").source_curve, "c");
+}
+
+TEST(OpsCommands, CancellingThroughTheContextThrowsAndChangesNothing) {
+    Document doc;
+    add_ball(doc);
+    StepContext ctx;
+    ctx.progress = [](double) { return false; };
+    EXPECT_THROW(CommandRegistry::builtin().make({{"op", "smooth"}, {"object", "ball"}}, doc, ctx), OperationCancelled);
+    EXPECT_THROW(CommandRegistry::builtin().make({{"op", "refine"}, {"object", "ball"}}, doc, ctx), OperationCancelled);
+    EXPECT_THROW(CommandRegistry::builtin().make({{"op", "simplify"}, {"object", "ball"}, {"ratio", 0.1}}, doc, ctx),
+                 OperationCancelled);
+}

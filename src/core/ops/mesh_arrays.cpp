@@ -43,34 +43,42 @@ MeshArrays to_arrays(const Mesh& mesh) {
 
 std::vector<std::uint32_t> opposite_halfedges(const MeshArrays& m) {
     const std::size_t nv = m.pos.size(), nh = 3 * m.tri.size();
-    // Outgoing halfedges grouped by source vertex.
-    std::vector<std::uint32_t> start(nv + 1, 0), out(nh);
+    // Outgoing halfedges grouped by source vertex, with their targets beside them so that the
+    // search for an opposite reads one short contiguous row.
+    std::vector<std::uint32_t> start(nv + 1, 0);
     for (const auto& t : m.tri)
         for (std::uint32_t i : t) {
             if (i >= nv) throw TopologyError("a triangle refers to vertex " + std::to_string(i) + " of " + std::to_string(nv));
             ++start[i + 1];
         }
     for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+    std::vector<std::uint32_t> out_h(nh), out_to(nh);
     {
         std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-        for (std::uint32_t h = 0; h < nh; ++h) out[fill[m.tri[h / 3][h % 3]]++] = h;
-    }
-    std::vector<std::uint32_t> opp(nh, kNone);
-    for (std::uint32_t h = 0; h < nh; ++h) {
-        const std::uint32_t a = m.tri[h / 3][h % 3], b = m.tri[h / 3][(h % 3 + 1) % 3];
-        std::uint32_t found = kNone;
-        int count = 0;
-        for (std::uint32_t k = start[b]; k < start[b + 1]; ++k) {
-            const std::uint32_t g = out[k];
-            if (m.tri[g / 3][(g % 3 + 1) % 3] == a) {
-                found = g;
-                ++count;
+        for (std::uint32_t f = 0; f < m.tri.size(); ++f) {
+            const auto& t = m.tri[f];
+            for (std::uint32_t k = 0; k < 3; ++k) {
+                const std::uint32_t slot = fill[t[k]]++;
+                out_h[slot] = 3 * f + k;
+                out_to[slot] = t[k == 2 ? 0 : k + 1];
             }
         }
-        if (count == 0) throw TopologyError("the surface is open at " + edge_name(m, h));
-        if (count > 1) throw TopologyError("more than two triangles share " + edge_name(m, h));
-        opp[h] = found;
     }
+    std::vector<std::uint32_t> opp(nh);
+    for (std::uint32_t a = 0; a < nv; ++a)
+        for (std::uint32_t s = start[a]; s < start[a + 1]; ++s) {
+            const std::uint32_t b = out_to[s];
+            std::uint32_t found = kNone;
+            int count = 0;
+            for (std::uint32_t k = start[b]; k < start[b + 1]; ++k)
+                if (out_to[k] == a) {
+                    found = out_h[k];
+                    ++count;
+                }
+            if (count == 0) throw TopologyError("the surface is open at " + edge_name(m, out_h[s]));
+            if (count > 1) throw TopologyError("more than two triangles share " + edge_name(m, out_h[s]));
+            opp[out_h[s]] = found;
+        }
     for (std::uint32_t h = 0; h < nh; ++h)
         if (opp[opp[h]] != h)
             throw TopologyError("more than two triangles share " + edge_name(m, h) + " (or it is used twice in one direction)");
@@ -81,37 +89,42 @@ Mesh to_mesh(const MeshArrays& m) {
     const std::vector<std::uint32_t> opp = opposite_halfedges(m);
     Mesh mesh;
     SurfaceMesh& sm = mesh.surface();
-    const auto nv = static_cast<SurfaceMesh::size_type>(m.pos.size());
-    const auto nf = static_cast<SurfaceMesh::size_type>(m.tri.size());
-    sm.reserve(nv, nf * 3 / 2, nf);
-    for (const Vec3& p : m.pos) sm.add_vertex(Point3(p.x, p.y, p.z));
-    const std::size_t nh = opp.size();
-    std::vector<HalfedgeId> he(nh);
-    for (std::uint32_t h = 0; h < nh; ++h) {
-        if (opp[h] < h) continue;
-        const std::uint32_t a = m.tri[h / 3][h % 3], b = m.tri[h / 3][(h % 3 + 1) % 3];
-        const HalfedgeId g = sm.add_edge(VertexId(a), VertexId(b));
-        he[h] = g;
-        he[opp[h]] = sm.opposite(g);
-    }
-    for (std::uint32_t f = 0; f < nf; ++f) {
-        const FaceId face = sm.add_face();
-        sm.set_halfedge(face, he[3 * f]);
-        for (std::uint32_t k = 0; k < 3; ++k) {
-            const HalfedgeId h = he[3 * f + k];
-            sm.set_next(h, he[3 * f + (k + 1) % 3]);
-            sm.set_face(h, face);
-            sm.set_halfedge(VertexId(m.tri[f][(k + 1) % 3]), h);
+    const std::size_t nv = m.pos.size(), nf = m.tri.size(), nh = opp.size();
+    // Halfedges 2e and 2e+1 are the two sides of edge e (Surface_mesh's layout); the arrays are
+    // sized once and filled in place, without add_face's searches or per-element push_backs.
+    std::vector<std::uint32_t> he(nh);
+    std::uint32_t edges = 0;
+    for (std::uint32_t h = 0; h < nh; ++h)
+        if (opp[h] > h) {
+            he[h] = 2 * edges;
+            he[opp[h]] = 2 * edges + 1;
+            ++edges;
         }
+    sm.resize(static_cast<SurfaceMesh::size_type>(nv), static_cast<SurfaceMesh::size_type>(edges),
+              static_cast<SurfaceMesh::size_type>(nf));
+    for (std::uint32_t v = 0; v < nv; ++v) sm.point(VertexId(v)) = Point3(m.pos[v].x, m.pos[v].y, m.pos[v].z);
+    for (std::uint32_t f = 0; f < nf; ++f) {
+        const FaceId face(f);
+        const auto& t = m.tri[f];
+        const HalfedgeId h0(he[3 * f]), h1(he[3 * f + 1]), h2(he[3 * f + 2]);
+        sm.set_halfedge(face, h0);
+        sm.set_next(h0, h1);
+        sm.set_next(h1, h2);
+        sm.set_next(h2, h0);
+        sm.set_face(h0, face);
+        sm.set_face(h1, face);
+        sm.set_face(h2, face);
+        sm.set_target(h0, VertexId(t[1]));
+        sm.set_target(h1, VertexId(t[2]));
+        sm.set_target(h2, VertexId(t[0]));
+        sm.set_halfedge(VertexId(t[1]), h0);
+        sm.set_halfedge(VertexId(t[2]), h1);
+        sm.set_halfedge(VertexId(t[0]), h2);
     }
     // Vertices no triangle uses carry nothing.
     bool isolated = false;
-    std::vector<char> used(m.pos.size(), 0);
-    for (const auto& t : m.tri)
-        for (std::uint32_t i : t) used[i] = 1;
     for (std::uint32_t v = 0; v < nv; ++v)
-        if (!used[v]) {
-            sm.set_halfedge(VertexId(v), SurfaceMesh::null_halfedge());
+        if (sm.halfedge(VertexId(v)) == SurfaceMesh::null_halfedge()) {
             sm.remove_vertex(VertexId(v));
             isolated = true;
         }

@@ -44,11 +44,60 @@ struct Quadric {
     }
 };
 
+// A candidate collapse. `stamp` is the sum of both ends' versions when it was queued: versions
+// only grow, so an unchanged sum means neither end has changed since.
 struct Entry {
-    double cost;
-    std::uint32_t a, b, sa, sb;
-    // std heap functions keep the largest first; we want the cheapest.
-    friend bool operator<(const Entry& x, const Entry& y) { return x.cost > y.cost; }
+    float cost;
+    std::uint32_t a, b, stamp;
+};
+
+// A 4-ary min-heap of 16-byte entries: half the levels of a binary heap and a whole node's
+// children in one cache line, which matters since popping is the hot loop.
+class CandidateHeap {
+public:
+    void reserve(std::size_t n) { h_.reserve(n); }
+    bool empty() const { return h_.empty(); }
+    void add_unordered(const Entry& e) { h_.push_back(e); }
+    void build() {
+        if (h_.size() < 2) return;
+        for (std::size_t i = (h_.size() - 2) / 4 + 1; i-- > 0;) sift_down(i, h_[i]);
+    }
+    void push(const Entry& e) {
+        std::size_t i = h_.size();
+        h_.push_back(e);
+        while (i > 0) {
+            const std::size_t p = (i - 1) / 4;
+            if (h_[p].cost <= e.cost) break;
+            h_[i] = h_[p];
+            i = p;
+        }
+        h_[i] = e;
+    }
+    Entry pop() {
+        const Entry top = h_[0];
+        const Entry last = h_.back();
+        h_.pop_back();
+        if (!h_.empty()) sift_down(0, last);
+        return top;
+    }
+
+private:
+    void sift_down(std::size_t i, const Entry e) {
+        const std::size_t n = h_.size();
+        for (;;) {
+            const std::size_t c = 4 * i + 1;
+            if (c >= n) break;
+            std::size_t best = c;
+            const std::size_t end = std::min(c + 4, n);
+            for (std::size_t k = c + 1; k < end; ++k)
+                if (h_[k].cost < h_[best].cost) best = k;
+            if (!(h_[best].cost < e.cost)) break;
+            h_[i] = h_[best];
+            i = best;
+        }
+        h_[i] = e;
+    }
+    std::vector<Entry> h_;
 };
 
 class Simplifier {
@@ -101,8 +150,13 @@ public:
         heap_.reserve(3 * nf / 2 + 16);
         for (const auto& t : m_.tri)
             for (int k = 0; k < 3; ++k)
-                if (t[k] < t[(k + 1) % 3]) push(t[k], t[(k + 1) % 3]);
-        std::make_heap(heap_.begin(), heap_.end());
+                if (t[k] < t[(k + 1) % 3]) {
+                    Vec3 p;
+                    double cost;
+                    if (place(t[k], t[(k + 1) % 3], p, cost))
+                        heap_.add_unordered({static_cast<float>(cost), t[k], t[(k + 1) % 3], 0});
+                }
+        heap_.build();
     }
 
     std::size_t scope_faces() const { return scope_faces_; }
@@ -113,10 +167,8 @@ public:
         const std::size_t to_remove = alive_faces_ > target ? alive_faces_ - target : 0;
         std::size_t since_report = 0;
         while (alive_faces_ > target && !heap_.empty()) {
-            std::pop_heap(heap_.begin(), heap_.end());
-            const Entry e = heap_.back();
-            heap_.pop_back();
-            if (dead_v_[e.a] || dead_v_[e.b] || stamp_[e.a] != e.sa || stamp_[e.b] != e.sb) continue;
+            const Entry e = heap_.pop();
+            if (dead_v_[e.a] || dead_v_[e.b] || stamp_[e.a] + stamp_[e.b] != e.stamp) continue;
             if (!collapse(e.a, e.b)) continue;
             if (++since_report == 2048) {
                 since_report = 0;
@@ -179,13 +231,6 @@ private:
         }
         cost = std::max(0.0, q.error(p));
         return true;
-    }
-
-    void push(std::uint32_t a, std::uint32_t b) {
-        Vec3 p;
-        double cost;
-        if (!place(a, b, p, cost)) return;
-        heap_.push_back({cost, a, b, stamp_[a], stamp_[b]});
     }
 
     // The live faces of v, its list compacted in place.
@@ -282,10 +327,7 @@ private:
                     mark_[w] = tick_;
                     Vec3 q;
                     double c;
-                    if (place(k, w, q, c)) {
-                        heap_.push_back({c, k, w, stamp_[k], stamp_[w]});
-                        std::push_heap(heap_.begin(), heap_.end());
-                    }
+                    if (place(k, w, q, c)) heap_.push({static_cast<float>(c), k, w, stamp_[k] + stamp_[w]});
                 }
         return true;
     }
@@ -299,7 +341,7 @@ private:
     std::vector<char> locked_, dead_v_, dead_f_;
     std::vector<std::uint32_t> stamp_, mark_, start_, count_, refs_;
     std::uint32_t tick_ = 0;
-    std::vector<Entry> heap_;
+    CandidateHeap heap_;
     std::vector<std::uint32_t> fan_r_, fan_k_;
 };
 
