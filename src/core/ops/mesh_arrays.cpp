@@ -85,8 +85,9 @@ std::vector<std::uint32_t> opposite_halfedges(const MeshArrays& m) {
     return opp;
 }
 
-Mesh to_mesh(const MeshArrays& m) {
-    const std::vector<std::uint32_t> opp = opposite_halfedges(m);
+Mesh to_mesh(const MeshArrays& m) { return to_mesh(m, opposite_halfedges(m)); }
+
+Mesh to_mesh(const MeshArrays& m, const std::vector<std::uint32_t>& opp) {
     Mesh mesh;
     SurfaceMesh& sm = mesh.surface();
     const std::size_t nv = m.pos.size(), nf = m.tri.size(), nh = opp.size();

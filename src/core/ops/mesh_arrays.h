@@ -32,6 +32,8 @@ std::vector<std::uint32_t> opposite_halfedges(const MeshArrays& m);
 //! \pre the triangles form a closed oriented 2-manifold without pinched vertices
 //! \throw TopologyError if an edge is open or shared by more than two triangles
 Mesh to_mesh(const MeshArrays& m);
+//! Same, with the opposite halfedges already known (as opposite_halfedges() would give them).
+Mesh to_mesh(const MeshArrays& m, const std::vector<std::uint32_t>& opposite);
 
 //! Vertex → neighbour vertices (one ring), compressed rows. O(n).
 struct VertexAdjacency {

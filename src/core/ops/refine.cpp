@@ -12,6 +12,33 @@ namespace {
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 inline std::uint32_t nxt(std::uint32_t h) { return h % 3 == 2 ? h - 2 : h + 1; }
 inline std::uint32_t prv(std::uint32_t h) { return h % 3 == 0 ? h + 2 : h - 1; }
+// Opposite halfedges of the global 1:4 split, derived from the old ones: the halves of an old
+// halfedge pair with the halves of its opposite, and the middle face pairs with the three
+// corner faces (face order and corner order as written in refine()).
+std::vector<std::uint32_t> split_opposites(const std::vector<std::uint32_t>& opp) {
+    const std::uint32_t nf = static_cast<std::uint32_t>(opp.size() / 3);
+    std::vector<std::uint32_t> out(12 * static_cast<std::size_t>(nf));
+    auto first = [](std::uint32_t h) {  // a→m of old halfedge h (= 3f + k)
+        const std::uint32_t f = h / 3, k = h % 3;
+        return k == 0 ? 12 * f + 0 : (k == 1 ? 12 * f + 4 : 12 * f + 8);
+    };
+    auto second = [](std::uint32_t h) {  // m→b
+        const std::uint32_t f = h / 3, k = h % 3;
+        return k == 0 ? 12 * f + 3 : (k == 1 ? 12 * f + 7 : 12 * f + 2);
+    };
+    for (std::uint32_t h = 0; h < opp.size(); ++h) {
+        out[first(h)] = second(opp[h]);
+        out[second(h)] = first(opp[h]);
+    }
+    for (std::uint32_t f = 0; f < nf; ++f) {
+        const std::uint32_t A = 12 * f, B = A + 3, C = A + 6, D = A + 9;
+        out[A + 1] = D + 2, out[D + 2] = A + 1;
+        out[B + 2] = D + 0, out[D + 0] = B + 2;
+        out[C + 0] = D + 1, out[D + 1] = C + 0;
+    }
+    return out;
+}
+
 }  // namespace
 
 double loop_beta(int n) {
@@ -118,7 +145,7 @@ bool refine(Mesh& mesh, const Region& region, const RefineOptions& o) {
         out.tri.push_back({mm, b, c});
     }
     if (o.progress && !o.progress(0.6)) return false;
-    Mesh result = to_mesh(out);
+    Mesh result = global ? to_mesh(out, split_opposites(opp)) : to_mesh(out);
     if (o.progress && !o.progress(1.0)) return false;
     mesh = std::move(result);
     return true;
