@@ -18,10 +18,11 @@ Editor::Editor(QObject* parent) : QObject(parent) {
 
 Editor::~Editor() { doc_.unsubscribe(token_); }
 
-bool Editor::run_step(const nlohmann::json& step) {
+bool Editor::run_step(const nlohmann::json& step, std::function<bool(double)> progress) {
     std::vector<std::string> warnings;
     StepContext ctx;
     ctx.warnings = &warnings;
+    ctx.progress = std::move(progress);
     try {
         doc_.execute(CommandRegistry::builtin().make(step, doc_, ctx));
     } catch (const Error& e) {

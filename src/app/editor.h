@@ -9,6 +9,7 @@
 #include <QString>
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 
 #include "core/doc/document.h"
@@ -27,7 +28,8 @@ public:
     //! Makes and executes the step's command. On an easytoy::Error the scene is unchanged,
     //! error() is emitted with the message and false is returned. Repair warnings (import) go to
     //! warning().
-    bool run_step(const nlohmann::json& step);
+    //! `progress` (optional) is told how far a long step is; returning false cancels it.
+    bool run_step(const nlohmann::json& step, std::function<bool(double)> progress = {});
     bool undo();
     bool redo();
 

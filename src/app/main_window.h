@@ -30,6 +30,7 @@ namespace easytoy {
 
 class CursorMessage;
 class Editor;
+class RegionSelection;
 class SketchTool;
 class Tool;
 class Viewport;
@@ -79,6 +80,9 @@ private:
     void delete_selected();
     void paint_selected(Color color);
     void sync_background_actions();
+    // main_window_ops.cpp: the region lasso and the smoothness actions.
+    void build_ops_actions();
+    void run_smoothness_op(const std::string& op);
 
     // main_window_menus.cpp
     void build_menus();
@@ -110,6 +114,8 @@ private:
     QActionGroup* render_group_ = nullptr;
     Tool* select_tool_ = nullptr;
     SketchTool* sketch_tool_ = nullptr;
+    RegionSelection* region_ = nullptr;
+    Tool* region_tool_ = nullptr;
     QDoubleSpinBox* size_spin_ = nullptr;
     QSlider* opacity_slider_ = nullptr;
     QMenu* recent_menu_ = nullptr;

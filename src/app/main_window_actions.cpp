@@ -75,6 +75,7 @@ void MainWindow::build_actions() {
     build_tool_actions();
     build_view_actions();
     build_object_actions();
+    build_ops_actions();
 }
 
 void MainWindow::build_tool_actions() {
@@ -287,6 +288,8 @@ void MainWindow::build_toolbars() {
     model->addAction(action("edit_curve"));
     model->addSeparator();
     for (const char* n : {"copy", "delete", "rotate_ccw", "rotate_cw", "grow", "shrink"}) model->addAction(action(n));
+    model->addSeparator();
+    for (const char* n : {"tool_region", "region_clear", "simplify", "smooth", "refine"}) model->addAction(action(n));
 
     QToolBar* paint = make_toolbar("painting_toolbar", tr("Painting"), Qt::BottomToolBarArea);
     paint->setIconSize(QSize(22, 22));

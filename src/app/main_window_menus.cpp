@@ -72,6 +72,8 @@ void MainWindow::build_menus() {
         tools->addAction(action(n));
     tools->addSeparator();
     for (const char* n : {"add_sphere", "add_cylinder", "add_cube", "add_cone"}) tools->addAction(action(n));
+    tools->addSeparator();
+    for (const char* n : {"tool_region", "region_clear", "simplify", "smooth", "refine"}) tools->addAction(action(n));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     connect(make_action("help_guide", tr("Guide to tools and shortcuts"), "", {QKeySequence::HelpContents},
@@ -133,6 +135,11 @@ void MainWindow::show_help() {
         "part, shown by the gauge's ellipse (1, r); r = 1 is round</td></tr>"
         "<tr><td>Edit curve <i>E</i></td><td>gets the selected part's curve back in the Sketch tool, in the view it "
         "was drawn in</td></tr>"
+        "<tr><td>Lasso region <i>L</i></td><td>draw a loop over an object: the faces inside are selected (Shift "
+        "at release: through to the back) and stay highlighted until Esc or Clear region <i>Shift+L</i></td></tr>"
+        "<tr><td>Simplify <i>Shift+S</i>, Smooth <i>M</i>, Refine <i>Shift+D</i></td><td>act on the region if "
+        "there is one, else on the selected object: halve the triangles, smooth (umbrella operator), split each "
+        "triangle in four</td></tr>"
         "</table><p>Copy Ctrl+D, Delete Del, rotate R / Shift+R (15° in the screen plane), "
         "scale ] / [ (10%). They act on the selected object.</p>"
         "<b>Painting toolbar (bottom)</b><p>Click a swatch to give the selected object that fabric colour; "

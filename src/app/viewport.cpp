@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "app/curve_overlay.h"
+#include "app/region_selection.h"
 #include "app/editor.h"
 #include "app/tools/tool.h"
 
@@ -74,6 +75,7 @@ void Viewport::paintGL() {
         QPainter p(this);
         p.setRenderHint(QPainter::Antialiasing);
         if (!tool_ || !tool_->shows_curves()) draw_free_curves(p, *this, editor_.doc());
+        if (region_) region_->paint(p, *this);
         if (tool_) tool_->paint_overlay(p);
     }
     if (overlay_) {

@@ -18,6 +18,7 @@
 namespace easytoy {
 
 class Editor;
+class RegionSelection;
 class Tool;
 
 class Viewport : public QOpenGLWidget {
@@ -27,6 +28,8 @@ public:
     ~Viewport() override;
 
     void set_tool(Tool* tool);
+    //! The lassoed region, drawn over the view in every tool (null: none).
+    void set_region(const RegionSelection* region) { region_ = region; }
     Tool* tool() const { return tool_; }
 
     void set_render_mode(RenderMode mode);
@@ -96,6 +99,7 @@ private:
     Renderer renderer_;
     RenderState state_;
     Tool* tool_ = nullptr;
+    const RegionSelection* region_ = nullptr;
     bool overlay_ = false;
     QString gl_error_;
     enum class Drag { None, Orbit, Pan } nav_ = Drag::None;

@@ -100,6 +100,23 @@ svg("edit_curve", f'<path d="M12 3.5 C18.5 3.5 21 8 20 13 C19 18.5 15 20.5 11 20
                   f'<rect x="9.8" y="19.3" width="2.4" height="2.4" fill="#ffffff" {S} stroke-width="1"/>'
                   f'<rect x="2.3" y="10.8" width="2.4" height="2.4" fill="#2973f2" {S} stroke-width="1"/>'
                   f'<ellipse cx="12" cy="12" rx="4" ry="2" fill="#fbd3a6" {S} stroke-width="1"/>')
+# Smoothness tools (issue 5): the lasso, clearing it, and the three operations drawn as what they
+# do to a patch of triangles.
+svg("lasso", f'<path d="M12 4 C18 4 21 7 20 10.5 C19 14 14 15 10.5 14.5 C6 14 3.5 11.5 4.2 8.5 C5 5.5 8.5 4 12 4 Z" '
+             f'fill="{A}" fill-opacity="0.45" stroke-dasharray="2.2 1.6" {S}/>'
+             f'<path d="M7.5 13.5 C6.5 16 8 18 10 18.5 C11.5 19 11.5 21 10 21.5" fill="none" {S}/>')
+svg("lasso_clear", f'<path d="M12 4 C18 4 21 7 20 10.5 C19 14 14 15 10.5 14.5 C6 14 3.5 11.5 4.2 8.5 C5 5.5 8.5 4 12 4 Z" '
+                   f'fill="none" stroke-dasharray="2.2 1.6" {S}/>'
+                   f'<line x1="14" y1="15" x2="21" y2="22" stroke="#c0392b" stroke-width="2" stroke-linecap="round"/>'
+                   f'<line x1="21" y1="15" x2="14" y2="22" stroke="#c0392b" stroke-width="2" stroke-linecap="round"/>')
+svg("simplify", f'<polygon points="3,20 12,4 21,20" fill="{A}" {S}/>'
+                f'<line x1="7.5" y1="12" x2="16.5" y2="12" {S} stroke-dasharray="1.5 1.5" stroke-width="1"/>'
+                f'<line x1="12" y1="12" x2="12" y2="20" {S} stroke-dasharray="1.5 1.5" stroke-width="1"/>')
+svg("smooth", f'<polyline points="3,16 6,9 9,15 12,8 15,14 18,9 21,15" fill="none" stroke="#9aa5b8" stroke-width="1" stroke-linejoin="round"/>'
+              f'<path d="M3 15 C7 8 17 8 21 15" fill="none" {S} stroke-width="2"/>'
+              f'<circle cx="12" cy="9.8" r="2" fill="{A}" {S}/>')
+svg("refine", f'<polygon points="3,20 12,4 21,20" fill="{A}" {S}/>'
+              f'<polygon points="7.5,12 16.5,12 12,20" fill="#ffffff" {S} stroke-width="1.2"/>')
 files = sorted(f for f in os.listdir(D) if f.endswith(".svg"))
 open(os.path.join(D, "icons.qrc"), "w").write('<RCC>\n  <qresource prefix="/icons">\n' +
     "".join(f'    <file>{f}</file>\n' for f in files) + '  </qresource>\n</RCC>\n')

@@ -1,0 +1,110 @@
+// The smoothness actions of the modeling toolbar: the region lasso, Clear region, Simplify,
+// Smooth and Refine. Each action builds the recipe step of docs/recipes.md (with the region's
+// lasso when one is active, else for the whole selected object) and runs it through the Editor,
+// so it is one undoable command. Long operations show a progress dialog with Cancel after half a
+// second; cancelling leaves the object as it was.
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QProgressDialog>
+#include <QStatusBar>
+
+#include "app/editor.h"
+#include "app/main_window.h"
+#include "app/region_selection.h"
+#include "app/tools/region_tool.h"
+#include "app/viewport.h"
+#include "core/doc/step_args.h"
+
+namespace easytoy {
+
+void MainWindow::build_ops_actions() {
+    region_ = new RegionSelection(*editor_, this);
+    viewport_->set_region(region_);
+    connect(region_, &RegionSelection::changed, viewport_, qOverload<>(&Viewport::update));
+
+    region_tool_ = new RegionTool(*editor_, *viewport_, *region_, this);
+    QAction* lasso = make_action("tool_region", tr("Lasso region"), "lasso", {Qt::Key_L}, region_tool_->hint());
+    lasso->setCheckable(true);
+    tool_group_->addAction(lasso);
+    connect(lasso, &QAction::triggered, this, [this] { activate_tool(region_tool_); });
+    connect(region_tool_, &Tool::status, this, [this](const QString& note) { statusBar()->showMessage(note, 8000); });
+
+    QAction* clear = make_action("region_clear", tr("Clear region"), "lasso_clear", {QKeySequence(Qt::SHIFT | Qt::Key_L)},
+                                 tr("Forget the lassoed region: the tools act on the whole selected object again"));
+    connect(clear, &QAction::triggered, this, [this] {
+        region_->clear();
+        statusBar()->showMessage(tr("Region cleared"), 4000);
+    });
+    auto sync = [this, clear] { clear->setEnabled(region_->active()); };
+    connect(region_, &RegionSelection::changed, this, sync);
+    sync();
+
+    connect(make_action("simplify", tr("Simplify"), "simplify", {QKeySequence(Qt::SHIFT | Qt::Key_S)},
+                        tr("Halve the triangles (quadric error metrics) of the lassoed region, or of the selected "
+                           "object; the border of a region stays put")),
+            &QAction::triggered, this, [this] { run_smoothness_op("simplify"); });
+    connect(make_action("smooth", tr("Smooth"), "smooth", {Qt::Key_M},
+                        tr("Smooth the lassoed region, or the selected object: 10 umbrella steps that even out the "
+                           "triangles, keeping the volume; a region fades out at its border")),
+            &QAction::triggered, this, [this] { run_smoothness_op("smooth"); });
+    connect(make_action("refine", tr("Refine"), "refine", {QKeySequence(Qt::SHIFT | Qt::Key_D)},
+                        tr("Split every triangle of the lassoed region, or of the selected object, in four (the "
+                           "triangles around a region in two)")),
+            &QAction::triggered, this, [this] { run_smoothness_op("refine"); });
+}
+
+void MainWindow::run_smoothness_op(const std::string& op) {
+    if (viewport_->tool()) viewport_->tool()->commit_pending();
+    std::string object;
+    nlohmann::json step = {{"op", op}};
+    if (region_->active()) {
+        object = region_->object();
+        // The lasso's points are in the view it was drawn in: go back there, so the step means
+        // what the user saw (a camera move is not an edit).
+        if (!(editor_->doc().camera() == region_->view())) editor_->doc().set_camera(region_->view());
+        nlohmann::json lasso = nlohmann::json::array();
+        for (Vec2 p : region_->stroke()) lasso.push_back(to_json(p));
+        step["region"] = std::move(lasso);
+        if (region_->through()) step["through"] = true;
+    } else {
+        const SceneObject* o = editor_->require_selection();
+        if (!o) return;
+        object = o->id;
+    }
+    step["object"] = object;
+    if (op == "simplify") step["ratio"] = 0.5;
+    if (op == "smooth") step["iterations"] = 10;
+
+    const SceneObject& before = editor_->doc().object(object);
+    const std::size_t faces_before = before.mesh ? before.mesh->num_faces() : 0;
+    const QString what = op == "simplify" ? tr("Simplifying") : op == "smooth" ? tr("Smoothing") : tr("Refining");
+    QProgressDialog progress(tr("%1 %2…").arg(what, QString::fromStdString(object)), tr("Cancel"), 0, 100, this);
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(500);
+    progress.setAutoClose(false);
+    progress.setValue(0);
+    auto report = [&progress](double fraction) {
+        progress.setValue(int(fraction * 100));
+        // Until the (modal) dialog shows, user input waits, so nothing can start a second edit.
+        QApplication::processEvents(progress.isVisible() ? QEventLoop::AllEvents : QEventLoop::ExcludeUserInputEvents);
+        return !progress.wasCanceled();
+    };
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    const bool ok = editor_->run_step(step, report);
+    QApplication::restoreOverrideCursor();
+    progress.close();
+    if (!ok) return;
+    const SceneObject* after = editor_->doc().find_object(object);
+    const std::size_t faces_after = after && after->mesh ? after->mesh->num_faces() : 0;
+    const QString done = op == "simplify" ? tr("Simplified") : op == "smooth" ? tr("Smoothed") : tr("Refined");
+    statusBar()->showMessage(tr("%1 %2%3: %4 → %5 triangles (Ctrl+Z undoes)")
+                                 .arg(done)
+                                 .arg(QString::fromStdString(object))
+                                 .arg(region_->active() ? tr(" (region)") : QString())
+                                 .arg(faces_before)
+                                 .arg(faces_after),
+                             8000);
+}
+
+}  // namespace easytoy

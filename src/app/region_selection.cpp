@@ -1,0 +1,90 @@
+#include "app/region_selection.h"
+
+#include <QPainter>
+#include <QPainterPath>
+
+#include "app/editor.h"
+#include "app/viewport.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+RegionSelection::RegionSelection(Editor& editor, QObject* parent) : QObject(parent), editor_(editor) {
+    connect(&editor_, &Editor::changed, this, [this](const ChangeEvent& e) {
+        if (!active()) return;
+        if (e.kind == ChangeKind::Reset || (e.kind == ChangeKind::ObjectRemoved && e.id == object_)) clear();
+        else if (e.kind == ChangeKind::ObjectChanged || e.kind == ChangeKind::ObjectAdded) refresh();
+    });
+}
+
+QString RegionSelection::set(const std::string& object, std::vector<Vec2> stroke, const Camera& view, bool through) {
+    const SceneObject* o = editor_.doc().find_object(object);
+    if (!o || !o->mesh) return tr("There is no object under the lasso");
+    try {
+        region_ = select_region(*o->mesh, o->transform, view, stroke, {.through = through});
+    } catch (const Error& e) {
+        return QString::fromStdString(e.what());
+    }
+    object_ = object;
+    stroke_ = std::move(stroke);
+    view_ = view;
+    through_ = through;
+    mesh_ = o->mesh;
+    emit changed();
+    return {};
+}
+
+void RegionSelection::clear() {
+    if (!active()) return;
+    object_.clear();
+    stroke_.clear();
+    region_ = {};
+    mesh_.reset();
+    emit changed();
+}
+
+void RegionSelection::refresh() {
+    const SceneObject* o = editor_.doc().find_object(object_);
+    if (!o || !o->mesh) return clear();
+    if (o->mesh == mesh_) return;  // moved or recoloured: the faces are the same
+    try {
+        region_ = select_region(*o->mesh, o->transform, view_, stroke_, {.through = through_});
+        mesh_ = o->mesh;
+        emit changed();
+    } catch (const Error&) {
+        clear();
+    }
+}
+
+void RegionSelection::paint(QPainter& p, const Viewport& viewport) const {
+    const SceneObject* o = active() ? editor_.doc().find_object(object_) : nullptr;
+    if (!o || !o->mesh) return;
+    const Camera& now = editor_.doc().camera();
+    auto px = [&](Vec3 world) { return viewport.to_pixel(now.to_view(world)); };
+    // One path of all the faces, filled once: no seams between neighbouring triangles.
+    QPainterPath path;
+    path.setFillRule(Qt::WindingFill);
+    const Mesh& m = *o->mesh;
+    for (std::uint32_t f : region_.faces) {
+        if (f >= m.surface().num_faces()) continue;
+        const auto c = m.corners(FaceId(f));
+        QPolygonF tri;
+        for (VertexId v : c) tri << px(o->transform.apply(m.position(v)));
+        path.addPolygon(tri);
+        path.closeSubpath();
+    }
+    p.save();
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(255, 140, 40, 110));
+    p.drawPath(path);
+    // The lasso as drawn, in its own view's plane.
+    QPolygonF lasso;
+    for (Vec2 uv : stroke_) lasso << px(view_.to_world(uv));
+    QPen pen(QColor(200, 80, 0), 1.5, Qt::DashLine);
+    p.setPen(pen);
+    p.setBrush(Qt::NoBrush);
+    p.drawPolygon(lasso);
+    p.restore();
+}
+
+}  // namespace easytoy
