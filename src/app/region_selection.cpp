@@ -75,12 +75,12 @@ void RegionSelection::paint(QPainter& p, const Viewport& viewport) const {
     }
     p.save();
     p.setPen(Qt::NoPen);
-    p.setBrush(QColor(255, 140, 40, 110));
+    p.setBrush(QColor(40, 110, 235, 120));  // blue: it must show on any fabric colour
     p.drawPath(path);
     // The lasso as drawn, in its own view's plane.
     QPolygonF lasso;
     for (Vec2 uv : stroke_) lasso << px(view_.to_world(uv));
-    QPen pen(QColor(200, 80, 0), 1.5, Qt::DashLine);
+    QPen pen(QColor(20, 60, 160), 1.5, Qt::DashLine);
     p.setPen(pen);
     p.setBrush(Qt::NoBrush);
     p.drawPolygon(lasso);

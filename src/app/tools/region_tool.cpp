@@ -89,11 +89,11 @@ bool RegionTool::key_press(QKeyEvent* event) {
 void RegionTool::paint_overlay(QPainter& p) {
     if (stroke_px_.size() < 2) return;
     p.save();
-    p.setPen(QPen(QColor(200, 80, 0), 2));
+    p.setPen(QPen(QColor(20, 60, 160), 2));
     QPolygonF poly;
     for (QPointF q : stroke_px_) poly << q;
     p.drawPolyline(poly);
-    p.setPen(QPen(QColor(200, 80, 0), 1, Qt::DotLine));
+    p.setPen(QPen(QColor(20, 60, 160), 1, Qt::DotLine));
     p.drawLine(stroke_px_.back(), stroke_px_.front());  // where the loop will close
     p.restore();
 }
