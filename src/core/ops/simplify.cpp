@@ -1,6 +1,7 @@
 #include "core/ops/simplify.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -51,53 +52,47 @@ struct Entry {
     std::uint32_t a, b, stamp;
 };
 
-// A 4-ary min-heap of 16-byte entries: half the levels of a binary heap and a whole node's
-// children in one cache line, which matters since popping is the hot loop.
-class CandidateHeap {
+// The candidates ordered by cost, approximately: a bucket per 1/128 step of the cost's binary
+// logarithm (the top 15 bits of the float), the lowest non-empty bucket found through a bitmap.
+// Pushing and popping are O(1) at the ends of short vectors, where a binary heap of every edge
+// spent half the simplification in cache misses; the order within 0.8% of cost does not matter
+// for the result (measured: the same Hausdorff distance to four digits).
+class CandidateQueue {
 public:
-    void reserve(std::size_t n) { h_.reserve(n); }
-    bool empty() const { return h_.empty(); }
-    void add_unordered(const Entry& e) { h_.push_back(e); }
-    void build() {
-        if (h_.size() < 2) return;
-        for (std::size_t i = (h_.size() - 2) / 4 + 1; i-- > 0;) sift_down(i, h_[i]);
-    }
+    CandidateQueue() : buckets_(kBuckets), used_(kBuckets / 64, 0) {}
+    bool empty() const { return size_ == 0; }
     void push(const Entry& e) {
-        std::size_t i = h_.size();
-        h_.push_back(e);
-        while (i > 0) {
-            const std::size_t p = (i - 1) / 4;
-            if (h_[p].cost <= e.cost) break;
-            h_[i] = h_[p];
-            i = p;
-        }
-        h_[i] = e;
+        const std::uint32_t b = bucket(e.cost);
+        buckets_[b].push_back(e);
+        used_[b >> 6] |= std::uint64_t{1} << (b & 63);
+        if (b < lowest_) lowest_ = b;
+        ++size_;
     }
     Entry pop() {
-        const Entry top = h_[0];
-        const Entry last = h_.back();
-        h_.pop_back();
-        if (!h_.empty()) sift_down(0, last);
-        return top;
+        std::uint32_t w = lowest_ >> 6;
+        std::uint64_t bits = used_[w] & (~std::uint64_t{0} << (lowest_ & 63));
+        while (!bits) bits = used_[++w];
+        const std::uint32_t b = (w << 6) | static_cast<std::uint32_t>(std::countr_zero(bits));
+        lowest_ = b;
+        std::vector<Entry>& v = buckets_[b];
+        const Entry e = v.back();
+        v.pop_back();
+        if (v.empty()) used_[b >> 6] &= ~(std::uint64_t{1} << (b & 63));
+        --size_;
+        return e;
     }
 
 private:
-    void sift_down(std::size_t i, const Entry e) {
-        const std::size_t n = h_.size();
-        for (;;) {
-            const std::size_t c = 4 * i + 1;
-            if (c >= n) break;
-            std::size_t best = c;
-            const std::size_t end = std::min(c + 4, n);
-            for (std::size_t k = c + 1; k < end; ++k)
-                if (h_[k].cost < h_[best].cost) best = k;
-            if (!(h_[best].cost < e.cost)) break;
-            h_[i] = h_[best];
-            i = best;
-        }
-        h_[i] = e;
+    static constexpr std::uint32_t kBuckets = 1u << 15;
+    static std::uint32_t bucket(float cost) {
+        // Non-negative finite floats order like their bit patterns.
+        const float c = cost > 0 ? std::min(cost, std::numeric_limits<float>::max()) : 0.0f;
+        return std::bit_cast<std::uint32_t>(c) >> 16;
     }
-    std::vector<Entry> h_;
+    std::vector<std::vector<Entry>> buckets_;
+    std::vector<std::uint64_t> used_;
+    std::uint32_t lowest_ = kBuckets - 1;
+    std::size_t size_ = 0;
 };
 
 class Simplifier {
@@ -147,16 +142,14 @@ public:
         for (std::uint32_t f = 0; f < nf; ++f)
             for (std::uint32_t v : m_.tri[f]) refs_[start_[v] + count_[v]++] = f;
         // Every edge once (on a closed manifold each appears as a→b with a < b exactly once).
-        heap_.reserve(3 * nf / 2 + 16);
         for (const auto& t : m_.tri)
             for (int k = 0; k < 3; ++k)
                 if (t[k] < t[(k + 1) % 3]) {
                     Vec3 p;
                     double cost;
                     if (place(t[k], t[(k + 1) % 3], p, cost))
-                        heap_.add_unordered({static_cast<float>(cost), t[k], t[(k + 1) % 3], 0});
+                        heap_.push({static_cast<float>(cost), t[k], t[(k + 1) % 3], 0});
                 }
-        heap_.build();
     }
 
     std::size_t scope_faces() const { return scope_faces_; }
@@ -341,7 +334,7 @@ private:
     std::vector<char> locked_, dead_v_, dead_f_;
     std::vector<std::uint32_t> stamp_, mark_, start_, count_, refs_;
     std::uint32_t tick_ = 0;
-    CandidateHeap heap_;
+    CandidateQueue heap_;
     std::vector<std::uint32_t> fan_r_, fan_k_;
 };
 

@@ -1,7 +1,7 @@
 // src/core/ops/simplify.h — quadric error metric simplification (Garland–Heckbert), globally or
 // inside a region.
 //
-// Edges collapse cheapest first (a binary heap with lazy invalidation) to the point that minimises
+// Edges collapse cheapest first (within 1% of cost: a bucket queue with lazy invalidation) to the point that minimises
 // the sum of the area-weighted plane quadrics of both ends. A collapse is refused when it would
 // break the surface: the link condition (the two ends share exactly the two opposite vertices,
 // so the result stays a closed 2-manifold), or a neighbouring face that would turn its normal by
