@@ -87,20 +87,25 @@ std::vector<std::uint32_t> opposite_halfedges(const MeshArrays& m) {
 
 Mesh to_mesh(const MeshArrays& m) { return to_mesh(m, opposite_halfedges(m)); }
 
-Mesh to_mesh(const MeshArrays& m, const std::vector<std::uint32_t>& opp) {
+Mesh to_mesh(const MeshArrays& m, std::vector<std::uint32_t> opp) {
     Mesh mesh;
     SurfaceMesh& sm = mesh.surface();
     const std::size_t nv = m.pos.size(), nf = m.tri.size(), nh = opp.size();
-    // Halfedges 2e and 2e+1 are the two sides of edge e (Surface_mesh's layout); the arrays are
-    // sized once and filled in place, without add_face's searches or per-element push_backs.
-    std::vector<std::uint32_t> he(nh);
+    if (nh >= (std::size_t{1} << 31)) throw InvalidInput("a mesh of more than 700 million faces is refused");
+    // Halfedges 2e and 2e+1 are the two sides of edge e (Surface_mesh's layout). `opp` is turned
+    // into that numbering in place (marked by the top bit while both kinds are present), and the
+    // arrays are sized once and filled, without add_face's searches or per-element push_backs.
+    constexpr std::uint32_t kDone = 1u << 31;
     std::uint32_t edges = 0;
-    for (std::uint32_t h = 0; h < nh; ++h)
-        if (opp[h] > h) {
-            he[h] = 2 * edges;
-            he[opp[h]] = 2 * edges + 1;
-            ++edges;
-        }
+    for (std::uint32_t h = 0; h < nh; ++h) {
+        if (opp[h] & kDone) continue;
+        const std::uint32_t o = opp[h];
+        opp[h] = kDone | (2 * edges);
+        opp[o] = kDone | (2 * edges + 1);
+        ++edges;
+    }
+    std::vector<std::uint32_t>& he = opp;
+    for (std::uint32_t& x : he) x &= ~kDone;
     sm.resize(static_cast<SurfaceMesh::size_type>(nv), static_cast<SurfaceMesh::size_type>(edges),
               static_cast<SurfaceMesh::size_type>(nf));
     for (std::uint32_t v = 0; v < nv; ++v) sm.point(VertexId(v)) = Point3(m.pos[v].x, m.pos[v].y, m.pos[v].z);

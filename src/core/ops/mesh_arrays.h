@@ -33,7 +33,7 @@ std::vector<std::uint32_t> opposite_halfedges(const MeshArrays& m);
 //! \throw TopologyError if an edge is open or shared by more than two triangles
 Mesh to_mesh(const MeshArrays& m);
 //! Same, with the opposite halfedges already known (as opposite_halfedges() would give them).
-Mesh to_mesh(const MeshArrays& m, const std::vector<std::uint32_t>& opposite);
+Mesh to_mesh(const MeshArrays& m, std::vector<std::uint32_t> opposite);
 
 //! Vertex → neighbour vertices (one ring), compressed rows. O(n).
 struct VertexAdjacency {
