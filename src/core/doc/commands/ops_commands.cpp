@@ -46,8 +46,10 @@ Mesh working_copy(const SceneObject& o) {
     return m;
 }
 
-void check_result(const Mesh& m, const SceneObject& o, const std::string& what) {
-    const MeshReport r = validate(m);
+void check_result(const Mesh& m, const SceneObject& o, const std::string& what, bool self_intersections = true) {
+    ValidateOptions options;
+    options.check_self_intersections = self_intersections;
+    const MeshReport r = validate(m, options);
     if (r.ok) return;
     std::string why = r.problems.empty() ? "it is not a valid solid" : r.problems.front();
     throw TopologyError(what + " \"" + o.id + "\" would leave an invalid surface: " + why);
@@ -126,7 +128,9 @@ std::unique_ptr<Command> make_refine_command(const StepArgs& a, const Document& 
     o.loop_positions = a.boolean_or("loop", false);
     o.progress = ctx.progress;
     if (!refine(m, region, o)) throw OperationCancelled();
-    check_result(m, before, "refining");
+    // Midpoint splitting leaves the surface where it was, so it cannot make it cross itself: only
+    // Loop positions need the (costly, O(n log n)) intersection test.
+    check_result(m, before, "refining", o.loop_positions);
     return replace_mesh(before, std::move(m), a, "Refine " + before.id);
 }
 
