@@ -30,6 +30,7 @@ QString RegionSelection::set(const std::string& object, std::vector<Vec2> stroke
     view_ = view;
     through_ = through;
     mesh_ = o->mesh;
+    transform_ = o->transform;
     emit changed();
     return {};
 }
@@ -46,10 +47,13 @@ void RegionSelection::clear() {
 void RegionSelection::refresh() {
     const SceneObject* o = editor_.doc().find_object(object_);
     if (!o || !o->mesh) return clear();
-    if (o->mesh == mesh_) return;  // moved or recoloured: the faces are the same
+    // Recoloured: the same faces. Moved: the lasso stays on the screen, so the faces under it now
+    // are the region (as the step will find them).
+    if (o->mesh == mesh_ && o->transform == transform_) return;
     try {
         region_ = select_region(*o->mesh, o->transform, view_, stroke_, {.through = through_});
         mesh_ = o->mesh;
+        transform_ = o->transform;
         emit changed();
     } catch (const Error&) {
         clear();

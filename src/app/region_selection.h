@@ -54,7 +54,8 @@ private:
     Camera view_;
     bool through_ = false;
     Region region_;
-    MeshPtr mesh_;  //!< the mesh the faces were found on
+    MeshPtr mesh_;        //!< the mesh the faces were found on
+    Affine transform_;    //!< and its placement then
 };
 
 }  // namespace easytoy
