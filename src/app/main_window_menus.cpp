@@ -73,6 +73,8 @@ void MainWindow::build_menus() {
         tools->addAction(action(n));
     tools->addSeparator();
     for (const char* n : {"add_sphere", "add_cylinder", "add_cube", "add_cone"}) tools->addAction(action(n));
+    tools->addSeparator();
+    for (const char* n : {"tool_region", "region_clear", "simplify", "smooth", "refine"}) tools->addAction(action(n));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     connect(make_action("help_guide", tr("Guide to tools and shortcuts"), "", {QKeySequence::HelpContents},
@@ -140,6 +142,11 @@ void MainWindow::show_help() {
         "the joint (Up/Down: the width of the smooth bend)</td></tr>"
         "<tr><td>Bounding box <i>G</i></td><td>click the part and a second point for the axis; drag the box's control "
         "points; click a side to add one, right-click one to delete it</td></tr>"
+        "<tr><td>Lasso region <i>L</i></td><td>draw a loop over an object: the faces inside are selected (Shift "
+        "at release: through to the back) and stay highlighted until Esc or Clear region <i>Shift+L</i></td></tr>"
+        "<tr><td>Simplify <i>Shift+S</i>, Smooth <i>M</i>, Refine <i>Shift+D</i></td><td>act on the region if "
+        "there is one, else on the selected object: halve the triangles, smooth (umbrella operator), split each "
+        "triangle in four</td></tr>"
         "</table><p>A deformation that makes the surface cross itself is reported in the status bar: undo it. "
         "Copy Ctrl+D, Delete Del, rotate R / Shift+R (15° in the screen plane), "
         "scale ] / [ (10%). They act on the selected object.</p>"

@@ -19,6 +19,7 @@ const CommandRegistry& CommandRegistry::builtin() {
         register_curve_commands(r);
         register_appearance_commands(r);
         register_deform_commands(r);
+        register_ops_commands(r);
         return r;
     }();
     return registry;
@@ -50,7 +51,7 @@ std::unique_ptr<Command> CommandRegistry::make(const nlohmann::json& step, const
 
 const std::vector<std::string>& planned_ops() {
     static const std::vector<std::string> ops = {
-        "cut", "merge", "symmetrize", "simplify", "smooth", "refine",
+        "cut", "merge", "symmetrize",
         "paint_curve", "paint_stroke",
         "fill", "pick_color", "seam", "patterns"};
     return ops;
