@@ -371,6 +371,27 @@ TEST(Articulate, RecipeBendsAnArmBlendedAndValid) {
     ASSERT_TRUE(doc.undo());
 }
 
+TEST(Articulate, ARegionNamesThePartThatTurns) {
+    // An upright cylinder; the lasso takes its top 30 mm (seen from the front, through to the
+    // back). Only vertices of the lassoed faces move; everything below the lasso stays exactly.
+    Document doc;
+    step(doc, {{"op", "primitive"}, {"id", "arm"}, {"shape", "cylinder"}, {"size", {20, 100, 20}}, {"edge_mm", 2.5}});
+    const MeshPtr before = doc.object("arm").mesh;
+    step(doc, {{"op", "deform_articulate"}, {"joint", {0, 0}}, {"bone_end", {0, 40}}, {"to", {20, 35}},
+               {"region", {{-15, 20}, {15, 20}, {15, 55}, {-15, 55}}}, {"through", true}});
+    const Mesh& after = *doc.object("arm").mesh;
+    std::size_t moved = 0;
+    for (VertexId v : before->surface().vertices()) {
+        const Vec3 p = before->position(v), q = after.position(v);
+        if (p.y < 18) {
+            EXPECT_EQ(q, p) << "below the lasso, y = " << p.y;
+        }
+        EXPECT_EQ(q.z, p.z) << "depth is unchanged";
+        if (norm(q - p) > 1e-6) ++moved;
+    }
+    EXPECT_GT(moved, 50u);
+}
+
 // --- box ---
 
 TEST(BoxDeform, UnmovedLatticeIsTheIdentity) {
@@ -484,8 +505,11 @@ TEST(DeformCommands, BadInputNamesWhatAndWhere) {
                  "the joint [100, 0] is not on any visible object");
     expect_error({{"op", "deform_articulate"}, {"joint", {0, 0}}, {"bone_end", {0, 0}}, {"to", {10, 20}}}, "bone_end");
     expect_error({{"op", "deform_articulate"}, {"joint", {0, 0}}, {"bone_end", {0, 20}}, {"to", {10, 20}},
-                  {"region", {{0, 0}, {1, 0}, {1, 1}}}},
-                 "regions are not available in this build yet");
+                  {"region", {{200, 200}, {201, 200}, {201, 201}}}},
+                 "(object \"ball\", field \"region\")");
+    expect_error({{"op", "deform_articulate"}, {"joint", {0, 0}}, {"bone_end", {0, 20}}, {"to", {10, 20}},
+                  {"through", true}},
+                 "field \"through\" needs a \"region\"");
     expect_error({{"op", "deform_box"}, {"object", "ball"}, {"axis", {{5, 5}, {5, 5}}}, {"drags", json::array()}},
                  "field \"axis\" needs two different points");
     expect_error({{"op", "deform_box"}, {"object", "nope"}, {"axis", {{0, 0}, {1, 0}}}, {"drags", json::array()}},

@@ -115,7 +115,35 @@ public:
             static const char* views[] = {"front", "back", "left", "right", "top", "bottom"};
             return {{"op", "view"}, {"preset", views[pick(6)]}, {"yaw_deg", uniform(-40, 40)}};
         }
-        if (kind < 82) return {{"op", "undo"}, {"count", 1 + pick(3)}};
+        if (kind < 70) {
+            // Deformations aimed at the screen position of an object's centre (or nowhere).
+            const SceneObject& o = doc.object(any_object() == "nobody" ? objects[0] : objects[pick(static_cast<int>(objects.size()))]);
+            Vec3 c{};
+            for (VertexId v : o.mesh->surface().vertices()) c = c + o.mesh->position(v);
+            c = (1.0 / static_cast<double>(std::max<std::size_t>(1, o.mesh->surface().number_of_vertices()))) * c;
+            c = o.transform.apply(c);
+            const Vec2 at = doc.camera().to_view(c) - doc.camera().to_view(doc.camera().target);
+            const json uv = {at.x + uniform(-3, 3), at.y + uniform(-3, 3)};
+            switch (pick(3)) {
+                case 0: return {{"op", "deform_disk"}, {"center", uv}, {"radius", uniform(3, 15)},
+                                {"drag", {uniform(-4, 4), uniform(-4, 4)}}};
+                case 1: return {{"op", "deform_articulate"}, {"joint", uv},
+                                {"bone_end", {at.x + uniform(-15, 15), at.y + uniform(-15, 15)}},
+                                {"to", {at.x + uniform(-15, 15), at.y + uniform(-15, 15)}}};
+                default: return {{"op", "deform_box"}, {"object", o.id},
+                                 {"axis", {{at.x - 10, at.y}, {at.x + 10, at.y + uniform(-5, 5)}}},
+                                 {"drags", json::array()}};
+            }
+        }
+        if (kind < 76) {
+            const std::string id = any_object();
+            const SceneObject* o = doc.find_object(id);
+            const std::size_t faces = o ? o->mesh->surface().number_of_faces() : 0;
+            if (faces < 4000 && pick(3) == 0) return {{"op", "refine"}, {"object", id}, {"loop", pick(2) == 0}};
+            if (faces > 300 && pick(2) == 0) return {{"op", "simplify"}, {"object", id}, {"ratio", uniform(0.3, 0.8)}};
+            return {{"op", "smooth"}, {"object", id}, {"iterations", 1 + pick(5)}, {"tangential", pick(2) == 0}};
+        }
+        if (kind < 88) return {{"op", "undo"}, {"count", 1 + pick(3)}};
         return {{"op", "redo"}, {"count", 1 + pick(2)}};
     }
 
@@ -124,15 +152,19 @@ private:
     int counter_ = 0;
 };
 
-//! Runs one step the way the recipe runner does (undo/redo are the document's own).
-void run(Document& doc, const json& step) {
+//! Runs one step the way the recipe runner does (undo/redo are the document's own); returns the
+//! step's warnings.
+std::vector<std::string> run(Document& doc, const json& step) {
     const std::string op = step.at("op");
+    std::vector<std::string> warnings;
     if (op == "undo" || op == "redo") {
         for (int i = 0; i < step.at("count").get<int>(); ++i) (op == "undo" ? doc.undo() : doc.redo());
-        return;
+        return warnings;
     }
     StepContext ctx;
+    ctx.warnings = &warnings;
     doc.execute(CommandRegistry::builtin().make(step, doc, ctx));
+    return warnings;
 }
 
 }  // namespace
@@ -144,15 +176,38 @@ TEST(Soak, TenThousandRandomStepsNeverCrashOrBreakAMesh) {
     const std::size_t budget = std::size_t{64} << 20;  // small, so the oldest steps get dropped
     doc.set_history_budget(budget);
     RandomRecipe recipe(20261213);
-    std::set<const Mesh*> validated;
+    // Meshes already checked, by address, with whether their surface crosses itself. A weak pointer
+    // tells a freed mesh from a new one at the same address (the history drops old steps, so
+    // addresses are reused). A deformation may make a surface cross itself: that is flagged (a
+    // warning the user can undo), not refused; such a mesh must still be closed and manifold (its
+    // orientation test means nothing once it crosses itself).
+    struct Checked {
+        std::weak_ptr<const Mesh> mesh;
+        bool crossing = false;
+    };
+    std::map<const Mesh*, Checked> checked;
+    auto known = [&](const MeshPtr& m) -> const Checked* {
+        auto it = checked.find(m.get());
+        return it != checked.end() && it->second.mesh.lock() == m ? &it->second : nullptr;
+    };
     std::map<std::string, int> done, refused;
     for (int i = 0; i < steps; ++i) {
         const json step = recipe.next(doc);
         const std::string op = step.at("op");
         const std::string before = fingerprint(doc);
+        // Objects whose surface already crosses itself: what a step makes of them crosses too
+        // (a deformation's check only looks at the faces it moved).
+        std::set<std::string> crossing;
+        for (const SceneObject& o : doc.objects())
+            if (const Checked* c = known(o.mesh); c && c->crossing) crossing.insert(o.id);
+        if (step.contains("object") && step["object"].is_string() && crossing.count(step["object"].get<std::string>()) &&
+            step.contains("id"))
+            crossing.insert(step["id"].get<std::string>());
+        bool warned = false;
         try {
-            run(doc, step);
+            const std::vector<std::string> warnings = run(doc, step);
             ++done[op];
+            for (const std::string& w : warnings) warned = warned || w.find("intersects itself") != std::string::npos;
         } catch (const Error& e) {
             // A refusal is a clear message and an unchanged scene.
             ++refused[op];
@@ -162,10 +217,13 @@ TEST(Soak, TenThousandRandomStepsNeverCrashOrBreakAMesh) {
             FAIL() << "step " << i << " threw a non-EasyToy exception (" << e.what() << "): " << step.dump();
         }
         for (const SceneObject& o : doc.objects()) {
-            if (!validated.insert(o.mesh.get()).second) continue;
+            if (known(o.mesh)) continue;
+            const bool flagged = warned || crossing.count(o.id);
+            checked[o.mesh.get()] = {o.mesh, flagged};
             const MeshReport r = validate(*o.mesh);
-            ASSERT_TRUE(r.ok) << "step " << i << " (" << step.dump() << ") left object " << o.id
-                              << " invalid: " << r.to_json().dump();
+            const bool ok = flagged ? r.closed && r.manifold : r.ok;
+            ASSERT_TRUE(ok) << "step " << i << " (" << step.dump() << ") left object " << o.id
+                            << " invalid: " << r.to_json().dump();
         }
         ASSERT_LE(doc.history_bytes(), budget + (std::size_t{8} << 20)) << "step " << i;
     }
@@ -175,4 +233,6 @@ TEST(Soak, TenThousandRandomStepsNeverCrashOrBreakAMesh) {
     EXPECT_GT(done["primitive"], 0);
     EXPECT_GT(done["inflate"], 0);
     EXPECT_GT(done["undo"], 0);
+    EXPECT_GT(done["deform_disk"] + done["deform_articulate"] + done["deform_box"], 0);
+    EXPECT_GT(done["smooth"] + done["refine"] + done["simplify"], 0);
 }

@@ -71,8 +71,8 @@ expect 'step 2 (deform_disk): the disk'"'"'s centre [100, 100] is not on any vis
   "{\"easytoy_recipe\":1,\"steps\":[$ball,{\"op\":\"deform_disk\",\"center\":[100,100],\"radius\":5,\"drag\":[1,0]}]}"
 expect 'step 2 (deform_disk): field "radius" must be a positive' \
   "{\"easytoy_recipe\":1,\"steps\":[$ball,{\"op\":\"deform_disk\",\"center\":[0,0],\"radius\":0,\"drag\":[1,0]}]}"
-expect 'step 2 (deform_articulate): field "region": regions are not available in this build yet' \
-  "{\"easytoy_recipe\":1,\"steps\":[$ball,{\"op\":\"deform_articulate\",\"joint\":[0,0],\"bone_end\":[0,20],\"to\":[10,20],\"region\":[[0,0],[5,0],[5,5]]}]}"
+expect '(object "ball", field "region")' \
+  "{\"easytoy_recipe\":1,\"steps\":[$ball,{\"op\":\"deform_articulate\",\"joint\":[0,0],\"bone_end\":[0,20],\"to\":[10,20],\"region\":[[200,200],[205,200],[205,205]]}]}"
 expect 'step 2 (deform_box): field "axis" needs two different points' \
   "{\"easytoy_recipe\":1,\"steps\":[$ball,{\"op\":\"deform_box\",\"object\":\"ball\",\"axis\":[[1,1],[1,1]],\"drags\":[]}]}"
 echo ok

@@ -17,6 +17,7 @@
 #include "core/ops/deform_articulate.h"
 #include "core/ops/deform_check.h"
 #include "core/ops/deform_disk.h"
+#include "core/ops/region.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
@@ -102,10 +103,8 @@ std::unique_ptr<Command> make_deform_disk_command(const StepArgs& a, const Docum
 }
 
 std::unique_ptr<Command> make_deform_articulate_command(const StepArgs& a, const Document& doc, const StepContext& ctx) {
-    a.allow_only({"joint", "bone_end", "to", "region", "band"});
-    if (a.has("region"))
-        throw InvalidInput("field \"region\": regions are not available in this build yet (they come with the region "
-                           "tool); leave it out to turn the part beyond the joint");
+    a.allow_only({"joint", "bone_end", "to", "region", "through", "band"});
+    if (a.has("through") && !a.has("region")) throw InvalidInput("field \"through\" needs a \"region\"");
     const Vec2 joint = a.vec2("joint"), bone_end = a.vec2("bone_end"), to = a.vec2("to");
     if (!(norm(bone_end - joint) > 1e-6)) throw InvalidInput("field \"bone_end\" must be away from the joint");
     if (!(norm(to - joint) > 1e-6)) throw InvalidInput("field \"to\" must be away from the joint");
@@ -116,8 +115,25 @@ std::unique_ptr<Command> make_deform_articulate_command(const StepArgs& a, const
     const SceneObject& before = doc.object(pick.object);
     std::optional<VertexId> seed;
     if (auto end = pick_surface(doc, bone_end, before.id)) seed = nearest_corner(*before.mesh, end->face, end->local);
-    const ArticulateSelection part(*before.mesh, object_to_view(before, doc.camera()), joint, bone_end, seed, nullptr,
-                                   options);
+    // A region (a lasso in the current view) names the part that turns instead of the joint's
+    // half-plane: its faces' vertices.
+    std::vector<VertexId> region_vertices;
+    if (a.has("region")) {
+        RegionOptions ro;
+        ro.through = a.boolean_or("through", false);
+        Region region;
+        try {
+            region = select_region(*before.mesh, before.transform, doc.camera(), a.points("region", 3, 100'000), ro);
+        } catch (const InvalidInput& e) {
+            throw InvalidInput(std::string(e.what()) + " (object \"" + before.id + "\", field \"region\")");
+        }
+        std::vector<char> taken(before.mesh->surface().num_vertices(), 0);
+        for (std::uint32_t f : region.faces)
+            for (VertexId v : before.mesh->corners(FaceId(f)))
+                if (!taken[v.idx()]) taken[v.idx()] = 1, region_vertices.push_back(v);
+    }
+    const ArticulateSelection part(*before.mesh, object_to_view(before, doc.camera()), joint, bone_end, seed,
+                                   region_vertices.empty() ? nullptr : &region_vertices, options);
     Mesh mesh = *before.mesh;
     part.apply(mesh, articulate_angle(joint, bone_end, to));
     return finish(before, std::move(mesh), part.vertices(), a, ctx, "Bend " + before.id);
