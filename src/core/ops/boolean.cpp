@@ -1,0 +1,290 @@
+// The one translation unit that instantiates CGAL's corefinement (it takes minutes and GBs to
+// compile): merge (union) and the split used by cut both live here.
+#include "core/ops/boolean.h"
+
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/intersection.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/mesh/validate.h"
+#include "core/ops/band.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+double mesh_volume(const Mesh& mesh) {
+    double v = 0;
+    for (FaceId f : mesh.surface().faces()) {
+        auto c = mesh.corners(f);
+        v += dot(mesh.position(c[0]), cross(mesh.position(c[1]), mesh.position(c[2])));
+    }
+    return v / 6.0;
+}
+
+namespace {
+const char* kOrigin = "f:_origin";
+
+// Carries a per-face origin tag (which input a face comes from) through the corefinement: faces
+// split into sub-faces and faces copied into an output keep their tag.
+struct OriginVisitor : PMP::Corefinement::Default_visitor<SurfaceMesh> {
+    int current = 0;
+    static FaceProperty<int> tags(SurfaceMesh& tm) { return tm.add_property_map<FaceId, int>(kOrigin, 0).first; }
+    void before_subface_creations(FaceId f_old, SurfaceMesh& tm) { current = tags(tm)[f_old]; }
+    void after_subface_created(FaceId f_new, SurfaceMesh& tm) { tags(tm)[f_new] = current; }
+    void after_face_copy(FaceId f_old, const SurfaceMesh& tm_src, FaceId f_new, SurfaceMesh& tm_tgt) {
+        auto [src, found] = tm_src.property_map<FaceId, int>(kOrigin);
+        tags(tm_tgt)[f_new] = found ? src[f_old] : 0;
+    }
+};
+
+std::string fmt(const char* format, double value) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, value);
+    return buf;
+}
+
+bool boxes_overlap(const Mesh& a, const Mesh& b) {
+    auto [la, ha] = a.bounds();
+    auto [lb, hb] = b.bounds();
+    for (int i = 0; i < 3; ++i)
+        if (ha[i] < lb[i] || hb[i] < la[i]) return false;
+    return true;
+}
+
+// The vertices on constrained edges (the intersection curve).
+std::vector<VertexId> curve_vertices(const Mesh& mesh, const SurfaceMesh::Property_map<EdgeId, bool>& curve,
+                                     std::size_t& edges) {
+    const SurfaceMesh& sm = mesh.surface();
+    std::vector<bool> seen(sm.num_vertices(), false);
+    std::vector<VertexId> out;
+    edges = 0;
+    for (EdgeId e : sm.edges()) {
+        if (!curve[e]) continue;
+        ++edges;
+        for (int k = 0; k < 2; ++k) {
+            VertexId v = sm.vertex(e, k);
+            if (!seen[v.idx()]) {
+                seen[v.idx()] = true;
+                out.push_back(v);
+            }
+        }
+    }
+    return out;
+}
+
+// Faces with a corner within `reach` of the curve (grown from `seeds`, vertices on it): where the
+// corefinement (rounding the exact intersection points) or the blend changed the surface.
+std::vector<FaceId> faces_near(const Mesh& m, const std::vector<Vec3>& curve, double reach,
+                               const std::vector<VertexId>& seeds) {
+    return faces_around(m, band_vertices(m, curve, reach, seeds));
+}
+
+// No degenerate face and no self-intersection among `near`. Elsewhere the surface is the inputs'
+// own; closed and 2-manifold are guaranteed by the corefinement (it says when the union would not
+// be a 2-manifold) and by the re-meshing (it keeps the patch border).
+bool clean(const Mesh& m, const std::vector<FaceId>& near, std::string& why) {
+    const ValidateOptions defaults;
+    for (FaceId f : near) {
+        auto c = m.corners(f);
+        const Vec3 a = m.position(c[0]);
+        if (!(0.5 * norm(cross(m.position(c[1]) - a, m.position(c[2]) - a)) > defaults.degenerate_area_mm2)) {
+            why = "it would have degenerate faces";
+            return false;
+        }
+    }
+    if (PMP::does_self_intersect(near, m.surface())) {
+        why = "it crosses itself where the parts meet";
+        return false;
+    }
+    return true;
+}
+
+// Blends the band around the intersection curve: re-mesh (the corefinement leaves slivers along
+// the curve), then fair. Returns false (mesh untouched) if the faired band is not a clean solid.
+bool blend(Mesh& mesh, const std::vector<Vec3>& curve, const std::vector<VertexId>& on_curve, double radius,
+           double edge, std::vector<std::string>& notes) {
+    Mesh work = mesh;
+    edge = std::min(edge, 0.5 * radius);
+    std::vector<VertexId> patch;
+    if (!remesh_patch(work, faces_near(work, curve, radius, on_curve), edge, 3, &patch)) {
+        notes.push_back("the blend was skipped: the band around the intersection could not be re-meshed");
+        return false;
+    }
+    const std::vector<VertexId> band = band_vertices(work, curve, radius, patch);
+    std::vector<Vec3> before;
+    for (VertexId v : band) before.push_back(work.position(v));
+    if (!fair_vertices(work, band)) {
+        notes.push_back("the blend was skipped: fairing the band failed; the union is sharp");
+        return false;
+    }
+    double moved = 0;
+    for (std::size_t i = 0; i < band.size(); ++i) moved = std::max(moved, norm(work.position(band[i]) - before[i]));
+    std::string why;
+    if (!clean(work, faces_near(work, curve, radius + 2 * moved + 2 * edge, patch), why)) {
+        notes.push_back("the blend was skipped: the parts are too thin here for a fillet of " + fmt("%.3g", radius) +
+                        " mm; the union is sharp");
+        return false;
+    }
+    work.compact();
+    mesh = std::move(work);
+    return true;
+}
+
+void check_closed_solid(const Mesh& mesh, const std::string& name) {
+    if (mesh.empty()) throw InvalidInput(name + " has no surface");
+    ValidateOptions vo;
+    vo.check_self_intersections = false;
+    const MeshReport r = validate(mesh, vo);
+    if (r.border_edges)
+        throw TopologyError(name + " is not closed (" + std::to_string(r.boundary_loops) +
+                            " holes): only closed solids can be merged or cut — close it first");
+    if (!r.manifold) throw TopologyError(name + " is not a 2-manifold: repair it before merging or cutting");
+    if (!r.outward) throw TopologyError(name + " is oriented inward: flip it (a negative scale) first");
+    if (r.degenerate_faces)
+        throw TopologyError(name + " has " + std::to_string(r.degenerate_faces) +
+                            " degenerate faces: refine or smooth it first");
+}
+
+std::string self_intersecting(const std::string& name) {
+    return name + " intersects itself: smooth it or undo the edit that folded it, then try again";
+}
+
+}  // namespace
+
+void check_solid(const Mesh& mesh, const std::string& name) {
+    check_closed_solid(mesh, name);
+    if (PMP::does_self_intersect(mesh.surface())) throw TopologyError(self_intersecting(name));
+}
+
+MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
+    if (options.blend_radius_mm < 0 || !std::isfinite(options.blend_radius_mm))
+        throw InvalidInput("the blend radius must be a non-negative number of mm");
+    const std::string& na = options.names[0];
+    const std::string& nb = options.names[1];
+    if (options.check_whole_inputs) {
+        check_solid(a, na);
+        check_solid(b, nb);
+    } else {
+        check_closed_solid(a, na);
+        check_closed_solid(b, nb);
+    }
+    MergeResult result;
+    result.volume_a = mesh_volume(a);
+    result.volume_b = mesh_volume(b);
+    const std::string apart = "Wrong placement: " + na + " and " + nb + " do not meet — move one so they overlap";
+    if (!boxes_overlap(a, b)) throw TopologyError(apart);
+
+    SurfaceMesh ca = a.surface(), cb = b.surface();
+    auto curve = ca.add_property_map<EdgeId, bool>("e:_curve", false).first;
+    bool manifold = false;
+    try {
+        // The corefinement checks the faces near the intersection for self-intersections itself.
+        manifold = PMP::corefine_and_compute_union(ca, cb, ca, CGAL::parameters::throw_on_self_intersection(true),
+                                                   CGAL::parameters::default_values(),
+                                                   CGAL::parameters::edge_is_constrained_map(curve));
+    } catch (const PMP::Corefinement::Self_intersection_exception&) {
+        const bool a_bad = PMP::does_self_intersect(a.surface());
+        throw TopologyError("Wrong placement: " + self_intersecting(a_bad ? na : nb));
+    }
+    const std::string touch = "Wrong placement: " + na + " and " + nb + " only touch — move one so they overlap";
+    if (!manifold) throw TopologyError(touch);
+    ca.collect_garbage();
+    Mesh& u = result.mesh;
+    u.surface() = std::move(ca);
+    auto ucurve = u.surface().property_map<EdgeId, bool>("e:_curve").first;
+    const std::vector<VertexId> on_curve = curve_vertices(u, ucurve, result.curve_edges);
+    std::vector<Vec3> points;
+    for (VertexId v : on_curve) points.push_back(u.position(v));
+    result.volume_union = mesh_volume(u);
+    result.volume_overlap = result.volume_a + result.volume_b - result.volume_union;
+    const double smaller = std::min(result.volume_a, result.volume_b);
+    if (result.curve_edges == 0) {
+        // The surfaces do not cross: apart, touching at points, one wholly inside the other, or
+        // the same solid twice.
+        if (std::abs(result.volume_a - result.volume_b) <= 1e-9 * smaller &&
+            std::abs(result.volume_overlap - smaller) <= 1e-9 * smaller)
+            throw TopologyError("Wrong placement: " + na + " and " + nb +
+                                " are the same shape in the same place — move one so they overlap only partly");
+        if (result.volume_overlap > 0.5 * smaller)
+            throw TopologyError("Wrong placement: " + (result.volume_a < result.volume_b ? na : nb) +
+                                " lies entirely inside " + (result.volume_a < result.volume_b ? nb : na) +
+                                " — move it so its surface crosses the other's");
+        throw TopologyError(PMP::do_intersect(a.surface(), b.surface()) ? touch : apart);
+    }
+    if (result.volume_overlap < options.min_overlap_fraction * smaller) throw TopologyError(touch);
+    // The parts' own resolution (the edges at the curve are cut short by the corefinement).
+    const double edge = std::min(mean_edge_length(a), mean_edge_length(b));
+    u.surface().remove_property_map(ucurve);
+    std::string why;
+    if (!clean(u, faces_near(u, points, 2 * edge, on_curve), why))
+        throw TopologyError("Wrong placement: " + na + " and " + nb +
+                            " meet tangentially, so their union has no clean surface (" + why +
+                            ") — move one so they cross clearly");
+
+    if (options.blend) {
+        const double radius = options.blend_radius_mm > 0 ? options.blend_radius_mm : 3.0 * edge;
+        result.blended = blend(u, points, on_curve, radius, edge, result.notes);
+    }
+    return result;
+}
+
+Mesh intersect(const Mesh& a, const Mesh& b) {
+    SurfaceMesh ca = a.surface(), cb = b.surface();
+    Mesh out;
+    bool manifold = false;
+    try {
+        manifold = PMP::corefine_and_compute_intersection(ca, cb, out.surface(),
+                                                          CGAL::parameters::throw_on_self_intersection(true));
+    } catch (const PMP::Corefinement::Self_intersection_exception&) {
+        throw TopologyError("a solid intersects itself where they meet");
+    }
+    if (!manifold) throw TopologyError("the intersection is not a 2-manifold: the solids only touch");
+    out.compact();
+    return out;
+}
+
+SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter) {
+    SurfaceMesh cs = solid.surface(), cc = cutter.surface();
+    OriginVisitor::tags(cs);
+    auto cutter_tags = OriginVisitor::tags(cc);
+    for (FaceId f : cc.faces()) cutter_tags[f] = 1;
+    SurfaceMesh inside, outside;
+    OriginVisitor::tags(inside);
+    OriginVisitor::tags(outside);
+    std::array<boost::optional<SurfaceMesh*>, 4> out;
+    out[PMP::Corefinement::INTERSECTION] = &inside;
+    out[PMP::Corefinement::TM1_MINUS_TM2] = &outside;
+    std::array<bool, 4> ok{};
+    OriginVisitor visitor;
+    try {
+        ok = PMP::corefine_and_compute_boolean_operations(
+            cs, cc, out, CGAL::parameters::throw_on_self_intersection(true).visitor(visitor),
+            CGAL::parameters::default_values(),
+            std::make_tuple(CGAL::parameters::default_values(), CGAL::parameters::default_values(),
+                            CGAL::parameters::default_values(), CGAL::parameters::default_values()));
+    } catch (const PMP::Corefinement::Self_intersection_exception&) {
+        throw TopologyError("the object intersects itself where the cut crosses it — smooth it first");
+    }
+    if (!ok[PMP::Corefinement::INTERSECTION] || !ok[PMP::Corefinement::TM1_MINUS_TM2])
+        throw TopologyError("the cut only grazes the object, so a side would not be a clean solid — draw the stroke "
+                            "clearly across it");
+    SolidSplit split;
+    auto finish = [](SurfaceMesh& sm, Mesh& into) {
+        sm.collect_garbage();
+        auto tags = sm.property_map<FaceId, int>(kOrigin).first;
+        auto cap = sm.add_property_map<FaceId, bool>("f:cap", false).first;
+        for (FaceId f : sm.faces()) cap[f] = tags[f] == 1;
+        sm.remove_property_map(tags);
+        into.surface() = std::move(sm);
+    };
+    finish(inside, split.inside);
+    finish(outside, split.outside);
+    return split;
+}
+
+}  // namespace easytoy

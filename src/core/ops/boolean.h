@@ -1,0 +1,89 @@
+// src/core/ops/boolean.h — Boolean operations on closed solids with exact predicates (the paper's
+// "Boolean Operations", done with CGAL's corefinement instead of floating-point tracing).
+//
+// The paper gives up with "Wrong placement" whenever its tolerance-based tracing meets contact.
+// Here every intersection is decided exactly; what is refused is only what cannot make a clean
+// solid worth sewing: inputs that are not solids, parts that do not meet, parts that only touch
+// (face to face, along a line, at a point, or tangentially so the overlap is a sliver), and one
+// part lying wholly inside the other. Each refusal is a TopologyError whose message says what is
+// wrong and what to do; nothing is changed.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+
+namespace easytoy {
+
+//! Options for merge(). Defaults: a small blended fillet along the intersection curve.
+struct MergeOptions {
+    //! Refine and fair a narrow band around the intersection curve so the parts meet in a smooth
+    //! fillet, as sewn stuffed parts do. If the faired band would break the solid (very thin
+    //! parts), the sharp union is kept and a note says so.
+    bool blend = true;
+    //! Half-width of the blended band in mm; 0 chooses 3 × the mean edge length along the curve.
+    double blend_radius_mm = 0;
+    //! Overlap volume below this fraction of the smaller part counts as "only touching".
+    double min_overlap_fraction = 1e-3;
+    //! Check the whole of each input for self-intersections (O(n log n) more). Off, only the
+    //! faces near the intersection are checked (by the corefinement itself); a fold elsewhere is
+    //! not touched by the merge and stays as it was.
+    bool check_whole_inputs = false;
+    //! Names used in messages ("the body", "the head").
+    std::array<std::string, 2> names{"the first part", "the second part"};
+};
+
+struct MergeResult {
+    Mesh mesh;                         //!< the union, compacted
+    double volume_a = 0, volume_b = 0;  //!< of the inputs (mm³)
+    double volume_overlap = 0;         //!< vol(A ∩ B) = vol(A) + vol(B) − vol(A ∪ B) before blending
+    double volume_union = 0;           //!< of the sharp union, before blending
+    std::size_t curve_edges = 0;       //!< edges on the intersection curve
+    bool blended = false;
+    std::vector<std::string> notes;    //!< facts worth telling the user (a skipped blend…)
+};
+
+//! The union of two closed solids given in the same coordinates: one closed, outward-oriented
+//! 2-manifold without self-intersections or degenerate faces. Properties of the inputs' elements
+//! are not carried over (no paint or seam lives in mesh properties yet).
+//! Cost: O((n_a + n_b) log) for the input checks and the corefinement, plus O(band) for the
+//! blend; about 0.1 s for two 20k-triangle parts.
+//! \pre  nothing: the inputs are checked (closed, 2-manifold, outward, no degenerate face, no
+//!       self-intersection where they meet, or anywhere with check_whole_inputs) and refused
+//!       otherwise
+//! \post validate(result.mesh).ok when the inputs do not intersect themselves anywhere; the
+//!       result is checked (O(n), and for self-intersections near the intersection curve, where
+//!       the merge changed the surface)
+//! \throw TopologyError for inputs that are not solids, and for placements that cannot give a
+//!        clean solid (see the file comment); the message names the part and suggests the fix
+//! \throw InvalidInput for empty inputs or a negative blend radius
+MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options = {});
+
+//! Throws TopologyError (naming `name`) unless `mesh` is a closed, outward-oriented 2-manifold
+//! without degenerate faces or self-intersections. O(n log n).
+void check_solid(const Mesh& mesh, const std::string& name);
+
+//! The two sides of a solid split by another closed solid (the cut's swept stroke).
+struct SolidSplit {
+    Mesh inside;   //!< solid ∩ cutter
+    Mesh outside;  //!< solid − cutter
+};
+
+//! Splits `solid` by `cutter` (both closed solids in the same coordinates). Faces that come from
+//! the cutter's surface (the caps closing each side) carry the face property "f:cap" = true.
+//! Either side may be empty (the cutter misses the solid or contains it).
+//! Cost: one corefinement, O((n + m) log).
+//! \pre  `solid` passes check_solid(); `cutter` is a closed solid
+//! \throw TopologyError if a side would not be a 2-manifold (the cutter only grazes the solid)
+SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter);
+
+//! The intersection A ∩ B of two closed solids (used to check merges: vol(A ∪ B) = vol(A) +
+//! vol(B) − vol(A ∩ B)); empty when they do not overlap. One corefinement, O((n + m) log).
+//! \throw TopologyError if it is not a 2-manifold (the solids only touch) or an input intersects itself
+Mesh intersect(const Mesh& a, const Mesh& b);
+
+//! Signed volume by the divergence theorem (mm³); positive for an outward closed solid. O(n).
+double mesh_volume(const Mesh& mesh);
+
+}  // namespace easytoy
