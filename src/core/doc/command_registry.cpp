@@ -18,6 +18,7 @@ const CommandRegistry& CommandRegistry::builtin() {
         register_object_commands(r);
         register_curve_commands(r);
         register_appearance_commands(r);
+        register_boolean_commands(r);
         return r;
     }();
     return registry;
@@ -49,7 +50,7 @@ std::unique_ptr<Command> CommandRegistry::make(const nlohmann::json& step, const
 
 const std::vector<std::string>& planned_ops() {
     static const std::vector<std::string> ops = {
-        "cut", "merge", "symmetrize", "simplify", "smooth", "refine",
+        "simplify", "smooth", "refine",
         "deform_disk", "deform_articulate", "deform_box", "paint_curve", "paint_stroke",
         "fill", "pick_color", "seam", "patterns"};
     return ops;

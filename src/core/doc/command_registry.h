@@ -54,5 +54,6 @@ const std::vector<std::string>& planned_ops();
 void register_object_commands(CommandRegistry& registry);
 void register_curve_commands(CommandRegistry& registry);
 void register_appearance_commands(CommandRegistry& registry);
+void register_boolean_commands(CommandRegistry& registry);
 
 }  // namespace easytoy

@@ -1,0 +1,217 @@
+#include "core/doc/commands/boolean_commands.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/doc/command_registry.h"
+#include "core/doc/commands/curve_commands.h"
+#include "core/doc/commands/object_commands.h"
+#include "core/ops/boolean.h"
+#include "core/ops/cut.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+std::optional<ObjectHit> pick_object(const Document& doc, Vec2 uv) {
+    const Ray ray = doc.camera().ray(uv);
+    std::optional<ObjectHit> best;
+    for (const SceneObject& o : doc.objects()) {
+        if (!o.visible || !o.mesh) continue;
+        const MeshPicker picker(*o.mesh, o.transform);
+        if (auto hit = picker.first_hit(ray); hit && (!best || hit->distance < best->hit.distance))
+            best = ObjectHit{o.id, *hit};
+    }
+    return best;
+}
+
+std::optional<std::string> object_under_stroke(const Document& doc, const std::vector<Vec2>& stroke) {
+    if (stroke.empty()) return std::nullopt;
+    // Points spread evenly along the stroke's length.
+    std::vector<double> at{0};
+    for (std::size_t i = 1; i < stroke.size(); ++i) at.push_back(at.back() + norm(stroke[i] - stroke[i - 1]));
+    std::vector<Vec2> samples;
+    const int n = 64;
+    for (int k = 0; k < n; ++k) {
+        const double s = at.back() * k / (n - 1);
+        std::size_t i = static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), s) - at.begin());
+        i = std::clamp<std::size_t>(i, 1, stroke.size() - 1);
+        if (stroke.size() == 1) {
+            samples.push_back(stroke[0]);
+            continue;
+        }
+        const double len = at[i] - at[i - 1];
+        const double t = len > 0 ? (s - at[i - 1]) / len : 0;
+        samples.push_back(stroke[i - 1] + t * (stroke[i] - stroke[i - 1]));
+    }
+    const Camera& cam = doc.camera();
+    std::map<std::string, int> votes;
+    // One picker per object, then the nearest hit per sample.
+    std::vector<std::pair<std::string, MeshPicker>> pickers;
+    for (const SceneObject& o : doc.objects())
+        if (o.visible && o.mesh) pickers.emplace_back(o.id, MeshPicker(*o.mesh, o.transform));
+    for (Vec2 p : samples) {
+        const Ray ray = cam.ray(p);
+        const std::string* best = nullptr;
+        double best_d = 0;
+        for (const auto& [id, picker] : pickers)
+            if (auto hit = picker.first_hit(ray); hit && (!best || hit->distance < best_d)) {
+                best = &id;
+                best_d = hit->distance;
+            }
+        if (best) ++votes[*best];
+    }
+    if (votes.empty()) return std::nullopt;
+    auto it = std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    return it->first;
+}
+
+MirrorPlane mirror_plane_from_view(const Camera& camera, Vec2 a, Vec2 b, Vec2 keep) {
+    const Vec2 d = b - a;
+    const double len = norm(d);
+    if (!(len > 1e-6)) throw InvalidInput("the mirror line's two points are the same: click two different points");
+    Vec2 n{-d.y / len, d.x / len};
+    const double side = dot(n, keep - a);
+    if (!(std::abs(side) > 1e-9)) throw InvalidInput("the point for the side to keep lies on the mirror line: click beside it");
+    if (side < 0) n = -1.0 * n;
+    return MirrorPlane{camera.to_world(a), n.x * camera.u_axis() + n.y * camera.v_axis()};
+}
+
+namespace {
+
+std::string quoted(const std::string& id) { return "\"" + id + "\""; }
+
+// An edited object no longer follows the curve it was inflated from.
+SceneObject baked(const SceneObject& o, Mesh mesh) {
+    SceneObject n = o;
+    n.mesh = std::make_shared<const Mesh>(std::move(mesh));
+    n.source_curve.clear();
+    n.hole_curves.clear();
+    return n;
+}
+
+std::unique_ptr<Command> make_merge_command(const StepArgs& a, const Document& doc, const StepContext& ctx) {
+    a.allow_only({"stroke", "blend", "blend_radius_mm"});
+    const std::vector<Vec2> stroke = a.points("stroke", 2, 100'000);
+    const auto first = pick_object(doc, stroke.front());
+    const auto last = pick_object(doc, stroke.back());
+    if (!first)
+        throw InvalidInput("the stroke's first end is not on any object — start it on one of the two parts to merge");
+    if (!last)
+        throw InvalidInput("the stroke's second end is not on any object — end it on the other part to merge");
+    if (first->id == last->id)
+        throw InvalidInput("both ends of the stroke are on " + quoted(first->id) +
+                           " — end it on the other part, near where they meet");
+    const SceneObject& keep = doc.object(first->id);
+    const SceneObject& other = doc.object(last->id);
+    // The other part in the kept one's local coordinates, so the kept mesh is not moved at all.
+    Mesh b = *other.mesh;
+    b.transform(keep.transform.inverse().compose(other.transform));
+    MergeOptions options;
+    options.blend = a.boolean_or("blend", true);
+    options.blend_radius_mm = a.number_or("blend_radius_mm", 0.0);
+    if (a.has("blend_radius_mm") && !(options.blend_radius_mm > 0))
+        throw InvalidInput("field \"blend_radius_mm\" must be positive");
+    options.names = {quoted(keep.id), quoted(other.id)};
+    MergeResult r = merge(*keep.mesh, b, options);
+    for (const std::string& note : r.notes) ctx.warn(note);
+    std::vector<SceneObject> before{keep, other}, after{baked(keep, std::move(r.mesh))};
+    return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(),
+                                                   "Merge " + other.id + " into " + keep.id);
+}
+
+std::unique_ptr<Command> make_cut_command(const StepArgs& a, const Document& doc, const StepContext& ctx) {
+    a.allow_only({"stroke", "keep", "object", "id"});
+    const std::vector<Vec2> stroke = a.points("stroke", 2, 100'000);
+    const CutKeep keep = parse_cut_keep(a.string_or("keep", "right"));
+    std::string id;
+    if (a.has("object")) {
+        id = a.string("object");
+    } else {
+        auto under = object_under_stroke(doc, stroke);
+        if (!under) throw InvalidInput("the cut stroke does not cross any object — draw it across the object's outline");
+        id = *under;
+    }
+    const SceneObject& o = doc.object(id);
+    std::string other_id;
+    if (a.has("id")) {
+        if (keep != CutKeep::Both) throw InvalidInput("field \"id\" names the second part: it needs \"keep\": \"both\"");
+        other_id = check_new_id(a, doc);
+    } else if (keep == CutKeep::Both) {
+        other_id = doc.unique_id(o.id + "_cut");
+    }
+    const Affine to_view = view_plane_frame(doc.camera()).inverse().compose(o.transform);
+    CutOptions options;
+    options.name = quoted(o.id);
+    CutResult r = cut(*o.mesh, to_view, stroke, options);
+    std::vector<SceneObject> after;
+    std::string label = "Cut " + o.id;
+    switch (keep) {
+        case CutKeep::Right: after.push_back(baked(o, std::move(r.right))); break;
+        case CutKeep::Left: after.push_back(baked(o, std::move(r.left))); break;
+        case CutKeep::Larger:
+            after.push_back(baked(o, r.volume_right >= r.volume_left ? std::move(r.right) : std::move(r.left)));
+            break;
+        case CutKeep::Both: {
+            after.push_back(baked(o, std::move(r.right)));
+            SceneObject second = baked(o, std::move(r.left));
+            second.id = other_id;
+            after.push_back(std::move(second));
+            label = "Cut " + o.id + " in two";
+            break;
+        }
+    }
+    (void)ctx;
+    std::vector<SceneObject> before{o};
+    return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(), label);
+}
+
+std::unique_ptr<Command> make_symmetrize_command(const StepArgs& a, const Document& doc, const StepContext& ctx) {
+    a.allow_only({"line", "keep", "object", "smooth_seam"});
+    if (!a.has("keep")) throw InvalidInput("missing field \"keep\": a point [u, v] on the side to keep (or \"left\"/\"right\")");
+    std::string id;
+    MirrorPlane plane;
+    if (a.json()["keep"].is_string()) {
+        // The one-click form: about the object's centre plane in the front view (x = centre).
+        const std::string side = a.string("keep");
+        if (side != "left" && side != "right")
+            throw InvalidInput("field \"keep\" is a point [u, v], or \"left\" / \"right\" (of the front view)");
+        if (a.has("line")) throw InvalidInput("field \"line\" goes with a point \"keep\" [u, v], not with \"" + side + "\"");
+        id = a.string("object");
+        auto [lo, hi] = doc.object(id).world_mesh().bounds();
+        plane = {0.5 * (lo + hi), side == "left" ? Vec3{-1, 0, 0} : Vec3{1, 0, 0}};
+    } else {
+        const std::vector<Vec2> line = a.points("line", 2, 2);
+        const Vec2 keep = a.vec2("keep");
+        plane = mirror_plane_from_view(doc.camera(), line[0], line[1], keep);
+        if (a.has("object")) {
+            id = a.string("object");
+        } else if (auto hit = pick_object(doc, keep)) {
+            id = hit->id;
+        } else if (auto crossed = object_under_stroke(doc, line)) {
+            id = *crossed;
+        } else {
+            throw InvalidInput("there is no object under the point to keep or along the mirror line");
+        }
+    }
+    const SceneObject& o = doc.object(id);
+    SymmetrizeOptions options;
+    options.name = quoted(o.id);
+    options.smooth_seam = a.boolean_or("smooth_seam", true);
+    SymmetrizeResult r = symmetrize(o.world_mesh(), plane, options);
+    for (const std::string& note : r.notes) ctx.warn(note);
+    // Back into the object's local coordinates: its placement (and so its handles) stays.
+    r.mesh.transform(o.transform.inverse());
+    std::vector<SceneObject> before{o}, after{baked(o, std::move(r.mesh))};
+    return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(), "Symmetrize " + o.id);
+}
+
+}  // namespace
+
+void register_boolean_commands(CommandRegistry& r) {
+    r.add("merge", make_merge_command);
+    r.add("cut", make_cut_command);
+    r.add("symmetrize", make_symmetrize_command);
+}
+
+}  // namespace easytoy
