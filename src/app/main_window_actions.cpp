@@ -16,6 +16,7 @@
 
 #include "app/editor.h"
 #include "app/main_window.h"
+#include "app/tools/boolean_tool.h"
 #include "app/tools/navigate_tool.h"
 #include "app/tools/reference_tool.h"
 #include "app/tools/select_tool.h"
@@ -103,6 +104,19 @@ void MainWindow::build_tool_actions() {
                         tr("Get the curve of the selected inflated part back in the Sketch tool, in the view it was "
                            "drawn in")),
             &QAction::triggered, this, &MainWindow::edit_selected_curve);
+    add_tool("tool_merge", tr("Merge"), "merge", Qt::Key_M,
+             new BooleanTool(BooleanTool::Mode::Merge, *editor_, *viewport_, this));
+    add_tool("tool_cut", tr("Cut"), "cut", Qt::Key_X, new BooleanTool(BooleanTool::Mode::Cut, *editor_, *viewport_, this));
+    add_tool("tool_symmetrize", tr("Symmetrize"), "symmetrize", Qt::Key_Y,
+             new BooleanTool(BooleanTool::Mode::Symmetrize, *editor_, *viewport_, this));
+    connect(make_action("symmetrize_lr", tr("Symmetrize left to right"), "symmetrize_lr",
+                        {QKeySequence(Qt::SHIFT | Qt::Key_Y)},
+                        tr("Mirror the left half of the selected part onto its right half, about its centre plane in "
+                           "the front view")),
+            &QAction::triggered, this, [this] {
+                if (const SceneObject* o = editor_->require_selection())
+                    editor_->run_step({{"op", "symmetrize"}, {"object", o->id}, {"keep", "left"}});
+            });
     action("tool_select")->setChecked(true);
     activate_tool(select);
 }
@@ -287,6 +301,8 @@ void MainWindow::build_toolbars() {
     model->addAction(action("edit_curve"));
     model->addSeparator();
     for (const char* n : {"copy", "delete", "rotate_ccw", "rotate_cw", "grow", "shrink"}) model->addAction(action(n));
+    model->addSeparator();
+    for (const char* n : {"tool_merge", "tool_cut", "tool_symmetrize", "symmetrize_lr"}) model->addAction(action(n));
 
     QToolBar* paint = make_toolbar("painting_toolbar", tr("Painting"), Qt::BottomToolBarArea);
     paint->setIconSize(QSize(22, 22));

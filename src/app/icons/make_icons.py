@@ -100,6 +100,17 @@ svg("edit_curve", f'<path d="M12 3.5 C18.5 3.5 21 8 20 13 C19 18.5 15 20.5 11 20
                   f'<rect x="9.8" y="19.3" width="2.4" height="2.4" fill="#ffffff" {S} stroke-width="1"/>'
                   f'<rect x="2.3" y="10.8" width="2.4" height="2.4" fill="#2973f2" {S} stroke-width="1"/>'
                   f'<ellipse cx="12" cy="12" rx="4" ry="2" fill="#fbd3a6" {S} stroke-width="1"/>')
+# Boolean operations and symmetrization (issue 6).
+svg("merge", f'<circle cx="9" cy="12" r="6" fill="{A}" {S}/><circle cx="16" cy="12" r="5" fill="{A}" {S}/>'
+             f'<path d="M7 17 Q12 20 17 16" fill="none" stroke="#c03c28" stroke-width="1.6" stroke-linecap="round"/>')
+svg("cut", f'<circle cx="12" cy="13" r="8" fill="{A}" {S}/>'
+           f'<line x1="2" y1="9" x2="22" y2="9" stroke="#c03c28" stroke-width="1.8" stroke-dasharray="3 1.5"/>')
+svg("symmetrize", f'<path d="M12 4 C6 4 4 9 5 13 C6 18 9 20 12 20 Z" fill="{A}" {S}/>'
+                  f'<path d="M12 4 C18 4 20 9 19 13 C18 18 15 20 12 20" fill="none" {S} stroke-dasharray="2 1.5"/>'
+                  f'<line x1="12" y1="2" x2="12" y2="22" stroke="#c03c28" stroke-width="1.4"/>')
+svg("symmetrize_lr", f'<path d="M12 4 C6 4 4 9 5 13 C6 18 9 20 12 20 Z" fill="{A}" {S}/>'
+                     f'<path d="M12 4 C18 4 20 9 19 13 C18 18 15 20 12 20 Z" fill="{B}" {S}/>'
+                     f'<polyline points="14,12 20,12" fill="none" {S}/><polyline points="18,10 20,12 18,14" fill="none" {S}/>')
 files = sorted(f for f in os.listdir(D) if f.endswith(".svg"))
 open(os.path.join(D, "icons.qrc"), "w").write('<RCC>\n  <qresource prefix="/icons">\n' +
     "".join(f'    <file>{f}</file>\n' for f in files) + '  </qresource>\n</RCC>\n')
