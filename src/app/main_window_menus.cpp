@@ -71,6 +71,8 @@ void MainWindow::build_menus() {
     for (const char* n : {"tool_select", "tool_orbit", "tool_pan", "tool_reference", "tool_sketch", "edit_curve"})
         tools->addAction(action(n));
     tools->addSeparator();
+    for (const char* n : {"tool_merge", "tool_cut", "tool_symmetrize", "symmetrize_lr"}) tools->addAction(action(n));
+    tools->addSeparator();
     for (const char* n : {"add_sphere", "add_cylinder", "add_cube", "add_cone"}) tools->addAction(action(n));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -133,6 +135,14 @@ void MainWindow::show_help() {
         "part, shown by the gauge's ellipse (1, r); r = 1 is round</td></tr>"
         "<tr><td>Edit curve <i>E</i></td><td>gets the selected part's curve back in the Sketch tool, in the view it "
         "was drawn in</td></tr>"
+        "<tr><td>Merge <i>M</i></td><td>draw a stroke from one part to another, ending near where they meet: they "
+        "become one part (its name is the first one's), joined with a small smooth fillet</td></tr>"
+        "<tr><td>Cut <i>X</i></td><td>draw a stroke across a part's outline: it is cut along the stroke, straight "
+        "into the screen, and the smaller side is removed (Shift: keep both sides, Ctrl: the left side, "
+        "Ctrl+Shift: the right side, walking along the stroke)</td></tr>"
+        "<tr><td>Symmetrize <i>Y</i></td><td>turn the view so the mirror plane is edge-on, click two points on it "
+        "and a third on the side to keep: that side is mirrored onto the other. Shift+Y mirrors the selected "
+        "part's left half onto its right about its centre plane in the front view</td></tr>"
         "</table><p>Copy Ctrl+D, Delete Del, rotate R / Shift+R (15° in the screen plane), "
         "scale ] / [ (10%). They act on the selected object.</p>"
         "<b>Painting toolbar (bottom)</b><p>Click a swatch to give the selected object that fabric colour; "
