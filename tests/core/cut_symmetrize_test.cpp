@@ -2,6 +2,8 @@
 // symmetry, and refusals that change nothing.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "boolean_test_support.h"
 #include "core/model/primitive.h"
 #include "core/ops/boolean.h"
@@ -185,4 +187,50 @@ TEST(SymmetrizeCommand, RefusalsLeaveTheSceneUnchanged) {
     expect_refused<InvalidInput>(doc, {{"op", "symmetrize"}, {"line", {{0, -10}, {0, 10}}}, {"keep", {0, 3}}}, "on the mirror line");
     expect_refused<InvalidInput>(doc, {{"op", "symmetrize"}, {"line", {{0, -10}, {0, 10}}}}, "missing field \"keep\"");
     expect_refused<InvalidInput>(doc, {{"op", "symmetrize"}, {"object", "ball"}, {"keep", "up"}}, "left");
+}
+
+// Random strokes and planes over primitives of every shape, rotated: every cut gives closed
+// parts whose volumes add up to the original within 0.5%, every mirror is exact and valid — or
+// the step is refused with a TopologyError / InvalidInput, never a broken mesh.
+TEST(CutAndSymmetrizeStress, RandomStrokesAndPlanes) {
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<double> unit(0, 1);
+    const PrimitiveShape shapes[] = {PrimitiveShape::Sphere, PrimitiveShape::Cube, PrimitiveShape::Cylinder,
+                                     PrimitiveShape::Cone};
+    int cuts = 0, mirrors = 0, refused = 0;
+    for (int trial = 0; trial < 120; ++trial) {
+        Mesh m = make_primitive(shapes[trial % 4], {}, {30, 36, 26}, {.edge_mm = 3});
+        m.transform(Affine::rotation_deg({360 * unit(rng), 360 * unit(rng), 360 * unit(rng)}));
+        const double v0 = mesh_volume(m);
+        if (trial % 2 == 0) {
+            std::vector<Vec2> stroke;
+            const int n = 2 + trial % 5;
+            for (int i = 0; i < n; ++i) stroke.push_back({-30 + 60.0 * i / (n - 1), 30 * unit(rng) - 15});
+            try {
+                const CutResult c = cut(m, Affine{}, stroke);
+                expect_valid(c.left, "left " + std::to_string(trial));
+                expect_valid(c.right, "right " + std::to_string(trial));
+                EXPECT_NEAR(c.volume_left + c.volume_right, v0, 0.005 * v0) << trial;
+                ++cuts;
+            } catch (const Error& e) {
+                ++refused;
+                std::printf("cut %d refused: %s\n", trial, e.what());
+            }
+        } else {
+            const Vec3 n = normalized({unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5});
+            const MirrorPlane plane{{8 * unit(rng) - 4, 8 * unit(rng) - 4, 8 * unit(rng) - 4}, n};
+            try {
+                const SymmetrizeResult r = symmetrize(m, plane);
+                expect_valid(r.mesh, "mirror " + std::to_string(trial));
+                EXPECT_LT(mirror_error(r.mesh, plane.point, n), 1e-6) << trial;
+                ++mirrors;
+            } catch (const Error& e) {
+                ++refused;
+                std::printf("mirror %d refused: %s\n", trial, e.what());
+            }
+        }
+    }
+    std::printf("%d cuts, %d mirrors, %d refused\n", cuts, mirrors, refused);
+    EXPECT_GE(cuts, 55);
+    EXPECT_GE(mirrors, 55);
 }

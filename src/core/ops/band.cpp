@@ -98,7 +98,7 @@ double mean_edge_length(const Mesh& mesh, const std::vector<VertexId>& vertices)
 }
 
 bool remesh_patch(Mesh& mesh, const std::vector<FaceId>& faces, double edge, unsigned iterations,
-                  std::vector<VertexId>* patch_vertices) {
+                  std::vector<VertexId>* patch_vertices, double keep_creases_deg) {
     if (faces.empty() || !(edge > 0)) return true;
     // The patch is re-meshed on its own (CGAL's remeshing of a face range costs O(whole mesh)),
     // with its border fixed, and put back in place of the faces it replaces.
@@ -121,11 +121,24 @@ bool remesh_patch(Mesh& mesh, const std::vector<FaceId>& faces, double edge, uns
     }
     auto border = sub.add_property_map<EdgeId, bool>("e:_border", false).first;
     auto pinned = sub.add_property_map<VertexId, bool>("v:_pinned", false).first;
-    for (EdgeId e : sub.edges())
-        if (sub.is_border(e)) {
+    auto normal = [&](FaceId f) {
+        const HalfedgeId h = sub.halfedge(f);
+        const Vec3 a = to_vec3(sub.point(sub.source(h))), b = to_vec3(sub.point(sub.target(h))),
+                   c = to_vec3(sub.point(sub.target(sub.next(h))));
+        return normalized(cross(b - a, c - a));
+    };
+    const double crease_cos = std::cos(keep_creases_deg * 3.14159265358979323846 / 180);
+    for (EdgeId e : sub.edges()) {
+        bool keep = sub.is_border(e);
+        if (!keep && keep_creases_deg > 0) {
+            const HalfedgeId h = sub.halfedge(e);
+            keep = dot(normal(sub.face(h)), normal(sub.face(sub.opposite(h)))) < crease_cos;
+        }
+        if (keep) {
             border[e] = true;
             pinned[sub.vertex(e, 0)] = pinned[sub.vertex(e, 1)] = true;
         }
+    }
     PMP::isotropic_remeshing(CGAL::faces(sub), edge, sub,
                              CGAL::parameters::number_of_iterations(iterations)
                                  .edge_is_constrained_map(border)

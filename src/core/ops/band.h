@@ -26,9 +26,11 @@ double mean_edge_length(const Mesh& mesh, const std::vector<VertexId>& vertices 
 //! vertices stay in the mesh as removed elements until Mesh::compact(), so other handles stay
 //! valid; `patch_vertices`, if given, receives the new patch's vertices. A patch that is not a
 //! 2-manifold on its own (it pinches at a vertex) is left as it is. Returns false if the new
-//! faces could not be put back; the mesh is then unusable, so callers work on a copy.
+//! faces could not be put back; the mesh is then unusable, so callers work on a copy. Edges
+//! where the surface turns by more than `keep_creases_deg` (0: none) are kept as they are too,
+//! so a crease is not rounded off.
 bool remesh_patch(Mesh& mesh, const std::vector<FaceId>& faces, double edge, unsigned iterations = 3,
-                  std::vector<VertexId>* patch_vertices = nullptr);
+                  std::vector<VertexId>* patch_vertices = nullptr, double keep_creases_deg = 0);
 
 //! Fairs `vertices` (tangent-continuous: the bi-Laplacian with cotangent weights is zero there,
 //! every other vertex is fixed), so a crease inside the set becomes a smooth fillet. O(k) sparse

@@ -190,13 +190,19 @@ void finish_side(Mesh& side, double edge) {
                     cap_vertices.push_back(v);
                 }
     const std::vector<FaceId> faces = faces_around(side, cap_vertices);
-    Mesh remeshed = side;
-    const bool swapped = remesh_patch(remeshed, faces, edge);
-    remeshed.compact();
-    if (auto [c, has] = remeshed.surface().property_map<FaceId, bool>("f:cap"); has) remeshed.surface().remove_property_map(c);
-    if (swapped && validate(remeshed).ok) {
-        side = std::move(remeshed);
-        return;
+    // First keeping the creases (where the cap meets the surface, and the stroke's corners)
+    // sharp, so no volume is shaved off; where the slivers along the crease cannot be mended
+    // that way, without (the crease is then re-meshed too, and rounded by a fraction of an edge).
+    for (double crease_deg : {25.0, 0.0}) {
+        Mesh remeshed = side;
+        const bool swapped = remesh_patch(remeshed, faces, edge, 3, nullptr, crease_deg);
+        remeshed.compact();
+        if (auto [c, has] = remeshed.surface().property_map<FaceId, bool>("f:cap"); has)
+            remeshed.surface().remove_property_map(c);
+        if (swapped && validate(remeshed).ok) {
+            side = std::move(remeshed);
+            return;
+        }
     }
     sm.remove_property_map(cap);
 }
