@@ -17,6 +17,7 @@
 #include "app/editor.h"
 #include "app/main_window.h"
 #include "app/tools/deform_tools.h"
+#include "app/tools/boolean_tool.h"
 #include "app/tools/navigate_tool.h"
 #include "app/tools/reference_tool.h"
 #include "app/tools/select_tool.h"
@@ -111,6 +112,19 @@ void MainWindow::build_tool_actions() {
              new ArticulateTool(*editor_, *viewport_, this));
     add_tool("tool_deform_box", tr("Bounding-box deform"), "deform_box", Qt::Key_G,
              new BoxDeformTool(*editor_, *viewport_, this));
+    add_tool("tool_merge", tr("Merge"), "merge", Qt::Key_M,
+             new BooleanTool(BooleanTool::Mode::Merge, *editor_, *viewport_, this));
+    add_tool("tool_cut", tr("Cut"), "cut", Qt::Key_X, new BooleanTool(BooleanTool::Mode::Cut, *editor_, *viewport_, this));
+    add_tool("tool_symmetrize", tr("Symmetrize"), "symmetrize", Qt::Key_Y,
+             new BooleanTool(BooleanTool::Mode::Symmetrize, *editor_, *viewport_, this));
+    connect(make_action("symmetrize_lr", tr("Symmetrize left to right"), "symmetrize_lr",
+                        {QKeySequence(Qt::SHIFT | Qt::Key_Y)},
+                        tr("Mirror the left half of the selected part onto its right half, about its centre plane in "
+                           "the front view")),
+            &QAction::triggered, this, [this] {
+                if (const SceneObject* o = editor_->require_selection())
+                    editor_->run_step({{"op", "symmetrize"}, {"object", o->id}, {"keep", "left"}});
+            });
     action("tool_select")->setChecked(true);
     activate_tool(select);
 }
@@ -299,6 +313,8 @@ void MainWindow::build_toolbars() {
     for (const char* n : {"tool_region", "region_clear", "simplify", "smooth", "refine"}) model->addAction(action(n));
     model->addSeparator();
     for (const char* n : {"tool_deform_disk", "tool_deform_articulate", "tool_deform_box"}) model->addAction(action(n));
+    model->addSeparator();
+    for (const char* n : {"tool_merge", "tool_cut", "tool_symmetrize", "symmetrize_lr"}) model->addAction(action(n));
 
     QToolBar* paint = make_toolbar("painting_toolbar", tr("Painting"), Qt::BottomToolBarArea);
     paint->setIconSize(QSize(22, 22));

@@ -72,6 +72,8 @@ void MainWindow::build_menus() {
                           "tool_deform_disk", "tool_deform_articulate", "tool_deform_box"})
         tools->addAction(action(n));
     tools->addSeparator();
+    for (const char* n : {"tool_merge", "tool_cut", "tool_symmetrize", "symmetrize_lr"}) tools->addAction(action(n));
+    tools->addSeparator();
     for (const char* n : {"add_sphere", "add_cylinder", "add_cube", "add_cone"}) tools->addAction(action(n));
     tools->addSeparator();
     for (const char* n : {"tool_region", "region_clear", "simplify", "smooth", "refine"}) tools->addAction(action(n));
@@ -144,9 +146,17 @@ void MainWindow::show_help() {
         "points; click a side to add one, right-click one to delete it</td></tr>"
         "<tr><td>Lasso region <i>L</i></td><td>draw a loop over an object: the faces inside are selected (Shift "
         "at release: through to the back) and stay highlighted until Esc or Clear region <i>Shift+L</i></td></tr>"
-        "<tr><td>Simplify <i>Shift+S</i>, Smooth <i>M</i>, Refine <i>Shift+D</i></td><td>act on the region if "
+        "<tr><td>Simplify <i>Shift+S</i>, Smooth <i>Shift+M</i>, Refine <i>Shift+D</i></td><td>act on the region if "
         "there is one, else on the selected object: halve the triangles, smooth (umbrella operator), split each "
         "triangle in four</td></tr>"
+        "<tr><td>Merge <i>M</i></td><td>draw a stroke from one part to another, ending near where they meet: they "
+        "become one part (its name is the first one's), joined with a small smooth fillet</td></tr>"
+        "<tr><td>Cut <i>X</i></td><td>draw a stroke across a part's outline: it is cut along the stroke, straight "
+        "into the screen, and the smaller side is removed (Shift: keep both sides, Ctrl: the left side, "
+        "Ctrl+Shift: the right side, walking along the stroke)</td></tr>"
+        "<tr><td>Symmetrize <i>Y</i></td><td>turn the view so the mirror plane is edge-on, click two points on it "
+        "and a third on the side to keep: that side is mirrored onto the other. Shift+Y mirrors the selected "
+        "part's left half onto its right about its centre plane in the front view</td></tr>"
         "</table><p>A deformation that makes the surface cross itself is reported in the status bar: undo it. "
         "Copy Ctrl+D, Delete Del, rotate R / Shift+R (15° in the screen plane), "
         "scale ] / [ (10%). They act on the selected object.</p>"

@@ -44,7 +44,7 @@ void MainWindow::build_ops_actions() {
                         tr("Halve the triangles (quadric error metrics) of the lassoed region, or of the selected "
                            "object; the border of a region stays put")),
             &QAction::triggered, this, [this] { run_smoothness_op("simplify"); });
-    connect(make_action("smooth", tr("Smooth"), "smooth", {Qt::Key_M},
+    connect(make_action("smooth", tr("Smooth"), "smooth", {QKeySequence(Qt::SHIFT | Qt::Key_M)},
                         tr("Smooth the lassoed region, or the selected object: 10 umbrella steps that even out the "
                            "triangles, keeping the volume; a region fades out at its border")),
             &QAction::triggered, this, [this] { run_smoothness_op("smooth"); });

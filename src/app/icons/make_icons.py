@@ -131,6 +131,17 @@ svg("smooth", f'<polyline points="3,16 6,9 9,15 12,8 15,14 18,9 21,15" fill="non
               f'<circle cx="12" cy="9.8" r="2" fill="{A}" {S}/>')
 svg("refine", f'<polygon points="3,20 12,4 21,20" fill="{A}" {S}/>'
               f'<polygon points="7.5,12 16.5,12 12,20" fill="#ffffff" {S} stroke-width="1.2"/>')
+# Boolean operations and symmetrization (issue 6).
+svg("merge", f'<circle cx="9" cy="12" r="6" fill="{A}" {S}/><circle cx="16" cy="12" r="5" fill="{A}" {S}/>'
+             f'<path d="M7 17 Q12 20 17 16" fill="none" stroke="#c03c28" stroke-width="1.6" stroke-linecap="round"/>')
+svg("cut", f'<circle cx="12" cy="13" r="8" fill="{A}" {S}/>'
+           f'<line x1="2" y1="9" x2="22" y2="9" stroke="#c03c28" stroke-width="1.8" stroke-dasharray="3 1.5"/>')
+svg("symmetrize", f'<path d="M12 4 C6 4 4 9 5 13 C6 18 9 20 12 20 Z" fill="{A}" {S}/>'
+                  f'<path d="M12 4 C18 4 20 9 19 13 C18 18 15 20 12 20" fill="none" {S} stroke-dasharray="2 1.5"/>'
+                  f'<line x1="12" y1="2" x2="12" y2="22" stroke="#c03c28" stroke-width="1.4"/>')
+svg("symmetrize_lr", f'<path d="M12 4 C6 4 4 9 5 13 C6 18 9 20 12 20 Z" fill="{A}" {S}/>'
+                     f'<path d="M12 4 C18 4 20 9 19 13 C18 18 15 20 12 20 Z" fill="{B}" {S}/>'
+                     f'<polyline points="14,12 20,12" fill="none" {S}/><polyline points="18,10 20,12 18,14" fill="none" {S}/>')
 files = sorted(f for f in os.listdir(D) if f.endswith(".svg"))
 open(os.path.join(D, "icons.qrc"), "w").write('<RCC>\n  <qresource prefix="/icons">\n' +
     "".join(f'    <file>{f}</file>\n' for f in files) + '  </qresource>\n</RCC>\n')

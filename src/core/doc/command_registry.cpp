@@ -20,6 +20,7 @@ const CommandRegistry& CommandRegistry::builtin() {
         register_appearance_commands(r);
         register_deform_commands(r);
         register_ops_commands(r);
+        register_boolean_commands(r);
         return r;
     }();
     return registry;
@@ -51,7 +52,6 @@ std::unique_ptr<Command> CommandRegistry::make(const nlohmann::json& step, const
 
 const std::vector<std::string>& planned_ops() {
     static const std::vector<std::string> ops = {
-        "cut", "merge", "symmetrize",
         "paint_curve", "paint_stroke",
         "fill", "pick_color", "seam", "patterns"};
     return ops;

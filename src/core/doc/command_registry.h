@@ -58,5 +58,6 @@ void register_curve_commands(CommandRegistry& registry);
 void register_appearance_commands(CommandRegistry& registry);
 void register_deform_commands(CommandRegistry& registry);
 void register_ops_commands(CommandRegistry& registry);  // simplify, smooth, refine
+void register_boolean_commands(CommandRegistry& registry);
 
 }  // namespace easytoy
