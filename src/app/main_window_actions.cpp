@@ -303,12 +303,15 @@ void MainWindow::build_toolbars() {
     QToolBar* prim = make_toolbar("primitives_toolbar", tr("Primitives"), Qt::LeftToolBarArea);
     for (const char* n : {"add_sphere", "add_cylinder", "add_cube", "add_cone"}) prim->addAction(action(n));
     prim->addWidget(size_spin_);
+    // What is done to whole parts sits with the parts (the modeling column is full).
+    prim->addSeparator();
+    for (const char* n : {"copy", "delete", "rotate_ccw", "rotate_cw", "grow", "shrink"}) prim->addAction(action(n));
 
+    // The modeling tools outgrow one column under the primitives: they get a column of their own.
+    addToolBarBreak(Qt::LeftToolBarArea);
     QToolBar* model = make_toolbar("modeling_toolbar", tr("Modeling"), Qt::LeftToolBarArea);
     model->addAction(action("tool_sketch"));
     model->addAction(action("edit_curve"));
-    model->addSeparator();
-    for (const char* n : {"copy", "delete", "rotate_ccw", "rotate_cw", "grow", "shrink"}) model->addAction(action(n));
     model->addSeparator();
     for (const char* n : {"tool_region", "region_clear", "simplify", "smooth", "refine"}) model->addAction(action(n));
     model->addSeparator();

@@ -38,8 +38,11 @@ private slots:
              {"undo", "redo", "tool_select", "tool_orbit", "tool_pan", "zoom_in", "zoom_out", "fit_all", "view_front",
               "view_back", "view_left", "view_right", "view_top", "view_bottom", "render_shaded", "render_wireframe",
               "render_wire_shaded", "render_translucent", "reference_open", "reference_show", "tool_reference"}},
-            {"primitives_toolbar", Qt::LeftToolBarArea, {"add_sphere", "add_cylinder", "add_cube", "add_cone"}},
-            {"modeling_toolbar", Qt::LeftToolBarArea, {"tool_sketch", "edit_curve", "copy", "delete", "rotate_ccw", "rotate_cw", "grow", "shrink"}},
+            {"primitives_toolbar", Qt::LeftToolBarArea,
+             {"add_sphere", "add_cylinder", "add_cube", "add_cone", "copy", "delete", "rotate_ccw", "rotate_cw", "grow", "shrink"}},
+            {"modeling_toolbar", Qt::LeftToolBarArea,
+             {"tool_sketch", "edit_curve", "tool_region", "simplify", "smooth", "refine", "tool_deform_disk", "tool_merge",
+              "tool_cut", "tool_symmetrize"}},
             {"painting_toolbar", Qt::BottomToolBarArea, {"paint_brown", "paint_red", "paint_custom"}},
         };
         for (const auto& e : expected) {

@@ -15,7 +15,7 @@ python3 - "$report" <<'PY'
 import json, sys
 r = json.loads(sys.argv[1])
 assert r["valid"] and r["closed"] and r["outward"], r
-assert r["components"] == 9, r          # body, head, muzzle, 2 ears, 2 arms, 2 legs (GLB merges them)
+assert r["components"] == 4, r          # one merged body (head, arms, legs), muzzle, 2 ears (GLB merges them)
 assert r["volume_mm3"] > 100000, r
 PY
 # The project reopens and exports the same objects.

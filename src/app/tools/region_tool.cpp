@@ -68,7 +68,7 @@ void RegionTool::mouse_release(QMouseEvent* event) {
         return;
     }
     editor_.select(id);
-    emit status(tr("%1 faces of %2 selected%3: Simplify (Shift+S), Smooth (M) or Refine (Shift+D) act on them")
+    emit status(tr("%1 faces of %2 selected%3: Simplify (Shift+S), Smooth (Shift+M) or Refine (Shift+D) act on them")
                     .arg(region_.face_count())
                     .arg(QString::fromStdString(id))
                     .arg(through ? tr(" through to the back") : QString()));

@@ -67,19 +67,6 @@ std::vector<VertexId> band_vertices(const Mesh& mesh, const std::vector<Vec3>& p
     return out;
 }
 
-std::vector<FaceId> faces_around(const Mesh& mesh, const std::vector<VertexId>& vertices) {
-    const SurfaceMesh& sm = mesh.surface();
-    std::vector<bool> taken(sm.num_faces(), false);
-    std::vector<FaceId> out;
-    for (VertexId v : vertices)
-        for (FaceId f : CGAL::faces_around_target(sm.halfedge(v), sm))
-            if (f != SurfaceMesh::null_face() && !taken[f.idx()]) {
-                taken[f.idx()] = true;
-                out.push_back(f);
-            }
-    return out;
-}
-
 double mean_edge_length(const Mesh& mesh, const std::vector<VertexId>& vertices) {
     const SurfaceMesh& sm = mesh.surface();
     double sum = 0;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/ops/deform_check.h"
 
 namespace easytoy {
 
@@ -14,8 +15,7 @@ namespace easytoy {
 std::vector<VertexId> band_vertices(const Mesh& mesh, const std::vector<Vec3>& points, double radius,
                                     const std::vector<VertexId>& seeds);
 
-//! Faces with at least one corner in `vertices`, each once.
-std::vector<FaceId> faces_around(const Mesh& mesh, const std::vector<VertexId>& vertices);
+// faces_around(mesh, vertices), the faces with a corner in `vertices`: core/ops/deform_check.h.
 
 //! Mean length of the edges with an end in `vertices` (of all edges when `vertices` is empty).
 double mean_edge_length(const Mesh& mesh, const std::vector<VertexId>& vertices = {});
