@@ -39,6 +39,15 @@ std::string fingerprint(const Document& doc) {
     return s;
 }
 
+//! Where an object's vertex centroid appears on the screen (view-plane mm).
+Vec2 screen_center(const Document& doc, const std::string& id) {
+    const SceneObject& o = doc.object(id);
+    Vec3 c{};
+    for (VertexId v : o.mesh->surface().vertices()) c = c + o.mesh->position(v);
+    c = (1.0 / static_cast<double>(std::max<std::size_t>(1, o.mesh->surface().number_of_vertices()))) * c;
+    return doc.camera().to_view(o.transform.apply(c)) - doc.camera().to_view(doc.camera().target);
+}
+
 class RandomRecipe {
 public:
     explicit RandomRecipe(unsigned seed) : rng_(seed) {}
@@ -143,7 +152,24 @@ public:
             if (faces > 300 && pick(2) == 0) return {{"op", "simplify"}, {"object", id}, {"ratio", uniform(0.3, 0.8)}};
             return {{"op", "smooth"}, {"object", id}, {"iterations", 1 + pick(5)}, {"tangential", pick(2) == 0}};
         }
-        if (kind < 88) return {{"op", "undo"}, {"count", 1 + pick(3)}};
+        if (kind < 80 && objects.size() >= 2) {
+            // Joining, cutting and mirroring, aimed at the screen positions of objects' centres:
+            // many land on nothing or on parts that do not overlap (clean refusals).
+            const Vec2 a = screen_center(doc, objects[pick(static_cast<int>(objects.size()))]);
+            const Vec2 b = screen_center(doc, objects[pick(static_cast<int>(objects.size()))]);
+            switch (pick(3)) {
+                case 0: return {{"op", "merge"}, {"stroke", {{a.x, a.y}, {b.x, b.y}}}};
+                case 1: {
+                    static const char* keep[] = {"right", "left", "larger", "both"};
+                    return {{"op", "cut"}, {"stroke", {{a.x - 40, a.y + uniform(-10, 10)}, {a.x + 40, a.y + uniform(-10, 10)}}},
+                            {"keep", keep[pick(4)]}};
+                }
+                default:
+                    return {{"op", "symmetrize"}, {"line", {{a.x, a.y - 50}, {a.x + uniform(-5, 5), a.y + 50}}},
+                            {"keep", {a.x + (pick(2) ? 10 : -10), a.y}}};
+            }
+        }
+        if (kind < 90) return {{"op", "undo"}, {"count", 1 + pick(3)}};
         return {{"op", "redo"}, {"count", 1 + pick(2)}};
     }
 
@@ -208,6 +234,9 @@ TEST(Soak, TenThousandRandomStepsNeverCrashOrBreakAMesh) {
             const std::vector<std::string> warnings = run(doc, step);
             ++done[op];
             for (const std::string& w : warnings) warned = warned || w.find("intersects itself") != std::string::npos;
+            // A merge keeps a self-crossing it was given away from where the parts meet: a
+            // crossing part that joined another passes the crossing on.
+            for (const std::string& id : crossing) warned = warned || (!doc.find_object(id) && op == "merge");
         } catch (const Error& e) {
             // A refusal is a clear message and an unchanged scene.
             ++refused[op];
@@ -235,4 +264,5 @@ TEST(Soak, TenThousandRandomStepsNeverCrashOrBreakAMesh) {
     EXPECT_GT(done["undo"], 0);
     EXPECT_GT(done["deform_disk"] + done["deform_articulate"] + done["deform_box"], 0);
     EXPECT_GT(done["smooth"] + done["refine"] + done["simplify"], 0);
+    EXPECT_GT(done["merge"] + done["cut"] + done["symmetrize"], 0);
 }
