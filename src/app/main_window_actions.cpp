@@ -6,6 +6,7 @@
 #include <QColorDialog>
 #include <QDoubleSpinBox>
 #include <QIcon>
+#include <QInputDialog>
 #include <QLabel>
 #include <QPainter>
 #include <QSlider>
@@ -208,6 +209,21 @@ void MainWindow::build_view_actions() {
     connect(show, &QAction::triggered, this, [this](bool on) {
         if (!editor_->run_step({{"op", "background"}, {"visible", on}})) sync_background_actions();
     });
+
+    connect(make_action("reference_width", tr("Reference image width…"), "", {QKeySequence(Qt::ALT | Qt::Key_B)},
+                        tr("Type the drawing's width in millimetres, so the toy comes out at the drawn size")),
+            &QAction::triggered, this, [this] {
+                const auto& bg = editor_->doc().background();
+                if (!bg) return;
+                bool ok = false;
+                const double w = QInputDialog::getDouble(this, tr("Reference image width"),
+                                                         tr("Width of the drawing on the view plane (mm):"), bg->width_mm,
+                                                         1.0, 10000.0, 1, &ok);
+                if (ok) editor_->run_step({{"op", "background"}, {"width_mm", w}});
+            });
+    connect(make_action("reference_remove", tr("Remove reference image"), "", {QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_B)},
+                        tr("Take the drawing away (undo brings it back)")),
+            &QAction::triggered, this, [this] { editor_->run_step({{"op", "background"}, {"remove", true}}); });
 
     QAction* overlay = make_action("debug_overlay", tr("Debug overlay"), "", {Qt::Key_F12},
                                    tr("Frame time and triangle count over the view"));
@@ -412,6 +428,9 @@ void MainWindow::paint_selected(Color color) {
 void MainWindow::sync_background_actions() {
     const auto& bg = editor_->doc().background();
     action("reference_show")->setChecked(bg && bg->visible);
+    // No dead menu entries: width and remove need a drawing.
+    action("reference_width")->setEnabled(bg.has_value());
+    action("reference_remove")->setEnabled(bg.has_value());
 }
 
 }  // namespace easytoy

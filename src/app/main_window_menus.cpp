@@ -59,7 +59,8 @@ void MainWindow::build_menus() {
                           "opacity_more", "opacity_less"})
         view->addAction(action(n));
     view->addSeparator();
-    view->addActions({action("reference_open"), action("reference_show")});
+    view->addActions({action("reference_open"), action("reference_show"), action("reference_width"),
+                      action("reference_remove")});
     view->addSeparator();
     for (QToolBar* tb : findChildren<QToolBar*>()) view->addAction(tb->toggleViewAction());
     connect(make_action("reset_layout", tr("Reset layout"), "", {}, tr("Put the toolbars back where they started")),
@@ -125,7 +126,8 @@ void MainWindow::show_help() {
         "Ctrl+7 bottom</td></tr>"
         "<tr><td>Render</td><td>F5 shaded, F6 wireframe, F7 wireframe over shaded, F8 translucent; "
         "Shift+F8 / Ctrl+F8 opacity</td></tr>"
-        "<tr><td>Reference image</td><td>Ctrl+Shift+B open, B show/hide, Shift+B move (drag) and scale (wheel)</td></tr>"
+        "<tr><td>Reference image</td><td>Ctrl+Shift+B open, B show/hide, Shift+B move (drag) and scale (wheel), "
+        "Alt+B type its width in mm, Ctrl+Alt+B remove it</td></tr>"
         "</table><b>Primitives toolbar (left)</b><p>Sphere Alt+1, cylinder Alt+2, cube Alt+3, cone Alt+4, added at "
         "the view centre with the size in the box below them; then drag it where it belongs.</p>"
         "<b>Modeling toolbar (left)</b><table>"

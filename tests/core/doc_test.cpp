@@ -12,6 +12,7 @@
 #include "core/doc/project_file.h"
 #include "core/doc/recipe.h"
 #include "core/mesh/validate.h"
+#include "core/util/errors.h"
 
 using namespace easytoy;
 using nlohmann::json;
@@ -222,4 +223,35 @@ TEST(Recipe, ErrorsNameTheStepAndTheOp) {
     EXPECT_THROW(parse_recipe("{\"steps\": []}", "r.json"), RecipeError);
     EXPECT_THROW(parse_recipe("{\"easytoy_recipe\": 1, \"steps\": [", "r.json"), RecipeError);
     fs::remove_all(o.out_dir);
+}
+
+TEST(Document, TheReferenceImageIsSetResizedAndRemovedWithUndo) {
+    Document doc;
+    StepContext ctx;
+    ctx.input_dir = fs::path(EASYTOY_SOURCE_DIR) / "examples";
+    auto run = [&](const json& s) { doc.execute(CommandRegistry::builtin().make(s, doc, ctx)); };
+    run({{"op", "background"}, {"image", "teddy-reference.png"}, {"width_mm", 180}});
+    ASSERT_TRUE(doc.background());
+    EXPECT_EQ(doc.background()->file_name, "teddy-reference.png");
+    EXPECT_GT(doc.background()->width_px, 0);
+    run({{"op", "background"}, {"width_mm", 250.5}});
+    EXPECT_EQ(doc.background()->width_mm, 250.5);
+    run({{"op", "background"}, {"remove", true}});
+    EXPECT_FALSE(doc.background());
+    ASSERT_TRUE(doc.undo());
+    ASSERT_TRUE(doc.background());
+    EXPECT_EQ(doc.background()->width_mm, 250.5) << "undo brings the image back as it was";
+    auto refused = [&](const json& s, const std::string& text) {
+        const auto before = doc.background();
+        try {
+            run(s);
+            ADD_FAILURE() << "no error for " << s.dump();
+        } catch (const InvalidInput& e) {
+            EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+        }
+        EXPECT_EQ(doc.background(), before);
+    };
+    refused({{"op", "background"}, {"remove", true}, {"width_mm", 3}}, "give no other field with it");
+    run({{"op", "background"}, {"remove", true}});
+    refused({{"op", "background"}, {"remove", true}}, "there is no reference image to remove");
 }

@@ -198,8 +198,14 @@ std::vector<std::uint8_t> read_image_file(const std::filesystem::path& path) {
 }
 
 std::unique_ptr<Command> make_background_command(const StepArgs& a, const Document& doc, const StepContext& ctx) {
-    a.allow_only({"image", "width_mm", "center", "visible"});
+    a.allow_only({"image", "width_mm", "center", "visible", "remove"});
     std::optional<Background> after;
+    if (a.boolean_or("remove", false)) {
+        if (a.has("image") || a.has("width_mm") || a.has("center") || a.has("visible"))
+            throw InvalidInput("field \"remove\" takes the reference image away: give no other field with it");
+        if (!doc.background()) throw InvalidInput("there is no reference image to remove");
+        return std::make_unique<SetBackgroundCommand>(doc.background(), std::nullopt, a.json());
+    }
     const std::string image = a.string_or("image", "");
     if (!image.empty()) {
         Background b;
