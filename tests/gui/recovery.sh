@@ -5,6 +5,11 @@
 #   recovery.sh EASYTOY EASYTOY_CLI SOURCE_DIR
 set -euo pipefail
 exe=$1 cli=$2 src=$3
+# Keys go to the focused window: the other GUI tests (ctest -j2) must not be able to take the
+# focus, so this test runs on an X display of its own.
+if [ -z "${EASYTOY_OWN_DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
+  exec env EASYTOY_OWN_DISPLAY=1 xvfb-run -a -s "-screen 0 1400x1000x24" bash "$0" "$@"
+fi
 [ -n "${DISPLAY:-}" ] || { echo "no display: skipped"; exit 77; }
 command -v xdotool >/dev/null || { echo "xdotool missing: skipped"; exit 77; }
 tmp=$(mktemp -d)
