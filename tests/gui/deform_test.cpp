@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gui_test_support.h"
 #include "app/editor.h"
 #include "app/main_window.h"
 #include "app/tools/deform_tools.h"
@@ -30,10 +31,7 @@ class DeformTest : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QVERIFY(settings_dir_.isValid());
-        QSettings::setDefaultFormat(QSettings::IniFormat);
-        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir_.path());
-        QSettings().clear();
+        QVERIFY(gui_test::isolate_settings(settings_dir_));
     }
 
     void init() {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "gui_test_support.h"
 #include "app/editor.h"
 #include "app/main_window.h"
 #include "app/region_selection.h"
@@ -43,10 +44,7 @@ class OpsGuiTest : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QVERIFY(settings_dir_.isValid());
-        QSettings::setDefaultFormat(QSettings::IniFormat);
-        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir_.path());
-        QSettings().clear();
+        QVERIFY(gui_test::isolate_settings(settings_dir_));
     }
 
     void actions_are_on_the_modeling_toolbar() {

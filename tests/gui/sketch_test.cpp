@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "gui_test_support.h"
 #include "app/cursor_message.h"
 #include "app/curve_overlay.h"
 #include "app/editor.h"
@@ -48,10 +49,7 @@ class SketchTest : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QVERIFY(settings_dir_.isValid());
-        QSettings::setDefaultFormat(QSettings::IniFormat);
-        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir_.path());
-        QSettings().clear();
+        QVERIFY(gui_test::isolate_settings(settings_dir_));
     }
 
     void init() {

@@ -10,6 +10,7 @@
 
 #include <memory>
 
+#include "gui_test_support.h"
 #include "app/editor.h"
 #include "app/main_window.h"
 #include "app/viewport.h"
@@ -20,11 +21,7 @@ class WindowTest : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QVERIFY(settings_dir_.isValid());
-        // Keep the user's real settings out of it: every QSettings() goes to the temporary folder.
-        QSettings::setDefaultFormat(QSettings::IniFormat);
-        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir_.path());
-        QSettings().clear();
+        QVERIFY(gui_test::isolate_settings(settings_dir_));
     }
 
     void toolbars_have_their_actions() {
