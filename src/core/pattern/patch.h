@@ -1,0 +1,34 @@
+// src/core/pattern/patch.h — one patch of a surface cut along its seams: the unit that is
+// flattened into a sewing-pattern piece (paper: "2D Pattern Generation").
+//
+// Produced by pattern/seam_cut (cutting the mesh along seam curves), consumed by
+// pattern/flatten and pattern/piece. A patch is an indexed triangle list of its own: vertices on
+// a seam are duplicated per side, so the patch's boundary runs along the seams (and around slits
+// and darts, whose two sides are both in the same patch).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/util/geometry.h"
+
+namespace easytoy {
+
+struct Patch {
+    int index = 0;                                      //!< position in the patch list
+    std::vector<Vec3> positions;                        //!< 3D, object-local, mm
+    std::vector<std::array<std::uint32_t, 3>> triangles;  //!< outward oriented
+    //! For every patch vertex, its vertex in the cut mesh (the two sides of a seam share it).
+    std::vector<std::uint32_t> source_vertex;
+    //! For every triangle, its face in the cut mesh.
+    std::vector<std::uint32_t> source_face;
+    //! Boundary loops of patch vertex indices, each oriented with the patch on its left (seen
+    //! from outside). A disk has exactly one.
+    std::vector<std::vector<std::uint32_t>> boundary_loops;
+    //! For every boundary edge loops[l][i] -> loops[l][(i+1) % n], the seam it lies on
+    //! (index into the seam list), or -1 for an open border of the surface.
+    std::vector<std::vector<int>> boundary_seam;
+};
+
+}  // namespace easytoy
