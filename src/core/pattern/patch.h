@@ -31,4 +31,12 @@ struct Patch {
     std::vector<std::vector<int>> boundary_seam;
 };
 
+//! A patch laid flat: the sewing pattern piece's triangles (pattern/flatten).
+struct FlatPatch {
+    std::vector<Vec2> uv;            //!< per patch vertex, mm, in the plane of the fabric
+    std::vector<double> face_strain; //!< per triangle: mean |l2D − l3D| / l3D of its edges
+    double mean_edge_strain = 0;     //!< over all edges, as a fraction (0.013 = 1.3 %)
+    double max_edge_strain = 0;
+};
+
 }  // namespace easytoy
