@@ -38,6 +38,10 @@ class RegionSelection;
 class SketchTool;
 class Tool;
 class Viewport;
+class PaintState;
+class PaintLayersPanel;
+class PatternPanel;
+class PlaceTool;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -83,6 +87,7 @@ private:
     QToolBar* make_toolbar(const QString& name, const QString& title, Qt::ToolBarArea area);
     void activate_tool(Tool* tool);
     void add_primitive(PrimitiveShape shape);
+    void add_primitive_at(PrimitiveShape shape, Vec3 centre);
     void edit_selected_curve();
     void transform_selected(double rotate_deg, double scale);
     void copy_selected();
@@ -92,6 +97,12 @@ private:
     // main_window_ops.cpp: the region lasso and the smoothness actions.
     void build_ops_actions();
     void run_smoothness_op(const std::string& op);
+    // main_window_paint.cpp: palette, paint tools, layers panel.
+    void build_paint_actions();
+    void build_paint_toolbar();
+    void sync_paint_widgets();
+    // main_window_patterns.cpp: seams and the patterns view.
+    void build_pattern_actions();
 
     // main_window_menus.cpp
     void build_menus();
@@ -128,10 +139,17 @@ private:
     QActionGroup* tool_group_ = nullptr;
     QActionGroup* render_group_ = nullptr;
     Tool* select_tool_ = nullptr;
+    PlaceTool* place_tool_ = nullptr;
     SketchTool* sketch_tool_ = nullptr;
     RegionSelection* region_ = nullptr;
     Tool* region_tool_ = nullptr;
     QDoubleSpinBox* size_spin_ = nullptr;
+    PaintState* paint_state_ = nullptr;
+    PaintLayersPanel* layers_panel_ = nullptr;
+    PatternPanel* patterns_panel_ = nullptr;
+    Tool* paint_curve_tool_ = nullptr;
+    QDoubleSpinBox* paint_width_spin_ = nullptr;
+    QAction* current_color_action_ = nullptr;
     QSlider* opacity_slider_ = nullptr;
     QMenu* recent_menu_ = nullptr;
     QString path_;                 //!< the project file, empty until saved or opened

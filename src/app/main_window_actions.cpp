@@ -2,13 +2,11 @@
 // it with its shortcut, and does something now: operations of later issues add their actions
 // here when they land.
 #include <QAction>
+#include <QGuiApplication>
 #include <QActionGroup>
-#include <QColorDialog>
 #include <QDoubleSpinBox>
 #include <QIcon>
 #include <QInputDialog>
-#include <QLabel>
-#include <QPainter>
 #include <QSlider>
 #include <QStatusBar>
 #include <QToolBar>
@@ -20,6 +18,7 @@
 #include "app/tools/deform_tools.h"
 #include "app/tools/boolean_tool.h"
 #include "app/tools/navigate_tool.h"
+#include "app/tools/place_tool.h"
 #include "app/tools/reference_tool.h"
 #include "app/tools/select_tool.h"
 #include "app/tools/sketch_tool.h"
@@ -28,34 +27,6 @@
 #include "core/doc/step_args.h"
 
 namespace easytoy {
-
-namespace {
-
-QIcon swatch_icon(QColor color) {
-    QPixmap pixmap(64, 64);
-    pixmap.fill(Qt::transparent);
-    QPainter p(&pixmap);
-    p.setRenderHint(QPainter::Antialiasing);
-    p.setPen(QPen(QColor(0x33, 0x41, 0x5c), 4));
-    p.setBrush(color);
-    p.drawRoundedRect(QRectF(6, 6, 52, 52), 12, 12);
-    return QIcon(pixmap);
-}
-
-struct Swatch {
-    const char* name;
-    const char* text;
-    const char* hex;
-};
-// Plush fabric colours: the teddy's browns and cream, then the usual felt colours.
-constexpr Swatch kSwatches[] = {
-    {"brown", "Brown", "#b07840"},  {"dark_brown", "Dark brown", "#8a5a2b"}, {"cream", "Cream", "#e8c89a"},
-    {"white", "White", "#f4f1ea"},  {"pink", "Pink", "#f2a7b8"},             {"red", "Red", "#d94f4f"},
-    {"yellow", "Yellow", "#f2c14e"}, {"green", "Green", "#5fb36b"},          {"blue", "Blue", "#4f9bd9"},
-    {"grey", "Grey", "#8c8c8c"},     {"black", "Black", "#2b2b2b"},
-};
-
-}  // namespace
 
 QAction* MainWindow::make_action(const QString& name, const QString& text, const QString& icon,
                                  const QList<QKeySequence>& shortcuts, const QString& what) {
@@ -79,6 +50,8 @@ void MainWindow::build_actions() {
     build_view_actions();
     build_object_actions();
     build_ops_actions();
+    build_paint_actions();
+    build_pattern_actions();
 }
 
 void MainWindow::build_tool_actions() {
@@ -93,6 +66,7 @@ void MainWindow::build_tool_actions() {
         connect(tool, &Tool::status, this, [this](const QString& note) { statusBar()->showMessage(note, 8000); });
         return a;
     };
+    place_tool_ = new PlaceTool(*editor_, *viewport_, this);
     auto* select = new SelectTool(*editor_, *viewport_, this);
     select_tool_ = select;
     add_tool("tool_select", tr("Select/Move"), "select", Qt::Key_V, select);
@@ -244,7 +218,9 @@ void MainWindow::build_object_actions() {
     for (const auto& p : prims) {
         QAction* a = make_action(QString("add_") + p.name, tr("Add %1").arg(p.text.toLower()), p.name,
                                  {QKeySequence(Qt::ALT | p.key)},
-                                 tr("Add a %1 at the view centre; drag it with Select/Move").arg(p.text.toLower()));
+                                 tr("Add a %1 at the view centre (hold Shift to click where it goes); drag it with "
+                                    "Select/Move")
+                                     .arg(p.text.toLower()));
         connect(a, &QAction::triggered, this, [this, s = p.shape] { add_primitive(s); });
     }
     size_spin_ = new QDoubleSpinBox(this);
@@ -272,22 +248,6 @@ void MainWindow::build_object_actions() {
     connect(make_action("shrink", tr("Scale down 10%"), "shrink", {Qt::Key_BracketLeft},
                         tr("Make the selected object smaller")),
             &QAction::triggered, this, [this] { transform_selected(0, 1 / 1.1); });
-
-    for (const Swatch& s : kSwatches) {
-        QAction* a = make_action(QString("paint_") + s.name, tr("Base colour: %1").arg(tr(s.text)), "", {},
-                                 tr("Paint the selected object's fabric %1").arg(QString(s.text).toLower()));
-        a->setIcon(swatch_icon(QColor(s.hex)));
-        connect(a, &QAction::triggered, this, [this, hex = std::string(s.hex)] { paint_selected(parse_color(hex)); });
-    }
-    connect(make_action("paint_custom", tr("Base colour…"), "palette", {Qt::Key_K},
-                        tr("Choose any fabric colour for the selected object")),
-            &QAction::triggered, this, [this] {
-                const SceneObject* o = editor_->require_selection();
-                if (!o) return;
-                const QColor c = QColorDialog::getColor(QColor(o->base_color.r, o->base_color.g, o->base_color.b), this,
-                                                        tr("Base colour"));
-                if (c.isValid()) paint_selected(Color{std::uint8_t(c.red()), std::uint8_t(c.green()), std::uint8_t(c.blue())});
-            });
 }
 
 QToolBar* MainWindow::make_toolbar(const QString& name, const QString& title, Qt::ToolBarArea area) {
@@ -334,13 +294,11 @@ void MainWindow::build_toolbars() {
     for (const char* n : {"tool_deform_disk", "tool_deform_articulate", "tool_deform_box"}) model->addAction(action(n));
     model->addSeparator();
     for (const char* n : {"tool_merge", "tool_cut", "tool_symmetrize", "symmetrize_lr"}) model->addAction(action(n));
+    model->addSeparator();
+    for (const char* n : {"tool_seam", "seam_outline", "seams_show", "patterns_view", "pattern_export"})
+        model->addAction(action(n));
 
-    QToolBar* paint = make_toolbar("painting_toolbar", tr("Painting"), Qt::BottomToolBarArea);
-    paint->setIconSize(QSize(22, 22));
-    auto* label = new QLabel(tr("  Base colour: "), paint);
-    paint->addWidget(label);
-    for (const Swatch& s : kSwatches) paint->addAction(action(QString("paint_") + s.name));
-    paint->addAction(action("paint_custom"));
+    build_paint_toolbar();
 }
 
 void MainWindow::activate_tool(Tool* tool) {
@@ -374,13 +332,28 @@ void MainWindow::edit_selected_curve() {
 }
 
 void MainWindow::add_primitive(PrimitiveShape shape) {
+    if (QGuiApplication::keyboardModifiers() & Qt::ShiftModifier) {
+        // Shift: the next click in the view says where it goes.
+        place_tool_->arm(QString::fromStdString(to_string(shape)),
+                         [this, shape](Vec3 centre) { add_primitive_at(shape, centre); },
+                         [this] { action("tool_select")->trigger(); });
+        tool_group_->setExclusive(false);
+        for (QAction* a : tool_group_->actions()) a->setChecked(false);
+        tool_group_->setExclusive(true);
+        activate_tool(place_tool_);
+        return;
+    }
+    add_primitive_at(shape, editor_->doc().camera().target);
+}
+
+void MainWindow::add_primitive_at(PrimitiveShape shape, Vec3 centre) {
     const std::string name = to_string(shape);
     const std::string id = editor_->doc().unique_id(name);
     const double s = size_spin_->value();
     if (editor_->run_step({{"op", "primitive"},
                            {"id", id},
                            {"shape", name},
-                           {"center", to_json(editor_->doc().camera().target)},
+                           {"center", to_json(centre)},
                            {"size", {s, s, s}}})) {
         editor_->select(id);
         // The new object is ready to be dragged into place.

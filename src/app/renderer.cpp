@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/mesh/normals.h"
+#include "core/util/errors.h"
 
 namespace easytoy {
 
@@ -15,13 +16,16 @@ namespace {
 const char* kMeshVert = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
 uniform mat4 u_view_proj;
 uniform mat4 u_model;
 uniform mat3 u_normal_world;  // inverse transpose of the model's linear part
 uniform mat3 u_world_to_view; // rows u, v, w of the camera
 uniform float u_push_mm;      // the outline pass pushes the surface out along its normal
 out vec3 v_normal;
+out vec2 v_uv;
 void main() {
+    v_uv = a_uv;
     vec3 nw = normalize(u_normal_world * a_normal);
     vec4 world = u_model * vec4(a_pos, 1.0);
     world.xyz += nw * u_push_mm;
@@ -31,11 +35,15 @@ void main() {
 
 const char* kMeshFrag = R"(#version 330 core
 in vec3 v_normal;
+in vec2 v_uv;
 uniform vec4 u_color;
 uniform bool u_lit;
+uniform bool u_textured;     // the paint atlas gives the colour
+uniform sampler2D u_paint;
 out vec4 frag;
 void main() {
-    if (!u_lit) { frag = u_color; return; }
+    vec4 base = u_textured ? vec4(texture(u_paint, v_uv).rgb, u_color.a) : u_color;
+    if (!u_lit) { frag = base; return; }
     vec3 n = normalize(v_normal);
     if (!gl_FrontFacing) n = -n;
     // A key light from the upper left front, a weak fill from the lower right, a soft sheen:
@@ -45,8 +53,8 @@ void main() {
     float d = max(dot(n, key), 0.0);
     float f = max(dot(n, fill), 0.0);
     float s = pow(max(dot(n, normalize(key + vec3(0, 0, 1))), 0.0), 24.0);
-    vec3 c = u_color.rgb * (0.30 + 0.62 * d + 0.18 * f) + vec3(0.10 * s);
-    frag = vec4(c, u_color.a);
+    vec3 c = base.rgb * (0.30 + 0.62 * d + 0.18 * f) + vec3(0.10 * s);
+    frag = vec4(c, base.a);
 })";
 
 const char* kImageVert = R"(#version 330 core
@@ -101,6 +109,14 @@ double depth_range(const Document& doc, const Camera& camera) {
     }
     return r;
 }
+
+bool same_layer(const PaintLayer& a, const PaintLayer& b) {
+    return a.id == b.id && a.kind == b.kind && a.color == b.color && a.width_mm == b.width_mm &&
+           a.visible == b.visible && a.path == b.path;
+}
+
+// Four texels a millimetre, as the exports: what the window shows is what gets printed.
+constexpr double kTexelsPerMm = 4;
 
 }  // namespace
 
@@ -185,11 +201,116 @@ void Renderer::upload(GpuMesh& gpu, const Mesh& mesh) {
 }
 
 void Renderer::free_mesh(GpuMesh& gpu) {
-    if (!gpu.vao) return;
-    glDeleteBuffers(1, &gpu.vbo);
-    glDeleteBuffers(1, &gpu.ebo);
-    glDeleteVertexArrays(1, &gpu.vao);
-    gpu = {};
+    if (gpu.paint && gpu.paint->texture) glDeleteTextures(1, &gpu.paint->texture);
+    if (gpu.uv_vbo) glDeleteBuffers(1, &gpu.uv_vbo);
+    if (gpu.vao) {
+        glDeleteBuffers(1, &gpu.vbo);
+        glDeleteBuffers(1, &gpu.ebo);
+        glDeleteVertexArrays(1, &gpu.vao);
+    }
+    gpu = GpuMesh{};
+}
+
+void Renderer::upload_painted(GpuMesh& gpu, const Mesh& mesh) {
+    // Every corner its own vertex: a face's UVs are its fragment's, unrelated to its neighbours'.
+    const std::vector<Vec3> normals = vertex_normals(mesh);
+    std::vector<float> data;
+    data.reserve(mesh.num_faces() * 18);
+    for (FaceId f : mesh.surface().faces())
+        for (VertexId v : mesh.corners(f)) {
+            const Vec3 p = mesh.position(v), n = normals[v.idx()];
+            data.insert(data.end(), {float(p.x), float(p.y), float(p.z), float(n.x), float(n.y), float(n.z)});
+        }
+    if (gpu.vao && !gpu.textured) free_mesh(gpu);
+    if (!gpu.vao) {
+        glGenVertexArrays(1, &gpu.vao);
+        glGenBuffers(1, &gpu.vbo);
+        glGenBuffers(1, &gpu.ebo);
+        glGenBuffers(1, &gpu.uv_vbo);
+    }
+    glBindVertexArray(gpu.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    glBindVertexArray(0);
+    gpu.index_count = GLsizei(mesh.num_faces() * 3);
+    gpu.textured = true;
+    ++uploads_;
+}
+
+void Renderer::upload_uvs(GpuMesh& gpu, const Mesh& mesh) {
+    const TextureAtlas& atlas = *gpu.paint->atlas;
+    std::vector<float> uv;
+    uv.reserve(mesh.num_faces() * 6);
+    for (FaceId f : mesh.surface().faces())
+        for (Vec2 t : atlas.uv(static_cast<std::uint32_t>(f.idx()))) uv.insert(uv.end(), {float(t.x), float(t.y)});
+    glBindVertexArray(gpu.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.uv_vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(uv.size() * sizeof(float)), uv.data(), GL_DYNAMIC_DRAW);
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+    glBindVertexArray(0);
+}
+
+void Renderer::upload_texture(GpuPaint& p) {
+    const TextureAtlas& atlas = *p.atlas;
+    if (!p.texture) glGenTextures(1, &p.texture);
+    glBindTexture(GL_TEXTURE_2D, p.texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (p.tex_w == atlas.width() && p.tex_h == atlas.height()) {
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, atlas.width(), atlas.height(), GL_RGBA, GL_UNSIGNED_BYTE, atlas.rgba().data());
+    } else {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, atlas.width(), atlas.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     atlas.rgba().data());
+        p.tex_w = atlas.width();
+        p.tex_h = atlas.height();
+    }
+    // No mipmaps: the gutters guard bilinear filtering, not the averaging of a mip chain.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void Renderer::sync_paint(GpuMesh& gpu, const Mesh& mesh, Color base, const std::vector<PaintLayer>& layers,
+                          bool mesh_changed) {
+    if (!gpu.paint) gpu.paint = std::make_unique<GpuPaint>();
+    GpuPaint& p = *gpu.paint;
+    bool full = mesh_changed || !p.field || !(p.base == base) || p.layers.size() != layers.size();
+    std::vector<std::size_t> changed;
+    if (!full) {
+        for (std::size_t i = 0; i < layers.size(); ++i)
+            if (!same_layer(p.layers[i], layers[i])) changed.push_back(i);
+        if (changed.empty()) return;
+        full = changed.size() > 2 || std::any_of(changed.begin(), changed.end(), [&](std::size_t i) {
+                   return p.layers[i].id != layers[i].id;  // reordered: the stack changed
+               });
+    }
+    AtlasOptions options;
+    options.texels_per_mm = kTexelsPerMm;
+    if (full) {
+        p.field = std::make_unique<PaintField>(mesh, base, layers, 1 / kTexelsPerMm);
+        p.atlas = std::make_unique<TextureAtlas>(*p.field, options);
+        ++paint_bakes_;
+    } else {
+        std::vector<std::uint32_t> dirty;
+        for (std::size_t i : changed) {
+            std::vector<std::uint32_t> d = p.field->set_layer(i, layers[i]);
+            dirty.insert(dirty.end(), d.begin(), d.end());
+        }
+        std::sort(dirty.begin(), dirty.end());
+        dirty.erase(std::unique(dirty.begin(), dirty.end()), dirty.end());
+        p.atlas->update(*p.field, dirty);
+        ++paint_updates_;
+    }
+    p.layers = layers;
+    p.base = base;
+    upload_uvs(gpu, mesh);
+    upload_texture(p);
 }
 
 void Renderer::sync_meshes(const Document& doc, const RenderState& s) {
@@ -205,10 +326,25 @@ void Renderer::sync_meshes(const Document& doc, const RenderState& s) {
         GpuMesh& gpu = meshes_[o.id];
         const auto preview = s.preview_meshes.find(o.id);
         const MeshPtr& mesh = preview != s.preview_meshes.end() ? preview->second : o.mesh;
-        if (gpu.source != mesh && mesh) {
+        if (!mesh) continue;
+        const auto preview_paint = s.preview_paint.find(o.id);
+        const std::vector<PaintLayer>& layers = preview_paint != s.preview_paint.end() ? preview_paint->second : o.paint;
+        const bool painted = std::any_of(layers.begin(), layers.end(), [](const PaintLayer& l) { return l.visible; });
+        const bool mesh_changed = gpu.source != mesh;
+        try {
+            if (painted) {
+                if (mesh_changed || !gpu.textured) upload_painted(gpu, *mesh);
+                sync_paint(gpu, *mesh, o.base_color, layers, mesh_changed || !gpu.paint);
+            } else if (mesh_changed || gpu.textured) {
+                if (gpu.textured) free_mesh(gpu);
+                upload(gpu, *mesh);
+            }
+        } catch (const Error&) {
+            // Paint that cannot be baked (an atlas over the size limit) shows the base colour.
+            free_mesh(gpu);
             upload(gpu, *mesh);
-            gpu.source = mesh;
         }
+        gpu.source = mesh;
     }
 }
 
@@ -274,11 +410,23 @@ void Renderer::draw_object(const SceneObject& o, const RenderState& s, const QMa
     mesh_program_->setUniformValue("u_color", color);
     mesh_program_->setUniformValue("u_lit", lit);
     mesh_program_->setUniformValue("u_push_mm", push_mm);
+    const bool textured = it->second.textured && it->second.paint && it->second.paint->texture && lit;
+    mesh_program_->setUniformValue("u_textured", textured);
+    if (textured) {
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, it->second.paint->texture);
+        mesh_program_->setUniformValue("u_paint", 1);
+    }
     // A mirroring transform reverses the winding seen on screen.
     glFrontFace(transform.determinant() < 0 ? GL_CW : GL_CCW);
     glBindVertexArray(it->second.vao);
-    glDrawElements(GL_TRIANGLES, it->second.index_count, GL_UNSIGNED_INT, nullptr);
+    if (it->second.textured) glDrawArrays(GL_TRIANGLES, 0, it->second.index_count);
+    else glDrawElements(GL_TRIANGLES, it->second.index_count, GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
+    if (textured) {
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glActiveTexture(GL_TEXTURE0);
+    }
     triangles_drawn_ += std::size_t(it->second.index_count / 3);
 }
 

@@ -3,6 +3,9 @@
 // and the selection outline. Parallel projection built from the core Camera's axes and
 // view_height_mm(), so what is drawn is exactly what recipes and picking compute.
 //
+// A painted object is drawn with its paint baked into a per-triangle texture atlas
+// (core/paint/atlas.h); when one layer changes only its fragments are re-baked.
+//
 // GPU buffers are kept per object id and uploaded again only when the object's mesh pointer
 // changes (meshes are copy-on-write, so a new pointer is the only way a mesh changes); moving or
 // recolouring an object only changes uniforms.
@@ -18,6 +21,8 @@
 #include <vector>
 
 #include "core/doc/document.h"
+#include "core/paint/atlas.h"
+#include "core/paint/paint_field.h"
 
 namespace easytoy {
 
@@ -37,6 +42,8 @@ struct RenderState {
     std::optional<Affine> preview_transform;
     //! Objects drawn with another mesh than their own (an inflated part following a curve edit).
     std::map<std::string, MeshPtr> preview_meshes;
+    //! Objects drawn with these paint layers instead of their own (a control point being dragged).
+    std::map<std::string, std::vector<PaintLayer>> preview_paint;
     //! The reference image being dragged / scaled by the reference tool.
     Vec2 background_offset{};
     double background_scale = 1;
@@ -62,13 +69,31 @@ public:
     static QMatrix4x4 view_projection(const Camera& camera, double aspect, double depth_range_mm);
 
 private:
+    //! A painted object's baked paint: the field and atlas are kept so that a changed layer
+    //! re-bakes only the fragments it touches.
+    struct GpuPaint {
+        std::vector<PaintLayer> layers;  //!< what the atlas shows
+        Color base{};
+        std::unique_ptr<PaintField> field;
+        std::unique_ptr<TextureAtlas> atlas;
+        GLuint texture = 0;
+        int tex_w = 0, tex_h = 0;
+    };
     struct GpuMesh {
         MeshPtr source;
         GLuint vao = 0, vbo = 0, ebo = 0;
         GLsizei index_count = 0;
+        bool textured = false;  //!< unindexed corners with atlas UVs (a painted object)
+        GLuint uv_vbo = 0;
+        std::unique_ptr<GpuPaint> paint;
     };
     void sync_meshes(const Document& doc, const RenderState& state);
     void upload(GpuMesh& gpu, const Mesh& mesh);
+    void upload_painted(GpuMesh& gpu, const Mesh& mesh);
+    void upload_uvs(GpuMesh& gpu, const Mesh& mesh);
+    void upload_texture(GpuPaint& paint);
+    //! Brings the object's baked paint up to date with `layers` (nothing to do when equal).
+    void sync_paint(GpuMesh& gpu, const Mesh& mesh, Color base, const std::vector<PaintLayer>& layers, bool mesh_changed);
     void free_mesh(GpuMesh& gpu);
     void sync_background(const Document& doc);
     void draw_background(const Document& doc, const RenderState& state);
@@ -83,6 +108,12 @@ private:
     bool background_dirty_ = true;
     bool initialized_ = false;
     std::size_t triangles_drawn_ = 0, uploads_ = 0;
+    std::size_t paint_bakes_ = 0, paint_updates_ = 0;
+
+public:
+    //! Full paint bakes and incremental re-bakes since start (checked by the tests).
+    std::size_t paint_bakes() const { return paint_bakes_; }
+    std::size_t paint_updates() const { return paint_updates_; }
 };
 
 }  // namespace easytoy

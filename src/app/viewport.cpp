@@ -10,6 +10,7 @@
 
 #include "app/curve_overlay.h"
 #include "app/region_selection.h"
+#include "app/seam_overlay.h"
 #include "app/editor.h"
 #include "app/tools/tool.h"
 
@@ -76,6 +77,16 @@ void Viewport::paintGL() {
         p.setRenderHint(QPainter::Antialiasing);
         if (!tool_ || !tool_->shows_curves()) draw_free_curves(p, *this, editor_.doc());
         if (region_) region_->paint(p, *this);
+        if (seams_visible_) draw_seams(p, *this, editor_.doc());
+        if (!highlight_.empty()) {
+            p.setPen(QPen(QColor(245, 140, 30), 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+            const Camera& cam = editor_.doc().camera();
+            for (const auto& loop : highlight_) {
+                QPolygonF poly;
+                for (Vec3 w : loop) poly << to_pixel(cam.to_view(w));
+                p.drawPolygon(poly);
+            }
+        }
         if (tool_) tool_->paint_overlay(p);
     }
     if (overlay_) {
@@ -239,6 +250,12 @@ void Viewport::set_preview_transform(const std::string& id, const Affine& transf
 
 void Viewport::set_preview_meshes(std::map<std::string, MeshPtr> meshes) {
     state_.preview_meshes = std::move(meshes);
+    update();
+}
+
+void Viewport::set_preview_paint(const std::string& id, std::vector<PaintLayer> layers) {
+    state_.preview_paint.clear();
+    if (!id.empty()) state_.preview_paint[id] = std::move(layers);
     update();
 }
 

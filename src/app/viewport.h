@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/renderer.h"
 #include "core/mesh/pick.h"
@@ -37,6 +38,17 @@ public:
     void set_opacity(double opacity);
     double opacity() const { return state_.opacity; }
     void set_overlay_visible(bool on);
+    //! Seams drawn over the model (on by default).
+    void set_seams_visible(bool on) {
+        seams_visible_ = on;
+        update();
+    }
+    bool seams_visible() const { return seams_visible_; }
+    //! World polylines drawn highlighted over the model (a pattern piece's patch outline).
+    void set_highlight(std::vector<std::vector<Vec3>> loops) {
+        highlight_ = std::move(loops);
+        update();
+    }
     bool overlay_visible() const { return overlay_; }
 
     // --- the one mapping between widget pixels (logical) and view-plane millimetres ---
@@ -64,6 +76,8 @@ public:
     void clear_preview() { set_preview({}, {}); }
     //! Objects drawn with these meshes instead of their own until called again (empty: none).
     void set_preview_meshes(std::map<std::string, MeshPtr> meshes);
+    //! The object drawn with these paint layers until called again (empty id: none).
+    void set_preview_paint(const std::string& id, std::vector<PaintLayer> layers);
     Vec3 preview_offset() const { return state_.preview_offset; }
     void set_background_preview(Vec2 offset, double scale);
     Vec2 background_preview_offset() const { return state_.background_offset; }
@@ -101,6 +115,8 @@ private:
     Tool* tool_ = nullptr;
     const RegionSelection* region_ = nullptr;
     bool overlay_ = false;
+    bool seams_visible_ = true;
+    std::vector<std::vector<Vec3>> highlight_;
     QString gl_error_;
     enum class Drag { None, Orbit, Pan } nav_ = Drag::None;
     QPointF nav_last_;

@@ -40,7 +40,9 @@ private slots:
             {"modeling_toolbar", Qt::LeftToolBarArea,
              {"tool_sketch", "edit_curve", "tool_region", "simplify", "smooth", "refine", "tool_deform_disk", "tool_merge",
               "tool_cut", "tool_symmetrize"}},
-            {"painting_toolbar", Qt::BottomToolBarArea, {"paint_brown", "paint_red", "paint_custom"}},
+            {"painting_toolbar", Qt::BottomToolBarArea,
+             {"tool_paint_curve", "tool_paint_stroke", "tool_fill", "tool_eyedropper", "tool_eraser", "paint_brown",
+              "paint_red", "paint_base", "paint_custom", "paint_layers"}},
         };
         for (const auto& e : expected) {
             auto* tb = w.findChild<QToolBar*>(e.toolbar);
@@ -80,9 +82,11 @@ private slots:
         QCOMPARE(w.action("redo")->text(), QString("Redo Add sphere"));
         w.action("redo")->trigger();
         QCOMPARE(doc.objects().size(), std::size_t{1});
-        // The painting toolbar's swatches paint the selected object through the paint_base command.
+        // A swatch picks the paint colour; Base colour gives it to the selected object (paint_base).
         w.editor().select("sphere");
         w.action("paint_red")->trigger();
+        QVERIFY(!(doc.objects()[0].base_color == parse_color("#d94f4f")));
+        w.action("paint_base")->trigger();
         QVERIFY(doc.objects()[0].base_color == parse_color("#d94f4f"));
         QCOMPARE(w.action("undo")->text(), QString("Undo Paint sphere"));
         w.action("undo")->trigger();

@@ -142,6 +142,43 @@ svg("symmetrize", f'<path d="M12 4 C6 4 4 9 5 13 C6 18 9 20 12 20 Z" fill="{A}" 
 svg("symmetrize_lr", f'<path d="M12 4 C6 4 4 9 5 13 C6 18 9 20 12 20 Z" fill="{A}" {S}/>'
                      f'<path d="M12 4 C18 4 20 9 19 13 C18 18 15 20 12 20 Z" fill="{B}" {S}/>'
                      f'<polyline points="14,12 20,12" fill="none" {S}/><polyline points="18,10 20,12 18,14" fill="none" {S}/>')
+# Painting (issue 8): a paint curve with its control points, a brush stroke, a bucket fill, the
+# eyedropper, the eraser, the layers, the base colour.
+svg("paint_curve", f'<path d="M3 18 C7 6 13 22 21 7" fill="none" stroke="#c0392b" stroke-width="2.6" stroke-linecap="round"/>'
+                   f'<polyline points="3,18 8,7 14,20 21,7" fill="none" stroke="#33415c" stroke-width="0.8" stroke-dasharray="1.5 1.2"/>'
+                   f'<circle cx="8" cy="7" r="1.6" fill="#ffffff" {S} stroke-width="1"/><circle cx="14" cy="20" r="1.6" fill="#ffffff" {S} stroke-width="1"/>')
+svg("paint_stroke", f'<path d="M3 19 C6 14 9 17 12 13 C14 10 17 12 20 8" fill="none" stroke="#c0392b" stroke-width="3" stroke-linecap="round"/>'
+                    f'<path d="M15 3 L21 9 L17 11 L13 7 Z" fill="{A}" {S}/>')
+svg("paint_fill", f'<path d="M5 10 L12 3 L20 11 L13 18 Z" fill="{A}" {S}/>'
+                  f'<path d="M20 13 C21.5 15.5 22 17 20.5 18.2 C19 19.2 17.8 17.6 18.6 16 Z" fill="#c0392b" stroke="#c0392b" stroke-width="1"/>'
+                  f'<line x1="4" y1="21" x2="16" y2="21" stroke="#c0392b" stroke-width="2" stroke-linecap="round"/>')
+svg("eyedropper", f'<path d="M14.5 5.5 L18.5 9.5 L9 19 L5 20 L6 16 Z" fill="{B}" {S}/>'
+                  f'<path d="M15 3.5 C16 2.5 17.5 2.5 18.5 3.5 L20.5 5.5 C21.5 6.5 21.5 8 20.5 9 L19 10.5 L13.5 5 Z" fill="#33415c" stroke="#33415c" stroke-width="1"/>'
+                  f'<circle cx="5" cy="20" r="1.5" fill="#c0392b" stroke="none"/>')
+svg("eraser", f'<path d="M3 15 L12 6 L19 13 L12 20 L7 20 Z" fill="{A}" {S}/>'
+              f'<path d="M12 6 L15 3 L22 10 L19 13 Z" fill="#f4c7c3" {S}/>'
+              f'<line x1="12" y1="21" x2="21" y2="21" {S}/>')
+svg("paint_layers", f'<polygon points="12,4 21,8.5 12,13 3,8.5" fill="{A}" {S}/>'
+                    f'<polyline points="3,12.5 12,17 21,12.5" fill="none" {S}/>'
+                    f'<polyline points="3,16.5 12,21 21,16.5" fill="none" {S}/>')
+svg("paint_base", f'<path d="M12 3 C17 3 21 6.5 21 11.5 C21 14.5 18.5 15 16.5 15 C14.5 15 14 16.5 14.5 18 C15 20 13.5 21 12 21 C7 21 3 17 3 12 C3 7 7 3 12 3 Z" fill="{A}" {S}/>'
+                  f'<circle cx="8" cy="10" r="1.6" fill="#c0392b" stroke="none"/><circle cx="12" cy="7" r="1.6" fill="#4f9bd9" stroke="none"/>'
+                  f'<circle cx="16" cy="9.5" r="1.6" fill="#5fb36b" stroke="none"/>')
+# Sewing (issue 9): a seam with stitches, the outline split, seams shown, the pattern pieces,
+# printing them.
+svg("seam", f'<path d="M4 19 C8 8 15 16 20 5" fill="none" stroke="#1a5ac8" stroke-width="2" stroke-dasharray="3 2" stroke-linecap="round"/>'
+            f'<circle cx="4" cy="19" r="1.8" fill="{A}" {S} stroke-width="1"/><circle cx="20" cy="5" r="1.8" fill="{A}" {S} stroke-width="1"/>')
+svg("seam_outline", f'<ellipse cx="12" cy="12" rx="8" ry="9" fill="{A}" {S}/>'
+                    f'<ellipse cx="12" cy="12" rx="8" ry="9" fill="none" stroke="#1a5ac8" stroke-width="1.6" stroke-dasharray="3 2"/>')
+svg("seams_show", f'<path d="M2 12 C6 6 18 6 22 12 C18 18 6 18 2 12 Z" fill="none" {S}/>'
+                  f'<circle cx="12" cy="12" r="3" fill="{B}" {S}/>'
+                  f'<line x1="4" y1="19" x2="20" y2="19" stroke="#1a5ac8" stroke-width="1.6" stroke-dasharray="3 2"/>')
+svg("patterns", f'<path d="M3 5 L10 4 L11 11 L4 13 Z" fill="{A}" {S}/>'
+                f'<path d="M13 6 C17 4 21 6 21 10 C21 14 17 15 13 13 Z" fill="{B}" {S}/>'
+                f'<path d="M5 16 L19 16 L17 21 L7 21 Z" fill="{A}" {S}/>')
+svg("pattern_export", f'<rect x="5" y="3" width="14" height="18" rx="1.5" fill="#ffffff" {S}/>'
+                      f'<path d="M8 8 C10 6 14 6 16 8 C17 11 15 15 12 16 C9 15 7 11 8 8 Z" fill="{A}" stroke="#33415c" stroke-width="1" stroke-dasharray="1.6 1.2"/>'
+                      f'<line x1="8" y1="19" x2="16" y2="19" {S}/>')
 files = sorted(f for f in os.listdir(D) if f.endswith(".svg"))
 open(os.path.join(D, "icons.qrc"), "w").write('<RCC>\n  <qresource prefix="/icons">\n' +
     "".join(f'    <file>{f}</file>\n' for f in files) + '  </qresource>\n</RCC>\n')

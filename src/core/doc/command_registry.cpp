@@ -21,6 +21,9 @@ const CommandRegistry& CommandRegistry::builtin() {
         register_deform_commands(r);
         register_ops_commands(r);
         register_boolean_commands(r);
+        register_paint_commands(r);
+        register_seam_commands(r);
+        register_pattern_commands(r);
         return r;
     }();
     return registry;
@@ -51,9 +54,7 @@ std::unique_ptr<Command> CommandRegistry::make(const nlohmann::json& step, const
 }
 
 const std::vector<std::string>& planned_ops() {
-    static const std::vector<std::string> ops = {
-        "paint_curve", "paint_stroke",
-        "fill", "pick_color", "seam", "patterns"};
+    static const std::vector<std::string> ops = {"preview"};
     return ops;
 }
 

@@ -59,5 +59,8 @@ void register_appearance_commands(CommandRegistry& registry);
 void register_deform_commands(CommandRegistry& registry);
 void register_ops_commands(CommandRegistry& registry);  // simplify, smooth, refine
 void register_boolean_commands(CommandRegistry& registry);
+void register_paint_commands(CommandRegistry& registry);  // paint_curve, paint_stroke, fill, paint_layer
+void register_seam_commands(CommandRegistry& registry);   // seam, seam_edit
+void register_pattern_commands(CommandRegistry& registry);  // patterns
 
 }  // namespace easytoy

@@ -141,6 +141,7 @@ void Document::reset() {
     curves_.clear();
     camera_ = Camera{};
     background_.reset();
+    pattern_settings_ = PatternSettings{};
     history_.clear();
     saved_state_ = history_.state();
     notify({ChangeKind::Reset, {}});
@@ -189,6 +190,11 @@ void Document::replace_object(SceneObject object) {
 void Document::set_background(std::optional<Background> background) {
     background_ = std::move(background);
     notify({ChangeKind::BackgroundChanged, {}});
+}
+
+void Document::set_pattern_settings(const PatternSettings& settings) {
+    pattern_settings_ = settings;
+    notify({ChangeKind::PatternSettingsChanged, {}});
 }
 
 }  // namespace easytoy

@@ -16,6 +16,9 @@
 #include "core/doc/command.h"
 #include "core/doc/undo_stack.h"
 #include "core/mesh/mesh.h"
+#include "core/paint/paint_layer.h"
+#include "core/pattern/pattern_settings.h"
+#include "core/pattern/seam.h"
 #include "core/view/camera.h"
 
 namespace easytoy {
@@ -30,6 +33,10 @@ struct SceneObject {
     double thickness = 1.0;                //!< the inflation's r when source_curve is set
     double edge_mm = 0;                    //!< the inflation's edge length (0: automatic)
     bool visible = true;
+    //! Paint layers, bottom first, anchored on `mesh` (object-local).
+    std::vector<PaintLayer> paint;
+    //! Sewing lines on the surface, anchored on `mesh` (object-local).
+    std::vector<Seam> seams;
 
     //! The mesh with the transform applied (a copy).
     Mesh world_mesh() const;
@@ -63,6 +70,7 @@ enum class ChangeKind {
     CurveChanged,
     CameraChanged,
     BackgroundChanged,
+    PatternSettingsChanged,
     Reset,
     History
 };
@@ -94,6 +102,8 @@ public:
     bool name_taken(std::string_view id) const { return find_object(id) || find_curve(id); }
     const Camera& camera() const { return camera_; }
     const std::optional<Background>& background() const { return background_; }
+    //! How patterns are made and printed (seam allowance, paper…); edited by the patterns op.
+    const PatternSettings& pattern_settings() const { return pattern_settings_; }
 
     // --- editing through commands ---
     //! Applies the command and records it for undo. If apply() throws, nothing is recorded and
@@ -108,6 +118,11 @@ public:
     void set_history_budget(std::size_t bytes) { history_.set_budget(bytes); }
     //! Bytes held by the undo history beyond what the scene shows.
     std::size_t history_bytes() const;
+
+    //! The colour the eyedropper picked last (pick_color); paint steps may say "color": "picked".
+    //! Like the camera, not an edit.
+    const std::optional<Color>& picked_color() const { return picked_color_; }
+    void set_picked_color(std::optional<Color> c) { picked_color_ = c; }
 
     //! Camera changes are not edits (not undoable), as in every modelling program.
     void set_camera(const Camera& camera);
@@ -131,6 +146,7 @@ public:
     //! Replaces the object with the same id (mesh, transform, colour…).
     void replace_object(SceneObject object);
     void set_background(std::optional<Background> background);
+    void set_pattern_settings(const PatternSettings& settings);
     void insert_curve(SceneCurve curve, std::size_t index);
     SceneCurve take_curve(std::string_view id);
     void replace_curve(SceneCurve curve);
@@ -143,6 +159,8 @@ private:
     std::vector<SceneCurve> curves_;
     Camera camera_;
     std::optional<Background> background_;
+    PatternSettings pattern_settings_;
+    std::optional<Color> picked_color_;
     UndoStack history_;
     std::uint64_t saved_state_ = 0;
     std::vector<std::pair<int, Listener>> listeners_;

@@ -13,6 +13,7 @@
 
 #include "core/curve/curve_json.h"
 #include "core/doc/document.h"
+#include "core/doc/surface_json.h"
 #include "core/mesh/mesh.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
@@ -195,7 +196,7 @@ private:
 }  // namespace
 
 ProjectSnapshot snapshot_of(const Document& doc) {
-    return {doc.objects(), doc.curves(), doc.camera(), doc.background()};
+    return {doc.objects(), doc.curves(), doc.camera(), doc.background(), doc.pattern_settings()};
 }
 
 std::vector<std::uint8_t> project_to_bytes(const Document& doc) { return project_to_bytes(snapshot_of(doc)); }
@@ -217,6 +218,39 @@ std::vector<std::uint8_t> project_to_bytes(const ProjectSnapshot& doc) {
                              {"transform", affine_to_json(o.transform)},
                              {"base_color", to_string(o.base_color)},
                              {"visible", o.visible}};
+        if (!o.paint.empty() || !o.seams.empty()) {
+            std::vector<const std::vector<SurfaceAnchor>*> paths;
+            // Mesh buffers hold the faces densely (garbage skipped): anchors follow the same
+            // numbering, so a mesh with deleted faces gets its anchors renumbered.
+            std::vector<std::vector<SurfaceAnchor>> renumbered;
+            std::vector<std::uint32_t> dense;
+            if (o.mesh->surface().has_garbage()) {
+                dense.assign(o.mesh->surface().number_of_faces() + o.mesh->surface().number_of_removed_faces(), 0);
+                std::uint32_t k = 0;
+                for (FaceId f : o.mesh->surface().faces()) dense[f.idx()] = k++;
+                renumbered.reserve(o.paint.size() + o.seams.size());
+            }
+            auto add_path = [&](const std::vector<SurfaceAnchor>& path) {
+                if (dense.empty()) return paths.push_back(&path);
+                renumbered.push_back(path);
+                for (SurfaceAnchor& a : renumbered.back()) a.face = a.face < dense.size() ? dense[a.face] : 0;
+                paths.push_back(&renumbered.back());
+            };
+            nlohmann::json layers = nlohmann::json::array(), seams = nlohmann::json::array();
+            for (const PaintLayer& l : o.paint) {
+                layers.push_back(paint_layer_to_json(l));
+                add_path(l.path);
+            }
+            for (const Seam& sm : o.seams) {
+                seams.push_back(seam_to_json(sm));
+                add_path(sm.path);
+            }
+            const std::string anchors = "anchors/" + std::to_string(index - 1) + ".bin";
+            zip.add(anchors, anchors_to_bytes(paths), true);
+            jo["anchors"] = anchors;
+            if (!layers.empty()) jo["paint"] = std::move(layers);
+            if (!seams.empty()) jo["seams"] = std::move(seams);
+        }
         if (!o.source_curve.empty()) {
             jo["source_curve"] = o.source_curve;
             if (!o.hole_curves.empty()) jo["hole_curves"] = o.hole_curves;
@@ -235,6 +269,7 @@ std::vector<std::uint8_t> project_to_bytes(const ProjectSnapshot& doc) {
         curves.push_back(std::move(jc));
     }
     j["curves"] = std::move(curves);
+    if (!(doc.pattern_settings == PatternSettings{})) j["patterns"] = pattern_settings_to_json(doc.pattern_settings);
     if (const auto& bg = doc.background) {
         const std::string entry = "images/" + std::string(bg->bytes.size() > 1 && bg->bytes[0] == 0xFF ? "background.jpg" : "background.png");
         zip.add(entry, std::string(bg->bytes.begin(), bg->bytes.end()), false);
@@ -281,6 +316,7 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
     std::vector<SceneCurve> curves;
     Camera camera;
     std::optional<Background> background;
+    PatternSettings pattern_settings;
     try {
         if (!j.is_object() || !j.contains("easytoy_project") || !j["easytoy_project"].is_number_integer())
             throw IoError(name + ": document.json has no format version (\"easytoy_project\")");
@@ -306,6 +342,18 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
             o.thickness = jo.value("thickness", 1.0);
             o.edge_mm = jo.value("edge_mm", 0.0);
             o.visible = jo.value("visible", true);
+            if (jo.contains("paint"))
+                for (const auto& jl : jo["paint"]) o.paint.push_back(paint_layer_from_json(jl));
+            if (jo.contains("seams"))
+                for (const auto& js : jo["seams"]) o.seams.push_back(seam_from_json(js));
+            if (!o.paint.empty() || !o.seams.empty()) {
+                const std::string where = name + ": " + jo.at("anchors").get<std::string>();
+                auto paths = anchors_from_bytes(zip.read(jo.at("anchors").get<std::string>()),
+                                                o.paint.size() + o.seams.size(), o.mesh->num_faces(), where);
+                std::size_t k = 0;
+                for (PaintLayer& l : o.paint) l.path = std::move(paths[k++]);
+                for (Seam& sm : o.seams) sm.path = std::move(paths[k++]);
+            }
             objects.push_back(std::move(o));
         }
         if (j.contains("curves")) {
@@ -322,6 +370,7 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
                 curves.push_back(std::move(c));
             }
         }
+        if (j.contains("patterns")) pattern_settings = pattern_settings_from_json(j["patterns"]);
         if (j.contains("background")) {
             const auto& jb = j["background"];
             Background b;
@@ -348,6 +397,7 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
     for (SceneObject& o : objects) doc.insert_object(std::move(o), doc.objects().size());
     doc.set_camera(camera);
     doc.set_background(std::move(background));
+    doc.set_pattern_settings(pattern_settings);
     doc.mark_saved();
 }
 

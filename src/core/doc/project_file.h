@@ -16,7 +16,7 @@ namespace easytoy {
 
 //! The format version this build writes. Older versions are upgraded on reading; newer ones are
 //! refused with a message saying which version is needed.
-inline constexpr int kProjectFormatVersion = 1;
+inline constexpr int kProjectFormatVersion = 2;  // 2: paint layers, seams, pattern settings
 
 //! What a project file holds, taken from a Document in a moment: meshes are shared, not copied,
 //! so the snapshot is cheap and can be written on another thread while the user goes on.
@@ -25,6 +25,7 @@ struct ProjectSnapshot {
     std::vector<SceneCurve> curves;
     Camera camera;
     std::optional<Background> background;
+    PatternSettings pattern_settings;
 };
 ProjectSnapshot snapshot_of(const Document& doc);
 

@@ -8,6 +8,8 @@
 
 #include "core/doc/command_registry.h"
 #include "core/doc/document.h"
+#include "core/doc/pattern_build.h"
+#include "core/doc/pick_color.h"
 #include "core/doc/project_file.h"
 #include "core/mesh/io.h"
 
@@ -75,8 +77,14 @@ void do_export(Document& doc, const StepArgs& a, const RecipeOptions& o, StepRep
     const std::string rel = a.string("path");
     const auto path = resolve_output_path(o.out_dir, rel);
     const std::string ext = mesh_format_of(path);
-    if (ext == "svg" || ext == "pdf" || ext == "dxf" || ext == "png" || ext == "json")
-        throw NotImplemented("not implemented yet: export to ." + ext + " (sewing patterns)");
+    if (ext == "svg" || ext == "pdf" || ext == "dxf" || ext == "png" || ext == "json") {
+        if (a.has("object")) throw InvalidInput("a pattern export covers every object with seams: drop \"object\"");
+        const PatternSet set = build_patterns(doc);
+        ensure_parent(path);
+        write_pattern_file(set, doc.pattern_settings(), path);
+        report.wrote.push_back(rel);
+        return;
+    }
     if (ext != "obj" && ext != "stl" && ext != "ply" && ext != "glb" && ext != "off")
         throw InvalidInput("cannot export to \"" + rel + "\": use .obj, .stl, .ply, .off or .glb");
     std::vector<ExportObject> list;
@@ -127,12 +135,24 @@ void do_history(Document& doc, const StepArgs& a, bool undo) {
     }
 }
 
+// The eyedropper: the colour of the reference image (default) or of the painted surface at a
+// view-plane point; later paint steps use it with "color": "picked".
+void do_pick_color(Document& doc, const StepArgs& a, const RecipeOptions&, StepReport&) {
+    a.allow_only({"at", "from"});
+    const Vec2 at = a.vec2("at");
+    const std::string from = a.string_or("from", "background");
+    if (from == "background") doc.set_picked_color(pick_background_color(doc, at));
+    else if (from == "surface") doc.set_picked_color(pick_surface_color(doc, at));
+    else throw InvalidInput("field \"from\" is \"background\" or \"surface\"");
+}
+
 const std::map<std::string, Action>& actions() {
     static const std::map<std::string, Action> map = {
         {"view", do_view},
         {"export", do_export},
         {"save", do_save},
         {"open", do_open},
+        {"pick_color", do_pick_color},
         {"undo", [](Document& d, const StepArgs& a, const RecipeOptions&, StepReport&) { do_history(d, a, true); }},
         {"redo", [](Document& d, const StepArgs& a, const RecipeOptions&, StepReport&) { do_history(d, a, false); }},
     };

@@ -7,6 +7,7 @@
 #include "core/doc/command_registry.h"
 #include "core/doc/commands/curve_commands.h"
 #include "core/doc/commands/object_commands.h"
+#include "core/doc/commands/surface_carry.h"
 #include "core/ops/boolean.h"
 #include "core/ops/cut.h"
 #include "core/util/errors.h"
@@ -105,8 +106,9 @@ std::unique_ptr<Command> make_merge_command(const StepArgs& a, const Document& d
     const SceneObject& keep = doc.object(first->id);
     const SceneObject& other = doc.object(last->id);
     // The other part in the kept one's local coordinates, so the kept mesh is not moved at all.
+    const Affine other_to_keep = keep.transform.inverse().compose(other.transform);
     Mesh b = *other.mesh;
-    b.transform(keep.transform.inverse().compose(other.transform));
+    b.transform(other_to_keep);
     MergeOptions options;
     options.blend = a.boolean_or("blend", true);
     options.blend_radius_mm = a.number_or("blend_radius_mm", 0.0);
@@ -116,8 +118,9 @@ std::unique_ptr<Command> make_merge_command(const StepArgs& a, const Document& d
     MergeResult r = merge(*keep.mesh, b, options);
     for (const std::string& note : r.notes) ctx.warn(note);
     std::vector<SceneObject> before{keep, other}, after{baked(keep, std::move(r.mesh))};
+    carry_merged(keep, other, other_to_keep, after.front());
     return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(),
-                                                   "Merge " + other.id + " into " + keep.id);
+                                                   "Merge " + other.id + " into " + keep.id, false);
 }
 
 std::unique_ptr<Command> make_cut_command(const StepArgs& a, const Document& doc, const StepContext& ctx) {
@@ -162,8 +165,9 @@ std::unique_ptr<Command> make_cut_command(const StepArgs& a, const Document& doc
         }
     }
     (void)ctx;
+    for (SceneObject& part : after) carry_surface(o, part);
     std::vector<SceneObject> before{o};
-    return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(), label);
+    return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(), label, false);
 }
 
 std::unique_ptr<Command> make_symmetrize_command(const StepArgs& a, const Document& doc, const StepContext& ctx) {
@@ -201,9 +205,19 @@ std::unique_ptr<Command> make_symmetrize_command(const StepArgs& a, const Docume
     SymmetrizeResult r = symmetrize(o.world_mesh(), plane, options);
     for (const std::string& note : r.notes) ctx.warn(note);
     // Back into the object's local coordinates: its placement (and so its handles) stays.
-    r.mesh.transform(o.transform.inverse());
+    const Affine to_local = o.transform.inverse();
+    r.mesh.transform(to_local);
     std::vector<SceneObject> before{o}, after{baked(o, std::move(r.mesh))};
-    return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(), "Symmetrize " + o.id);
+    // The plane in local coordinates: a point on it and its normal (inverse transpose).
+    const Vec3 p_local = to_local.apply(plane.point);
+    // Normals map to local coordinates with the inverse transpose of to_local, i.e. M^T.
+    const Affine& m = o.transform;
+    const Vec3 n = plane.normal;
+    const Vec3 n_local{m.m[0] * n.x + m.m[3] * n.y + m.m[6] * n.z, m.m[1] * n.x + m.m[4] * n.y + m.m[7] * n.z,
+                       m.m[2] * n.x + m.m[5] * n.y + m.m[8] * n.z};
+    carry_mirrored(o, p_local, n_local, after.front());
+    return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(), "Symmetrize " + o.id,
+                                                   false);
 }
 
 }  // namespace

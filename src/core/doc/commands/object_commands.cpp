@@ -1,5 +1,7 @@
 #include "core/doc/commands/object_commands.h"
 
+#include "core/doc/commands/surface_carry.h"
+
 #include <stb/stb_image.h>
 
 #include <fstream>
@@ -32,10 +34,6 @@ void RemoveObjectCommand::revert(Document& doc) { doc.insert_object(object_, ind
 
 // --- ReplaceObjectsCommand ---
 
-ReplaceObjectsCommand::ReplaceObjectsCommand(std::vector<SceneObject> before, std::vector<SceneObject> after,
-                                             nlohmann::json step, std::string label)
-    : before_(std::move(before)), after_(std::move(after)), step_(std::move(step)), label_(std::move(label)) {}
-
 namespace {
 const SceneObject* find_in(const std::vector<SceneObject>& list, const std::string& id) {
     for (const SceneObject& o : list)
@@ -43,6 +41,14 @@ const SceneObject* find_in(const std::vector<SceneObject>& list, const std::stri
     return nullptr;
 }
 }  // namespace
+
+ReplaceObjectsCommand::ReplaceObjectsCommand(std::vector<SceneObject> before, std::vector<SceneObject> after,
+                                             nlohmann::json step, std::string label, bool carry)
+    : before_(std::move(before)), after_(std::move(after)), step_(std::move(step)), label_(std::move(label)) {
+    if (!carry) return;
+    for (SceneObject& a : after_)
+        if (const SceneObject* b = find_in(before_, a.id)) carry_surface(*b, a);
+}
 
 void ReplaceObjectsCommand::swap_in(Document& doc, const std::vector<SceneObject>& from,
                                     const std::vector<SceneObject>& to, std::vector<std::size_t>& removed_at) {

@@ -49,10 +49,12 @@ private:
 
 //! Replaces a set of objects by another (same ids replaced in place, ids only in `before`
 //! removed, ids only in `after` added at the end). The general edit of an operation.
+//! Paint layers and seams of an object whose mesh changes are re-anchored on the new mesh
+//! (surface_carry.h) unless `carry_surface` is false (the command did it itself).
 class ReplaceObjectsCommand : public Command {
 public:
     ReplaceObjectsCommand(std::vector<SceneObject> before, std::vector<SceneObject> after, nlohmann::json step,
-                          std::string label);
+                          std::string label, bool carry_surface = true);
     std::string op() const override { return step_.value("op", "edit"); }
     std::string label() const override { return label_; }
     void apply(Document& doc) override;

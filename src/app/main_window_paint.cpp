@@ -1,0 +1,155 @@
+// The painting toolbar (bottom): the palette that sets the current colour, the line width, the
+// base colour of the selected object, the paint tools (curve, stroke, fill, eyedropper, eraser)
+// and the paint layers panel.
+#include <QAction>
+#include <QActionGroup>
+#include <QColorDialog>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPainter>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include "app/editor.h"
+#include "app/main_window.h"
+#include "app/paint_layers_panel.h"
+#include "app/paint_state.h"
+#include "app/tools/paint_pick_tools.h"
+#include "app/tools/paint_tool.h"
+#include "app/viewport.h"
+
+namespace easytoy {
+
+namespace {
+
+QIcon swatch_icon(QColor color) {
+    QPixmap pixmap(64, 64);
+    pixmap.fill(Qt::transparent);
+    QPainter p(&pixmap);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(QPen(QColor(0x33, 0x41, 0x5c), 4));
+    p.setBrush(color);
+    p.drawRoundedRect(QRectF(6, 6, 52, 52), 12, 12);
+    return QIcon(pixmap);
+}
+
+struct Swatch {
+    const char* name;
+    const char* text;
+    const char* hex;
+};
+// Plush fabric colours: the teddy's browns and cream, then the usual felt colours.
+constexpr Swatch kSwatches[] = {
+    {"brown", "Brown", "#b07840"},  {"dark_brown", "Dark brown", "#8a5a2b"}, {"cream", "Cream", "#e8c89a"},
+    {"white", "White", "#f4f1ea"},  {"pink", "Pink", "#f2a7b8"},             {"red", "Red", "#d94f4f"},
+    {"yellow", "Yellow", "#f2c14e"}, {"green", "Green", "#5fb36b"},          {"blue", "Blue", "#4f9bd9"},
+    {"grey", "Grey", "#8c8c8c"},     {"black", "Black", "#2b2b2b"},
+};
+
+QColor qcolor(Color c) { return QColor(c.r, c.g, c.b); }
+Color from_qcolor(const QColor& c) { return Color{std::uint8_t(c.red()), std::uint8_t(c.green()), std::uint8_t(c.blue())}; }
+
+}  // namespace
+
+void MainWindow::build_paint_actions() {
+    paint_state_ = new PaintState(this);
+    for (const Swatch& s : kSwatches) {
+        QAction* a = make_action(QString("paint_") + s.name, tr("Colour: %1").arg(tr(s.text)), "", {},
+                                 tr("Paint with %1 (and Base colour gives the selected object this fabric)")
+                                     .arg(QString(s.text).toLower()));
+        a->setIcon(swatch_icon(QColor(s.hex)));
+        connect(a, &QAction::triggered, this, [this, hex = std::string(s.hex)] { paint_state_->set_color(parse_color(hex)); });
+    }
+    current_color_action_ = make_action("paint_color", tr("Custom colour…"), "", {QKeySequence(Qt::CTRL | Qt::Key_K)},
+                                        tr("Choose any colour to paint with"));
+    connect(current_color_action_, &QAction::triggered, this, [this] {
+        const QColor c = QColorDialog::getColor(qcolor(paint_state_->color()), this, tr("Paint colour"));
+        if (c.isValid()) paint_state_->set_color(from_qcolor(c));
+    });
+    connect(make_action("paint_base", tr("Base colour"), "paint_base", {QKeySequence(Qt::SHIFT | Qt::Key_K)},
+                        tr("Give the selected object the current colour as its fabric (base) colour")),
+            &QAction::triggered, this, [this] { paint_selected(paint_state_->color()); });
+    connect(make_action("paint_custom", tr("Base colour…"), "palette", {Qt::Key_K},
+                        tr("Choose any fabric colour for the selected object")),
+            &QAction::triggered, this, [this] {
+                const SceneObject* o = editor_->require_selection();
+                if (!o) return;
+                const QColor c = QColorDialog::getColor(qcolor(o->base_color), this, tr("Base colour"));
+                if (c.isValid()) paint_selected(from_qcolor(c));
+            });
+
+    auto add_tool = [this](const QString& name, const QString& text, const QString& icon, QKeySequence key, Tool* tool) {
+        QAction* a = make_action(name, text, icon, {key}, tool->hint());
+        a->setCheckable(true);
+        tool_group_->addAction(a);
+        connect(a, &QAction::triggered, this, [this, tool] { activate_tool(tool); });
+        connect(tool, &Tool::status, this, [this](const QString& note) { statusBar()->showMessage(note, 8000); });
+        return a;
+    };
+    paint_curve_tool_ = new PaintTool(PaintTool::Mode::Curve, *paint_state_, *editor_, *viewport_, this);
+    add_tool("tool_paint_curve", tr("Paint curve"), "paint_curve", Qt::Key_P, paint_curve_tool_);
+    add_tool("tool_paint_stroke", tr("Freehand stroke"), "paint_stroke", QKeySequence(Qt::SHIFT | Qt::Key_P),
+             new PaintTool(PaintTool::Mode::Stroke, *paint_state_, *editor_, *viewport_, this));
+    add_tool("tool_fill", tr("Fill region"), "paint_fill", QKeySequence(Qt::SHIFT | Qt::Key_F),
+             new PaintTool(PaintTool::Mode::Fill, *paint_state_, *editor_, *viewport_, this));
+    add_tool("tool_eyedropper", tr("Eyedropper"), "eyedropper", Qt::Key_I,
+             new EyedropperTool(*paint_state_, *editor_, *viewport_, this));
+    add_tool("tool_eraser", tr("Eraser"), "eraser", QKeySequence(Qt::SHIFT | Qt::Key_E), new EraserTool(*editor_, *viewport_, this));
+
+    layers_panel_ = new PaintLayersPanel(*editor_, *paint_state_, this);
+    addDockWidget(Qt::RightDockWidgetArea, layers_panel_);
+    QAction* layers = layers_panel_->toggleViewAction();
+    layers->setObjectName("paint_layers");
+    layers->setText(tr("Paint layers"));
+    layers->setIcon(QIcon(":/icons/paint_layers.svg"));
+    layers->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+    layers->setToolTip(tr("Paint layers (Ctrl+L)"));
+    layers->setStatusTip(tr("Show or hide the list of paint layers: reorder, hide, delete"));
+    addAction(layers);
+    actions_.insert("paint_layers", layers);
+    connect(layers_panel_, &PaintLayersPanel::edit_curve_requested, this, [this] {
+        action("tool_paint_curve")->setChecked(true);
+        activate_tool(paint_curve_tool_);
+        viewport_->update();
+    });
+    connect(paint_state_, &PaintState::changed, this, &MainWindow::sync_paint_widgets);
+}
+
+void MainWindow::build_paint_toolbar() {
+    QToolBar* paint = make_toolbar("painting_toolbar", tr("Painting"), Qt::BottomToolBarArea);
+    paint->setIconSize(QSize(22, 22));
+    for (const char* n : {"tool_paint_curve", "tool_paint_stroke", "tool_fill", "tool_eyedropper", "tool_eraser"})
+        paint->addAction(action(n));
+    paint_width_spin_ = new QDoubleSpinBox(paint);
+    paint_width_spin_->setObjectName("paint_width");
+    paint_width_spin_->setRange(0.5, 50);
+    paint_width_spin_->setDecimals(1);
+    paint_width_spin_->setSingleStep(0.5);
+    paint_width_spin_->setSuffix(" mm");
+    paint_width_spin_->setToolTip(tr("Width of paint curves and strokes (Up/Down while painting)"));
+    paint_width_spin_->setValue(paint_state_->width_mm());
+    connect(paint_width_spin_, &QDoubleSpinBox::valueChanged, this, [this](double w) {
+        if (std::abs(w - paint_state_->width_mm()) > 1e-9) paint_state_->set_width_mm(w);
+    });
+    paint->addWidget(paint_width_spin_);
+    paint->addSeparator();
+    paint->addAction(current_color_action_);
+    for (const Swatch& s : kSwatches) paint->addAction(action(QString("paint_") + s.name));
+    paint->addSeparator();
+    paint->addAction(action("paint_base"));
+    paint->addAction(action("paint_custom"));
+    paint->addAction(action("paint_layers"));
+    sync_paint_widgets();
+}
+
+void MainWindow::sync_paint_widgets() {
+    if (current_color_action_) {
+        current_color_action_->setIcon(swatch_icon(qcolor(paint_state_->color())));
+        current_color_action_->setToolTip(
+            tr("Current colour %1: click for any colour (Ctrl+K)").arg(QString::fromStdString(to_string(paint_state_->color()))));
+    }
+    if (paint_width_spin_ && std::abs(paint_width_spin_->value() - paint_state_->width_mm()) > 1e-9)
+        paint_width_spin_->setValue(paint_state_->width_mm());
+}
+
+}  // namespace easytoy

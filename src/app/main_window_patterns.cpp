@@ -1,0 +1,60 @@
+// The sewing actions of the modeling toolbar: the Seam tool, the outline seam (front/back split),
+// the Patterns dock with the flat pieces, and exporting the pattern.
+#include <QAction>
+#include <QActionGroup>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include "app/editor.h"
+#include "app/main_window.h"
+#include "app/pattern_panel.h"
+#include "app/tools/seam_tool.h"
+#include "app/viewport.h"
+
+namespace easytoy {
+
+void MainWindow::build_pattern_actions() {
+    auto* seam = new SeamTool(*editor_, *viewport_, this);
+    QAction* a = make_action("tool_seam", tr("Seam"), "seam", {Qt::Key_N}, seam->hint());
+    a->setCheckable(true);
+    tool_group_->addAction(a);
+    connect(a, &QAction::triggered, this, [this, seam] { activate_tool(seam); });
+    connect(seam, &Tool::status, this, [this](const QString& note) { statusBar()->showMessage(note, 8000); });
+
+    connect(make_action("seam_outline", tr("Outline seam"), "seam_outline", {QKeySequence(Qt::SHIFT | Qt::Key_N)},
+                        tr("Sew the selected part along its outline as seen now: the classic front and back pieces")),
+            &QAction::triggered, this, [this] {
+                if (const SceneObject* o = editor_->require_selection())
+                    editor_->run_step({{"op", "seam"}, {"outline", o->id}});
+            });
+    QAction* show = make_action("seams_show", tr("Show seams"), "seams_show", {QKeySequence(Qt::ALT | Qt::Key_N)},
+                                tr("Show or hide the seams drawn on the model"));
+    show->setCheckable(true);
+    show->setChecked(true);
+    connect(show, &QAction::toggled, viewport_, &Viewport::set_seams_visible);
+
+    patterns_panel_ = new PatternPanel(*editor_, *viewport_, this);
+    addDockWidget(Qt::RightDockWidgetArea, patterns_panel_);
+    QAction* dock = patterns_panel_->toggleViewAction();
+    dock->setObjectName("patterns_view");
+    dock->setText(tr("Patterns view"));
+    dock->setIcon(QIcon(":/icons/patterns.svg"));
+    dock->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
+    dock->setToolTip(tr("Patterns view (Ctrl+P)"));
+    dock->setStatusTip(tr("Show the flat pattern pieces the seams make, beside the model"));
+    addAction(dock);
+    actions_.insert("patterns_view", dock);
+    connect(patterns_panel_, &QDockWidget::visibilityChanged, this, [this](bool on) {
+        if (on) patterns_panel_->rebuild();
+    });
+    connect(make_action("pattern_export", tr("Export pattern…"), "pattern_export",
+                        {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E)},
+                        tr("Write the pattern pieces: PDF at 1:1 tiled on paper, SVG, DXF, PNG or the JSON report")),
+            &QAction::triggered, this, [this] {
+                if (!patterns_panel_->patterns()) patterns_panel_->rebuild();
+                patterns_panel_->show();
+                patterns_panel_->export_to_file();
+            });
+}
+
+}  // namespace easytoy

@@ -1,0 +1,302 @@
+#include "app/pattern_panel.h"
+
+#include <QCheckBox>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QPushButton>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/editor.h"
+#include "app/viewport.h"
+#include "core/ops/progress.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+namespace {
+
+QPolygonF placed(const std::vector<Vec2>& pts, const Placement& pl) {
+    QPolygonF poly;
+    for (Vec2 p : pts) {
+        const Vec2 q = pl.apply(p);
+        poly << QPointF(q.x, q.y);
+    }
+    return poly;
+}
+
+// Strain 0 → green, max_strain → yellow, twice that or more → red.
+QColor heat(double strain, double target) {
+    const double t = std::clamp(strain / (2 * target), 0.0, 1.0);
+    return t < 0.5 ? QColor::fromRgbF(float(2 * t), 0.75f, 0.2f) : QColor::fromRgbF(1.f, float(0.75 * (2 - 2 * t)), 0.2f);
+}
+
+}  // namespace
+
+PatternView::PatternView(QWidget* parent) : QWidget(parent) {
+    setObjectName("pattern_view");
+    setMinimumSize(240, 200);
+    setAutoFillBackground(true);
+}
+
+void PatternView::set_patterns(std::shared_ptr<const PatternSet> set) {
+    set_ = std::move(set);
+    if (!set_ || selected_ >= int(set_->pieces.size())) selected_ = -1;
+    update();
+}
+
+void PatternView::set_heat_map(bool on) {
+    heat_ = on;
+    update();
+}
+
+void PatternView::select(int piece) {
+    selected_ = piece;
+    update();
+}
+
+QTransform PatternView::sheet_transform() const {
+    if (!set_ || set_->layout.width_mm <= 0) return {};
+    // The used part of the fabric (its bounding box), fitted into the widget, y up.
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (const Placement& pl : set_->layout.placements)
+        for (Vec2 p : set_->pieces[std::size_t(pl.piece)].allowance) {
+            const Vec2 q = pl.apply(p);
+            x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+        }
+    if (x1 <= x0 || y1 <= y0) return {};
+    const double margin = 12;
+    const double s = std::min((width() - 2 * margin) / (x1 - x0), (height() - 2 * margin) / (y1 - y0));
+    QTransform t;
+    t.translate(margin - x0 * s + (width() - 2 * margin - (x1 - x0) * s) / 2, height() - margin + y0 * s);
+    t.scale(s, -s);
+    return t;
+}
+
+void PatternView::paintEvent(QPaintEvent*) {
+    QPainter p(this);
+    p.fillRect(rect(), QColor(250, 249, 245));
+    p.setRenderHint(QPainter::Antialiasing);
+    if (!set_ || set_->layout.placements.empty()) {
+        p.setPen(QColor(90, 90, 90));
+        p.drawText(rect().adjusted(10, 10, -10, -10), Qt::AlignCenter | Qt::TextWordWrap,
+                   tr("Draw seams on the model (Seam tool, or Outline seam) and the pattern pieces appear here"));
+        return;
+    }
+    const QTransform t = sheet_transform();
+    const double px_per_mm = t.m11();
+    for (const Placement& pl : set_->layout.placements) {
+        const PatternPiece& piece = set_->pieces[std::size_t(pl.piece)];
+        const QPolygonF cut = t.map(placed(piece.allowance, pl));
+        const QPolygonF sew = t.map(placed(piece.outline, pl));
+        const QColor fabric(piece.color.r, piece.color.g, piece.color.b);
+        p.setPen(QPen(QColor(40, 40, 40), pl.piece == selected_ ? 2.5 : 1.3));
+        p.setBrush(QColor(fabric.red(), fabric.green(), fabric.blue(), 70));
+        p.drawPolygon(cut);
+        if (heat_) {
+            // Each flat triangle in the colour of its strain.
+            const auto [oi, patch] = set_->piece_source[std::size_t(pl.piece)];
+            const ObjectPattern& op = set_->objects[std::size_t(oi)];
+            const Patch& pa = op.cut.patches[std::size_t(patch)];
+            const FlatPatch& fl = op.flats[std::size_t(patch)];
+            const double target = 0.03;
+            p.setPen(Qt::NoPen);
+            for (std::size_t k = 0; k < pa.triangles.size(); ++k) {
+                QPolygonF tri;
+                for (std::uint32_t v : pa.triangles[k]) {
+                    Vec2 uv = fl.uv[v];
+                    if (piece.flipped) uv.x = -uv.x;
+                    const Vec2 q = pl.apply(uv);
+                    tri << t.map(QPointF(q.x, q.y));
+                }
+                p.setBrush(heat(k < fl.face_strain.size() ? fl.face_strain[k] : 0, target));
+                p.drawPolygon(tri);
+            }
+        }
+        p.setPen(QPen(QColor(30, 30, 30), 1, Qt::DashLine));
+        p.setBrush(Qt::NoBrush);
+        p.drawPolygon(sew);
+        p.setPen(QPen(QColor(180, 40, 40), 1.2));
+        for (const Notch& n : piece.notches) {
+            const Vec2 a = pl.apply(n.position), b = pl.apply(n.position + 4.0 * n.normal);
+            p.drawLine(t.map(QPointF(a.x, a.y)), t.map(QPointF(b.x, b.y)));
+        }
+        // Name and count at the middle, when there is room.
+        if (px_per_mm > 0.25) {
+            QPointF c;
+            for (QPointF q : sew) c += q;
+            c /= std::max<qsizetype>(1, sew.size());
+            p.setPen(QColor(20, 20, 20));
+            p.drawText(QRectF(c - QPointF(60, 14), QSizeF(120, 28)), Qt::AlignCenter,
+                       QString::fromStdString(piece.name + "\n" + piece.count_text));
+        }
+    }
+    p.setPen(QColor(90, 90, 90));
+    p.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignTop | Qt::AlignRight,
+               tr("fabric %1 mm wide, %2 mm used").arg(set_->layout.width_mm, 0, 'f', 0).arg(set_->layout.length_mm, 0, 'f', 0));
+}
+
+void PatternView::mousePressEvent(QMouseEvent* event) {
+    if (!set_) return;
+    const QTransform t = sheet_transform();
+    for (const Placement& pl : set_->layout.placements) {
+        const QPolygonF cut = t.map(placed(set_->pieces[std::size_t(pl.piece)].allowance, pl));
+        if (cut.containsPoint(event->position(), Qt::OddEvenFill)) {
+            selected_ = pl.piece;
+            update();
+            emit piece_clicked(pl.piece);
+            return;
+        }
+    }
+    selected_ = -1;
+    update();
+    emit piece_clicked(-1);
+}
+
+PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
+    : QDockWidget(tr("Patterns"), parent), editor_(editor), viewport_(viewport) {
+    setObjectName("patterns_dock");
+    auto* body = new QWidget(this);
+    auto* v = new QVBoxLayout(body);
+    v->setContentsMargins(4, 4, 4, 4);
+    view_ = new PatternView(body);
+    v->addWidget(view_, 1);
+    auto* row = new QHBoxLayout;
+    status_ = new QLabel(body);
+    status_->setObjectName("pattern_status");
+    status_->setWordWrap(true);
+    heat_ = new QCheckBox(tr("Strain"), body);
+    heat_->setToolTip(tr("Colour the pieces by how much the fabric stretches (green: under 1.5 %, red: 6 % or more)"));
+    auto* export_button = new QPushButton(tr("Export…"), body);
+    export_button->setObjectName("pattern_export");
+    export_button->setToolTip(tr("Write the pattern: PDF at 1:1 tiled on paper, SVG, DXF, PNG or the JSON report"));
+    row->addWidget(status_, 1);
+    row->addWidget(heat_);
+    row->addWidget(export_button);
+    v->addLayout(row);
+    setWidget(body);
+
+    debounce_ = new QTimer(this);
+    debounce_->setSingleShot(true);
+    debounce_->setInterval(400);
+    connect(debounce_, &QTimer::timeout, this, &PatternPanel::rebuild);
+    poll_timer_ = new QTimer(this);
+    poll_timer_->setInterval(40);
+    connect(poll_timer_, &QTimer::timeout, this, &PatternPanel::poll);
+    connect(heat_, &QCheckBox::toggled, view_, &PatternView::set_heat_map);
+    connect(export_button, &QPushButton::clicked, this, &PatternPanel::export_to_file);
+    connect(view_, &PatternView::piece_clicked, this, &PatternPanel::highlight);
+    connect(&editor_, &Editor::changed, this, [this](const ChangeEvent& e) {
+        if (e.kind != ChangeKind::CameraChanged && e.kind != ChangeKind::BackgroundChanged && e.kind != ChangeKind::History)
+            schedule();
+    });
+    status_->setText(tr("No seams yet"));
+}
+
+PatternPanel::~PatternPanel() {
+    if (cancel_) *cancel_ = true;
+    if (job_.valid()) job_.wait();
+}
+
+void PatternPanel::schedule() {
+    pending_ = true;
+    if (cancel_) *cancel_ = true;  // an older build is out of date
+    debounce_->start();
+}
+
+void PatternPanel::rebuild() {
+    pending_ = true;
+    if (job_.valid()) {
+        // Wait for the cancelled one to return before starting again.
+        debounce_->start();
+        return;
+    }
+    pending_ = false;
+    const bool any_seams = std::any_of(editor_.doc().objects().begin(), editor_.doc().objects().end(),
+                                       [](const SceneObject& o) { return o.visible && !o.seams.empty(); });
+    if (!any_seams) {
+        set_.reset();
+        view_->set_patterns(nullptr);
+        status_->setText(tr("No seams yet: draw them with the Seam tool (N) or Outline seam (Shift+N)"));
+        viewport_.set_highlight({});
+        return;
+    }
+    cancel_ = std::make_shared<std::atomic<bool>>(false);
+    auto cancel = cancel_;
+    std::vector<SceneObject> objects = editor_.doc().objects();  // meshes shared, not copied
+    PatternSettings settings = editor_.doc().pattern_settings();
+    status_->setText(tr("Making the pieces…"));
+    job_ = std::async(std::launch::async, [objects = std::move(objects), settings, cancel] {
+        return std::make_shared<PatternSet>(build_patterns(objects, settings, [cancel](double) { return !*cancel; }));
+    });
+    poll_timer_->start();
+}
+
+void PatternPanel::poll() {
+    if (!job_.valid() || job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    poll_timer_->stop();
+    try {
+        set_ = job_.get();
+        double worst = 0;
+        int printed = 0;
+        for (const PatternPiece& p : set_->pieces) printed += p.duplicate_of < 0;
+        for (const ObjectPattern& op : set_->objects)
+            for (const FlatPatch& f : op.flats) worst = std::max(worst, f.mean_edge_strain);
+        status_->setText(tr("%1 pieces (%2 to print), worst mean strain %3 %")
+                             .arg(set_->pieces.size())
+                             .arg(printed)
+                             .arg(worst * 100, 0, 'f', 2));
+        view_->set_patterns(set_);
+        highlight(view_->selected());
+    } catch (const OperationCancelled&) {
+        // A newer change is waiting: its build starts from the debounce timer.
+    } catch (const std::exception& e) {
+        set_.reset();
+        view_->set_patterns(nullptr);
+        status_->setText(QString::fromStdString(e.what()));
+    }
+    if (pending_) debounce_->start();
+}
+
+void PatternPanel::highlight(int piece) {
+    std::vector<std::vector<Vec3>> loops;
+    if (set_ && piece >= 0 && piece < int(set_->pieces.size())) {
+        const auto [oi, patch] = set_->piece_source[std::size_t(piece)];
+        const ObjectPattern& op = set_->objects[std::size_t(oi)];
+        const SceneObject* o = editor_.doc().find_object(op.object);
+        const Patch& pa = op.cut.patches[std::size_t(patch)];
+        if (o)
+            for (const auto& loop : pa.boundary_loops) {
+                std::vector<Vec3> world;
+                for (std::uint32_t v : loop) world.push_back(o->transform.apply(pa.positions[v]));
+                loops.push_back(std::move(world));
+            }
+    }
+    viewport_.set_highlight(std::move(loops));
+}
+
+void PatternPanel::export_to_file() {
+    if (!set_) {
+        editor_.report_error(tr("There are no pattern pieces to export yet: draw seams first"));
+        return;
+    }
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export pattern"), "pattern.pdf",
+        tr("PDF, 1:1 on paper (*.pdf);;SVG in millimetres (*.svg);;DXF R12 (*.dxf);;PNG preview (*.png);;Pattern report (*.json)"));
+    if (path.isEmpty()) return;
+    try {
+        write_pattern_file(*set_, editor_.doc().pattern_settings(), path.toStdString());
+        status_->setText(tr("Wrote %1").arg(path));
+    } catch (const Error& e) {
+        editor_.report_error(QString::fromStdString(e.what()));
+    }
+}
+
+}  // namespace easytoy

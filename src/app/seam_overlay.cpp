@@ -1,0 +1,64 @@
+#include "app/seam_overlay.h"
+
+#include <QPainter>
+
+#include "app/viewport.h"
+
+namespace easytoy {
+
+// A seam anchor in widget pixels, and whether it faces the viewer.
+std::vector<ScreenPoint> seam_on_screen(const Viewport& viewport, const Camera& cam, const SceneObject& o, const Seam& s) {
+    std::vector<ScreenPoint> out;
+    out.reserve(s.path.size());
+    const Affine& m = o.transform;
+    for (const SurfaceAnchor& a : s.path) {
+        const Vec3 w = m.apply(a.point);
+        // Normals by the cofactor (inverse transpose up to scale) of the linear part.
+        const auto& k = m.m;
+        const Vec3 n{(k[4] * k[8] - k[5] * k[7]) * a.normal.x + (k[5] * k[6] - k[3] * k[8]) * a.normal.y +
+                         (k[3] * k[7] - k[4] * k[6]) * a.normal.z,
+                     (k[2] * k[7] - k[1] * k[8]) * a.normal.x + (k[0] * k[8] - k[2] * k[6]) * a.normal.y +
+                         (k[1] * k[6] - k[0] * k[7]) * a.normal.z,
+                     (k[1] * k[5] - k[2] * k[4]) * a.normal.x + (k[2] * k[3] - k[0] * k[5]) * a.normal.y +
+                         (k[0] * k[4] - k[1] * k[3]) * a.normal.z};
+        const double facing = dot(n, cam.w_axis()) * (m.determinant() < 0 ? -1 : 1);
+        out.push_back({viewport.to_pixel(cam.to_view(w)), facing >= -1e-6});
+    }
+    return out;
+}
+
+void draw_seams(QPainter& p, const Viewport& viewport, const Document& doc) {
+    const Camera& cam = doc.camera();
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing);
+    const QColor ink(20, 90, 200);
+    for (const SceneObject& o : doc.objects()) {
+        if (!o.visible) continue;
+        for (const Seam& s : o.seams) {
+            const auto pts = seam_on_screen(viewport, cam, o, s);
+            const std::size_t n = pts.size();
+            for (std::size_t i = 0; i + 1 < n + (s.closed ? 1 : 0); ++i) {
+                const ScreenPoint& a = pts[i];
+                const ScreenPoint& b = pts[(i + 1) % n];
+                const bool front = a.front && b.front;
+                p.setPen(QPen(front ? ink : QColor(20, 90, 200, 90), front ? 2.2 : 1.2, front ? Qt::SolidLine : Qt::DotLine,
+                              Qt::RoundCap));
+                p.drawLine(a.px, b.px);
+            }
+            // The label at the first front-facing anchor near the middle.
+            for (std::size_t k = 0; k < n; ++k) {
+                const ScreenPoint& q = pts[(n / 2 + k) % n];
+                if (!q.front) continue;
+                p.setPen(QColor(255, 255, 255));
+                p.setBrush(ink);
+                const QRectF r(q.px + QPointF(6, -18), QSizeF(10 + 8 * s.id.size(), 16));
+                p.drawRoundedRect(r, 4, 4);
+                p.drawText(r, Qt::AlignCenter, QString::fromStdString(s.id));
+                break;
+            }
+        }
+    }
+    p.restore();
+}
+
+}  // namespace easytoy

@@ -1,0 +1,116 @@
+// src/core/doc/commands/seam_commands.cpp — sewing lines as commands (issue "2D sewing
+// patterns"): seam draws one on the surface (or takes an object's silhouette as the classic
+// front/back split), seam_edit removes or redraws one. Seams snap to the ends of existing seams
+// so loops close; the surface path is projected when the command is made.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+#include "core/doc/command_registry.h"
+#include "core/doc/commands/boolean_commands.h"
+#include "core/doc/commands/object_commands.h"
+#include "core/pattern/seam_project.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+namespace {
+
+std::string quoted(const std::string& id) { return "\"" + id + "\""; }
+
+constexpr double kSeamSpacingMm = 1.0;
+// A seam end this close (view-plane mm at zoom 1, about 6 px on a 900 px high view) snaps.
+constexpr double kSnapMm = 2.0;
+
+// Seam labels: A, B, … Z, AA, AB, …
+std::string label_for(std::size_t n) {
+    std::string s;
+    ++n;
+    while (n > 0) {
+        --n;
+        s.insert(s.begin(), static_cast<char>('A' + n % 26));
+        n /= 26;
+    }
+    return s;
+}
+
+std::string new_seam_id(const StepArgs& a, const SceneObject& o) {
+    auto taken = [&](const std::string& id) {
+        return std::any_of(o.seams.begin(), o.seams.end(), [&](const Seam& s) { return s.id == id; });
+    };
+    if (a.has("id")) {
+        const std::string id = a.string("id");
+        if (id.empty()) throw InvalidInput("field \"id\" is empty");
+        if (taken(id)) throw InvalidInput("object " + quoted(o.id) + " already has a seam named " + quoted(id));
+        return id;
+    }
+    for (std::size_t i = 0;; ++i)
+        if (!taken(label_for(i))) return label_for(i);
+}
+
+std::unique_ptr<Command> make_seam(const StepArgs& a, const Document& doc, const StepContext&) {
+    a.allow_only({"points", "closed", "outline", "object", "id"});
+    Seam s;
+    s.view = doc.camera();
+    const SceneObject* o = nullptr;
+    if (a.has("outline")) {
+        if (a.has("points")) throw InvalidInput("a seam has either \"points\" or \"outline\", not both");
+        o = &doc.object(a.string("outline"));
+        s.outline = true;
+        s.closed = true;
+        s.path = outline_seam(*o->mesh, o->transform, s.view);
+    } else {
+        std::vector<Vec2> pts = a.points("points", 2, 100'000);
+        s.closed = a.boolean_or("closed", false);
+        if (s.closed && pts.size() < 3) throw InvalidInput("a closed seam needs at least 3 points");
+        if (a.has("object")) {
+            o = &doc.object(a.string("object"));
+        } else {
+            auto id = object_under_stroke(doc, pts);
+            if (!id) throw InvalidInput("the seam does not touch any object: draw it on the surface");
+            o = &doc.object(*id);
+        }
+        SeamEndSnap snap;
+        if (!s.closed) snap = snap_to_seam_ends(pts, o->seams, s.view, o->transform, kSnapMm / s.view.zoom);
+        s.points = pts;
+        try {
+            s.path = project_seam(*o->mesh, o->transform, s.view, pts, s.closed, kSeamSpacingMm);
+            attach_snapped_ends(s.path, snap);
+        } catch (const InvalidInput& e) {
+            throw InvalidInput(std::string(e.what()) + " (object " + quoted(o->id) + ")");
+        }
+    }
+    s.id = new_seam_id(a, *o);
+    SceneObject after = *o;
+    const std::string label = "Seam " + s.id + " on " + o->id;
+    after.seams.push_back(std::move(s));
+    std::vector<SceneObject> b{*o}, c{std::move(after)};
+    return std::make_unique<ReplaceObjectsCommand>(std::move(b), std::move(c), a.json(), label);
+}
+
+std::unique_ptr<Command> make_seam_edit(const StepArgs& a, const Document& doc, const StepContext&) {
+    a.allow_only({"object", "seam", "remove"});
+    const SceneObject& o = doc.object(a.string("object"));
+    const std::string id = a.string("seam");
+    auto it = std::find_if(o.seams.begin(), o.seams.end(), [&](const Seam& s) { return s.id == id; });
+    if (it == o.seams.end()) {
+        std::string names;
+        for (const Seam& s : o.seams) names += (names.empty() ? "" : ", ") + s.id;
+        throw InvalidInput("object " + quoted(o.id) + " has no seam named " + quoted(id) +
+                           (names.empty() ? " (it has no seams)" : " (it has: " + names + ")"));
+    }
+    if (!a.boolean_or("remove", false)) throw InvalidInput("seam_edit needs \"remove\": true");
+    SceneObject after = o;
+    after.seams.erase(after.seams.begin() + (it - o.seams.begin()));
+    std::vector<SceneObject> b{o}, c{std::move(after)};
+    return std::make_unique<ReplaceObjectsCommand>(std::move(b), std::move(c), a.json(), "Remove seam " + id);
+}
+
+}  // namespace
+
+void register_seam_commands(CommandRegistry& r) {
+    r.add("seam", make_seam);
+    r.add("seam_edit", make_seam_edit);
+}
+
+}  // namespace easytoy

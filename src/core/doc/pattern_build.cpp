@@ -1,0 +1,192 @@
+#include "core/doc/pattern_build.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/doc/surface_json.h"
+#include "core/ops/progress.h"
+#include "core/paint/paint_field.h"
+#include "core/pattern/pattern_dxf.h"
+#include "core/pattern/pattern_pdf.h"
+#include "core/pattern/pattern_png.h"
+#include "core/pattern/pattern_report.h"
+#include "core/pattern/pattern_sheet.h"
+#include "core/pattern/pattern_svg.h"
+#include "core/util/atomic_file.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+namespace {
+
+std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+
+// The colour that covers most of each patch (area-weighted over its faces' centres).
+std::map<int, Color> patch_colors(const SceneObject& o, const SeamCut& cut) {
+    std::map<int, Color> colors;
+    std::unique_ptr<PaintField> field;
+    if (!o.paint.empty()) field = std::make_unique<PaintField>(*o.mesh, o.base_color, o.paint, 0.5);
+    const Mesh& m = cut.mesh;
+    std::vector<std::map<std::uint32_t, double>> votes(cut.patches.size());
+    for (FaceId f : m.surface().faces()) {
+        const auto c = m.corners(f);
+        const Vec3 a = m.position(c[0]), b = m.position(c[1]), d = m.position(c[2]);
+        const double area = 0.5 * norm(cross(b - a, d - a));
+        Color col = o.base_color;
+        if (field) {
+            // The cut face lies inside its original face: the barycentric weights of its centre there.
+            const std::uint32_t of = cut.original_face[f.idx()];
+            const auto oc = o.mesh->corners(FaceId(of));
+            const Vec3 p0 = o.mesh->position(oc[0]), p1 = o.mesh->position(oc[1]), p2 = o.mesh->position(oc[2]);
+            const Vec3 q = (1.0 / 3) * (a + b + d);
+            const Vec3 e0 = p1 - p0, e1 = p2 - p0, e2 = q - p0;
+            const double d00 = dot(e0, e0), d01 = dot(e0, e1), d11 = dot(e1, e1), d20 = dot(e2, e0), d21 = dot(e2, e1);
+            const double den = d00 * d11 - d01 * d01;
+            Vec3 w{1.0 / 3, 1.0 / 3, 1.0 / 3};
+            if (std::abs(den) > 1e-30) {
+                const double v = (d11 * d20 - d01 * d21) / den, u = (d00 * d21 - d01 * d20) / den;
+                w = {1 - v - u, v, u};
+            }
+            col = field->color_at(of, w);
+        }
+        const std::uint32_t key = (std::uint32_t(col.r) << 16) | (std::uint32_t(col.g) << 8) | col.b;
+        votes[cut.patch_of_face[f.idx()]][key] += area;
+    }
+    for (std::size_t p = 0; p < votes.size(); ++p) {
+        if (votes[p].empty()) continue;
+        auto best = std::max_element(votes[p].begin(), votes[p].end(),
+                                     [](const auto& x, const auto& y) { return x.second < y.second; });
+        colors[int(p)] = Color{std::uint8_t(best->first >> 16), std::uint8_t(best->first >> 8), std::uint8_t(best->first)};
+    }
+    return colors;
+}
+
+PdfOptions pdf_options(const PatternSettings& s) {
+    PdfOptions o;
+    o.paper = s.paper;
+    o.one_piece_per_page = s.one_piece_per_page;
+    return o;
+}
+
+}  // namespace
+
+PatternSet build_patterns(const Document& doc, const std::function<bool(double)>& progress) {
+    return build_patterns(doc.objects(), doc.pattern_settings(), progress);
+}
+
+PatternSet build_patterns(const std::vector<SceneObject>& objects, const PatternSettings& settings,
+                          const std::function<bool(double)>& progress) {
+    std::vector<const SceneObject*> sewn;
+    for (const SceneObject& o : objects)
+        if (o.visible && o.mesh && !o.seams.empty()) sewn.push_back(&o);
+    if (sewn.empty())
+        throw InvalidInput("no object has seams: draw the sewing lines first (Seam tool, or the seam op; "
+                           "\"outline\" gives the front/back split)");
+    std::size_t total_faces = 0, done_faces = 0;
+    for (const SceneObject* o : sewn) total_faces += o->mesh->num_faces();
+    // Progress in faces done: `within` is how far into the current object, in faces.
+    auto report = [&](double within) {
+        if (progress && !progress((double(done_faces) + within) / double(std::max<std::size_t>(1, total_faces))))
+            throw OperationCancelled();
+    };
+    PatternSet set;
+    for (const SceneObject* o : sewn) {
+        report(0);
+        ObjectPattern op;
+        op.object = o->id;
+        try {
+            op.cut = cut_along_seams(*o->mesh, o->seams);
+        } catch (const Error& e) {
+            throw TopologyError("object " + quoted(o->id) + ": " + e.what());
+        }
+        for (const PatchTopology& t : op.cut.topology)
+            if (!t.is_disk) throw TopologyError("object " + quoted(o->id) + ": " + t.message);
+        const std::size_t n = op.cut.patches.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            report(double(o->mesh->num_faces()) * double(i) / double(n));
+            op.flats.push_back(flatten(op.cut.patches[i]));
+        }
+        // Piece options from the document: seam names and allowances, names, colours, up.
+        for (std::size_t s = 0; s < o->seams.size(); ++s) {
+            op.options.seam_names[int(s)] = o->seams[s].id;
+            if (auto it = settings.seam_allowance_by_seam.find(o->seams[s].id); it != settings.seam_allowance_by_seam.end())
+                op.options.seam_allowance_mm[int(s)] = it->second;
+        }
+        op.options.allowance_mm = settings.seam_allowance_mm;
+        for (std::size_t p = 0; p < n; ++p) {
+            const std::string name = o->id + " " + std::to_string(p + 1);
+            op.options.piece_names[int(p)] = name;
+            if (auto it = settings.seam_allowance_by_piece.find(name); it != settings.seam_allowance_by_piece.end())
+                op.options.piece_allowance_mm[int(p)] = it->second;
+        }
+        op.options.colors = patch_colors(*o, op.cut);
+        // The world's up in the object's local frame (normals and directions: the transpose of
+        // the inverse is not needed for a direction, the inverse's linear part is).
+        const Affine inv = o->transform.inverse();
+        op.options.up = normalized(inv.apply_linear({0, 1, 0}));
+        op.pieces = build_pieces(op.cut.patches, op.flats, op.options);
+        const int object_index = int(set.objects.size());
+        const int offset = int(set.pieces.size());
+        for (std::size_t p = 0; p < op.pieces.size(); ++p) {
+            PatternPiece piece = op.pieces[p];
+            if (piece.duplicate_of >= 0) piece.duplicate_of += offset;
+            set.pieces.push_back(std::move(piece));
+            set.piece_source.emplace_back(object_index, int(p));
+        }
+        done_faces += o->mesh->num_faces();
+        set.objects.push_back(std::move(op));
+    }
+    LayoutOptions lo;
+    lo.fabric_width_mm = settings.fabric_width_mm;
+    set.layout = layout_pieces(set.pieces, lo);
+    report(0);
+    return set;
+}
+
+nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& settings) {
+    nlohmann::json objects = nlohmann::json::array();
+    nlohmann::json pieces = nlohmann::json::array(), seams = nlohmann::json::array();
+    for (const ObjectPattern& op : set.objects) {
+        nlohmann::json r = pattern_report(op.cut.patches, op.flats, op.pieces, op.options);
+        if (r.contains("pieces"))
+            for (auto& p : r["pieces"]) {
+                p["object"] = op.object;
+                pieces.push_back(p);
+            }
+        if (r.contains("seams"))
+            for (auto& s : r["seams"]) {
+                s["object"] = op.object;
+                seams.push_back(s);
+            }
+    }
+    return {{"easytoy_pattern_report", 1},
+            {"units", "mm"},
+            {"settings", pattern_settings_to_json(settings)},
+            {"pieces", pieces},
+            {"seams", seams},
+            {"layout", {{"fabric_width_mm", set.layout.width_mm}, {"length_mm", set.layout.length_mm}}}};
+}
+
+void write_pattern_file(const PatternSet& set, const PatternSettings& settings, const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    std::string bytes;
+    if (ext == ".json") {
+        bytes = pattern_set_report(set, settings).dump(2) + "\n";
+    } else if (ext == ".pdf") {
+        bytes = pattern_pdf(set.pieces, set.layout, pdf_options(settings));
+    } else {
+        const std::vector<Sheet> sheets = settings.one_piece_per_page && ext != ".dxf" ? piece_sheets(set.pieces)
+                                                                                     : make_sheets(set.pieces, set.layout);
+        if (ext == ".svg") bytes = pattern_svg(sheets);
+        else if (ext == ".dxf") bytes = pattern_dxf(sheets);
+        else if (ext == ".png") bytes = pattern_png(sheets, 4);
+        else throw InvalidInput("cannot write a pattern to \"" + path.string() + "\": use .svg, .pdf, .dxf, .png or .json");
+    }
+    write_file_atomically(path, bytes);
+}
+
+}  // namespace easytoy

@@ -1,0 +1,55 @@
+// src/core/doc/pattern_build.h — from a Document's seams to laid-out sewing-pattern pieces (issue
+// "2D sewing patterns"): every object with seams is cut along them into patches, each patch is
+// flattened, pieces get their allowance, notches, labels, count, grain line and fabric colour
+// (the paint's main colour on the patch), and all pieces are laid out on the fabric width.
+// The exports (.svg/.pdf/.dxf/.png and the .json report) draw from the result.
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/doc/document.h"
+#include "core/pattern/flatten.h"
+#include "core/pattern/layout.h"
+#include "core/pattern/piece.h"
+#include "core/pattern/seam_cut.h"
+
+namespace easytoy {
+
+struct ObjectPattern {
+    std::string object;
+    SeamCut cut;                       //!< the cut mesh, its patches and their topology
+    std::vector<FlatPatch> flats;      //!< per patch
+    std::vector<PatternPiece> pieces;  //!< per patch (local indices)
+    PieceOptions options;
+};
+
+struct PatternSet {
+    std::vector<ObjectPattern> objects;
+    //! Every object's pieces in one list (duplicate_of re-indexed), names "<object> <n>".
+    std::vector<PatternPiece> pieces;
+    //! For pieces[i]: the object (index into objects) and its patch.
+    std::vector<std::pair<int, int>> piece_source;
+    Layout layout;
+};
+
+//! Builds the patterns of every visible object that has seams. `progress` gets 0..1 and may
+//! cancel (OperationCancelled). O(faces) per object for the cut plus the flattening.
+//! \throw InvalidInput when no object has seams
+//! \throw TopologyError naming the object and where a seam is needed when a patch is not a disk
+PatternSet build_patterns(const Document& doc, const std::function<bool(double)>& progress = {});
+//! The same from a copy of the scene (the window builds on a worker thread from a snapshot).
+PatternSet build_patterns(const std::vector<SceneObject>& objects, const PatternSettings& settings,
+                          const std::function<bool(double)>& progress = {});
+
+//! Writes the pattern by the path's extension: .svg, .pdf (paper and one-piece-per-page from the
+//! settings), .dxf, .png (preview, 4 px/mm) or .json (the pattern report).
+//! \throw InvalidInput for another extension, IoError when writing fails
+void write_pattern_file(const PatternSet& set, const PatternSettings& settings, const std::filesystem::path& path);
+
+//! The report of docs/recipes.md: pieces (area mm², mean and max edge strain), seams (the lengths
+//! of their two sides in mm), settings.
+nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& settings);
+
+}  // namespace easytoy

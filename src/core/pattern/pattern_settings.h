@@ -1,0 +1,25 @@
+// src/core/pattern/pattern_settings.h — how a document's sewing patterns are made and printed.
+// Set by the `patterns` op (docs/recipes.md) and saved in the project file.
+#pragma once
+#include <map>
+#include <string>
+
+namespace easytoy {
+
+enum class Paper { A4, Letter, A3 };
+
+struct PatternSettings {
+    double seam_allowance_mm = 6;   //!< default width outside every sewing line
+    std::map<std::string, double> seam_allowance_by_seam;   //!< seam id -> width (overrides)
+    std::map<std::string, double> seam_allowance_by_piece;  //!< piece name -> width (overrides)
+    Paper paper = Paper::A4;
+    double max_strain = 0.03;       //!< target mean edge strain of a piece (suggestions, darts)
+    bool auto_darts = false;        //!< add darts until every piece is under max_strain
+    double fabric_width_mm = 1500;  //!< layout width of the fabric
+    bool one_piece_per_page = false;
+    friend bool operator==(const PatternSettings&, const PatternSettings&) = default;
+};
+
+inline const char* paper_name(Paper p) { return p == Paper::A4 ? "A4" : p == Paper::Letter ? "Letter" : "A3"; }
+
+}  // namespace easytoy
