@@ -22,6 +22,7 @@
 #include "app/viewport.h"
 #include "core/doc/project_file.h"
 #include "core/doc/recovery.h"
+#include "core/doc/scene_export.h"
 #include "core/doc/step_args.h"
 #include "core/mesh/io.h"
 #include "core/util/errors.h"
@@ -214,9 +215,9 @@ bool MainWindow::import_mesh_path(const QString& path) {
 }
 
 void MainWindow::export_scene() {
-    std::vector<ExportObject> objects;
+    std::vector<const SceneObject*> objects;
     for (const SceneObject& o : editor_->doc().objects())
-        if (o.visible && o.mesh) objects.push_back({o.id, o.mesh.get(), o.transform, o.base_color});
+        if (o.visible && o.mesh) objects.push_back(&o);
     if (objects.empty()) {
         show_error(tr("There is nothing to export: add an object first"));
         return;
@@ -232,7 +233,7 @@ void MainWindow::export_scene() {
         path += filter.mid(open + 1, close - open - 1);
     }
     try {
-        write_objects(objects, utf8_path(path));
+        export_scene_objects(objects, utf8_path(path));
     } catch (const Error& e) {
         show_error(QString::fromStdString(e.what()));
         return;

@@ -11,6 +11,7 @@
 #include "core/doc/pattern_build.h"
 #include "core/doc/pick_color.h"
 #include "core/doc/project_file.h"
+#include "core/doc/scene_export.h"
 #include "core/mesh/io.h"
 
 namespace easytoy {
@@ -87,19 +88,22 @@ void do_export(Document& doc, const StepArgs& a, const RecipeOptions& o, StepRep
     }
     if (ext != "obj" && ext != "stl" && ext != "ply" && ext != "glb" && ext != "off")
         throw InvalidInput("cannot export to \"" + rel + "\": use .obj, .stl, .ply, .off or .glb");
-    std::vector<ExportObject> list;
+    std::vector<const SceneObject*> list;
     if (a.has("object")) {
-        const SceneObject& obj = doc.object(a.string("object"));
-        list.push_back({obj.id, obj.mesh.get(), obj.transform, obj.base_color});
+        list.push_back(&doc.object(a.string("object")));
     } else {
         for (const SceneObject& obj : doc.objects())
-            if (obj.visible) list.push_back({obj.id, obj.mesh.get(), obj.transform, obj.base_color});
+            if (obj.visible) list.push_back(&obj);
     }
     if (list.empty()) throw InvalidInput("there is nothing to export: the scene has no visible object");
     ensure_parent(path);
-    write_objects(list, path);
+    export_scene_objects(list, path);
     report.wrote.push_back(rel);
-    if (ext == "obj") report.wrote.push_back(std::filesystem::path(rel).replace_extension(".mtl").string());
+    if (ext == "obj") {
+        report.wrote.push_back(std::filesystem::path(rel).replace_extension(".mtl").string());
+        if (std::filesystem::exists(std::filesystem::path(path).replace_extension(".png")))
+            report.wrote.push_back(std::filesystem::path(rel).replace_extension(".png").string());
+    }
 }
 
 void do_save(Document& doc, const StepArgs& a, const RecipeOptions& o, StepReport& report) {
