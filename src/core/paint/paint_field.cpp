@@ -1,0 +1,240 @@
+#include "core/paint/paint_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "core/util/errors.h"
+
+namespace easytoy {
+namespace {
+
+// Below this the face looks away from the path: the far side of a thin part.
+constexpr double kMinNormalDot = -0.3;
+
+}  // namespace
+
+bool path_is_closed(const PaintLayer& layer) {
+    return layer.kind == PaintKind::Fill || (layer.kind == PaintKind::Curve && !layer.curve.empty() && layer.curve.is_closed());
+}
+
+PaintField::PaintField(const Mesh& mesh, Color base, const std::vector<PaintLayer>& layers, double texel_mm)
+    : table_(mesh), base_(base), texel_(texel_mm) {
+    if (!(texel_mm > 0) || !std::isfinite(texel_mm)) throw InvalidInput("paint: the texel size must be a positive number of mm");
+    per_face_.resize(table_.size());
+    layers_.resize(layers.size());
+    for (std::size_t i = 0; i < layers.size(); ++i) build_layer(i, layers[i]);
+}
+
+void PaintField::remove_entries(std::size_t i) {
+    for (std::uint32_t f : layers_[i].touched) {
+        auto& v = per_face_[f];
+        v.erase(std::remove_if(v.begin(), v.end(), [&](const Entry& e) { return e.layer == i; }), v.end());
+    }
+}
+
+std::vector<std::uint32_t> PaintField::faces_near(std::span<const SurfaceAnchor> path, bool closed, double radius) const {
+    std::vector<std::uint32_t> out;
+    const std::size_t n = path.size();
+    if (n == 0) return out;
+    const std::size_t segs = n == 1 ? 1 : (closed ? n : n - 1);
+    for (std::size_t s = 0; s < segs; ++s) table_.faces_near_segment(path[s].point, path[(s + 1) % n].point, radius, out);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+double PaintField::signed_distance(const LayerData& d, const Entry& e, Vec3 p, Vec3 n) const {
+    if (d.kind == PaintKind::Fill) {
+        double best = 1e300, sign = -1;
+        for (std::uint32_t k = e.first; k < e.first + e.count; ++k) {
+            const Segment& s = d.segments[d.face_segments[k]];
+            double t = 0;
+            const double dist = point_segment_distance(p, s.a, s.b, &t);
+            if (dist < best) {
+                best = dist;
+                // Inside is on the left of the path seen from outside: cross(normal, direction).
+                const Vec3 left = cross(s.normal, s.b - s.a);
+                const Vec3 q = s.a + t * (s.b - s.a);
+                sign = dot(p - q, left) >= 0 ? 1 : -1;
+            }
+        }
+        return sign * best;
+    }
+    double best = 1e300;
+    for (std::uint32_t k = e.first; k < e.first + e.count; ++k) {
+        const Segment& s = d.segments[d.face_segments[k]];
+        if (dot(n, s.normal) < kMinNormalDot) continue;
+        best = std::min(best, point_segment_distance(p, s.a, s.b));
+    }
+    return d.half_width - best;
+}
+
+void PaintField::build_layer(std::size_t i, const PaintLayer& layer) {
+    LayerData d;
+    d.kind = layer.kind;
+    d.color = layer.color;
+    if (layer.kind != PaintKind::Fill && !(layer.width_mm > 0))
+        throw InvalidInput("paint layer '" + layer.id + "': the width must be positive");
+    d.half_width = layer.kind == PaintKind::Fill ? 0 : 0.5 * layer.width_mm;
+    const bool closed = path_is_closed(layer);
+    const std::size_t n = layer.path.size();
+    if (layer.visible && n >= (closed ? 3u : 1u)) {
+        const std::size_t segs = n == 1 ? 1 : (closed ? n : n - 1);
+        for (std::size_t s = 0; s < segs; ++s) {
+            const SurfaceAnchor &a = layer.path[s], &b = layer.path[(s + 1) % n];
+            d.segments.push_back({a.point, b.point, normalized(a.normal + b.normal)});
+        }
+    }
+    const double reach = d.kind == PaintKind::Fill ? texel_ : d.half_width + texel_;
+    // (face, segment) pairs within reach.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    std::vector<std::uint32_t> near;
+    for (std::uint32_t s = 0; s < d.segments.size(); ++s) {
+        near.clear();
+        const Segment& seg = d.segments[s];
+        table_.faces_near_segment(seg.a, seg.b, reach, near);
+        for (std::uint32_t f : near) {
+            if (d.kind != PaintKind::Fill && dot(table_.normal(f), seg.normal) < kMinNormalDot) continue;
+            const auto& c = table_.corners(f);
+            if (segment_triangle_distance(seg.a, seg.b, c[0], c[1], c[2]) > reach) continue;
+            pairs.emplace_back(f, s);
+        }
+    }
+    std::sort(pairs.begin(), pairs.end());
+    std::vector<Entry> entries;  // in face order
+    std::vector<std::uint32_t> entry_face;
+    const double half_texel = 0.5 * texel_;
+    for (std::size_t k = 0; k < pairs.size();) {
+        const std::uint32_t f = pairs[k].first;
+        Entry e{static_cast<std::uint32_t>(i), Cover::Partial, static_cast<std::uint32_t>(d.face_segments.size()), 0};
+        for (; k < pairs.size() && pairs[k].first == f; ++k) d.face_segments.push_back(pairs[k].second);
+        e.count = static_cast<std::uint32_t>(d.face_segments.size()) - e.first;
+        const auto& c = table_.corners(f);
+        if (d.kind == PaintKind::Fill) {
+            double closest = 1e300;
+            for (std::uint32_t j = e.first; j < e.first + e.count; ++j) {
+                const Segment& s = d.segments[d.face_segments[j]];
+                closest = std::min(closest, segment_triangle_distance(s.a, s.b, c[0], c[1], c[2]));
+            }
+            if (closest >= half_texel) {
+                // The path stays clear of the face: one side only.
+                if (signed_distance(d, e, table_.centre(f), table_.normal(f)) < 0) {
+                    entries.push_back({e.layer, Cover::Partial, e.first, 0});  // marks a barrier face outside
+                    entry_face.push_back(f);
+                    entries.back().count = 0xffffffffu;  // outside: dropped below
+                    continue;
+                }
+                e.cover = Cover::Full;
+            }
+        } else {
+            // Full when one segment holds all three corners within width/2 − texel/2 (distance to
+            // a segment is convex, so the whole triangle is then covered).
+            for (std::uint32_t j = e.first; j < e.first + e.count && e.cover == Cover::Partial; ++j) {
+                const Segment& s = d.segments[d.face_segments[j]];
+                if (dot(table_.normal(f), s.normal) < kMinNormalDot) continue;
+                bool all = true;
+                for (const Vec3& p : c) all = all && point_segment_distance(p, s.a, s.b) <= d.half_width - half_texel;
+                if (all) e.cover = Cover::Full;
+            }
+        }
+        entries.push_back(e);
+        entry_face.push_back(f);
+    }
+    // Fill: flood the inside from the inside neighbours of the faces the path crosses.
+    std::vector<std::uint32_t> inside;
+    if (d.kind == PaintKind::Fill && !entries.empty()) {
+        std::vector<char> state(table_.size(), 0);  // 1 barrier, 2 inside
+        for (std::uint32_t f : entry_face) state[f] = 1;
+        std::deque<std::uint32_t> queue;
+        for (std::size_t k = 0; k < entries.size(); ++k) {
+            const std::uint32_t f = entry_face[k];
+            Entry probe = entries[k];
+            if (probe.count == 0xffffffffu) continue;
+            for (int j = 0; j < 3; ++j) {
+                const std::uint32_t g = table_.adjacent(f, j);
+                if (g == FaceTable::kNone || state[g] != 0) continue;
+                if (signed_distance(d, probe, table_.centre(g), table_.normal(g)) > 0) {
+                    state[g] = 2;
+                    queue.push_back(g);
+                }
+            }
+        }
+        while (!queue.empty()) {
+            const std::uint32_t f = queue.front();
+            queue.pop_front();
+            inside.push_back(f);
+            for (int j = 0; j < 3; ++j) {
+                const std::uint32_t g = table_.adjacent(f, j);
+                if (g == FaceTable::kNone || state[g] != 0) continue;
+                state[g] = 2;
+                queue.push_back(g);
+            }
+        }
+    }
+    // Publish: merge crossed faces and inside faces into per_face_ (kept in ascending layer order).
+    auto insert = [&](std::uint32_t f, const Entry& e) {
+        auto& v = per_face_[f];
+        auto it = std::lower_bound(v.begin(), v.end(), e.layer, [](const Entry& a, std::uint32_t l) { return a.layer < l; });
+        v.insert(it, e);
+        d.touched.push_back(f);
+    };
+    for (std::size_t k = 0; k < entries.size(); ++k)
+        if (entries[k].count != 0xffffffffu) insert(entry_face[k], entries[k]);
+    for (std::uint32_t f : inside) insert(f, Entry{static_cast<std::uint32_t>(i), Cover::Full, 0, 0});
+    std::sort(d.touched.begin(), d.touched.end());
+    layers_[i] = std::move(d);
+}
+
+std::vector<std::uint32_t> PaintField::set_layer(std::size_t i, const PaintLayer& layer) {
+    if (i >= layers_.size()) throw InvalidInput("paint: no layer " + std::to_string(i));
+    std::vector<std::uint32_t> before = layers_[i].touched;
+    remove_entries(i);
+    build_layer(i, layer);
+    std::vector<std::uint32_t> out;
+    std::set_union(before.begin(), before.end(), layers_[i].touched.begin(), layers_[i].touched.end(),
+                   std::back_inserter(out));
+    return out;
+}
+
+Color PaintField::color_at(std::uint32_t face, Vec3 w) const {
+    const auto& v = per_face_.at(face);
+    std::size_t start = 0;
+    for (std::size_t k = v.size(); k-- > 0;)
+        if (v[k].cover == Cover::Full) {
+            start = k;
+            break;
+        }
+    double r = base_.r, g = base_.g, b = base_.b;
+    if (v.empty()) return base_;
+    const Vec3 p = table_.point(face, w), n = table_.normal(face);
+    for (std::size_t k = start; k < v.size(); ++k) {
+        const Entry& e = v[k];
+        const LayerData& d = layers_[e.layer];
+        double cov = 1;
+        if (e.cover != Cover::Full) cov = std::clamp(signed_distance(d, e, p, n) / texel_ + 0.5, 0.0, 1.0);
+        r += cov * (d.color.r - r);
+        g += cov * (d.color.g - g);
+        b += cov * (d.color.b - b);
+    }
+    auto q = [](double x) { return static_cast<std::uint8_t>(std::clamp(std::lround(x), 0L, 255L)); };
+    return {q(r), q(g), q(b)};
+}
+
+bool PaintField::uniform(std::uint32_t face, Color& color) const {
+    const auto& v = per_face_.at(face);
+    std::size_t k = v.size();
+    while (k > 0 && v[k - 1].cover == Cover::Full) --k;
+    if (k == v.size() && !v.empty()) {  // top entry partial
+        return false;
+    }
+    // v[k..] are all Full; the topmost one shows. Partial ones below it are hidden.
+    if (v.empty()) {
+        color = base_;
+        return true;
+    }
+    color = layers_[v.back().layer].color;
+    return true;
+}
+
+}  // namespace easytoy

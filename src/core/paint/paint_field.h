@@ -1,0 +1,83 @@
+// src/core/paint/paint_field.h — the colour of every surface point given the base colour and the
+// paint layers (paper: "3D Painting"), evaluated per face so that baking (atlas.h) can ask for a
+// triangle's colours and whether one colour covers it.
+//
+// For each face the field keeps the visible layers that can touch it, bottom to top:
+//   curve/stroke: the faces within width/2 + texel of the path (uniform grid, not all pairs),
+//     with the path segments near each face; faces whose normal opposes the path's (the far side
+//     of a thin part) are left out, so paint does not bleed through;
+//   fill: the faces the closed path crosses (within a texel) and the faces inside it, found by a
+//     flood fill from the inside neighbours of the crossed faces, bounded by them.
+// Edges are anti-aliased over one texel: coverage = clamp(signed distance / texel + 1/2, 0, 1),
+// where the distance is to the path (curve: width/2 − distance; fill: positive on the left of the
+// path seen from outside).
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+#include "core/paint/face_table.h"
+#include "core/paint/paint_layer.h"
+
+namespace easytoy {
+
+class PaintField {
+public:
+    //! O(F) for the face table plus, per layer, O(path · faces near it) (+ O(inside) for fills).
+    //! \throw InvalidInput if texel_mm is not positive or a layer has a non-positive width
+    PaintField(const Mesh& mesh, Color base, const std::vector<PaintLayer>& layers, double texel_mm);
+
+    //! Colour at a point of a face (barycentric weights in Mesh::corners order). O(layers on it ·
+    //! segments near it).
+    Color color_at(std::uint32_t face, Vec3 barycentric) const;
+    //! True if one colour covers the whole face (then `color` is set).
+    bool uniform(std::uint32_t face, Color& color) const;
+    //! The faces layer i colours at least partly (ascending).
+    const std::vector<std::uint32_t>& faces_touched(std::size_t layer) const { return layers_.at(layer).touched; }
+
+    //! Replaces layer i (e.g. a curve whose control point moved, its path rebuilt) and returns the
+    //! faces whose colour may have changed: those it touched before or touches now (ascending).
+    std::vector<std::uint32_t> set_layer(std::size_t i, const PaintLayer& layer);
+    //! Faces within `radius` of a path (closed: with the segment back to the start), ascending.
+    std::vector<std::uint32_t> faces_near(std::span<const SurfaceAnchor> path, bool closed, double radius) const;
+
+    const FaceTable& faces() const { return table_; }
+    std::size_t layer_count() const { return layers_.size(); }
+    double texel_mm() const { return texel_; }
+    Color base() const { return base_; }
+
+private:
+    struct Segment {
+        Vec3 a, b, normal;
+    };
+    enum class Cover : std::uint8_t { Partial, Full };
+    struct Entry {
+        std::uint32_t layer;
+        Cover cover;
+        std::uint32_t first, count;  // into LayerData::face_segments
+    };
+    struct LayerData {
+        PaintKind kind = PaintKind::Stroke;
+        Color color;
+        double half_width = 0;
+        std::vector<Segment> segments;
+        std::vector<std::uint32_t> touched;
+        std::vector<std::uint32_t> face_segments;  // segment indices, grouped per touched face
+    };
+
+    void build_layer(std::size_t i, const PaintLayer& layer);
+    void remove_entries(std::size_t i);
+    double signed_distance(const LayerData& d, const Entry& e, Vec3 p, Vec3 n) const;
+
+    FaceTable table_;
+    Color base_;
+    double texel_;
+    std::vector<LayerData> layers_;
+    std::vector<std::vector<Entry>> per_face_;  // ascending layer
+};
+
+//! Whether a path is a loop: fills, and curves whose spline is closed.
+bool path_is_closed(const PaintLayer& layer);
+
+}  // namespace easytoy
