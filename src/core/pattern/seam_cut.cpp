@@ -1,0 +1,478 @@
+#include "core/pattern/seam_cut.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+
+#include "core/ops/mesh_arrays.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+// Halfedge h = 3f + k runs from tri[f][k] to tri[f][(k + 1) % 3] (the mesh_arrays layout).
+inline std::uint32_t nxt(std::uint32_t h) { return h % 3 == 2 ? h - 2 : h + 1; }
+inline std::uint32_t prv(std::uint32_t h) { return h % 3 == 0 ? h + 2 : h - 1; }
+
+std::string seam_name(const std::vector<Seam>& seams, std::size_t s) {
+    return "seam \"" + (seams[s].id.empty() ? std::to_string(s) : seams[s].id) + "\"";
+}
+
+// The mesh being cut, as arrays that split in O(1): positions, triangles, opposite halfedges,
+// a seam label per halfedge (both halves of an edge carry the same), one outgoing halfedge per
+// vertex (to walk its star), and for every face the input face it is part of.
+struct Cutter {
+    std::vector<Vec3> pos;
+    std::vector<std::array<std::uint32_t, 3>> tri;
+    std::vector<std::uint32_t> opp;
+    std::vector<int> label;
+    std::vector<std::uint32_t> out;
+    std::vector<std::uint32_t> origin;
+    // Per input face, the faces it has been split into (itself first); an anchor is located
+    // among these, so locating stays O(pieces of one face).
+    std::vector<std::vector<std::uint32_t>> children;
+    double snap = 0;      // anchors this close to a vertex or edge land on it
+    double plane_tol = 0; // vertices this close to a walk's plane are on it
+    double edge = 1;      // mean edge length of the input
+
+    std::uint32_t src(std::uint32_t h) const { return tri[h / 3][h % 3]; }
+    std::uint32_t dst(std::uint32_t h) const { return tri[h / 3][(h % 3 + 1) % 3]; }
+    void link(std::uint32_t h, std::uint32_t o) {
+        opp[h] = o;
+        opp[o] = h;
+    }
+    std::uint32_t new_vertex(Vec3 p) {
+        pos.push_back(p);
+        out.push_back(kNone);
+        return static_cast<std::uint32_t>(pos.size() - 1);
+    }
+    std::uint32_t new_face(std::uint32_t like) {
+        const auto f = static_cast<std::uint32_t>(tri.size());
+        tri.push_back({});
+        opp.insert(opp.end(), 3, kNone);
+        label.insert(label.end(), 3, -1);
+        origin.push_back(origin[like]);
+        children[origin[like]].push_back(f);
+        return f;
+    }
+
+    // Splits the edge of halfedge h at p (on it): faces (a,b,c) and (b,a,d) become four.
+    std::uint32_t split_edge(std::uint32_t h, Vec3 p) {
+        const std::uint32_t f = h / 3, o = opp[h], g = o / 3;
+        const std::uint32_t a = src(h), b = dst(h), c = dst(nxt(h)), d = dst(nxt(o));
+        const std::uint32_t hbc = nxt(h), hca = prv(h), had = nxt(o), hdb = prv(o);
+        const std::uint32_t e_bc = opp[hbc], e_ca = opp[hca], e_ad = opp[had], e_db = opp[hdb];
+        const int l_ab = label[h], l_bc = label[hbc], l_ca = label[hca], l_ad = label[had], l_db = label[hdb];
+        const std::uint32_t x = new_vertex(p);
+        const std::uint32_t f2 = new_face(f), g2 = new_face(g);
+        tri[f] = {a, x, c};
+        tri[f2] = {x, b, c};
+        tri[g] = {b, x, d};
+        tri[g2] = {x, a, d};
+        const int lf[3] = {l_ab, -1, l_ca}, lf2[3] = {l_ab, l_bc, -1}, lg[3] = {l_ab, -1, l_db}, lg2[3] = {l_ab, l_ad, -1};
+        for (int k = 0; k < 3; ++k) {
+            label[3 * f + k] = lf[k];
+            label[3 * f2 + k] = lf2[k];
+            label[3 * g + k] = lg[k];
+            label[3 * g2 + k] = lg2[k];
+        }
+        link(3 * f, 3 * g2);
+        link(3 * f2, 3 * g);
+        link(3 * f + 1, 3 * f2 + 2);
+        link(3 * g + 1, 3 * g2 + 2);
+        link(3 * f + 2, e_ca);
+        link(3 * f2 + 1, e_bc);
+        link(3 * g + 2, e_db);
+        link(3 * g2 + 1, e_ad);
+        out[x] = 3 * f + 1;
+        out[a] = 3 * f;
+        out[b] = 3 * g;
+        out[c] = 3 * f + 2;
+        out[d] = 3 * g + 2;
+        return x;
+    }
+
+    // Splits face f at p (inside it) into three.
+    std::uint32_t split_face(std::uint32_t f, Vec3 p) {
+        const auto [a, b, c] = tri[f];
+        const std::uint32_t e_ab = opp[3 * f], e_bc = opp[3 * f + 1], e_ca = opp[3 * f + 2];
+        const int l_ab = label[3 * f], l_bc = label[3 * f + 1], l_ca = label[3 * f + 2];
+        const std::uint32_t x = new_vertex(p);
+        const std::uint32_t f2 = new_face(f), f3 = new_face(f);
+        tri[f] = {a, b, x};
+        tri[f2] = {b, c, x};
+        tri[f3] = {c, a, x};
+        label[3 * f] = l_ab;
+        label[3 * f2] = l_bc;
+        label[3 * f3] = l_ca;
+        for (std::uint32_t g : {f, f2, f3}) label[3 * g + 1] = label[3 * g + 2] = -1;
+        link(3 * f, e_ab);
+        link(3 * f2, e_bc);
+        link(3 * f3, e_ca);
+        link(3 * f + 1, 3 * f2 + 2);
+        link(3 * f2 + 1, 3 * f3 + 2);
+        link(3 * f3 + 1, 3 * f + 2);
+        out[x] = 3 * f + 2;
+        out[a] = 3 * f;
+        out[b] = 3 * f2;
+        out[c] = 3 * f3;
+        return x;
+    }
+
+    // The vertex at input-face point p (input face `face`): an existing vertex or edge point
+    // within `snap`, else a new vertex splitting the piece of the face that holds p.
+    std::uint32_t insert_point(std::uint32_t face, Vec3 p) {
+        std::uint32_t best = kNone;
+        double best_score = -std::numeric_limits<double>::infinity();
+        for (std::uint32_t c : children[face]) {
+            const Vec3 a = pos[tri[c][0]], b = pos[tri[c][1]], q = pos[tri[c][2]];
+            const Vec3 n = cross(b - a, q - a);
+            const double nn = dot(n, n);
+            if (!(nn > 0)) continue;
+            const double wa = dot(cross(q - b, p - b), n) / nn, wb = dot(cross(a - q, p - q), n) / nn;
+            const double score = std::min({wa, wb, 1 - wa - wb});
+            if (score > best_score) best_score = score, best = c;
+        }
+        if (best == kNone) best = face;
+        for (std::uint32_t v : tri[best])
+            if (norm(pos[v] - p) <= snap) return v;
+        for (std::uint32_t k = 0; k < 3; ++k) {
+            const std::uint32_t h = 3 * best + k;
+            const Vec3 a = pos[src(h)], e = pos[dst(h)] - a;
+            const double t = dot(p - a, e) / dot(e, e);
+            const Vec3 q = a + t * e;
+            if (t > 0 && t < 1 && norm(q - p) <= snap) return split_edge(h, q);
+        }
+        return split_face(best, p);
+    }
+
+    std::uint32_t halfedge_between(std::uint32_t v, std::uint32_t w) const {
+        std::uint32_t h = out[v];
+        do {
+            if (dst(h) == w) return h;
+            h = opp[prv(h)];
+        } while (h != out[v]);
+        return kNone;
+    }
+
+    struct Step {
+        double score;
+        std::uint32_t vertex;  // an existing vertex on the plane, or kNone
+        std::uint32_t edge;    // else the halfedge whose edge the plane crosses
+        Vec3 point;
+    };
+
+    // The ways the plane (through `origin`, unit normal n) leaves vertex v, best first by the
+    // direction's agreement with `dir`, never back to `prev`.
+    std::vector<Step> steps_from(std::uint32_t v, std::uint32_t prev, Vec3 origin, Vec3 n, Vec3 dir) const {
+        std::vector<Step> steps;
+        const Vec3 pv = pos[v], u = normalized(dir);
+        auto add = [&](std::uint32_t w, std::uint32_t e, Vec3 q) {
+            if (w != kNone && (w == prev || w == v)) return;
+            for (const Step& s : steps)
+                if (w != kNone && s.vertex == w) return;
+            steps.push_back({dot(normalized(q - pv), u), w, e, q});
+        };
+        std::uint32_t h = out[v];
+        do {
+            const std::uint32_t e = nxt(h);
+            const std::uint32_t a = src(e), b = dst(e);
+            const double da = dot(pos[a] - origin, n), db = dot(pos[b] - origin, n);
+            const bool on_a = std::abs(da) <= plane_tol, on_b = std::abs(db) <= plane_tol;
+            if (on_a) add(a, kNone, pos[a]);
+            if (on_b) add(b, kNone, pos[b]);
+            if (!on_a && !on_b && (da > 0) != (db > 0)) add(kNone, e, pos[a] + (da / (da - db)) * (pos[b] - pos[a]));
+            h = opp[prv(h)];
+        } while (h != out[v]);
+        std::sort(steps.begin(), steps.end(), [](const Step& x, const Step& y) { return x.score > y.score; });
+        return steps;
+    }
+
+    // Inserts the seam segment from vertex va to vb as a chain of edges labelled `seam`, appending
+    // the vertices after va to `chain`. Returns false (labels undone) if the walk wanders off.
+    bool walk(std::uint32_t va, std::uint32_t vb, Vec3 n, int seam, std::size_t start_choice,
+              std::vector<std::uint32_t>& chain) {
+        const Vec3 pa = pos[va], pb = pos[vb];
+        const double limit = 4 * norm(pb - pa) + 8 * edge;
+        std::vector<std::uint32_t> labelled;
+        std::vector<std::uint32_t> visited;
+        std::uint32_t v = va, prev = kNone;
+        Vec3 dir = pb - pa;
+        double length = 0;
+        bool first = true;
+        while (v != vb) {
+            std::vector<Step> steps = steps_from(v, prev, pa, n, dir);
+            const std::size_t choice = first ? start_choice : 0;
+            if (steps.size() <= choice || length > limit || visited.size() > tri.size()) {
+                for (std::uint32_t h : labelled) label[h] = label[opp[h]] = -1;
+                return false;
+            }
+            const Step s = steps[choice];
+            first = false;
+            const std::uint32_t w = s.vertex != kNone ? s.vertex : split_edge(s.edge, s.point);
+            const std::uint32_t h = halfedge_between(v, w);
+            if (label[h] < 0) labelled.push_back(h);
+            label[h] = label[opp[h]] = seam;
+            length += norm(pos[w] - pos[v]);
+            dir = pos[w] - pos[v];
+            prev = v;
+            v = w;
+            visited.push_back(w);
+        }
+        chain.insert(chain.end(), visited.begin(), visited.end());
+        return true;
+    }
+};
+
+Vec3 checked_barycentric(const SurfaceAnchor& a, const std::vector<Seam>& seams, std::size_t s, std::size_t i) {
+    const Vec3 w = a.barycentric;
+    const std::string where = seam_name(seams, s) + ", anchor " + std::to_string(i);
+    if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z) || std::abs(w.x + w.y + w.z - 1) > 1e-6)
+        throw InvalidInput(where + ": barycentric weights must be finite and sum to 1");
+    if (std::min({w.x, w.y, w.z}) < -1e-6) throw InvalidInput(where + ": the point lies outside its face");
+    return w;
+}
+
+std::string location(Vec3 p) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "around x=%.1f, y=%.1f, z=%.1f mm", p.x, p.y, p.z);
+    return buf;
+}
+
+}  // namespace
+
+PatchTopology patch_topology(const Patch& patch) {
+    PatchTopology t;
+    std::size_t boundary = 0;
+    for (const auto& loop : patch.boundary_loops) boundary += loop.size();
+    const auto V = static_cast<long>(patch.positions.size()), F = static_cast<long>(patch.triangles.size());
+    const long E = (3 * F + static_cast<long>(boundary)) / 2;
+    t.euler = static_cast<int>(V - E + F);
+    t.boundary_loops = static_cast<int>(patch.boundary_loops.size());
+    t.is_disk = t.euler == 1 && t.boundary_loops == 1;
+    if (t.is_disk) return t;
+    // A vertex of the patch near its centroid tells where it is (the centroid of a tube or a
+    // closed piece lies in the air).
+    Vec3 c{};
+    for (const Vec3& p : patch.positions) c = c + p;
+    if (V > 0) c = (1.0 / static_cast<double>(V)) * c;
+    Vec3 near = c;
+    double best = std::numeric_limits<double>::infinity();
+    for (const Vec3& p : patch.positions)
+        if (norm(p - c) < best) best = norm(p - c), near = p;
+    const std::string piece = "piece " + std::to_string(patch.index) + " (" + location(near) + ")";
+    const int genus = (2 - t.boundary_loops - t.euler) / 2;
+    if (t.boundary_loops == 0)
+        t.message = piece + " is closed: add a seam" + (genus > 0 ? " around each of its handles and one more" : "");
+    else if (t.boundary_loops == 2 && genus == 0)
+        t.message = piece + " is a tube: add a seam from one of its borders to the other";
+    else if (t.boundary_loops > 2 && genus == 0)
+        t.message = piece + " has " + std::to_string(t.boundary_loops) +
+                    " separate borders: add seams joining each border to the next";
+    else
+        t.message = piece + " has " + std::to_string(genus) + " handle" + (genus > 1 ? "s" : "") +
+                    ": add a seam around each handle";
+    return t;
+}
+
+SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
+    const SurfaceMesh& sm = mesh.surface();
+    // Input face ids (with garbage) -> array index, and input vertex positions for the anchors.
+    std::vector<std::uint32_t> face_index(sm.num_faces(), kNone);
+    std::vector<std::uint32_t> face_id;
+    for (FaceId f : sm.faces()) {
+        face_index[f.idx()] = static_cast<std::uint32_t>(face_id.size());
+        face_id.push_back(static_cast<std::uint32_t>(f.idx()));
+    }
+    for (std::size_t s = 0; s < seams.size(); ++s) {
+        const Seam& seam = seams[s];
+        if (seam.path.empty()) throw InvalidInput(seam_name(seams, s) + " has no path on the surface");
+        if (seam.closed && seam.path.size() < 3)
+            throw InvalidInput(seam_name(seams, s) + " is closed but has only " + std::to_string(seam.path.size()) +
+                               " anchors (a loop needs at least 3)");
+        if (!seam.closed && seam.path.size() < 2)
+            throw InvalidInput(seam_name(seams, s) + " has a single anchor (an open seam needs at least 2)");
+        for (std::size_t i = 0; i < seam.path.size(); ++i) {
+            const std::uint32_t f = seam.path[i].face;
+            if (f >= face_index.size() || face_index[f] == kNone)
+                throw InvalidInput(seam_name(seams, s) + ", anchor " + std::to_string(i) + " refers to face " +
+                                   std::to_string(f) + ", but the mesh has " + std::to_string(sm.number_of_faces()) +
+                                   " faces");
+            checked_barycentric(seam.path[i], seams, s, i);
+        }
+    }
+
+    MeshArrays arrays = to_arrays(mesh);
+    Cutter c;
+    c.opp = opposite_halfedges(arrays);  // throws TopologyError naming an open edge
+    c.pos = std::move(arrays.pos);
+    c.tri = std::move(arrays.tri);
+    const std::size_t nf0 = c.tri.size();
+    c.label.assign(3 * nf0, -1);
+    c.out.assign(c.pos.size(), kNone);
+    for (std::uint32_t h = 0; h < 3 * nf0; ++h) c.out[c.src(h)] = h;
+    c.origin.resize(nf0);
+    std::iota(c.origin.begin(), c.origin.end(), 0u);
+    c.children.resize(nf0);
+    for (std::uint32_t f = 0; f < nf0; ++f) c.children[f] = {f};
+    double edge_sum = 0;
+    for (std::uint32_t h = 0; h < 3 * nf0; ++h) edge_sum += norm(c.pos[c.dst(h)] - c.pos[c.src(h)]);
+    const double mean_edge = nf0 > 0 ? edge_sum / static_cast<double>(3 * nf0) : 1.0;
+    c.edge = mean_edge;
+    c.snap = 1e-5 * mean_edge;
+    c.plane_tol = 1e-10 * mean_edge;
+    const std::vector<Vec3> input_pos(c.pos);
+    const std::vector<std::array<std::uint32_t, 3>> input_tri(c.tri);
+
+    // Every anchor becomes a vertex first, so that the walks below run between vertices.
+    std::vector<std::vector<std::uint32_t>> anchor_vertex(seams.size());
+    for (std::size_t s = 0; s < seams.size(); ++s)
+        for (std::size_t i = 0; i < seams[s].path.size(); ++i) {
+            const SurfaceAnchor& a = seams[s].path[i];
+            const std::uint32_t f = face_index[a.face];
+            // Mesh::corners order is (t1, t2, t0) of the array triangle.
+            const Vec3 w = checked_barycentric(a, seams, s, i);
+            const auto& t = input_tri[f];
+            const Vec3 p = w.z * input_pos[t[0]] + w.x * input_pos[t[1]] + w.y * input_pos[t[2]];
+            anchor_vertex[s].push_back(c.insert_point(f, p));
+        }
+
+    SeamCut result;
+    result.seam_vertices.resize(seams.size());
+    for (std::size_t s = 0; s < seams.size(); ++s) {
+        const Seam& seam = seams[s];
+        const std::size_t n = seam.path.size();
+        std::vector<std::uint32_t>& chain = result.seam_vertices[s];
+        chain.push_back(anchor_vertex[s][0]);
+        const std::size_t segments = seam.closed ? n : n - 1;
+        for (std::size_t i = 0; i < segments; ++i) {
+            const std::size_t j = (i + 1) % n;
+            const std::uint32_t va = anchor_vertex[s][i], vb = anchor_vertex[s][j];
+            if (va == vb) continue;
+            const Vec3 pa = c.pos[va], pb = c.pos[vb];
+            Vec3 mean = normalized(seam.path[i].normal) + normalized(seam.path[j].normal);
+            const Vec3 plane = cross(pb - pa, mean);
+            const std::string where = seam_name(seams, s) + " between anchors " + std::to_string(i) + " and " +
+                                      std::to_string(j) + " (" + location(pa) + ")";
+            if (!(norm(plane) > 1e-9 * norm(pb - pa) * norm(mean)))
+                throw InvalidInput(where + ": the two anchors lie along the surface normal (or have no normals)");
+            const Vec3 unit = normalized(plane);
+            // Starting the wrong way round the plane's curve is caught by the length limit; then
+            // the other direction is tried.
+            if (!c.walk(va, vb, unit, static_cast<int>(s), 0, chain) && !c.walk(va, vb, unit, static_cast<int>(s), 1, chain))
+                throw TopologyError(where + ": the seam cannot be followed on the surface from one anchor to the "
+                                            "next (are they on different parts, or too far apart?)");
+        }
+        if (seam.closed && chain.size() > 1 && chain.back() == chain.front()) chain.pop_back();
+    }
+
+    // The cut mesh and its edge labels.
+    const std::size_t nf = c.tri.size();
+    result.original_face.resize(nf);
+    for (std::size_t f = 0; f < nf; ++f) result.original_face[f] = face_id[c.origin[f]];
+    {
+        MeshArrays cut_arrays{c.pos, c.tri};
+        result.mesh = to_mesh(cut_arrays, c.opp);
+    }
+    const SurfaceMesh& cm = result.mesh.surface();
+    result.edge_seam.assign(cm.number_of_edges(), -1);
+    for (std::uint32_t f = 0; f < nf; ++f) {
+        HalfedgeId h = cm.halfedge(FaceId(f));
+        // to_mesh keeps the array layout: the face's first halfedge leaves tri[f][0].
+        while (cm.source(h).idx() != c.tri[f][0]) h = cm.next(h);
+        for (std::uint32_t k = 0; k < 3; ++k, h = cm.next(h)) result.edge_seam[cm.edge(h).idx()] = c.label[3 * f + k];
+    }
+
+    // Patches: faces joined across unlabelled edges; patch vertices: corners joined likewise.
+    std::vector<std::uint32_t> uf(3 * nf);
+    std::iota(uf.begin(), uf.end(), 0u);
+    auto find = [&](std::uint32_t x) {
+        while (uf[x] != x) x = uf[x] = uf[uf[x]];
+        return x;
+    };
+    auto unite = [&](std::uint32_t x, std::uint32_t y) {
+        x = find(x), y = find(y);
+        if (x != y) uf[std::max(x, y)] = std::min(x, y);
+    };
+    result.patch_of_face.assign(nf, kNone);
+    std::uint32_t patches = 0;
+    std::vector<std::uint32_t> stack;
+    for (std::uint32_t f0 = 0; f0 < nf; ++f0) {
+        if (result.patch_of_face[f0] != kNone) continue;
+        result.patch_of_face[f0] = patches;
+        stack = {f0};
+        while (!stack.empty()) {
+            const std::uint32_t f = stack.back();
+            stack.pop_back();
+            for (std::uint32_t k = 0; k < 3; ++k) {
+                const std::uint32_t h = 3 * f + k;
+                if (c.label[h] >= 0) continue;
+                const std::uint32_t g = c.opp[h] / 3;
+                if (result.patch_of_face[g] == kNone) {
+                    result.patch_of_face[g] = patches;
+                    stack.push_back(g);
+                }
+            }
+        }
+        ++patches;
+    }
+    for (std::uint32_t h = 0; h < 3 * nf; ++h)
+        if (c.label[h] < 0) {
+            const std::uint32_t o = c.opp[h];
+            unite(h, nxt(o));
+            unite(nxt(h), o);
+        }
+    result.patches.resize(patches);
+    std::vector<std::uint32_t> corner_vertex(3 * nf, kNone);  // corner -> patch vertex
+    for (std::uint32_t f = 0; f < nf; ++f) {
+        Patch& p = result.patches[result.patch_of_face[f]];
+        std::array<std::uint32_t, 3> t{};
+        for (std::uint32_t k = 0; k < 3; ++k) {
+            const std::uint32_t root = find(3 * f + k);
+            if (corner_vertex[root] == kNone) {
+                corner_vertex[root] = static_cast<std::uint32_t>(p.positions.size());
+                p.positions.push_back(c.pos[c.tri[f][k]]);
+                p.source_vertex.push_back(c.tri[f][k]);
+            }
+            t[k] = corner_vertex[3 * f + k] = corner_vertex[root];
+        }
+        p.triangles.push_back(t);
+        p.source_face.push_back(f);
+    }
+    // Boundary loops: every boundary patch vertex has exactly one outgoing boundary halfedge
+    // (its fan of corners ends at one seam edge on each side).
+    std::vector<std::vector<std::uint32_t>> boundary_out(patches);
+    for (std::uint32_t i = 0; i < patches; ++i)
+        boundary_out[i].assign(result.patches[i].positions.size(), kNone);
+    for (std::uint32_t h = 0; h < 3 * nf; ++h)
+        if (c.label[h] >= 0) boundary_out[result.patch_of_face[h / 3]][corner_vertex[h]] = h;
+    for (std::uint32_t i = 0; i < patches; ++i) {
+        Patch& p = result.patches[i];
+        p.index = static_cast<int>(i);
+        std::vector<char> used(p.positions.size(), 0);
+        for (std::uint32_t v0 = 0; v0 < p.positions.size(); ++v0) {
+            if (boundary_out[i][v0] == kNone || used[v0]) continue;
+            std::vector<std::uint32_t> loop;
+            std::vector<int> loop_seam;
+            std::uint32_t v = v0;
+            while (!used[v] && boundary_out[i][v] != kNone) {
+                used[v] = 1;
+                const std::uint32_t h = boundary_out[i][v];
+                loop.push_back(v);
+                loop_seam.push_back(c.label[h]);
+                v = corner_vertex[nxt(h)];
+            }
+            p.boundary_loops.push_back(std::move(loop));
+            p.boundary_seam.push_back(std::move(loop_seam));
+        }
+        result.topology.push_back(patch_topology(p));
+    }
+    return result;
+}
+
+}  // namespace easytoy

@@ -1,0 +1,73 @@
+// src/core/pattern/seam_cut.h — cuts a closed mesh along its seams into patches (paper: "2D
+// Pattern Generation": the sewing lines segment the surface into the pieces that are flattened).
+//
+// Every seam path is inserted into a copy of the mesh exactly: between two consecutive anchors
+// the seam follows the intersection of the surface with the plane through both anchors and their
+// mean normal (a straight line seen along that normal, so it does not wander), with a new vertex
+// wherever that plane crosses a mesh edge, so each seam becomes a chain of mesh edges. The cut
+// mesh stays a closed 2-manifold (nothing is disconnected; the seam edges are only labelled), and
+// the patches are its faces grouped into the connected regions that no seam edge crosses.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+#include "core/pattern/patch.h"
+#include "core/pattern/seam.h"
+
+namespace easytoy {
+
+//! What a patch's topology allows. A disk (Euler characteristic V − E + F = 1, one boundary loop)
+//! can be flattened; anything else needs more seams, and `message` says where.
+struct PatchTopology {
+    bool is_disk = false;
+    int euler = 0;           //!< V − E + F of the patch's own triangle list
+    int boundary_loops = 0;
+    //! Empty for a disk, else e.g. "piece 2 (around x=12.0, y=-3.5, z=40.1 mm) is a tube: add a
+    //! seam from one of its borders to the other" / "... is closed: add a seam".
+    std::string message;
+};
+
+struct SeamCut {
+    //! The cut mesh: the input with the seam vertices and edges inserted; closed, 2-manifold,
+    //! compact (VertexId(i), FaceId(i) are index i). Its first vertices are the input's, in the
+    //! input's iteration order.
+    Mesh mesh;
+    //! Per edge of `mesh` (EdgeId::idx()), the seam it lies on (index into the seam list), or -1.
+    //! An edge on two seams (they run along each other) belongs to the later one.
+    std::vector<int> edge_seam;
+    //! Per seam, its chain of cut-mesh vertices in path order (a closed seam does not repeat its
+    //! first vertex).
+    std::vector<std::vector<std::uint32_t>> seam_vertices;
+    //! Per face of `mesh`, the input face (FaceId::idx() of the input mesh) it is part of.
+    std::vector<std::uint32_t> original_face;
+    //! Per face of `mesh`, its patch (index into `patches`). An input face split by a seam lies
+    //! in several patches: map it through `original_face` to ask which.
+    std::vector<std::uint32_t> patch_of_face;
+    std::vector<Patch> patches;
+    //! Per patch, its topology check (patch_topology()).
+    std::vector<PatchTopology> topology;
+};
+
+//! Cuts `mesh` along the paths of `seams` (anchors on `mesh`'s faces, object-local). Seams may
+//! cross each other, share end anchors (equal anchors become one vertex, so loops close), and end
+//! inside a patch (a slit or dart: its two sides are both on that patch's boundary, its interior
+//! vertices duplicated, its tip not). A closed seam also joins its last anchor to its first.
+//! Anchors within 1e-5 of the mean edge length of an existing vertex or edge snap onto it, and
+//! the plane walk treats vertices within 1e-10 of it as on the plane, so no slivers appear.
+//! Cost: O(n) to copy the mesh and build the patches, plus O(faces crossed × valence) for the
+//! seams: the walk is local, never all-pairs (≈0.1 s for 140k faces and 6 seams).
+//! \pre  mesh is closed and 2-manifold
+//! \throw InvalidInput for a seam without a path (or a closed one with fewer than 3 anchors, an
+//!        open one with fewer than 2), an anchor whose face is out of range or whose barycentric
+//!        weights are not finite or do not sum to 1, naming the seam and the anchor
+//! \throw TopologyError if the mesh is open, or a seam segment cannot be followed on the surface
+//!        (anchors on different parts, or too far apart for the plane to join them), naming it
+SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams);
+
+//! Topology of one patch from its own triangle list and boundary loops (pieces are refused by
+//! pattern/flatten when !is_disk, with `message`). O(patch size).
+PatchTopology patch_topology(const Patch& patch);
+
+}  // namespace easytoy

@@ -1,0 +1,208 @@
+#include "core/pattern/seam_project.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "core/mesh/normals.h"
+#include "core/mesh/pick.h"
+#include "core/ops/mesh_arrays.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+std::string uv_text(Vec2 p) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "(u=%.1f, v=%.1f mm)", p.x, p.y);
+    return buf;
+}
+
+// Samples every `spacing` along the polyline (closed: round the loop).
+std::vector<Vec2> resample(std::span<const Vec2> points, bool closed, double spacing) {
+    std::vector<Vec2> out{points[0]};
+    const std::size_t n = points.size();
+    const std::size_t segments = closed ? n : n - 1;
+    double carry = 0;  // arc length since the last sample
+    for (std::size_t i = 0; i < segments; ++i) {
+        const Vec2 a = points[i], b = points[(i + 1) % n];
+        const double len = norm(b - a);
+        double s = spacing - carry;
+        while (s < len) {
+            out.push_back(a + (s / len) * (b - a));
+            s += spacing;
+        }
+        carry = len - (s - spacing);
+    }
+    if (!closed && n > 1 && !(out.back() == points[n - 1])) out.push_back(points[n - 1]);
+    // A closed loop's last sample may be a hair from its first: drop it.
+    if (closed && out.size() > 1 && norm(out.back() - out.front()) < 1e-3 * spacing) out.pop_back();
+    return out;
+}
+
+SurfaceAnchor anchor_at(const Mesh& mesh, const std::vector<Vec3>& normals, FaceId f, Vec3 w) {
+    w = {std::max(w.x, 0.0), std::max(w.y, 0.0), std::max(w.z, 0.0)};
+    const double sum = w.x + w.y + w.z;
+    w = sum > 0 ? (1.0 / sum) * w : Vec3{1.0 / 3, 1.0 / 3, 1.0 / 3};
+    const auto c = mesh.corners(f);
+    SurfaceAnchor a;
+    a.face = static_cast<std::uint32_t>(f.idx());
+    a.barycentric = w;
+    a.point = w.x * mesh.position(c[0]) + w.y * mesh.position(c[1]) + w.z * mesh.position(c[2]);
+    a.normal = normalized(w.x * normals[c[0].idx()] + w.y * normals[c[1].idx()] + w.z * normals[c[2].idx()]);
+    if (norm(a.normal) == 0) a.normal = face_normal(mesh, f);
+    return a;
+}
+
+}  // namespace
+
+std::vector<SurfaceAnchor> project_seam(const Mesh& mesh, const Affine& to_world, const Camera& view,
+                                        std::span<const Vec2> points, bool closed, double spacing_mm) {
+    if (points.empty()) throw InvalidInput("a seam stroke needs at least one point");
+    if (!(spacing_mm > 0) || !std::isfinite(spacing_mm))
+        throw InvalidInput("the seam's sample spacing must be a positive number of mm");
+    for (const Vec2& p : points)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InvalidInput("a seam stroke point is not finite");
+    const std::vector<Vec2> samples = resample(points, closed, spacing_mm);
+    const MeshPicker picker(mesh, to_world);
+    const std::vector<Vec3> normals = vertex_normals(mesh);
+
+    std::vector<SurfaceAnchor> path;
+    std::size_t first_hit = kNone, last_hit = kNone;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        const auto hit = picker.first_hit(view.ray(samples[i]));
+        if (!hit) {
+            if (closed)
+                throw InvalidInput("a closed seam must stay on the surface all the way round, but the stroke leaves "
+                                   "it near " + uv_text(samples[i]));
+            continue;
+        }
+        if (last_hit != kNone && last_hit + 1 != i)
+            throw InvalidInput("the seam stroke leaves the surface near " + uv_text(samples[last_hit + 1]) +
+                               " and comes back: draw a seam on one piece of surface at a time");
+        if (first_hit == kNone) first_hit = i;
+        last_hit = i;
+        SurfaceAnchor a = anchor_at(mesh, normals, hit->face, hit->barycentric);
+        if (!path.empty() && norm(path.back().point - a.point) < 1e-9 * spacing_mm) continue;
+        path.push_back(a);
+    }
+    if (path.empty()) throw InvalidInput("the seam stroke never touches the surface of the object");
+    if (path.size() < (closed ? 3u : 2u))
+        throw InvalidInput("the seam stroke touches the surface at only " + std::to_string(path.size()) +
+                           " point(s) near " + uv_text(samples[first_hit]) + ": draw a longer seam");
+    return path;
+}
+
+SeamEndSnap snap_to_seam_ends(std::vector<Vec2>& points, const std::vector<Seam>& seams, const Camera& view,
+                              const Affine& to_world, double snap_mm) {
+    SeamEndSnap snap;
+    if (points.empty()) return snap;
+    auto nearest = [&](Vec2 p, std::optional<SurfaceAnchor>& anchor, int& seam_index) {
+        double best = snap_mm;
+        Vec2 at = p;
+        for (std::size_t s = 0; s < seams.size(); ++s) {
+            if (seams[s].closed || seams[s].path.empty()) continue;
+            for (const SurfaceAnchor* end : {&seams[s].path.front(), &seams[s].path.back()}) {
+                const Vec2 q = view.to_view(to_world.apply(end->point));
+                if (norm(q - p) <= best) {
+                    best = norm(q - p);
+                    at = q;
+                    anchor = *end;
+                    seam_index = static_cast<int>(s);
+                }
+            }
+        }
+        return at;
+    };
+    points.front() = nearest(points.front(), snap.start, snap.start_seam);
+    if (points.size() > 1) points.back() = nearest(points.back(), snap.end, snap.end_seam);
+    return snap;
+}
+
+void attach_snapped_ends(std::vector<SurfaceAnchor>& path, const SeamEndSnap& snap) {
+    if (path.empty()) return;
+    if (snap.start) path.front() = *snap.start;
+    if (snap.end) path.back() = *snap.end;
+}
+
+std::vector<SurfaceAnchor> outline_seam(const Mesh& mesh, const Affine& to_world, const Camera& view) {
+    const SurfaceMesh& sm = mesh.surface();
+    const MeshArrays m = to_arrays(mesh);
+    const std::vector<std::uint32_t> opp = opposite_halfedges(m);  // throws TopologyError if open
+    const std::vector<Vec3> vn_by_id = vertex_normals(mesh);
+    std::vector<Vec3> vn;
+    vn.reserve(m.pos.size());
+    for (VertexId v : sm.vertices()) vn.push_back(vn_by_id[v.idx()]);
+    std::vector<std::uint32_t> face_id;
+    for (FaceId f : sm.faces()) face_id.push_back(static_cast<std::uint32_t>(f.idx()));
+
+    // Normals go to the world by the inverse transpose, so dot(n_world, w) ∝ dot(n, M⁻¹ w).
+    const Vec3 w = normalized(to_world.inverse().apply_linear(view.w_axis()));
+    std::vector<double> s(m.pos.size());
+    for (std::size_t v = 0; v < s.size(); ++v) s[v] = dot(vn[v], w);
+    // A zero counts as front-facing, so each triangle has 0 or 2 crossed edges.
+    auto front = [&](std::uint32_t v) { return s[v] >= 0; };
+    auto src = [&](std::uint32_t h) { return m.tri[h / 3][h % 3]; };
+    auto dst = [&](std::uint32_t h) { return m.tri[h / 3][(h % 3 + 1) % 3]; };
+    auto crossed = [&](std::uint32_t h) { return front(src(h)) != front(dst(h)); };
+    auto point_on = [&](std::uint32_t h) {
+        const std::uint32_t a = src(h), b = dst(h);
+        const double t = s[a] / (s[a] - s[b]);
+        return std::pair{t, m.pos[a] + t * (m.pos[b] - m.pos[a])};
+    };
+
+    std::vector<char> done(opp.size(), 0);
+    std::vector<std::uint32_t> best_loop;
+    double best_length = -1;
+    for (std::uint32_t h0 = 0; h0 < opp.size(); ++h0) {
+        if (done[h0] || !crossed(h0)) continue;
+        // Walk face to face: enter a face by one crossed edge, leave by its other one.
+        std::vector<std::uint32_t> loop;
+        std::uint32_t h = h0;
+        double length = 0;
+        while (!done[h]) {
+            done[h] = done[opp[h]] = 1;
+            loop.push_back(h);
+            const std::uint32_t f = h / 3;
+            std::uint32_t exit = kNone;
+            for (std::uint32_t k = 0; k < 3; ++k)
+                if (3 * f + k != h && crossed(3 * f + k)) exit = 3 * f + k;
+            if (exit == kNone) break;
+            length += norm(point_on(exit).second - point_on(h).second);
+            h = opp[exit];
+        }
+        if (length > best_length) best_length = length, best_loop = std::move(loop);
+    }
+    if (best_loop.size() < 3) throw TopologyError("the object has no silhouette seen from this view");
+
+    std::vector<SurfaceAnchor> path;
+    path.reserve(best_loop.size());
+    for (std::uint32_t h : best_loop) {
+        const auto [t, p] = point_on(h);
+        const std::uint32_t f = h / 3, k = h % 3;
+        std::array<double, 3> wt{0, 0, 0};  // array-triangle order
+        wt[k] = 1 - t;
+        wt[(k + 1) % 3] = t;
+        SurfaceAnchor a;
+        a.face = face_id[f];
+        a.barycentric = {wt[1], wt[2], wt[0]};  // Mesh::corners order is (t1, t2, t0)
+        a.point = p;
+        a.normal = normalized((1 - t) * vn[src(h)] + t * vn[dst(h)]);
+        if (norm(a.normal) == 0) a.normal = normalized(cross(m.pos[m.tri[f][1]] - m.pos[m.tri[f][0]], m.pos[m.tri[f][2]] - m.pos[m.tri[f][0]]));
+        path.push_back(a);
+    }
+    double area = 0;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        const Vec2 a = view.to_view(to_world.apply(path[i].point));
+        const Vec2 b = view.to_view(to_world.apply(path[(i + 1) % path.size()].point));
+        area += cross(a, b);
+    }
+    if (area < 0) std::reverse(path.begin(), path.end());
+    return path;
+}
+
+}  // namespace easytoy

@@ -1,0 +1,518 @@
+// Seams: projection of strokes onto the surface, the silhouette seam, and cutting a mesh along
+// seams into patches. Expected values come from the analytic shapes: a sphere of radius R has
+// area 4πR² and great circles of length 2πR; a spherical cap of angular radius α has area
+// 2πR²(1 − cos α); a cylinder's side is 2πR·H; a torus cut once round its tube is a tube.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "core/mesh/normals.h"
+#include "core/mesh/pick.h"
+#include "core/mesh/validate.h"
+#include "core/model/primitive.h"
+#include "core/pattern/seam_cut.h"
+#include "core/pattern/seam_project.h"
+#include "core/util/errors.h"
+
+using namespace easytoy;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double R = 50;  // sphere radius, mm
+
+const Mesh& sphere() {
+    static const Mesh m = make_primitive(PrimitiveShape::Sphere, {0, 0, 0}, {2 * R, 2 * R, 2 * R});
+    return m;
+}
+
+double mesh_area(const Mesh& m) {
+    double a = 0;
+    for (FaceId f : m.surface().faces()) a += face_area(m, f);
+    return a;
+}
+
+double patch_area(const Patch& p) {
+    double a = 0;
+    for (const auto& t : p.triangles)
+        a += 0.5 * norm(cross(p.positions[t[1]] - p.positions[t[0]], p.positions[t[2]] - p.positions[t[0]]));
+    return a;
+}
+
+double loop_length(const Patch& p, const std::vector<std::uint32_t>& loop) {
+    double l = 0;
+    for (std::size_t i = 0; i < loop.size(); ++i)
+        l += norm(p.positions[loop[(i + 1) % loop.size()]] - p.positions[loop[i]]);
+    return l;
+}
+
+double boundary_length(const Patch& p) {
+    double l = 0;
+    for (const auto& loop : p.boundary_loops) l += loop_length(p, loop);
+    return l;
+}
+
+// The anchor where the ray from `origin` along `dir` first meets the mesh, with the given normal
+// (the analytic surface's). On a ray through the sphere's centre, the point lies exactly on every
+// plane through the centre that contains the ray.
+SurfaceAnchor ray_anchor(const MeshPicker& picker, Vec3 origin, Vec3 dir, Vec3 normal) {
+    const auto hit = picker.first_hit(Ray{origin, normalized(dir)});
+    EXPECT_TRUE(hit.has_value());
+    SurfaceAnchor a;
+    a.face = static_cast<std::uint32_t>(hit->face.idx());
+    a.barycentric = hit->barycentric;
+    a.point = hit->point;
+    a.normal = normalized(normal);
+    return a;
+}
+
+// A point of the sphere at latitude `lat` and longitude `lon` (degrees; y up), cast from outside.
+Vec3 direction(double lat_deg, double lon_deg) {
+    const double la = lat_deg * kPi / 180, lo = lon_deg * kPi / 180;
+    return {std::cos(la) * std::cos(lo), std::sin(la), std::cos(la) * std::sin(lo)};
+}
+SurfaceAnchor sphere_anchor(const MeshPicker& picker, double lat_deg, double lon_deg) {
+    const Vec3 d = direction(lat_deg, lon_deg);
+    return ray_anchor(picker, 2 * R * d, -d, d);
+}
+
+Seam equator(const MeshPicker& picker, int n = 12) {
+    Seam s;
+    s.id = std::string("E");
+    s.closed = true;
+    for (int k = 0; k < n; ++k) s.path.push_back(sphere_anchor(picker, 0, 360.0 * k / n));
+    return s;
+}
+
+Seam meridian(const MeshPicker& picker, double lon_deg, const std::string& id) {
+    Seam s;
+    s.id = id;
+    s.path.push_back(sphere_anchor(picker, 90, 0));
+    for (double lat : {60.0, 30.0, 0.0, -30.0, -60.0}) s.path.push_back(sphere_anchor(picker, lat, lon_deg));
+    s.path.push_back(sphere_anchor(picker, -90, 0));
+    return s;
+}
+
+void expect_valid_cut(const Mesh& input, const SeamCut& cut) {
+    const MeshReport r = validate(cut.mesh);
+    EXPECT_TRUE(r.ok) << (r.problems.empty() ? "" : r.problems.front());
+    EXPECT_NEAR(mesh_area(cut.mesh), mesh_area(input), 1e-9 * mesh_area(input));
+    double patches = 0;
+    for (const Patch& p : cut.patches) patches += patch_area(p);
+    EXPECT_NEAR(patches, mesh_area(input), 1e-9 * mesh_area(input));
+    EXPECT_EQ(cut.patch_of_face.size(), cut.mesh.num_faces());
+    EXPECT_EQ(cut.original_face.size(), cut.mesh.num_faces());
+    EXPECT_EQ(cut.edge_seam.size(), cut.mesh.num_edges());
+    for (const Patch& p : cut.patches) {
+        EXPECT_EQ(p.source_vertex.size(), p.positions.size());
+        EXPECT_EQ(p.source_face.size(), p.triangles.size());
+        ASSERT_EQ(p.boundary_seam.size(), p.boundary_loops.size());
+        for (std::size_t l = 0; l < p.boundary_loops.size(); ++l)
+            EXPECT_EQ(p.boundary_seam[l].size(), p.boundary_loops[l].size());
+    }
+}
+
+// A torus of nu × nv vertices, radii 60 (ring) and 25 (tube), ring in the xz plane.
+Mesh torus(int nu, int nv) {
+    TriangleSoup s;
+    for (int i = 0; i < nu; ++i)
+        for (int j = 0; j < nv; ++j) {
+            const double a = 2 * kPi * i / nu, b = 2 * kPi * j / nv;
+            s.vertices.push_back({(60 + 25 * std::cos(b)) * std::cos(a), 25 * std::sin(b), (60 + 25 * std::cos(b)) * std::sin(a)});
+        }
+    auto id = [&](int i, int j) { return static_cast<std::uint32_t>(((i + nu) % nu) * nv + (j + nv) % nv); };
+    for (int i = 0; i < nu; ++i)
+        for (int j = 0; j < nv; ++j) {
+            s.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j)});
+            s.triangles.push_back({id(i + 1, j), id(i, j + 1), id(i + 1, j + 1)});
+        }
+    return Mesh::from_soup(s);
+}
+
+// The anchor at a vertex: a face around it, weight 1 on its corner.
+SurfaceAnchor vertex_anchor(const Mesh& m, VertexId v, Vec3 normal) {
+    const SurfaceMesh& sm = m.surface();
+    const FaceId f = sm.face(sm.halfedge(v));
+    const auto c = m.corners(f);
+    SurfaceAnchor a;
+    a.face = static_cast<std::uint32_t>(f.idx());
+    a.barycentric = {c[0] == v ? 1.0 : 0.0, c[1] == v ? 1.0 : 0.0, c[2] == v ? 1.0 : 0.0};
+    a.point = m.position(v);
+    a.normal = normalized(normal);
+    return a;
+}
+
+}  // namespace
+
+TEST(SeamCut, EquatorSplitsSphereIntoTwoEqualHemispheres) {
+    const MeshPicker picker(sphere());
+    const std::vector<Seam> seams{equator(picker)};
+    const SeamCut cut = cut_along_seams(sphere(), seams);
+    expect_valid_cut(sphere(), cut);
+    ASSERT_EQ(cut.patches.size(), 2u);
+    const double a0 = patch_area(cut.patches[0]), a1 = patch_area(cut.patches[1]);
+    for (std::size_t i = 0; i < 2; ++i) {
+        const Patch& p = cut.patches[i];
+        EXPECT_TRUE(cut.topology[i].is_disk) << cut.topology[i].message;
+        EXPECT_TRUE(cut.topology[i].message.empty());
+        EXPECT_NEAR(patch_area(p), 2 * kPi * R * R, 0.01 * 2 * kPi * R * R);
+        ASSERT_EQ(p.boundary_loops.size(), 1u);
+        EXPECT_NEAR(loop_length(p, p.boundary_loops[0]), 2 * kPi * R, 0.01 * 2 * kPi * R);
+        for (int s : p.boundary_seam[0]) EXPECT_EQ(s, 0);
+        // The patch lies on the left of its boundary seen from outside: the northern patch's
+        // boundary runs counter-clockwise seen from +y (increasing longitude goes from +x to +z,
+        // which is clockwise seen from +y), so the signed area in the (z, x) plane is positive.
+        double signed_area = 0;
+        const auto& loop = p.boundary_loops[0];
+        for (std::size_t k = 0; k < loop.size(); ++k) {
+            const Vec3 a = p.positions[loop[k]], b = p.positions[loop[(k + 1) % loop.size()]];
+            signed_area += a.z * b.x - b.z * a.x;
+        }
+        const bool north = p.positions[p.triangles[0][0]].y > 0;
+        EXPECT_EQ(signed_area > 0, north);
+    }
+    EXPECT_NEAR(a0, a1, 0.01 * a0);
+    // Seam vertices lie exactly on the equator plane.
+    ASSERT_GE(cut.seam_vertices[0].size(), 40u);
+    for (std::uint32_t v : cut.seam_vertices[0]) EXPECT_NEAR(cut.mesh.position(VertexId(v)).y, 0, 1e-9);
+    for (std::size_t e = 0; e < cut.edge_seam.size(); ++e)
+        if (cut.edge_seam[e] == 0) {
+            const SurfaceMesh& sm = cut.mesh.surface();
+            const HalfedgeId h = sm.halfedge(EdgeId(static_cast<SurfaceMesh::size_type>(e)));
+            EXPECT_NEAR(cut.mesh.position(sm.source(h)).y, 0, 1e-9);
+            EXPECT_NEAR(cut.mesh.position(sm.target(h)).y, 0, 1e-9);
+        }
+    // Both sides share the seam's cut-mesh vertices.
+    std::set<std::uint32_t> s0, s1;
+    for (std::uint32_t v : cut.patches[0].boundary_loops[0]) s0.insert(cut.patches[0].source_vertex[v]);
+    for (std::uint32_t v : cut.patches[1].boundary_loops[0]) s1.insert(cut.patches[1].source_vertex[v]);
+    EXPECT_EQ(s0, s1);
+    EXPECT_EQ(s0.size(), cut.seam_vertices[0].size());
+}
+
+TEST(SeamCut, SixMeridiansCutSixGores) {
+    const MeshPicker picker(sphere());
+    std::vector<Seam> seams;
+    for (int k = 0; k < 6; ++k) seams.push_back(meridian(picker, 60.0 * k, std::string("ABCDEF").substr(static_cast<std::size_t>(k), 1)));
+    const SeamCut cut = cut_along_seams(sphere(), seams);
+    expect_valid_cut(sphere(), cut);
+    ASSERT_EQ(cut.patches.size(), 6u);
+    for (std::size_t i = 0; i < 6; ++i) {
+        const Patch& p = cut.patches[i];
+        EXPECT_TRUE(cut.topology[i].is_disk) << cut.topology[i].message;
+        EXPECT_NEAR(patch_area(p), 4 * kPi * R * R / 6, 0.02 * 4 * kPi * R * R / 6);
+        // Two half meridians of length πR each.
+        EXPECT_NEAR(boundary_length(p), 2 * kPi * R, 0.01 * 2 * kPi * R);
+        const std::set<int> on(p.boundary_seam[0].begin(), p.boundary_seam[0].end());
+        EXPECT_EQ(on.size(), 2u);
+    }
+    // Every seam vertex lies on its meridian's plane (through the y axis at its longitude).
+    for (int k = 0; k < 6; ++k) {
+        const Vec3 n = cross(direction(0, 60.0 * k), {0, 1, 0});
+        for (std::uint32_t v : cut.seam_vertices[k]) EXPECT_NEAR(dot(cut.mesh.position(VertexId(v)), n), 0, 1e-9);
+    }
+}
+
+TEST(SeamCut, CrossingSeamsEquatorAndMeridiansCutTwelvePieces) {
+    const MeshPicker picker(sphere());
+    std::vector<Seam> seams{equator(picker)};
+    for (int k = 0; k < 6; ++k) seams.push_back(meridian(picker, 30.0 + 60.0 * k, std::string("ABCDEF").substr(static_cast<std::size_t>(k), 1)));
+    const SeamCut cut = cut_along_seams(sphere(), seams);
+    expect_valid_cut(sphere(), cut);
+    ASSERT_EQ(cut.patches.size(), 12u);
+    for (std::size_t i = 0; i < cut.patches.size(); ++i) {
+        EXPECT_TRUE(cut.topology[i].is_disk) << cut.topology[i].message;
+        EXPECT_NEAR(patch_area(cut.patches[i]), 4 * kPi * R * R / 12, 0.03 * 4 * kPi * R * R / 12);
+        // Two quarter meridians (πR/2 each) and a sixth of the equator (πR/3).
+        EXPECT_NEAR(boundary_length(cut.patches[i]), kPi * R + kPi * R / 3, 0.01 * 4 * kPi * R / 3);
+    }
+}
+
+TEST(SeamCut, SlitStaysInOnePatchAndItsBoundaryGoesRoundIt) {
+    const MeshPicker picker(sphere());
+    Seam slit;
+    slit.id = "S";
+    for (double lat : {-30.0, -15.0, 0.0, 15.0, 30.0}) slit.path.push_back(sphere_anchor(picker, lat, 20));
+    const SeamCut cut = cut_along_seams(sphere(), {slit});
+    expect_valid_cut(sphere(), cut);
+    ASSERT_EQ(cut.patches.size(), 1u);
+    const Patch& p = cut.patches[0];
+    EXPECT_TRUE(cut.topology[0].is_disk) << cut.topology[0].message;
+    ASSERT_EQ(p.boundary_loops.size(), 1u);
+    // Both sides of a slit of length R·π/3 (60° of a great circle).
+    EXPECT_NEAR(loop_length(p, p.boundary_loops[0]), 2 * kPi * R / 3, 0.01 * 2 * kPi * R / 3);
+    // Interior vertices are duplicated, the two tips are not.
+    const std::size_t chain = cut.seam_vertices[0].size();
+    EXPECT_EQ(p.positions.size(), cut.mesh.num_vertices() + chain - 2);
+    EXPECT_EQ(p.boundary_loops[0].size(), 2 * (chain - 1));
+}
+
+TEST(SeamCut, DartFromTheEquatorLengthensTheNorthernBoundary) {
+    const MeshPicker picker(sphere());
+    const Seam e = equator(picker);
+    Seam dart;
+    dart.id = "D";
+    dart.path.push_back(e.path[0]);  // starts exactly on the equator seam's anchor at longitude 0
+    for (double lat : {15.0, 30.0, 45.0}) dart.path.push_back(sphere_anchor(picker, lat, 0));
+    const SeamCut cut = cut_along_seams(sphere(), {e, dart});
+    expect_valid_cut(sphere(), cut);
+    ASSERT_EQ(cut.patches.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+        const Patch& p = cut.patches[i];
+        EXPECT_TRUE(cut.topology[i].is_disk) << cut.topology[i].message;
+        const bool north = p.positions[p.triangles[0][0]].y > 0;
+        const double expected = 2 * kPi * R + (north ? 2 * kPi * R / 4 : 0);
+        EXPECT_NEAR(boundary_length(p), expected, 0.01 * expected);
+        const std::set<int> on(p.boundary_seam[0].begin(), p.boundary_seam[0].end());
+        EXPECT_EQ(on.size(), north ? 2u : 1u);
+    }
+}
+
+TEST(SeamCut, TorusCutOnceIsATubeAndIsRefusedWithAMessage) {
+    const Mesh t = torus(60, 30);
+    const MeshPicker picker(t);
+    const double a0 = kPi / 60;  // half a grid step: the seam crosses edges
+    const Vec3 radial{std::cos(a0), 0, std::sin(a0)};
+    Seam s;
+    s.id = "T";
+    s.closed = true;
+    for (int k = 0; k < 8; ++k) {
+        const double b = 2 * kPi * k / 8;
+        const Vec3 d = std::cos(b) * radial + Vec3{0, std::sin(b), 0};
+        s.path.push_back(ray_anchor(picker, 60 * radial, d, d));
+    }
+    const SeamCut cut = cut_along_seams(t, {s});
+    expect_valid_cut(t, cut);
+    ASSERT_EQ(cut.patches.size(), 1u);
+    const PatchTopology& top = cut.topology[0];
+    EXPECT_FALSE(top.is_disk);
+    EXPECT_EQ(top.euler, 0);
+    EXPECT_EQ(top.boundary_loops, 2);
+    EXPECT_NE(top.message.find("piece 0"), std::string::npos) << top.message;
+    EXPECT_NE(top.message.find("is a tube: add a seam from one of its borders to the other"), std::string::npos)
+        << top.message;
+    EXPECT_NE(top.message.find("mm)"), std::string::npos) << top.message;
+    // Both borders are the tube's circle of radius 25.
+    for (const auto& loop : cut.patches[0].boundary_loops)
+        EXPECT_NEAR(loop_length(cut.patches[0], loop), 2 * kPi * 25, 0.02 * 2 * kPi * 25);
+}
+
+TEST(SeamCut, NoSeamLeavesAClosedPieceWithAMessage) {
+    const SeamCut cut = cut_along_seams(sphere(), {});
+    ASSERT_EQ(cut.patches.size(), 1u);
+    EXPECT_FALSE(cut.topology[0].is_disk);
+    EXPECT_EQ(cut.topology[0].euler, 2);
+    EXPECT_NE(cut.topology[0].message.find("is closed: add a seam"), std::string::npos) << cut.topology[0].message;
+}
+
+TEST(SeamCut, CylinderWithTwoCapSeamsAndASideSeamGivesThreeDisks) {
+    const double Rc = 30, H = 100;
+    const Mesh cyl = make_primitive(PrimitiveShape::Cylinder, {0, 0, 0}, {2 * Rc, H, 2 * Rc});
+    const SurfaceMesh& sm = cyl.surface();
+    std::vector<Seam> seams;
+    std::vector<VertexId> start_of(2);
+    for (int side = 0; side < 2; ++side) {
+        const double y = side == 0 ? H / 2 : -H / 2;
+        std::vector<std::pair<double, VertexId>> rim;
+        for (VertexId v : sm.vertices()) {
+            const Vec3 p = cyl.position(v);
+            if (std::abs(p.y - y) < 1e-9 && std::hypot(p.x, p.z) > 0.99 * Rc) rim.push_back({std::atan2(p.z, p.x), v});
+        }
+        std::sort(rim.begin(), rim.end());
+        ASSERT_GE(rim.size(), 12u);
+        Seam s;
+        s.id = side == 0 ? "top" : "bottom";
+        s.closed = true;
+        for (auto [angle, v] : rim) {
+            const Vec3 p = cyl.position(v);
+            s.path.push_back(vertex_anchor(cyl, v, normalized(Vec3{p.x, 0, p.z}) + Vec3{0, y > 0 ? 1.0 : -1.0, 0}));
+        }
+        // The prism's first rim vertex is at angle 0, (R, ±H/2, 0).
+        auto zero = std::min_element(rim.begin(), rim.end(),
+                                     [](auto& a, auto& b) { return std::abs(a.first) < std::abs(b.first); });
+        ASSERT_NEAR(zero->first, 0, 1e-12);
+        start_of[side] = zero->second;
+        seams.push_back(s);
+    }
+    const MeshPicker picker(cyl);
+    Seam side;
+    side.id = "side";
+    side.path.push_back(vertex_anchor(cyl, start_of[0], {1, 1, 0}));
+    for (double y : {30.0, 10.0, -10.0, -30.0}) side.path.push_back(ray_anchor(picker, {0, y, 0}, {1, 0, 0}, {1, 0, 0}));
+    side.path.push_back(vertex_anchor(cyl, start_of[1], {1, -1, 0}));
+    seams.push_back(side);
+
+    const SeamCut cut = cut_along_seams(cyl, seams);
+    expect_valid_cut(cyl, cut);
+    ASSERT_EQ(cut.patches.size(), 3u);
+    int caps = 0, sides = 0;
+    for (std::size_t i = 0; i < 3; ++i) {
+        const Patch& p = cut.patches[i];
+        EXPECT_TRUE(cut.topology[i].is_disk) << cut.topology[i].message;
+        const double area = patch_area(p);
+        if (area < 2 * kPi * Rc * Rc) {
+            ++caps;
+            EXPECT_NEAR(area, kPi * Rc * Rc, 0.01 * kPi * Rc * Rc);
+            EXPECT_NEAR(boundary_length(p), 2 * kPi * Rc, 0.01 * 2 * kPi * Rc);
+        } else {
+            ++sides;
+            EXPECT_NEAR(area, 2 * kPi * Rc * H, 0.01 * 2 * kPi * Rc * H);
+            // Rectangle: two rims and both sides of the side seam.
+            EXPECT_NEAR(boundary_length(p), 4 * kPi * Rc + 2 * H, 0.01 * (4 * kPi * Rc + 2 * H));
+        }
+    }
+    EXPECT_EQ(caps, 2);
+    EXPECT_EQ(sides, 1);
+    // The side seam runs straight down the line x = R, z = 0.
+    for (std::uint32_t v : cut.seam_vertices[2]) EXPECT_NEAR(cut.mesh.position(VertexId(v)).z, 0, 1e-9);
+}
+
+TEST(SeamCut, BadInputIsRefusedNamingTheSeam) {
+    const MeshPicker picker(sphere());
+    Seam empty;
+    empty.id = "X";
+    try {
+        cut_along_seams(sphere(), {empty});
+        FAIL() << "an empty seam was accepted";
+    } catch (const InvalidInput& e) {
+        EXPECT_NE(std::string(e.what()).find("seam \"X\""), std::string::npos) << e.what();
+    }
+    Seam bad = equator(picker);
+    bad.path[3].face = static_cast<std::uint32_t>(sphere().num_faces() + 5);
+    try {
+        cut_along_seams(sphere(), {bad});
+        FAIL() << "an anchor on a missing face was accepted";
+    } catch (const InvalidInput& e) {
+        EXPECT_NE(std::string(e.what()).find("anchor 3"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("face"), std::string::npos) << e.what();
+    }
+    Seam short_loop = equator(picker);
+    short_loop.path.resize(2);
+    EXPECT_THROW(cut_along_seams(sphere(), {short_loop}), InvalidInput);
+    Seam nan_weights = equator(picker);
+    nan_weights.path[0].barycentric = {std::nan(""), 0, 1};
+    EXPECT_THROW(cut_along_seams(sphere(), {nan_weights}), InvalidInput);
+}
+
+TEST(SeamProject, StrokeAcrossTheFrontLandsOnTheVisibleSurface) {
+    const Camera front;
+    const std::vector<Vec2> stroke{{-80, 10}, {80, 10}};
+    const auto path = project_seam(sphere(), {}, front, stroke, false, 2.0);
+    // The line v = 10 meets the sphere's outline at |u| = sqrt(R² − 10²) ≈ 48.99 mm.
+    ASSERT_GE(path.size(), 45u);
+    for (const SurfaceAnchor& a : path) {
+        EXPECT_GT(a.point.z, 0);  // the visible (front) side
+        EXPECT_NEAR(a.point.y, 10, 1e-6);
+        EXPECT_LE(norm(a.point), R + 1e-9);
+        EXPECT_GT(norm(a.point), 0.99 * R);
+        EXPECT_GT(dot(a.normal, normalized(a.point)), 0.95);
+        EXPECT_LT(a.face, sphere().num_faces());
+    }
+    for (std::size_t i = 1; i + 1 < path.size(); ++i) EXPECT_NEAR(path[i].point.x - path[i - 1].point.x, 2.0, 1e-6);
+    EXPECT_THROW(project_seam(sphere(), {}, front, std::vector<Vec2>{{100, 100}, {120, 100}}, false, 2.0), InvalidInput);
+    EXPECT_THROW(project_seam(sphere(), {}, front, std::vector<Vec2>{}, false, 2.0), InvalidInput);
+    EXPECT_THROW(project_seam(sphere(), {}, front, stroke, false, 0.0), InvalidInput);
+    // A closed stroke that leaves the surface is refused.
+    std::vector<Vec2> big;
+    for (int k = 0; k < 36; ++k) big.push_back({70 * std::cos(2 * kPi * k / 36), 70 * std::sin(2 * kPi * k / 36)});
+    EXPECT_THROW(project_seam(sphere(), {}, front, big, true, 2.0), InvalidInput);
+}
+
+TEST(SeamProject, ClosedStrokeCutsASphericalCap) {
+    // The object is moved to (10, 5, 0) in the world; the circle of radius 20 around its centre
+    // on the view plane bounds a cap of angular radius α, sin α = 20/R: area 2πR²(1 − cos α).
+    const Affine to_world = Affine::translation({10, 5, 0});
+    const Camera front;
+    std::vector<Vec2> circle;
+    for (int k = 0; k < 64; ++k) circle.push_back({10 + 20 * std::cos(2 * kPi * k / 64), 5 + 20 * std::sin(2 * kPi * k / 64)});
+    Seam s;
+    s.id = "C";
+    s.closed = true;
+    s.points = circle;
+    s.path = project_seam(sphere(), to_world, front, circle, true, 3.0);
+    // Samples lie on the 64-gon's sides: between its inradius and its circumradius.
+    for (const SurfaceAnchor& a : s.path) {
+        EXPECT_GE(std::hypot(a.point.x, a.point.y), 20 * std::cos(kPi / 64) - 1e-6);
+        EXPECT_LE(std::hypot(a.point.x, a.point.y), 20 + 1e-6);
+    }
+    const SeamCut cut = cut_along_seams(sphere(), {s});
+    expect_valid_cut(sphere(), cut);
+    ASSERT_EQ(cut.patches.size(), 2u);
+    const double cap = 2 * kPi * R * R * (1 - std::sqrt(1 - 0.16));
+    const double a0 = patch_area(cut.patches[0]), a1 = patch_area(cut.patches[1]);
+    EXPECT_NEAR(std::min(a0, a1), cap, 0.02 * cap);
+    for (std::size_t i = 0; i < 2; ++i) EXPECT_TRUE(cut.topology[i].is_disk) << cut.topology[i].message;
+}
+
+TEST(SeamProject, StrokeEndsSnapToExistingSeamEnds) {
+    const Camera front;
+    Seam first;
+    first.id = "A";
+    first.path = project_seam(sphere(), {}, front, std::vector<Vec2>{{-20, 0}, {20, 0}}, false, 2.0);
+    const std::vector<Seam> seams{first};
+    std::vector<Vec2> stroke{{20.4, 0.3}, {20, 30}, {-19.2, 0.5}};
+    const SeamEndSnap snap = snap_to_seam_ends(stroke, seams, front, {}, 1.0);
+    ASSERT_TRUE(snap.start && snap.end);
+    EXPECT_EQ(*snap.start, first.path.back());
+    EXPECT_EQ(*snap.end, first.path.front());
+    EXPECT_EQ(snap.start_seam, 0);
+    EXPECT_NEAR(stroke.front().x, first.path.back().point.x, 1e-12);
+    EXPECT_NEAR(stroke.front().y, first.path.back().point.y, 1e-12);
+    EXPECT_NEAR(stroke.back().x, first.path.front().point.x, 1e-12);
+    // A point 5 mm away is not snapped.
+    std::vector<Vec2> far{{25, 0}, {25, 30}};
+    const SeamEndSnap none = snap_to_seam_ends(far, seams, front, {}, 1.0);
+    EXPECT_FALSE(none.start || none.end);
+    EXPECT_EQ(far.front(), (Vec2{25, 0}));
+    // The snapped loop closes: both seams share their end vertices and cut a disk off.
+    Seam second;
+    second.id = "B";
+    second.path = project_seam(sphere(), {}, front, stroke, false, 2.0);
+    attach_snapped_ends(second.path, snap);
+    const SeamCut cut = cut_along_seams(sphere(), {first, second});
+    expect_valid_cut(sphere(), cut);
+    EXPECT_EQ(cut.patches.size(), 2u);
+}
+
+TEST(SeamOutline, SphereSeenFromTheFrontSplitsAlongTheGreatCircleZ0) {
+    const Camera front;  // looks along −z
+    const auto path = outline_seam(sphere(), {}, front);
+    ASSERT_GE(path.size(), 60u);
+    double length = 0, max_gap = 0;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        const Vec3 p = path[i].point, q = path[(i + 1) % path.size()].point;
+        // The crossing of the normals' zero set lies near the plane z = 0 (vertex normals are
+        // radial up to the tessellation) and on an edge, inside the sphere by at most its sag.
+        EXPECT_NEAR(p.z, 0, 0.02 * R);
+        EXPECT_LE(norm(p), R + 1e-9);
+        EXPECT_GT(norm(p), 0.995 * R);
+        length += norm(q - p);
+        max_gap = std::max(max_gap, norm(q - p));
+    }
+    EXPECT_NEAR(length, 2 * kPi * R, 0.03 * 2 * kPi * R);
+    EXPECT_LT(max_gap, 0.1 * R);
+    // Counter-clockwise seen from the front.
+    double area = 0;
+    for (std::size_t i = 0; i < path.size(); ++i) area += cross(Vec2{path[i].point.x, path[i].point.y},
+                                                               Vec2{path[(i + 1) % path.size()].point.x, path[(i + 1) % path.size()].point.y});
+    EXPECT_GT(area, 0);
+    Seam s;
+    s.id = "O";
+    s.closed = true;
+    s.outline = true;
+    s.path = path;
+    const SeamCut cut = cut_along_seams(sphere(), {s});
+    expect_valid_cut(sphere(), cut);
+    ASSERT_EQ(cut.patches.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+        EXPECT_TRUE(cut.topology[i].is_disk) << cut.topology[i].message;
+        EXPECT_NEAR(patch_area(cut.patches[i]), 2 * kPi * R * R, 0.04 * 2 * kPi * R * R);
+    }
+    // A rotated object: its silhouette from the front is still the great circle facing the view.
+    const Affine turn = Affine::rotation_deg({0, 90, 0});
+    const auto turned = outline_seam(sphere(), turn, front);
+    for (const SurfaceAnchor& a : turned) EXPECT_NEAR(turn.apply(a.point).z, 0, 0.02 * R);
+}
