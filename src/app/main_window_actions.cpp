@@ -7,6 +7,7 @@
 #include <QDoubleSpinBox>
 #include <QIcon>
 #include <QInputDialog>
+#include <QLabel>
 #include <QSlider>
 #include <QStatusBar>
 #include <QToolBar>

@@ -12,6 +12,7 @@
 #include "app/viewport.h"
 #include "core/doc/step_args.h"
 #include "core/paint/anchor.h"
+#include "core/util/errors.h"
 
 namespace easytoy {
 
@@ -179,11 +180,11 @@ void PaintTool::finish_stroke() {
     if (stroke_.size() < 2 || length < 3 * viewport_.mm_per_pixel()) return;
     // Thin the mouse samples to about a pixel apart (and 0.5 mm at most).
     nlohmann::json points = nlohmann::json::array();
-    const double step = std::min(0.5, viewport_.mm_per_pixel());
+    const double spacing = std::min(0.5, viewport_.mm_per_pixel());
     Vec2 last = stroke_.front();
     points.push_back(to_json(last));
     for (std::size_t i = 1; i + 1 < stroke_.size(); ++i)
-        if (norm(stroke_[i] - last) >= step) {
+        if (norm(stroke_[i] - last) >= spacing) {
             last = stroke_[i];
             points.push_back(to_json(last));
         }
