@@ -11,3 +11,5 @@ target_compile_definitions(easytoy_core PUBLIC CGAL_EIGEN3_ENABLED EASYTOY_VERSI
 target_precompile_headers(easytoy_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mesh/mesh.h)
 # stb_image (reference images), from Debian's libstb-dev.
 target_link_libraries(easytoy_core PRIVATE PkgConfig::STB)
+# Pattern pieces: Clipper (libpolyclipping-dev) offsets the seam allowance; cairo writes PDF/PNG.
+target_link_libraries(easytoy_core PRIVATE PkgConfig::POLYCLIPPING PkgConfig::CAIRO)

@@ -1,0 +1,63 @@
+// src/core/pattern/pattern_cairo.cpp — see pattern_cairo.h for the contract.
+#include "core/pattern/pattern_cairo.h"
+
+#include <cairo.h>
+
+namespace easytoy {
+
+void draw_text(cairo_t* cr, double x, double y, double angle, double size_mm, const std::string& text) {
+    if (text.empty()) return;
+    cairo_save(cr);
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, size_mm / 0.7);
+    cairo_translate(cr, x, y);
+    cairo_rotate(cr, angle);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, text.c_str(), &e);
+    cairo_move_to(cr, -(e.x_bearing + e.width / 2), 0);
+    cairo_show_text(cr, text.c_str());
+    cairo_restore(cr);
+}
+
+void draw_sheet(cairo_t* cr, const Sheet& sheet) {
+    const double h = sheet.height_mm;
+    auto to = [&](Vec2 p) { return Vec2{p.x, h - p.y}; };
+    auto path = [&](const std::vector<Vec2>& pts) {
+        cairo_new_path(cr);
+        for (Vec2 p : pts) {
+            const Vec2 q = to(p);
+            cairo_line_to(cr, q.x, q.y);
+        }
+        cairo_close_path(cr);
+    };
+    cairo_save(cr);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    for (const SheetPiece& p : sheet.pieces) {
+        const Color fill = lighten(p.color, 0.35);
+        path(p.cutting);
+        cairo_set_source_rgb(cr, fill.r / 255.0, fill.g / 255.0, fill.b / 255.0);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        path(p.cutting);
+        cairo_set_line_width(cr, 0.6);
+        cairo_stroke(cr);
+        path(p.sewing);
+        cairo_set_line_width(cr, 0.3);
+        cairo_stroke(cr);
+        for (const auto& segments : {p.notches, p.grain})
+            for (const auto& [a, b] : segments) {
+                const Vec2 qa = to(a), qb = to(b);
+                cairo_move_to(cr, qa.x, qa.y);
+                cairo_line_to(cr, qb.x, qb.y);
+            }
+        cairo_stroke(cr);
+        for (const SheetText& t : p.texts) {
+            const Vec2 q = to(t.at);
+            draw_text(cr, q.x, q.y, -t.angle, t.size_mm, t.text);
+        }
+    }
+    cairo_restore(cr);
+}
+
+}  // namespace easytoy

@@ -1,0 +1,174 @@
+// src/core/pattern/pattern_pdf.cpp — see pattern_pdf.h for the contract.
+#include "core/pattern/pattern_pdf.h"
+
+#include <cairo-pdf.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "core/pattern/pattern_cairo.h"
+#include "core/util/atomic_file.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+namespace {
+
+constexpr double kPtPerMm = 72.0 / 25.4;
+constexpr double kBandMm = 70;     // above the first sheet, for the test square
+constexpr double kSquareMm = 50;
+
+struct Tiling {
+    double tile_w, tile_h, step_x, step_y;
+};
+
+Tiling tiling(const PdfOptions& o) {
+    const Vec2 paper = paper_size_mm(o);
+    const double tw = paper.x - 2 * o.margin_mm, th = paper.y - 2 * o.margin_mm;
+    if (!(o.margin_mm >= 0) || !(o.overlap_mm >= 0) || tw <= o.overlap_mm || th <= o.overlap_mm)
+        throw InvalidInput("pdf: paper " + std::to_string(paper.x) + " × " + std::to_string(paper.y) + " mm leaves no room with margin " +
+                           std::to_string(o.margin_mm) + " mm and overlap " + std::to_string(o.overlap_mm) + " mm");
+    return {tw, th, tw - o.overlap_mm, th - o.overlap_mm};
+}
+
+int tiles(double extent, double tile, double step) {
+    return extent <= tile ? 1 : 1 + static_cast<int>(std::ceil((extent - tile) / step - 1e-9));
+}
+
+cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
+    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+    return CAIRO_STATUS_SUCCESS;
+}
+
+double content_height(const std::vector<Sheet>& sheets, std::size_t i, const PdfOptions& o) {
+    return sheets[i].height_mm + (i == 0 && o.test_square ? kBandMm : 0);
+}
+
+}  // namespace
+
+Paper parse_paper(const std::string& text) {
+    std::string t;
+    for (char c : text) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (t == "a4") return Paper::A4;
+    if (t == "letter") return Paper::Letter;
+    if (t == "a3") return Paper::A3;
+    throw InvalidInput("paper \"" + text + "\": expected A4, Letter or A3");
+}
+
+Vec2 paper_size_mm(const PdfOptions& o) {
+    switch (o.paper) {
+        case Paper::A4: return {210, 297};
+        case Paper::Letter: return {215.9, 279.4};
+        case Paper::A3: return {297, 420};
+        case Paper::Custom: break;
+    }
+    if (!(o.width_mm > 0) || !(o.height_mm > 0))
+        throw InvalidInput("pdf: custom paper " + std::to_string(o.width_mm) + " × " + std::to_string(o.height_mm) + " mm");
+    return {o.width_mm, o.height_mm};
+}
+
+int pdf_page_count(const std::vector<Sheet>& sheets, const PdfOptions& o) {
+    const Tiling t = tiling(o);
+    int n = 0;
+    for (std::size_t i = 0; i < sheets.size(); ++i)
+        n += tiles(sheets[i].width_mm, t.tile_w, t.step_x) * tiles(content_height(sheets, i, o), t.tile_h, t.step_y);
+    return std::max(n, 1);
+}
+
+std::string pattern_pdf(const std::vector<PatternPiece>& pieces, const Layout& layout, const PdfOptions& o) {
+    const std::vector<Sheet> sheets = o.one_piece_per_page ? piece_sheets(pieces) : make_sheets(pieces, layout);
+    const Vec2 paper = paper_size_mm(o);
+    const Tiling t = tiling(o);
+    const int total = pdf_page_count(sheets, o);
+    std::string bytes;
+    cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(append, &bytes, paper.x * kPtPerMm, paper.y * kPtPerMm);
+    cairo_t* cr = cairo_create(surface);
+    int page = 0;
+    for (std::size_t si = 0; si < std::max<std::size_t>(sheets.size(), 1); ++si) {
+        const Sheet empty{};
+        const Sheet& sheet = sheets.empty() ? empty : sheets[si];
+        const double band = si == 0 && o.test_square ? kBandMm : 0;
+        const double height = sheet.height_mm + band;
+        const int cols = tiles(sheet.width_mm, t.tile_w, t.step_x), rows = tiles(height, t.tile_h, t.step_y);
+        for (int r = 0; r < rows; ++r)
+            for (int c = 0; c < cols; ++c) {
+                ++page;
+                cairo_save(cr);
+                cairo_scale(cr, kPtPerMm, kPtPerMm);
+                // Frame, label.
+                cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+                cairo_set_line_width(cr, 0.2);
+                cairo_rectangle(cr, o.margin_mm, o.margin_mm, t.tile_w, t.tile_h);
+                cairo_stroke(cr);
+                cairo_set_source_rgb(cr, 0, 0, 0);
+                const std::string label = "sheet " + std::to_string(si + 1) + " · row " + std::to_string(r + 1) + " · column " +
+                                          std::to_string(c + 1) + " · page " + std::to_string(page) + " of " + std::to_string(total);
+                draw_text(cr, paper.x / 2, std::max(o.margin_mm - 3, 3.0), 0, 3, label);
+                // The tile's content: sheet position (x0, y0) at the tile's corner.
+                const double x0 = c * t.step_x, y0 = r * t.step_y;
+                cairo_rectangle(cr, o.margin_mm, o.margin_mm, t.tile_w, t.tile_h);
+                cairo_clip(cr);
+                cairo_translate(cr, o.margin_mm - x0, o.margin_mm - y0);
+                if (band > 0) {
+                    cairo_rectangle(cr, 10, 10, kSquareMm, kSquareMm);
+                    cairo_fill(cr);
+                    draw_text(cr, 10 + kSquareMm + 20, 10 + kSquareMm / 2, 0, 4, "50 mm");
+                    draw_text(cr, 10 + kSquareMm + 20, 10 + kSquareMm / 2 + 7, 0, 2.5, "test square");
+                }
+                cairo_save(cr);
+                cairo_translate(cr, 0, band);
+                draw_sheet(cr, sheet);
+                cairo_restore(cr);
+                // Alignment marks in the middle of every overlap strip, the same on both pages.
+                cairo_set_line_width(cr, 0.2);
+                const double dash[] = {2.0, 2.0};
+                for (int k = 1; k < cols; ++k) {
+                    const double x = k * t.step_x + o.overlap_mm / 2;
+                    cairo_set_dash(cr, dash, 2, 0);
+                    cairo_move_to(cr, x, y0);
+                    cairo_line_to(cr, x, y0 + t.tile_h);
+                    cairo_stroke(cr);
+                }
+                for (int k = 1; k < rows; ++k) {
+                    const double y = k * t.step_y + o.overlap_mm / 2;
+                    cairo_set_dash(cr, dash, 2, 0);
+                    cairo_move_to(cr, x0, y);
+                    cairo_line_to(cr, x0 + t.tile_w, y);
+                    cairo_stroke(cr);
+                }
+                cairo_set_dash(cr, nullptr, 0, 0);
+                cairo_set_line_width(cr, 0.3);
+                auto cross = [&](double x, double y) {
+                    cairo_move_to(cr, x - 4, y);
+                    cairo_line_to(cr, x + 4, y);
+                    cairo_move_to(cr, x, y - 4);
+                    cairo_line_to(cr, x, y + 4);
+                    cairo_new_sub_path(cr);
+                    cairo_arc(cr, x, y, 2, 0, 2 * 3.14159265358979);
+                };
+                // Crosses on every glue line at the middle of each tile row (column) it crosses.
+                for (int k = 1; k < cols; ++k)
+                    for (int j = 0; j < rows; ++j) cross(k * t.step_x + o.overlap_mm / 2, j * t.step_y + t.tile_h / 2);
+                for (int k = 1; k < rows; ++k)
+                    for (int i = 0; i < cols; ++i) cross(i * t.step_x + t.tile_w / 2, k * t.step_y + o.overlap_mm / 2);
+                cairo_stroke(cr);
+                cairo_restore(cr);
+                cairo_show_page(cr);
+            }
+    }
+    cairo_destroy(cr);
+    cairo_surface_finish(surface);
+    const cairo_status_t status = cairo_surface_status(surface);
+    cairo_surface_destroy(surface);
+    if (status != CAIRO_STATUS_SUCCESS) throw IoError(std::string("pdf: cairo failed: ") + cairo_status_to_string(status));
+    return bytes;
+}
+
+void write_pattern_pdf(const std::string& path, const std::vector<PatternPiece>& pieces, const Layout& layout,
+                       const PdfOptions& options) {
+    write_file_atomically(path, pattern_pdf(pieces, layout, options));
+}
+
+}  // namespace easytoy

@@ -1,0 +1,729 @@
+// Pattern pieces, layout and exports (issue 9: "Pattern pieces", "Export"). Patches are built by
+// hand: planar polygons whose flat uv is their own xy, so every length is known exactly.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <numbers>
+#include <regex>
+#include <sstream>
+
+#include "core/pattern/layout.h"
+#include "core/pattern/pattern_dxf.h"
+#include "core/pattern/pattern_pdf.h"
+#include "core/pattern/pattern_png.h"
+#include "core/pattern/pattern_report.h"
+#include "core/pattern/pattern_sheet.h"
+#include "core/pattern/pattern_svg.h"
+#include "core/pattern/piece.h"
+#include "core/util/errors.h"
+
+using namespace easytoy;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// A star-shaped polygon (CCW, boundary vertex i has source id sources[i]) fanned around its
+// centroid. 3D position and flat uv per boundary point come from the two maps.
+struct Built {
+    Patch patch;
+    FlatPatch flat;
+};
+Built fan_patch(int index, const std::vector<Vec2>& polygon, const std::vector<int>& seams,
+                const std::vector<std::uint32_t>& sources,
+                const std::function<Vec3(Vec2)>& to3d = [](Vec2 p) { return Vec3{p.x, p.y, 0}; },
+                const std::function<Vec2(Vec2)>& to_uv = [](Vec2 p) { return p; }) {
+    Built b;
+    b.patch.index = index;
+    Vec2 c;
+    for (Vec2 p : polygon) c = c + (1.0 / static_cast<double>(polygon.size())) * p;
+    const auto n = static_cast<std::uint32_t>(polygon.size());
+    for (std::uint32_t i = 0; i < n; ++i) {
+        b.patch.positions.push_back(to3d(polygon[i]));
+        b.flat.uv.push_back(to_uv(polygon[i]));
+        b.patch.source_vertex.push_back(sources[i]);
+    }
+    b.patch.positions.push_back(to3d(c));
+    b.flat.uv.push_back(to_uv(c));
+    b.patch.source_vertex.push_back(1'000'000 + static_cast<std::uint32_t>(index));
+    std::vector<std::uint32_t> loop;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        b.patch.triangles.push_back({i, (i + 1) % n, n});
+        b.patch.source_face.push_back(i);
+        loop.push_back(i);
+    }
+    b.patch.boundary_loops = {loop};
+    b.patch.boundary_seam = {seams};
+    return b;
+}
+
+
+double point_segment(Vec2 p, Vec2 a, Vec2 b) {
+    const Vec2 d = b - a;
+    const double s = std::clamp(dot(p - a, d) / dot(d, d), 0.0, 1.0);
+    return norm(p - (a + s * d));
+}
+double distance_to_polygon(Vec2 p, const std::vector<Vec2>& poly) {
+    double best = 1e300;
+    for (std::size_t i = 0; i < poly.size(); ++i) best = std::min(best, point_segment(p, poly[i], poly[(i + 1) % poly.size()]));
+    return best;
+}
+
+// Two 200 × 300 rectangles side by side sharing seam 0 along x = 200, split into 30 edges there;
+// B's flat uv is stretched by 1 % along the seam, so its side is 303 mm long.
+std::pair<std::vector<Patch>, std::vector<FlatPatch>> two_rectangles() {
+    std::vector<Vec2> a, b;
+    std::vector<int> sa, sb;
+    std::vector<std::uint32_t> ida, idb;
+    // A: (0,0) -> (200,0) -> seam up x=200 -> (200,300) -> (0,300).
+    a.push_back({0, 0}), sa.push_back(1), ida.push_back(100);
+    for (int i = 0; i < 30; ++i) a.push_back({200, 10.0 * i}), sa.push_back(0), ida.push_back(static_cast<std::uint32_t>(i));
+    a.push_back({200, 300}), sa.push_back(1), ida.push_back(30);
+    a.push_back({0, 300}), sa.push_back(1), ida.push_back(101);
+    // B: (200,0) -> (400,0) -> (400,300) -> (200,300) -> seam down x=200.
+    b.push_back({200, 0}), sb.push_back(2), idb.push_back(0);
+    b.push_back({400, 0}), sb.push_back(2), idb.push_back(200);
+    b.push_back({400, 300}), sb.push_back(0), idb.push_back(201);
+    for (int i = 30; i >= 1; --i) b.push_back({200, 10.0 * i}), sb.push_back(0), idb.push_back(static_cast<std::uint32_t>(i));
+    // Only the edges along x = 200 are seam 0.
+    sb[2] = 2;
+    Built pa = fan_patch(0, a, sa, ida);
+    Built pb = fan_patch(1, b, sb, idb, [](Vec2 p) { return Vec3{p.x, p.y, 0}; },
+                         [](Vec2 p) { return Vec2{p.x, 1.01 * p.y}; });
+    pa.flat.mean_edge_strain = 0.01, pa.flat.max_edge_strain = 0.02;
+    pb.flat.mean_edge_strain = 0.005, pb.flat.max_edge_strain = 0.01;
+    return {{pa.patch, pb.patch}, {pa.flat, pb.flat}};
+}
+
+std::vector<Vec2> rectangle(double w, double h, Vec2 at = {}) {
+    return {at, at + Vec2{w, 0}, at + Vec2{w, h}, at + Vec2{0, h}};
+}
+
+Built plain(int index, const std::vector<Vec2>& poly, std::uint32_t first_id = 0) {
+    std::vector<std::uint32_t> ids;
+    for (std::size_t i = 0; i < poly.size(); ++i) ids.push_back(first_id + static_cast<std::uint32_t>(i));
+    return fan_patch(index, poly, std::vector<int>(poly.size(), -1), ids);
+}
+
+std::string temp_path(const std::string& name) {
+    return (std::filesystem::temp_directory_path() / ("easytoy_pieces_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+bool have(const std::string& tool) { return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0; }
+
+std::string run(const std::string& command) {
+    std::string out;
+    FILE* p = popen(command.c_str(), "r");
+    if (!p) return out;
+    char buf[4096];
+    while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+    pclose(p);
+    return out;
+}
+
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Notches
+
+TEST(Notches, EqualArcLengthOnBothSidesOfAStraightSeam) {
+    auto [patches, flats] = two_rectangles();
+    const auto pieces = build_pieces(patches, flats);
+    ASSERT_EQ(pieces.size(), 2u);
+    // Independent arc lengths: along x = 200 from the seam end y = 0 (source vertex 0), in each
+    // piece's flat coordinates (B's are stretched, so the same arc sits at a different point).
+    std::map<std::string, std::vector<double>> arcs;
+    for (const PatternPiece& p : pieces)
+        for (const Notch& n : p.notches) {
+            ASSERT_EQ(n.seam, 0);
+            EXPECT_NEAR(n.position.x, 200, 1e-9);
+            arcs[n.label].push_back(n.position.y);
+            // Outward: A's outside is +x, B's is −x.
+            EXPECT_NEAR(n.normal.x, p.patch == 0 ? 1 : -1, 1e-9) << n.label;
+        }
+    // Sides of 300 and 303 mm: notches at 50, 100, 150, 200, 250 (the midpoint 150.75 is within
+    // a quarter spacing of 150, so no extra one).
+    ASSERT_EQ(arcs.size(), 5u);
+    for (const auto& [label, a] : arcs) {
+        ASSERT_EQ(a.size(), 2u) << label;
+        EXPECT_LE(std::abs(a[0] - a[1]), 0.5) << label;
+        EXPECT_EQ(label.substr(0, 1), "A");
+    }
+    EXPECT_NEAR(arcs["A1"][0], 50, 1e-9);
+    EXPECT_NEAR(arcs["A5"][1], 250, 1e-9);
+    // Seam labels: both sides of seam 0 say "A".
+    for (const PatternPiece& p : pieces) {
+        const auto it = std::find_if(p.seam_labels.begin(), p.seam_labels.end(), [](const SeamLabel& l) { return l.seam == 0; });
+        ASSERT_NE(it, p.seam_labels.end());
+        EXPECT_EQ(it->label, "A");
+        EXPECT_NEAR(it->position.x, p.patch == 0 ? 192 : 208, 1e-6);  // 8 mm inside
+    }
+}
+
+TEST(Notches, ClosedCapSeamAgainstTheCylinderSide) {
+    // Cap: regular 48-gon of radius 40 (flat = its xy). Side: a rectangle as long as the cap's
+    // perimeter, its top edge the same 48 seam vertices cut open at source vertex 0, its left and
+    // right edges the vertical seam 1.
+    const int n = 48;
+    const double r = 40, chord = 2 * r * std::sin(kPi / n), height = 120;
+    std::vector<Vec2> cap;
+    std::vector<std::uint32_t> cap_ids;
+    for (int i = 0; i < n; ++i) cap.push_back({r * std::cos(2 * kPi * i / n), r * std::sin(2 * kPi * i / n)}), cap_ids.push_back(static_cast<std::uint32_t>(i));
+    Built c = fan_patch(0, cap, std::vector<int>(n, 0), cap_ids);
+    // Side loop, CCW: bottom (-1) left to right, right edge up (seam 1), top right to left along
+    // the cap (seam 0; vertex k at s = n·chord − k·chord... walks source ids 0, 1, …, n-1, 0).
+    std::vector<Vec2> side;
+    std::vector<int> seams;
+    std::vector<std::uint32_t> ids;
+    side.push_back({0, 0}), seams.push_back(-1), ids.push_back(500);
+    side.push_back({n * chord, 0}), seams.push_back(1), ids.push_back(500);
+    for (int k = 0; k < n; ++k) side.push_back({(n - k) * chord, height}), seams.push_back(0), ids.push_back(static_cast<std::uint32_t>(k));
+    side.push_back({0, height}), seams.push_back(1), ids.push_back(0);
+    Built s = fan_patch(1, side, seams, ids);
+    const auto pieces = build_pieces({c.patch, s.patch}, {c.flat, s.flat});
+    const double perimeter = n * chord;
+    std::map<std::string, std::vector<double>> arcs;
+    for (const PatternPiece& p : pieces)
+        for (const Notch& nt : p.notches) {
+            if (nt.seam != 0) continue;
+            double arc;
+            if (p.patch == 1) {
+                arc = perimeter - nt.position.x;  // from the top-right corner (source 0)
+            } else {
+                // From cap vertex 0 along the polygon, counter-clockwise (the side walks 0, 1, …).
+                const double angle = std::atan2(nt.position.y, nt.position.x);
+                const double a = angle < -1e-12 ? angle + 2 * kPi : std::max(angle, 0.0);
+                const int k = std::min(n - 1, static_cast<int>(a / (2 * kPi / n)));
+                arc = k * chord + norm(nt.position - cap[static_cast<std::size_t>(k)]);
+            }
+            arcs[nt.label].push_back(arc);
+        }
+    // 251.1 mm: notches at 50…200 and the midpoint 125.5 (not within 12.5 of 100 or 150).
+    ASSERT_EQ(arcs.size(), 5u);
+    for (const auto& [label, a] : arcs) {
+        ASSERT_EQ(a.size(), 2u) << label;
+        EXPECT_LE(std::abs(a[0] - a[1]), 0.5) << label;
+    }
+    // The side's two vertical edges are the two sides of seam 1 (120 mm): one notch at 50 mm on
+    // each (100 is too close to the end, the midpoint 60 too close to 50), both 50 mm from the top
+    // or both from the bottom.
+    std::vector<double> vertical;
+    for (const Notch& nt : pieces[1].notches)
+        if (nt.seam == 1) vertical.push_back(nt.position.y);
+    ASSERT_EQ(vertical.size(), 2u);
+    EXPECT_NEAR(vertical[0], vertical[1], 1e-9);
+    EXPECT_NEAR(std::abs(vertical[0] - 60), 10, 1e-9);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Seam allowance
+
+TEST(Allowance, EveryPointAtSixMillimetresFromTheSewingLine) {
+    // A non-convex piece: a 120 × 80 rectangle with a 40 × 30 notch cut into its top edge.
+    std::vector<Vec2> poly = {{0, 0}, {120, 0}, {120, 80}, {80, 80}, {80, 50}, {40, 50}, {40, 80}, {0, 80}};
+    // Fan from the bottom middle (star-shaped from there): build by hand with the centre at (60, 20).
+    Built b = plain(0, poly);
+    b.patch.positions.back() = {60, 20, 0};
+    b.flat.uv.back() = {60, 20};
+    const auto pieces = build_pieces({b.patch}, {b.flat});
+    const auto& cut = pieces[0].allowance;
+    ASSERT_GT(cut.size(), 20u);
+    EXPECT_GT(polygon_area(cut), 0);
+    for (std::size_t i = 0; i < cut.size(); ++i) {
+        const Vec2 mid = 0.5 * (cut[i] + cut[(i + 1) % cut.size()]);
+        EXPECT_NEAR(distance_to_polygon(cut[i], poly), 6, 0.05) << i;
+        EXPECT_NEAR(distance_to_polygon(mid, poly), 6, 0.05) << i;
+    }
+    // The notch's inner corners are 6 mm in from the offset, not rounded: the offset's closest
+    // approach to (60, 50) is straight above it.
+    EXPECT_NEAR(distance_to_polygon({60, 56}, cut), 0, 0.05);
+}
+
+TEST(Allowance, PerSeamAndPerPieceWidths) {
+    // 100 × 60 rectangle, bottom edge seam 3 with 15 mm, the others 10 mm (the piece's width).
+    Built b = fan_patch(4, rectangle(100, 60), {3, -1, -1, -1}, {0, 1, 2, 3});
+    PieceOptions o;
+    o.piece_allowance_mm[4] = 10;
+    o.seam_allowance_mm[3] = 15;
+    const auto pieces = build_pieces({b.patch}, {b.flat}, o);
+    const auto [lo, hi] = bounds(pieces[0].allowance);
+    EXPECT_NEAR(lo.y, -15, 0.01);
+    EXPECT_NEAR(hi.y, 70, 0.01);
+    EXPECT_NEAR(lo.x, -15, 0.01);  // the 15 mm run's round end reaches past the 10 mm side
+    EXPECT_NEAR(hi.x, 115, 0.01);
+    // Along the sides, away from the bottom run's round ends: 10 mm.
+    EXPECT_NEAR(distance_to_polygon({-10, 40}, pieces[0].allowance), 0, 0.01);
+    EXPECT_EQ(pieces[0].edge_allowance_mm, (std::vector<double>{15, 10, 10, 10}));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Cut count, grain line, errors
+
+TEST(Count, MirroredPairIsCutTwoOneMirrored) {
+    // An asymmetric pentagon, its mirror image turned by 37° and moved, a copy turned by 120°,
+    // and an unrelated square.
+    const std::vector<Vec2> shape = {{0, 0}, {90, 0}, {110, 50}, {40, 85}, {-10, 40}};
+    auto transform = [](const std::vector<Vec2>& p, bool mirror, double deg, Vec2 t) {
+        std::vector<Vec2> out;
+        const double a = deg * kPi / 180;
+        for (Vec2 q : p) {
+            if (mirror) q.x = -q.x;
+            out.push_back(Vec2{std::cos(a) * q.x - std::sin(a) * q.y, std::sin(a) * q.x + std::cos(a) * q.y} + t);
+        }
+        if (mirror) std::reverse(out.begin(), out.end());
+        return out;
+    };
+    {
+        Built a = plain(0, shape), b = plain(1, transform(shape, true, 37, {300, 40}), 10);
+        Built sq = plain(2, rectangle(70, 70), 20);
+        const auto pieces = build_pieces({a.patch, b.patch, sq.patch}, {a.flat, b.flat, sq.flat});
+        EXPECT_EQ(pieces[0].count_text, "cut 2, one mirrored");
+        EXPECT_TRUE(pieces[0].mirrored_pair);
+        EXPECT_EQ(pieces[0].count, 2);
+        EXPECT_EQ(pieces[1].duplicate_of, 0);
+        EXPECT_EQ(pieces[2].count_text, "cut 1");
+        EXPECT_EQ(pieces[2].duplicate_of, -1);
+    }
+    {
+        Built a = plain(0, shape), b = plain(1, transform(shape, false, 120, {-200, 10}), 10);
+        const auto pieces = build_pieces({a.patch, b.patch}, {a.flat, b.flat});
+        EXPECT_EQ(pieces[0].count_text, "cut 2");
+        EXPECT_FALSE(pieces[0].mirrored_pair);
+    }
+    {
+        // A slightly different shape (one vertex 3 mm off) is not a duplicate.
+        auto other = transform(shape, true, 0, {300, 0});
+        other[2].y += 3;
+        Built a = plain(0, shape), b = plain(1, other, 10);
+        const auto pieces = build_pieces({a.patch, b.patch}, {a.flat, b.flat});
+        EXPECT_EQ(pieces[0].count_text, "cut 1");
+        EXPECT_EQ(pieces[1].count_text, "cut 1");
+    }
+}
+
+TEST(Grain, FollowsTheModelsUpOrTheMainAxis) {
+    // Upright piece (in the x-y plane, y up): grain along flat +y even though it is wider than tall.
+    Built up = plain(0, rectangle(200, 50));
+    // Lying piece (x-z plane): height constant, so the grain follows its 200 mm main axis (x).
+    Built flat = fan_patch(1, rectangle(200, 50), {-1, -1, -1, -1}, {0, 1, 2, 3}, [](Vec2 p) { return Vec3{p.x, 0, -p.y}; });
+    const auto pieces = build_pieces({up.patch, flat.patch}, {up.flat, flat.flat});
+    const Vec2 d0 = pieces[0].grain.to - pieces[0].grain.from, d1 = pieces[1].grain.to - pieces[1].grain.from;
+    EXPECT_NEAR(d0.x / norm(d0), 0, 1e-9);
+    EXPECT_GT(d0.y, 0);
+    EXPECT_NEAR(norm(d0), 0.6 * 50, 1e-9);
+    EXPECT_NEAR(std::abs(d1.x) / norm(d1), 1, 1e-9);
+    EXPECT_NEAR(norm(d1), 0.6 * 200, 1e-9);
+}
+
+TEST(Pieces, FlippedFlatPatchIsMirroredToCounterClockwise) {
+    Built b = plain(0, rectangle(100, 40));
+    for (Vec2& p : b.flat.uv) p.x = -p.x;  // a clockwise layout
+    const auto pieces = build_pieces({b.patch}, {b.flat});
+    EXPECT_TRUE(pieces[0].flipped);
+    EXPECT_NEAR(polygon_area(pieces[0].outline), 4000, 1e-9);
+    EXPECT_NEAR(pieces[0].area_mm2, 4000, 1e-9);
+}
+
+TEST(Pieces, BadInputIsRefusedNamingThePatch) {
+    Built b = plain(7, rectangle(10, 10));
+    EXPECT_THROW(build_pieces({b.patch}, {}), InvalidInput);
+    Built two = b;
+    two.patch.boundary_loops.push_back({0, 1, 2});
+    two.patch.boundary_seam.push_back({-1, -1, -1});
+    try {
+        build_pieces({two.patch}, {two.flat});
+        FAIL();
+    } catch (const TopologyError& e) {
+        EXPECT_NE(std::string(e.what()).find("patch 7"), std::string::npos) << e.what();
+    }
+    Built short_uv = b;
+    short_uv.flat.uv.pop_back();
+    EXPECT_THROW(build_pieces({short_uv.patch}, {short_uv.flat}), InvalidInput);
+    PieceOptions o;
+    o.seam_allowance_mm[-1] = -2;
+    EXPECT_THROW(build_pieces({b.patch}, {b.flat}, o), InvalidInput);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Layout
+
+namespace {
+std::vector<PatternPiece> many_pieces(int count) {
+    std::vector<Patch> patches;
+    std::vector<FlatPatch> flats;
+    for (int i = 0; i < count; ++i) {
+        // Sizes from a fixed sequence; every piece a different rectangle so none is a duplicate.
+        const double w = 40 + (i * 37) % 160 + 0.5 * i, h = 30 + (i * 53) % 120 + 0.25 * i;
+        Built b = plain(i, rectangle(w, h, {10.0 * i, -5.0 * i}), static_cast<std::uint32_t>(10 * i));
+        patches.push_back(b.patch);
+        flats.push_back(b.flat);
+    }
+    return build_pieces(patches, flats);
+}
+}  // namespace
+
+TEST(Layout, NoOverlapsInsideTheFabricWidth) {
+    const auto pieces = many_pieces(25);
+    LayoutOptions o;
+    o.fabric_width_mm = 500;
+    const Layout layout = layout_pieces(pieces, o);
+    ASSERT_EQ(layout.placements.size(), 25u);
+    std::vector<std::pair<Vec2, Vec2>> boxes;
+    for (const Placement& pl : layout.placements) {
+        EXPECT_TRUE(pl.rotation_deg == 0 || pl.rotation_deg == 180);
+        std::vector<Vec2> placed;
+        for (Vec2 q : pieces[static_cast<std::size_t>(pl.piece)].allowance) placed.push_back(pl.apply(q));
+        const auto box = bounds(placed);
+        EXPECT_GE(box.first.x, o.gap_mm - 1e-9);
+        EXPECT_LE(box.second.x, 500 - o.gap_mm + 1e-9);
+        EXPECT_GE(box.first.y, o.gap_mm - 1e-9);
+        EXPECT_LE(box.second.y, layout.length_mm + 1e-9);
+        boxes.push_back(box);
+    }
+    // Cutting lines' boxes pairwise apart by at least the gap (so the outlines cannot overlap).
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+        for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+            const bool apart = boxes[i].second.x + 2 * o.gap_mm <= boxes[j].first.x + 1e-6 ||
+                               boxes[j].second.x + 2 * o.gap_mm <= boxes[i].first.x + 1e-6 ||
+                               boxes[i].second.y + 2 * o.gap_mm <= boxes[j].first.y + 1e-6 ||
+                               boxes[j].second.y + 2 * o.gap_mm <= boxes[i].first.y + 1e-6;
+            EXPECT_TRUE(apart) << i << " " << j;
+        }
+    // Not wasteful: at most twice the area of the boxes.
+    double area = 0;
+    for (const auto& b : boxes) area += (b.second.x - b.first.x + 2 * o.gap_mm) * (b.second.y - b.first.y + 2 * o.gap_mm);
+    EXPECT_LT(layout.length_mm * 500, 2 * area);
+}
+
+TEST(Layout, PagesAndRefusals) {
+    // Boxes with allowance and gap: up to 212 mm wide and 171 mm tall; piece 12 is 154.5 × 157.75.
+    const auto pieces = many_pieces(12);
+    LayoutOptions o;
+    o.fabric_width_mm = 250;
+    o.page_length_mm = 300;
+    auto check = [&](const Layout& layout, double width, double length) {
+        EXPECT_EQ(layout.placements.size(), pieces.size());
+        for (const Placement& pl : layout.placements) {
+            std::vector<Vec2> placed;
+            for (Vec2 q : pieces[static_cast<std::size_t>(pl.piece)].allowance) placed.push_back(pl.apply(q));
+            const auto box = bounds(placed);
+            EXPECT_GE(box.first.x, 0);
+            EXPECT_GE(box.first.y, 0);
+            EXPECT_LE(box.second.x, width);
+            EXPECT_LE(box.second.y, length);
+            EXPECT_LT(pl.sheet, layout.sheets);
+        }
+    };
+    const Layout paged = layout_pieces(pieces, o);
+    EXPECT_GT(paged.sheets, 1);
+    check(paged, 250, 300);
+    o.page_length_mm = 0;
+    o.fabric_width_mm = 100;
+    EXPECT_THROW(layout_pieces(pieces, o), InvalidInput);  // pieces wider than 100 mm
+    // Turning by 90° fits every piece into 160 mm…
+    o.allow_90 = true;
+    o.fabric_width_mm = 160;
+    const Layout turned = layout_pieces(pieces, o);
+    check(turned, 160, turned.length_mm);
+    EXPECT_TRUE(std::any_of(turned.placements.begin(), turned.placements.end(), [](const Placement& p) { return p.rotation_deg == 90; }));
+    // …but not into 150 mm: piece 12 is too large both ways, and the message names it.
+    o.fabric_width_mm = 150;
+    try {
+        layout_pieces(pieces, o);
+        FAIL();
+    } catch (const InvalidInput& e) {
+        EXPECT_NE(std::string(e.what()).find("Piece 12"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Layout, DuplicatesAreNotPlaced) {
+    const std::vector<Vec2> shape = {{0, 0}, {90, 0}, {110, 50}, {40, 85}, {-10, 40}};
+    std::vector<Vec2> mirrored;
+    for (auto it = shape.rbegin(); it != shape.rend(); ++it) mirrored.push_back({300 - it->x, it->y});
+    Built a = plain(0, shape), b = plain(1, mirrored, 10);
+    const auto pieces = build_pieces({a.patch, b.patch}, {a.flat, b.flat});
+    EXPECT_EQ(layout_pieces(pieces).placements.size(), 1u);
+    LayoutOptions o;
+    o.include_duplicates = true;
+    EXPECT_EQ(layout_pieces(pieces, o).placements.size(), 2u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Exports: a 500 × 100 mm piece printed at 1:1
+
+namespace {
+// One 500 × 100 rectangle without seams (so nothing but its two lines crosses its sides).
+std::vector<PatternPiece> long_piece() {
+    Built b = plain(0, rectangle(500, 100));
+    PieceOptions o;
+    o.piece_names[0] = "Long";
+    o.colors[0] = Color{200, 120, 80};
+    return build_pieces({b.patch}, {b.flat}, o);
+}
+
+std::vector<double> numbers_in(const std::string& text) {
+    std::vector<double> v;
+    static const std::regex number(R"(-?[0-9]+(\.[0-9]+)?)");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), number); it != std::sregex_iterator(); ++it) v.push_back(std::stod(it->str()));
+    return v;
+}
+}  // namespace
+
+TEST(Export, SvgIsInMillimetresAtOneToOne) {
+    const auto pieces = long_piece();
+    LayoutOptions lo;
+    lo.fabric_width_mm = 600;
+    const Layout layout = layout_pieces(pieces, lo);
+    const std::string svg = pattern_svg(make_sheets(pieces, layout));
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(svg, m, std::regex(R"re(width="([0-9.]+)mm" height="([0-9.]+)mm" viewBox="0 0 ([0-9.]+) ([0-9.]+)")re")));
+    EXPECT_DOUBLE_EQ(std::stod(m[1]), 600);
+    EXPECT_NEAR(std::stod(m[2]), layout.length_mm, 1e-3);
+    EXPECT_EQ(m[1], m[3]);
+    EXPECT_EQ(m[2], m[4]);
+    ASSERT_TRUE(std::regex_search(svg, m, std::regex(R"re(class="sewing" d="([^"]+)")re")));
+    const auto v = numbers_in(m[1]);
+    ASSERT_EQ(v.size(), 8u);
+    std::vector<Vec2> pts;
+    for (std::size_t i = 0; i < v.size(); i += 2) pts.push_back({v[i], v[i + 1]});
+    EXPECT_NEAR(polygon_perimeter(pts), 1200, 0.2);
+    const auto [a, b] = bounds(pts);
+    EXPECT_NEAR(b.x - a.x, 500, 0.2);
+    EXPECT_NEAR(b.y - a.y, 100, 0.2);
+    EXPECT_NE(svg.find(">Long</text>"), std::string::npos);
+    EXPECT_NE(svg.find(">cut 1</text>"), std::string::npos);
+}
+
+TEST(Export, DxfReadBackByEzdxf) {
+    // Debian's python3-ezdxf is for /usr/bin/python3, which a pyenv shim may hide.
+    std::string python;
+    for (const char* candidate : {"/usr/bin/python3", "python3"})
+        if (std::system((std::string(candidate) + " -c 'import ezdxf' >/dev/null 2>&1").c_str()) == 0) {
+            python = candidate;
+            break;
+        }
+    if (python.empty()) GTEST_SKIP() << "python3-ezdxf is not installed";
+    auto [patches, flats] = two_rectangles();
+    auto pieces = build_pieces(patches, flats);
+    const auto extra = long_piece();
+    pieces.push_back(extra[0]);
+    pieces.back().patch = 2;
+    const Layout layout = layout_pieces(pieces);
+    const std::string path = temp_path("pattern.dxf");
+    write_pattern_dxf(path, make_sheets(pieces, layout));
+    const std::string script =
+        "import ezdxf,sys\n"
+        "d=ezdxf.readfile(sys.argv[1])\n"
+        "print('units', d.header.get('$INSUNITS', 0))\n"
+        "print('layers', ' '.join(sorted(l.dxf.name for l in d.layers)))\n"
+        "for e in d.modelspace():\n"
+        "  if e.dxftype()=='POLYLINE':\n"
+        "    p=[v.dxf.location for v in e.vertices]\n"
+        "    print('poly', e.dxf.layer, e.dxf.color, int(e.is_closed), len(p), ' '.join('%.4f %.4f'%(q[0],q[1]) for q in p))\n"
+        "  else:\n"
+        "    print('entity', e.dxftype(), e.dxf.layer)\n";
+    const std::string script_path = temp_path("read_dxf.py");
+    std::ofstream(script_path) << script;
+    const std::string out = run(python + " " + script_path + " " + path + " 2>&1");
+    std::filesystem::remove(path);
+    std::filesystem::remove(script_path);
+    EXPECT_NE(out.find("units 4"), std::string::npos) << out;
+    for (const char* layer : {" P0_Piece_1", " P1_Piece_2", " P2_Long"}) EXPECT_NE(out.find(layer), std::string::npos) << out;
+    std::istringstream lines(out);
+    std::string line;
+    int polylines = 0, notch_lines = 0, texts = 0;
+    bool long_checked = false;
+    while (std::getline(lines, line)) {
+        std::istringstream f(line);
+        std::string kind, layer;
+        f >> kind >> layer;
+        if (kind == "poly") {
+            int color, closed;
+            std::size_t n;
+            f >> color >> closed >> n;
+            ++polylines;
+            EXPECT_EQ(closed, 1) << line;
+            std::vector<Vec2> pts(n);
+            for (Vec2& p : pts) f >> p.x >> p.y;
+            if (layer == "P2_Long" && color == 7) {
+                EXPECT_NEAR(polygon_perimeter(pts), 1200, 0.2);
+                EXPECT_NEAR(std::abs(polygon_area(pts)), 50000, 1);
+                long_checked = true;
+            }
+        } else if (kind == "entity") {
+            notch_lines += line.find("LINE") != std::string::npos;
+            texts += line.find("TEXT") != std::string::npos;
+        }
+    }
+    EXPECT_EQ(polylines, 6);  // sewing + cutting per piece
+    EXPECT_TRUE(long_checked) << out;
+    // Notches: 5 on each side of seam A, plus 3 grain strokes per piece.
+    EXPECT_GE(notch_lines, 10 + 9);
+    EXPECT_GT(texts, 6);
+}
+
+namespace {
+// A PGM (P5, 8 bit) from pdftoppm -gray.
+struct Gray {
+    int w = 0, h = 0;
+    std::vector<unsigned char> px;
+    bool dark(int x, int y) const { return px[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] < 128; }
+};
+Gray read_pgm(const std::string& path) {
+    Gray g;
+    std::ifstream in(path, std::ios::binary);
+    std::string magic;
+    int maxval;
+    in >> magic >> g.w >> g.h >> maxval;
+    in.get();
+    g.px.resize(static_cast<std::size_t>(g.w) * static_cast<std::size_t>(g.h));
+    in.read(reinterpret_cast<char*>(g.px.data()), static_cast<std::streamsize>(g.px.size()));
+    if (magic != "P5" || !in) g = {};
+    return g;
+}
+}  // namespace
+
+TEST(Export, PdfPageSizeAndTestSquare) {
+    if (!have("pdfinfo") || !have("pdftoppm")) GTEST_SKIP() << "poppler-utils (pdfinfo, pdftoppm) is not installed";
+    auto [patches, flats] = two_rectangles();
+    const auto pieces = build_pieces(patches, flats);
+    const Layout layout = layout_pieces(pieces, {.fabric_width_mm = 600});
+    for (const Paper paper : {Paper::A4, Paper::Letter}) {
+        PdfOptions o;
+        o.paper = paper;
+        const std::string path = temp_path("pattern.pdf");
+        write_pattern_pdf(path, pieces, layout, o);
+        const std::string info = run("pdfinfo " + path);
+        std::smatch m;
+        ASSERT_TRUE(std::regex_search(info, m, std::regex(R"(Page size:\s+([0-9.]+) x ([0-9.]+) pts)"))) << info;
+        const Vec2 mm = paper == Paper::A4 ? Vec2{210, 297} : Vec2{215.9, 279.4};
+        EXPECT_NEAR(std::stod(m[1]) * 25.4 / 72, mm.x, 0.01);
+        EXPECT_NEAR(std::stod(m[2]) * 25.4 / 72, mm.y, 0.01);
+        ASSERT_TRUE(std::regex_search(info, m, std::regex(R"(Pages:\s+([0-9]+))")));
+        EXPECT_EQ(std::stoi(m[1]), pdf_page_count(make_sheets(pieces, layout), o));
+        EXPECT_GT(std::stoi(m[1]), 4);  // 600 mm wide: several tiles
+        // Page 1 at 254 dpi (10 px/mm): the test square is the only solid black area (lines and
+        // letters are under 1 mm thick); its pixels whose 15 × 15 neighbourhood is all dark span
+        // 50 mm − 14 px.
+        run("pdftoppm -r 254 -gray -f 1 -l 1 -singlefile " + path + " " + path);
+        const Gray g = read_pgm(path + ".pgm");
+        ASSERT_GT(g.w, 2000);
+        EXPECT_NEAR(g.w / 10.0, mm.x, 0.2);
+        int x0 = g.w, x1 = -1, y0 = g.h, y1 = -1;
+        for (int y = 7; y + 7 < g.h; ++y)
+            for (int x = 7; x + 7 < g.w; ++x) {
+                bool solid = true;
+                for (int dy = -7; dy <= 7 && solid; ++dy)
+                    for (int dx = -7; dx <= 7 && solid; ++dx) solid = g.dark(x + dx, y + dy);
+                if (solid) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+            }
+        EXPECT_NEAR((x1 - x0 + 1 + 14) / 10.0, 50, 0.2);
+        EXPECT_NEAR((y1 - y0 + 1 + 14) / 10.0, 50, 0.2);
+        std::filesystem::remove(path);
+        std::filesystem::remove(path + ".pgm");
+    }
+}
+
+TEST(Export, PdfPrintsFiveHundredMillimetresExactly) {
+    if (!have("pdftoppm")) GTEST_SKIP() << "poppler-utils (pdftoppm) is not installed";
+    const auto pieces = long_piece();
+    PdfOptions o;
+    o.paper = Paper::Custom;
+    o.width_mm = 600;
+    o.height_mm = 300;
+    const Layout layout = layout_pieces(pieces, {.fabric_width_mm = 580});
+    ASSERT_EQ(pdf_page_count(make_sheets(pieces, layout), o), 1);
+    const std::string path = temp_path("long.pdf");
+    write_pattern_pdf(path, pieces, layout, o);
+    // A one-pixel row at 20 px/mm through the piece, 14 mm above its sewing line's bottom edge:
+    // page y = margin + test-square band (70) + (sheet height − sheet y).
+    const Vec2 bottom = layout.placements[0].apply({0, 0});
+    const double page_y = o.margin_mm + 70 + (layout.length_mm - (bottom.y + 14));
+    const int y = static_cast<int>(std::lround(page_y * 20));
+    run("pdftoppm -r 508 -gray -singlefile -x 0 -y " + std::to_string(y) + " -W 12000 -H 1 " + path + " " + path);
+    const Gray g = read_pgm(path + ".pgm");
+    ASSERT_EQ(g.h, 1);
+    std::vector<double> centres;
+    for (int x = 0; x < g.w;) {
+        if (!g.dark(x, 0)) {
+            ++x;
+            continue;
+        }
+        int e = x;
+        while (e < g.w && g.dark(e, 0)) ++e;
+        centres.push_back((x + e - 1) / 2.0);
+        x = e;
+    }
+    // Cutting, sewing, sewing, cutting (the frame's sides outside them).
+    ASSERT_GE(centres.size(), 4u);
+    std::vector<double> inner;
+    for (double c : centres)
+        if (c / 20 > o.margin_mm + 0.5 && c / 20 < 600 - o.margin_mm - 0.5) inner.push_back(c);
+    ASSERT_EQ(inner.size(), 4u);
+    EXPECT_NEAR((inner[2] - inner[1]) / 20, 500, 0.2);
+    EXPECT_NEAR((inner[3] - inner[0]) / 20, 512, 0.2);
+    std::filesystem::remove(path);
+    std::filesystem::remove(path + ".pgm");
+}
+
+TEST(Export, PdfOnePiecePerPage) {
+    auto [patches, flats] = two_rectangles();
+    const auto pieces = build_pieces(patches, flats);
+    PdfOptions o;
+    o.paper = Paper::A3;
+    o.one_piece_per_page = true;
+    const std::string pdf = pattern_pdf(pieces, layout_pieces(pieces), o);
+    EXPECT_EQ(pdf.substr(0, 5), "%PDF-");
+    // Each 212 × 312 (+ 20 mm margins) piece fits an A3 tile of 277 × 400 only when not preceded
+    // by the 70 mm test-square band: 2 pages for the first, 1 for the second.
+    EXPECT_EQ(pdf_page_count(piece_sheets(pieces), o), 3);
+    o.paper = Paper::Custom;
+    o.width_mm = 30;
+    o.height_mm = 30;
+    EXPECT_THROW(pattern_pdf(pieces, layout_pieces(pieces), o), InvalidInput);
+}
+
+TEST(Export, PngPreviewSize) {
+    const auto pieces = long_piece();
+    const Layout layout = layout_pieces(pieces, {.fabric_width_mm = 600});
+    const std::string png = pattern_png(make_sheets(pieces, layout), 2);
+    ASSERT_GT(png.size(), 24u);
+    EXPECT_EQ(png.substr(1, 3), "PNG");
+    auto be32 = [&](std::size_t at) {
+        return (static_cast<unsigned>(static_cast<unsigned char>(png[at])) << 24) | (static_cast<unsigned>(static_cast<unsigned char>(png[at + 1])) << 16) |
+               (static_cast<unsigned>(static_cast<unsigned char>(png[at + 2])) << 8) | static_cast<unsigned>(static_cast<unsigned char>(png[at + 3]));
+    };
+    EXPECT_EQ(be32(16), 1200u);
+    EXPECT_EQ(be32(20), static_cast<unsigned>(std::ceil(layout.length_mm * 2)));
+    EXPECT_THROW(pattern_png(make_sheets(pieces, layout), 0), InvalidInput);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Report
+
+TEST(Report, AreasStrainsAndSeamSides) {
+    auto [patches, flats] = two_rectangles();
+    const auto pieces = build_pieces(patches, flats);
+    const auto report = pattern_report(patches, flats, pieces);
+    ASSERT_EQ(report["pieces"].size(), 2u);
+    EXPECT_NEAR(report["pieces"][0]["area_mm2"].get<double>(), 200 * 300, 1e-6);
+    EXPECT_NEAR(report["pieces"][1]["area_mm2"].get<double>(), 200 * 303, 1e-6);
+    EXPECT_DOUBLE_EQ(report["pieces"][0]["mean_edge_strain"].get<double>(), 0.01);
+    EXPECT_DOUBLE_EQ(report["pieces"][1]["max_edge_strain"].get<double>(), 0.01);
+    const auto& seams = report["seams"];
+    const auto a = std::find_if(seams.begin(), seams.end(), [](const auto& s) { return s["label"] == "A"; });
+    ASSERT_NE(a, seams.end());
+    ASSERT_EQ((*a)["sides"].size(), 2u);
+    EXPECT_NEAR((*a)["sides"][0]["length_mm"].get<double>(), 300, 1e-9);
+    EXPECT_NEAR((*a)["sides"][1]["length_mm"].get<double>(), 303, 1e-9);
+    EXPECT_NEAR((*a)["sides"][1]["length_3d_mm"].get<double>(), 300, 1e-9);
+    EXPECT_NEAR((*a)["length_difference_mm"].get<double>(), 3, 1e-9);
+    EXPECT_THROW(pattern_report(patches, flats, {}), InvalidInput);
+}
