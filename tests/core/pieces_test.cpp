@@ -222,6 +222,29 @@ TEST(Notches, ClosedCapSeamAgainstTheCylinderSide) {
     EXPECT_NEAR(std::abs(vertical[0] - 60), 10, 1e-9);
 }
 
+TEST(Notches, DartSidesMeasuredFromTheTip) {
+    // A 100 × 100 piece with a dart opening at the top edge between x = 40 and 60, tip (50, 40).
+    // The dart's two sides are one run of seam 5 in the same loop; its vertices share sources
+    // pairwise (20, 21, tip 22, 21, 20), so both sides are measured from the tip.
+    const std::vector<Vec2> poly = {{0, 0}, {100, 0}, {100, 100}, {60, 100}, {55, 70}, {50, 40}, {45, 70}, {40, 100}, {0, 100}};
+    Built b = fan_patch(0, poly, {-1, -1, -1, 5, 5, 5, 5, -1, -1}, {0, 1, 2, 20, 21, 22, 21, 20, 3});
+    const auto pieces = build_pieces({b.patch}, {b.flat});
+    std::vector<const Notch*> dart;
+    for (const Notch& n : pieces[0].notches)
+        if (n.seam == 5) dart.push_back(&n);
+    // Sides of √(10² + 60²) = 60.83 mm: only the midpoint notch (50 is within 25 of the end).
+    ASSERT_EQ(dart.size(), 2u);
+    const double side = std::hypot(10, 60);
+    for (const Notch* n : dart) {
+        EXPECT_EQ(n->label, "F1");
+        EXPECT_NEAR(norm(n->position - Vec2{50, 40}), side / 2, 0.5);
+    }
+    EXPECT_NEAR(dart[0]->position.x + dart[1]->position.x, 100, 1e-9);  // mirror images
+    EXPECT_NEAR(dart[0]->position.y, dart[1]->position.y, 1e-9);
+    // Outward from the piece: into the dart's wedge, i.e. towards x = 50.
+    for (const Notch* n : dart) EXPECT_LT(n->normal.x * (n->position.x - 50), 0);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Seam allowance
 
@@ -608,7 +631,7 @@ TEST(Export, PdfPageSizeAndTestSquare) {
         EXPECT_NEAR(std::stod(m[2]) * 25.4 / 72, mm.y, 0.01);
         ASSERT_TRUE(std::regex_search(info, m, std::regex(R"(Pages:\s+([0-9]+))")));
         EXPECT_EQ(std::stoi(m[1]), pdf_page_count(make_sheets(pieces, layout), o));
-        EXPECT_GT(std::stoi(m[1]), 4);  // 600 mm wide: several tiles
+        EXPECT_EQ(std::stoi(m[1]), 6);  // 444 mm used of the 600 mm width, 395 mm tall: 3 × 2 tiles
         // Page 1 at 254 dpi (10 px/mm): the test square is the only solid black area (lines and
         // letters are under 1 mm thick); its pixels whose 15 × 15 neighbourhood is all dark span
         // 50 mm − 14 px.

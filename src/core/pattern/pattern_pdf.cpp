@@ -19,6 +19,7 @@ namespace {
 constexpr double kPtPerMm = 72.0 / 25.4;
 constexpr double kBandMm = 70;     // above the first sheet, for the test square
 constexpr double kSquareMm = 50;
+constexpr double kTrimMarginMm = 5;  // kept right of the rightmost cutting line
 
 struct Tiling {
     double tile_w, tile_h, step_x, step_y;
@@ -69,7 +70,18 @@ Vec2 paper_size_mm(const PdfOptions& o) {
     return {o.width_mm, o.height_mm};
 }
 
-int pdf_page_count(const std::vector<Sheet>& sheets, const PdfOptions& o) {
+void trim_to_pieces(std::vector<Sheet>& sheets) {
+    for (Sheet& s : sheets) {
+        double right = 0;
+        for (const SheetPiece& p : s.pieces)
+            for (Vec2 q : p.cutting) right = std::max(right, q.x);
+        if (!s.pieces.empty()) s.width_mm = std::min(s.width_mm, right + kTrimMarginMm);
+    }
+}
+
+int pdf_page_count(const std::vector<Sheet>& sheets_in, const PdfOptions& o) {
+    std::vector<Sheet> sheets = sheets_in;
+    trim_to_pieces(sheets);
     const Tiling t = tiling(o);
     int n = 0;
     for (std::size_t i = 0; i < sheets.size(); ++i)
@@ -78,7 +90,8 @@ int pdf_page_count(const std::vector<Sheet>& sheets, const PdfOptions& o) {
 }
 
 std::string pattern_pdf(const std::vector<PatternPiece>& pieces, const Layout& layout, const PdfOptions& o) {
-    const std::vector<Sheet> sheets = o.one_piece_per_page ? piece_sheets(pieces) : make_sheets(pieces, layout);
+    std::vector<Sheet> sheets = o.one_piece_per_page ? piece_sheets(pieces) : make_sheets(pieces, layout);
+    trim_to_pieces(sheets);
     const Vec2 paper = paper_size_mm(o);
     const Tiling t = tiling(o);
     const int total = pdf_page_count(sheets, o);

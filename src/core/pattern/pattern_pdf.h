@@ -1,7 +1,8 @@
 // src/core/pattern/pattern_pdf.h — the pattern as a PDF at exactly 1:1, tiled on paper.
 //
 // Contract: user space is scaled by 72/25.4 pt per mm, so 1 mm on the sheet is 1 mm printed
-// (at "actual size"). Each sheet (the layout's, or with one_piece_per_page one sheet per
+// (at "actual size"). A sheet is printed only up to 5 mm right of its rightmost cutting line
+// (the unused fabric width needs no paper). Each sheet (the layout's, or with one_piece_per_page one sheet per
 // printed piece) is cut into tiles of (paper − 2·margin) that overlap their neighbours by
 // overlap_mm; a page shows one tile inside a thin frame, with its label ("sheet s · row r ·
 // column c · page n of N") in the top margin, and alignment marks: a cross and a dashed glue
@@ -36,7 +37,10 @@ struct PdfOptions {
 //! Portrait paper size (width, height) in mm.
 Vec2 paper_size_mm(const PdfOptions& options);
 
-//! Pages the sheets need under `options` (for the caller's progress or a check).
+//! Narrows every sheet with pieces to 5 mm right of its rightmost cutting line.
+void trim_to_pieces(std::vector<Sheet>& sheets);
+
+//! Pages the sheets need under `options` (after trim_to_pieces).
 int pdf_page_count(const std::vector<Sheet>& sheets, const PdfOptions& options);
 
 std::string pattern_pdf(const std::vector<PatternPiece>& pieces, const Layout& layout, const PdfOptions& options = {});

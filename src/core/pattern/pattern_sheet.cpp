@@ -47,7 +47,8 @@ SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
     const Vec2 side{-dir.y, dir.x};
     const double head = std::min(6.0, 0.3 * norm(to - from));
     s.grain = {{from, to}, {to, to - head * dir + 0.5 * head * side}, {to, to - head * dir - 0.5 * head * side}};
-    s.texts.push_back({0.5 * (from + to) + 2.0 * side, readable(std::atan2(dir.y, dir.x)), 3, "grain"});
+    // Written near the tail, clear of the name and count at the centroid.
+    s.texts.push_back({from + 0.15 * (to - from) + 2.5 * side, readable(std::atan2(dir.y, dir.x)), 3, "grain"});
     return s;
 }
 
