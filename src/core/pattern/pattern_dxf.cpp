@@ -39,8 +39,11 @@ private:
 }  // namespace
 
 std::string dxf_layer_name(int piece, const std::string& name) {
-    std::string s = "P" + std::to_string(piece) + "_";
-    for (char c : name) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') ? c : '_';
+    // Appended piecewise: GCC 12 at -O3 warns falsely (stringop-overflow) on "P" + to_string(…).
+    std::string s(1, 'P');
+    s.append(std::to_string(piece));
+    s.push_back('_');
+    for (char c : name) s.push_back((std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') ? c : '_');
     return s;
 }
 

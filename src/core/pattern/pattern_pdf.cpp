@@ -130,9 +130,17 @@ std::string pattern_pdf(const std::vector<PatternPiece>& pieces, const Layout& l
                     draw_text(cr, 10 + kSquareMm + 20, 10 + kSquareMm / 2, 0, 4, "50 mm");
                     draw_text(cr, 10 + kSquareMm + 20, 10 + kSquareMm / 2 + 7, 0, 2.5, "test square");
                 }
+                // Only the pieces this tile shows (cheaper pages on a long roll).
+                Sheet visible{sheet.width_mm, sheet.height_mm, {}};
+                for (const SheetPiece& p : sheet.pieces) {
+                    const auto [lo, hi] = bounds(p.cutting);
+                    const double top = band + sheet.height_mm - hi.y, bottom = band + sheet.height_mm - lo.y;
+                    if (hi.x + 1 >= x0 && lo.x - 1 <= x0 + t.tile_w && bottom + 1 >= y0 && top - 1 <= y0 + t.tile_h)
+                        visible.pieces.push_back(p);
+                }
                 cairo_save(cr);
                 cairo_translate(cr, 0, band);
-                draw_sheet(cr, sheet);
+                draw_sheet(cr, visible);
                 cairo_restore(cr);
                 // Alignment marks in the middle of every overlap strip, the same on both pages.
                 cairo_set_line_width(cr, 0.2);
