@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <filesystem>
 #include <set>
 
+#include "core/mesh/io.h"
 #include "core/mesh/normals.h"
 #include "core/mesh/pick.h"
 #include "core/mesh/validate.h"
@@ -515,4 +517,64 @@ TEST(SeamOutline, SphereSeenFromTheFrontSplitsAlongTheGreatCircleZ0) {
     const Affine turn = Affine::rotation_deg({0, 90, 0});
     const auto turned = outline_seam(sphere(), turn, front);
     for (const SurfaceAnchor& a : turned) EXPECT_NEAR(turn.apply(a.point).z, 0, 0.02 * R);
+}
+
+TEST(SeamOutline, SpotFromEverySideSplitsIntoTwoDisks) {
+    // Spot is a closed surface of genus 0: any simple closed curve on it bounds a disk on each
+    // side (Jordan–Schoenflies), so the silhouette loop cuts it into exactly two disks.
+    const Mesh spot = read_mesh(std::filesystem::path(EASYTOY_TESTDATA) / "spot.obj").mesh;
+    ASSERT_EQ(validate(spot).genus, 0);
+    for (ViewPreset preset : {ViewPreset::Front, ViewPreset::Right, ViewPreset::Top}) {
+        Camera view;
+        view.preset = preset;
+        Seam s;
+        s.id = "O";
+        s.closed = true;
+        s.outline = true;
+        s.path = outline_seam(spot, {}, view);
+        const SeamCut cut = cut_along_seams(spot, {s});
+        expect_valid_cut(spot, cut);
+        ASSERT_EQ(cut.patches.size(), 2u) << to_string(preset);
+        for (std::size_t i = 0; i < 2; ++i) EXPECT_TRUE(cut.topology[i].is_disk) << cut.topology[i].message;
+    }
+}
+
+TEST(SeamProject, StrokeOverSpotCutsAClosedLoopIntoTwoDisks) {
+    const Mesh spot = read_mesh(std::filesystem::path(EASYTOY_TESTDATA) / "spot.obj").mesh;
+    const auto [lo, hi] = spot.bounds();
+    const Vec3 c = 0.5 * (lo + hi);
+    const double r = 0.07 * norm(hi - lo);  // a loop on the flank
+    Camera right;
+    right.preset = ViewPreset::Right;
+    right.target = c;
+    std::vector<Vec2> circle;
+    for (int k = 0; k < 40; ++k) circle.push_back({r * std::cos(2 * kPi * k / 40), r * std::sin(2 * kPi * k / 40)});
+    Seam s;
+    s.id = "L";
+    s.closed = true;
+    s.path = project_seam(spot, {}, right, circle, true, 0.02 * r);
+    const SeamCut cut = cut_along_seams(spot, {s});
+    expect_valid_cut(spot, cut);
+    ASSERT_EQ(cut.patches.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) EXPECT_TRUE(cut.topology[i].is_disk) << cut.topology[i].message;
+}
+
+TEST(SeamCut, AnchorsOnTwoSeparatePartsCannotBeJoined) {
+    // Two spheres 200 mm apart in one mesh: no path on the surface joins them.
+    TriangleSoup a = sphere().to_soup(), b = sphere().to_soup();
+    const auto offset = static_cast<std::uint32_t>(a.vertices.size());
+    for (const Vec3& p : b.vertices) a.vertices.push_back(p + Vec3{200, 0, 0});
+    for (auto t : b.triangles) a.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+    const Mesh two = Mesh::from_soup(a);
+    const MeshPicker picker(two);
+    Seam s;
+    s.id = "J";
+    s.path.push_back(ray_anchor(picker, {0, 0, 2 * R}, {0, 0, -1}, {0, 0, 1}));
+    s.path.push_back(ray_anchor(picker, {200, 0, 2 * R}, {0, 0, -1}, {0, 0, 1}));
+    try {
+        cut_along_seams(two, {s});
+        FAIL() << "a seam between two parts was accepted";
+    } catch (const TopologyError& e) {
+        EXPECT_NE(std::string(e.what()).find("seam \"J\" between anchors 0 and 1"), std::string::npos) << e.what();
+    }
 }

@@ -33,9 +33,10 @@ struct Cutter {
     std::vector<int> label;
     std::vector<std::uint32_t> out;
     std::vector<std::uint32_t> origin;
-    // Per input face, the faces it has been split into (itself first); an anchor is located
-    // among these, so locating stays O(pieces of one face).
-    std::vector<std::vector<std::uint32_t>> children;
+    // The faces an input face has been split into, as a linked list starting at the input face
+    // itself (face indices below the input's count are their own heads): an anchor is located
+    // among these, so locating stays O(pieces of one face) without a list per face.
+    std::vector<std::uint32_t> next_piece;
     double snap = 0;      // anchors this close to a vertex or edge land on it
     double plane_tol = 0; // vertices this close to a walk's plane are on it
     double edge = 1;      // mean edge length of the input
@@ -56,8 +57,10 @@ struct Cutter {
         tri.push_back({});
         opp.insert(opp.end(), 3, kNone);
         label.insert(label.end(), 3, -1);
-        origin.push_back(origin[like]);
-        children[origin[like]].push_back(f);
+        const std::uint32_t head = origin[like];
+        origin.push_back(head);
+        next_piece.push_back(next_piece[head]);
+        next_piece[head] = f;
         return f;
     }
 
@@ -129,7 +132,7 @@ struct Cutter {
     std::uint32_t insert_point(std::uint32_t face, Vec3 p) {
         std::uint32_t best = kNone;
         double best_score = -std::numeric_limits<double>::infinity();
-        for (std::uint32_t c : children[face]) {
+        for (std::uint32_t c = face; c != kNone; c = next_piece[c]) {
             const Vec3 a = pos[tri[c][0]], b = pos[tri[c][1]], q = pos[tri[c][2]];
             const Vec3 n = cross(b - a, q - a);
             const double nn = dot(n, n);
@@ -318,29 +321,28 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
     for (std::uint32_t h = 0; h < 3 * nf0; ++h) c.out[c.src(h)] = h;
     c.origin.resize(nf0);
     std::iota(c.origin.begin(), c.origin.end(), 0u);
-    c.children.resize(nf0);
-    for (std::uint32_t f = 0; f < nf0; ++f) c.children[f] = {f};
+    c.next_piece.assign(nf0, kNone);
     double edge_sum = 0;
     for (std::uint32_t h = 0; h < 3 * nf0; ++h) edge_sum += norm(c.pos[c.dst(h)] - c.pos[c.src(h)]);
     const double mean_edge = nf0 > 0 ? edge_sum / static_cast<double>(3 * nf0) : 1.0;
     c.edge = mean_edge;
     c.snap = 1e-5 * mean_edge;
     c.plane_tol = 1e-10 * mean_edge;
-    const std::vector<Vec3> input_pos(c.pos);
-    const std::vector<std::array<std::uint32_t, 3>> input_tri(c.tri);
-
-    // Every anchor becomes a vertex first, so that the walks below run between vertices.
-    std::vector<std::vector<std::uint32_t>> anchor_vertex(seams.size());
+    // Anchor positions from the input faces, before any face is split.
+    std::vector<std::vector<Vec3>> anchor_point(seams.size());
     for (std::size_t s = 0; s < seams.size(); ++s)
         for (std::size_t i = 0; i < seams[s].path.size(); ++i) {
             const SurfaceAnchor& a = seams[s].path[i];
-            const std::uint32_t f = face_index[a.face];
             // Mesh::corners order is (t1, t2, t0) of the array triangle.
             const Vec3 w = checked_barycentric(a, seams, s, i);
-            const auto& t = input_tri[f];
-            const Vec3 p = w.z * input_pos[t[0]] + w.x * input_pos[t[1]] + w.y * input_pos[t[2]];
-            anchor_vertex[s].push_back(c.insert_point(f, p));
+            const auto& t = c.tri[face_index[a.face]];
+            anchor_point[s].push_back(w.z * c.pos[t[0]] + w.x * c.pos[t[1]] + w.y * c.pos[t[2]]);
         }
+    // Every anchor becomes a vertex first, so that the walks below run between vertices.
+    std::vector<std::vector<std::uint32_t>> anchor_vertex(seams.size());
+    for (std::size_t s = 0; s < seams.size(); ++s)
+        for (std::size_t i = 0; i < seams[s].path.size(); ++i)
+            anchor_vertex[s].push_back(c.insert_point(face_index[seams[s].path[i].face], anchor_point[s][i]));
 
     SeamCut result;
     result.seam_vertices.resize(seams.size());
