@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include "core/mesh/io.h"
@@ -101,10 +102,28 @@ Seam meridian(const MeshPicker& picker, double lon_deg, const std::string& id) {
 void expect_valid_cut(const Mesh& input, const SeamCut& cut) {
     const MeshReport r = validate(cut.mesh);
     EXPECT_TRUE(r.ok) << (r.problems.empty() ? "" : r.problems.front());
-    EXPECT_NEAR(mesh_area(cut.mesh), mesh_area(input), 1e-9 * mesh_area(input));
+    // Splitting faces keeps the area exactly; only vertices moved by a hair (< 1e-4 edge) onto a
+    // seam, to avoid slivers, change it, by far less than 1e-6.
+    EXPECT_NEAR(mesh_area(cut.mesh), mesh_area(input), 1e-6 * mesh_area(input));
     double patches = 0;
     for (const Patch& p : cut.patches) patches += patch_area(p);
-    EXPECT_NEAR(patches, mesh_area(input), 1e-9 * mesh_area(input));
+    EXPECT_NEAR(patches, mesh_area(cut.mesh), 1e-9 * mesh_area(input));
+    // No slivers: every triangle's smallest height is above 1e-5 of the mean edge length.
+    double edge_sum = 0;
+    std::size_t edges = 0;
+    for (EdgeId e : input.surface().edges()) {
+        edge_sum += norm(input.position(input.surface().vertex(e, 0)) - input.position(input.surface().vertex(e, 1)));
+        ++edges;
+    }
+    const double mean_edge = edge_sum / static_cast<double>(edges);
+    double min_height = std::numeric_limits<double>::infinity();
+    for (FaceId f : cut.mesh.surface().faces()) {
+        const auto c = cut.mesh.corners(f);
+        const Vec3 p[3] = {cut.mesh.position(c[0]), cut.mesh.position(c[1]), cut.mesh.position(c[2])};
+        const double area2 = norm(cross(p[1] - p[0], p[2] - p[0]));
+        for (int k = 0; k < 3; ++k) min_height = std::min(min_height, area2 / norm(p[(k + 1) % 3] - p[k]));
+    }
+    EXPECT_GT(min_height, 1e-5 * mean_edge);
     EXPECT_EQ(cut.patch_of_face.size(), cut.mesh.num_faces());
     EXPECT_EQ(cut.original_face.size(), cut.mesh.num_faces());
     EXPECT_EQ(cut.edge_seam.size(), cut.mesh.num_edges());

@@ -40,6 +40,8 @@ struct Cutter {
     double snap = 0;      // anchors this close to a vertex or edge land on it
     double plane_tol = 0; // vertices this close to a walk's plane are on it
     double edge = 1;      // mean edge length of the input
+    double move_tol = 0;  // a crossing this close to a free vertex moves the vertex onto it
+    std::vector<char> pinned;  // anchors and seam vertices: never moved
 
     std::uint32_t src(std::uint32_t h) const { return tri[h / 3][h % 3]; }
     std::uint32_t dst(std::uint32_t h) const { return tri[h / 3][(h % 3 + 1) % 3]; }
@@ -50,6 +52,7 @@ struct Cutter {
     std::uint32_t new_vertex(Vec3 p) {
         pos.push_back(p);
         out.push_back(kNone);
+        pinned.push_back(0);
         return static_cast<std::uint32_t>(pos.size() - 1);
     }
     std::uint32_t new_face(std::uint32_t like) {
@@ -168,6 +171,7 @@ struct Cutter {
         std::uint32_t vertex;  // an existing vertex on the plane, or kNone
         std::uint32_t edge;    // else the halfedge whose edge the plane crosses
         Vec3 point;
+        bool move = false;     // the vertex moves to `point` (a hair away, along an edge)
     };
 
     // The ways the plane (through `origin`, unit normal n) leaves vertex v, best first by the
@@ -175,11 +179,11 @@ struct Cutter {
     std::vector<Step> steps_from(std::uint32_t v, std::uint32_t prev, Vec3 origin, Vec3 n, Vec3 dir) const {
         std::vector<Step> steps;
         const Vec3 pv = pos[v], u = normalized(dir);
-        auto add = [&](std::uint32_t w, std::uint32_t e, Vec3 q) {
+        auto add = [&](std::uint32_t w, std::uint32_t e, Vec3 q, bool move = false) {
             if (w != kNone && (w == prev || w == v)) return;
             for (const Step& s : steps)
                 if (w != kNone && s.vertex == w) return;
-            steps.push_back({dot(normalized(q - pv), u), w, e, q});
+            steps.push_back({dot(normalized(q - pv), u), w, e, q, move});
         };
         std::uint32_t h = out[v];
         do {
@@ -189,7 +193,18 @@ struct Cutter {
             const bool on_a = std::abs(da) <= plane_tol, on_b = std::abs(db) <= plane_tol;
             if (on_a) add(a, kNone, pos[a]);
             if (on_b) add(b, kNone, pos[b]);
-            if (!on_a && !on_b && (da > 0) != (db > 0)) add(kNone, e, pos[a] + (da / (da - db)) * (pos[b] - pos[a]));
+            if (!on_a && !on_b && (da > 0) != (db > 0)) {
+                // A crossing a hair from a vertex would leave a sliver: the vertex (if no seam
+                // holds it) moves onto the plane along the edge instead.
+                const double t = da / (da - db), len = norm(pos[b] - pos[a]);
+                const Vec3 q = pos[a] + t * (pos[b] - pos[a]);
+                if (t * len < move_tol && !pinned[a])
+                    add(a, kNone, q, true);
+                else if ((1 - t) * len < move_tol && !pinned[b])
+                    add(b, kNone, q, true);
+                else
+                    add(kNone, e, q);
+            }
             h = opp[prv(h)];
         } while (h != out[v]);
         std::sort(steps.begin(), steps.end(), [](const Step& x, const Step& y) { return x.score > y.score; });
@@ -202,7 +217,7 @@ struct Cutter {
               std::vector<std::uint32_t>& chain) {
         const Vec3 pa = pos[va], pb = pos[vb];
         const double limit = 4 * norm(pb - pa) + 8 * edge;
-        std::vector<std::uint32_t> labelled;
+        std::vector<std::pair<std::uint32_t, int>> relabelled;  // halfedge, its label before
         std::vector<std::uint32_t> visited;
         std::uint32_t v = va, prev = kNone;
         Vec3 dir = pb - pa;
@@ -212,15 +227,18 @@ struct Cutter {
             std::vector<Step> steps = steps_from(v, prev, pa, n, dir);
             const std::size_t choice = first ? start_choice : 0;
             if (steps.size() <= choice || length > limit || visited.size() > tri.size()) {
-                for (std::uint32_t h : labelled) label[h] = label[opp[h]] = -1;
+                for (auto it = relabelled.rbegin(); it != relabelled.rend(); ++it)
+                    label[it->first] = label[opp[it->first]] = it->second;
                 return false;
             }
             const Step s = steps[choice];
             first = false;
+            if (s.move) pos[s.vertex] = s.point;
             const std::uint32_t w = s.vertex != kNone ? s.vertex : split_edge(s.edge, s.point);
             const std::uint32_t h = halfedge_between(v, w);
-            if (label[h] < 0) labelled.push_back(h);
+            relabelled.push_back({h, label[h]});
             label[h] = label[opp[h]] = seam;
+            pinned[v] = pinned[w] = 1;
             length += norm(pos[w] - pos[v]);
             dir = pos[w] - pos[v];
             prev = v;
@@ -318,6 +336,7 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
     const std::size_t nf0 = c.tri.size();
     c.label.assign(3 * nf0, -1);
     c.out.assign(c.pos.size(), kNone);
+    c.pinned.assign(c.pos.size(), 0);
     for (std::uint32_t h = 0; h < 3 * nf0; ++h) c.out[c.src(h)] = h;
     c.origin.resize(nf0);
     std::iota(c.origin.begin(), c.origin.end(), 0u);
@@ -326,8 +345,9 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
     for (std::uint32_t h = 0; h < 3 * nf0; ++h) edge_sum += norm(c.pos[c.dst(h)] - c.pos[c.src(h)]);
     const double mean_edge = nf0 > 0 ? edge_sum / static_cast<double>(3 * nf0) : 1.0;
     c.edge = mean_edge;
-    c.snap = 1e-5 * mean_edge;
+    c.snap = 1e-4 * mean_edge;
     c.plane_tol = 1e-10 * mean_edge;
+    c.move_tol = 1e-4 * mean_edge;
     // Anchor positions from the input faces, before any face is split.
     std::vector<std::vector<Vec3>> anchor_point(seams.size());
     for (std::size_t s = 0; s < seams.size(); ++s)
@@ -341,8 +361,11 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
     // Every anchor becomes a vertex first, so that the walks below run between vertices.
     std::vector<std::vector<std::uint32_t>> anchor_vertex(seams.size());
     for (std::size_t s = 0; s < seams.size(); ++s)
-        for (std::size_t i = 0; i < seams[s].path.size(); ++i)
-            anchor_vertex[s].push_back(c.insert_point(face_index[seams[s].path[i].face], anchor_point[s][i]));
+        for (std::size_t i = 0; i < seams[s].path.size(); ++i) {
+            const std::uint32_t v = c.insert_point(face_index[seams[s].path[i].face], anchor_point[s][i]);
+            c.pinned[v] = 1;
+            anchor_vertex[s].push_back(v);
+        }
 
     SeamCut result;
     result.seam_vertices.resize(seams.size());

@@ -54,8 +54,11 @@ struct SeamCut {
 //! cross each other, share end anchors (equal anchors become one vertex, so loops close), and end
 //! inside a patch (a slit or dart: its two sides are both on that patch's boundary, its interior
 //! vertices duplicated, its tip not). A closed seam also joins its last anchor to its first.
-//! Anchors within 1e-5 of the mean edge length of an existing vertex or edge snap onto it, and
-//! the plane walk treats vertices within 1e-10 of it as on the plane, so no slivers appear.
+//! No slivers: an anchor within 1e-4 of the mean edge length of an existing vertex or edge
+//! snaps onto it; the plane walk treats vertices within 1e-10 of the plane as on it, and when it
+//! crosses an edge within 1e-4 of an edge length from a vertex that no seam or anchor holds, it
+//! moves that vertex along the edge onto the crossing (the surface moves by that hair, so areas
+//! change by ~1e-8 relative, no more).
 //! Cost: O(n) to copy the mesh and build the patches, plus O(faces crossed × valence) for the
 //! seams: the walk is local, never all-pairs (≈0.1 s for 140k faces and 6 seams).
 //! \pre  mesh is closed and 2-manifold
