@@ -279,7 +279,17 @@ TEST(SeamProject, StrokeAcrossTheFrontLandsOnTheVisibleSurface) {
         EXPECT_GT(dot(a.normal, normalized(a.point)), 0.95);
         EXPECT_LT(a.face, sphere().num_faces());
     }
-    for (std::size_t i = 1; i + 1 < path.size(); ++i) EXPECT_NEAR(path[i].point.x - path[i - 1].point.x, 2.0, 1e-6);
+    // Samples every 2 mm on the view plane; near the outline, where the surface turns away,
+    // halved until consecutive surface points are at most 3 spacings apart.
+    for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+        const double dx = path[i].point.x - path[i - 1].point.x;
+        if (std::abs(path[i].point.x) < 40 && std::abs(path[i - 1].point.x) < 40) {
+            EXPECT_NEAR(dx, 2.0, 1e-6);
+        }
+        EXPECT_GT(dx, 0);
+        EXPECT_LE(dx, 2.0 + 1e-6);
+        EXPECT_LE(norm(path[i].point - path[i - 1].point), 6.0 + 1e-9);
+    }
     EXPECT_THROW(project_seam(sphere(), {}, front, std::vector<Vec2>{{100, 100}, {120, 100}}, false, 2.0), InvalidInput);
     EXPECT_THROW(project_seam(sphere(), {}, front, std::vector<Vec2>{}, false, 2.0), InvalidInput);
     EXPECT_THROW(project_seam(sphere(), {}, front, stroke, false, 0.0), InvalidInput);
@@ -485,4 +495,24 @@ TEST(SeamProject, AnchorsAreObjectLocalForATurnedObject) {
         // The local normal, turned, faces the viewer.
         EXPECT_GT(turn.apply_linear(a.normal).z, 0);
     }
+}
+
+TEST(SeamProject, StrokeJumpingOntoAPartInFrontIsRefused) {
+    // Sphere B (centre (60, 0, 100)) hides the right of sphere A (at the origin) seen from the
+    // front; the two do not touch (centres 116.6 mm apart). A line across both jumps from A's
+    // surface at z ≈ 50 to B's at z ≈ 140 where B's outline (x = 10) passes over A.
+    TriangleSoup a = sphere().to_soup(), b = sphere().to_soup();
+    const auto offset = static_cast<std::uint32_t>(a.vertices.size());
+    for (const Vec3& p : b.vertices) a.vertices.push_back(p + Vec3{60, 0, 100});
+    for (auto t : b.triangles) a.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+    const Mesh two = Mesh::from_soup(a);
+    const Camera front;
+    try {
+        project_seam(two, {}, front, std::vector<Vec2>{{-40, 0}, {100, 0}}, false, 2.0);
+        FAIL() << "a stroke jumping between surfaces was accepted";
+    } catch (const InvalidInput& e) {
+        EXPECT_NE(std::string(e.what()).find("jumps from one surface to another"), std::string::npos) << e.what();
+    }
+    // On A alone, left of B's outline, the same stroke is fine.
+    EXPECT_NO_THROW(project_seam(two, {}, front, std::vector<Vec2>{{-40, 0}, {0, 0}}, false, 2.0));
 }

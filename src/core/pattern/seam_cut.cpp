@@ -213,7 +213,7 @@ struct Cutter {
 
     // Inserts the seam segment from vertex va to vb as a chain of edges labelled `seam`, appending
     // the vertices after va to `chain`. Returns false (labels undone) if the walk wanders off.
-    bool walk(std::uint32_t va, std::uint32_t vb, Vec3 n, int seam, std::size_t start_choice,
+    bool walk(std::uint32_t va, std::uint32_t vb, Vec3 n, int seam, bool backwards,
               std::vector<std::uint32_t>& chain) {
         const Vec3 pa = pos[va], pb = pos[vb];
         const double limit = 4 * norm(pb - pa) + 8 * edge;
@@ -225,13 +225,13 @@ struct Cutter {
         bool first = true;
         while (v != vb) {
             std::vector<Step> steps = steps_from(v, prev, pa, n, dir);
-            const std::size_t choice = first ? start_choice : 0;
-            if (steps.size() <= choice || length > limit || visited.size() > tri.size()) {
+            if (steps.empty() || length > limit || visited.size() > tri.size()) {
                 for (auto it = relabelled.rbegin(); it != relabelled.rend(); ++it)
                     label[it->first] = label[opp[it->first]] = it->second;
                 return false;
             }
-            const Step s = steps[choice];
+            // The retry starts the other way: the direction furthest from the chord.
+            const Step s = first && backwards ? steps.back() : steps.front();
             first = false;
             if (s.move) pos[s.vertex] = s.point;
             const std::uint32_t w = s.vertex != kNone ? s.vertex : split_edge(s.edge, s.point);
@@ -389,7 +389,7 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
             const Vec3 unit = normalized(plane);
             // Starting the wrong way round the plane's curve is caught by the length limit; then
             // the other direction is tried.
-            if (!c.walk(va, vb, unit, static_cast<int>(s), 0, chain) && !c.walk(va, vb, unit, static_cast<int>(s), 1, chain))
+            if (!c.walk(va, vb, unit, static_cast<int>(s), false, chain) && !c.walk(va, vb, unit, static_cast<int>(s), true, chain))
                 throw TopologyError(where + ": the seam cannot be followed on the surface from one anchor to the "
                                             "next (are they on different parts, or too far apart?)");
         }

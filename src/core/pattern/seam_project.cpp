@@ -72,6 +72,24 @@ std::vector<SurfaceAnchor> project_seam(const Mesh& mesh, const Affine& to_world
     const std::vector<Vec3> normals = vertex_normals(mesh);
 
     std::vector<SurfaceAnchor> path;
+    // Between two samples whose surface points are far apart (a steep flank, or a jump from a
+    // part in front to the surface behind it) the stroke is bisected on the view plane: on a
+    // continuous surface the gap shrinks, across a jump it does not, and that is refused.
+    auto fill = [&](auto& self, Vec2 u0, const SurfaceAnchor& a0, Vec2 u1, const SurfaceAnchor& a1, int depth) -> void {
+        if (norm(to_world.apply(a1.point) - to_world.apply(a0.point)) <= 3 * spacing_mm) return;
+        if (depth == 12)
+            throw InvalidInput("the seam stroke jumps from one surface to another behind it near " + uv_text(u1) +
+                               ": draw a seam on one piece of surface at a time");
+        const Vec2 um = 0.5 * (u0 + u1);
+        const auto hit = picker.first_hit(view.ray(um));
+        if (!hit)
+            throw InvalidInput("the seam stroke leaves the surface near " + uv_text(um) +
+                               ": draw a seam on one piece of surface at a time");
+        const SurfaceAnchor am = anchor_at(mesh, normals, hit->face, hit->barycentric);
+        self(self, u0, a0, um, am, depth + 1);
+        path.push_back(am);
+        self(self, um, am, u1, a1, depth + 1);
+    };
     std::size_t first_hit = kNone, last_hit = kNone;
     for (std::size_t i = 0; i < samples.size(); ++i) {
         const auto hit = picker.first_hit(view.ray(samples[i]));
@@ -84,11 +102,16 @@ std::vector<SurfaceAnchor> project_seam(const Mesh& mesh, const Affine& to_world
         if (last_hit != kNone && last_hit + 1 != i)
             throw InvalidInput("the seam stroke leaves the surface near " + uv_text(samples[last_hit + 1]) +
                                " and comes back: draw a seam on one piece of surface at a time");
-        if (first_hit == kNone) first_hit = i;
-        last_hit = i;
         SurfaceAnchor a = anchor_at(mesh, normals, hit->face, hit->barycentric);
+        if (first_hit == kNone) first_hit = i;
+        else fill(fill, samples[last_hit], path.back(), samples[i], a, 0);
+        last_hit = i;
         if (!path.empty() && norm(path.back().point - a.point) < 1e-9 * spacing_mm) continue;
         path.push_back(a);
+    }
+    if (closed && path.size() > 1) {
+        const SurfaceAnchor first = path.front();
+        fill(fill, samples.back(), path.back(), samples.front(), first, 0);
     }
     if (path.empty()) throw InvalidInput("the seam stroke never touches the surface of the object");
     if (path.size() < (closed ? 3u : 2u))

@@ -18,11 +18,14 @@ namespace easytoy {
 //! the view plane (closed: including the closing segment; open: both ends kept), each sample
 //! cast along the view onto the nearest visible surface of `mesh` placed by `to_world`. Anchors
 //! are object-local (faces of `mesh`, Mesh::corners barycentrics), their normals interpolated
-//! from the vertex normals; repeated points are dropped. An open stroke may start and end off
-//! the object (those samples are dropped). Cost: O(n log n) for the picker, O(log n) a sample.
+//! from the vertex normals; repeated points are dropped. Where two consecutive surface points
+//! are more than 3 spacings apart (a steep flank) the stroke is bisected until they are not; a
+//! gap that does not close is a jump onto another surface behind, refused. An open stroke may
+//! start and end off the object (those samples are dropped). Cost: O(n log n) for the picker,
+//! O(log n) a sample.
 //! \throw InvalidInput for no points, a non-positive spacing, a stroke that never touches the
-//!        surface, touches it at one point only, or leaves it and comes back (an open stroke)
-//!        or leaves it at all (a closed one), naming where
+//!        surface, touches it at one point only, leaves it and comes back (an open stroke)
+//!        or leaves it at all (a closed one), or jumps from one surface to another, naming where
 std::vector<SurfaceAnchor> project_seam(const Mesh& mesh, const Affine& to_world, const Camera& view,
                                         std::span<const Vec2> points, bool closed, double spacing_mm);
 
