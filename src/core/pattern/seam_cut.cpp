@@ -218,6 +218,8 @@ struct Cutter {
         const Vec3 pa = pos[va], pb = pos[vb];
         const double limit = 4 * norm(pb - pa) + 8 * edge;
         std::vector<std::pair<std::uint32_t, int>> relabelled;  // halfedge, its label before
+        std::vector<std::pair<std::uint32_t, Vec3>> moved;      // vertex, its position before
+        std::vector<std::uint32_t> newly_pinned;
         std::vector<std::uint32_t> visited;
         std::uint32_t v = va, prev = kNone;
         Vec3 dir = pb - pa;
@@ -226,19 +228,30 @@ struct Cutter {
         while (v != vb) {
             std::vector<Step> steps = steps_from(v, prev, pa, n, dir);
             if (steps.empty() || length > limit || visited.size() > tri.size()) {
+                // Undone, so that the other direction starts from the mesh as it was (the edges
+                // split on the way stay split: harmless extra vertices on straight edges).
                 for (auto it = relabelled.rbegin(); it != relabelled.rend(); ++it)
                     label[it->first] = label[opp[it->first]] = it->second;
+                for (auto it = moved.rbegin(); it != moved.rend(); ++it) pos[it->first] = it->second;
+                for (std::uint32_t x : newly_pinned) pinned[x] = 0;
                 return false;
             }
             // The retry starts the other way: the direction furthest from the chord.
             const Step s = first && backwards ? steps.back() : steps.front();
             first = false;
-            if (s.move) pos[s.vertex] = s.point;
+            if (s.move) {
+                moved.push_back({s.vertex, pos[s.vertex]});
+                pos[s.vertex] = s.point;
+            }
             const std::uint32_t w = s.vertex != kNone ? s.vertex : split_edge(s.edge, s.point);
             const std::uint32_t h = halfedge_between(v, w);
             relabelled.push_back({h, label[h]});
             label[h] = label[opp[h]] = seam;
-            pinned[v] = pinned[w] = 1;
+            for (std::uint32_t x : {v, w})
+                if (!pinned[x]) {
+                    pinned[x] = 1;
+                    newly_pinned.push_back(x);
+                }
             length += norm(pos[w] - pos[v]);
             dir = pos[w] - pos[v];
             prev = v;
