@@ -33,12 +33,15 @@ struct Cutter {
     std::vector<int> label;
     std::vector<std::uint32_t> out;
     std::vector<std::uint32_t> origin;
-    // Per input face, the faces it has been split into (itself first); an anchor is located
-    // among these, so locating stays O(pieces of one face).
-    std::vector<std::vector<std::uint32_t>> children;
+    // The faces an input face has been split into, as a linked list starting at the input face
+    // itself (face indices below the input's count are their own heads): an anchor is located
+    // among these, so locating stays O(pieces of one face) without a list per face.
+    std::vector<std::uint32_t> next_piece;
     double snap = 0;      // anchors this close to a vertex or edge land on it
     double plane_tol = 0; // vertices this close to a walk's plane are on it
     double edge = 1;      // mean edge length of the input
+    double move_tol = 0;  // a crossing this close to a free vertex moves the vertex onto it
+    std::vector<char> pinned;  // anchors and seam vertices: never moved
 
     std::uint32_t src(std::uint32_t h) const { return tri[h / 3][h % 3]; }
     std::uint32_t dst(std::uint32_t h) const { return tri[h / 3][(h % 3 + 1) % 3]; }
@@ -49,6 +52,7 @@ struct Cutter {
     std::uint32_t new_vertex(Vec3 p) {
         pos.push_back(p);
         out.push_back(kNone);
+        pinned.push_back(0);
         return static_cast<std::uint32_t>(pos.size() - 1);
     }
     std::uint32_t new_face(std::uint32_t like) {
@@ -56,8 +60,10 @@ struct Cutter {
         tri.push_back({});
         opp.insert(opp.end(), 3, kNone);
         label.insert(label.end(), 3, -1);
-        origin.push_back(origin[like]);
-        children[origin[like]].push_back(f);
+        const std::uint32_t head = origin[like];
+        origin.push_back(head);
+        next_piece.push_back(next_piece[head]);
+        next_piece[head] = f;
         return f;
     }
 
@@ -129,7 +135,7 @@ struct Cutter {
     std::uint32_t insert_point(std::uint32_t face, Vec3 p) {
         std::uint32_t best = kNone;
         double best_score = -std::numeric_limits<double>::infinity();
-        for (std::uint32_t c : children[face]) {
+        for (std::uint32_t c = face; c != kNone; c = next_piece[c]) {
             const Vec3 a = pos[tri[c][0]], b = pos[tri[c][1]], q = pos[tri[c][2]];
             const Vec3 n = cross(b - a, q - a);
             const double nn = dot(n, n);
@@ -165,6 +171,7 @@ struct Cutter {
         std::uint32_t vertex;  // an existing vertex on the plane, or kNone
         std::uint32_t edge;    // else the halfedge whose edge the plane crosses
         Vec3 point;
+        bool move = false;     // the vertex moves to `point` (a hair away, along an edge)
     };
 
     // The ways the plane (through `origin`, unit normal n) leaves vertex v, best first by the
@@ -172,11 +179,11 @@ struct Cutter {
     std::vector<Step> steps_from(std::uint32_t v, std::uint32_t prev, Vec3 origin, Vec3 n, Vec3 dir) const {
         std::vector<Step> steps;
         const Vec3 pv = pos[v], u = normalized(dir);
-        auto add = [&](std::uint32_t w, std::uint32_t e, Vec3 q) {
+        auto add = [&](std::uint32_t w, std::uint32_t e, Vec3 q, bool move = false) {
             if (w != kNone && (w == prev || w == v)) return;
             for (const Step& s : steps)
                 if (w != kNone && s.vertex == w) return;
-            steps.push_back({dot(normalized(q - pv), u), w, e, q});
+            steps.push_back({dot(normalized(q - pv), u), w, e, q, move});
         };
         std::uint32_t h = out[v];
         do {
@@ -186,7 +193,18 @@ struct Cutter {
             const bool on_a = std::abs(da) <= plane_tol, on_b = std::abs(db) <= plane_tol;
             if (on_a) add(a, kNone, pos[a]);
             if (on_b) add(b, kNone, pos[b]);
-            if (!on_a && !on_b && (da > 0) != (db > 0)) add(kNone, e, pos[a] + (da / (da - db)) * (pos[b] - pos[a]));
+            if (!on_a && !on_b && (da > 0) != (db > 0)) {
+                // A crossing a hair from a vertex would leave a sliver: the vertex (if no seam
+                // holds it) moves onto the plane along the edge instead.
+                const double t = da / (da - db), len = norm(pos[b] - pos[a]);
+                const Vec3 q = pos[a] + t * (pos[b] - pos[a]);
+                if (t * len < move_tol && !pinned[a])
+                    add(a, kNone, q, true);
+                else if ((1 - t) * len < move_tol && !pinned[b])
+                    add(b, kNone, q, true);
+                else
+                    add(kNone, e, q);
+            }
             h = opp[prv(h)];
         } while (h != out[v]);
         std::sort(steps.begin(), steps.end(), [](const Step& x, const Step& y) { return x.score > y.score; });
@@ -195,11 +213,13 @@ struct Cutter {
 
     // Inserts the seam segment from vertex va to vb as a chain of edges labelled `seam`, appending
     // the vertices after va to `chain`. Returns false (labels undone) if the walk wanders off.
-    bool walk(std::uint32_t va, std::uint32_t vb, Vec3 n, int seam, std::size_t start_choice,
+    bool walk(std::uint32_t va, std::uint32_t vb, Vec3 n, int seam, bool backwards,
               std::vector<std::uint32_t>& chain) {
         const Vec3 pa = pos[va], pb = pos[vb];
         const double limit = 4 * norm(pb - pa) + 8 * edge;
-        std::vector<std::uint32_t> labelled;
+        std::vector<std::pair<std::uint32_t, int>> relabelled;  // halfedge, its label before
+        std::vector<std::pair<std::uint32_t, Vec3>> moved;      // vertex, its position before
+        std::vector<std::uint32_t> newly_pinned;
         std::vector<std::uint32_t> visited;
         std::uint32_t v = va, prev = kNone;
         Vec3 dir = pb - pa;
@@ -207,17 +227,31 @@ struct Cutter {
         bool first = true;
         while (v != vb) {
             std::vector<Step> steps = steps_from(v, prev, pa, n, dir);
-            const std::size_t choice = first ? start_choice : 0;
-            if (steps.size() <= choice || length > limit || visited.size() > tri.size()) {
-                for (std::uint32_t h : labelled) label[h] = label[opp[h]] = -1;
+            if (steps.empty() || length > limit || visited.size() > tri.size()) {
+                // Undone, so that the other direction starts from the mesh as it was (the edges
+                // split on the way stay split: harmless extra vertices on straight edges).
+                for (auto it = relabelled.rbegin(); it != relabelled.rend(); ++it)
+                    label[it->first] = label[opp[it->first]] = it->second;
+                for (auto it = moved.rbegin(); it != moved.rend(); ++it) pos[it->first] = it->second;
+                for (std::uint32_t x : newly_pinned) pinned[x] = 0;
                 return false;
             }
-            const Step s = steps[choice];
+            // The retry starts the other way: the direction furthest from the chord.
+            const Step s = first && backwards ? steps.back() : steps.front();
             first = false;
+            if (s.move) {
+                moved.push_back({s.vertex, pos[s.vertex]});
+                pos[s.vertex] = s.point;
+            }
             const std::uint32_t w = s.vertex != kNone ? s.vertex : split_edge(s.edge, s.point);
             const std::uint32_t h = halfedge_between(v, w);
-            if (label[h] < 0) labelled.push_back(h);
+            relabelled.push_back({h, label[h]});
             label[h] = label[opp[h]] = seam;
+            for (std::uint32_t x : {v, w})
+                if (!pinned[x]) {
+                    pinned[x] = 1;
+                    newly_pinned.push_back(x);
+                }
             length += norm(pos[w] - pos[v]);
             dir = pos[w] - pos[v];
             prev = v;
@@ -315,31 +349,35 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
     const std::size_t nf0 = c.tri.size();
     c.label.assign(3 * nf0, -1);
     c.out.assign(c.pos.size(), kNone);
+    c.pinned.assign(c.pos.size(), 0);
     for (std::uint32_t h = 0; h < 3 * nf0; ++h) c.out[c.src(h)] = h;
     c.origin.resize(nf0);
     std::iota(c.origin.begin(), c.origin.end(), 0u);
-    c.children.resize(nf0);
-    for (std::uint32_t f = 0; f < nf0; ++f) c.children[f] = {f};
+    c.next_piece.assign(nf0, kNone);
     double edge_sum = 0;
     for (std::uint32_t h = 0; h < 3 * nf0; ++h) edge_sum += norm(c.pos[c.dst(h)] - c.pos[c.src(h)]);
     const double mean_edge = nf0 > 0 ? edge_sum / static_cast<double>(3 * nf0) : 1.0;
     c.edge = mean_edge;
-    c.snap = 1e-5 * mean_edge;
+    c.snap = 1e-4 * mean_edge;
     c.plane_tol = 1e-10 * mean_edge;
-    const std::vector<Vec3> input_pos(c.pos);
-    const std::vector<std::array<std::uint32_t, 3>> input_tri(c.tri);
-
+    c.move_tol = 1e-4 * mean_edge;
+    // Anchor positions from the input faces, before any face is split.
+    std::vector<std::vector<Vec3>> anchor_point(seams.size());
+    for (std::size_t s = 0; s < seams.size(); ++s)
+        for (std::size_t i = 0; i < seams[s].path.size(); ++i) {
+            const SurfaceAnchor& a = seams[s].path[i];
+            // Mesh::corners order is (t1, t2, t0) of the array triangle.
+            const Vec3 w = checked_barycentric(a, seams, s, i);
+            const auto& t = c.tri[face_index[a.face]];
+            anchor_point[s].push_back(w.z * c.pos[t[0]] + w.x * c.pos[t[1]] + w.y * c.pos[t[2]]);
+        }
     // Every anchor becomes a vertex first, so that the walks below run between vertices.
     std::vector<std::vector<std::uint32_t>> anchor_vertex(seams.size());
     for (std::size_t s = 0; s < seams.size(); ++s)
         for (std::size_t i = 0; i < seams[s].path.size(); ++i) {
-            const SurfaceAnchor& a = seams[s].path[i];
-            const std::uint32_t f = face_index[a.face];
-            // Mesh::corners order is (t1, t2, t0) of the array triangle.
-            const Vec3 w = checked_barycentric(a, seams, s, i);
-            const auto& t = input_tri[f];
-            const Vec3 p = w.z * input_pos[t[0]] + w.x * input_pos[t[1]] + w.y * input_pos[t[2]];
-            anchor_vertex[s].push_back(c.insert_point(f, p));
+            const std::uint32_t v = c.insert_point(face_index[seams[s].path[i].face], anchor_point[s][i]);
+            c.pinned[v] = 1;
+            anchor_vertex[s].push_back(v);
         }
 
     SeamCut result;
@@ -364,7 +402,7 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
             const Vec3 unit = normalized(plane);
             // Starting the wrong way round the plane's curve is caught by the length limit; then
             // the other direction is tried.
-            if (!c.walk(va, vb, unit, static_cast<int>(s), 0, chain) && !c.walk(va, vb, unit, static_cast<int>(s), 1, chain))
+            if (!c.walk(va, vb, unit, static_cast<int>(s), false, chain) && !c.walk(va, vb, unit, static_cast<int>(s), true, chain))
                 throw TopologyError(where + ": the seam cannot be followed on the surface from one anchor to the "
                                             "next (are they on different parts, or too far apart?)");
         }
