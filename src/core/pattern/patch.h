@@ -37,6 +37,10 @@ struct FlatPatch {
     std::vector<double> face_strain; //!< per triangle: mean |l2D − l3D| / l3D of its edges
     double mean_edge_strain = 0;     //!< over all edges, as a fraction (0.013 = 1.3 %)
     double max_edge_strain = 0;
+    // Report of pattern/flatten (added with it):
+    bool boundary_overlaps = false;  //!< the outline crosses itself: the piece overlaps itself
+    int flips_repaired = 0;          //!< flipped triangles found and repaired on the way
+    int iterations = 0;              //!< ARAP iterations run
 };
 
 }  // namespace easytoy

@@ -1,0 +1,595 @@
+// src/core/pattern/flatten.cpp — see flatten.h.
+//
+// Why these choices: ARAP alone (reference measured for issue 9) keeps the interior at ~1.3%
+// strain but lets a sphere gore's sides come out ~3% long, and then the two sides of a seam do
+// not match when sewn. Springs on the boundary edges, whose targets are re-aimed along the
+// current 2D edge directions in every local step, enter the global step as constant extra
+// weights on the same Laplacian: the matrix is still factorised once, and each iteration costs
+// two back-substitutions.
+#include "core/pattern/flatten.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <ctime>
+#include <cstdlib>
+
+#include "core/pattern/strain.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+using Trip = Eigen::Triplet<double>;
+
+std::string at(Vec3 p) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(%.1f, %.1f, %.1f) mm", p.x, p.y, p.z);
+    return buf;
+}
+
+std::string patch_name(const Patch& p) { return "patch " + std::to_string(p.index); }
+
+std::uint64_t key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
+
+// The boundary of a patch found from its triangles (the Patch's own loops are not trusted: the
+// topology test must hold for whatever the triangles say).
+struct Topology {
+    std::vector<std::vector<std::uint32_t>> loops;  // patch on the left
+    std::vector<std::array<std::uint32_t, 2>> edges;  // unique, a < b
+    std::vector<char> on_boundary;                     // per vertex
+};
+
+Topology analyse(const Patch& p) {
+    const std::size_t n = p.positions.size();
+    if (p.triangles.empty()) throw InvalidInput("flatten: " + patch_name(p) + " has no triangles");
+    std::vector<char> used(n, 0);
+    std::vector<std::uint64_t> half;
+    half.reserve(p.triangles.size() * 3);
+    for (std::size_t f = 0; f < p.triangles.size(); ++f) {
+        const auto& t = p.triangles[f];
+        for (int k = 0; k < 3; ++k) {
+            if (t[k] >= n)
+                throw InvalidInput("flatten: triangle " + std::to_string(f) + " of " + patch_name(p) +
+                                   " refers to vertex " + std::to_string(t[k]) + " of " + std::to_string(n));
+            used[t[k]] = 1;
+        }
+        if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
+            throw InvalidInput("flatten: triangle " + std::to_string(f) + " of " + patch_name(p) +
+                               " repeats a vertex");
+        for (int k = 0; k < 3; ++k) half.push_back(key(t[k], t[(k + 1) % 3]));
+    }
+    for (std::size_t v = 0; v < n; ++v)
+        if (!used[v])
+            throw InvalidInput("flatten: vertex " + std::to_string(v) + " of " + patch_name(p) + " is in no triangle");
+    std::sort(half.begin(), half.end());
+    for (std::size_t i = 1; i < half.size(); ++i)
+        if (half[i] == half[i - 1])
+            throw TopologyError("flatten: " + patch_name(p) + " is non-manifold or inconsistently oriented at " +
+                                at(p.positions[half[i] >> 32]));
+    auto has = [&](std::uint32_t a, std::uint32_t b) { return std::binary_search(half.begin(), half.end(), key(a, b)); };
+    Topology topo;
+    topo.on_boundary.assign(n, 0);
+    std::vector<std::int64_t> next(n, -1);
+    for (std::uint64_t h : half) {
+        const auto a = static_cast<std::uint32_t>(h >> 32), b = static_cast<std::uint32_t>(h & 0xffffffffu);
+        if (a < b || !has(b, a)) topo.edges.push_back({std::min(a, b), std::max(a, b)});
+        if (has(b, a)) continue;
+        if (next[a] >= 0)
+            throw TopologyError("flatten: " + patch_name(p) + " touches itself at the vertex " + at(p.positions[a]) +
+                                " (two boundary loops meet there): it needs a cut through that point");
+        next[a] = b;
+        topo.on_boundary[a] = 1;
+    }
+    std::vector<char> seen(n, 0);
+    for (std::uint32_t v = 0; v < n; ++v) {
+        if (next[v] < 0 || seen[v]) continue;
+        std::vector<std::uint32_t> loop;
+        for (std::uint32_t w = v; !seen[w]; w = static_cast<std::uint32_t>(next[w])) {
+            seen[w] = 1;
+            loop.push_back(w);
+        }
+        topo.loops.push_back(std::move(loop));
+    }
+    const long long chi = static_cast<long long>(n) - static_cast<long long>(topo.edges.size()) +
+                          static_cast<long long>(p.triangles.size());
+    if (topo.loops.empty())
+        throw TopologyError("flatten: " + patch_name(p) + " is closed (no boundary): it needs a seam to open it, " +
+                            "e.g. a cut through " + at(p.positions[p.triangles[0][0]]));
+    if (topo.loops.size() > 1) {
+        // The closest points of the first loop and any other: where a joining seam is shortest.
+        double best = std::numeric_limits<double>::infinity();
+        std::uint32_t ba = 0, bb = 0;
+        const std::size_t step0 = std::max<std::size_t>(1, topo.loops[0].size() / 400);
+        for (std::size_t l = 1; l < topo.loops.size(); ++l) {
+            const std::size_t step = std::max<std::size_t>(1, topo.loops[l].size() / 400);
+            for (std::size_t i = 0; i < topo.loops[0].size(); i += step0)
+                for (std::size_t j = 0; j < topo.loops[l].size(); j += step) {
+                    const double d = norm(p.positions[topo.loops[0][i]] - p.positions[topo.loops[l][j]]);
+                    if (d < best) best = d, ba = topo.loops[0][i], bb = topo.loops[l][j];
+                }
+        }
+        throw TopologyError("flatten: " + patch_name(p) + " has " + std::to_string(topo.loops.size()) +
+                            " boundary loops, not one: it needs a seam joining them, e.g. from " + at(p.positions[ba]) +
+                            " to " + at(p.positions[bb]));
+    }
+    if (chi != 1)
+        throw TopologyError("flatten: " + patch_name(p) + " has " + std::to_string((1 - chi) / 2) +
+                            " handle(s) (Euler characteristic " + std::to_string(chi) +
+                            "): it needs a seam around each handle, from its boundary at " +
+                            at(p.positions[topo.loops[0][0]]));
+    return topo;
+}
+
+// Per triangle: its rest shape in a local 2D frame as edge vectors, edge k from t[k+1] to t[k+2]
+// (opposite corner k), and the ARAP weight of edge k, ½·cot of corner k.
+struct RestTriangle {
+    double x[3][2];
+    double w[3];
+};
+
+std::vector<RestTriangle> rest_shapes(const Patch& p) {
+    std::vector<RestTriangle> out(p.triangles.size());
+    for (std::size_t f = 0; f < p.triangles.size(); ++f) {
+        const auto& t = p.triangles[f];
+        const Vec3 a = p.positions[t[0]], b = p.positions[t[1]], c = p.positions[t[2]];
+        const Vec3 e1 = normalized(b - a);
+        const Vec3 nrm = cross(b - a, c - a);
+        const Vec3 e2 = normalized(cross(normalized(nrm), e1));
+        const double q[3][2] = {{0, 0}, {norm(b - a), 0}, {dot(c - a, e1), dot(c - a, e2)}};
+        RestTriangle& r = out[f];
+        for (int k = 0; k < 3; ++k) {
+            const int i = (k + 1) % 3, j = (k + 2) % 3;
+            r.x[k][0] = q[j][0] - q[i][0];
+            r.x[k][1] = q[j][1] - q[i][1];
+        }
+        const double area2 = norm(nrm);
+        const double scale = dot(b - a, b - a) + dot(c - a, c - a) + dot(c - b, c - b);
+        for (int k = 0; k < 3; ++k) {
+            // cot of corner k = (u·v)/|u×v| with u, v the edges leaving it (|u×v| = 2·area):
+            // t[k] → t[k+1] is x[k+2], t[k] → t[k+2] is −x[k+1].
+            const double* u = r.x[(k + 2) % 3];
+            const double* v = r.x[(k + 1) % 3];
+            const double d = -(u[0] * v[0] + u[1] * v[1]);
+            // A degenerate triangle (a seam cut close to a vertex) carries no stiffness.
+            r.w[k] = area2 > 1e-12 * scale ? 0.5 * d / area2 : 0.0;
+        }
+    }
+    return out;
+}
+
+struct Flattener {
+    const Patch& p;
+    const FlattenOptions& opt;
+    const ProgressCallback* progress;
+    Topology topo;
+    std::vector<RestTriangle> rest;
+    std::vector<std::array<std::uint32_t, 2>> springs;  // boundary edges, along the loop
+    std::vector<double> spring_len;
+    double spring_w = 0;
+    std::uint32_t pin = 0;
+    double pin_w = 0;
+    Eigen::SimplicialLDLT<SpMat> arap_solver;
+    std::size_t n = 0;
+
+    void report(double fraction) const {
+        if (progress && *progress && !(*progress)(fraction)) throw OperationCancelled();
+    }
+
+    void add_edge(std::vector<Trip>& t, std::uint32_t i, std::uint32_t j, double w, std::size_t off = 0) const {
+        t.emplace_back(off + i, off + i, w);
+        t.emplace_back(off + j, off + j, w);
+        t.emplace_back(off + i, off + j, -w);
+        t.emplace_back(off + j, off + i, -w);
+    }
+
+    std::vector<Trip> laplacian_triplets(std::size_t off = 0) const {
+        std::vector<Trip> t;
+        t.reserve(p.triangles.size() * 12 + 8);
+        for (std::size_t f = 0; f < p.triangles.size(); ++f)
+            for (int k = 0; k < 3; ++k)
+                add_edge(t, p.triangles[f][(k + 1) % 3], p.triangles[f][(k + 2) % 3], rest[f].w[k], off);
+        return t;
+    }
+
+    // Least-squares conformal map, pinned at two far apart boundary vertices, scaled to the 3D
+    // area and oriented counter-clockwise. Its real 2n x 2n matrix [[L, −C], [C, L]] (L the
+    // cotangent Laplacian, C the antisymmetric boundary area form) is the complex Hermitian n x n
+    // matrix L + iC acting on u + iv: factorising that has the fill of L alone, about half the
+    // work of the real form.
+    std::vector<Vec2> lscm() const {
+        using Cx = std::complex<double>;
+        const auto& loop = topo.loops[0];
+        const std::uint32_t p0 = loop[0];
+        std::uint32_t p1 = loop[loop.size() / 2];
+        for (std::uint32_t v : loop)
+            if (norm(p.positions[v] - p.positions[p0]) > norm(p.positions[p1] - p.positions[p0])) p1 = v;
+        std::vector<Eigen::Triplet<Cx>> t;
+        t.reserve(p.triangles.size() * 12 + loop.size() * 2 + 2);
+        for (std::size_t f = 0; f < p.triangles.size(); ++f)
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t i = p.triangles[f][(k + 1) % 3], j = p.triangles[f][(k + 2) % 3];
+                const double w = rest[f].w[k];
+                t.emplace_back(i, i, w);
+                t.emplace_back(j, j, w);
+                t.emplace_back(i, j, -w);
+                t.emplace_back(j, i, -w);
+            }
+        // Minus the signed area ½ Σ (u_i v_j − u_j v_i) over boundary edges i → j.
+        for (std::size_t k = 0; k < loop.size(); ++k) {
+            const std::uint32_t i = loop[k], j = loop[(k + 1) % loop.size()];
+            t.emplace_back(i, j, Cx(0, 0.5));
+            t.emplace_back(j, i, Cx(0, -0.5));
+        }
+        const double big = 1e8 * pin_scale();
+        t.emplace_back(p0, p0, big);
+        t.emplace_back(p1, p1, big);
+        Eigen::SparseMatrix<Cx> m(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+        m.setFromTriplets(t.begin(), t.end());
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<Cx>> solver(m);
+        if (solver.info() != Eigen::Success)
+            throw SolverError("flatten: the conformal layout of " + patch_name(p) + " could not be factorised");
+        Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(n));
+        rhs[p1] = big * norm(p.positions[p1] - p.positions[p0]);
+        const Eigen::VectorXcd x = solver.solve(rhs);
+        std::vector<Vec2> uv(n);
+        for (std::size_t v = 0; v < n; ++v) uv[v] = {x[static_cast<Eigen::Index>(v)].real(), x[static_cast<Eigen::Index>(v)].imag()};
+        normalise_area(uv);
+        return uv;
+    }
+
+    double pin_scale() const {
+        double s = 0;
+        for (const auto& r : rest) s = std::max({s, std::abs(r.w[0]), std::abs(r.w[1]), std::abs(r.w[2])});
+        return std::max(s, 1.0);
+    }
+
+    void normalise_area(std::vector<Vec2>& uv) const {
+        double a2 = 0, a3 = 0;
+        for (const auto& t : p.triangles) {
+            a2 += 0.5 * cross(uv[t[1]] - uv[t[0]], uv[t[2]] - uv[t[0]]);
+            a3 += 0.5 * norm(cross(p.positions[t[1]] - p.positions[t[0]], p.positions[t[2]] - p.positions[t[0]]));
+        }
+        if (!(std::abs(a2) > 0)) throw SolverError("flatten: the initial layout of " + patch_name(p) + " collapsed");
+        const double s = std::sqrt(a3 / std::abs(a2));
+        for (Vec2& q : uv) q = {s * q.x * (a2 < 0 ? -1 : 1), s * q.y};
+    }
+
+    void factorise_arap() {
+        std::vector<Trip> t = laplacian_triplets(0);
+        if (opt.keep_seam_lengths)
+            for (const auto& s : springs) add_edge(t, s[0], s[1], spring_w);
+        t.emplace_back(pin, pin, pin_w);
+        SpMat m(n, n);
+        m.setFromTriplets(t.begin(), t.end());
+        arap_solver.compute(m);
+        if (arap_solver.info() != Eigen::Success)
+            throw SolverError("flatten: the ARAP system of " + patch_name(p) + " could not be factorised");
+    }
+
+    // Local/global iterations from uv; progress from f0 to f1.
+    int arap(std::vector<Vec2>& uv, double f0, double f1) const {
+        Eigen::MatrixXd rhs(n, 2);
+        const Vec2 pinned = uv[pin];
+        double last = std::numeric_limits<double>::infinity();
+        int it = 0;
+        for (; it < opt.max_iterations; ++it) {
+            rhs.setZero();
+            double energy = 0;
+            for (std::size_t f = 0; f < p.triangles.size(); ++f) {
+                const auto& t = p.triangles[f];
+                const RestTriangle& r = rest[f];
+                double e[3][2];
+                double a = 0, b = 0, c = 0, d = 0;
+                for (int k = 0; k < 3; ++k) {
+                    const Vec2 u = uv[t[(k + 2) % 3]] - uv[t[(k + 1) % 3]];
+                    e[k][0] = u.x, e[k][1] = u.y;
+                    a += r.w[k] * u.x * r.x[k][0];
+                    b += r.w[k] * u.x * r.x[k][1];
+                    c += r.w[k] * u.y * r.x[k][0];
+                    d += r.w[k] * u.y * r.x[k][1];
+                }
+                // The rotation closest to the covariance [[a, b], [c, d]].
+                const double h = std::hypot(a + d, c - b);
+                const double cs = h > 0 ? (a + d) / h : 1.0, sn = h > 0 ? (c - b) / h : 0.0;
+                for (int k = 0; k < 3; ++k) {
+                    const double rx = cs * r.x[k][0] - sn * r.x[k][1], ry = sn * r.x[k][0] + cs * r.x[k][1];
+                    const double dx = e[k][0] - rx, dy = e[k][1] - ry;
+                    energy += r.w[k] * (dx * dx + dy * dy);
+                    const std::uint32_t i = t[(k + 1) % 3], j = t[(k + 2) % 3];
+                    rhs(j, 0) += r.w[k] * rx, rhs(j, 1) += r.w[k] * ry;
+                    rhs(i, 0) -= r.w[k] * rx, rhs(i, 1) -= r.w[k] * ry;
+                }
+            }
+            if (opt.keep_seam_lengths)
+                for (std::size_t s = 0; s < springs.size(); ++s) {
+                    const std::uint32_t i = springs[s][0], j = springs[s][1];
+                    const Vec2 u = uv[j] - uv[i];
+                    const double len = norm(u);
+                    const Vec2 target = len > 0 ? (spring_len[s] / len) * u : Vec2{spring_len[s], 0};
+                    energy += spring_w * (len - spring_len[s]) * (len - spring_len[s]);
+                    rhs(j, 0) += spring_w * target.x, rhs(j, 1) += spring_w * target.y;
+                    rhs(i, 0) -= spring_w * target.x, rhs(i, 1) -= spring_w * target.y;
+                }
+            rhs(pin, 0) += pin_w * pinned.x;
+            rhs(pin, 1) += pin_w * pinned.y;
+            if (it > 0 && last - energy <= opt.tolerance * last) break;
+            last = energy;
+            const Eigen::MatrixXd x = arap_solver.solve(rhs);
+            for (std::size_t v = 0; v < n; ++v) uv[v] = {x(v, 0), x(v, 1)};
+            report(f0 + (f1 - f0) * (it + 1) / std::max(1, opt.max_iterations));
+        }
+        return it;
+    }
+
+    std::vector<std::uint32_t> flipped(const std::vector<Vec2>& uv) const {
+        std::vector<std::uint32_t> out;
+        for (std::uint32_t f = 0; f < p.triangles.size(); ++f) {
+            const auto& t = p.triangles[f];
+            if (!(cross(uv[t[1]] - uv[t[0]], uv[t[2]] - uv[t[0]]) > 0)) out.push_back(f);
+        }
+        return out;
+    }
+
+    // Untangles flipped triangles by moving the interior vertices around them to the average of
+    // their neighbours (a local Tutte embedding), in growing neighbourhoods.
+    bool repair(std::vector<Vec2>& uv) const {
+        std::vector<std::vector<std::uint32_t>> adj(n);
+        for (const auto& e : topo.edges) {
+            adj[e[0]].push_back(e[1]);
+            adj[e[1]].push_back(e[0]);
+        }
+        for (int round = 0; round < 6; ++round) {
+            const auto bad = flipped(uv);
+            if (bad.empty()) return true;
+            std::vector<char> in(n, 0);
+            for (std::uint32_t f : bad)
+                for (std::uint32_t v : p.triangles[f]) in[v] = 1;
+            for (int g = 0; g < round + 1; ++g) {
+                std::vector<char> grown = in;
+                for (std::size_t v = 0; v < n; ++v)
+                    if (in[v])
+                        for (std::uint32_t w : adj[v]) grown[w] = 1;
+                in.swap(grown);
+            }
+            std::vector<std::uint32_t> free;
+            for (std::uint32_t v = 0; v < n; ++v)
+                if (in[v] && !topo.on_boundary[v]) free.push_back(v);
+            for (int sweep = 0; sweep < 200; ++sweep)
+                for (std::uint32_t v : free) {
+                    Vec2 s{};
+                    for (std::uint32_t w : adj[v]) s = s + uv[w];
+                    uv[v] = (1.0 / static_cast<double>(adj[v].size())) * s;
+                }
+        }
+        return flipped(uv).empty();
+    }
+
+    // Tutte embedding: the boundary on a circle of the 3D perimeter, every interior vertex at the
+    // average of its neighbours. Fold-free by Tutte's theorem, so a safe restart.
+    std::vector<Vec2> tutte() const {
+        const auto& loop = topo.loops[0];
+        std::vector<double> arc(loop.size() + 1, 0.0);
+        for (std::size_t k = 0; k < loop.size(); ++k)
+            arc[k + 1] = arc[k] + norm(p.positions[loop[(k + 1) % loop.size()]] - p.positions[loop[k]]);
+        const double radius = arc.back() / (2 * 3.14159265358979323846);
+        std::vector<Vec2> uv(n);
+        for (std::size_t k = 0; k < loop.size(); ++k) {
+            const double a = arc[k] / radius;
+            uv[loop[k]] = {radius * std::cos(a), radius * std::sin(a)};
+        }
+        std::vector<std::int64_t> row(n, -1);
+        std::size_t m = 0;
+        for (std::size_t v = 0; v < n; ++v)
+            if (!topo.on_boundary[v]) row[v] = static_cast<std::int64_t>(m++);
+        if (m == 0) return uv;
+        std::vector<Trip> t;
+        Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m), 2);
+        for (const auto& e : topo.edges)
+            for (int s = 0; s < 2; ++s) {
+                const std::uint32_t a = e[s], b = e[1 - s];
+                if (row[a] < 0) continue;
+                t.emplace_back(row[a], row[a], 1.0);
+                if (row[b] >= 0) t.emplace_back(row[a], row[b], -1.0);
+                else rhs(row[a], 0) += uv[b].x, rhs(row[a], 1) += uv[b].y;
+            }
+        SpMat mat(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+        mat.setFromTriplets(t.begin(), t.end());
+        Eigen::SimplicialLDLT<SpMat> solver(mat);
+        if (solver.info() != Eigen::Success)
+            throw SolverError("flatten: the fallback layout of " + patch_name(p) + " could not be factorised");
+        const Eigen::MatrixXd x = solver.solve(rhs);
+        for (std::size_t v = 0; v < n; ++v)
+            if (row[v] >= 0) uv[v] = {x(row[v], 0), x(row[v], 1)};
+        return uv;
+    }
+
+    FlatPatch run() {
+        if (opt.max_iterations < 0 || !(opt.seam_weight >= 0) || !(opt.tolerance >= 0))
+            throw InvalidInput("flatten: max_iterations, seam_weight and tolerance must not be negative");
+        n = p.positions.size();
+        topo = analyse(p);
+        rest = rest_shapes(p);
+        const auto& loop = topo.loops[0];
+        // The seam of each boundary edge, from the patch's own loops (an edge they do not list
+        // counts as an open border, at its 3D length).
+        std::vector<std::pair<std::uint64_t, int>> seam_of;
+        for (std::size_t l = 0; l < p.boundary_loops.size() && l < p.boundary_seam.size(); ++l)
+            for (std::size_t k = 0; k < p.boundary_loops[l].size() && k < p.boundary_seam[l].size(); ++k)
+                seam_of.push_back({key(p.boundary_loops[l][k], p.boundary_loops[l][(k + 1) % p.boundary_loops[l].size()]),
+                                   p.boundary_seam[l][k]});
+        std::sort(seam_of.begin(), seam_of.end());
+        for (std::size_t k = 0; k < loop.size(); ++k) {
+            const std::uint32_t i = loop[k], j = loop[(k + 1) % loop.size()];
+            auto it = std::lower_bound(seam_of.begin(), seam_of.end(), std::pair<std::uint64_t, int>{key(i, j), -1});
+            const int seam = it != seam_of.end() && it->first == key(i, j) ? it->second : -1;
+            double ratio = 1.0;
+            if (seam >= 0 && static_cast<std::size_t>(seam) < opt.seam_ratio.size() && opt.seam_ratio[seam] > 0)
+                ratio = opt.seam_ratio[seam];
+            springs.push_back({i, j});
+            spring_len.push_back(ratio * norm(p.positions[j] - p.positions[i]));
+        }
+        // The stiffness of an ARAP edge of a well-shaped triangle is ½·cot 60° ≈ 0.29.
+        spring_w = opt.seam_weight * 0.29;
+        pin = loop[0];
+        pin_w = 1e8 * pin_scale();
+        report(0.0);
+        const std::clock_t T0 = std::clock();
+        auto ms = [&] { return 1000.0 * double(std::clock() - T0) / CLOCKS_PER_SEC; };
+        std::vector<Vec2> uv;
+        if (!opt.initial_uv.empty()) {
+            if (opt.initial_uv.size() != n)
+                throw InvalidInput("flatten: the initial layout of " + patch_name(p) + " has " +
+                                   std::to_string(opt.initial_uv.size()) + " points for " + std::to_string(n) +
+                                   " vertices");
+            uv = opt.initial_uv;
+        } else {
+            uv = lscm();
+        }
+        const double t_lscm = ms();
+        report(0.15);
+        factorise_arap();
+        const double t_fact = ms();
+        report(0.25);
+        FlatPatch out;
+        out.iterations = arap(uv, 0.25, 0.95);
+        if (std::getenv("FLATTEN_TIMING")) std::fprintf(stderr, "lscm %.1f fact %.1f arap %.1f\n", t_lscm, t_fact, ms());
+        auto bad = flipped(uv);
+        out.flips_repaired = static_cast<int>(bad.size());
+        if (!bad.empty() && !repair(uv)) {
+            // Restart from a fold-free layout; if ARAP folds that too, keep the fold-free one.
+            std::vector<Vec2> safe = tutte();
+            if (!flipped(safe).empty())
+                throw SolverError("flatten: " + patch_name(p) + " could not be laid out without folds");
+            uv = safe;
+            out.iterations += arap(uv, 0.95, 0.99);
+            if (!flipped(uv).empty() && !repair(uv)) uv = safe;
+        }
+        out.uv = std::move(uv);
+        measure_strain(p, out);
+        out.boundary_overlaps = check_layout(p, out.uv).boundary_crossings > 0;
+        report(1.0);
+        return out;
+    }
+};
+
+}  // namespace
+
+FlatPatch flatten(const Patch& patch, const FlattenOptions& options, const ProgressCallback* progress) {
+    Flattener f{patch, options, progress, {}, {}, {}, {}, 0, 0, 0, {}, 0};
+    return f.run();
+}
+
+std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options,
+                                       const ProgressCallback* progress) {
+    // Pass 1: ARAP without the springs, to learn how much each seam side wants to stretch.
+    const double steps = 2.0 * static_cast<double>(std::max<std::size_t>(1, patches.size()));
+    std::size_t done = 0;
+    auto sub = [&](std::size_t k) {
+        return ProgressCallback([progress, k, steps](double f) {
+            return !(progress && *progress) || (*progress)((static_cast<double>(k) + f) / steps);
+        });
+    };
+    FlattenOptions plain = options;
+    plain.keep_seam_lengths = false;
+    std::vector<FlatPatch> out;
+    for (const Patch& p : patches) {
+        const ProgressCallback cb = sub(done++);
+        out.push_back(flatten(p, plain, &cb));
+    }
+    // Each seam's common ratio: the length-weighted mean of its sides' 2D/3D ratios.
+    std::vector<double> l2, l3;
+    std::vector<std::vector<int>> sides(patches.size());
+    for (std::size_t i = 0; i < patches.size(); ++i) {
+        const Patch& p = patches[i];
+        for (std::size_t l = 0; l < p.boundary_loops.size() && l < p.boundary_seam.size(); ++l)
+            for (std::size_t k = 0; k < p.boundary_loops[l].size() && k < p.boundary_seam[l].size(); ++k) {
+                const int s = p.boundary_seam[l][k];
+                if (s < 0) continue;
+                if (static_cast<std::size_t>(s) >= l2.size()) l2.resize(s + 1, 0.0), l3.resize(s + 1, 0.0);
+                const std::uint32_t a = p.boundary_loops[l][k], b = p.boundary_loops[l][(k + 1) % p.boundary_loops[l].size()];
+                l3[s] += norm(p.positions[a] - p.positions[b]);
+                l2[s] += norm(out[i].uv[a] - out[i].uv[b]);
+                sides[i].push_back(s);
+            }
+    }
+    FlattenOptions tied = options;
+    tied.keep_seam_lengths = true;
+    tied.seam_ratio.assign(l2.size(), 1.0);
+    for (std::size_t s = 0; s < l2.size(); ++s)
+        if (l3[s] > 0) tied.seam_ratio[s] = l2[s] / l3[s];
+    // Pass 2, from pass 1's layout, for the patches whose seam sides are not already at their
+    // seam's common ratio (identical gores are).
+    for (std::size_t i = 0; i < patches.size(); ++i) {
+        const ProgressCallback cb = sub(done++);
+        bool off = false;
+        for (int s : std::vector<int>(sides[i].begin(), sides[i].end())) {
+            const auto [a3, a2] = [&] {
+                double x3 = 0, x2 = 0;
+                const Patch& p = patches[i];
+                for (std::size_t l = 0; l < p.boundary_loops.size() && l < p.boundary_seam.size(); ++l)
+                    for (std::size_t k = 0; k < p.boundary_loops[l].size() && k < p.boundary_seam[l].size(); ++k)
+                        if (p.boundary_seam[l][k] == s) {
+                            const std::uint32_t a = p.boundary_loops[l][k],
+                                                b = p.boundary_loops[l][(k + 1) % p.boundary_loops[l].size()];
+                            x3 += norm(p.positions[a] - p.positions[b]);
+                            x2 += norm(out[i].uv[a] - out[i].uv[b]);
+                        }
+                return std::pair{x3, x2};
+            }();
+            if (std::abs(a2 / a3 - tied.seam_ratio[s]) > 0.2 * options.seam_tolerance * tied.seam_ratio[s]) off = true;
+        }
+        if (!off) {
+            if (!cb(1.0)) throw OperationCancelled();
+            continue;
+        }
+        FlattenOptions o = tied;
+        o.initial_uv = out[i].uv;
+        out[i] = flatten(patches[i], o, &cb);
+    }
+    return out;
+}
+
+LayoutCheck check_layout(const Patch& patch, const std::vector<Vec2>& uv) {
+    if (uv.size() != patch.positions.size())
+        throw InvalidInput("check_layout: " + std::to_string(uv.size()) + " points for " +
+                           std::to_string(patch.positions.size()) + " vertices of " + patch_name(patch));
+    LayoutCheck out;
+    std::vector<std::uint64_t> half;
+    for (const auto& t : patch.triangles) {
+        if (!(cross(uv[t[1]] - uv[t[0]], uv[t[2]] - uv[t[0]]) > 0)) ++out.flipped_triangles;
+        for (int k = 0; k < 3; ++k) half.push_back(key(t[k], t[(k + 1) % 3]));
+    }
+    std::sort(half.begin(), half.end());
+    std::vector<std::array<std::uint32_t, 2>> seg;
+    for (std::uint64_t h : half) {
+        const auto a = static_cast<std::uint32_t>(h >> 32), b = static_cast<std::uint32_t>(h & 0xffffffffu);
+        if (!std::binary_search(half.begin(), half.end(), key(b, a))) seg.push_back({a, b});
+    }
+    // Sweep along x: only segments whose x ranges overlap are tested.
+    auto lo = [&](const auto& s) { return std::min(uv[s[0]].x, uv[s[1]].x); };
+    std::sort(seg.begin(), seg.end(), [&](const auto& s, const auto& t) { return lo(s) < lo(t); });
+    auto orient = [&](Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); };
+    for (std::size_t i = 0; i < seg.size(); ++i) {
+        const auto [a, b] = seg[i];
+        const double hi = std::max(uv[a].x, uv[b].x);
+        for (std::size_t j = i + 1; j < seg.size() && lo(seg[j]) <= hi; ++j) {
+            const auto [c, d] = seg[j];
+            if (a == c || a == d || b == c || b == d) continue;
+            const double o1 = orient(uv[a], uv[b], uv[c]), o2 = orient(uv[a], uv[b], uv[d]);
+            const double o3 = orient(uv[c], uv[d], uv[a]), o4 = orient(uv[c], uv[d], uv[b]);
+            if (((o1 > 0) != (o2 > 0)) && ((o3 > 0) != (o4 > 0))) ++out.boundary_crossings;
+        }
+    }
+    return out;
+}
+
+}  // namespace easytoy

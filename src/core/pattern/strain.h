@@ -1,0 +1,31 @@
+// src/core/pattern/strain.h — how much a flat layout stretches its patch: edge strain, per-vertex
+// strain energy (the field "Suggest cut" descends) and the heat map shown on the model and on the
+// pieces (issue 9).
+//
+// Strain of an edge: |l2D − l3D| / l3D, as a fraction. The energy of a face is the mean of its
+// edges' squared strains (a spring energy normalised by rest length, so it does not depend on
+// the size of the mesh); a vertex's energy is the area-weighted mean over its faces.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "core/pattern/patch.h"
+
+namespace easytoy {
+
+//! Fills flat.face_strain, mean_edge_strain and max_edge_strain from patch and flat.uv.
+//! Throws InvalidInput if uv does not have one point per patch vertex.
+void measure_strain(const Patch& patch, FlatPatch& flat);
+
+//! Per patch vertex: the strain energy described above (dimensionless, >= 0).
+std::vector<double> vertex_strain_energy(const Patch& patch, const FlatPatch& flat);
+
+//! The heat colour of a strain: blue (0) → green → yellow → red (>= full_scale), linear RGB in
+//! 0..1.
+std::array<float, 3> strain_color(double strain, double full_scale = 0.03);
+
+//! Per face, 3 floats (RGB 0..1) from flat.face_strain through strain_color: ready for a
+//! per-face colour buffer of the model (patch.source_face) or of the piece.
+std::vector<float> strain_heat(const FlatPatch& flat, double full_scale = 0.03);
+
+}  // namespace easytoy

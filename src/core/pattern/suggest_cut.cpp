@@ -1,0 +1,102 @@
+// src/core/pattern/suggest_cut.cpp — see suggest_cut.h.
+#include "core/pattern/suggest_cut.h"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <queue>
+#include <string>
+
+#include "core/pattern/strain.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+SuggestedCut suggest_cut(const Patch& patch, const FlatPatch& flat) {
+    const std::size_t n = patch.positions.size();
+    std::vector<double> energy = vertex_strain_energy(patch, flat);  // checks the sizes
+    // Neighbours, and the boundary from the edges used by one triangle only.
+    std::vector<std::vector<std::uint32_t>> adj(n);
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+    for (const auto& t : patch.triangles)
+        for (int k = 0; k < 3; ++k) uses[std::minmax(t[k], t[(k + 1) % 3])]++;
+    std::vector<char> boundary(n, 0);
+    for (const auto& [e, count] : uses) {
+        adj[e.first].push_back(e.second);
+        adj[e.second].push_back(e.first);
+        if (count == 1) boundary[e.first] = boundary[e.second] = 1;
+    }
+    // Smoothing: the energy of one vertex is noisy (one sliver triangle); the dart should aim
+    // at an area.
+    for (int pass = 0; pass < 3; ++pass) {
+        std::vector<double> next(n);
+        for (std::size_t v = 0; v < n; ++v) {
+            double s = energy[v];
+            for (std::uint32_t w : adj[v]) s += energy[w];
+            next[v] = s / static_cast<double>(adj[v].size() + 1);
+        }
+        energy.swap(next);
+    }
+    std::int64_t tip = -1;
+    for (std::size_t v = 0; v < n; ++v)
+        if (!boundary[v] && !adj[v].empty() && (tip < 0 || energy[v] > energy[tip])) tip = static_cast<std::int64_t>(v);
+    if (tip < 0)
+        throw InvalidInput("suggest_cut: patch " + std::to_string(patch.index) + " has no interior vertex to cut into");
+    // Distance to the boundary (Dijkstra over edges), for the way out where descent stalls.
+    std::vector<double> out(n, std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, std::uint32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    for (std::uint32_t v = 0; v < n; ++v)
+        if (boundary[v]) out[v] = 0, queue.push({0.0, v});
+    while (!queue.empty()) {
+        const auto [d, v] = queue.top();
+        queue.pop();
+        if (d > out[v]) continue;
+        for (std::uint32_t w : adj[v]) {
+            const double nd = d + norm(patch.positions[v] - patch.positions[w]);
+            if (nd < out[w]) out[w] = nd, queue.push({nd, w});
+        }
+    }
+    std::vector<std::uint32_t> walk{static_cast<std::uint32_t>(tip)};
+    std::vector<char> visited(n, 0);
+    visited[tip] = 1;
+    bool descending = true;
+    while (!boundary[walk.back()]) {
+        const std::uint32_t v = walk.back();
+        std::int64_t best = -1;
+        if (descending) {
+            double slope = 0;
+            for (std::uint32_t w : adj[v]) {
+                if (visited[w]) continue;
+                const double s = (energy[v] - energy[w]) / norm(patch.positions[v] - patch.positions[w]);
+                if (s > slope) slope = s, best = w;
+            }
+            if (best < 0) descending = false;  // a dip: from here, the shortest way out
+        }
+        if (!descending) {
+            for (std::uint32_t w : adj[v])
+                if (best < 0 || out[w] < out[best]) best = w;
+            if (best < 0 || !(out[best] < out[v])) break;  // isolated (cannot happen on a disk)
+        }
+        visited[best] = 1;
+        walk.push_back(static_cast<std::uint32_t>(best));
+    }
+    // One incident triangle per vertex, for the face + barycentric form.
+    std::vector<std::uint32_t> face_of(n, 0);
+    std::vector<std::array<double, 3>> weight(n);
+    for (std::uint32_t f = 0; f < patch.triangles.size(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            face_of[patch.triangles[f][k]] = f;
+            weight[patch.triangles[f][k]] = {k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
+        }
+    SuggestedCut cut;
+    cut.tip_energy = energy[tip];
+    for (auto it = walk.rbegin(); it != walk.rend(); ++it) {
+        const std::uint32_t v = *it;
+        cut.path.push_back({patch.positions[v], face_of[v], {weight[v][0], weight[v][1], weight[v][2]}, v});
+        if (cut.path.size() > 1) cut.length += norm(cut.path.back().position - cut.path[cut.path.size() - 2].position);
+    }
+    return cut;
+}
+
+}  // namespace easytoy

@@ -1,0 +1,277 @@
+// tests/core/flatten_test.cpp — pattern/flatten, pattern/strain, pattern/suggest_cut (issue 9).
+// Expected values come from the geometry (a developable cylinder unrolls to 2πR x H, a plane is
+// its own flattening, the two sides of a seam are one curve in 3D), not from the program.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <optional>
+
+#include "core/pattern/flatten.h"
+#include "core/pattern/strain.h"
+#include "core/pattern/suggest_cut.h"
+#include "pattern_test_support.h"
+
+using namespace easytoy;
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+double angle_at(Vec2 corner, Vec2 a, Vec2 b) {
+    const Vec2 u = a - corner, v = b - corner;
+    return std::atan2(std::abs(cross(u, v)), dot(u, v));
+}
+
+void expect_clean(const Patch& p, const FlatPatch& f) {
+    const LayoutCheck c = check_layout(p, f.uv);
+    EXPECT_EQ(c.flipped_triangles, 0u);
+    EXPECT_EQ(c.boundary_crossings, 0u);
+    EXPECT_FALSE(f.boundary_overlaps);
+    EXPECT_FALSE(test::boundary_self_intersects(p, f.uv));
+    for (const auto& t : p.triangles) ASSERT_GT(test::flat_area(f.uv, t), 0.0);
+}
+
+}  // namespace
+
+// Issue 9 targets on a sphere of radius 100 mm cut into 6 gores along meridians, 22,912 faces a
+// gore: mean edge strain <= 1.3 %, the two sides of every seam within 0.3 % of each other.
+TEST(Flatten, SixSphereGoresMeetTheTargets) {
+    std::vector<Patch> gores;
+    for (int k = 0; k < 6; ++k) gores.push_back(test::sixth_gore(k));
+    ASSERT_EQ(gores[0].triangles.size(), 22912u);
+    const std::vector<FlatPatch> flat = flatten_patches(gores);
+    ASSERT_EQ(flat.size(), 6u);
+    for (int k = 0; k < 6; ++k) {
+        SCOPED_TRACE(k);
+        expect_clean(gores[k], flat[k]);
+        EXPECT_LE(flat[k].mean_edge_strain, 0.013);
+        EXPECT_NEAR(test::mean_edge_strain(gores[k], flat[k].uv), flat[k].mean_edge_strain, 1e-12);
+    }
+    // Seam k is the east side of gore k−1 and the west side of gore k; both are the same
+    // meridian of length πR in 3D.
+    for (int s = 0; s < 6; ++s) {
+        const auto [w3, w2] = test::seam_lengths(gores[s], flat[s].uv, s);
+        const auto [e3, e2] = test::seam_lengths(gores[(s + 5) % 6], flat[(s + 5) % 6].uv, s);
+        EXPECT_NEAR(w3, e3, 1e-9);
+        EXPECT_NEAR(w3, pi * 100, 0.01 * pi * 100);  // the polygon is a little shorter than πR
+        EXPECT_LE(std::abs(w2 / e2 - 1), 0.003) << "seam " << s;
+    }
+}
+
+// Unequal gores (40° and 80° wide) stretch their sides differently when flattened alone; the
+// common seam ratio brings both sides of each seam together.
+TEST(Flatten, UnequalGoresGetEqualSeamSides) {
+    std::vector<Patch> gores;
+    double lon = 0;
+    for (int k = 0; k < 4; ++k) {
+        const double width = (k % 2 ? 120.0 : 60.0) * pi / 180;
+        gores.push_back(test::sphere_gore(100, lon, width, 90, k % 2 ? 64 : 32, k, (k + 1) % 4));
+        gores.back().index = k;
+        lon += width;
+    }
+    FlattenOptions plain;
+    plain.keep_seam_lengths = false;
+    const FlatPatch narrow = flatten(gores[0], plain), wide = flatten(gores[1], plain);
+    const double r_narrow = test::seam_lengths(gores[0], narrow.uv, 1).second / test::seam_lengths(gores[0], narrow.uv, 1).first;
+    const double r_wide = test::seam_lengths(gores[1], wide.uv, 1).second / test::seam_lengths(gores[1], wide.uv, 1).first;
+    EXPECT_GT(r_wide - r_narrow, 0.01);  // alone, they would not sew together
+
+    const std::vector<FlatPatch> flat = flatten_patches(gores);
+    for (int s = 0; s < 4; ++s) {
+        const auto [w3, w2] = test::seam_lengths(gores[s], flat[s].uv, s);
+        const auto [e3, e2] = test::seam_lengths(gores[(s + 3) % 4], flat[(s + 3) % 4].uv, s);
+        EXPECT_NEAR(w3, e3, 1e-9);
+        EXPECT_LE(std::abs(w2 / e2 - 1), 0.003) << "seam " << s;
+    }
+    for (int k = 0; k < 4; ++k) expect_clean(gores[k], flat[k]);
+}
+
+// With the springs at full weight and ratio 1, every side keeps its 3D length (at the price of a
+// higher interior strain: a sphere cannot have both, see flatten_patches).
+TEST(Flatten, GoreSidesKeepTheir3DLengthOnRequest) {
+    const Patch g = test::sphere_gore(100, 0, pi / 3, 90, 32);
+    const FlatPatch f = flatten(g);
+    expect_clean(g, f);
+    for (int s = 0; s < 2; ++s) {
+        const auto [l3, l2] = test::seam_lengths(g, f.uv, s);
+        EXPECT_LE(std::abs(l2 / l3 - 1), 0.003) << "side " << s;
+    }
+}
+
+// A cylinder side cut along one generator unrolls to a rectangle 2πR x H, corners square.
+TEST(Flatten, CylinderSideUnrollsToARectangle) {
+    const double r = 30, h = 80;
+    const int segs = 96, rows = 40;
+    const Patch c = test::cylinder_side(r, h, segs, rows);
+    const FlatPatch f = flatten(c);
+    expect_clean(c, f);
+    EXPECT_LE(f.max_edge_strain, 0.001);
+    auto at = [&](int i, int j) { return f.uv[static_cast<std::size_t>(i * (segs + 1) + j)]; };
+    const double perimeter = segs * 2 * r * std::sin(pi / segs);  // of the 96-gon
+    EXPECT_NEAR(perimeter, 2 * pi * r, 2 * pi * r * 2e-4);
+    EXPECT_NEAR(norm(at(0, segs) - at(0, 0)), perimeter, perimeter * 1e-3);
+    EXPECT_NEAR(norm(at(rows, 0) - at(0, 0)), h, h * 1e-3);
+    const double right = pi / 2, tol = 0.1 * pi / 180;
+    EXPECT_NEAR(angle_at(at(0, 0), at(0, 1), at(1, 0)), right, tol);
+    EXPECT_NEAR(angle_at(at(0, segs), at(0, segs - 1), at(1, segs)), right, tol);
+    EXPECT_NEAR(angle_at(at(rows, 0), at(rows, 1), at(rows - 1, 0)), right, tol);
+    EXPECT_NEAR(angle_at(at(rows, segs), at(rows, segs - 1), at(rows - 1, segs)), right, tol);
+    // The unrolled rows stay straight: the far corners are a rectangle's.
+    EXPECT_NEAR(norm(at(rows, segs) - at(0, 0)), std::hypot(perimeter, h), 1e-3 * h);
+}
+
+TEST(Flatten, PlanarPatchIsIsometric) {
+    const Patch p = test::planar_sheet(120, 70, 24);
+    const FlatPatch f = flatten(p);
+    expect_clean(p, f);
+    EXPECT_LT(f.max_edge_strain, 1e-9);
+    EXPECT_LT(f.mean_edge_strain, 1e-9);
+}
+
+TEST(Flatten, HemisphereHasNoFlipsNoOverlap) {
+    const Patch cap = test::spherical_cap(50, pi / 2, 30, 96);
+    FlattenOptions plain;
+    plain.keep_seam_lengths = false;
+    for (const FlattenOptions& o : {plain, FlattenOptions{}}) {
+        SCOPED_TRACE(o.keep_seam_lengths);
+        const FlatPatch f = flatten(cap, o);
+        expect_clean(cap, f);
+        EXPECT_EQ(f.face_strain.size(), cap.triangles.size());
+        // A flat piece of a hemisphere cannot be isometric; its strain is a few % (much more if
+        // its rim must also keep its 3D length 2πR: that is what darts are for).
+        EXPECT_GT(f.mean_edge_strain, 0.005);
+        EXPECT_LT(f.mean_edge_strain, o.keep_seam_lengths ? 0.5 : 0.2);
+        if (o.keep_seam_lengths) {
+            double rim = 0;
+            const auto& loop = cap.boundary_loops[0];
+            for (std::size_t k = 0; k < loop.size(); ++k) rim += norm(f.uv[loop[k]] - f.uv[loop[(k + 1) % loop.size()]]);
+            const double polygon = 96 * 2 * 50 * std::sin(pi / 96);
+            EXPECT_NEAR(rim, polygon, 0.01 * polygon);
+        }
+    }
+}
+
+TEST(Flatten, RefusesAnAnnulusNamingWhereTheSeamGoes) {
+    const Patch a = test::annulus(20, 40, 4, 48);
+    ASSERT_EQ(a.boundary_loops.size(), 2u);
+    try {
+        flatten(a);
+        FAIL() << "an annulus was flattened";
+    } catch (const TopologyError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("2 boundary loops"), std::string::npos) << m;
+        EXPECT_NE(m.find("seam joining them"), std::string::npos) << m;
+        // The joining seam is suggested between the loops: from radius 20 to radius 40 (or back).
+        EXPECT_NE(m.find("mm to ("), std::string::npos) << m;
+    }
+}
+
+TEST(Flatten, RefusesAClosedSphere) {
+    const Patch s = test::closed_sphere(50, 12, 24);
+    ASSERT_TRUE(s.boundary_loops.empty());
+    try {
+        flatten(s);
+        FAIL() << "a closed sphere was flattened";
+    } catch (const TopologyError& e) {
+        EXPECT_NE(std::string(e.what()).find("closed (no boundary): it needs a seam"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Flatten, RefusesBadIndices) {
+    Patch p = test::planar_sheet(10, 10, 2);
+    p.triangles[0][1] = 999;
+    EXPECT_THROW(flatten(p), InvalidInput);
+}
+
+TEST(Flatten, CancelLeavesNoResult) {
+    const Patch g = test::sphere_gore(100, 0, pi / 3, 60, 24);
+    int calls = 0;
+    double last = -1;
+    bool monotone = true;
+    const ProgressCallback cancel = [&](double f) {
+        ++calls;
+        monotone = monotone && f >= last && f <= 1.0;
+        last = f;
+        return f < 0.3;
+    };
+    std::optional<FlatPatch> result;
+    EXPECT_THROW(result = flatten(g, {}, &cancel), OperationCancelled);
+    EXPECT_FALSE(result.has_value());
+    EXPECT_GT(calls, 1);
+    EXPECT_TRUE(monotone);
+    // flatten_patches too, from inside its second patch.
+    std::vector<Patch> two{g, g};
+    int seen = 0;
+    const ProgressCallback later = [&](double f) { return ++seen < 5 || f < 0.4; };
+    std::vector<FlatPatch> all;
+    EXPECT_THROW(all = flatten_patches(two, {}, &later), OperationCancelled);
+    EXPECT_TRUE(all.empty());
+}
+
+TEST(Strain, HeatMapAndEnergy) {
+    const Patch p = test::planar_sheet(10, 10, 2);
+    FlatPatch f = flatten(p);
+    // Stretch the layout by 2 % along x: the x edges strain 2 %, the y edges none.
+    for (Vec2& q : f.uv) q.x *= 1.02;
+    measure_strain(p, f);
+    EXPECT_GT(f.max_edge_strain, 0.0);
+    EXPECT_LE(f.max_edge_strain, 0.02 + 1e-9);
+    const std::vector<float> heat = strain_heat(f, 0.03);
+    EXPECT_EQ(heat.size(), 3 * p.triangles.size());
+    const auto cold = strain_color(0), hot = strain_color(0.03), over = strain_color(1);
+    EXPECT_EQ(cold, (std::array<float, 3>{0, 0, 1}));
+    EXPECT_EQ(hot, (std::array<float, 3>{1, 0, 0}));
+    EXPECT_EQ(over, hot);
+    const std::vector<double> e = vertex_strain_energy(p, f);
+    EXPECT_EQ(e.size(), p.positions.size());
+    for (double x : e) EXPECT_GE(x, 0.0);
+    f.uv.pop_back();
+    EXPECT_THROW(measure_strain(p, f), InvalidInput);
+}
+
+// Suggest cut on a flattened hemisphere: the dart starts on the rim and ends where the strain
+// is highest; cutting a slit of that depth along a meridian (by symmetry any meridian will do)
+// lowers the piece's maximum strain.
+TEST(SuggestCut, HemisphereDartRelievesStrain) {
+    const double radius = 50;
+    const int rings = 24, segs = 72;
+    const Patch cap = test::spherical_cap(radius, pi / 2, rings, segs);
+    FlattenOptions plain;  // the free outline: the strain a dart can relieve
+    plain.keep_seam_lengths = false;
+    const FlatPatch flat = flatten(cap, plain);
+    const SuggestedCut cut = suggest_cut(cap, flat);
+    ASSERT_GE(cut.path.size(), 2u);
+    // Starts on the rim (z = 0) and goes up.
+    EXPECT_NEAR(cut.path.front().position.z, 0.0, 1e-9);
+    EXPECT_GT(cut.path.back().position.z, cut.path.front().position.z);
+    for (const CutPoint& c : cut.path) {
+        EXPECT_NEAR(norm(c.position), radius, 1e-9);
+        const auto& t = cap.triangles[c.face];
+        const Vec3 q = c.barycentric.x * cap.positions[t[0]] + c.barycentric.y * cap.positions[t[1]] +
+                       c.barycentric.z * cap.positions[t[2]];
+        EXPECT_LT(norm(q - c.position), 1e-9);
+    }
+    // The tip is in the area of highest strain: near the strain maximum over the interior.
+    const std::vector<double> e = vertex_strain_energy(cap, flat);
+    if (std::getenv("CUT_DEBUG"))
+        for (int i = 0; i <= rings; ++i) std::printf("ring %d energy %.5f\n", i, e[i == 0 ? 0 : 1 + (i - 1) * segs]);
+    double emax = 0;
+    for (std::size_t v = 1 + (rings - 1) * segs; v-- > 0;) emax = std::max(emax, e[v]);
+    EXPECT_GE(e[cut.path.back().vertex], 0.5 * emax);
+    // Its depth, in rings from the rim.
+    const double tip_theta = std::acos(std::clamp(cut.path.back().position.z / radius, -1.0, 1.0));
+    const int tip_ring = std::max(1, static_cast<int>(std::lround(tip_theta / (pi / 2) * rings)));
+    ASSERT_LT(tip_ring, rings);
+    const Patch slit = test::spherical_cap_with_slit(radius, pi / 2, rings, segs, tip_ring);
+    ASSERT_EQ(slit.boundary_loops.size(), 1u);
+    const FlatPatch relieved = flatten(slit, plain);
+    expect_clean(slit, relieved);
+    EXPECT_LT(relieved.max_edge_strain, flat.max_edge_strain);
+    EXPECT_LT(relieved.mean_edge_strain, flat.mean_edge_strain);
+    std::printf("hemisphere: dart of %zu points, %.1f mm, tip at ring %d of %d; max strain %.2f%% -> %.2f%%, mean %.2f%% -> %.2f%%\n",
+                cut.path.size(), cut.length, tip_ring, rings, 100 * flat.max_edge_strain, 100 * relieved.max_edge_strain,
+                100 * flat.mean_edge_strain, 100 * relieved.mean_edge_strain);
+}
