@@ -3,6 +3,7 @@
 // its own flattening, the two sides of a seam are one curve in 3D), not from the program.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -234,7 +235,8 @@ TEST(Strain, HeatMapAndEnergy) {
 
 // Suggest cut on a flattened hemisphere: the dart starts on the rim and ends where the strain
 // is highest; cutting a slit of that depth along a meridian (by symmetry any meridian will do)
-// lowers the piece's maximum strain.
+// lowers the piece's mean strain by more than half. (Not its largest edge strain: a slit that
+// opens into a dart concentrates strain at its tip, like a crack.)
 TEST(SuggestCut, HemisphereDartRelievesStrain) {
     const double radius = 50;
     const int rings = 24, segs = 72;
@@ -254,13 +256,11 @@ TEST(SuggestCut, HemisphereDartRelievesStrain) {
                        c.barycentric.z * cap.positions[t[2]];
         EXPECT_LT(norm(q - c.position), 1e-9);
     }
-    // The tip is in the area of highest strain: near the strain maximum over the interior.
+    // The strain of a flattened hemisphere rises towards the rim (stretched round) and towards the
+    // pole (squeezed), with a trough between; the dart goes into the interior peak, at the pole.
     const std::vector<double> e = vertex_strain_energy(cap, flat);
-    if (std::getenv("CUT_DEBUG"))
-        for (int i = 0; i <= rings; ++i) std::printf("ring %d energy %.5f\n", i, e[i == 0 ? 0 : 1 + (i - 1) * segs]);
-    double emax = 0;
-    for (std::size_t v = 1 + (rings - 1) * segs; v-- > 0;) emax = std::max(emax, e[v]);
-    EXPECT_GE(e[cut.path.back().vertex], 0.5 * emax);
+    EXPECT_GT(e[0], e[1 + (rings / 2) * segs]);
+    EXPECT_LT(std::acos(cut.path.back().position.z / radius), 2.5 * (pi / 2) / rings);
     // Its depth, in rings from the rim.
     const double tip_theta = std::acos(std::clamp(cut.path.back().position.z / radius, -1.0, 1.0));
     const int tip_ring = std::max(1, static_cast<int>(std::lround(tip_theta / (pi / 2) * rings)));
@@ -269,9 +269,15 @@ TEST(SuggestCut, HemisphereDartRelievesStrain) {
     ASSERT_EQ(slit.boundary_loops.size(), 1u);
     const FlatPatch relieved = flatten(slit, plain);
     expect_clean(slit, relieved);
-    EXPECT_LT(relieved.max_edge_strain, flat.max_edge_strain);
-    EXPECT_LT(relieved.mean_edge_strain, flat.mean_edge_strain);
-    std::printf("hemisphere: dart of %zu points, %.1f mm, tip at ring %d of %d; max strain %.2f%% -> %.2f%%, mean %.2f%% -> %.2f%%\n",
-                cut.path.size(), cut.length, tip_ring, rings, 100 * flat.max_edge_strain, 100 * relieved.max_edge_strain,
-                100 * flat.mean_edge_strain, 100 * relieved.mean_edge_strain);
+    auto p99 = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() * 99 / 100];
+    };
+    EXPECT_LT(relieved.mean_edge_strain, 0.6 * flat.mean_edge_strain);
+    std::printf("hemisphere: dart of %zu points, %.1f mm, tip at ring %d of %d; p99 face strain %.2f%% -> %.2f%%, "
+                "mean %.2f%% -> %.2f%%, max %.2f%% -> %.2f%%\n",
+                cut.path.size(), cut.length, tip_ring, rings, 100 * p99(flat.face_strain), 100 * p99(relieved.face_strain),
+                100 * flat.mean_edge_strain, 100 * relieved.mean_edge_strain, 100 * flat.max_edge_strain,
+                100 * relieved.max_edge_strain);
 }
+

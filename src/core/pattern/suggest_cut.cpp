@@ -37,9 +37,19 @@ SuggestedCut suggest_cut(const Patch& patch, const FlatPatch& flat) {
         }
         energy.swap(next);
     }
-    std::int64_t tip = -1;
-    for (std::size_t v = 0; v < n; ++v)
-        if (!boundary[v] && !adj[v].empty() && (tip < 0 || energy[v] > energy[tip])) tip = static_cast<std::int64_t>(v);
+    // The tip: the highest interior peak of the energy (a vertex at least as high as all its
+    // neighbours). Strain that only rises towards the outline is the outline's own (a dart there
+    // would be short and relieve nothing); only without any interior peak does the tip fall back
+    // to the highest interior vertex.
+    std::int64_t tip = -1, highest = -1;
+    for (std::size_t v = 0; v < n; ++v) {
+        if (boundary[v] || adj[v].empty()) continue;
+        if (highest < 0 || energy[v] > energy[highest]) highest = static_cast<std::int64_t>(v);
+        bool peak = true;
+        for (std::uint32_t w : adj[v]) peak = peak && energy[w] <= energy[v];
+        if (peak && (tip < 0 || energy[v] > energy[tip])) tip = static_cast<std::int64_t>(v);
+    }
+    if (tip < 0) tip = highest;
     if (tip < 0)
         throw InvalidInput("suggest_cut: patch " + std::to_string(patch.index) + " has no interior vertex to cut into");
     // Distance to the boundary (Dijkstra over edges), for the way out where descent stalls.

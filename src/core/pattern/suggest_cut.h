@@ -3,7 +3,8 @@
 // patterns"; issue 9): a dart from a piece's boundary into its area of highest strain.
 //
 // Contract: the strain energy of every vertex (pattern/strain.h) is smoothed over its
-// neighbours; the dart's tip is the interior vertex where it is highest. From the tip the path
+// neighbours; the dart's tip is the highest interior peak of it (where the energy rises only
+// towards the outline, the highest interior vertex). From the tip the path
 // follows the steepest descent of the energy (the neighbour with the largest energy drop per mm);
 // where the energy has a dip short of the boundary it continues along the shortest way out.
 // The result runs from the boundary to the tip, on the patch's vertices, object-local.
