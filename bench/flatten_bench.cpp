@@ -11,6 +11,8 @@
 
 #include "../tests/core/pattern_test_support.h"
 #include "core/pattern/flatten.h"
+#include "core/pattern/flatten_patches.h"
+#include "core/pattern/layout_check.h"
 
 using namespace easytoy;
 

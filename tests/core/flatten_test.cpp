@@ -7,10 +7,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <numbers>
 #include <optional>
 
 #include "core/pattern/flatten.h"
+#include "core/pattern/flatten_patches.h"
+#include "core/pattern/layout_check.h"
 #include "core/pattern/strain.h"
 #include "core/pattern/suggest_cut.h"
 #include "pattern_test_support.h"
@@ -124,6 +127,33 @@ TEST(Flatten, CylinderSideUnrollsToARectangle) {
     EXPECT_NEAR(norm(at(rows, segs) - at(0, 0)), std::hypot(perimeter, h), 1e-3 * h);
 }
 
+TEST(Flatten, UnfoldingStartReachesTheSameGore) {
+    const Patch g = test::sphere_gore(100, 0, pi / 3, 90, 32);
+    FlattenOptions a, b;
+    a.keep_seam_lengths = b.keep_seam_lengths = false;
+    b.start = FlattenStart::Unfold;
+    a.tolerance = b.tolerance = 1e-7;
+    const FlatPatch fa = flatten(g, a), fb = flatten(g, b);
+    expect_clean(g, fb);
+    EXPECT_NEAR(fa.mean_edge_strain, fb.mean_edge_strain, 0.02 * fa.mean_edge_strain);
+}
+
+TEST(Flatten, RepairsAFoldedLayout) {
+    const Patch p = test::planar_sheet(60, 60, 12);
+    FlattenOptions o;
+    o.max_iterations = 0;  // only the repair acts on the given layout
+    // The exact layout (the sheet's own coordinates), with one interior vertex pushed across
+    // its neighbours so that its triangles fold over.
+    o.initial_uv.resize(p.positions.size());
+    for (int i = 0; i <= 12; ++i)
+        for (int j = 0; j <= 12; ++j) o.initial_uv[i * 13 + j] = {5.0 * j, 5.0 * i};
+    o.initial_uv[6 * 13 + 6] = {5.0 * 6 + 12, 5.0 * 6 + 1};
+    ASSERT_GT(check_layout(p, o.initial_uv).flipped_triangles, 0u);
+    const FlatPatch f = flatten(p, o);
+    EXPECT_GT(f.flips_repaired, 0);
+    expect_clean(p, f);
+}
+
 TEST(Flatten, PlanarPatchIsIsometric) {
     const Patch p = test::planar_sheet(120, 70, 24);
     const FlatPatch f = flatten(p);
@@ -136,7 +166,9 @@ TEST(Flatten, HemisphereHasNoFlipsNoOverlap) {
     const Patch cap = test::spherical_cap(50, pi / 2, 30, 96);
     FlattenOptions plain;
     plain.keep_seam_lengths = false;
-    for (const FlattenOptions& o : {plain, FlattenOptions{}}) {
+    FlattenOptions unfold;
+    unfold.start = FlattenStart::Unfold;
+    for (const FlattenOptions& o : {plain, FlattenOptions{}, unfold}) {
         SCOPED_TRACE(o.keep_seam_lengths);
         const FlatPatch f = flatten(cap, o);
         expect_clean(cap, f);
@@ -281,3 +313,23 @@ TEST(SuggestCut, HemisphereDartRelievesStrain) {
                 100 * relieved.max_edge_strain);
 }
 
+
+// Diagnostic, not run by default: one gore with FLAT_W (seam weight, 0 = plain ARAP) and
+// FLAT_IT (max iterations) from the environment, printing time and quality.
+TEST(Flatten, DISABLED_ExploreGore) {
+    const Patch g = test::sixth_gore(0);
+    const double w = std::getenv("FLAT_W") ? std::atof(std::getenv("FLAT_W")) : 0.0;
+    FlattenOptions o;
+    o.seam_weight = w;
+    o.keep_seam_lengths = w > 0;
+    if (std::getenv("FLAT_IT")) o.max_iterations = std::atoi(std::getenv("FLAT_IT"));
+    if (std::getenv("FLAT_TOL")) o.tolerance = std::atof(std::getenv("FLAT_TOL"));
+    const std::clock_t c0 = std::clock();
+    const FlatPatch f = flatten(g, o);
+    const double cpu = 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC;
+    const auto [w3, w2] = test::seam_lengths(g, f.uv, 0);
+    const auto [e3, e2] = test::seam_lengths(g, f.uv, 1);
+    std::printf("w %g: cpu %.1f ms, it %d, mean %.4f%%, max %.3f%%, west %+.3f%%, east %+.3f%%, flips %d\n", w, cpu,
+                f.iterations, 100 * f.mean_edge_strain, 100 * f.max_edge_strain, 100 * (w2 / w3 - 1), 100 * (e2 / e3 - 1),
+                f.flips_repaired);
+}

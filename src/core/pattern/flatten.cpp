@@ -16,10 +16,10 @@
 #include <complex>
 #include <cstdio>
 #include <limits>
+#include <queue>
 #include <string>
-#include <ctime>
-#include <cstdlib>
 
+#include "core/pattern/layout_check.h"
 #include "core/pattern/strain.h"
 #include "core/util/errors.h"
 
@@ -275,6 +275,82 @@ struct Flattener {
             throw SolverError("flatten: the ARAP system of " + patch_name(p) + " could not be factorised");
     }
 
+    // Triangle-by-triangle unfolding (the paper's first phase), done in the least-squares sense:
+    // every triangle gets the rotation that lays it next to its parent across their common edge,
+    // along a shortest-path tree of the triangles from the middle of the patch (so the rotations
+    // drift apart only by the curvature between neighbouring branches, as in geodesic polar
+    // coordinates); one global ARAP step with those rotations places the vertices. Costs one
+    // back-substitution with the ARAP factor instead of a conformal map's own factorisation.
+    std::vector<Vec2> unfold() const {
+        const std::size_t nf = p.triangles.size();
+        std::vector<std::pair<std::uint64_t, std::uint32_t>> he;  // (i→j, 3f + k)
+        he.reserve(nf * 3);
+        for (std::uint32_t f = 0; f < nf; ++f)
+            for (std::uint32_t k = 0; k < 3; ++k)
+                he.push_back({key(p.triangles[f][(k + 1) % 3], p.triangles[f][(k + 2) % 3]), 3 * f + k});
+        std::sort(he.begin(), he.end());
+        std::vector<Vec3> centre(nf);
+        Vec3 mid{};
+        for (const Vec3& q : p.positions) mid = mid + q;
+        mid = (1.0 / static_cast<double>(n)) * mid;
+        std::uint32_t root = 0;
+        for (std::uint32_t f = 0; f < nf; ++f) {
+            const auto& t = p.triangles[f];
+            centre[f] = (1.0 / 3) * (p.positions[t[0]] + p.positions[t[1]] + p.positions[t[2]]);
+            if (norm(centre[f] - mid) < norm(centre[root] - mid)) root = f;
+        }
+        std::vector<double> dist(nf, std::numeric_limits<double>::infinity()), theta(nf, 0.0);
+        std::vector<char> done(nf, 0);
+        using Item = std::pair<double, std::uint32_t>;
+        std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+        dist[root] = 0;
+        queue.push({0.0, root});
+        while (!queue.empty()) {
+            const auto [d, f] = queue.top();
+            queue.pop();
+            if (done[f]) continue;
+            done[f] = 1;
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t i = p.triangles[f][(k + 1) % 3], j = p.triangles[f][(k + 2) % 3];
+                auto it = std::lower_bound(he.begin(), he.end(), std::pair<std::uint64_t, std::uint32_t>{key(j, i), 0});
+                if (it == he.end() || it->first != key(j, i)) continue;
+                const std::uint32_t g = it->second / 3, kg = it->second % 3;
+                const double nd = d + norm(centre[g] - centre[f]);
+                if (done[g] || !(nd < dist[g])) continue;
+                dist[g] = nd;
+                const double* xf = rest[f].x[k];
+                const double* xg = rest[g].x[kg];
+                theta[g] = theta[f] + std::atan2(xf[1], xf[0]) - std::atan2(-xg[1], -xg[0]);
+                queue.push({nd, g});
+            }
+        }
+        Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 2);
+        std::vector<Vec2> dir(n);  // per boundary edge start: the spring direction
+        for (std::size_t f = 0; f < nf; ++f) {
+            const double cs = std::cos(theta[f]), sn = std::sin(theta[f]);
+            for (int k = 0; k < 3; ++k) {
+                const RestTriangle& r = rest[f];
+                const double rx = cs * r.x[k][0] - sn * r.x[k][1], ry = sn * r.x[k][0] + cs * r.x[k][1];
+                const std::uint32_t i = p.triangles[f][(k + 1) % 3], j = p.triangles[f][(k + 2) % 3];
+                rhs(j, 0) += r.w[k] * rx, rhs(j, 1) += r.w[k] * ry;
+                rhs(i, 0) -= r.w[k] * rx, rhs(i, 1) -= r.w[k] * ry;
+                if (topo.on_boundary[i] && topo.on_boundary[j]) dir[i] = Vec2{rx, ry};
+            }
+        }
+        if (opt.keep_seam_lengths)
+            for (std::size_t s = 0; s < springs.size(); ++s) {
+                const std::uint32_t i = springs[s][0], j = springs[s][1];
+                const double len = norm(dir[i]);
+                const Vec2 target = len > 0 ? (spring_len[s] / len) * dir[i] : Vec2{spring_len[s], 0};
+                rhs(j, 0) += spring_w * target.x, rhs(j, 1) += spring_w * target.y;
+                rhs(i, 0) -= spring_w * target.x, rhs(i, 1) -= spring_w * target.y;
+            }
+        const Eigen::MatrixXd x = arap_solver.solve(rhs);
+        std::vector<Vec2> uv(n);
+        for (std::size_t v = 0; v < n; ++v) uv[v] = {x(v, 0), x(v, 1)};
+        return uv;
+    }
+
     // Local/global iterations from uv; progress from f0 to f1.
     int arap(std::vector<Vec2>& uv, double f0, double f1) const {
         Eigen::MatrixXd rhs(n, 2);
@@ -442,8 +518,6 @@ struct Flattener {
         pin = loop[0];
         pin_w = 1e8 * pin_scale();
         report(0.0);
-        const std::clock_t T0 = std::clock();
-        auto ms = [&] { return 1000.0 * double(std::clock() - T0) / CLOCKS_PER_SEC; };
         std::vector<Vec2> uv;
         if (!opt.initial_uv.empty()) {
             if (opt.initial_uv.size() != n)
@@ -451,17 +525,13 @@ struct Flattener {
                                    std::to_string(opt.initial_uv.size()) + " points for " + std::to_string(n) +
                                    " vertices");
             uv = opt.initial_uv;
-        } else {
-            uv = lscm();
         }
-        const double t_lscm = ms();
-        report(0.15);
         factorise_arap();
-        const double t_fact = ms();
+        report(0.1);
+        if (uv.empty()) uv = opt.start == FlattenStart::Unfold ? unfold() : lscm();
         report(0.25);
         FlatPatch out;
         out.iterations = arap(uv, 0.25, 0.95);
-        if (std::getenv("FLATTEN_TIMING")) std::fprintf(stderr, "lscm %.1f fact %.1f arap %.1f\n", t_lscm, t_fact, ms());
         auto bad = flipped(uv);
         out.flips_repaired = static_cast<int>(bad.size());
         if (!bad.empty() && !repair(uv)) {
@@ -486,110 +556,6 @@ struct Flattener {
 FlatPatch flatten(const Patch& patch, const FlattenOptions& options, const ProgressCallback* progress) {
     Flattener f{patch, options, progress, {}, {}, {}, {}, 0, 0, 0, {}, 0};
     return f.run();
-}
-
-std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options,
-                                       const ProgressCallback* progress) {
-    // Pass 1: ARAP without the springs, to learn how much each seam side wants to stretch.
-    const double steps = 2.0 * static_cast<double>(std::max<std::size_t>(1, patches.size()));
-    std::size_t done = 0;
-    auto sub = [&](std::size_t k) {
-        return ProgressCallback([progress, k, steps](double f) {
-            return !(progress && *progress) || (*progress)((static_cast<double>(k) + f) / steps);
-        });
-    };
-    FlattenOptions plain = options;
-    plain.keep_seam_lengths = false;
-    std::vector<FlatPatch> out;
-    for (const Patch& p : patches) {
-        const ProgressCallback cb = sub(done++);
-        out.push_back(flatten(p, plain, &cb));
-    }
-    // Each seam's common ratio: the length-weighted mean of its sides' 2D/3D ratios.
-    std::vector<double> l2, l3;
-    std::vector<std::vector<int>> sides(patches.size());
-    for (std::size_t i = 0; i < patches.size(); ++i) {
-        const Patch& p = patches[i];
-        for (std::size_t l = 0; l < p.boundary_loops.size() && l < p.boundary_seam.size(); ++l)
-            for (std::size_t k = 0; k < p.boundary_loops[l].size() && k < p.boundary_seam[l].size(); ++k) {
-                const int s = p.boundary_seam[l][k];
-                if (s < 0) continue;
-                if (static_cast<std::size_t>(s) >= l2.size()) l2.resize(s + 1, 0.0), l3.resize(s + 1, 0.0);
-                const std::uint32_t a = p.boundary_loops[l][k], b = p.boundary_loops[l][(k + 1) % p.boundary_loops[l].size()];
-                l3[s] += norm(p.positions[a] - p.positions[b]);
-                l2[s] += norm(out[i].uv[a] - out[i].uv[b]);
-                sides[i].push_back(s);
-            }
-    }
-    FlattenOptions tied = options;
-    tied.keep_seam_lengths = true;
-    tied.seam_ratio.assign(l2.size(), 1.0);
-    for (std::size_t s = 0; s < l2.size(); ++s)
-        if (l3[s] > 0) tied.seam_ratio[s] = l2[s] / l3[s];
-    // Pass 2, from pass 1's layout, for the patches whose seam sides are not already at their
-    // seam's common ratio (identical gores are).
-    for (std::size_t i = 0; i < patches.size(); ++i) {
-        const ProgressCallback cb = sub(done++);
-        bool off = false;
-        for (int s : std::vector<int>(sides[i].begin(), sides[i].end())) {
-            const auto [a3, a2] = [&] {
-                double x3 = 0, x2 = 0;
-                const Patch& p = patches[i];
-                for (std::size_t l = 0; l < p.boundary_loops.size() && l < p.boundary_seam.size(); ++l)
-                    for (std::size_t k = 0; k < p.boundary_loops[l].size() && k < p.boundary_seam[l].size(); ++k)
-                        if (p.boundary_seam[l][k] == s) {
-                            const std::uint32_t a = p.boundary_loops[l][k],
-                                                b = p.boundary_loops[l][(k + 1) % p.boundary_loops[l].size()];
-                            x3 += norm(p.positions[a] - p.positions[b]);
-                            x2 += norm(out[i].uv[a] - out[i].uv[b]);
-                        }
-                return std::pair{x3, x2};
-            }();
-            if (std::abs(a2 / a3 - tied.seam_ratio[s]) > 0.2 * options.seam_tolerance * tied.seam_ratio[s]) off = true;
-        }
-        if (!off) {
-            if (!cb(1.0)) throw OperationCancelled();
-            continue;
-        }
-        FlattenOptions o = tied;
-        o.initial_uv = out[i].uv;
-        out[i] = flatten(patches[i], o, &cb);
-    }
-    return out;
-}
-
-LayoutCheck check_layout(const Patch& patch, const std::vector<Vec2>& uv) {
-    if (uv.size() != patch.positions.size())
-        throw InvalidInput("check_layout: " + std::to_string(uv.size()) + " points for " +
-                           std::to_string(patch.positions.size()) + " vertices of " + patch_name(patch));
-    LayoutCheck out;
-    std::vector<std::uint64_t> half;
-    for (const auto& t : patch.triangles) {
-        if (!(cross(uv[t[1]] - uv[t[0]], uv[t[2]] - uv[t[0]]) > 0)) ++out.flipped_triangles;
-        for (int k = 0; k < 3; ++k) half.push_back(key(t[k], t[(k + 1) % 3]));
-    }
-    std::sort(half.begin(), half.end());
-    std::vector<std::array<std::uint32_t, 2>> seg;
-    for (std::uint64_t h : half) {
-        const auto a = static_cast<std::uint32_t>(h >> 32), b = static_cast<std::uint32_t>(h & 0xffffffffu);
-        if (!std::binary_search(half.begin(), half.end(), key(b, a))) seg.push_back({a, b});
-    }
-    // Sweep along x: only segments whose x ranges overlap are tested.
-    auto lo = [&](const auto& s) { return std::min(uv[s[0]].x, uv[s[1]].x); };
-    std::sort(seg.begin(), seg.end(), [&](const auto& s, const auto& t) { return lo(s) < lo(t); });
-    auto orient = [&](Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); };
-    for (std::size_t i = 0; i < seg.size(); ++i) {
-        const auto [a, b] = seg[i];
-        const double hi = std::max(uv[a].x, uv[b].x);
-        for (std::size_t j = i + 1; j < seg.size() && lo(seg[j]) <= hi; ++j) {
-            const auto [c, d] = seg[j];
-            if (a == c || a == d || b == c || b == d) continue;
-            const double o1 = orient(uv[a], uv[b], uv[c]), o2 = orient(uv[a], uv[b], uv[d]);
-            const double o3 = orient(uv[c], uv[d], uv[a]), o4 = orient(uv[c], uv[d], uv[b]);
-            if (((o1 > 0) != (o2 > 0)) && ((o3 > 0) != (o4 > 0))) ++out.boundary_crossings;
-        }
-    }
-    return out;
 }
 
 }  // namespace easytoy

@@ -7,7 +7,8 @@
 //    TopologyError naming the patch and telling where a seam is needed (a closed patch needs a
 //    seam to open it; a patch with several boundary loops needs a seam joining them, with the
 //    nearest points of the loops in the message). Bad indices are InvalidInput.
-//  - Method: an initial conformal layout (LSCM, own, Eigen sparse), scaled to the 3D area, then
+//  - Method: an initial conformal layout (LSCM, own, Eigen sparse; or the paper's unfolding, see
+//    FlattenStart), scaled to the 3D area, then
 //    ARAP (Liu et al. 2008: local best rotations, global Poisson solve with one SimplicialLDLT
 //    factorisation) with extra springs on the boundary (seam) edges whose targets are their 3D
 //    lengths along their current 2D directions; the springs share the constant matrix, so it is
@@ -15,16 +16,14 @@
 //    come out the same length when sewn.
 //  - Checks: flipped (inverted or degenerate) triangles are repaired (local untangling, then a
 //    guaranteed fold-free Tutte-based restart if needed): the output never has flipped triangles.
-//    A boundary that crosses itself (the piece overlapping itself) is detected and reported in
-//    FlatPatch::boundary_overlaps.
+//    A boundary that crosses itself (the piece overlapping itself) is detected (layout_check.h)
+//    and reported in FlatPatch::boundary_overlaps.
 //  - Output: uv per patch vertex in mm, counter-clockwise as the patch is seen from outside;
 //    face_strain, mean/max edge strain (pattern/strain.h) and the report fields.
 //  - `progress` (ops/progress.h) is called with the fraction done; when it returns false, flatten
 //    throws OperationCancelled and returns nothing (there is no partial result; the input is
 //    const anyway).
 #pragma once
-#include <cstddef>
-#include <utility>
 #include <vector>
 
 #include "core/ops/progress.h"
@@ -32,7 +31,15 @@
 
 namespace easytoy {
 
+//! The initial layout that ARAP starts from.
+enum class FlattenStart {
+    Lscm,    //!< least-squares conformal map: one more factorisation, but close to the result
+    Unfold,  //!< the paper's triangle-by-triangle unfolding (least squares): cheaper to make,
+             //!< more ARAP iterations to converge
+};
+
 struct FlattenOptions {
+    FlattenStart start = FlattenStart::Lscm;
     int max_iterations = 400;      //!< ARAP local/global iterations at most
     double tolerance = 1e-5;       //!< stop when the energy drops by less than this fraction
     bool keep_seam_lengths = true; //!< the boundary springs (off: plain ARAP)
@@ -50,23 +57,5 @@ struct FlattenOptions {
 //! OperationCancelled.
 FlatPatch flatten(const Patch& patch, const FlattenOptions& options = {},
                   const ProgressCallback* progress = nullptr);
-
-//! Flattens every patch of a cut surface so that the two sides of every seam come out the same
-//! length: a pass of plain ARAP tells how much each seam side wants to stretch (on a sphere, the
-//! sides of a gore come out some % longer than in 3D: a flat piece of a curved surface cannot
-//! keep both its interior and its outline at their 3D lengths); each seam then gets the
-//! length-weighted mean ratio of its sides, and the patches whose sides are off it are relaxed
-//! again with the springs aimed at that ratio, from their first layout. Progress runs over both
-//! passes. Same errors as flatten.
-std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options = {},
-                                       const ProgressCallback* progress = nullptr);
-
-//! What is wrong with a flat layout: triangles with signed area <= 0 and pairs of boundary
-//! segments (not sharing a vertex) that cross.
-struct LayoutCheck {
-    std::size_t flipped_triangles = 0;
-    std::size_t boundary_crossings = 0;
-};
-LayoutCheck check_layout(const Patch& patch, const std::vector<Vec2>& uv);
 
 }  // namespace easytoy

@@ -1,0 +1,21 @@
+// src/core/pattern/layout_check.h — what is wrong with a flat layout of a patch: flipped
+// triangles and an outline that crosses itself (a piece that overlaps itself cannot be cut).
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "core/pattern/patch.h"
+
+namespace easytoy {
+
+//! What is wrong with a flat layout: triangles with signed area <= 0 and pairs of boundary
+//! segments (not sharing a vertex) that cross.
+struct LayoutCheck {
+    std::size_t flipped_triangles = 0;
+    std::size_t boundary_crossings = 0;
+};
+//! The outline is found from the triangles (edges used once). Sweep over x: O(n log n) for an
+//! outline that does not fold much. Throws InvalidInput if uv does not fit the patch.
+LayoutCheck check_layout(const Patch& patch, const std::vector<Vec2>& uv);
+
+}  // namespace easytoy
