@@ -44,7 +44,7 @@ std::uint64_t key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} <
 // topology test must hold for whatever the triangles say).
 struct Topology {
     std::vector<std::vector<std::uint32_t>> loops;  // patch on the left
-    std::vector<std::array<std::uint32_t, 2>> edges;  // unique, a < b
+    std::vector<std::array<std::uint32_t, 2>> edges;  // unique, a < b, sorted
     std::vector<char> on_boundary;                     // per vertex
 };
 
@@ -89,6 +89,7 @@ Topology analyse(const Patch& p) {
         next[a] = b;
         topo.on_boundary[a] = 1;
     }
+    std::sort(topo.edges.begin(), topo.edges.end());
     std::vector<char> seen(n, 0);
     for (std::uint32_t v = 0; v < n; ++v) {
         if (next[v] < 0 || seen[v]) continue;
@@ -166,6 +167,68 @@ std::vector<RestTriangle> rest_shapes(const Patch& p) {
     return out;
 }
 
+// The sparsity pattern shared by every matrix here (cotangent Laplacian, ARAP with springs and
+// pin, LSCM): a diagonal entry per vertex and an entry per edge. Assembled straight into the lower
+// triangle in compressed form, in a fill-reducing (AMD) order computed once for all of them:
+// triplet assembly and a second ordering cost more than the factorisations themselves.
+struct Pattern {
+    std::size_t n = 0;
+    std::vector<int> perm;  // new index of each vertex
+    std::vector<int> outer, inner;
+    std::vector<int> diag, edge;  // value slot of each vertex's diagonal, of each edge
+
+    void build(const std::vector<std::array<std::uint32_t, 2>>& edges) {
+        const std::size_t ne = edges.size();
+        outer.assign(n + 1, 0);
+        for (std::size_t v = 0; v < n; ++v) outer[perm[v] + 1]++;
+        for (const auto& e : edges) outer[std::min(perm[e[0]], perm[e[1]]) + 1]++;
+        for (std::size_t c = 0; c < n; ++c) outer[c + 1] += outer[c];
+        inner.assign(n + ne, 0);
+        diag.assign(n, 0);
+        edge.assign(ne, 0);
+        std::vector<int> fill(outer.begin(), outer.end() - 1);
+        for (std::size_t v = 0; v < n; ++v) {  // the diagonal first: the smallest row of its column
+            diag[v] = fill[perm[v]]++;
+            inner[diag[v]] = perm[v];
+        }
+        std::vector<std::pair<int, int>> col;  // (row, edge) of one column, sorted by row
+        std::vector<std::vector<std::pair<int, int>>> by_col(n);
+        for (std::size_t e = 0; e < ne; ++e) {
+            const int a = perm[edges[e][0]], b = perm[edges[e][1]];
+            by_col[std::min(a, b)].push_back({std::max(a, b), static_cast<int>(e)});
+        }
+        for (std::size_t c = 0; c < n; ++c) {
+            std::sort(by_col[c].begin(), by_col[c].end());
+            for (const auto& [row, e] : by_col[c]) {
+                edge[e] = fill[c]++;
+                inner[edge[e]] = row;
+            }
+        }
+    }
+
+    template <class S>
+    Eigen::SparseMatrix<S> matrix(const std::vector<S>& values) const {
+        Eigen::SparseMatrix<S> m(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+        m.resizeNonZeros(static_cast<Eigen::Index>(values.size()));
+        std::copy(outer.begin(), outer.end(), m.outerIndexPtr());
+        std::copy(inner.begin(), inner.end(), m.innerIndexPtr());
+        std::copy(values.begin(), values.end(), m.valuePtr());
+        return m;
+    }
+
+    void init(std::size_t vertices, const std::vector<std::array<std::uint32_t, 2>>& edges) {
+        n = vertices;
+        perm.resize(n);
+        for (std::size_t v = 0; v < n; ++v) perm[v] = static_cast<int>(v);
+        build(edges);
+        const SpMat lower = matrix(std::vector<double>(n + edges.size(), 1.0));
+        Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
+        Eigen::AMDOrdering<int>()(lower.selfadjointView<Eigen::Lower>(), pinv);  // pinv: new → old
+        for (std::size_t k = 0; k < n; ++k) perm[pinv.indices()[static_cast<Eigen::Index>(k)]] = static_cast<int>(k);
+        build(edges);
+    }
+};
+
 struct Flattener {
     const Patch& p;
     const FlattenOptions& opt;
@@ -177,27 +240,44 @@ struct Flattener {
     double spring_w = 0;
     std::uint32_t pin = 0;
     double pin_w = 0;
-    Eigen::SimplicialLDLT<SpMat> arap_solver;
+    Pattern pattern;
+    std::vector<std::uint32_t> tri_edge;  // per triangle corner k: the edge opposite it
+    Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>> arap_solver;
     std::size_t n = 0;
+
+    std::uint32_t edge_id(std::uint32_t a, std::uint32_t b) const {
+        const std::array<std::uint32_t, 2> e{std::min(a, b), std::max(a, b)};
+        return static_cast<std::uint32_t>(std::lower_bound(topo.edges.begin(), topo.edges.end(), e) - topo.edges.begin());
+    }
+
+    // Adds w·(x_i − x_j)² to the quadratic form with these values.
+    template <class S>
+    void add_edge(std::vector<S>& values, std::uint32_t i, std::uint32_t j, std::uint32_t e, double w) const {
+        values[pattern.diag[i]] += w;
+        values[pattern.diag[j]] += w;
+        values[pattern.edge[e]] -= w;
+    }
+
+    template <class S>
+    std::vector<S> laplacian() const {
+        std::vector<S> values(pattern.inner.size(), S(0));
+        for (std::size_t f = 0; f < p.triangles.size(); ++f)
+            for (int k = 0; k < 3; ++k)
+                add_edge(values, p.triangles[f][(k + 1) % 3], p.triangles[f][(k + 2) % 3], tri_edge[3 * f + k], rest[f].w[k]);
+        return values;
+    }
+
+    Eigen::MatrixXd solve_arap(const Eigen::MatrixXd& rhs) const {
+        Eigen::MatrixXd b(rhs.rows(), rhs.cols());
+        for (std::size_t v = 0; v < n; ++v) b.row(pattern.perm[v]) = rhs.row(static_cast<Eigen::Index>(v));
+        const Eigen::MatrixXd x = arap_solver.solve(b);
+        Eigen::MatrixXd out(rhs.rows(), rhs.cols());
+        for (std::size_t v = 0; v < n; ++v) out.row(static_cast<Eigen::Index>(v)) = x.row(pattern.perm[v]);
+        return out;
+    }
 
     void report(double fraction) const {
         if (progress && *progress && !(*progress)(fraction)) throw OperationCancelled();
-    }
-
-    void add_edge(std::vector<Trip>& t, std::uint32_t i, std::uint32_t j, double w, std::size_t off = 0) const {
-        t.emplace_back(off + i, off + i, w);
-        t.emplace_back(off + j, off + j, w);
-        t.emplace_back(off + i, off + j, -w);
-        t.emplace_back(off + j, off + i, -w);
-    }
-
-    std::vector<Trip> laplacian_triplets(std::size_t off = 0) const {
-        std::vector<Trip> t;
-        t.reserve(p.triangles.size() * 12 + 8);
-        for (std::size_t f = 0; f < p.triangles.size(); ++f)
-            for (int k = 0; k < 3; ++k)
-                add_edge(t, p.triangles[f][(k + 1) % 3], p.triangles[f][(k + 2) % 3], rest[f].w[k], off);
-        return t;
     }
 
     // Least-squares conformal map, pinned at two far apart boundary vertices, scaled to the 3D
@@ -212,36 +292,25 @@ struct Flattener {
         std::uint32_t p1 = loop[loop.size() / 2];
         for (std::uint32_t v : loop)
             if (norm(p.positions[v] - p.positions[p0]) > norm(p.positions[p1] - p.positions[p0])) p1 = v;
-        std::vector<Eigen::Triplet<Cx>> t;
-        t.reserve(p.triangles.size() * 12 + loop.size() * 2 + 2);
-        for (std::size_t f = 0; f < p.triangles.size(); ++f)
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t i = p.triangles[f][(k + 1) % 3], j = p.triangles[f][(k + 2) % 3];
-                const double w = rest[f].w[k];
-                t.emplace_back(i, i, w);
-                t.emplace_back(j, j, w);
-                t.emplace_back(i, j, -w);
-                t.emplace_back(j, i, -w);
-            }
-        // Minus the signed area ½ Σ (u_i v_j − u_j v_i) over boundary edges i → j.
+        std::vector<Cx> values = laplacian<Cx>();
+        // Minus the signed area ½ Σ (u_i v_j − u_j v_i) over boundary edges i → j: +i/2 at
+        // (i, j), −i/2 at (j, i); only the lower one is stored.
         for (std::size_t k = 0; k < loop.size(); ++k) {
             const std::uint32_t i = loop[k], j = loop[(k + 1) % loop.size()];
-            t.emplace_back(i, j, Cx(0, 0.5));
-            t.emplace_back(j, i, Cx(0, -0.5));
+            values[pattern.edge[edge_id(i, j)]] += pattern.perm[i] > pattern.perm[j] ? Cx(0, 0.5) : Cx(0, -0.5);
         }
         const double big = 1e8 * pin_scale();
-        t.emplace_back(p0, p0, big);
-        t.emplace_back(p1, p1, big);
-        Eigen::SparseMatrix<Cx> m(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-        m.setFromTriplets(t.begin(), t.end());
-        Eigen::SimplicialLDLT<Eigen::SparseMatrix<Cx>> solver(m);
+        values[pattern.diag[p0]] += big;
+        values[pattern.diag[p1]] += big;
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<Cx>, Eigen::Lower, Eigen::NaturalOrdering<int>> solver(
+            pattern.matrix(values));
         if (solver.info() != Eigen::Success)
             throw SolverError("flatten: the conformal layout of " + patch_name(p) + " could not be factorised");
         Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(n));
-        rhs[p1] = big * norm(p.positions[p1] - p.positions[p0]);
+        rhs[pattern.perm[p1]] = big * norm(p.positions[p1] - p.positions[p0]);
         const Eigen::VectorXcd x = solver.solve(rhs);
         std::vector<Vec2> uv(n);
-        for (std::size_t v = 0; v < n; ++v) uv[v] = {x[static_cast<Eigen::Index>(v)].real(), x[static_cast<Eigen::Index>(v)].imag()};
+        for (std::size_t v = 0; v < n; ++v) uv[v] = {x[pattern.perm[v]].real(), x[pattern.perm[v]].imag()};
         normalise_area(uv);
         return uv;
     }
@@ -264,13 +333,11 @@ struct Flattener {
     }
 
     void factorise_arap() {
-        std::vector<Trip> t = laplacian_triplets(0);
+        std::vector<double> values = laplacian<double>();
         if (opt.keep_seam_lengths)
-            for (const auto& s : springs) add_edge(t, s[0], s[1], spring_w);
-        t.emplace_back(pin, pin, pin_w);
-        SpMat m(n, n);
-        m.setFromTriplets(t.begin(), t.end());
-        arap_solver.compute(m);
+            for (const auto& e : springs) add_edge(values, e[0], e[1], edge_id(e[0], e[1]), spring_w);
+        values[pattern.diag[pin]] += pin_w;
+        arap_solver.compute(pattern.matrix(values));
         if (arap_solver.info() != Eigen::Success)
             throw SolverError("flatten: the ARAP system of " + patch_name(p) + " could not be factorised");
     }
@@ -345,7 +412,7 @@ struct Flattener {
                 rhs(j, 0) += spring_w * target.x, rhs(j, 1) += spring_w * target.y;
                 rhs(i, 0) -= spring_w * target.x, rhs(i, 1) -= spring_w * target.y;
             }
-        const Eigen::MatrixXd x = arap_solver.solve(rhs);
+        const Eigen::MatrixXd x = solve_arap(rhs);
         std::vector<Vec2> uv(n);
         for (std::size_t v = 0; v < n; ++v) uv[v] = {x(v, 0), x(v, 1)};
         return uv;
@@ -399,7 +466,7 @@ struct Flattener {
             rhs(pin, 1) += pin_w * pinned.y;
             if (it > 0 && last - energy <= opt.tolerance * last) break;
             last = energy;
-            const Eigen::MatrixXd x = arap_solver.solve(rhs);
+            const Eigen::MatrixXd x = solve_arap(rhs);
             for (std::size_t v = 0; v < n; ++v) uv[v] = {x(v, 0), x(v, 1)};
             report(f0 + (f1 - f0) * (it + 1) / std::max(1, opt.max_iterations));
         }
@@ -494,6 +561,10 @@ struct Flattener {
         n = p.positions.size();
         topo = analyse(p);
         rest = rest_shapes(p);
+        pattern.init(n, topo.edges);
+        tri_edge.resize(3 * p.triangles.size());
+        for (std::size_t f = 0; f < p.triangles.size(); ++f)
+            for (int k = 0; k < 3; ++k) tri_edge[3 * f + k] = edge_id(p.triangles[f][(k + 1) % 3], p.triangles[f][(k + 2) % 3]);
         const auto& loop = topo.loops[0];
         // The seam of each boundary edge, from the patch's own loops (an edge they do not list
         // counts as an open border, at its 3D length).
@@ -554,7 +625,7 @@ struct Flattener {
 }  // namespace
 
 FlatPatch flatten(const Patch& patch, const FlattenOptions& options, const ProgressCallback* progress) {
-    Flattener f{patch, options, progress, {}, {}, {}, {}, 0, 0, 0, {}, 0};
+    Flattener f{patch, options, progress, {}, {}, {}, {}, 0, 0, 0, {}, {}, {}, 0};
     return f.run();
 }
 
