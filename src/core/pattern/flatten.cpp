@@ -1,0 +1,632 @@
+// src/core/pattern/flatten.cpp — see flatten.h.
+//
+// Why these choices: ARAP alone (reference measured for issue 9) keeps the interior at ~1.3%
+// strain but lets a sphere gore's sides come out ~3% long, and then the two sides of a seam do
+// not match when sewn. Springs on the boundary edges, whose targets are re-aimed along the
+// current 2D edge directions in every local step, enter the global step as constant extra
+// weights on the same Laplacian: the matrix is still factorised once, and each iteration costs
+// two back-substitutions.
+#include "core/pattern/flatten.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <limits>
+#include <queue>
+#include <string>
+
+#include "core/pattern/layout_check.h"
+#include "core/pattern/strain.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+using Trip = Eigen::Triplet<double>;
+
+std::string at(Vec3 p) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(%.1f, %.1f, %.1f) mm", p.x, p.y, p.z);
+    return buf;
+}
+
+std::string patch_name(const Patch& p) { return "patch " + std::to_string(p.index); }
+
+std::uint64_t key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
+
+// The boundary of a patch found from its triangles (the Patch's own loops are not trusted: the
+// topology test must hold for whatever the triangles say).
+struct Topology {
+    std::vector<std::vector<std::uint32_t>> loops;  // patch on the left
+    std::vector<std::array<std::uint32_t, 2>> edges;  // unique, a < b, sorted
+    std::vector<char> on_boundary;                     // per vertex
+};
+
+Topology analyse(const Patch& p) {
+    const std::size_t n = p.positions.size();
+    if (p.triangles.empty()) throw InvalidInput("flatten: " + patch_name(p) + " has no triangles");
+    std::vector<char> used(n, 0);
+    std::vector<std::uint64_t> half;
+    half.reserve(p.triangles.size() * 3);
+    for (std::size_t f = 0; f < p.triangles.size(); ++f) {
+        const auto& t = p.triangles[f];
+        for (int k = 0; k < 3; ++k) {
+            if (t[k] >= n)
+                throw InvalidInput("flatten: triangle " + std::to_string(f) + " of " + patch_name(p) +
+                                   " refers to vertex " + std::to_string(t[k]) + " of " + std::to_string(n));
+            used[t[k]] = 1;
+        }
+        if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
+            throw InvalidInput("flatten: triangle " + std::to_string(f) + " of " + patch_name(p) +
+                               " repeats a vertex");
+        for (int k = 0; k < 3; ++k) half.push_back(key(t[k], t[(k + 1) % 3]));
+    }
+    for (std::size_t v = 0; v < n; ++v)
+        if (!used[v])
+            throw InvalidInput("flatten: vertex " + std::to_string(v) + " of " + patch_name(p) + " is in no triangle");
+    std::sort(half.begin(), half.end());
+    for (std::size_t i = 1; i < half.size(); ++i)
+        if (half[i] == half[i - 1])
+            throw TopologyError("flatten: " + patch_name(p) + " is non-manifold or inconsistently oriented at " +
+                                at(p.positions[half[i] >> 32]));
+    auto has = [&](std::uint32_t a, std::uint32_t b) { return std::binary_search(half.begin(), half.end(), key(a, b)); };
+    Topology topo;
+    topo.on_boundary.assign(n, 0);
+    std::vector<std::int64_t> next(n, -1);
+    for (std::uint64_t h : half) {
+        const auto a = static_cast<std::uint32_t>(h >> 32), b = static_cast<std::uint32_t>(h & 0xffffffffu);
+        if (a < b || !has(b, a)) topo.edges.push_back({std::min(a, b), std::max(a, b)});
+        if (has(b, a)) continue;
+        if (next[a] >= 0)
+            throw TopologyError("flatten: " + patch_name(p) + " touches itself at the vertex " + at(p.positions[a]) +
+                                " (two boundary loops meet there): it needs a cut through that point");
+        next[a] = b;
+        topo.on_boundary[a] = 1;
+    }
+    std::sort(topo.edges.begin(), topo.edges.end());
+    std::vector<char> seen(n, 0);
+    for (std::uint32_t v = 0; v < n; ++v) {
+        if (next[v] < 0 || seen[v]) continue;
+        std::vector<std::uint32_t> loop;
+        for (std::uint32_t w = v; !seen[w]; w = static_cast<std::uint32_t>(next[w])) {
+            seen[w] = 1;
+            loop.push_back(w);
+        }
+        topo.loops.push_back(std::move(loop));
+    }
+    const long long chi = static_cast<long long>(n) - static_cast<long long>(topo.edges.size()) +
+                          static_cast<long long>(p.triangles.size());
+    if (topo.loops.empty())
+        throw TopologyError("flatten: " + patch_name(p) + " is closed (no boundary): it needs a seam to open it, " +
+                            "e.g. a cut through " + at(p.positions[p.triangles[0][0]]));
+    if (topo.loops.size() > 1) {
+        // The closest points of the first loop and any other: where a joining seam is shortest.
+        double best = std::numeric_limits<double>::infinity();
+        std::uint32_t ba = 0, bb = 0;
+        const std::size_t step0 = std::max<std::size_t>(1, topo.loops[0].size() / 400);
+        for (std::size_t l = 1; l < topo.loops.size(); ++l) {
+            const std::size_t step = std::max<std::size_t>(1, topo.loops[l].size() / 400);
+            for (std::size_t i = 0; i < topo.loops[0].size(); i += step0)
+                for (std::size_t j = 0; j < topo.loops[l].size(); j += step) {
+                    const double d = norm(p.positions[topo.loops[0][i]] - p.positions[topo.loops[l][j]]);
+                    if (d < best) best = d, ba = topo.loops[0][i], bb = topo.loops[l][j];
+                }
+        }
+        throw TopologyError("flatten: " + patch_name(p) + " has " + std::to_string(topo.loops.size()) +
+                            " boundary loops, not one: it needs a seam joining them, e.g. from " + at(p.positions[ba]) +
+                            " to " + at(p.positions[bb]));
+    }
+    if (chi != 1)
+        throw TopologyError("flatten: " + patch_name(p) + " has " + std::to_string((1 - chi) / 2) +
+                            " handle(s) (Euler characteristic " + std::to_string(chi) +
+                            "): it needs a seam around each handle, from its boundary at " +
+                            at(p.positions[topo.loops[0][0]]));
+    return topo;
+}
+
+// Per triangle: its rest shape in a local 2D frame as edge vectors, edge k from t[k+1] to t[k+2]
+// (opposite corner k), and the ARAP weight of edge k, ½·cot of corner k.
+struct RestTriangle {
+    double x[3][2];
+    double w[3];
+};
+
+std::vector<RestTriangle> rest_shapes(const Patch& p) {
+    std::vector<RestTriangle> out(p.triangles.size());
+    for (std::size_t f = 0; f < p.triangles.size(); ++f) {
+        const auto& t = p.triangles[f];
+        const Vec3 a = p.positions[t[0]], b = p.positions[t[1]], c = p.positions[t[2]];
+        const Vec3 e1 = normalized(b - a);
+        const Vec3 nrm = cross(b - a, c - a);
+        const Vec3 e2 = normalized(cross(normalized(nrm), e1));
+        const double q[3][2] = {{0, 0}, {norm(b - a), 0}, {dot(c - a, e1), dot(c - a, e2)}};
+        RestTriangle& r = out[f];
+        for (int k = 0; k < 3; ++k) {
+            const int i = (k + 1) % 3, j = (k + 2) % 3;
+            r.x[k][0] = q[j][0] - q[i][0];
+            r.x[k][1] = q[j][1] - q[i][1];
+        }
+        const double area2 = norm(nrm);
+        const double scale = dot(b - a, b - a) + dot(c - a, c - a) + dot(c - b, c - b);
+        for (int k = 0; k < 3; ++k) {
+            // cot of corner k = (u·v)/|u×v| with u, v the edges leaving it (|u×v| = 2·area):
+            // t[k] → t[k+1] is x[k+2], t[k] → t[k+2] is −x[k+1].
+            const double* u = r.x[(k + 2) % 3];
+            const double* v = r.x[(k + 1) % 3];
+            const double d = -(u[0] * v[0] + u[1] * v[1]);
+            // A degenerate triangle (a seam cut close to a vertex) carries no stiffness.
+            r.w[k] = area2 > 1e-12 * scale ? 0.5 * d / area2 : 0.0;
+        }
+    }
+    return out;
+}
+
+// The sparsity pattern shared by every matrix here (cotangent Laplacian, ARAP with springs and
+// pin, LSCM): a diagonal entry per vertex and an entry per edge. Assembled straight into the lower
+// triangle in compressed form, in a fill-reducing (AMD) order computed once for all of them:
+// triplet assembly and a second ordering cost more than the factorisations themselves.
+struct Pattern {
+    std::size_t n = 0;
+    std::vector<int> perm;  // new index of each vertex
+    std::vector<int> outer, inner;
+    std::vector<int> diag, edge;  // value slot of each vertex's diagonal, of each edge
+
+    void build(const std::vector<std::array<std::uint32_t, 2>>& edges) {
+        const std::size_t ne = edges.size();
+        outer.assign(n + 1, 0);
+        for (std::size_t v = 0; v < n; ++v) outer[perm[v] + 1]++;
+        for (const auto& e : edges) outer[std::min(perm[e[0]], perm[e[1]]) + 1]++;
+        for (std::size_t c = 0; c < n; ++c) outer[c + 1] += outer[c];
+        inner.assign(n + ne, 0);
+        diag.assign(n, 0);
+        edge.assign(ne, 0);
+        std::vector<int> fill(outer.begin(), outer.end() - 1);
+        for (std::size_t v = 0; v < n; ++v) {  // the diagonal first: the smallest row of its column
+            diag[v] = fill[perm[v]]++;
+            inner[diag[v]] = perm[v];
+        }
+        std::vector<std::pair<int, int>> col;  // (row, edge) of one column, sorted by row
+        std::vector<std::vector<std::pair<int, int>>> by_col(n);
+        for (std::size_t e = 0; e < ne; ++e) {
+            const int a = perm[edges[e][0]], b = perm[edges[e][1]];
+            by_col[std::min(a, b)].push_back({std::max(a, b), static_cast<int>(e)});
+        }
+        for (std::size_t c = 0; c < n; ++c) {
+            std::sort(by_col[c].begin(), by_col[c].end());
+            for (const auto& [row, e] : by_col[c]) {
+                edge[e] = fill[c]++;
+                inner[edge[e]] = row;
+            }
+        }
+    }
+
+    template <class S>
+    Eigen::SparseMatrix<S> matrix(const std::vector<S>& values) const {
+        Eigen::SparseMatrix<S> m(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+        m.resizeNonZeros(static_cast<Eigen::Index>(values.size()));
+        std::copy(outer.begin(), outer.end(), m.outerIndexPtr());
+        std::copy(inner.begin(), inner.end(), m.innerIndexPtr());
+        std::copy(values.begin(), values.end(), m.valuePtr());
+        return m;
+    }
+
+    void init(std::size_t vertices, const std::vector<std::array<std::uint32_t, 2>>& edges) {
+        n = vertices;
+        perm.resize(n);
+        for (std::size_t v = 0; v < n; ++v) perm[v] = static_cast<int>(v);
+        build(edges);
+        const SpMat lower = matrix(std::vector<double>(n + edges.size(), 1.0));
+        Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
+        Eigen::AMDOrdering<int>()(lower.selfadjointView<Eigen::Lower>(), pinv);  // pinv: new → old
+        for (std::size_t k = 0; k < n; ++k) perm[pinv.indices()[static_cast<Eigen::Index>(k)]] = static_cast<int>(k);
+        build(edges);
+    }
+};
+
+struct Flattener {
+    const Patch& p;
+    const FlattenOptions& opt;
+    const ProgressCallback* progress;
+    Topology topo;
+    std::vector<RestTriangle> rest;
+    std::vector<std::array<std::uint32_t, 2>> springs;  // boundary edges, along the loop
+    std::vector<double> spring_len;
+    double spring_w = 0;
+    std::uint32_t pin = 0;
+    double pin_w = 0;
+    Pattern pattern;
+    std::vector<std::uint32_t> tri_edge;  // per triangle corner k: the edge opposite it
+    Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>> arap_solver;
+    std::size_t n = 0;
+
+    std::uint32_t edge_id(std::uint32_t a, std::uint32_t b) const {
+        const std::array<std::uint32_t, 2> e{std::min(a, b), std::max(a, b)};
+        return static_cast<std::uint32_t>(std::lower_bound(topo.edges.begin(), topo.edges.end(), e) - topo.edges.begin());
+    }
+
+    // Adds w·(x_i − x_j)² to the quadratic form with these values.
+    template <class S>
+    void add_edge(std::vector<S>& values, std::uint32_t i, std::uint32_t j, std::uint32_t e, double w) const {
+        values[pattern.diag[i]] += w;
+        values[pattern.diag[j]] += w;
+        values[pattern.edge[e]] -= w;
+    }
+
+    template <class S>
+    std::vector<S> laplacian() const {
+        std::vector<S> values(pattern.inner.size(), S(0));
+        for (std::size_t f = 0; f < p.triangles.size(); ++f)
+            for (int k = 0; k < 3; ++k)
+                add_edge(values, p.triangles[f][(k + 1) % 3], p.triangles[f][(k + 2) % 3], tri_edge[3 * f + k], rest[f].w[k]);
+        return values;
+    }
+
+    Eigen::MatrixXd solve_arap(const Eigen::MatrixXd& rhs) const {
+        Eigen::MatrixXd b(rhs.rows(), rhs.cols());
+        for (std::size_t v = 0; v < n; ++v) b.row(pattern.perm[v]) = rhs.row(static_cast<Eigen::Index>(v));
+        const Eigen::MatrixXd x = arap_solver.solve(b);
+        Eigen::MatrixXd out(rhs.rows(), rhs.cols());
+        for (std::size_t v = 0; v < n; ++v) out.row(static_cast<Eigen::Index>(v)) = x.row(pattern.perm[v]);
+        return out;
+    }
+
+    void report(double fraction) const {
+        if (progress && *progress && !(*progress)(fraction)) throw OperationCancelled();
+    }
+
+    // Least-squares conformal map, pinned at two far apart boundary vertices, scaled to the 3D
+    // area and oriented counter-clockwise. Its real 2n x 2n matrix [[L, −C], [C, L]] (L the
+    // cotangent Laplacian, C the antisymmetric boundary area form) is the complex Hermitian n x n
+    // matrix L + iC acting on u + iv: factorising that has the fill of L alone, about half the
+    // work of the real form.
+    std::vector<Vec2> lscm() const {
+        using Cx = std::complex<double>;
+        const auto& loop = topo.loops[0];
+        const std::uint32_t p0 = loop[0];
+        std::uint32_t p1 = loop[loop.size() / 2];
+        for (std::uint32_t v : loop)
+            if (norm(p.positions[v] - p.positions[p0]) > norm(p.positions[p1] - p.positions[p0])) p1 = v;
+        std::vector<Cx> values = laplacian<Cx>();
+        // Minus the signed area ½ Σ (u_i v_j − u_j v_i) over boundary edges i → j: +i/2 at
+        // (i, j), −i/2 at (j, i); only the lower one is stored.
+        for (std::size_t k = 0; k < loop.size(); ++k) {
+            const std::uint32_t i = loop[k], j = loop[(k + 1) % loop.size()];
+            values[pattern.edge[edge_id(i, j)]] += pattern.perm[i] > pattern.perm[j] ? Cx(0, 0.5) : Cx(0, -0.5);
+        }
+        const double big = 1e8 * pin_scale();
+        values[pattern.diag[p0]] += big;
+        values[pattern.diag[p1]] += big;
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<Cx>, Eigen::Lower, Eigen::NaturalOrdering<int>> solver(
+            pattern.matrix(values));
+        if (solver.info() != Eigen::Success)
+            throw SolverError("flatten: the conformal layout of " + patch_name(p) + " could not be factorised");
+        Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(n));
+        rhs[pattern.perm[p1]] = big * norm(p.positions[p1] - p.positions[p0]);
+        const Eigen::VectorXcd x = solver.solve(rhs);
+        std::vector<Vec2> uv(n);
+        for (std::size_t v = 0; v < n; ++v) uv[v] = {x[pattern.perm[v]].real(), x[pattern.perm[v]].imag()};
+        normalise_area(uv);
+        return uv;
+    }
+
+    double pin_scale() const {
+        double s = 0;
+        for (const auto& r : rest) s = std::max({s, std::abs(r.w[0]), std::abs(r.w[1]), std::abs(r.w[2])});
+        return std::max(s, 1.0);
+    }
+
+    void normalise_area(std::vector<Vec2>& uv) const {
+        double a2 = 0, a3 = 0;
+        for (const auto& t : p.triangles) {
+            a2 += 0.5 * cross(uv[t[1]] - uv[t[0]], uv[t[2]] - uv[t[0]]);
+            a3 += 0.5 * norm(cross(p.positions[t[1]] - p.positions[t[0]], p.positions[t[2]] - p.positions[t[0]]));
+        }
+        if (!(std::abs(a2) > 0)) throw SolverError("flatten: the initial layout of " + patch_name(p) + " collapsed");
+        const double s = std::sqrt(a3 / std::abs(a2));
+        for (Vec2& q : uv) q = {s * q.x * (a2 < 0 ? -1 : 1), s * q.y};
+    }
+
+    void factorise_arap() {
+        std::vector<double> values = laplacian<double>();
+        if (opt.keep_seam_lengths)
+            for (const auto& e : springs) add_edge(values, e[0], e[1], edge_id(e[0], e[1]), spring_w);
+        values[pattern.diag[pin]] += pin_w;
+        arap_solver.compute(pattern.matrix(values));
+        if (arap_solver.info() != Eigen::Success)
+            throw SolverError("flatten: the ARAP system of " + patch_name(p) + " could not be factorised");
+    }
+
+    // Triangle-by-triangle unfolding (the paper's first phase), done in the least-squares sense:
+    // every triangle gets the rotation that lays it next to its parent across their common edge,
+    // along a shortest-path tree of the triangles from the middle of the patch (so the rotations
+    // drift apart only by the curvature between neighbouring branches, as in geodesic polar
+    // coordinates); one global ARAP step with those rotations places the vertices. Costs one
+    // back-substitution with the ARAP factor instead of a conformal map's own factorisation.
+    std::vector<Vec2> unfold() const {
+        const std::size_t nf = p.triangles.size();
+        std::vector<std::pair<std::uint64_t, std::uint32_t>> he;  // (i→j, 3f + k)
+        he.reserve(nf * 3);
+        for (std::uint32_t f = 0; f < nf; ++f)
+            for (std::uint32_t k = 0; k < 3; ++k)
+                he.push_back({key(p.triangles[f][(k + 1) % 3], p.triangles[f][(k + 2) % 3]), 3 * f + k});
+        std::sort(he.begin(), he.end());
+        std::vector<Vec3> centre(nf);
+        Vec3 mid{};
+        for (const Vec3& q : p.positions) mid = mid + q;
+        mid = (1.0 / static_cast<double>(n)) * mid;
+        std::uint32_t root = 0;
+        for (std::uint32_t f = 0; f < nf; ++f) {
+            const auto& t = p.triangles[f];
+            centre[f] = (1.0 / 3) * (p.positions[t[0]] + p.positions[t[1]] + p.positions[t[2]]);
+            if (norm(centre[f] - mid) < norm(centre[root] - mid)) root = f;
+        }
+        std::vector<double> dist(nf, std::numeric_limits<double>::infinity()), theta(nf, 0.0);
+        std::vector<char> done(nf, 0);
+        using Item = std::pair<double, std::uint32_t>;
+        std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+        dist[root] = 0;
+        queue.push({0.0, root});
+        while (!queue.empty()) {
+            const auto [d, f] = queue.top();
+            queue.pop();
+            if (done[f]) continue;
+            done[f] = 1;
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t i = p.triangles[f][(k + 1) % 3], j = p.triangles[f][(k + 2) % 3];
+                auto it = std::lower_bound(he.begin(), he.end(), std::pair<std::uint64_t, std::uint32_t>{key(j, i), 0});
+                if (it == he.end() || it->first != key(j, i)) continue;
+                const std::uint32_t g = it->second / 3, kg = it->second % 3;
+                const double nd = d + norm(centre[g] - centre[f]);
+                if (done[g] || !(nd < dist[g])) continue;
+                dist[g] = nd;
+                const double* xf = rest[f].x[k];
+                const double* xg = rest[g].x[kg];
+                theta[g] = theta[f] + std::atan2(xf[1], xf[0]) - std::atan2(-xg[1], -xg[0]);
+                queue.push({nd, g});
+            }
+        }
+        Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 2);
+        std::vector<Vec2> dir(n);  // per boundary edge start: the spring direction
+        for (std::size_t f = 0; f < nf; ++f) {
+            const double cs = std::cos(theta[f]), sn = std::sin(theta[f]);
+            for (int k = 0; k < 3; ++k) {
+                const RestTriangle& r = rest[f];
+                const double rx = cs * r.x[k][0] - sn * r.x[k][1], ry = sn * r.x[k][0] + cs * r.x[k][1];
+                const std::uint32_t i = p.triangles[f][(k + 1) % 3], j = p.triangles[f][(k + 2) % 3];
+                rhs(j, 0) += r.w[k] * rx, rhs(j, 1) += r.w[k] * ry;
+                rhs(i, 0) -= r.w[k] * rx, rhs(i, 1) -= r.w[k] * ry;
+                if (topo.on_boundary[i] && topo.on_boundary[j]) dir[i] = Vec2{rx, ry};
+            }
+        }
+        if (opt.keep_seam_lengths)
+            for (std::size_t s = 0; s < springs.size(); ++s) {
+                const std::uint32_t i = springs[s][0], j = springs[s][1];
+                const double len = norm(dir[i]);
+                const Vec2 target = len > 0 ? (spring_len[s] / len) * dir[i] : Vec2{spring_len[s], 0};
+                rhs(j, 0) += spring_w * target.x, rhs(j, 1) += spring_w * target.y;
+                rhs(i, 0) -= spring_w * target.x, rhs(i, 1) -= spring_w * target.y;
+            }
+        const Eigen::MatrixXd x = solve_arap(rhs);
+        std::vector<Vec2> uv(n);
+        for (std::size_t v = 0; v < n; ++v) uv[v] = {x(v, 0), x(v, 1)};
+        return uv;
+    }
+
+    // Local/global iterations from uv; progress from f0 to f1.
+    int arap(std::vector<Vec2>& uv, double f0, double f1) const {
+        Eigen::MatrixXd rhs(n, 2);
+        const Vec2 pinned = uv[pin];
+        double last = std::numeric_limits<double>::infinity();
+        int it = 0;
+        for (; it < opt.max_iterations; ++it) {
+            rhs.setZero();
+            double energy = 0;
+            for (std::size_t f = 0; f < p.triangles.size(); ++f) {
+                const auto& t = p.triangles[f];
+                const RestTriangle& r = rest[f];
+                double e[3][2];
+                double a = 0, b = 0, c = 0, d = 0;
+                for (int k = 0; k < 3; ++k) {
+                    const Vec2 u = uv[t[(k + 2) % 3]] - uv[t[(k + 1) % 3]];
+                    e[k][0] = u.x, e[k][1] = u.y;
+                    a += r.w[k] * u.x * r.x[k][0];
+                    b += r.w[k] * u.x * r.x[k][1];
+                    c += r.w[k] * u.y * r.x[k][0];
+                    d += r.w[k] * u.y * r.x[k][1];
+                }
+                // The rotation closest to the covariance [[a, b], [c, d]].
+                const double h = std::hypot(a + d, c - b);
+                const double cs = h > 0 ? (a + d) / h : 1.0, sn = h > 0 ? (c - b) / h : 0.0;
+                for (int k = 0; k < 3; ++k) {
+                    const double rx = cs * r.x[k][0] - sn * r.x[k][1], ry = sn * r.x[k][0] + cs * r.x[k][1];
+                    const double dx = e[k][0] - rx, dy = e[k][1] - ry;
+                    energy += r.w[k] * (dx * dx + dy * dy);
+                    const std::uint32_t i = t[(k + 1) % 3], j = t[(k + 2) % 3];
+                    rhs(j, 0) += r.w[k] * rx, rhs(j, 1) += r.w[k] * ry;
+                    rhs(i, 0) -= r.w[k] * rx, rhs(i, 1) -= r.w[k] * ry;
+                }
+            }
+            if (opt.keep_seam_lengths)
+                for (std::size_t s = 0; s < springs.size(); ++s) {
+                    const std::uint32_t i = springs[s][0], j = springs[s][1];
+                    const Vec2 u = uv[j] - uv[i];
+                    const double len = norm(u);
+                    const Vec2 target = len > 0 ? (spring_len[s] / len) * u : Vec2{spring_len[s], 0};
+                    energy += spring_w * (len - spring_len[s]) * (len - spring_len[s]);
+                    rhs(j, 0) += spring_w * target.x, rhs(j, 1) += spring_w * target.y;
+                    rhs(i, 0) -= spring_w * target.x, rhs(i, 1) -= spring_w * target.y;
+                }
+            rhs(pin, 0) += pin_w * pinned.x;
+            rhs(pin, 1) += pin_w * pinned.y;
+            if (it > 0 && last - energy <= opt.tolerance * last) break;
+            last = energy;
+            const Eigen::MatrixXd x = solve_arap(rhs);
+            for (std::size_t v = 0; v < n; ++v) uv[v] = {x(v, 0), x(v, 1)};
+            report(f0 + (f1 - f0) * (it + 1) / std::max(1, opt.max_iterations));
+        }
+        return it;
+    }
+
+    std::vector<std::uint32_t> flipped(const std::vector<Vec2>& uv) const {
+        std::vector<std::uint32_t> out;
+        for (std::uint32_t f = 0; f < p.triangles.size(); ++f) {
+            const auto& t = p.triangles[f];
+            if (!(cross(uv[t[1]] - uv[t[0]], uv[t[2]] - uv[t[0]]) > 0)) out.push_back(f);
+        }
+        return out;
+    }
+
+    // Untangles flipped triangles by moving the interior vertices around them to the average of
+    // their neighbours (a local Tutte embedding), in growing neighbourhoods.
+    bool repair(std::vector<Vec2>& uv) const {
+        std::vector<std::vector<std::uint32_t>> adj(n);
+        for (const auto& e : topo.edges) {
+            adj[e[0]].push_back(e[1]);
+            adj[e[1]].push_back(e[0]);
+        }
+        for (int round = 0; round < 6; ++round) {
+            const auto bad = flipped(uv);
+            if (bad.empty()) return true;
+            std::vector<char> in(n, 0);
+            for (std::uint32_t f : bad)
+                for (std::uint32_t v : p.triangles[f]) in[v] = 1;
+            for (int g = 0; g < round + 1; ++g) {
+                std::vector<char> grown = in;
+                for (std::size_t v = 0; v < n; ++v)
+                    if (in[v])
+                        for (std::uint32_t w : adj[v]) grown[w] = 1;
+                in.swap(grown);
+            }
+            std::vector<std::uint32_t> free;
+            for (std::uint32_t v = 0; v < n; ++v)
+                if (in[v] && !topo.on_boundary[v]) free.push_back(v);
+            for (int sweep = 0; sweep < 200; ++sweep)
+                for (std::uint32_t v : free) {
+                    Vec2 s{};
+                    for (std::uint32_t w : adj[v]) s = s + uv[w];
+                    uv[v] = (1.0 / static_cast<double>(adj[v].size())) * s;
+                }
+        }
+        return flipped(uv).empty();
+    }
+
+    // Tutte embedding: the boundary on a circle of the 3D perimeter, every interior vertex at the
+    // average of its neighbours. Fold-free by Tutte's theorem, so a safe restart.
+    std::vector<Vec2> tutte() const {
+        const auto& loop = topo.loops[0];
+        std::vector<double> arc(loop.size() + 1, 0.0);
+        for (std::size_t k = 0; k < loop.size(); ++k)
+            arc[k + 1] = arc[k] + norm(p.positions[loop[(k + 1) % loop.size()]] - p.positions[loop[k]]);
+        const double radius = arc.back() / (2 * 3.14159265358979323846);
+        std::vector<Vec2> uv(n);
+        for (std::size_t k = 0; k < loop.size(); ++k) {
+            const double a = arc[k] / radius;
+            uv[loop[k]] = {radius * std::cos(a), radius * std::sin(a)};
+        }
+        std::vector<std::int64_t> row(n, -1);
+        std::size_t m = 0;
+        for (std::size_t v = 0; v < n; ++v)
+            if (!topo.on_boundary[v]) row[v] = static_cast<std::int64_t>(m++);
+        if (m == 0) return uv;
+        std::vector<Trip> t;
+        Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m), 2);
+        for (const auto& e : topo.edges)
+            for (int s = 0; s < 2; ++s) {
+                const std::uint32_t a = e[s], b = e[1 - s];
+                if (row[a] < 0) continue;
+                t.emplace_back(row[a], row[a], 1.0);
+                if (row[b] >= 0) t.emplace_back(row[a], row[b], -1.0);
+                else rhs(row[a], 0) += uv[b].x, rhs(row[a], 1) += uv[b].y;
+            }
+        SpMat mat(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+        mat.setFromTriplets(t.begin(), t.end());
+        Eigen::SimplicialLDLT<SpMat> solver(mat);
+        if (solver.info() != Eigen::Success)
+            throw SolverError("flatten: the fallback layout of " + patch_name(p) + " could not be factorised");
+        const Eigen::MatrixXd x = solver.solve(rhs);
+        for (std::size_t v = 0; v < n; ++v)
+            if (row[v] >= 0) uv[v] = {x(row[v], 0), x(row[v], 1)};
+        return uv;
+    }
+
+    FlatPatch run() {
+        if (opt.max_iterations < 0 || !(opt.seam_weight >= 0) || !(opt.tolerance >= 0))
+            throw InvalidInput("flatten: max_iterations, seam_weight and tolerance must not be negative");
+        n = p.positions.size();
+        topo = analyse(p);
+        rest = rest_shapes(p);
+        pattern.init(n, topo.edges);
+        tri_edge.resize(3 * p.triangles.size());
+        for (std::size_t f = 0; f < p.triangles.size(); ++f)
+            for (int k = 0; k < 3; ++k) tri_edge[3 * f + k] = edge_id(p.triangles[f][(k + 1) % 3], p.triangles[f][(k + 2) % 3]);
+        const auto& loop = topo.loops[0];
+        // The seam of each boundary edge, from the patch's own loops (an edge they do not list
+        // counts as an open border, at its 3D length).
+        std::vector<std::pair<std::uint64_t, int>> seam_of;
+        for (std::size_t l = 0; l < p.boundary_loops.size() && l < p.boundary_seam.size(); ++l)
+            for (std::size_t k = 0; k < p.boundary_loops[l].size() && k < p.boundary_seam[l].size(); ++k)
+                seam_of.push_back({key(p.boundary_loops[l][k], p.boundary_loops[l][(k + 1) % p.boundary_loops[l].size()]),
+                                   p.boundary_seam[l][k]});
+        std::sort(seam_of.begin(), seam_of.end());
+        for (std::size_t k = 0; k < loop.size(); ++k) {
+            const std::uint32_t i = loop[k], j = loop[(k + 1) % loop.size()];
+            auto it = std::lower_bound(seam_of.begin(), seam_of.end(), std::pair<std::uint64_t, int>{key(i, j), -1});
+            const int seam = it != seam_of.end() && it->first == key(i, j) ? it->second : -1;
+            double ratio = 1.0;
+            if (seam >= 0 && static_cast<std::size_t>(seam) < opt.seam_ratio.size() && opt.seam_ratio[seam] > 0)
+                ratio = opt.seam_ratio[seam];
+            springs.push_back({i, j});
+            spring_len.push_back(ratio * norm(p.positions[j] - p.positions[i]));
+        }
+        // The stiffness of an ARAP edge of a well-shaped triangle is ½·cot 60° ≈ 0.29.
+        spring_w = opt.seam_weight * 0.29;
+        pin = loop[0];
+        pin_w = 1e8 * pin_scale();
+        report(0.0);
+        std::vector<Vec2> uv;
+        if (!opt.initial_uv.empty()) {
+            if (opt.initial_uv.size() != n)
+                throw InvalidInput("flatten: the initial layout of " + patch_name(p) + " has " +
+                                   std::to_string(opt.initial_uv.size()) + " points for " + std::to_string(n) +
+                                   " vertices");
+            uv = opt.initial_uv;
+        }
+        factorise_arap();
+        report(0.1);
+        if (uv.empty()) uv = opt.start == FlattenStart::Unfold ? unfold() : lscm();
+        report(0.25);
+        FlatPatch out;
+        out.iterations = arap(uv, 0.25, 0.95);
+        auto bad = flipped(uv);
+        out.flips_repaired = static_cast<int>(bad.size());
+        if (!bad.empty() && !repair(uv)) {
+            // Restart from a fold-free layout; if ARAP folds that too, keep the fold-free one.
+            std::vector<Vec2> safe = tutte();
+            if (!flipped(safe).empty())
+                throw SolverError("flatten: " + patch_name(p) + " could not be laid out without folds");
+            uv = safe;
+            out.iterations += arap(uv, 0.95, 0.99);
+            if (!flipped(uv).empty() && !repair(uv)) uv = safe;
+        }
+        out.uv = std::move(uv);
+        measure_strain(p, out);
+        out.boundary_overlaps = check_layout(p, out.uv).boundary_crossings > 0;
+        report(1.0);
+        return out;
+    }
+};
+
+}  // namespace
+
+FlatPatch flatten(const Patch& patch, const FlattenOptions& options, const ProgressCallback* progress) {
+    Flattener f{patch, options, progress, {}, {}, {}, {}, 0, 0, 0, {}, {}, {}, 0};
+    return f.run();
+}
+
+}  // namespace easytoy
