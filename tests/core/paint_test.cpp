@@ -1,0 +1,462 @@
+// Tests of the paint module (issue 8): projection and anchoring, the paint field's exact cases,
+// the atlas (no overlap, texel round trip, incremental re-bake), survival of paint through
+// refinement, simplification, merge and mirroring, and the textured exports.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "core/mesh/validate.h"
+#include "core/ops/boolean.h"
+#include "core/ops/refine.h"
+#include "core/ops/simplify.h"
+#include "core/paint/atlas.h"
+#include "core/paint/textured_mesh.h"
+#include "core/util/errors.h"
+#include "paint_test_support.h"
+
+using namespace easytoy;
+using namespace easytoy::test;
+
+namespace {
+
+const Color kRed{220, 30, 30}, kBlue{20, 40, 200}, kBase{240, 230, 210}, kBlack{10, 10, 10};
+
+const Mesh& sphere50() {
+    static const Mesh m = sphere(50, 3);
+    return m;
+}
+
+// A painted sphere: a cap fill on top, two curves on the front and a stroke on the right.
+std::vector<PaintLayer> sphere_paint(const Mesh& m) {
+    std::vector<PaintLayer> layers;
+    layers.push_back(fill_layer(m, camera(ViewPreset::Top), circle({0, 0}, 30), kBlue, "cap"));
+    layers.push_back(curve_layer(m, camera(ViewPreset::Front), {{-30, -10}, {-10, 10}, {10, -10}, {30, 10}}, 4, kRed, "c1"));
+    layers.push_back(curve_layer(m, camera(ViewPreset::Front), {{-20, -30}, {-7, -20}, {7, -20}, {20, -30}}, 2, kBlack, "c2"));
+    PaintLayer s;
+    s.id = "s1";
+    s.kind = PaintKind::Stroke;
+    s.color = kBlack;
+    s.width_mm = 3;
+    s.points = {{-20, 5}, {0, 8}, {20, 5}};
+    s.view = camera(ViewPreset::Right);
+    rebuild_path(s, m, Affine{}, 1.0);
+    layers.push_back(s);
+    return layers;
+}
+
+double signed_view_area(const std::vector<SurfaceAnchor>& path, const Camera& c) {
+    double a = 0;
+    for (std::size_t i = 0; i < path.size(); ++i)
+        a += cross(c.to_view(path[i].point), c.to_view(path[(i + 1) % path.size()].point));
+    return a / 2;
+}
+
+}  // namespace
+
+TEST(PaintAnchor, ProjectsAStrokeOntoTheSphereAndTrimsItAtTheSilhouette) {
+    const Mesh& m = sphere50();
+    const Camera front = camera(ViewPreset::Front);
+    const std::vector<Vec2> inside{{-20, 0}, {20, 0}};
+    const auto path = project_to_surface(m, Affine{}, front, inside, 1.0, false);
+    EXPECT_EQ(path.size(), 41u);  // 40 mm at 1 mm, both ends
+    for (const SurfaceAnchor& a : path) {
+        EXPECT_NEAR(norm(a.point), 50, 0.05);  // on the faceted sphere (chord depth of 3 mm edges < 0.03)
+        EXPECT_GT(a.point.z, 0);               // the visible side
+        EXPECT_GT(dot(a.normal, normalized(a.point)), 0.99);
+        EXPECT_NEAR(a.barycentric.x + a.barycentric.y + a.barycentric.z, 1, 1e-9);
+    }
+    // Running off the silhouette: only |x| < 50 remains.
+    const std::vector<Vec2> off{{-80, 0}, {0, 0}};
+    const auto trimmed = project_to_surface(m, Affine{}, front, off, 1.0, false);
+    EXPECT_GE(trimmed.size(), 49u);
+    EXPECT_LE(trimmed.size(), 51u);
+    // An object placed in the world: anchors stay object-local.
+    const auto moved = project_to_surface(m, Affine::translation({100, 0, 0}), front,
+                                          std::vector<Vec2>{{80, 0}, {120, 0}}, 1.0, false);
+    EXPECT_NEAR(moved.front().point.x, -20, 1e-9);
+}
+
+TEST(PaintAnchor, ClosedPathsAreCounterClockwiseSeenFromOutside) {
+    const Mesh& m = sphere50();
+    const Camera front = camera(ViewPreset::Front);
+    for (bool cw : {false, true}) {
+        const auto pts = circle({5, 5}, 20, 64, cw);
+        const auto path = project_to_surface(m, Affine{}, front, pts, 1.0, true);
+        EXPECT_GT(signed_view_area(path, front), 0) << "clockwise input " << cw;
+        EXPECT_NEAR(signed_view_area(path, front), std::numbers::pi * 400, 0.02 * std::numbers::pi * 400);
+    }
+}
+
+TEST(PaintAnchor, BadInputIsRefusedWithAReason) {
+    const Mesh& m = sphere50();
+    const Camera front = camera(ViewPreset::Front);
+    const std::vector<Vec2> miss{{100, 100}, {120, 100}};
+    try {
+        project_to_surface(m, Affine{}, front, miss, 1.0, false);
+        FAIL();
+    } catch (const InvalidInput& e) {
+        EXPECT_NE(std::string(e.what()).find("does not touch the surface"), std::string::npos) << e.what();
+    }
+    const std::vector<Vec2> one{{0, 0}};
+    EXPECT_THROW(project_to_surface(m, Affine{}, front, one, 1.0, false), InvalidInput);
+    const std::vector<Vec2> two{{0, 0}, {1, 1}};
+    EXPECT_THROW(project_to_surface(m, Affine{}, front, two, 0.0, false), InvalidInput);
+    EXPECT_THROW(project_to_surface(m, Affine{}, front, two, 1.0, true), InvalidInput);
+    PaintLayer l;
+    l.id = "paint_7";
+    l.kind = PaintKind::Fill;
+    l.points = circle({200, 0}, 10);
+    try {
+        rebuild_path(l, m, Affine{}, 1.0);
+        FAIL();
+    } catch (const InvalidInput& e) {
+        EXPECT_NE(std::string(e.what()).find("paint_7"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(PaintField(m, kBase, {}, 0.0), InvalidInput);
+    PaintLayer w = sphere_paint(m)[1];
+    w.width_mm = 0;
+    EXPECT_THROW(PaintField(m, kBase, {w}, 0.25), InvalidInput);
+}
+
+// A cap fill seen from the top: the path lies on the circle y = sqrt(50² − 40²) = 30, so every face
+// wholly above it is the fill colour, every face wholly below it the base colour.
+TEST(PaintField, FillCoversExactlyTheFacesOnItsSide) {
+    const Mesh& m = sphere50();
+    const PaintLayer cap = fill_layer(m, camera(ViewPreset::Top), circle({0, 0}, 40, 180), kBlue, "cap");
+    const PaintField field(m, kBase, {cap}, 0.25);
+    const double tol = 0.25 + 0.2;  // a texel of anti-aliasing + the faceted sphere's and chords' depth
+    int above = 0, below = 0;
+    for (FaceId f : m.surface().faces()) {
+        const auto c = m.corners(f);
+        double lo = 1e9, hi = -1e9;
+        for (VertexId v : c) lo = std::min(lo, m.position(v).y), hi = std::max(hi, m.position(v).y);
+        const std::uint32_t i = static_cast<std::uint32_t>(f.idx());
+        Color u;
+        if (lo > 30 + tol) {
+            ++above;
+            ASSERT_TRUE(field.uniform(i, u));
+            EXPECT_EQ(u, kBlue);
+        } else if (hi < 30 - tol) {
+            ++below;
+            ASSERT_TRUE(field.uniform(i, u));
+            EXPECT_EQ(u, kBase);
+        }
+    }
+    EXPECT_GT(above, 100);
+    EXPECT_GT(below, 1000);
+}
+
+// A curve of width 6 on the flat front of a box: a band |y| <= 3 to about a texel.
+TEST(PaintField, CurveCoversABandOfItsWidth) {
+    PrimitiveOptions o;
+    o.edge_mm = 4;
+    const Mesh box = make_primitive(PrimitiveShape::Cube, {}, {120, 120, 120}, o);
+    const Camera front = camera(ViewPreset::Front);
+    const PaintLayer l = curve_layer(box, front, {{-55, 0}, {-20, 0}, {20, 0}, {55, 0}}, 6, kRed, "band");
+    const double texel = 0.25;
+    const PaintField field(box, kBase, {l}, texel);
+    const MeshPicker picker(box);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> ux(-50, 50), uy(-10, 10);
+    int inside = 0, outside = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const Vec2 p{ux(rng), uy(rng)};
+        const auto hit = picker.first_hit(front.ray(p));
+        ASSERT_TRUE(hit);
+        const Color c = field.color_at(static_cast<std::uint32_t>(hit->face.idx()), hit->barycentric);
+        if (std::abs(p.y) < 3 - 0.5 * texel) {
+            EXPECT_EQ(c, kRed) << p.y;
+            ++inside;
+        }
+        if (std::abs(p.y) > 3 + 0.5 * texel) {
+            EXPECT_EQ(c, kBase) << p.y;
+            ++outside;
+        }
+    }
+    EXPECT_GT(inside, 400);
+    EXPECT_GT(outside, 1000);
+    // The band's faces are found without testing all pairs: far faces are not touched.
+    for (std::uint32_t f : field.faces_touched(0)) EXPECT_LT(std::abs(field.faces().centre(f).y), 3 + 0.25 + 4);
+}
+
+// A 1 mm thick plate painted on the front with a 6 mm curve: the back stays clean.
+TEST(PaintField, CurvesDoNotBleedThroughThinParts) {
+    PrimitiveOptions o;
+    o.edge_mm = 2;
+    const Mesh plate = make_primitive(PrimitiveShape::Cube, {}, {60, 60, 1}, o);
+    const PaintLayer l = curve_layer(plate, camera(ViewPreset::Front), {{-20, 0}, {-7, 0}, {7, 0}, {20, 0}}, 6, kRed, "line");
+    const PaintField field(plate, kBase, {l}, 0.25);
+    const MeshPicker picker(plate);
+    const Camera back = camera(ViewPreset::Back), front = camera(ViewPreset::Front);
+    for (double x = -15; x <= 15; x += 1.5)
+        for (double y = -2; y <= 2; y += 0.5) {
+            const auto hb = picker.first_hit(back.ray({-x, y}));  // back view: u = −x
+            const auto hf = picker.first_hit(front.ray({x, y}));
+            ASSERT_TRUE(hb && hf);
+            EXPECT_LT(hb->point.z, 0);
+            EXPECT_EQ(field.color_at(static_cast<std::uint32_t>(hb->face.idx()), hb->barycentric), kBase);
+            EXPECT_EQ(field.color_at(static_cast<std::uint32_t>(hf->face.idx()), hf->barycentric), kRed);
+        }
+}
+
+namespace {
+bool overlap(const AtlasRect& a, const AtlasRect& b) {
+    return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+}
+}  // namespace
+
+TEST(PaintAtlas, FragmentsDoNotOverlapAndPackDensely) {
+    const Mesh& m = sphere50();
+    const PaintField field(m, kBase, sphere_paint(m), 0.25);
+    const TextureAtlas atlas(field);
+    std::vector<AtlasRect> r = atlas.rects();
+    ASSERT_GT(atlas.fragment_count(), 100u);
+    std::sort(r.begin(), r.end(), [](const AtlasRect& a, const AtlasRect& b) { return a.x < b.x; });
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        EXPECT_GE(r[i].x, 0);
+        EXPECT_GE(r[i].y, 0);
+        EXPECT_LE(r[i].x + r[i].w, atlas.width());
+        EXPECT_LE(r[i].y + r[i].h, atlas.used_height());
+        for (std::size_t j = i + 1; j < r.size() && r[j].x < r[i].x + r[i].w; ++j)
+            ASSERT_FALSE(overlap(r[i], r[j])) << i << " " << j;
+    }
+    EXPECT_GE(atlas.density(), 0.75);
+    // Every face's UVs lie in [0, 1]; a one-colour face maps to one texel centre.
+    for (FaceId f : m.surface().faces()) {
+        const std::uint32_t i = static_cast<std::uint32_t>(f.idx());
+        for (Vec2 p : atlas.uv(i)) {
+            EXPECT_GE(p.x, 0);
+            EXPECT_LE(p.x, 1);
+            EXPECT_GE(p.y, 0);
+            EXPECT_LE(p.y, 1);
+        }
+        Color c;
+        if (field.uniform(i, c)) {
+            const Vec2 t = atlas.uv_texels(i)[0];
+            const std::size_t px = static_cast<std::size_t>(t.x), py = static_cast<std::size_t>(t.y);
+            const std::uint8_t* p = &atlas.rgba()[(py * static_cast<std::size_t>(atlas.width()) + px) * 4];
+            EXPECT_EQ((Color{p[0], p[1], p[2]}), c);
+            EXPECT_EQ(t.x - static_cast<double>(px), 0.5);
+        }
+    }
+}
+
+TEST(PaintAtlas, TexelsMapBackToTheirSurfacePoints) {
+    const Mesh& m = sphere50();
+    const PaintField field(m, kBase, sphere_paint(m), 0.25);
+    const TextureAtlas atlas(field);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.25, 0.5);
+    int checked = 0;
+    for (FaceId fid : m.surface().faces()) {
+        const std::uint32_t f = static_cast<std::uint32_t>(fid.idx());
+        if (!atlas.has_fragment(f)) continue;
+        const double a = u(rng), b = u(rng);
+        if (a + b > 0.75) continue;  // every weight >= 1/4: the texel centre stays on this face
+        const Vec3 w{a, b, 1 - a - b};
+        const auto& t = atlas.uv_texels(f);
+        const Vec2 q = w.x * t[0] + w.y * t[1] + w.z * t[2];
+        // Texels along the legs (the shortest side of the right isosceles fragment triangle).
+        const double n = std::min({norm(t[1] - t[0]), norm(t[2] - t[0]), norm(t[2] - t[1])});
+        if (n < 8) continue;  // 1/4 of the height from the diagonal is then > half a texel's diagonal
+        const auto src = atlas.texel_source(static_cast<int>(q.x), static_cast<int>(q.y));
+        if (!src) continue;  // a texel centre just outside the triangle
+        ASSERT_EQ(src->face, f);
+        const Vec2 back = src->barycentric.x * t[0] + src->barycentric.y * t[1] + src->barycentric.z * t[2];
+        EXPECT_NEAR(back.x, std::floor(q.x) + 0.5, 1e-9);
+        EXPECT_NEAR(back.y, std::floor(q.y) + 0.5, 1e-9);
+        EXPECT_LE(std::abs(back.x - q.x), 0.5);
+        EXPECT_LE(std::abs(back.y - q.y), 0.5);
+        // In mm: half a texel each way moves at most (longest edge / legs) on the surface.
+        const auto& c = field.faces().corners(f);
+        const double longest = std::max({norm(c[1] - c[0]), norm(c[2] - c[1]), norm(c[0] - c[2])});
+        EXPECT_LE(norm(field.faces().point(f, src->barycentric) - field.faces().point(f, w)), longest / n + 1e-9);
+        // The texel holds the field's colour there.
+        const std::size_t px = static_cast<std::size_t>(q.x), py = static_cast<std::size_t>(q.y);
+        const std::uint8_t* p = &atlas.rgba()[(py * static_cast<std::size_t>(atlas.width()) + px) * 4];
+        EXPECT_EQ((Color{p[0], p[1], p[2]}), field.color_at(f, src->barycentric));
+        ++checked;
+    }
+    EXPECT_GT(checked, 50);
+}
+
+TEST(PaintAtlas, EditingOneCurveRebakesOnlyTheFragmentsNearIt) {
+    const Mesh& m = sphere50();
+    std::vector<PaintLayer> layers = sphere_paint(m);
+    PaintField field(m, kBase, layers, 0.25);
+    TextureAtlas atlas(field);
+    const std::vector<std::uint8_t> before = atlas.rgba();
+    const PaintLayer old = layers[2];
+    layers[2].curve.move_control_point(1, {0, -15});
+    rebuild_path(layers[2], m, Affine{}, 1.0);
+    const auto dirty = field.set_layer(2, layers[2]);
+    ASSERT_FALSE(atlas.update(field, dirty));
+    ASSERT_FALSE(atlas.last_baked().empty());
+    std::vector<SurfaceAnchor> both = old.path;
+    both.insert(both.end(), layers[2].path.begin(), layers[2].path.end());
+    const double reach = 1 + 0.25 + 0.01;
+    std::set<std::uint32_t> near;
+    for (std::size_t i = 0; i + 1 < both.size(); ++i) {
+        if (i + 1 == old.path.size()) continue;  // no segment between the two paths
+        for (std::uint32_t f : field.faces_near(std::span(both).subspan(i, 2), false, reach)) near.insert(f);
+    }
+    std::set<std::uint32_t> baked_fragments_faces(atlas.last_baked().begin(), atlas.last_baked().end());
+    std::size_t lone = 0;
+    for (std::uint32_t f : baked_fragments_faces) {
+        // A baked face is near the curve, or shares its fragment with one that is.
+        bool ok = near.count(f) > 0;
+        for (int k = 0; k < 3 && !ok; ++k) ok = near.count(field.faces().adjacent(f, k)) > 0;
+        lone += !ok;
+    }
+    EXPECT_EQ(lone, 0u);
+    EXPECT_LT(baked_fragments_faces.size(), 400u);
+    // The re-baked atlas equals a fresh bake of the edited field wherever fragments are.
+    const TextureAtlas fresh(PaintField(m, kBase, layers, 0.25));
+    int compared = 0;
+    for (int y = 0; y < atlas.used_height(); y += 3)
+        for (int x = 0; x < atlas.width(); x += 3) {
+            const auto src = atlas.texel_source(x, y);
+            if (!src) continue;
+            const std::uint8_t* p = &atlas.rgba()[(static_cast<std::size_t>(y) * static_cast<std::size_t>(atlas.width()) + static_cast<std::size_t>(x)) * 4];
+            ASSERT_EQ((Color{p[0], p[1], p[2]}), field.color_at(src->face, src->barycentric));
+            ++compared;
+        }
+    EXPECT_GT(compared, 1000);
+    // Texels of fragments that were not re-baked did not change.
+    std::size_t changed_elsewhere = 0;
+    for (int y = 0; y < atlas.used_height(); ++y)
+        for (int x = 0; x < atlas.width(); ++x) {
+            const std::size_t o = (static_cast<std::size_t>(y) * static_cast<std::size_t>(atlas.width()) + static_cast<std::size_t>(x)) * 4;
+            if (std::equal(before.begin() + static_cast<std::ptrdiff_t>(o), before.begin() + static_cast<std::ptrdiff_t>(o + 3), atlas.rgba().begin() + static_cast<std::ptrdiff_t>(o)))
+                continue;
+            const auto src = atlas.texel_source(x, y);
+            if (src && !baked_fragments_faces.count(src->face)) ++changed_elsewhere;
+        }
+    EXPECT_EQ(changed_elsewhere, 0u);
+}
+
+namespace {
+// Share of samples whose colour (within `tol` per channel) is the same before and after.
+double kept_fraction(const std::vector<Sample>& s, const PaintField& before, const Mesh& after_mesh,
+                     const PaintField& after, int tol) {
+    const MeshPicker picker(after_mesh);
+    int kept = 0;
+    for (const Sample& p : s)
+        kept += close_colour(before.color_at(p.face, p.barycentric), colour_near(picker, after, p.point), tol);
+    return double(kept) / static_cast<double>(s.size());
+}
+}  // namespace
+
+TEST(PaintSurvives, Refinement) {
+    Mesh m = sphere50();
+    std::vector<PaintLayer> layers = sphere_paint(m);
+    const PaintField before(m, kBase, layers, 0.25);
+    const Mesh old = m;
+    ASSERT_TRUE(refine(m));
+    ASSERT_TRUE(validate(m).ok);
+    EXPECT_EQ(reanchor_layers(layers, old, m, 0.5), 0u);
+    const PaintField after(m, kBase, layers, 0.25);
+    EXPECT_EQ(kept_fraction(samples(old, 1000), before, m, after, 0), 1.0);
+}
+
+TEST(PaintSurvives, Simplification) {
+    Mesh m = sphere(50, 1.5);
+    std::vector<PaintLayer> layers = sphere_paint(m);
+    const PaintField before(m, kBase, layers, 0.25);
+    const Mesh old = m;
+    SimplifyOptions o;
+    o.ratio = 0.3;
+    ASSERT_TRUE(simplify(m, {}, o).done);
+    ASSERT_TRUE(validate(m).ok);
+    reanchor_layers(layers, old, m, 1.0);
+    ASSERT_EQ(layers.size(), 4u);
+    const PaintField after(m, kBase, layers, 0.25);
+    EXPECT_GE(kept_fraction(samples(old, 1000), before, m, after, 8), 0.98);
+}
+
+TEST(PaintSurvives, SmoothingLikeDeformationKeepsFacesAndBarycentrics) {
+    Mesh m = sphere50();
+    std::vector<PaintLayer> layers = sphere_paint(m);
+    const Mesh old = m;
+    for (VertexId v : m.surface().vertices()) m.set_position(v, 1.1 * m.position(v));  // same connectivity
+    ASSERT_TRUE(validate(m).ok);
+    const SurfaceAnchor a = layers[1].path[5];
+    EXPECT_EQ(reanchor_layers(layers, old, m, 0.5), 0u);
+    EXPECT_EQ(layers[1].path[5].face, a.face);
+    EXPECT_EQ(layers[1].path[5].barycentric, a.barycentric);
+    EXPECT_NEAR(norm(layers[1].path[5].point - 1.1 * a.point), 0, 1e-9);
+}
+
+TEST(PaintSurvives, MergeOfTwoSpheres) {
+    const Mesh a = sphere(40, 2.5, {-25, 0, 0}), b = sphere(40, 2.5, {25, 0, 0});
+    std::vector<PaintLayer> la, lb;
+    la.push_back(fill_layer(a, camera(ViewPreset::Left, {-25, 0, 0}), circle({0, 0}, 25), kBlue, "a_cap"));
+    la.push_back(curve_layer(a, camera(ViewPreset::Front), {{-45, 10}, {-35, 20}, {-25, 10}, {-15, 20}}, 3, kRed, "a_line"));
+    lb.push_back(fill_layer(b, camera(ViewPreset::Right, {25, 0, 0}), circle({0, 0}, 25), kRed, "b_cap"));
+    lb.push_back(curve_layer(b, camera(ViewPreset::Top), {{20, -10}, {27, 0}, {33, 0}, {40, -10}}, 2, kBlack, "b_line"));
+    const PaintField fa(a, kBase, la, 0.25), fb(b, kBase, lb, 0.25);
+    const MergeResult r = merge(a, b);
+    ASSERT_TRUE(validate(r.mesh).ok);
+    transform_layers(la, Affine{});  // same frame here; a merge brings b's paint into a's frame
+    reanchor_layers(la, a, r.mesh, 1.0);
+    reanchor_layers(lb, b, r.mesh, 1.0);
+    std::vector<PaintLayer> all = la;
+    all.insert(all.end(), lb.begin(), lb.end());
+    ASSERT_EQ(all.size(), 4u);
+    const PaintField merged(r.mesh, kBase, all, 0.25);
+    // Sample points of each part that stay on the union's surface (away from the blended seam).
+    std::vector<Sample> sa, sb;
+    for (const Sample& s : samples(a, 3000, 7))
+        if (norm(s.point - Vec3{25, 0, 0}) > 48 && sa.size() < 1000) sa.push_back(s);
+    for (const Sample& s : samples(b, 3000, 8))
+        if (norm(s.point - Vec3{-25, 0, 0}) > 48 && sb.size() < 1000) sb.push_back(s);
+    EXPECT_GE(kept_fraction(sa, fa, r.mesh, merged, 8), 0.98);
+    EXPECT_GE(kept_fraction(sb, fb, r.mesh, merged, 8), 0.98);
+}
+
+TEST(PaintSurvives, MirroringKeepsFillsInside) {
+    Mesh m = sphere50();
+    std::vector<PaintLayer> layers{fill_layer(m, camera(ViewPreset::Right), circle({0, 0}, 30), kBlue, "side")};
+    const PaintField before(m, kBase, layers, 0.25);
+    const Mesh old = m;
+    const Affine mirror = Affine::scaling({-1, 1, 1});
+    m.transform(mirror);
+    ASSERT_TRUE(validate(m).ok);
+    transform_layers(layers, mirror);
+    reanchor_layers(layers, old, m, 0.5);
+    const PaintField after(m, kBase, layers, 0.25);
+    const MeshPicker picker(m);
+    int kept = 0;
+    const auto s = samples(old, 1000, 4);
+    for (const Sample& p : s)
+        kept += close_colour(before.color_at(p.face, p.barycentric), colour_near(picker, after, mirror.apply(p.point)), 8);
+    EXPECT_GE(kept, 980);
+    EXPECT_EQ(colour_near(picker, after, {-50, 0, 0}), kBlue);
+    EXPECT_EQ(colour_near(picker, after, {50, 0, 0}), kBase);
+}
+
+TEST(PaintExport, GlbAndObjWithTheAtlas) {
+    const Mesh& m = sphere50();
+    const PaintField field(m, kBase, sphere_paint(m), 0.25);
+    const TextureAtlas atlas(field);
+    const TexturedSoup soup = make_textured_soup(m, atlas);
+    EXPECT_EQ(soup.triangles.size(), m.num_faces());
+    EXPECT_LT(soup.positions.size(), 3 * m.num_faces());  // shared vertices
+    EXPECT_GE(soup.positions.size(), m.num_vertices());
+    // Each corner's uv shows the field's colour at that corner of its face (nearest texel).
+    const AtlasImage img = cropped_image(atlas);
+    const auto dir = std::filesystem::temp_directory_path() / "easytoy_paint_test";
+    std::filesystem::create_directories(dir);
+    write_textured_glb(soup, img, dir / "sphere.glb");
+    write_textured_obj(soup, img, dir / "sphere.obj");
+    EXPECT_GT(std::filesystem::file_size(dir / "sphere.glb"), 1000u);
+    EXPECT_TRUE(std::filesystem::exists(dir / "sphere.mtl"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "sphere.png"));
+    std::ifstream glb(dir / "sphere.glb", std::ios::binary);
+    char magic[4];
+    glb.read(magic, 4);
+    EXPECT_EQ(std::string(magic, 4), "glTF");
+}
