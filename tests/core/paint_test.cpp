@@ -460,3 +460,20 @@ TEST(PaintExport, GlbAndObjWithTheAtlas) {
     glb.read(magic, 4);
     EXPECT_EQ(std::string(magic, 4), "glTF");
 }
+
+// The size target: a 14,550-triangle model with every triangle painted (six fills and 20
+// curves) gives a GLB of at most 1.5 MB.
+TEST(PaintExport, PaintedToyGlbStaysUnderOneAndAHalfMegabytes) {
+    const Mesh m = sphere(75, 3.78);
+    ASSERT_NEAR(static_cast<double>(m.num_faces()), 14550, 800);
+    const PaintField field(m, kSkin, toy_paint(m, 75, 20), 0.25);
+    std::vector<char> painted(m.num_faces(), 0);
+    for (std::size_t i = 0; i < field.layer_count(); ++i)
+        for (std::uint32_t f : field.faces_touched(i)) painted[f] = 1;
+    EXPECT_EQ(std::count(painted.begin(), painted.end(), 1), static_cast<std::ptrdiff_t>(m.num_faces()));
+    const TextureAtlas atlas(field);
+    EXPECT_GE(atlas.density(), 0.75);
+    const auto path = std::filesystem::temp_directory_path() / "easytoy_paint_toy.glb";
+    write_textured_glb(make_textured_soup(m, atlas), cropped_image(atlas), path);
+    EXPECT_LE(std::filesystem::file_size(path), 1'500'000u);
+}

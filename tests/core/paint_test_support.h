@@ -2,6 +2,7 @@
 #pragma once
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -102,6 +103,28 @@ inline Color colour_near(const MeshPicker& picker, const PaintField& field, Vec3
 
 inline bool close_colour(Color a, Color b, int tol) {
     return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
+}
+
+//! A toy's paint on a sphere of `radius` at the origin: a cap fill from each of the six views,
+//! covering every triangle, and `curves` curves.
+inline const Color kSkin{240, 200, 170}, kShirt{40, 90, 200}, kDark{30, 20, 20}, kPink{240, 120, 150};
+
+// Fills covering the whole sphere (a cap from each of the six views) and `curves` curves.
+inline std::vector<PaintLayer> toy_paint(const Mesh& m, double radius, int curves) {
+    std::vector<PaintLayer> layers;
+    const ViewPreset views[] = {ViewPreset::Front, ViewPreset::Back, ViewPreset::Left,
+                                ViewPreset::Right, ViewPreset::Top,  ViewPreset::Bottom};
+    const Color fills[] = {kSkin, kShirt, kSkin, kShirt, kPink, kShirt};
+    for (int i = 0; i < 6; ++i)
+        layers.push_back(fill_layer(m, camera(views[i]), circle({0, 0}, 0.85 * radius, 128), fills[i],
+                                          "fill_" + std::to_string(i)));
+    for (int i = 0; i < curves; ++i) {
+        const double y = -0.6 * radius + 1.2 * radius * i / std::max(1, curves - 1);
+        const double s = 0.4 * radius;
+        layers.push_back(curve_layer(m, camera(views[i % 4]), {{-s, y}, {-s / 3, y + 5}, {s / 3, y - 5}, {s, y}},
+                                           1.5 + (i % 3), kDark, "curve_" + std::to_string(i)));
+    }
+    return layers;
 }
 
 }  // namespace easytoy::test
