@@ -34,7 +34,7 @@ void BM_PaintCurveDrag50k(benchmark::State& state) {
         dx = -dx;
         rebuild_path(l, m, picker, Affine{}, 1.0);
         const std::vector<std::uint32_t> dirty = field.set_layer(i, l);
-        repacks += atlas.update(field, dirty);
+        repacks += atlas.update(field, dirty) == TextureAtlas::Update::Repacked;
         dirty_total += dirty.size();
         ++updates;
     }

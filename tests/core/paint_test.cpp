@@ -293,7 +293,7 @@ TEST(PaintAtlas, EditingOneCurveRebakesOnlyTheFragmentsNearIt) {
     layers[2].curve.move_control_point(1, {0, -15});
     rebuild_path(layers[2], m, Affine{}, 1.0);
     const auto dirty = field.set_layer(2, layers[2]);
-    ASSERT_FALSE(atlas.update(field, dirty));
+    ASSERT_EQ(atlas.update(field, dirty), TextureAtlas::Update::InPlace);
     ASSERT_FALSE(atlas.last_baked().empty());
     std::vector<SurfaceAnchor> both = old.path;
     both.insert(both.end(), layers[2].path.begin(), layers[2].path.end());
@@ -476,4 +476,46 @@ TEST(PaintExport, PaintedToyGlbStaysUnderOneAndAHalfMegabytes) {
     const auto path = std::filesystem::temp_directory_path() / "easytoy_paint_toy.glb";
     write_textured_glb(make_textured_soup(m, atlas), cropped_image(atlas), path);
     EXPECT_LE(std::filesystem::file_size(path), 1'500'000u);
+}
+
+// A layer that appears (hidden, then shown) needs new fragments: they are placed in free space
+// without moving the existing ones, and the atlas stays consistent.
+TEST(PaintAtlas, NewFragmentsGoToFreeSpaceWithoutMovingOthers) {
+    const Mesh& m = sphere50();
+    std::vector<PaintLayer> layers = sphere_paint(m);
+    PaintLayer extra = curve_layer(m, camera(ViewPreset::Back), {{-30, 0}, {-10, 20}, {10, 20}, {30, 0}}, 3, kRed, "new");
+    extra.visible = false;
+    layers.push_back(extra);
+    PaintField field(m, kBase, layers, 0.25);
+    TextureAtlas atlas(field);
+    const std::size_t before = atlas.fragment_count();
+    std::vector<std::array<Vec2, 3>> uv_before;
+    for (std::uint32_t f = 0; f < m.num_faces(); ++f) uv_before.push_back(atlas.uv_texels(f));
+    layers.back().visible = true;
+    const auto dirty = field.set_layer(layers.size() - 1, layers.back());
+    const std::set<std::uint32_t> dirty_set(dirty.begin(), dirty.end());
+    ASSERT_NE(atlas.update(field, dirty), TextureAtlas::Update::Repacked);
+    EXPECT_GT(atlas.fragment_count(), before + 20);
+    for (std::uint32_t f = 0; f < m.num_faces(); ++f)
+        if (!dirty_set.count(f) && atlas.has_fragment(f)) {
+            // A fragment moves only if its face was dirty (its partner may be re-baked in place).
+            EXPECT_EQ(atlas.uv_texels(f), uv_before[f]) << f;
+        }
+    std::vector<AtlasRect> r = atlas.rects();
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        EXPECT_LE(r[i].y + r[i].h, atlas.height());
+        for (std::size_t j = i + 1; j < r.size(); ++j) ASSERT_FALSE(overlap(r[i], r[j]));
+    }
+    for (std::uint32_t f : dirty) {
+        Color c;
+        if (field.uniform(f, c)) continue;
+        ASSERT_TRUE(atlas.has_fragment(f));
+        const auto& t = atlas.uv_texels(f);
+        const Vec2 q = (1.0 / 3) * (t[0] + t[1] + t[2]);
+        const auto src = atlas.texel_source(static_cast<int>(q.x), static_cast<int>(q.y));
+        ASSERT_TRUE(src);
+        EXPECT_EQ(src->face, f);
+        const std::uint8_t* p = &atlas.rgba()[(static_cast<std::size_t>(q.y) * static_cast<std::size_t>(atlas.width()) + static_cast<std::size_t>(q.x)) * 4];
+        EXPECT_EQ((Color{p[0], p[1], p[2]}), field.color_at(f, src->barycentric));
+    }
 }

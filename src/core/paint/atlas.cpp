@@ -145,10 +145,23 @@ void TextureAtlas::build(const PaintField& field) {
     }
 }
 
+// Makes the image taller (rows are appended, so no texel moves); false at max_size.
+bool TextureAtlas::grow() {
+    if (height_ >= options_.max_size) return false;
+    height_ = std::min(options_.max_size, height_ + std::max(16, height_ / 2));
+    packer_->context.height = height_;
+    rgba_.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4, 255);
+    grown_ = true;
+    return true;
+}
+
 bool TextureAtlas::allocate(int w, int h, AtlasRect& out) {
     stbrp_rect r{};
     r.w = w, r.h = h;
-    if (!stbrp_pack_rects(&packer_->context, &r, 1) || !r.was_packed) return false;
+    for (;;) {
+        if (stbrp_pack_rects(&packer_->context, &r, 1) && r.was_packed) break;
+        if (!grow()) return false;
+    }
     out = {r.x, r.y, r.w, r.h};
     used_height_ = std::max(used_height_, r.y + r.h);
     return true;
@@ -256,12 +269,13 @@ void TextureAtlas::release(std::uint32_t face) {
     s.rect = -1;
 }
 
-bool TextureAtlas::update(const PaintField& field, std::span<const std::uint32_t> dirty) {
+TextureAtlas::Update TextureAtlas::update(const PaintField& field, std::span<const std::uint32_t> dirty) {
     if (field.faces().size() != slots_.size()) {
         build(field);
-        return true;
+        return Update::Repacked;
     }
     last_baked_.clear();
+    grown_ = false;
     std::vector<int> touched;
     for (std::uint32_t f : dirty) {
         if (!field.faces().valid(f)) continue;
@@ -275,7 +289,7 @@ bool TextureAtlas::update(const PaintField& field, std::span<const std::uint32_t
             Vec2 centre;
             if (!colour_texel(c, centre)) {
                 build(field);
-                return true;
+                return Update::Repacked;
             }
             s.uv = {centre, centre, centre};
             last_baked_.push_back(f);
@@ -301,7 +315,7 @@ bool TextureAtlas::update(const PaintField& field, std::span<const std::uint32_t
             fr.n = n;
             if (!allocate(n + 2, n + 2, fr.r)) {
                 build(field);
-                return true;
+                return Update::Repacked;
             }
             fragments_.push_back(fr);
             chosen = static_cast<int>(fragments_.size() - 1);
@@ -318,7 +332,7 @@ bool TextureAtlas::update(const PaintField& field, std::span<const std::uint32_t
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
     for (int i : touched) bake(field, i);
-    return false;
+    return grown_ ? Update::Grown : Update::InPlace;
 }
 
 std::optional<TextureAtlas::TexelSource> TextureAtlas::texel_source(int x, int y) const {

@@ -47,11 +47,17 @@ public:
     TextureAtlas(TextureAtlas&&) noexcept;
     TextureAtlas& operator=(TextureAtlas&&) noexcept;
 
+    //! What update() had to do.
+    enum class Update {
+        InPlace,  //!< only the dirty faces' fragments and UVs changed
+        Grown,    //!< also the image grew taller: texel positions kept, normalised UVs (uv()) changed
+        Repacked  //!< out of room (max_size): everything was packed and baked again
+    };
     //! Re-bakes only the fragments of `dirty` faces (e.g. from PaintField::set_layer), giving a
-    //! face that newly needs a fragment free space without moving the others. Returns true if it
-    //! had to repack everything instead (out of space: every UV may have changed).
-    //! \pre the field is over the same mesh as before
-    bool update(const PaintField& field, std::span<const std::uint32_t> dirty);
+    //! face that newly needs a fragment free space (a freed fragment, else new space above the
+    //! packing, growing the image if needed) without moving the others. O(dirty texels).
+    //! \pre the field is over the same mesh as before (otherwise it repacks)
+    Update update(const PaintField& field, std::span<const std::uint32_t> dirty);
 
     int width() const { return width_; }
     int height() const { return height_; }
@@ -100,6 +106,8 @@ private:
     void build(const PaintField& field);
     int fragment_side(const PaintField& field, std::uint32_t f) const;
     bool allocate(int w, int h, AtlasRect& r);
+    bool grow();
+    bool grown_ = false;
     void set_fragment_uvs(int fragment);
     void bake(const PaintField& field, int fragment);
     bool colour_texel(Color c, Vec2& centre);

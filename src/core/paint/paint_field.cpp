@@ -81,8 +81,16 @@ void PaintField::build_layer(std::size_t i, const PaintLayer& layer) {
     const std::size_t n = layer.path.size();
     if (layer.visible && n >= (closed ? 3u : 1u)) {
         const std::size_t segs = n == 1 ? 1 : (closed ? n : n - 1);
+        std::vector<double> lengths;
+        for (std::size_t s = 0; s < segs; ++s) lengths.push_back(norm(layer.path[(s + 1) % n].point - layer.path[s].point));
+        std::vector<double> sorted = lengths;
+        std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(segs / 2), sorted.end());
+        const double gap = 8 * std::max(sorted[segs / 2], 1e-9);
         for (std::size_t s = 0; s < segs; ++s) {
             const SurfaceAnchor &a = layer.path[s], &b = layer.path[(s + 1) % n];
+            // An open stroke that left the silhouette and came back has a jump there: do not
+            // paint the chord through the air (fills keep it: their loop must stay closed).
+            if (d.kind != PaintKind::Fill && lengths[s] > gap) continue;
             d.segments.push_back({a.point, b.point, normalized(a.normal + b.normal)});
         }
     }
@@ -223,16 +231,12 @@ Color PaintField::color_at(std::uint32_t face, Vec3 w) const {
 
 bool PaintField::uniform(std::uint32_t face, Color& color) const {
     const auto& v = per_face_.at(face);
-    std::size_t k = v.size();
-    while (k > 0 && v[k - 1].cover == Cover::Full) --k;
-    if (k == v.size() && !v.empty()) {  // top entry partial
-        return false;
-    }
-    // v[k..] are all Full; the topmost one shows. Partial ones below it are hidden.
     if (v.empty()) {
         color = base_;
         return true;
     }
+    // A full cover on top hides everything below it; a partial one on top shows its edge.
+    if (v.back().cover != Cover::Full) return false;
     color = layers_[v.back().layer].color;
     return true;
 }

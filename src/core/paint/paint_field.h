@@ -8,6 +8,8 @@
 //     of a thin part) are left out, so paint does not bleed through;
 //   fill: the faces the closed path crosses (within a texel) and the faces inside it, found by a
 //     flood fill from the inside neighbours of the crossed faces, bounded by them.
+// A stroke's segment much longer than the others (8 × the median: where it ran off the silhouette
+// and came back) is not painted.
 // Edges are anti-aliased over one texel: coverage = clamp(signed distance / texel + 1/2, 0, 1),
 // where the distance is to the path (curve: width/2 − distance; fill: positive on the left of the
 // path seen from outside).
@@ -40,6 +42,7 @@ public:
     //! faces whose colour may have changed: those it touched before or touches now (ascending).
     std::vector<std::uint32_t> set_layer(std::size_t i, const PaintLayer& layer);
     //! Faces within `radius` of a path (closed: with the segment back to the start), ascending.
+    //! Not thread-safe (the face table's grid query keeps a visit stamp).
     std::vector<std::uint32_t> faces_near(std::span<const SurfaceAnchor> path, bool closed, double radius) const;
 
     const FaceTable& faces() const { return table_; }
