@@ -63,13 +63,6 @@ PaintKind parse_paint_kind(const std::string& s) {
     throw InvalidInput("unknown paint layer kind \"" + s + "\" (curve, stroke or fill)");
 }
 
-Paper parse_paper(const std::string& s) {
-    if (s == "A4" || s == "a4") return Paper::A4;
-    if (s == "Letter" || s == "letter") return Paper::Letter;
-    if (s == "A3" || s == "a3") return Paper::A3;
-    throw InvalidInput("unknown paper \"" + s + "\" (A4, Letter or A3)");
-}
-
 nlohmann::json paint_layer_to_json(const PaintLayer& l) {
     nlohmann::json j = {{"id", l.id},
                         {"kind", paint_kind_name(l.kind)},

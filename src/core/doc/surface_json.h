@@ -30,7 +30,6 @@ nlohmann::json pattern_settings_to_json(const PatternSettings& s);
 PatternSettings pattern_settings_from_json(const nlohmann::json& j);
 PaintKind parse_paint_kind(const std::string& s);
 const char* paint_kind_name(PaintKind k);
-Paper parse_paper(const std::string& s);
 
 std::string anchors_to_bytes(const std::vector<const std::vector<SurfaceAnchor>*>& paths);
 //! \throw InvalidInput naming `where` if the buffer is damaged, has another number of paths than

@@ -4,9 +4,9 @@
 #include <map>
 #include <string>
 
-namespace easytoy {
+#include "core/pattern/pattern_pdf.h"  // Paper
 
-enum class Paper { A4, Letter, A3 };
+namespace easytoy {
 
 struct PatternSettings {
     double seam_allowance_mm = 6;   //!< default width outside every sewing line
@@ -20,6 +20,6 @@ struct PatternSettings {
     friend bool operator==(const PatternSettings&, const PatternSettings&) = default;
 };
 
-inline const char* paper_name(Paper p) { return p == Paper::A4 ? "A4" : p == Paper::Letter ? "Letter" : "A3"; }
+inline const char* paper_name(Paper p) { return p == Paper::Letter ? "Letter" : p == Paper::A3 ? "A3" : "A4"; }
 
 }  // namespace easytoy
