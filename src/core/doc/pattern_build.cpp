@@ -8,6 +8,7 @@
 
 #include "core/doc/surface_json.h"
 #include "core/ops/progress.h"
+#include "core/pattern/flatten_patches.h"
 #include "core/paint/paint_field.h"
 #include "core/pattern/pattern_dxf.h"
 #include "core/pattern/pattern_pdf.h"
@@ -105,10 +106,13 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
         for (const PatchTopology& t : op.cut.topology)
             if (!t.is_disk) throw TopologyError("object " + quoted(o->id) + ": " + t.message);
         const std::size_t n = op.cut.patches.size();
-        for (std::size_t i = 0; i < n; ++i) {
-            report(double(o->mesh->num_faces()) * double(i) / double(n));
-            op.flats.push_back(flatten(op.cut.patches[i]));
-        }
+        const double faces = double(o->mesh->num_faces());
+        const ProgressCallback within = [&](double f) {
+            report(faces * f);
+            return true;
+        };
+        // All patches together: the two sides of every seam come out the same length.
+        op.flats = flatten_patches(op.cut.patches, {}, &within);
         // Piece options from the document: seam names and allowances, names, colours, up.
         for (std::size_t s = 0; s < o->seams.size(); ++s) {
             op.options.seam_names[int(s)] = o->seams[s].id;
