@@ -7,13 +7,16 @@
 //    TopologyError naming the patch and telling where a seam is needed (a closed patch needs a
 //    seam to open it; a patch with several boundary loops needs a seam joining them, with the
 //    nearest points of the loops in the message). Bad indices are InvalidInput.
-//  - Method: an initial conformal layout (LSCM, own, Eigen sparse; or the paper's unfolding, see
-//    FlattenStart), scaled to the 3D area, then
-//    ARAP (Liu et al. 2008: local best rotations, global Poisson solve with one SimplicialLDLT
-//    factorisation) with extra springs on the boundary (seam) edges whose targets are their 3D
-//    lengths along their current 2D directions; the springs share the constant matrix, so it is
-//    still factorised once. Result: every seam side keeps its 3D length, so the two sides of a seam
-//    come out the same length when sewn.
+//  - Method: an initial layout (LSCM, own, complex Hermitian Eigen sparse; or the paper's
+//    triangle-by-triangle unfolding, see FlattenStart), then ARAP (Liu et al. 2008: local best
+//    rotations, global Poisson solve with one SimplicialLDLT factorisation) with extra springs on
+//    the boundary (seam) edges whose targets are their 3D lengths (times the seam's seam_ratio)
+//    along their current 2D directions; the springs share the constant matrix, so it is still
+//    factorised once. Result: every seam side keeps its 3D length (within ~0.1 % on a sphere
+//    gore), so the two sides of a seam come out the same length when sewn — at the price of more
+//    interior strain on a doubly curved patch (a sphere gore: 3.1 % mean instead of ARAP's 1.1 %;
+//    no flat piece can keep both). flatten_patches.h instead ties the two sides of each seam to
+//    each other at the ratio ARAP wants, which keeps the interior at ARAP's strain.
 //  - Checks: flipped (inverted or degenerate) triangles are repaired (local untangling, then a
 //    guaranteed fold-free Tutte-based restart if needed): the output never has flipped triangles.
 //    A boundary that crosses itself (the piece overlapping itself) is detected (layout_check.h)
