@@ -90,7 +90,12 @@ TEST(Flatten, UnequalGoresGetEqualSeamSides) {
         EXPECT_NEAR(w3, e3, 1e-9);
         EXPECT_LE(std::abs(w2 / e2 - 1), 0.003) << "seam " << s;
     }
-    for (int k = 0; k < 4; ++k) expect_clean(gores[k], flat[k]);
+    for (int k = 0; k < 4; ++k) {
+        expect_clean(gores[k], flat[k]);
+        std::printf("unequal gore %d: alone mean strain %.3f%%, tied %.3f%%\n", k,
+                    100 * (k % 2 ? wide : narrow).mean_edge_strain, 100 * flat[k].mean_edge_strain);
+    }
+    std::printf("seam ratio alone: narrow %+.3f%%, wide %+.3f%%\n", 100 * (r_narrow - 1), 100 * (r_wide - 1));
 }
 
 // With the springs at full weight and ratio 1, every side keeps its 3D length (at the price of a
