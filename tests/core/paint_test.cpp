@@ -519,3 +519,21 @@ TEST(PaintAtlas, NewFragmentsGoToFreeSpaceWithoutMovingOthers) {
         EXPECT_EQ((Color{p[0], p[1], p[2]}), field.color_at(f, src->barycentric));
     }
 }
+
+// A fill loop running off the silhouette is closed by a chord through the inside of the sphere,
+// which leaves a gap in the faces it crosses: the fill must still stay on its side.
+TEST(PaintField, FillClosedThroughTheAirDoesNotLeak) {
+    const Mesh& m = sphere50();
+    const Camera front = camera(ViewPreset::Front);
+    const PaintLayer l = fill_layer(m, front, circle({40, 0}, 20), kBlue, "rim");
+    const PaintField field(m, kBase, {l}, 0.25);
+    const MeshPicker picker(m);
+    EXPECT_EQ(colour_near(picker, field, {35, 0, std::sqrt(2500.0 - 35 * 35)}), kBlue);
+    EXPECT_EQ(colour_near(picker, field, {-30, 0, 40}), kBase);
+    EXPECT_EQ(colour_near(picker, field, {0, 0, -50}), kBase);
+    EXPECT_EQ(colour_near(picker, field, {0, 50, 0}), kBase);
+    std::size_t blue = 0;
+    Color c;
+    for (std::uint32_t f = 0; f < m.num_faces(); ++f) blue += field.uniform(f, c) && c == kBlue;
+    EXPECT_LT(blue, m.num_faces() / 4);
+}

@@ -149,10 +149,14 @@ void PaintField::build_layer(std::size_t i, const PaintLayer& layer) {
         entries.push_back(e);
         entry_face.push_back(f);
     }
-    // Fill: flood the inside from the inside neighbours of the faces the path crosses.
+    // Fill: flood from the neighbours of the faces the path crosses, inside and outside at once
+    // (breadth first, each face taking the side that reaches it first). With a closed barrier the
+    // outside front never enters; where the barrier has a gap (a loop closed through the air
+    // after running off the silhouette) the two fronts meet half way instead of the fill
+    // leaking over the whole object.
     std::vector<std::uint32_t> inside;
     if (d.kind == PaintKind::Fill && !entries.empty()) {
-        std::vector<char> state(table_.size(), 0);  // 1 barrier, 2 inside
+        std::vector<char> state(table_.size(), 0);  // 1 barrier, 2 inside, 3 outside
         for (std::uint32_t f : entry_face) state[f] = 1;
         std::deque<std::uint32_t> queue;
         for (std::size_t k = 0; k < entries.size(); ++k) {
@@ -162,20 +166,18 @@ void PaintField::build_layer(std::size_t i, const PaintLayer& layer) {
             for (int j = 0; j < 3; ++j) {
                 const std::uint32_t g = table_.adjacent(f, j);
                 if (g == FaceTable::kNone || state[g] != 0) continue;
-                if (signed_distance(d, probe, table_.centre(g), table_.normal(g)) > 0) {
-                    state[g] = 2;
-                    queue.push_back(g);
-                }
+                state[g] = signed_distance(d, probe, table_.centre(g), table_.normal(g)) > 0 ? 2 : 3;
+                queue.push_back(g);
             }
         }
         while (!queue.empty()) {
             const std::uint32_t f = queue.front();
             queue.pop_front();
-            inside.push_back(f);
+            if (state[f] == 2) inside.push_back(f);
             for (int j = 0; j < 3; ++j) {
                 const std::uint32_t g = table_.adjacent(f, j);
                 if (g == FaceTable::kNone || state[g] != 0) continue;
-                state[g] = 2;
+                state[g] = state[f];
                 queue.push_back(g);
             }
         }

@@ -7,7 +7,8 @@
 //     with the path segments near each face; faces whose normal opposes the path's (the far side
 //     of a thin part) are left out, so paint does not bleed through;
 //   fill: the faces the closed path crosses (within a texel) and the faces inside it, found by a
-//     flood fill from the inside neighbours of the crossed faces, bounded by them.
+//     flood fill from the inside neighbours of the crossed faces, bounded by them (an outside
+//     front runs at the same time, so a loop with a gap does not leak over everything).
 // A stroke's segment much longer than the others (8 × the median: where it ran off the silhouette
 // and came back) is not painted.
 // Edges are anti-aliased over one texel: coverage = clamp(signed distance / texel + 1/2, 0, 1),
