@@ -47,8 +47,9 @@ bool same_connectivity(const Mesh& before, const Mesh& after);
 
 //! Re-anchors a path after `before` became `after`: with the same connectivity the face and
 //! barycentric weights stay and point/normal are recomputed; otherwise every anchor moves to the
-//! closest point of `after` from its stored point. Anchors that end farther than max_distance_mm
-//! from where they were (cut away) are dropped. Returns how many were dropped. O(n log F).
+//! closest point of `after` from its stored point, and anchors that end farther than
+//! max_distance_mm from where they were (cut away) are dropped. Returns how many were dropped.
+//! O(n) with the same connectivity, else O(F log F) for the tree + O(n log F).
 std::size_t reanchor(std::vector<SurfaceAnchor>& path, const Mesh& before, const Mesh& after, double max_distance_mm);
 
 //! Re-anchors every layer (one picker for all) and removes the layers left with fewer than 2
