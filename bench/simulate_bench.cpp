@@ -1,0 +1,51 @@
+// Stuffed-toy preview target (issue 11): a 10k-triangle toy converges (residual force below 1e-4
+// of the pressure force) in ≤ 2 s. The toy is spot.obj (the cow) refined and simplified to 10,000
+// triangles, scaled to 150 mm, sewn from its own triangles laid flat, felt, stuffed firm.
+// Each timed call is the whole simulate() (validation, solve, deviation measures).
+#include <benchmark/benchmark.h>
+
+#include "../tests/core/ops_test_support.h"
+#include "../tests/core/simulate_support.h"
+#include "core/ops/refine.h"
+#include "core/ops/simplify.h"
+#include "core/pattern/simulate.h"
+
+using namespace easytoy;
+
+namespace {
+
+const SewnShell& spot_toy() {
+    static const SewnShell s = [] {
+        Mesh m = test::spot();
+        refine(m);
+        simplify(m, {}, {.target_faces = 10000});
+        const double scale = 150 / test::diagonal(m);
+        m.transform(Affine::scaling({scale, scale, scale}));
+        return test::isometric_shell(m);
+    }();
+    return s;
+}
+
+void run(benchmark::State& state, FabricPreset preset) {
+    const SewnShell& shell = spot_toy();
+    SimulationResult r;
+    for (auto _ : state) {
+        r = simulate(shell, {.fabric = fabric_preset(preset), .pressure = stuffing_pressure(1)});
+        benchmark::DoNotOptimize(r);
+    }
+    state.counters["triangles"] = static_cast<double>(shell.triangles.size());
+    state.counters["iterations"] = r.iterations;
+    state.counters["residual"] = r.residual;
+    state.counters["converged"] = r.converged;
+    state.counters["hausdorff_mm"] = r.deviation.hausdorff_mm;
+    state.counters["volume_ratio"] = r.deviation.volume_ratio;
+}
+
+void BM_SimulateToy10kFelt(benchmark::State& state) { run(state, FabricPreset::Felt); }
+void BM_SimulateToy10kFleece(benchmark::State& state) { run(state, FabricPreset::Fleece); }
+
+}  // namespace
+
+BENCHMARK(BM_SimulateToy10kFelt)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SimulateToy10kFleece)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_MAIN();

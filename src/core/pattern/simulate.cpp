@@ -1,0 +1,209 @@
+// src/core/pattern/simulate.cpp — damped Newton solve of the stuffed shell (see simulate.h).
+#include "core/pattern/simulate.h"
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "core/pattern/shell_energy.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+namespace {
+
+std::string where(Vec3 p) {
+    std::ostringstream s;
+    s.precision(4);
+    s << "(" << p.x << ", " << p.y << ", " << p.z << ")";
+    return s.str();
+}
+
+bool finite(Vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+void check_options(const SimulateOptions& o) {
+    const Fabric& f = o.fabric;
+    auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+    if (!positive(f.stretch_stiffness)) throw InvalidInput("fabric \"" + f.name + "\": stretch stiffness must be positive");
+    if (!positive(f.stretch_limit)) throw InvalidInput("fabric \"" + f.name + "\": stretch limit must be positive");
+    if (!std::isfinite(f.compression_ratio) || f.compression_ratio < 0 || f.compression_ratio > 1)
+        throw InvalidInput("fabric \"" + f.name + "\": compression ratio must be in 0..1");
+    if (!std::isfinite(f.bending_stiffness) || f.bending_stiffness < 0)
+        throw InvalidInput("fabric \"" + f.name + "\": bending stiffness must not be negative");
+    if (!std::isfinite(o.pressure) || o.pressure < 0) throw InvalidInput("stuffing pressure must be finite and not negative");
+    if (!positive(o.tolerance)) throw InvalidInput("simulation tolerance must be positive");
+    if (o.max_iterations < 1) throw InvalidInput("simulation needs at least one iteration");
+}
+
+Eigen::Vector3d normal_of(const Eigen::VectorXd& x, const std::array<std::uint32_t, 3>& t) {
+    const Eigen::Vector3d a = x.segment<3>(3 * t[0]), b = x.segment<3>(3 * t[1]), c = x.segment<3>(3 * t[2]);
+    return (b - a).cross(c - a);
+}
+
+double max_vertex_norm(const Eigen::VectorXd& v) {
+    double m = 0;
+    for (Eigen::Index i = 0; i < v.size(); i += 3) m = std::max(m, v.segment<3>(i).norm());
+    return m;
+}
+
+}  // namespace
+
+void validate_sewn_shell(const SewnShell& shell) {
+    const std::size_t n = shell.positions.size(), nt = shell.triangles.size();
+    if (nt == 0) throw InvalidInput("the sewn shell has no triangles");
+    if (shell.rest.size() != nt)
+        throw InvalidInput("the sewn shell has " + std::to_string(nt) + " triangles but " +
+                           std::to_string(shell.rest.size()) + " rest (pattern) triangles");
+    for (std::size_t i = 0; i < n; ++i)
+        if (!finite(shell.positions[i])) throw InvalidInput("vertex " + std::to_string(i) + " of the sewn shell is not finite");
+    std::vector<char> used(n, 0);
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+    for (std::size_t t = 0; t < nt; ++t) {
+        const auto& tri = shell.triangles[t];
+        for (auto v : tri)
+            if (v >= n)
+                throw InvalidInput("triangle " + std::to_string(t) + " refers to vertex " + std::to_string(v) +
+                                   ", but the sewn shell has " + std::to_string(n));
+        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+            throw InvalidInput("triangle " + std::to_string(t) + " uses a vertex twice");
+        for (int k = 0; k < 3; ++k) {
+            used[tri[k]] = 1;
+            if (++directed[{tri[k], tri[(k + 1) % 3]}] > 1)
+                throw InvalidInput("the pattern pieces are sewn inside out at the seam near " +
+                                   where(0.5 * (shell.positions[tri[k]] + shell.positions[tri[(k + 1) % 3]])) +
+                                   " (two triangles run along the edge in the same direction)");
+        }
+        const auto& r = shell.rest[t];
+        for (const Vec2& c : r)
+            if (!std::isfinite(c.x) || !std::isfinite(c.y))
+                throw InvalidInput("rest triangle " + std::to_string(t) + " has a non-finite corner");
+        const double e = std::max({dot(r[1] - r[0], r[1] - r[0]), dot(r[2] - r[1], r[2] - r[1]), dot(r[0] - r[2], r[0] - r[2])});
+        if (!(std::abs(cross(r[1] - r[0], r[2] - r[0])) > 1e-10 * e))
+            throw InvalidInput("rest triangle " + std::to_string(t) + " (in its pattern piece near (" + std::to_string(r[0].x) +
+                               ", " + std::to_string(r[0].y) + ") mm) is degenerate");
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (!used[i]) throw InvalidInput("vertex " + std::to_string(i) + " of the sewn shell is on no triangle");
+    for (const auto& [edge, count] : directed) {
+        (void)count;
+        if (!directed.count({edge.second, edge.first}))
+            throw InvalidInput("the pattern has a seam without a partner near " +
+                               where(0.5 * (shell.positions[edge.first] + shell.positions[edge.second])));
+    }
+}
+
+SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options, const ProgressCallback& progress) {
+    validate_sewn_shell(shell);
+    check_options(options);
+    const std::size_t n = shell.positions.size();
+    const Fabric& fabric = options.fabric;
+    ShellEnergy energy(n, shell.triangles, shell.rest, fabric, options.pressure);
+
+    Eigen::VectorXd x(3 * static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < n; ++i) x.segment<3>(3 * static_cast<Eigen::Index>(i)) << shell.positions[i].x, shell.positions[i].y, shell.positions[i].z;
+
+    // Force scale of the residual: the pressure force on a mean vertex (or, unpressurised, the
+    // membrane force of a 0.1 % strain along a mean rest edge).
+    double rest_area = 0, edge_sum = 0;
+    for (const auto& r : shell.rest) {
+        rest_area += 0.5 * std::abs(cross(r[1] - r[0], r[2] - r[0]));
+        edge_sum += norm(r[1] - r[0]) + norm(r[2] - r[1]) + norm(r[0] - r[2]);
+    }
+    const double mean_edge = edge_sum / (3.0 * static_cast<double>(shell.rest.size()));
+    const double force_ref = options.pressure > 0 ? options.pressure * rest_area / static_cast<double>(n)
+                                                  : 1e-3 * fabric.stretch_stiffness * mean_edge;
+    double lo = x.minCoeff(), hi = x.maxCoeff();
+    const double max_step = 0.25 * std::max(hi - lo, mean_edge);
+
+    Eigen::SparseMatrix<double> H = energy.pattern();
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+    solver.analyzePattern(H);
+    energy.hessian(x, 0, H);
+    double diag_scale = 0;
+    for (Eigen::Index i = 0; i < H.rows(); ++i) diag_scale += std::abs(H.coeff(i, i));
+    diag_scale = std::max(diag_scale / static_cast<double>(H.rows()), 1e-300);
+    const double mu_min = 1e-10 * diag_scale;
+    double mu = 1e-6 * diag_scale;
+
+    Eigen::VectorXd g, gt, d, xt;
+    double e = energy.gradient(x, g);
+    SimulationResult result;
+    result.residual = max_vertex_norm(g) / force_ref;
+    const double residual0 = std::max(result.residual, options.tolerance * 1.0001);
+    std::vector<Eigen::Vector3d> normals(shell.triangles.size());
+    for (int it = 0; it < options.max_iterations; ++it) {
+        if (result.residual < options.tolerance) {
+            result.converged = true;
+            break;
+        }
+        if (progress) {
+            const double f = std::log(residual0 / result.residual) / std::log(residual0 / options.tolerance);
+            const double frac = std::max(std::clamp(f, 0.0, 0.99), static_cast<double>(it) / options.max_iterations);
+            if (!progress(frac)) throw OperationCancelled();
+        }
+        for (std::size_t t = 0; t < shell.triangles.size(); ++t) normals[t] = normal_of(x, shell.triangles[t]);
+        bool accepted = false;
+        for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
+            energy.hessian(x, mu, H);
+            solver.factorize(H);
+            if (solver.info() != Eigen::Success || (solver.vectorD().array() <= 0).any()) {
+                mu = std::max(10 * mu, mu_min);
+                continue;
+            }
+            d = solver.solve(-g);
+            const double step = max_vertex_norm(d);
+            if (!std::isfinite(step)) {
+                mu = std::max(10 * mu, mu_min);
+                continue;
+            }
+            if (step > max_step) d *= max_step / step;
+            const double gd = g.dot(d);
+            if (!(gd < 0)) {
+                mu *= 10;
+                continue;
+            }
+            // Backtracking on the energy; near the solution the energy change drowns in rounding
+            // (p·V is large), so a step that lowers the force residual is accepted there too.
+            const double noise = 1e-11 * (std::abs(e) + options.pressure * std::abs(ShellEnergy::volume(x, shell.triangles)) + 1e-300);
+            double alpha = 1;
+            for (int ls = 0; ls < 30; ++ls, alpha *= 0.5) {
+                xt = x + alpha * d;
+                bool flipped = false;
+                for (std::size_t t = 0; t < shell.triangles.size() && !flipped; ++t)
+                    flipped = normal_of(xt, shell.triangles[t]).dot(normals[t]) <= 0;
+                if (flipped) continue;
+                const double et = energy.gradient(xt, gt);
+                if (!std::isfinite(et)) continue;
+                const bool armijo = et <= e + 1e-4 * alpha * gd;
+                const bool flat = std::abs(et - e) <= noise && max_vertex_norm(gt) < max_vertex_norm(g);
+                if (armijo || flat) {
+                    accepted = true;
+                    x.swap(xt);
+                    g.swap(gt);
+                    e = et;
+                    break;
+                }
+            }
+            if (!accepted) mu = std::max(10 * mu, mu_min);
+            else if (alpha == 1) mu = std::max(mu / 4, mu_min);
+        }
+        result.iterations = it + 1;
+        result.residual = max_vertex_norm(g) / force_ref;
+        if (!accepted) break;  // stalled: report what was reached, not converged
+    }
+    if (!result.converged && result.residual < options.tolerance) result.converged = true;
+    if (progress && !progress(1.0)) throw OperationCancelled();
+
+    result.positions.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto p = x.segment<3>(3 * static_cast<Eigen::Index>(i));
+        result.positions[i] = {p.x(), p.y(), p.z()};
+    }
+    result.max_strain = energy.max_strain(x);
+    result.deviation = measure_deviation(shell, result.positions);
+    return result;
+}
+
+}  // namespace easytoy

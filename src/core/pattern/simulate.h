@@ -1,0 +1,93 @@
+// src/core/pattern/simulate.h — the stuffed-toy preview: the sewn pattern pieces, inflated by
+// the stuffing, solved to static equilibrium (issue 11, after Plushie, Mori & Igarashi 2007).
+//
+// Input is the sewn shell: the design's closed triangle mesh with seams already joined (the
+// matching boundary points of neighbouring pieces are one vertex), and for every triangle its
+// rest shape, the corners of that triangle in its flat pattern piece. The shell starts at the
+// design and settles where the fabric's membrane and bending forces balance the pressure
+// (pattern/shell_energy for the energy).
+//
+// Method: Newton's method on the total potential energy with Levenberg–Marquardt damping and an
+// Armijo backtracking line search, the linear systems solved by Eigen's SimplicialLDLT (pattern
+// analysed once, refactorised each iteration). Why Newton rather than projective dynamics or
+// XPBD: the acceptance test is a force residual of 1e-4 of the pressure force on fabrics whose
+// stiffness is 10⁴× the pressure (felt), and only a second-order method gets there in tens of
+// iterations; both alternatives converge linearly at a rate that worsens with that stiffness
+// ratio. Energy descent also makes the tension-field (wrinkling) membrane, whose compressed
+// directions have no stiffness, robust: the damping takes over there, never a division by zero.
+//
+// Thread-safety: no global state; simulate() may run on a background thread, with progress and
+// cancel through the callback.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/ops/progress.h"
+#include "core/pattern/fabric.h"
+#include "core/util/geometry.h"
+
+namespace easytoy {
+
+struct SewnShell {
+    std::vector<Vec3> positions;                          //!< start = the 3D design, mm
+    std::vector<std::array<std::uint32_t, 3>> triangles;  //!< closed, outward oriented
+    std::vector<std::array<Vec2, 3>> rest;                //!< per triangle, flat corners (mm)
+};
+
+struct SimulateOptions {
+    Fabric fabric = fabric_preset(FabricPreset::Felt);
+    double pressure = kFirmPressure;  //!< N/mm² (stuffing_pressure(firmness))
+    //! Converged when the residual (see SimulationResult) is below this.
+    double tolerance = 1e-4;
+    int max_iterations = 300;
+};
+
+//! How far the simulated toy is from the design.
+struct Deviation {
+    //! Per vertex: distance of the simulated vertex from the design surface, mm.
+    std::vector<double> vertex_mm;
+    //! Symmetric Hausdorff distance, vertex-to-surface both ways, mm.
+    double hausdorff_mm = 0;
+    //! Enclosed volume of the simulated toy / that of the design.
+    double volume_ratio = 1;
+    //! Where the deviation is largest: the vertex, and the connected region around it whose
+    //! deviation is at least half the largest (the place to suggest a dart or a seam change).
+    std::uint32_t worst_vertex = 0;
+    std::vector<std::uint32_t> worst_region;
+    Vec3 worst_region_centre;  //!< mean design position of the region's vertices
+    //! The toy bulges outward there (too much fabric for the shape: a dart takes it in); false
+    //! when it sinks inward (a concave detail the stuffing pushes out: it needs a seam there).
+    bool worst_bulges_out = true;
+};
+
+struct SimulationResult {
+    std::vector<Vec3> positions;  //!< the stuffed toy, mm
+    int iterations = 0;
+    //! max over vertices |net force| / mean pressure force on a vertex (p · area / vertices);
+    //! for zero pressure, relative to the membrane force of a 0.1 % strain on a mean edge.
+    double residual = 0;
+    bool converged = false;
+    double max_strain = 0;  //!< largest principal strain of any triangle (0.01 = 1 %)
+    Deviation deviation;
+};
+
+//! Refuses a shell the simulation cannot sew: mismatched sizes, indices out of range, non-finite
+//! coordinates, an edge with one triangle ("the pattern has a seam without a partner near
+//! (x, y, z)"), an edge with more than two or with inconsistent orientation, a degenerate rest
+//! triangle. \throw InvalidInput naming what and where
+void validate_sewn_shell(const SewnShell& shell);
+
+//! Inflates the shell to static equilibrium. O(iterations × sparse LDLT of 3n unknowns); a
+//! 10k-triangle toy takes a fraction of a second to about two seconds.
+//! \throw InvalidInput for a bad shell (validate_sewn_shell) or bad options
+//! \throw OperationCancelled when the progress callback returns false
+//! \throw SolverError if the factorisation fails repeatedly (cannot happen on a valid shell with
+//!        positive damping, but it is checked)
+SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options = {},
+                          const ProgressCallback& progress = {});
+
+//! The deviation of `simulated` (same triangles) from the design `shell.positions`.
+Deviation measure_deviation(const SewnShell& shell, const std::vector<Vec3>& simulated);
+
+}  // namespace easytoy

@@ -1,0 +1,234 @@
+// tests/core/simulate_test.cpp — the stuffed-toy simulation (issue 11) against shapes whose
+// inflated form is known: a sphere sewn from its own triangles, the Mylar balloon (Paulsen 1994),
+// a capped cylinder; plus slack shells, refused shells, cancel, and the deviation measures.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <future>
+#include <numbers>
+
+#include "core/model/primitive.h"
+#include "core/pattern/fabric.h"
+#include "core/pattern/simulate.h"
+#include "simulate_support.h"
+
+using namespace easytoy;
+
+namespace {
+
+SewnShell sphere_shell(double r, double edge) {
+    return test::isometric_shell(make_primitive(PrimitiveShape::Sphere, {0, 0, 0}, {2 * r, 2 * r, 2 * r}, {.edge_mm = edge}));
+}
+
+double volume(const std::vector<Vec3>& p, const std::vector<std::array<std::uint32_t, 3>>& tris) {
+    double v = 0;
+    for (const auto& t : tris) v += dot(p[t[0]], cross(p[t[1]], p[t[2]]));
+    return v / 6;
+}
+
+template <typename F>
+std::string message_of(F&& f) {
+    try {
+        f();
+    } catch (const InvalidInput& e) {
+        return e.what();
+    }
+    return "(no InvalidInput)";
+}
+
+}  // namespace
+
+TEST(Fabric, PresetsAndFirmness) {
+    EXPECT_EQ(parse_fabric_preset("fleece"), FabricPreset::Fleece);
+    EXPECT_EQ(to_string(FabricPreset::Minky), "minky");
+    EXPECT_THROW(parse_fabric_preset("silk"), InvalidInput);
+    // Felt is the nearly inextensible one, fleece the stretchy one.
+    EXPECT_GT(fabric_preset(FabricPreset::Felt).stretch_stiffness, 10 * fabric_preset(FabricPreset::Fleece).stretch_stiffness);
+    EXPECT_LT(fabric_preset(FabricPreset::Felt).stretch_limit, fabric_preset(FabricPreset::Fleece).stretch_limit);
+    EXPECT_DOUBLE_EQ(stuffing_pressure(0), 0);
+    EXPECT_DOUBLE_EQ(stuffing_pressure(1), 0.005);  // 5 kPa in N/mm²
+    EXPECT_DOUBLE_EQ(stuffing_pressure(0.5), 0.0025);
+    EXPECT_THROW(stuffing_pressure(1.5), InvalidInput);
+    EXPECT_THROW(stuffing_pressure(std::nan("")), InvalidInput);
+}
+
+// A sphere of radius R sewn from its own triangles, stuffed firm in felt: every vertex within 3 %.
+TEST(Simulate, FeltSphereKeepsItsRadius) {
+    const double R = 50;
+    const SewnShell shell = sphere_shell(R, 5);
+    const SimulationResult r = simulate(shell, {.fabric = fabric_preset(FabricPreset::Felt), .pressure = stuffing_pressure(1)});
+    EXPECT_TRUE(r.converged) << "residual " << r.residual << " after " << r.iterations;
+    EXPECT_LT(r.residual, 1e-4);
+    for (const Vec3& p : r.positions) {
+        EXPECT_NEAR(norm(p), R, 0.03 * R);
+    }
+    // Felt under 5 kPa on R = 50 mm: membrane tension pR/2 = 0.125 N/mm, strain 0.25 % at 50 N/mm.
+    EXPECT_LT(r.max_strain, 0.01);
+    EXPECT_GT(r.max_strain, 0.0005);
+    EXPECT_NEAR(r.deviation.volume_ratio, 1.0, 0.03);
+    EXPECT_LT(r.deviation.hausdorff_mm, 0.03 * R);
+}
+
+// Fleece stretches: the same sphere grows by pR/(2k) ≈ 12.5 % strain, capped by the 30 % limit.
+TEST(Simulate, FleeceSphereGrowsByItsStrain) {
+    const double R = 50;
+    const SewnShell shell = sphere_shell(R, 6);
+    const SimulationResult r = simulate(shell, {.fabric = fabric_preset(FabricPreset::Fleece), .pressure = stuffing_pressure(1)});
+    EXPECT_TRUE(r.converged);
+    // Equilibrium of a sphere of radius ρ = λR: biaxial stretch λ, nominal stress k(λ−1) per
+    // rest length is k(λ−1)/λ per current length, which balances pρ/2: λ − 1 = c λ² with
+    // c = pR/(2k) = 0.125, λ = (1 − √(1 − 4c)) / (2c) ≈ 1.1716 (below the 30 % limit).
+    const double p = stuffing_pressure(1), k = fabric_preset(FabricPreset::Fleece).stretch_stiffness;
+    const double c = p * R / (2 * k), lambda = (1 - std::sqrt(1 - 4 * c)) / (2 * c);
+    double mean = 0;
+    for (const Vec3& q : r.positions) mean += norm(q);
+    mean /= static_cast<double>(r.positions.size());
+    EXPECT_NEAR(mean / R, lambda, 0.01);
+    EXPECT_NEAR(r.deviation.volume_ratio, lambda * lambda * lambda, 0.05);
+}
+
+// Paulsen's Mylar balloon: two discs of radius a sewn at the rim, inflated, fabric resisting
+// stretch but not compression. Width 2a/K, thickness 2aJ/K with K = ∫₀¹(1−u⁴)^−½ du,
+// J = ∫₀¹u²(1−u⁴)^−½ du (K ≈ 1.31103, J ≈ 0.59907).
+TEST(Simulate, MylarBalloon) {
+    const double a = 100;
+    const SewnShell shell = test::mylar_balloon(a, 24);
+    // Felt's membrane (the nearly inextensible preset) with the negligible bending stiffness of a
+    // film, under a gentle pressure: Paulsen's balloon is the limit of an inextensible, perfectly
+    // flexible sheet (strain here ~0.3 %; firm stuffing stretches felt ~1 %, a few % thicker).
+    Fabric mylar = fabric_preset(FabricPreset::Felt);
+    mylar.bending_stiffness = 0.01;
+    const SimulationResult r = simulate(shell, {.fabric = mylar, .pressure = stuffing_pressure(0.2)});
+    EXPECT_TRUE(r.converged) << "residual " << r.residual << " after " << r.iterations;
+    double width = 0, zmin = 0, zmax = 0;
+    for (const Vec3& p : r.positions) {
+        width = std::max(width, 2 * std::hypot(p.x, p.y));
+        zmin = std::min(zmin, p.z);
+        zmax = std::max(zmax, p.z);
+    }
+    const double K = 1.31103, J = 0.59907;
+    EXPECT_NEAR(width / a, 2 / K, 0.02 * 2 / K);
+    EXPECT_NEAR((zmax - zmin) / a, 2 * J / K, 0.02 * 2 * J / K);
+}
+
+// A cylinder sewn from a rectangle and two discs stays a cylinder along its middle. The
+// rectangle's own seam (where its ends meet) is a hinge in stiff felt, so the section rises
+// into a slight ridge there (~3.5 % on one line of vertices); the mean radius stays within 1 %.
+TEST(Simulate, CappedCylinderStaysCylindrical) {
+    const double R = 30, H = 150;
+    const SewnShell shell = test::capped_cylinder(R, H, 48, 30, 8);
+    const SimulationResult r = simulate(shell, {.fabric = fabric_preset(FabricPreset::Felt), .pressure = stuffing_pressure(1)});
+    EXPECT_TRUE(r.converged) << "residual " << r.residual << " after " << r.iterations;
+    int middle = 0;
+    double mean = 0;
+    for (const Vec3& p : r.positions)
+        if (std::abs(p.y) < H / 6) {
+            ++middle;
+            mean += std::hypot(p.x, p.z);
+            EXPECT_NEAR(std::hypot(p.x, p.z), R, 0.05 * R) << "at y = " << p.y;
+        }
+    EXPECT_GT(middle, 200);
+    EXPECT_NEAR(mean / middle, R, 0.01 * R);
+    // The flat caps dome outward under pressure.
+    double top = -1e9;
+    for (const Vec3& p : r.positions) top = std::max(top, p.y);
+    EXPECT_GT(top, H / 2 + 0.1 * R);
+}
+
+// Without stuffing the shell goes slack but stays a valid surface.
+TEST(Simulate, ZeroPressureLeavesAValidSlackShell) {
+    const SewnShell shell = test::capped_cylinder(30, 90, 32, 18, 5);
+    const SimulationResult r = simulate(shell, {.fabric = fabric_preset(FabricPreset::Minky), .pressure = 0});
+    ASSERT_EQ(r.positions.size(), shell.positions.size());
+    for (const Vec3& p : r.positions) ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+    // No triangle turned over against its design orientation, none collapsed.
+    for (const auto& t : shell.triangles) {
+        const Vec3 n0 = cross(shell.positions[t[1]] - shell.positions[t[0]], shell.positions[t[2]] - shell.positions[t[0]]);
+        const Vec3 n1 = cross(r.positions[t[1]] - r.positions[t[0]], r.positions[t[2]] - r.positions[t[0]]);
+        EXPECT_GT(dot(n0, n1), 0);
+        EXPECT_GT(norm(n1), 0.1 * norm(n0));
+    }
+    EXPECT_TRUE(std::isfinite(r.residual));
+    EXPECT_GT(volume(r.positions, shell.triangles), 0);
+    // Nothing pushes it out: no bigger than the design (up to the membrane's tiny strain).
+    EXPECT_LT(r.deviation.volume_ratio, 1.01);
+    EXPECT_LT(r.max_strain, 0.01);
+}
+
+TEST(Simulate, RefusesAnOpenShell) {
+    SewnShell shell = sphere_shell(40, 10);
+    const auto t = shell.triangles.back();
+    shell.triangles.pop_back();
+    shell.rest.pop_back();
+    const std::string m = message_of([&] { simulate(shell); });
+    EXPECT_NE(m.find("the pattern has a seam without a partner near ("), std::string::npos) << m;
+    // The named place is on the missing triangle's edge: its coordinates are one of its edge midpoints.
+    bool named = false;
+    for (int k = 0; k < 3; ++k) {
+        const Vec3 mid = 0.5 * (shell.positions[t[k]] + shell.positions[t[(k + 1) % 3]]);
+        std::ostringstream s;
+        s.precision(4);
+        s << "(" << mid.x << ", " << mid.y << ", " << mid.z << ")";
+        named = named || m.find(s.str()) != std::string::npos;
+    }
+    EXPECT_TRUE(named) << m;
+}
+
+TEST(Simulate, RefusesBadInput) {
+    SewnShell shell = sphere_shell(40, 10);
+    SewnShell short_rest = shell;
+    short_rest.rest.pop_back();
+    EXPECT_NE(message_of([&] { simulate(short_rest); }).find("rest (pattern) triangles"), std::string::npos);
+    SewnShell flat = shell;
+    flat.rest[7] = {Vec2{0, 0}, Vec2{10, 0}, Vec2{20, 0}};
+    EXPECT_NE(message_of([&] { simulate(flat); }).find("rest triangle 7"), std::string::npos);
+    SewnShell bad_index = shell;
+    bad_index.triangles[3][1] = 999999;
+    EXPECT_NE(message_of([&] { simulate(bad_index); }).find("triangle 3"), std::string::npos);
+    EXPECT_NE(message_of([&] { simulate(SewnShell{}); }).find("no triangles"), std::string::npos);
+    EXPECT_THROW(simulate(shell, {.pressure = -1}), InvalidInput);
+}
+
+TEST(Simulate, CancelsAndRunsOnABackgroundThread) {
+    const SewnShell shell = sphere_shell(40, 8);
+    EXPECT_THROW(simulate(shell, {}, [](double) { return false; }), OperationCancelled);
+    std::vector<double> seen;
+    auto job = std::async(std::launch::async, [&] {
+        return simulate(shell, {}, [&](double f) {
+            seen.push_back(f);
+            return true;
+        });
+    });
+    const SimulationResult r = job.get();
+    EXPECT_TRUE(r.converged);
+    ASSERT_FALSE(seen.empty());
+    EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+    for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i], seen[i - 1]);
+}
+
+// The deviation of a known shape: the design sphere scaled by 1.1 is 0.1 R from it everywhere
+// (up to the chord sag), with 1.331 times its volume; a dent is found where it is.
+TEST(Deviation, ScaledAndDentedSphere) {
+    const double R = 50;
+    const SewnShell shell = sphere_shell(R, 5);
+    std::vector<Vec3> big;
+    for (const Vec3& p : shell.positions) big.push_back(1.1 * p);
+    const Deviation d = measure_deviation(shell, big);
+    EXPECT_NEAR(d.volume_ratio, 1.331, 1e-9);
+    for (double v : d.vertex_mm) EXPECT_NEAR(v, 0.1 * R, 0.01 * R);
+    EXPECT_NEAR(d.hausdorff_mm, 0.1 * R, 0.01 * R);
+    EXPECT_TRUE(d.worst_bulges_out);
+
+    // A 10 mm dent around the +z pole (Gaussian, 12 mm wide).
+    std::vector<Vec3> dented = shell.positions;
+    for (Vec3& p : dented) {
+        const double s = std::acos(std::clamp(p.z / R, -1.0, 1.0)) * R;
+        p = (1 - 10 * std::exp(-s * s / (2 * 12.0 * 12.0)) / R) * p;
+    }
+    const Deviation e = measure_deviation(shell, dented);
+    EXPECT_NEAR(e.hausdorff_mm, 10, 0.5);
+    EXPECT_FALSE(e.worst_bulges_out);
+    EXPECT_GT(e.worst_region_centre.z, 0.9 * R);
+    EXPECT_GT(e.worst_region.size(), 3u);
+    for (auto v : e.worst_region) EXPECT_GT(shell.positions[v].z, 0.7 * R);
+}
