@@ -1,6 +1,6 @@
 // Stuffed-toy preview target (issue 11): a 10k-triangle toy converges (residual force below 1e-4
-// of the pressure force) in ≤ 2 s. The toy is spot.obj (the cow) refined and simplified to 10,000
-// triangles, scaled to 150 mm, sewn from its own triangles laid flat, felt, stuffed firm.
+// of the pressure force) in ≤ 2 s. The toy is spot.obj (the cow) refined, simplified to 10,000
+// triangles and tangentially smoothed, scaled to 150 mm, sewn from its own triangles laid flat, felt, stuffed firm.
 // Each timed call is the whole simulate() (validation, solve, deviation measures).
 #include <benchmark/benchmark.h>
 
@@ -8,6 +8,7 @@
 #include "../tests/core/simulate_support.h"
 #include "core/ops/refine.h"
 #include "core/ops/simplify.h"
+#include "core/ops/smooth.h"
 #include "core/pattern/simulate.h"
 
 using namespace easytoy;
@@ -19,6 +20,8 @@ const SewnShell& spot_toy() {
         Mesh m = test::spot();
         refine(m);
         simplify(m, {}, {.target_faces = 10000});
+        // Tangential smoothing evens the simplified triangles (no slivers a pattern would not have).
+        smooth(m, {}, {.iterations = 5, .tangential = true});
         const double scale = 150 / test::diagonal(m);
         m.transform(Affine::scaling({scale, scale, scale}));
         return test::isometric_shell(m);
@@ -26,11 +29,11 @@ const SewnShell& spot_toy() {
     return s;
 }
 
-void run(benchmark::State& state, FabricPreset preset) {
+void run(benchmark::State& state, FabricPreset preset, std::size_t direct_vertices = SimulateOptions{}.direct_solver_vertices) {
     const SewnShell& shell = spot_toy();
     SimulationResult r;
     for (auto _ : state) {
-        r = simulate(shell, {.fabric = fabric_preset(preset), .pressure = stuffing_pressure(1)});
+        r = simulate(shell, {.fabric = fabric_preset(preset), .pressure = stuffing_pressure(1), .direct_solver_vertices = direct_vertices});
         benchmark::DoNotOptimize(r);
     }
     state.counters["triangles"] = static_cast<double>(shell.triangles.size());
@@ -43,9 +46,12 @@ void run(benchmark::State& state, FabricPreset preset) {
 
 void BM_SimulateToy10kFelt(benchmark::State& state) { run(state, FabricPreset::Felt); }
 void BM_SimulateToy10kFleece(benchmark::State& state) { run(state, FabricPreset::Fleece); }
+// The same with exact Newton steps (sparse LDLT) throughout, for comparison.
+void BM_SimulateToy10kFeltDirectLDLT(benchmark::State& state) { run(state, FabricPreset::Felt, 1u << 30); }
 
 }  // namespace
 
 BENCHMARK(BM_SimulateToy10kFelt)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SimulateToy10kFleece)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SimulateToy10kFeltDirectLDLT)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();

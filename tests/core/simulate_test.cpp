@@ -69,6 +69,15 @@ TEST(Simulate, FeltSphereKeepsItsRadius) {
     EXPECT_LT(r.deviation.hausdorff_mm, 0.03 * R);
 }
 
+// The inexact (conjugate gradient) Newton steps used for large shells reach the same sphere.
+TEST(Simulate, IterativeStepsKeepTheSphere) {
+    const double R = 50;
+    const SewnShell shell = sphere_shell(R, 6);
+    const SimulationResult r = simulate(shell, {.pressure = stuffing_pressure(1), .direct_solver_vertices = 0});
+    EXPECT_TRUE(r.converged) << "residual " << r.residual << " after " << r.iterations;
+    for (const Vec3& p : r.positions) EXPECT_NEAR(norm(p), R, 0.03 * R);
+}
+
 // Fleece stretches: the same sphere grows by pR/(2k) ≈ 12.5 % strain, capped by the 30 % limit.
 TEST(Simulate, FleeceSphereGrowsByItsStrain) {
     const double R = 50;

@@ -1,6 +1,7 @@
 // src/core/pattern/simulate.cpp — damped Newton solve of the stuffed shell (see simulate.h).
 #include "core/pattern/simulate.h"
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
@@ -118,8 +119,15 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
     const double max_step = 0.25 * std::max(hi - lo, mean_edge);
 
     Eigen::SparseMatrix<double> H = energy.pattern();
+    // Small shells: exact Newton steps (sparse LDLT). Large ones: the LDLT's fill grows too fast
+    // (seconds per factorisation at 10k triangles), so the step is an inexact Newton step, by
+    // conjugate gradients preconditioned with an incomplete Cholesky factor, to a relative
+    // accuracy that tightens as the residual falls (Eisenstat–Walker).
+    const bool direct = n <= options.direct_solver_vertices;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-    solver.analyzePattern(H);
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
+    if (direct) solver.analyzePattern(H);
+    else cg.analyzePattern(H);
     energy.hessian(x, 0, H);
     double diag_scale = 0;
     for (Eigen::Index i = 0; i < H.rows(); ++i) diag_scale += std::abs(H.coeff(i, i));
@@ -147,12 +155,23 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
         bool accepted = false;
         for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
             energy.hessian(x, mu, H);
-            solver.factorize(H);
-            if (solver.info() != Eigen::Success || (solver.vectorD().array() <= 0).any()) {
-                mu = std::max(10 * mu, mu_min);
-                continue;
+            if (direct) {
+                solver.factorize(H);
+                if (solver.info() != Eigen::Success || (solver.vectorD().array() <= 0).any()) {
+                    mu = std::max(10 * mu, mu_min);
+                    continue;
+                }
+                d = solver.solve(-g);
+            } else {
+                cg.factorize(H);
+                if (cg.info() != Eigen::Success) {
+                    mu = std::max(10 * mu, mu_min);
+                    continue;
+                }
+                cg.setTolerance(std::clamp(std::sqrt(result.residual / residual0), 1e-6, 0.1));
+                cg.setMaxIterations(400);
+                d = cg.solve(-g);
             }
-            d = solver.solve(-g);
             const double step = max_vertex_norm(d);
             if (!std::isfinite(step)) {
                 mu = std::max(10 * mu, mu_min);

@@ -11,9 +11,10 @@
 // Armijo backtracking line search, the linear systems solved by Eigen's SimplicialLDLT (pattern
 // analysed once, refactorised each iteration). Why Newton rather than projective dynamics or
 // XPBD: the acceptance test is a force residual of 1e-4 of the pressure force on fabrics whose
-// stiffness is 10⁴× the pressure (felt), and only a second-order method gets there in tens of
-// iterations; both alternatives converge linearly at a rate that worsens with that stiffness
-// ratio. Energy descent also makes the tension-field (wrinkling) membrane, whose compressed
+// stiffness is 10⁴× the pressure (felt); a second-order method converges quadratically near the
+// solution (a sphere: 5 iterations), while both alternatives converge linearly at a rate that
+// worsens with that stiffness ratio. (On a cow-shaped toy the line search still cuts many steps
+// where triangles switch between slack and taut: ~100 iterations, see bench/simulate_bench.) Energy descent also makes the tension-field (wrinkling) membrane, whose compressed
 // directions have no stiffness, robust: the damping takes over there, never a division by zero.
 //
 // Thread-safety: no global state; simulate() may run on a background thread, with progress and
@@ -41,6 +42,11 @@ struct SimulateOptions {
     //! Converged when the residual (see SimulationResult) is below this.
     double tolerance = 1e-4;
     int max_iterations = 300;
+    //! Up to this many vertices each Newton step is exact (sparse LDLT); above, it is inexact
+    //! (incomplete-Cholesky preconditioned conjugate gradients), which needs more Newton
+    //! iterations but no fill-in (measured on the 10k-triangle benchmark toy: LDLT 5.4 s,
+    //! PCG 17.5 s, on a loaded machine).
+    std::size_t direct_solver_vertices = 20000;
 };
 
 //! How far the simulated toy is from the design.
@@ -79,11 +85,12 @@ struct SimulationResult {
 void validate_sewn_shell(const SewnShell& shell);
 
 //! Inflates the shell to static equilibrium. O(iterations × sparse LDLT of 3n unknowns); a
-//! 10k-triangle toy takes a fraction of a second to about two seconds.
+//! 10k-triangle toy takes about 100 Newton iterations, ~5 s (not yet the 2 s of issue 11: the
+//! line search cuts most steps where triangles switch between slack and taut).
 //! \throw InvalidInput for a bad shell (validate_sewn_shell) or bad options
 //! \throw OperationCancelled when the progress callback returns false
-//! \throw SolverError if the factorisation fails repeatedly (cannot happen on a valid shell with
-//!        positive damping, but it is checked)
+//! A solve that stalls (no acceptable step after raising the damping 40 times) returns what it
+//! reached with converged = false.
 SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options = {},
                           const ProgressCallback& progress = {});
 
