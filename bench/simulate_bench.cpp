@@ -46,12 +46,12 @@ void run(benchmark::State& state, FabricPreset preset, std::size_t direct_vertic
 
 void BM_SimulateToy10kFelt(benchmark::State& state) { run(state, FabricPreset::Felt); }
 void BM_SimulateToy10kFleece(benchmark::State& state) { run(state, FabricPreset::Fleece); }
-// The same with exact Newton steps (sparse LDLT) throughout, for comparison.
-void BM_SimulateToy10kFeltDirectLDLT(benchmark::State& state) { run(state, FabricPreset::Felt, 1u << 30); }
+// The same with inexact Newton steps (IC-preconditioned CG), for comparison.
+void BM_SimulateToy10kFeltPCG(benchmark::State& state) { run(state, FabricPreset::Felt, 0); }
 
 }  // namespace
 
 BENCHMARK(BM_SimulateToy10kFelt)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SimulateToy10kFleece)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_SimulateToy10kFeltDirectLDLT)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SimulateToy10kFeltPCG)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();
