@@ -10,6 +10,7 @@
 #include "core/doc/document.h"
 #include "core/doc/pick_color.h"
 #include "core/doc/project_file.h"
+#include "core/doc/recipe.h"
 #include "core/mesh/pick.h"
 #include "core/mesh/validate.h"
 #include "core/paint/paint_field.h"
@@ -20,7 +21,12 @@ using nlohmann::json;
 
 namespace {
 
+// Runs one step as the recipe runner does (view and the other actions through run_recipe).
 void step(Document& doc, const json& s) {
+    if (s.at("op") == "view" || s.at("op") == "pick_color") {
+        run_recipe(doc, {{"easytoy_recipe", 1}, {"steps", {s}}}, {});
+        return;
+    }
     StepContext ctx;
     doc.execute(CommandRegistry::builtin().make(s, doc, ctx));
 }

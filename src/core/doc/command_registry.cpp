@@ -54,7 +54,7 @@ std::unique_ptr<Command> CommandRegistry::make(const nlohmann::json& step, const
 }
 
 const std::vector<std::string>& planned_ops() {
-    static const std::vector<std::string> ops = {"preview"};
+    static const std::vector<std::string> ops = {};
     return ops;
 }
 

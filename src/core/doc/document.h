@@ -23,6 +23,8 @@
 
 namespace easytoy {
 
+struct StuffedPreview;  // core/doc/preview_build.h
+
 struct SceneObject {
     std::string id;
     MeshPtr mesh;      //!< in the object's local coordinates; shared, never edited in place
@@ -123,6 +125,10 @@ public:
     //! Like the camera, not an edit.
     const std::optional<Color>& picked_color() const { return picked_color_; }
     void set_picked_color(std::optional<Color> c) { picked_color_ = c; }
+    //! The last stuffed-toy preview (the preview op), for exporting; null when none. Derived, not
+    //! an edit: any later edit makes it stale, and it is not saved.
+    const std::shared_ptr<const StuffedPreview>& preview() const { return preview_; }
+    void set_preview(std::shared_ptr<const StuffedPreview> p) { preview_ = std::move(p); }
 
     //! Camera changes are not edits (not undoable), as in every modelling program.
     void set_camera(const Camera& camera);
@@ -161,6 +167,7 @@ private:
     std::optional<Background> background_;
     PatternSettings pattern_settings_;
     std::optional<Color> picked_color_;
+    std::shared_ptr<const StuffedPreview> preview_;
     UndoStack history_;
     std::uint64_t saved_state_ = 0;
     std::vector<std::pair<int, Listener>> listeners_;

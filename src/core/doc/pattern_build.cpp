@@ -98,6 +98,7 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
         report(0);
         ObjectPattern op;
         op.object = o->id;
+        op.transform = o->transform;
         try {
             op.cut = cut_along_seams(*o->mesh, o->seams);
         } catch (const Error& e) {

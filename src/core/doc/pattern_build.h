@@ -19,6 +19,7 @@ namespace easytoy {
 
 struct ObjectPattern {
     std::string object;
+    Affine transform;                  //!< the object's placement (everything here is object-local)
     SeamCut cut;                       //!< the cut mesh, its patches and their topology
     std::vector<FlatPatch> flats;      //!< per patch
     std::vector<PatternPiece> pieces;  //!< per patch (local indices)

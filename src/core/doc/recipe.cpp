@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <map>
 
 #include "core/doc/command_registry.h"
 #include "core/doc/document.h"
 #include "core/doc/pattern_build.h"
 #include "core/doc/pick_color.h"
+#include "core/doc/preview_build.h"
+#include "core/util/atomic_file.h"
 #include "core/doc/project_file.h"
 #include "core/doc/scene_export.h"
 #include "core/mesh/io.h"
@@ -74,10 +77,19 @@ void do_view(Document& doc, const StepArgs& a, const RecipeOptions&, StepReport&
 }
 
 void do_export(Document& doc, const StepArgs& a, const RecipeOptions& o, StepReport& report) {
-    a.allow_only({"path", "object"});
+    a.allow_only({"path", "object", "preview"});
     const std::string rel = a.string("path");
     const auto path = resolve_output_path(o.out_dir, rel);
     const std::string ext = mesh_format_of(path);
+    if (a.boolean_or("preview", false)) {
+        if (!doc.preview()) throw InvalidInput("there is no stuffed-toy preview to export: run a preview step first");
+        ensure_parent(path);
+        if (ext == "json") write_file_atomically(path, preview_report(*doc.preview()).dump(2) + "\n");
+        else if (ext == "obj" || ext == "glb" || ext == "stl" || ext == "ply") write_preview_shape(*doc.preview(), path);
+        else throw InvalidInput("a preview exports to .obj, .glb, .stl, .ply (the stuffed shape) or .json (the deviation report)");
+        report.wrote.push_back(rel);
+        return;
+    }
     if (ext == "svg" || ext == "pdf" || ext == "dxf" || ext == "png" || ext == "json") {
         if (a.has("object")) throw InvalidInput("a pattern export covers every object with seams: drop \"object\"");
         const PatternSet set = build_patterns(doc);
@@ -150,6 +162,23 @@ void do_pick_color(Document& doc, const StepArgs& a, const RecipeOptions&, StepR
     else throw InvalidInput("field \"from\" is \"background\" or \"surface\"");
 }
 
+// The stuffed-toy preview: the patterns sewn and stuffed; export with "preview": true writes it.
+void do_preview(Document& doc, const StepArgs& a, const RecipeOptions&, StepReport& report) {
+    a.allow_only({"fabric", "firmness"});
+    const std::string fabric = a.string_or("fabric", "felt");
+    const double firmness = a.number_or("firmness", 0.8);
+    const PatternSet set = build_patterns(doc);
+    auto preview = std::make_shared<StuffedPreview>(build_preview(set, fabric, firmness));
+    for (const ObjectPreview& pv : preview->objects) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%s: %s after %d iterations, Hausdorff %.2f mm, volume ratio %.3f", pv.object.c_str(),
+                      pv.result.converged ? "converged" : "NOT converged", pv.result.iterations,
+                      pv.result.deviation.hausdorff_mm, pv.result.deviation.volume_ratio);
+        report.warnings.push_back(buf);
+    }
+    doc.set_preview(std::move(preview));
+}
+
 const std::map<std::string, Action>& actions() {
     static const std::map<std::string, Action> map = {
         {"view", do_view},
@@ -157,6 +186,7 @@ const std::map<std::string, Action>& actions() {
         {"save", do_save},
         {"open", do_open},
         {"pick_color", do_pick_color},
+        {"preview", do_preview},
         {"undo", [](Document& d, const StepArgs& a, const RecipeOptions&, StepReport&) { do_history(d, a, true); }},
         {"redo", [](Document& d, const StepArgs& a, const RecipeOptions&, StepReport&) { do_history(d, a, false); }},
     };

@@ -126,14 +126,15 @@ nlohmann::json pattern_settings_to_json(const PatternSettings& s) {
 PatternSettings pattern_settings_from_json(const nlohmann::json& j) {
     if (!j.is_object()) throw InvalidInput("the pattern settings must be a JSON object");
     PatternSettings s;
-    auto positive = [&](const char* field, double& out) {
+    auto positive = [&](const char* field, double& out, double max) {
         if (!j.contains(field)) return;
         out = get_field<double>(j, field);
-        if (!(out >= 0) || !std::isfinite(out) || out > 1000)
-            throw InvalidInput(std::string("field \"") + field + "\" must be a number from 0 to 1000");
+        if (!(out >= 0) || !std::isfinite(out) || out > max)
+            throw InvalidInput(std::string("field \"") + field + "\" must be a number from 0 to " +
+                               std::to_string(int(max)));
     };
-    positive("seam_allowance_mm", s.seam_allowance_mm);
-    positive("fabric_width_mm", s.fabric_width_mm);
+    positive("seam_allowance_mm", s.seam_allowance_mm, 100);
+    positive("fabric_width_mm", s.fabric_width_mm, 10000);
     if (j.contains("fabric_width_mm") && s.fabric_width_mm < 50)
         throw InvalidInput("field \"fabric_width_mm\" must be at least 50");
     if (j.contains("max_strain")) {

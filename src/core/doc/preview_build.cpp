@@ -1,0 +1,116 @@
+#include "core/doc/preview_build.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <map>
+
+#include "core/mesh/io.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+SewnShell sewn_shell(const ObjectPattern& op) {
+    const Mesh& m = op.cut.mesh;
+    SewnShell shell;
+    shell.positions.reserve(m.num_vertices());
+    for (VertexId v : m.surface().vertices()) shell.positions.push_back(m.position(v));
+    // Each cut face's triangle in its patch, by the patch's source_face.
+    std::vector<std::pair<int, int>> where(m.num_faces(), {-1, -1});
+    for (std::size_t p = 0; p < op.cut.patches.size(); ++p) {
+        const Patch& pa = op.cut.patches[p];
+        for (std::size_t t = 0; t < pa.source_face.size(); ++t)
+            if (pa.source_face[t] < where.size()) where[pa.source_face[t]] = {int(p), int(t)};
+    }
+    for (FaceId f : m.surface().faces()) {
+        const auto c = m.corners(f);
+        const std::array<std::uint32_t, 3> tri{std::uint32_t(c[0].idx()), std::uint32_t(c[1].idx()), std::uint32_t(c[2].idx())};
+        const auto [p, t] = where[f.idx()];
+        if (p < 0) throw TopologyError("the patterns of \"" + op.object + "\" do not cover every face of its surface");
+        const Patch& pa = op.cut.patches[std::size_t(p)];
+        const FlatPatch& fl = op.flats[std::size_t(p)];
+        const auto& pt = pa.triangles[std::size_t(t)];
+        std::array<Vec2, 3> rest{};
+        // Corner k of the cut face is the patch corner with the same source vertex.
+        for (int k = 0; k < 3; ++k)
+            for (int j = 0; j < 3; ++j)
+                if (pa.source_vertex[pt[std::size_t(j)]] == tri[std::size_t(k)]) rest[std::size_t(k)] = fl.uv[pt[std::size_t(j)]];
+        shell.triangles.push_back(tri);
+        shell.rest.push_back(rest);
+    }
+    return shell;
+}
+
+StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabric, double firmness,
+                             const std::function<bool(double)>& progress) {
+    if (!(firmness >= 0 && firmness <= 1)) throw InvalidInput("field \"firmness\" must be from 0 (slack) to 1 (firm)");
+    StuffedPreview out;
+    out.fabric = fabric;
+    out.firmness = firmness;
+    SimulateOptions options;
+    options.fabric = fabric_preset(parse_fabric_preset(fabric));
+    options.pressure = stuffing_pressure(firmness);
+    const std::size_t n = patterns.objects.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const ObjectPattern& op = patterns.objects[i];
+        ObjectPreview pv;
+        pv.object = op.object;
+        pv.transform = op.transform;
+        pv.shell = sewn_shell(op);
+        const ProgressCallback part = [&](double f) { return !progress || progress((double(i) + f) / double(n)); };
+        pv.result = simulate(pv.shell, options, part);
+        out.objects.push_back(std::move(pv));
+    }
+    return out;
+}
+
+void write_preview_shape(const StuffedPreview& preview, const std::filesystem::path& path) {
+    std::vector<Mesh> meshes;
+    meshes.reserve(preview.objects.size());
+    for (const ObjectPreview& pv : preview.objects) {
+        TriangleSoup soup;
+        soup.vertices = pv.result.positions;
+        soup.triangles = pv.shell.triangles;
+        meshes.push_back(Mesh::from_soup(soup));
+    }
+    std::vector<ExportObject> list;
+    for (std::size_t i = 0; i < meshes.size(); ++i)
+        list.push_back({preview.objects[i].object, &meshes[i], preview.objects[i].transform, Color{236, 200, 150}});
+    write_objects(list, path);
+}
+
+nlohmann::json preview_report(const StuffedPreview& preview) {
+    nlohmann::json objects = nlohmann::json::array();
+    double worst = 0, design_volume = 0, stuffed_volume = 0;
+    for (const ObjectPreview& pv : preview.objects) {
+        const Deviation& d = pv.result.deviation;
+        worst = std::max(worst, d.hausdorff_mm);
+        const Vec3 c = pv.transform.apply(d.worst_region_centre);
+        objects.push_back({{"object", pv.object},
+                           {"hausdorff_mm", d.hausdorff_mm},
+                           {"volume_ratio", d.volume_ratio},
+                           {"iterations", pv.result.iterations},
+                           {"converged", pv.result.converged},
+                           {"residual", pv.result.residual},
+                           {"max_strain", pv.result.max_strain},
+                           {"largest_deviation_at", {c.x, c.y, c.z}},
+                           {"suggestion", d.worst_bulges_out ? "add a dart here: the toy bulges out"
+                                                             : "add a seam here: the stuffing pushes this hollow out"}});
+        // Volumes for the overall ratio: the design's from the shell, the stuffed one by the ratio.
+        double v = 0;
+        for (const auto& t : pv.shell.triangles) {
+            const Vec3 a = pv.shell.positions[t[0]], b = pv.shell.positions[t[1]], e = pv.shell.positions[t[2]];
+            v += dot(a, cross(b, e)) / 6;
+        }
+        design_volume += v;
+        stuffed_volume += v * d.volume_ratio;
+    }
+    return {{"easytoy_preview_report", 1},
+            {"fabric", preview.fabric},
+            {"firmness", preview.firmness},
+            {"hausdorff_mm", worst},
+            {"volume_ratio", design_volume > 0 ? stuffed_volume / design_volume : 1.0},
+            {"objects", objects}};
+}
+
+}  // namespace easytoy

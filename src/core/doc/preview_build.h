@@ -1,0 +1,46 @@
+// src/core/doc/preview_build.h — the stuffed-toy preview (issue "Stuffed-toy preview"): the flat
+// pieces of the document's patterns sewn back together at their seams and inflated by the
+// stuffing (pattern/simulate), and how far the result is from the design.
+#pragma once
+#include <nlohmann/json_fwd.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/doc/pattern_build.h"
+#include "core/pattern/simulate.h"
+
+namespace easytoy {
+
+//! One sewn object's shell: the cut mesh's vertices (seams joined: both sides of a seam are the
+//! same vertex) and faces, each face's rest shape its flattened triangle.
+SewnShell sewn_shell(const ObjectPattern& pattern);
+
+struct ObjectPreview {
+    std::string object;
+    Affine transform;  //!< the object's placement (the shell is object-local)
+    SewnShell shell;
+    SimulationResult result;
+};
+
+struct StuffedPreview {
+    std::string fabric;
+    double firmness = 0;
+    std::vector<ObjectPreview> objects;
+};
+
+//! Sews and stuffs every object of the pattern set. `progress` 0..1 may cancel.
+//! \throw InvalidInput for an unknown fabric or a firmness outside 0..1
+StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabric, double firmness,
+                             const std::function<bool(double)>& progress = {});
+
+//! The simulated toy as a mesh file (.obj/.glb/.stl/.ply), world millimetres.
+void write_preview_shape(const StuffedPreview& preview, const std::filesystem::path& path);
+//! The deviation report: per object hausdorff_mm, volume_ratio, iterations, converged, and where
+//! the deviation is largest (with the suggestion: a dart where it bulges out, a seam where it
+//! sinks in); overall the largest hausdorff_mm and the volume ratio of all objects together.
+nlohmann::json preview_report(const StuffedPreview& preview);
+
+}  // namespace easytoy
