@@ -38,7 +38,7 @@ out = sys.argv[1]
 r = json.load(open(out + "/ball.json"))
 pieces, seams = r["pieces"], r["seams"]
 assert len(pieces) == 2, pieces
-assert any(p["count_text"] == "cut 2, one mirrored" for p in pieces), pieces   # front and back are mirror twins
+assert any(p["count_text"].startswith("cut 2") for p in pieces), pieces   # front and back are twins (discs: congruent)
 R = 30.0
 for p in pieces:
     # A hemisphere flattened keeps its area within the strain: within 6 % of 2πR².
