@@ -7,6 +7,7 @@
 
 #include "app/editor.h"
 #include "app/main_window.h"
+#include "app/paint_layers_panel.h"
 #include "app/pattern_panel.h"
 #include "app/tools/seam_tool.h"
 #include "app/viewport.h"
@@ -35,6 +36,11 @@ void MainWindow::build_pattern_actions() {
 
     patterns_panel_ = new PatternPanel(*editor_, *viewport_, this);
     addDockWidget(Qt::RightDockWidgetArea, patterns_panel_);
+    // The paint layers and the patterns share the right side as tabs (the view keeps its width).
+    if (layers_panel_) {
+        tabifyDockWidget(layers_panel_, patterns_panel_);
+        patterns_panel_->raise();
+    }
     QAction* dock = patterns_panel_->toggleViewAction();
     dock->setObjectName("patterns_view");
     dock->setText(tr("Patterns view"));

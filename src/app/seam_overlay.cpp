@@ -1,6 +1,7 @@
 #include "app/seam_overlay.h"
 
 #include <QPainter>
+#include <QPainterPath>
 
 #include "app/viewport.h"
 
@@ -49,11 +50,20 @@ void draw_seams(QPainter& p, const Viewport& viewport, const Document& doc) {
             for (std::size_t k = 0; k < n; ++k) {
                 const ScreenPoint& q = pts[(n / 2 + k) % n];
                 if (!q.front) continue;
-                p.setPen(QColor(255, 255, 255));
+                // Text as a path: the OpenGL paint engine's glyph cache garbles small text on
+                // some drivers (Mesa's llvmpipe), a filled path draws the same everywhere.
+                QFont font = p.font();
+                font.setPixelSize(11);
+                font.setBold(true);
+                QPainterPath text;
+                text.addText(0, 0, font, QString::fromStdString(s.id));
+                const QRectF tb = text.boundingRect();
+                const QRectF r(q.px + QPointF(6, -18), QSizeF(tb.width() + 8, 15));
+                p.setPen(Qt::NoPen);
                 p.setBrush(ink);
-                const QRectF r(q.px + QPointF(6, -18), QSizeF(10 + 8 * s.id.size(), 16));
                 p.drawRoundedRect(r, 4, 4);
-                p.drawText(r, Qt::AlignCenter, QString::fromStdString(s.id));
+                p.setBrush(QColor(255, 255, 255));
+                p.drawPath(text.translated(r.left() + 4 - tb.left(), r.center().y() - tb.center().y()));
                 break;
             }
         }

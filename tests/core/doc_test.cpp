@@ -102,7 +102,7 @@ TEST(Document, FailedCommandsChangeNothing) {
                  InvalidInput);
     EXPECT_THROW(reg.make({{"op", "transform"}, {"object", "nope"}}, doc, ctx), InvalidInput);
     EXPECT_THROW(reg.make({{"op", "transform"}, {"object", "a"}, {"scale", 0}}, doc, ctx), InvalidInput);
-    EXPECT_THROW(reg.make({{"op", "patterns"}}, doc, ctx), NotImplemented);
+    EXPECT_THROW(reg.make({{"op", "patterns"}}, doc, ctx), InvalidInput);  // no object has seams
     EXPECT_THROW(reg.make({{"op", "frobnicate"}}, doc, ctx), InvalidInput);
     EXPECT_EQ(snapshot(doc), before);
     EXPECT_EQ(doc.history().undo_count(), 1u);
@@ -214,10 +214,10 @@ TEST(Recipe, ErrorsNameTheStepAndTheOp) {
         EXPECT_STREQ(e.what(), "step 2 (primitive): unknown shape \"blob\" (sphere, cylinder, cube or cone)");
     }
     try {
-        run(json::array({{{"op", "primitive"}, {"id", "z"}, {"shape", "cube"}, {"size", {1, 1, 1}}}, {{"op", "patterns"}}}));
+        run(json::array({{{"op", "primitive"}, {"id", "z"}, {"shape", "cube"}, {"size", {1, 1, 1}}}, {{"op", "frobnicate"}}}));
         FAIL();
     } catch (const RecipeError& e) {
-        EXPECT_STREQ(e.what(), "step 2 (patterns): not implemented yet: patterns");
+        EXPECT_STREQ(e.what(), "step 2 (frobnicate): unknown op \"frobnicate\"");
         EXPECT_FALSE(doc.find_object("z"));  // checked before anything ran
     }
     EXPECT_THROW(parse_recipe("{\"steps\": []}", "r.json"), RecipeError);

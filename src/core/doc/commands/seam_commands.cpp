@@ -48,6 +48,37 @@ std::string new_seam_id(const StepArgs& a, const SceneObject& o) {
         if (!taken(label_for(i))) return label_for(i);
 }
 
+// An end of a new open seam that lands near any existing seam (not only its ends: a dart starts
+// on the piece's border) is joined onto that seam's nearest anchor, so the two share a vertex
+// when the surface is cut. Distances are on the view plane.
+void join_ends_to_seams(std::vector<SurfaceAnchor>& path, const SeamEndSnap& snapped, const std::vector<Seam>& seams,
+                        const Camera& view, const Affine& to_world, double snap_mm) {
+    if (path.size() < 2) return;
+    auto join = [&](bool front) {
+        const SurfaceAnchor& end = front ? path.front() : path.back();
+        const Vec2 at = view.to_view(to_world.apply(end.point));
+        const SurfaceAnchor* best = nullptr;
+        double best_d = snap_mm;
+        for (const Seam& sm : seams)
+            for (const SurfaceAnchor& q : sm.path) {
+                const double d = norm(view.to_view(to_world.apply(q.point)) - at);
+                if (d < best_d) best_d = d, best = &q;
+            }
+        if (!best) return;
+        if (norm(best->point - end.point) < 1e-9) return;
+        // Replace the end when it is that close anyway, else add the joint beyond it.
+        if (best_d < 0.25 * kSeamSpacingMm) {
+            (front ? path.front() : path.back()) = *best;
+        } else if (front) {
+            path.insert(path.begin(), *best);
+        } else {
+            path.push_back(*best);
+        }
+    };
+    if (!snapped.start) join(true);
+    if (!snapped.end) join(false);
+}
+
 std::unique_ptr<Command> make_seam(const StepArgs& a, const Document& doc, const StepContext&) {
     a.allow_only({"points", "closed", "outline", "object", "id"});
     Seam s;
@@ -76,6 +107,7 @@ std::unique_ptr<Command> make_seam(const StepArgs& a, const Document& doc, const
         try {
             s.path = project_seam(*o->mesh, o->transform, s.view, pts, s.closed, kSeamSpacingMm);
             attach_snapped_ends(s.path, snap);
+            if (!s.closed) join_ends_to_seams(s.path, snap, o->seams, s.view, o->transform, kSnapMm / s.view.zoom);
         } catch (const InvalidInput& e) {
             throw InvalidInput(std::string(e.what()) + " (object " + quoted(o->id) + ")");
         }
