@@ -12,6 +12,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 
 #include "app/editor.h"
@@ -173,7 +174,8 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     status_->setObjectName("pattern_status");
     status_->setWordWrap(true);
     heat_ = new QCheckBox(tr("Strain"), body);
-    heat_->setToolTip(tr("Colour the pieces by how much the fabric stretches (green: under 1.5 %, red: 6 % or more)"));
+    heat_->setToolTip(tr("Colour the pieces and the model by how much the fabric stretches (green: under 1.5 %, red: "
+                         "6 % or more)"));
     auto* export_button = new QPushButton(tr("Export…"), body);
     export_button->setObjectName("pattern_export");
     export_button->setToolTip(tr("Write the pattern: PDF at 1:1 tiled on paper, SVG, DXF, PNG or the JSON report"));
@@ -191,6 +193,7 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     poll_timer_->setInterval(40);
     connect(poll_timer_, &QTimer::timeout, this, &PatternPanel::poll);
     connect(heat_, &QCheckBox::toggled, view_, &PatternView::set_heat_map);
+    connect(heat_, &QCheckBox::toggled, this, &PatternPanel::show_strain_on_model);
     connect(export_button, &QPushButton::clicked, this, &PatternPanel::export_to_file);
     connect(view_, &PatternView::piece_clicked, this, &PatternPanel::highlight);
     connect(&editor_, &Editor::changed, this, [this](const ChangeEvent& e) {
@@ -226,6 +229,7 @@ void PatternPanel::rebuild() {
         view_->set_patterns(nullptr);
         status_->setText(tr("No seams yet: draw them with the Seam tool (N) or Outline seam (Shift+N)"));
         viewport_.set_highlight({});
+        show_strain_on_model();
         return;
     }
     cancel_ = std::make_shared<std::atomic<bool>>(false);
@@ -255,14 +259,44 @@ void PatternPanel::poll() {
                              .arg(worst * 100, 0, 'f', 2));
         view_->set_patterns(set_);
         highlight(view_->selected());
+        show_strain_on_model();
     } catch (const OperationCancelled&) {
         // A newer change is waiting: its build starts from the debounce timer.
     } catch (const std::exception& e) {
         set_.reset();
         view_->set_patterns(nullptr);
         status_->setText(QString::fromStdString(e.what()));
+        show_strain_on_model();
     }
     if (pending_) debounce_->start();
+}
+
+void PatternPanel::show_strain_on_model() {
+    std::map<std::string, std::vector<Color>> colors;
+    if (set_ && heat_->isChecked()) {
+        for (const ObjectPattern& op : set_->objects) {
+            const SceneObject* o = editor_.doc().find_object(op.object);
+            if (!o || !o->mesh) continue;
+            // Per face of the object's mesh: the largest strain of the flat triangles cut from it.
+            std::vector<double> strain(o->mesh->surface().number_of_faces() + o->mesh->surface().number_of_removed_faces(), 0);
+            for (std::size_t p = 0; p < op.cut.patches.size(); ++p) {
+                const Patch& pa = op.cut.patches[p];
+                const FlatPatch& fl = op.flats[p];
+                for (std::size_t t = 0; t < pa.source_face.size() && t < fl.face_strain.size(); ++t) {
+                    const std::uint32_t cut_face = pa.source_face[t];
+                    if (cut_face >= op.cut.original_face.size()) continue;
+                    const std::uint32_t f = op.cut.original_face[cut_face];
+                    if (f < strain.size()) strain[f] = std::max(strain[f], fl.face_strain[t]);
+                }
+            }
+            std::vector<Color>& c = colors[op.object];
+            for (FaceId f : o->mesh->surface().faces()) {
+                const QColor q = heat(strain[f.idx()], 0.03);
+                c.push_back(Color{std::uint8_t(q.red()), std::uint8_t(q.green()), std::uint8_t(q.blue())});
+            }
+        }
+    }
+    viewport_.set_face_colors(std::move(colors));
 }
 
 void PatternPanel::highlight(int piece) {

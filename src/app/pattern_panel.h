@@ -63,6 +63,8 @@ private:
     void schedule();
     void poll();
     void highlight(int piece);
+    //! Shows (or clears) the strain heat map on the sewn objects in the 3D view.
+    void show_strain_on_model();
 
     Editor& editor_;
     Viewport& viewport_;

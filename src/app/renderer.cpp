@@ -17,6 +17,7 @@ const char* kMeshVert = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
+layout(location = 3) in vec3 a_color;
 uniform mat4 u_view_proj;
 uniform mat4 u_model;
 uniform mat3 u_normal_world;  // inverse transpose of the model's linear part
@@ -24,8 +25,10 @@ uniform mat3 u_world_to_view; // rows u, v, w of the camera
 uniform float u_push_mm;      // the outline pass pushes the surface out along its normal
 out vec3 v_normal;
 out vec2 v_uv;
+out vec3 v_color;
 void main() {
     v_uv = a_uv;
+    v_color = a_color;
     vec3 nw = normalize(u_normal_world * a_normal);
     vec4 world = u_model * vec4(a_pos, 1.0);
     world.xyz += nw * u_push_mm;
@@ -36,6 +39,8 @@ void main() {
 const char* kMeshFrag = R"(#version 330 core
 in vec3 v_normal;
 in vec2 v_uv;
+in vec3 v_color;
+uniform bool u_vertex_color;  // a heat map: the colour comes per face
 uniform vec4 u_color;
 uniform bool u_lit;
 uniform bool u_textured;     // the paint atlas gives the colour
@@ -43,6 +48,7 @@ uniform sampler2D u_paint;
 out vec4 frag;
 void main() {
     vec4 base = u_textured ? vec4(texture(u_paint, v_uv).rgb, u_color.a) : u_color;
+    if (u_vertex_color) base = vec4(v_color, u_color.a);
     if (!u_lit) { frag = base; return; }
     vec3 n = normalize(v_normal);
     if (!gl_FrontFacing) n = -n;
@@ -203,6 +209,7 @@ void Renderer::upload(GpuMesh& gpu, const Mesh& mesh) {
 void Renderer::free_mesh(GpuMesh& gpu) {
     if (gpu.paint && gpu.paint->texture) glDeleteTextures(1, &gpu.paint->texture);
     if (gpu.uv_vbo) glDeleteBuffers(1, &gpu.uv_vbo);
+    if (gpu.color_vbo) glDeleteBuffers(1, &gpu.color_vbo);
     if (gpu.vao) {
         glDeleteBuffers(1, &gpu.vbo);
         glDeleteBuffers(1, &gpu.ebo);
@@ -252,6 +259,25 @@ void Renderer::upload_uvs(GpuMesh& gpu, const Mesh& mesh) {
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(uv.size() * sizeof(float)), uv.data(), GL_DYNAMIC_DRAW);
     glEnableVertexAttribArray(2);
     glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+    glBindVertexArray(0);
+}
+
+void Renderer::upload_face_colors(GpuMesh& gpu, const Mesh& mesh, const std::vector<Color>& colors) {
+    std::vector<float> c;
+    c.reserve(mesh.num_faces() * 9);
+    std::size_t k = 0;
+    for (FaceId f : mesh.surface().faces()) {
+        (void)f;
+        const Color col = k < colors.size() ? colors[k] : Color{128, 128, 128};
+        ++k;
+        for (int i = 0; i < 3; ++i) c.insert(c.end(), {col.r / 255.f, col.g / 255.f, col.b / 255.f});
+    }
+    if (!gpu.color_vbo) glGenBuffers(1, &gpu.color_vbo);
+    glBindVertexArray(gpu.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.color_vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(c.size() * sizeof(float)), c.data(), GL_DYNAMIC_DRAW);
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
     glBindVertexArray(0);
 }
 
@@ -330,6 +356,20 @@ void Renderer::sync_meshes(const Document& doc, const RenderState& s) {
         const auto preview_paint = s.preview_paint.find(o.id);
         const std::vector<PaintLayer>& layers = preview_paint != s.preview_paint.end() ? preview_paint->second : o.paint;
         const bool painted = std::any_of(layers.begin(), layers.end(), [](const PaintLayer& l) { return l.visible; });
+        const auto heat = s.face_colors.find(o.id);
+        if (heat != s.face_colors.end()) {
+            // A heat map: every corner its own vertex (as painted), coloured by its face.
+            const bool changed = gpu.source != mesh;
+            if (changed || !gpu.textured) upload_painted(gpu, *mesh);
+            if (changed || !gpu.heat || gpu.heat_colors != heat->second) {
+                upload_face_colors(gpu, *mesh, heat->second);
+                gpu.heat_colors = heat->second;
+            }
+            gpu.heat = true;
+            gpu.source = mesh;
+            continue;
+        }
+        if (gpu.heat) free_mesh(gpu);  // back to the object's own colours: upload again below
         const bool mesh_changed = gpu.source != mesh;
         try {
             if (painted) {
@@ -410,8 +450,9 @@ void Renderer::draw_object(const SceneObject& o, const RenderState& s, const QMa
     mesh_program_->setUniformValue("u_color", color);
     mesh_program_->setUniformValue("u_lit", lit);
     mesh_program_->setUniformValue("u_push_mm", push_mm);
-    const bool textured = it->second.textured && it->second.paint && it->second.paint->texture && lit;
+    const bool textured = !it->second.heat && it->second.textured && it->second.paint && it->second.paint->texture && lit;
     mesh_program_->setUniformValue("u_textured", textured);
+    mesh_program_->setUniformValue("u_vertex_color", it->second.heat && lit);
     if (textured) {
         glActiveTexture(GL_TEXTURE1);
         glBindTexture(GL_TEXTURE_2D, it->second.paint->texture);

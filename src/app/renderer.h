@@ -44,6 +44,8 @@ struct RenderState {
     std::map<std::string, MeshPtr> preview_meshes;
     //! Objects drawn with these paint layers instead of their own (a control point being dragged).
     std::map<std::string, std::vector<PaintLayer>> preview_paint;
+    //! Objects drawn in these colours, one per mesh face (a heat map), instead of their paint.
+    std::map<std::string, std::vector<Color>> face_colors;
     //! The reference image being dragged / scaled by the reference tool.
     Vec2 background_offset{};
     double background_scale = 1;
@@ -84,6 +86,9 @@ private:
         GLuint vao = 0, vbo = 0, ebo = 0;
         GLsizei index_count = 0;
         bool textured = false;  //!< unindexed corners with atlas UVs (a painted object)
+        bool heat = false;      //!< unindexed corners coloured per face (face_colors)
+        GLuint color_vbo = 0;
+        std::vector<Color> heat_colors;  //!< what the colour buffer holds
         GLuint uv_vbo = 0;
         std::unique_ptr<GpuPaint> paint;
     };
@@ -91,6 +96,7 @@ private:
     void upload(GpuMesh& gpu, const Mesh& mesh);
     void upload_painted(GpuMesh& gpu, const Mesh& mesh);
     void upload_uvs(GpuMesh& gpu, const Mesh& mesh);
+    void upload_face_colors(GpuMesh& gpu, const Mesh& mesh, const std::vector<Color>& colors);
     void upload_texture(GpuPaint& paint);
     //! Brings the object's baked paint up to date with `layers` (nothing to do when equal).
     void sync_paint(GpuMesh& gpu, const Mesh& mesh, Color base, const std::vector<PaintLayer>& layers, bool mesh_changed);

@@ -44,6 +44,11 @@ public:
         update();
     }
     bool seams_visible() const { return seams_visible_; }
+    //! Objects drawn in these per-face colours (a heat map) until called again (empty: none).
+    void set_face_colors(std::map<std::string, std::vector<Color>> colors) {
+        state_.face_colors = std::move(colors);
+        update();
+    }
     //! World polylines drawn highlighted over the model (a pattern piece's patch outline).
     void set_highlight(std::vector<std::vector<Vec3>> loops) {
         highlight_ = std::move(loops);
