@@ -1,6 +1,8 @@
 #include "app/pattern_panel.h"
 
 #include <QCheckBox>
+#include <QComboBox>
+#include <QSlider>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -183,6 +185,37 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     row->addWidget(heat_);
     row->addWidget(export_button);
     v->addLayout(row);
+    // The stuffed-toy preview: fabric, firmness, and the simulated toy over the model.
+    auto* stuffing = new QHBoxLayout;
+    fabric_ = new QComboBox(body);
+    fabric_->setObjectName("preview_fabric");
+    fabric_->addItems({"felt", "fleece", "minky"});
+    fabric_->setToolTip(tr("Fabric: felt hardly stretches, fleece stretches most"));
+    firmness_ = new QSlider(Qt::Horizontal, body);
+    firmness_->setObjectName("preview_firmness");
+    firmness_->setRange(0, 100);
+    firmness_->setValue(80);
+    firmness_->setToolTip(tr("Stuffing firmness (0 slack … 100 firm)"));
+    stuff_ = new QPushButton(tr("Stuff it"), body);
+    stuff_->setObjectName("preview_stuff");
+    stuff_->setToolTip(tr("Sew the pieces together and stuff them: see how far the toy comes out from the design "
+                          "(runs in the background; click again to cancel)"));
+    show_stuffed_ = new QCheckBox(tr("Show stuffed"), body);
+    show_stuffed_->setObjectName("preview_show");
+    show_stuffed_->setEnabled(false);
+    show_stuffed_->setToolTip(tr("Show the stuffed toy instead of the design, coloured by its distance from it "
+                                 "(green: on the design, red: 10 % of its size or more)"));
+    stuffing->addWidget(new QLabel(tr("Preview:"), body));
+    stuffing->addWidget(fabric_);
+    stuffing->addWidget(firmness_, 1);
+    stuffing->addWidget(stuff_);
+    stuffing->addWidget(show_stuffed_);
+    v->addLayout(stuffing);
+    stuff_timer_ = new QTimer(this);
+    stuff_timer_->setInterval(100);
+    connect(stuff_timer_, &QTimer::timeout, this, &PatternPanel::poll_stuffing);
+    connect(stuff_, &QPushButton::clicked, this, &PatternPanel::stuff);
+    connect(show_stuffed_, &QCheckBox::toggled, this, &PatternPanel::show_stuffed);
     setWidget(body);
 
     debounce_ = new QTimer(this);
@@ -197,15 +230,115 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     connect(export_button, &QPushButton::clicked, this, &PatternPanel::export_to_file);
     connect(view_, &PatternView::piece_clicked, this, &PatternPanel::highlight);
     connect(&editor_, &Editor::changed, this, [this](const ChangeEvent& e) {
-        if (e.kind != ChangeKind::CameraChanged && e.kind != ChangeKind::BackgroundChanged && e.kind != ChangeKind::History)
+        if (e.kind != ChangeKind::CameraChanged && e.kind != ChangeKind::BackgroundChanged && e.kind != ChangeKind::History) {
             schedule();
+            // The stuffed toy belongs to the pieces it was sewn from: an edit makes it stale.
+            if (show_stuffed_ && show_stuffed_->isChecked()) show_stuffed_->setChecked(false);
+            if (show_stuffed_) show_stuffed_->setEnabled(false);
+        }
     });
     status_->setText(tr("No seams yet"));
 }
 
 PatternPanel::~PatternPanel() {
     if (cancel_) *cancel_ = true;
+    if (stuff_cancel_) *stuff_cancel_ = true;
     if (job_.valid()) job_.wait();
+    if (stuff_job_.valid()) stuff_job_.wait();
+}
+
+void PatternPanel::stuff() {
+    if (stuff_job_.valid()) {  // running: this click cancels
+        *stuff_cancel_ = true;
+        return;
+    }
+    if (!set_) {
+        editor_.report_error(tr("There are no pattern pieces to stuff yet: draw seams first"));
+        return;
+    }
+    stuff_cancel_ = std::make_shared<std::atomic<bool>>(false);
+    stuff_percent_ = std::make_shared<std::atomic<int>>(0);
+    auto cancel = stuff_cancel_;
+    auto percent = stuff_percent_;
+    auto set = set_;
+    const std::string fabric = fabric_->currentText().toStdString();
+    const double firmness = firmness_->value() / 100.0;
+    stuff_->setText(tr("Cancel"));
+    status_->setText(tr("Stuffing…"));
+    stuff_job_ = std::async(std::launch::async, [set, fabric, firmness, cancel, percent] {
+        return std::make_shared<StuffedPreview>(build_preview(*set, fabric, firmness, [cancel, percent](double f) {
+            *percent = int(f * 100);
+            return !*cancel;
+        }));
+    });
+    stuff_timer_->start();
+}
+
+void PatternPanel::poll_stuffing() {
+    if (!stuff_job_.valid()) return;
+    if (stuff_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+        status_->setText(tr("Stuffing… %1 %").arg(stuff_percent_->load()));
+        return;
+    }
+    stuff_timer_->stop();
+    stuff_->setText(tr("Stuff it"));
+    try {
+        stuffed_ = stuff_job_.get();
+    } catch (const OperationCancelled&) {
+        status_->setText(tr("Stuffing cancelled"));
+        return;
+    } catch (const std::exception& e) {
+        status_->setText(QString::fromStdString(e.what()));
+        return;
+    }
+    // The stuffed shapes as meshes in each object's frame, coloured by the distance per face.
+    stuffed_meshes_.clear();
+    stuffed_colors_.clear();
+    QString summary;
+    for (const ObjectPreview& pv : stuffed_->objects) {
+        TriangleSoup soup;
+        soup.vertices = pv.result.positions;
+        soup.triangles = pv.shell.triangles;
+        try {
+            stuffed_meshes_[pv.object] = std::make_shared<const Mesh>(Mesh::from_soup(soup));
+        } catch (const Error&) {
+            continue;
+        }
+        auto [lo, hi] = stuffed_meshes_[pv.object]->bounds();
+        const double scale = std::max(1e-9, 0.1 * norm(hi - lo));
+        std::vector<Color>& c = stuffed_colors_[pv.object];
+        for (const auto& t : pv.shell.triangles) {
+            const double d = (pv.result.deviation.vertex_mm[t[0]] + pv.result.deviation.vertex_mm[t[1]] +
+                              pv.result.deviation.vertex_mm[t[2]]) / 3;
+            const QColor q = heat(d, scale / 2);
+            c.push_back(Color{std::uint8_t(q.red()), std::uint8_t(q.green()), std::uint8_t(q.blue())});
+        }
+        const Vec3 w = pv.transform.apply(pv.result.deviation.worst_region_centre);
+        summary += tr("%1: %2 mm off at most, volume %3 %%4; largest near (%5, %6, %7) mm: %8. ")
+                       .arg(QString::fromStdString(pv.object))
+                       .arg(pv.result.deviation.hausdorff_mm, 0, 'f', 1)
+                       .arg(pv.result.deviation.volume_ratio * 100, 0, 'f', 0)
+                       .arg(pv.result.converged ? QString() : tr(" (not converged)"))
+                       .arg(w.x, 0, 'f', 0)
+                       .arg(w.y, 0, 'f', 0)
+                       .arg(w.z, 0, 'f', 0)
+                       .arg(pv.result.deviation.worst_bulges_out ? tr("a dart would take it in")
+                                                                 : tr("a seam would hold the hollow"));
+    }
+    status_->setText(summary);
+    show_stuffed_->setEnabled(true);
+    if (show_stuffed_->isChecked()) show_stuffed(true);
+    else show_stuffed_->setChecked(true);
+}
+
+void PatternPanel::show_stuffed(bool on) {
+    if (on && stuffed_) {
+        viewport_.set_preview_meshes(stuffed_meshes_);
+        viewport_.set_face_colors(stuffed_colors_);
+    } else {
+        viewport_.set_preview_meshes({});
+        show_strain_on_model();
+    }
 }
 
 void PatternPanel::schedule() {

@@ -9,12 +9,17 @@
 
 #include <atomic>
 #include <future>
+#include <map>
 #include <memory>
 
 #include "core/doc/pattern_build.h"
+#include "core/doc/preview_build.h"
 
 class QLabel;
 class QCheckBox;
+class QComboBox;
+class QPushButton;
+class QSlider;
 class QTimer;
 
 namespace easytoy {
@@ -65,6 +70,10 @@ private:
     void highlight(int piece);
     //! Shows (or clears) the strain heat map on the sewn objects in the 3D view.
     void show_strain_on_model();
+    //! Stuffed preview: sews and stuffs the current pieces on a worker thread (again: cancel).
+    void stuff();
+    void poll_stuffing();
+    void show_stuffed(bool on);
 
     Editor& editor_;
     Viewport& viewport_;
@@ -78,6 +87,18 @@ private:
     std::shared_ptr<std::atomic<bool>> cancel_;
     std::string job_error_;
     bool pending_ = false;
+    // The stuffed-toy preview (issue 11).
+    QComboBox* fabric_ = nullptr;
+    QSlider* firmness_ = nullptr;
+    QPushButton* stuff_ = nullptr;
+    QCheckBox* show_stuffed_ = nullptr;
+    std::future<std::shared_ptr<StuffedPreview>> stuff_job_;
+    std::shared_ptr<std::atomic<bool>> stuff_cancel_;
+    std::shared_ptr<std::atomic<int>> stuff_percent_;
+    QTimer* stuff_timer_ = nullptr;
+    std::shared_ptr<const StuffedPreview> stuffed_;
+    std::map<std::string, MeshPtr> stuffed_meshes_;
+    std::map<std::string, std::vector<Color>> stuffed_colors_;
 };
 
 }  // namespace easytoy

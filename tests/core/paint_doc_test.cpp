@@ -229,3 +229,19 @@ TEST(PaintDoc, EyedropperReadsTheSurfaceAndTheEraserFindsTheTopLayer) {
     EXPECT_EQ(hit->layer, "paint_1");
     EXPECT_FALSE(paint_layer_at(doc, {20, 0}).has_value());
 }
+
+// Regression: a square fill seen from outside its corners must not flood beyond them (the
+// flood's seeds were classified by one segment's line, which calls points past a convex corner
+// inside).
+TEST(PaintDoc, ASquareFillStaysInsideItsCorners) {
+    Document doc;
+    step(doc, {{"op", "view"}, {"preset", "front"}});
+    sphere(doc, "ball", {0, 0, 0}, 60);
+    step(doc, {{"op", "fill"}, {"region", {{-8, -8}, {8, -8}, {8, 8}, {-8, 8}}}, {"color", "#000000"}});
+    const SceneObject& o = doc.object("ball");
+    auto on_sphere = [](double x, double y) { return Vec3{x, y, std::sqrt(900.0 - x * x - y * y)}; };
+    EXPECT_EQ(color_near(o, on_sphere(0, 0)), kBlack);
+    EXPECT_EQ(color_near(o, on_sphere(6.5, 6.5)), kBlack);  // inside, by the corner
+    for (double x : {-20.0, -12.0, 12.0, 20.0})
+        for (double y : {-20.0, -12.0, 12.0, 20.0}) EXPECT_EQ(color_near(o, on_sphere(x, y)), kBrown) << x << ", " << y;
+}

@@ -70,6 +70,31 @@ double PaintField::signed_distance(const LayerData& d, const Entry& e, Vec3 p, V
     return d.half_width - best;
 }
 
+int PaintField::fill_side(const LayerData& d, Vec3 p) const {
+    // The side of the loop's nearest point; where that is a corner shared by two segments (a
+    // square's corner seen from outside), the side of the corner's bisector: the two segments'
+    // left normals summed. One segment's own line would call points beyond a convex corner
+    // inside, and the flood would leak from there.
+    const std::size_t m = d.segments.size();
+    if (m == 0) return -1;
+    double best = 1e300, best_t = 0;
+    std::size_t best_k = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+        double t = 0;
+        const double dist = point_segment_distance(p, d.segments[k].a, d.segments[k].b, &t);
+        if (dist < best) best = dist, best_t = t, best_k = k;
+    }
+    auto left = [&](std::size_t k) {
+        const Segment& s = d.segments[k];
+        return normalized(cross(s.normal, s.b - s.a));
+    };
+    const Segment& s = d.segments[best_k];
+    Vec3 q = s.a + best_t * (s.b - s.a), n = left(best_k);
+    if (best_t <= 1e-9) n = n + left((best_k + m - 1) % m), q = s.a;
+    else if (best_t >= 1 - 1e-9) n = n + left((best_k + 1) % m), q = s.b;
+    return dot(p - q, n) >= 0 ? 1 : -1;
+}
+
 void PaintField::build_layer(std::size_t i, const PaintLayer& layer) {
     LayerData d;
     d.kind = layer.kind;
@@ -166,7 +191,7 @@ void PaintField::build_layer(std::size_t i, const PaintLayer& layer) {
             for (int j = 0; j < 3; ++j) {
                 const std::uint32_t g = table_.adjacent(f, j);
                 if (g == FaceTable::kNone || state[g] != 0) continue;
-                state[g] = signed_distance(d, probe, table_.centre(g), table_.normal(g)) > 0 ? 2 : 3;
+                state[g] = fill_side(d, table_.centre(g)) > 0 ? 2 : 3;
                 queue.push_back(g);
             }
         }

@@ -73,6 +73,8 @@ private:
     void build_layer(std::size_t i, const PaintLayer& layer);
     void remove_entries(std::size_t i);
     double signed_distance(const LayerData& d, const Entry& e, Vec3 p, Vec3 n) const;
+    //! Fill: +1 when p is inside the whole loop, −1 outside (seeds of the flood).
+    int fill_side(const LayerData& d, Vec3 p) const;
 
     FaceTable table_;
     Color base_;
