@@ -347,6 +347,16 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
     c.pos = std::move(arrays.pos);
     c.tri = std::move(arrays.tri);
     const std::size_t nf0 = c.tri.size();
+    // Room for the seams' new faces, so the arrays rarely move while they grow.
+    const std::size_t room = nf0 + nf0 / 16 + 1024;
+    c.tri.reserve(room);
+    c.opp.reserve(3 * room);
+    c.label.reserve(3 * room);
+    c.origin.reserve(room);
+    c.next_piece.reserve(room);
+    c.pos.reserve(c.pos.size() + room / 2);
+    c.out.reserve(c.pos.capacity());
+    c.pinned.reserve(c.pos.capacity());
     c.label.assign(3 * nf0, -1);
     c.out.assign(c.pos.size(), kNone);
     c.pinned.assign(c.pos.size(), 0);
@@ -466,6 +476,17 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
             unite(nxt(h), o);
         }
     result.patches.resize(patches);
+    {
+        std::vector<std::size_t> faces_in(patches, 0);
+        for (std::uint32_t f = 0; f < nf; ++f) ++faces_in[result.patch_of_face[f]];
+        for (std::uint32_t i = 0; i < patches; ++i) {
+            Patch& p = result.patches[i];
+            p.triangles.reserve(faces_in[i]);
+            p.source_face.reserve(faces_in[i]);
+            p.positions.reserve(faces_in[i] / 2 + 64);  // V ≈ F/2 on a surface
+            p.source_vertex.reserve(faces_in[i] / 2 + 64);
+        }
+    }
     std::vector<std::uint32_t> corner_vertex(3 * nf, kNone);  // corner -> patch vertex
     for (std::uint32_t f = 0; f < nf; ++f) {
         Patch& p = result.patches[result.patch_of_face[f]];

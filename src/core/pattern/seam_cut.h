@@ -60,8 +60,8 @@ struct SeamCut {
 //! moves that vertex along the edge onto the crossing (the surface moves by that hair, so areas
 //! change by ~1e-8 relative, no more).
 //! Cost: O(n) to copy the mesh and build the patches, plus O(faces crossed × valence) for the
-//! seams: the walk is local, never all-pairs (≈0.2 s CPU for 137k faces and 6 seams, most of it
-//! copying the mesh in and out).
+//! seams: the walk is local, never all-pairs (≈0.2 s CPU for 137k faces and 6 seams, nearly all
+//! of it the O(n) copies in and out and the patch building; the walks take a few ms).
 //! \pre  mesh is closed and 2-manifold
 //! \throw InvalidInput for a seam without a path (or a closed one with fewer than 3 anchors, an
 //!        open one with fewer than 2), an anchor whose face is out of range or whose barycentric
