@@ -1,10 +1,6 @@
-// GLB writing with tinygltf. Debian's libtinygltf-dev ships the implementation compiled in
-// libtinygltf.so, so this file includes only the declarations (no TINYGLTF_IMPLEMENTATION); the
-// image callbacks are not needed (no textures), hence no stb.
-#define TINYGLTF_NO_STB_IMAGE
-#define TINYGLTF_NO_STB_IMAGE_WRITE
-#define TINYGLTF_NO_EXTERNAL_IMAGE
-#include <tiny_gltf.h>
+// GLB writing of plain (unpainted) objects with tinygltf; the buffer/accessor plumbing is shared
+// with the painted writer in core/mesh/gltf_buffer.h.
+#include "core/mesh/gltf_buffer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,8 +13,6 @@
 
 namespace easytoy {
 namespace {
-
-constexpr double kMetresPerMillimetre = 0.001;
 
 double srgb_to_linear(std::uint8_t v) {
     const double c = v / 255.0;
@@ -45,41 +39,11 @@ std::vector<Vec3> soup_normals(const TriangleSoup& s) {
     return n;
 }
 
-template <typename T>
-std::size_t append(std::vector<unsigned char>& data, const std::vector<T>& values) {
-    const std::size_t offset = data.size();
-    data.resize(offset + values.size() * sizeof(T));
-    std::memcpy(data.data() + offset, values.data(), values.size() * sizeof(T));
-    return offset;
-}
-
-int add_view_and_accessor(tinygltf::Model& model, std::size_t offset, std::size_t bytes, int target, int component,
-                          int type, std::size_t count) {
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = offset;
-    view.byteLength = bytes;
-    view.target = target;
-    model.bufferViews.push_back(view);
-    tinygltf::Accessor acc;
-    acc.bufferView = static_cast<int>(model.bufferViews.size() - 1);
-    acc.byteOffset = 0;
-    acc.componentType = component;
-    acc.type = type;
-    acc.count = count;
-    model.accessors.push_back(acc);
-    return static_cast<int>(model.accessors.size() - 1);
-}
-
 }  // namespace
 
 void write_glb(const std::vector<ExportObject>& objects, const std::filesystem::path& path) {
     const std::vector<io_detail::PlacedSoup> parts = io_detail::place_objects(objects);
-    tinygltf::Model model;
-    model.asset.version = "2.0";
-    model.asset.generator = std::string("EasyToy ") + EASYTOY_VERSION;
-    model.buffers.resize(1);
-    std::vector<unsigned char>& data = model.buffers[0].data;
+    tinygltf::Model model = gltf::new_model();
     tinygltf::Scene scene;
     scene.name = "EasyToy";
 
@@ -90,39 +54,9 @@ void write_glb(const std::vector<ExportObject>& objects, const std::filesystem::
         if (!s.triangles.empty()) {
             if (s.vertices.size() > std::numeric_limits<std::uint32_t>::max())
                 throw InvalidInput("GLB export: object '" + part.name + "' has more than 2^32 vertices");
-            std::vector<float> positions, normals;
-            positions.reserve(3 * s.vertices.size());
-            normals.reserve(3 * s.vertices.size());
-            std::vector<double> lo(3, std::numeric_limits<double>::infinity()),
-                hi(3, -std::numeric_limits<double>::infinity());
-            for (const Vec3& p : s.vertices)
-                for (int i = 0; i < 3; ++i) {
-                    const float f = static_cast<float>(p[i] * kMetresPerMillimetre);
-                    positions.push_back(f);
-                    lo[static_cast<std::size_t>(i)] = std::min<double>(lo[static_cast<std::size_t>(i)], f);
-                    hi[static_cast<std::size_t>(i)] = std::max<double>(hi[static_cast<std::size_t>(i)], f);
-                }
-            for (const Vec3& n : soup_normals(s)) {
-                // Normalise again in float so the stored vector is unit length in float.
-                const float x = static_cast<float>(n.x), y = static_cast<float>(n.y), z = static_cast<float>(n.z);
-                const float len = std::sqrt(x * x + y * y + z * z);
-                normals.insert(normals.end(), {x / len, y / len, z / len});
-            }
-            std::vector<std::uint32_t> indices;
-            indices.reserve(3 * s.triangles.size());
-            for (const auto& t : s.triangles) indices.insert(indices.end(), t.begin(), t.end());
-
-            const int pos = add_view_and_accessor(model, append(data, positions), positions.size() * 4,
-                                                  TINYGLTF_TARGET_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                                                  TINYGLTF_TYPE_VEC3, s.vertices.size());
-            model.accessors[static_cast<std::size_t>(pos)].minValues = lo;
-            model.accessors[static_cast<std::size_t>(pos)].maxValues = hi;
-            const int nrm =
-                add_view_and_accessor(model, append(data, normals), normals.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
-                                      TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, s.vertices.size());
-            const int idx = add_view_and_accessor(
-                model, append(data, indices), indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
-                TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, indices.size());
+            const int pos = gltf::add_positions(model, s.vertices);
+            const int nrm = gltf::add_normals(model, soup_normals(s));
+            const int idx = gltf::add_triangles(model, s.triangles);
 
             tinygltf::Material material;
             material.name = part.name;
@@ -147,15 +81,11 @@ void write_glb(const std::vector<ExportObject>& objects, const std::filesystem::
         model.nodes.push_back(node);
         scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
     }
-    if (data.empty()) model.buffers.clear();  // glTF forbids an empty buffer
+    if (model.buffers[0].data.empty()) model.buffers.clear();  // glTF forbids an empty buffer
     model.scenes.push_back(scene);
     model.defaultScene = 0;
 
-    write_file_atomically(path, [&](std::ostream& out) {
-        tinygltf::TinyGLTF writer;
-        if (!writer.WriteGltfSceneToStream(&model, out, false, true))
-            throw IoError("cannot write " + path.string() + ": tinygltf failed to serialise the scene");
-    });
+    gltf::write_glb_file(model, path);
 }
 
 }  // namespace easytoy

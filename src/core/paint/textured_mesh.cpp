@@ -1,9 +1,6 @@
 // tinygltf: declarations only (the implementation is in Debian's libtinygltf.so, see io_glb.cpp);
 // the PNG is encoded here and embedded as a buffer view, so tinygltf needs no image callbacks.
-#define TINYGLTF_NO_STB_IMAGE
-#define TINYGLTF_NO_STB_IMAGE_WRITE
-#define TINYGLTF_NO_EXTERNAL_IMAGE
-#include <tiny_gltf.h>
+#include "core/mesh/gltf_buffer.h"
 
 #include "core/paint/textured_mesh.h"
 
@@ -102,81 +99,21 @@ std::vector<std::uint8_t> encode_png(const AtlasImage& image) {
     return out;
 }
 
-namespace {
-
-template <typename T>
-std::size_t append(std::vector<unsigned char>& data, const T* values, std::size_t count) {
-    const std::size_t offset = data.size();
-    data.resize(offset + count * sizeof(T));
-    std::memcpy(data.data() + offset, values, count * sizeof(T));
-    while (data.size() % 4) data.push_back(0);
-    return offset;
-}
-
-int add_accessor(tinygltf::Model& model, std::size_t offset, std::size_t bytes, int target, int component, int type,
-                 std::size_t count) {
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = offset;
-    view.byteLength = bytes;
-    view.target = target;
-    model.bufferViews.push_back(view);
-    tinygltf::Accessor acc;
-    acc.bufferView = static_cast<int>(model.bufferViews.size() - 1);
-    acc.componentType = component;
-    acc.type = type;
-    acc.count = count;
-    model.accessors.push_back(acc);
-    return static_cast<int>(model.accessors.size() - 1);
-}
-
-}  // namespace
-
 void write_textured_glb(const TexturedSoup& soup, const AtlasImage& image, const std::filesystem::path& path,
                         const std::string& name) {
     if (soup.triangles.empty()) throw IoError("cannot write " + path.string() + ": the painted object has no triangles");
-    tinygltf::Model model;
-    model.asset.version = "2.0";
-    model.asset.generator = std::string("EasyToy ") + EASYTOY_VERSION;
-    model.buffers.resize(1);
-    std::vector<unsigned char>& data = model.buffers[0].data;
-    std::vector<float> pos, nrm, uv;
-    std::vector<double> lo(3, std::numeric_limits<double>::infinity()), hi(3, -std::numeric_limits<double>::infinity());
-    for (std::size_t i = 0; i < soup.positions.size(); ++i) {
-        for (int k = 0; k < 3; ++k) {
-            const float f = static_cast<float>(soup.positions[i][k] * 0.001);
-            pos.push_back(f);
-            lo[static_cast<std::size_t>(k)] = std::min<double>(lo[static_cast<std::size_t>(k)], f);
-            hi[static_cast<std::size_t>(k)] = std::max<double>(hi[static_cast<std::size_t>(k)], f);
-        }
-        const Vec3 n = soup.normals[i];
-        const float x = static_cast<float>(n.x), y = static_cast<float>(n.y), z = static_cast<float>(n.z);
-        const float len = std::sqrt(x * x + y * y + z * z);
-        nrm.insert(nrm.end(), {x / len, y / len, z / len});
-        uv.insert(uv.end(), {static_cast<float>(soup.uvs[i].x), static_cast<float>(soup.uvs[i].y)});
-    }
-    std::vector<std::uint32_t> idx;
-    for (const auto& t : soup.triangles) idx.insert(idx.end(), t.begin(), t.end());
-    const std::size_t nv = soup.positions.size();
-    const int a_pos = add_accessor(model, append(data, pos.data(), pos.size()), pos.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
-                                   TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, nv);
-    model.accessors[static_cast<std::size_t>(a_pos)].minValues = lo;
-    model.accessors[static_cast<std::size_t>(a_pos)].maxValues = hi;
-    const int a_nrm = add_accessor(model, append(data, nrm.data(), nrm.size()), nrm.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
-                                   TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, nv);
-    const int a_uv = add_accessor(model, append(data, uv.data(), uv.size()), uv.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
-                                  TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, nv);
-    const int a_idx = add_accessor(model, append(data, idx.data(), idx.size()), idx.size() * 4,
-                                   TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
-                                   TINYGLTF_TYPE_SCALAR, idx.size());
+    tinygltf::Model model = gltf::new_model();
+    std::vector<float> uv;
+    uv.reserve(2 * soup.uvs.size());
+    for (const Vec2& t : soup.uvs) uv.insert(uv.end(), {static_cast<float>(t.x), static_cast<float>(t.y)});
+    const int a_pos = gltf::add_positions(model, soup.positions);
+    const int a_nrm = gltf::add_normals(model, soup.normals);
+    const int a_uv = gltf::add_accessor(model, uv.data(), uv.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER,
+                                        TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, soup.uvs.size());
+    const int a_idx = gltf::add_triangles(model, soup.triangles);
     const std::vector<std::uint8_t> png = encode_png(image);
-    tinygltf::BufferView png_view;
-    png_view.buffer = 0;
-    png_view.byteOffset = append(data, png.data(), png.size());
-    png_view.byteLength = png.size();
-    model.bufferViews.push_back(png_view);
     tinygltf::Image img;
-    img.bufferView = static_cast<int>(model.bufferViews.size() - 1);
+    img.bufferView = gltf::add_view(model, png.data(), png.size());
     img.mimeType = "image/png";
     img.name = name + "_paint";
     model.images.push_back(img);
@@ -216,11 +153,7 @@ void write_textured_glb(const TexturedSoup& soup, const AtlasImage& image, const
     scene.nodes.push_back(0);
     model.scenes.push_back(scene);
     model.defaultScene = 0;
-    write_file_atomically(path, [&](std::ostream& out) {
-        tinygltf::TinyGLTF writer;
-        if (!writer.WriteGltfSceneToStream(&model, out, false, true))
-            throw IoError("cannot write " + path.string() + ": tinygltf failed to serialise the scene");
-    });
+    gltf::write_glb_file(model, path);
 }
 
 void write_textured_obj(const TexturedSoup& soup, const AtlasImage& image, const std::filesystem::path& path,
