@@ -211,6 +211,17 @@ void Viewport::fit_all() {
     editor_.doc().set_camera(c);
 }
 
+const MeshPicker& Viewport::picker_for(const SceneObject& o) {
+    PickEntry& e = pickers_[o.id];
+    // The AABB tree is built once per mesh and placement, not per click or mouse move.
+    if (!e.picker || e.mesh != o.mesh || !(e.transform == o.transform)) {
+        e.picker = std::make_unique<MeshPicker>(*o.mesh, o.transform);
+        e.mesh = o.mesh;
+        e.transform = o.transform;
+    }
+    return *e.picker;
+}
+
 std::string Viewport::pick(QPointF px) {
     const Ray ray = editor_.doc().camera().ray(to_view_plane(px));
     std::string best;
@@ -219,14 +230,7 @@ std::string Viewport::pick(QPointF px) {
         it = editor_.doc().find_object(it->first) ? std::next(it) : pickers_.erase(it);
     for (const SceneObject& o : editor_.doc().objects()) {
         if (!o.visible || !o.mesh) continue;
-        PickEntry& e = pickers_[o.id];
-        // The AABB tree is built once per mesh and placement, not per click.
-        if (!e.picker || e.mesh != o.mesh || !(e.transform == o.transform)) {
-            e.picker = std::make_unique<MeshPicker>(*o.mesh, o.transform);
-            e.mesh = o.mesh;
-            e.transform = o.transform;
-        }
-        if (auto hit = e.picker->first_hit(ray); hit && hit->distance < best_distance) {
+        if (auto hit = picker_for(o).first_hit(ray); hit && hit->distance < best_distance) {
             best_distance = hit->distance;
             best = o.id;
         }

@@ -72,6 +72,9 @@ public:
 
     //! The visible object under a widget point, empty if none.
     std::string pick(QPointF px);
+    //! The picker (AABB tree) of an object with a mesh in its current placement, kept until the
+    //! mesh or placement changes: tools that project many points per mouse move share it.
+    const MeshPicker& picker_for(const SceneObject& object);
 
     // --- previews of gestures in progress, drawn but not in the Document ---
     void set_preview(const std::string& id, Vec3 offset);

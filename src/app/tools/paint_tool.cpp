@@ -136,11 +136,12 @@ void PaintTool::preview_drag(Vec2 to) {
     const SceneObject* o = editor_.doc().find_object(state_.edit_object);
     if (!l || !o) return;
     std::vector<PaintLayer> layers = o->paint;
+    const MeshPicker& picker = viewport_.picker_for(*o);
     for (PaintLayer& m : layers) {
         if (m.id != l->id) continue;
         m.curve.move_control_point(dragged_, l->view.to_view(editor_.doc().camera().to_world(to)));
         try {
-            rebuild_path(m, *o->mesh, o->transform, std::clamp(m.width_mm / 3, 0.25, 1.0));
+            rebuild_path(m, *o->mesh, picker, o->transform, std::clamp(m.width_mm / 3, 0.25, 1.0));
         } catch (const Error&) {
             return;  // off the surface for now: keep the last preview
         }
