@@ -242,17 +242,19 @@ inline std::pair<double, double> seam_lengths(const Patch& p, const std::vector<
     return {l3, l2};
 }
 
-//! Mean over the distinct edges of |l2D − l3D| / l3D.
+//! Over the distinct edges, weighted by their 3D lengths: Σ|l2D − l3D| / Σ l3D.
 inline double mean_edge_strain(const Patch& p, const std::vector<Vec2>& uv) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, bool> edges;
     for (const auto& t : p.triangles)
         for (int k = 0; k < 3; ++k) edges[std::minmax(t[k], t[(k + 1) % 3])] = true;
-    double s = 0;
+    // Length-weighted (as pattern/strain.h defines it): Σ|l2D − l3D| / Σ l3D.
+    double s = 0, w = 0;
     for (const auto& [e, unused] : edges) {
         const double l3 = norm(p.positions[e.first] - p.positions[e.second]);
-        s += std::abs(norm(uv[e.first] - uv[e.second]) - l3) / l3;
+        s += std::abs(norm(uv[e.first] - uv[e.second]) - l3);
+        w += l3;
     }
-    return s / static_cast<double>(edges.size());
+    return s / w;
 }
 
 //! Whether two boundary segments (not sharing a vertex) of the layout cross: O(n²), for tests.

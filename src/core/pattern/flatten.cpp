@@ -322,8 +322,38 @@ struct Flattener {
         return uv;
     }
 
-    // Local/global iterations from uv; progress from f0 to f1.
-    int arap(std::vector<Vec2>& uv, double f0, double f1) const {
+    // The largest step t in (0, 1] along uv + t·d that keeps every triangle counter-clockwise
+    // (uv must be fold-free), times a margin so that no triangle is left degenerate: each
+    // triangle's signed area is a quadratic in t, positive at 0; its first positive root bounds t.
+    double fold_free_step(const std::vector<Vec2>& uv, const std::vector<Vec2>& d) const {
+        double t = 1.0;
+        for (const auto& tri : p.triangles) {
+            const Vec2 e1 = uv[tri[1]] - uv[tri[0]], e2 = uv[tri[2]] - uv[tri[0]];
+            const Vec2 f1 = d[tri[1]] - d[tri[0]], f2 = d[tri[2]] - d[tri[0]];
+            const double c = cross(e1, e2), b = cross(e1, f2) + cross(f1, e2), a = cross(f1, f2);
+            double root = std::numeric_limits<double>::infinity();
+            if (std::abs(a) < 1e-14 * (std::abs(b) + std::abs(c))) {
+                if (b < 0) root = -c / b;
+            } else {
+                const double disc = b * b - 4 * a * c;
+                if (disc >= 0) {
+                    const double sq = std::sqrt(disc);
+                    // The roots without cancellation: q = −(b + sign(b)·√disc)/2, roots q/a, c/q.
+                    const double q = -0.5 * (b + (b < 0 ? -sq : sq));
+                    for (double r : {q / a, q != 0 ? c / q : std::numeric_limits<double>::infinity()})
+                        if (r > 0) root = std::min(root, r);
+                }
+            }
+            t = std::min(t, 0.8 * root);
+        }
+        return std::max(t, 0.0);
+    }
+
+    // Local/global iterations from uv; progress from f0 to f1. `fold_free`: each global step is
+    // shortened so that no triangle flips (from a fold-free uv). With the rotations fixed, the
+    // energy is a convex quadratic minimised by the full step, so a shorter step along it still
+    // lowers it: the iteration still descends, only slower where a triangle is about to fold.
+    int arap(std::vector<Vec2>& uv, double f0, double f1, bool fold_free = false) const {
         Eigen::MatrixXd rhs(n, 2);
         const Vec2 pinned = uv[pin];
         double last = std::numeric_limits<double>::infinity();
@@ -371,7 +401,14 @@ struct Flattener {
             if (it > 0 && last - energy <= opt.tolerance * last) break;
             last = energy;
             const Eigen::MatrixXd x = solve_arap(rhs);
-            for (std::size_t v = 0; v < n; ++v) uv[v] = {x(v, 0), x(v, 1)};
+            if (fold_free) {
+                std::vector<Vec2> d(n);
+                for (std::size_t v = 0; v < n; ++v) d[v] = Vec2{x(v, 0), x(v, 1)} - uv[v];
+                const double t = fold_free_step(uv, d);
+                for (std::size_t v = 0; v < n; ++v) uv[v] = uv[v] + t * d[v];
+            } else {
+                for (std::size_t v = 0; v < n; ++v) uv[v] = {x(v, 0), x(v, 1)};
+            }
             report(f0 + (f1 - f0) * (it + 1) / std::max(1, opt.max_iterations));
         }
         return it;
@@ -386,13 +423,25 @@ struct Flattener {
         return out;
     }
 
-    // Untangles flipped triangles by moving the interior vertices around them to the average of
-    // their neighbours (a local Tutte embedding), in growing neighbourhoods.
+    // Untangles flipped triangles by moving the vertices around them to the average of their
+    // neighbours (a local Tutte embedding), in growing neighbourhoods. A fold at the outline (a
+    // free boundary bulging into itself where two domes meet at a neck, or a sliver triangle of a
+    // seam cut whose inner corner slipped across the seam) cannot be undone by the interior
+    // alone: a boundary vertex whose two loop neighbours are in the neighbourhood too moves to
+    // their midpoint, straightening the outline there.
     bool repair(std::vector<Vec2>& uv) const {
         std::vector<std::vector<std::uint32_t>> adj(n);
         for (const auto& e : topo.edges) {
+            if (topo.on_boundary[e[0]] && topo.on_boundary[e[1]]) continue;  // along the loop: below
             adj[e[0]].push_back(e[1]);
             adj[e[1]].push_back(e[0]);
+        }
+        const auto& loop = topo.loops[0];
+        std::vector<std::array<std::uint32_t, 2>> along(n);  // a boundary vertex's loop neighbours
+        for (std::size_t k = 0; k < loop.size(); ++k) {
+            along[loop[k]] = {loop[(k + loop.size() - 1) % loop.size()], loop[(k + 1) % loop.size()]};
+            adj[loop[k]].push_back(along[loop[k]][0]);
+            adj[loop[k]].push_back(along[loop[k]][1]);
         }
         for (int round = 0; round < 6; ++round) {
             const auto bad = flipped(uv);
@@ -407,15 +456,20 @@ struct Flattener {
                         for (std::uint32_t w : adj[v]) grown[w] = 1;
                 in.swap(grown);
             }
-            std::vector<std::uint32_t> free;
-            for (std::uint32_t v = 0; v < n; ++v)
-                if (in[v] && !topo.on_boundary[v]) free.push_back(v);
-            for (int sweep = 0; sweep < 200; ++sweep)
+            std::vector<std::uint32_t> free, rim;
+            for (std::uint32_t v = 0; v < n; ++v) {
+                if (!in[v]) continue;
+                if (!topo.on_boundary[v]) free.push_back(v);
+                else if (round > 0 && in[along[v][0]] && in[along[v][1]]) rim.push_back(v);
+            }
+            for (int sweep = 0; sweep < 200; ++sweep) {
+                for (std::uint32_t v : rim) uv[v] = 0.5 * (uv[along[v][0]] + uv[along[v][1]]);
                 for (std::uint32_t v : free) {
                     Vec2 s{};
                     for (std::uint32_t w : adj[v]) s = s + uv[w];
                     uv[v] = (1.0 / static_cast<double>(adj[v].size())) * s;
                 }
+            }
         }
         return flipped(uv).empty();
     }
@@ -506,17 +560,22 @@ struct Flattener {
         if (uv.empty()) uv = opt.start == FlattenStart::Unfold ? unfold() : lscm();
         report(0.25);
         FlatPatch out;
+        // A fold-free start to fall back on: the start itself, untangled if needed, or else the
+        // Tutte embedding (fold-free by Tutte's theorem).
+        std::vector<Vec2> start = uv;
+        if (!flipped(start).empty() && !repair(start)) start = tutte();
+        if (!flipped(start).empty())
+            throw SolverError("flatten: " + patch_name(p) + " could not be laid out without folds");
         out.iterations = arap(uv, 0.25, 0.95);
         auto bad = flipped(uv);
         out.flips_repaired = static_cast<int>(bad.size());
         if (!bad.empty() && !repair(uv)) {
-            // Restart from a fold-free layout; if ARAP folds that too, keep the fold-free one.
-            std::vector<Vec2> safe = tutte();
-            if (!flipped(safe).empty())
-                throw SolverError("flatten: " + patch_name(p) + " could not be laid out without folds");
-            uv = safe;
-            out.iterations += arap(uv, 0.95, 0.99);
-            if (!flipped(uv).empty() && !repair(uv)) uv = safe;
+            // Free ARAP folds here (an outline bulging into itself, a sliver at a seam): again
+            // from the fold-free start, every step shortened so that nothing folds. What used
+            // to happen instead, a restart from the Tutte disc that ARAP folded again, gave the
+            // teddy's body a round piece at 80 % strain.
+            uv = start;
+            out.iterations += arap(uv, 0.95, 0.99, true);
         }
         out.uv = std::move(uv);
         measure_strain(p, out);

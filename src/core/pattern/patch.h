@@ -35,7 +35,7 @@ struct Patch {
 struct FlatPatch {
     std::vector<Vec2> uv;            //!< per patch vertex, mm, in the plane of the fabric
     std::vector<double> face_strain; //!< per triangle: mean |l2D − l3D| / l3D of its edges
-    double mean_edge_strain = 0;     //!< over all edges, as a fraction (0.013 = 1.3 %)
+    double mean_edge_strain = 0;     //!< over all edges, length-weighted, as a fraction (0.013 = 1.3 %)
     double max_edge_strain = 0;
     // Report of pattern/flatten (added with it):
     bool boundary_overlaps = false;  //!< the outline crosses itself: the piece overlaps itself

@@ -47,13 +47,20 @@ void measure_strain(const Patch& patch, FlatPatch& flat) {
         flat.face_strain[f] = fs / 3;
     }
     std::sort(edges.begin(), edges.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    // The mean is weighted by the edges' 3D lengths (Σ|l2D − l3D| / Σ l3D): it measures how much
+    // the fabric stretches. A plain mean over edges let the sliver triangles a seam cut leaves
+    // along its path (edges of a few µm, whose relative strain is huge and means nothing to the
+    // fabric) decide the figure: the teddy's body read 80 % where its fabric strains by 9 %.
+    double weight = 0;
     for (std::size_t i = 0; i < edges.size(); ++i) {
         if (i > 0 && edges[i].first == edges[i - 1].first) continue;
-        sum += edges[i].second;
+        const double l3 = norm(patch.positions[edges[i].first >> 32] - patch.positions[edges[i].first & 0xffffffffu]);
+        sum += l3 * edges[i].second;
+        weight += l3;
         mx = std::max(mx, edges[i].second);
         ++count;
     }
-    flat.mean_edge_strain = count ? sum / static_cast<double>(count) : 0.0;
+    flat.mean_edge_strain = count && weight > 0 ? sum / weight : 0.0;
     flat.max_edge_strain = mx;
 }
 

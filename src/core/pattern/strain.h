@@ -13,7 +13,9 @@
 
 namespace easytoy {
 
-//! Fills flat.face_strain, mean_edge_strain and max_edge_strain from patch and flat.uv.
+//! Fills flat.face_strain, mean_edge_strain (weighted by the edges' 3D lengths: how much the
+//! fabric stretches, not how many µm slivers a seam cut left) and max_edge_strain from patch and
+//! flat.uv.
 //! Throws InvalidInput if uv does not have one point per patch vertex.
 void measure_strain(const Patch& patch, FlatPatch& flat);
 

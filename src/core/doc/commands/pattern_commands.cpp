@@ -4,6 +4,8 @@
 // here with the place a seam is missing, not later when exporting.
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
+
 #include "core/doc/command_registry.h"
 #include "core/doc/pattern_build.h"
 #include "core/doc/surface_json.h"
@@ -40,8 +42,18 @@ std::unique_ptr<Command> make_patterns(const StepArgs& a, const Document& doc, c
     // Whether the seams cut the surface into flat pieces does not depend on the settings: the
     // document as it is answers it. The pieces are rebuilt from the seams whenever exported.
     const PatternSet set = build_patterns(doc, ctx.progress);
-    for (const PatternPiece& p : set.pieces)
-        if (p.duplicate_of < 0 && p.count > 1) ctx.warn(p.name + ": " + p.count_text);
+    // What the maker needs to hear: which pieces will not lie as the model does (how many to cut
+    // is printed on each piece).
+    for (std::size_t i = 0; i < set.pieces.size(); ++i) {
+        const PatternPiece& p = set.pieces[i];
+        const auto [object, patch] = set.piece_source[i];
+        const double strain = set.objects[object].flats[patch].mean_edge_strain;
+        if (p.duplicate_of >= 0 || !(strain > after.max_strain)) continue;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "mean strain %.1f %% exceeds the %.1f %% target", 100 * strain,
+                      100 * after.max_strain);
+        ctx.warn(p.name + ": " + buf + ": add darts or seams (Suggest cut in the Patterns dock)");
+    }
     return std::make_unique<SetPatternSettingsCommand>(doc.pattern_settings(), after, a.json());
 }
 
