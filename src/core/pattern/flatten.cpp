@@ -18,6 +18,7 @@
 #include <queue>
 #include <string>
 
+#include "core/pattern/flatten_overlap.h"
 #include "core/pattern/layout_check.h"
 #include "core/pattern/patch_topology.h"
 #include "core/pattern/strain.h"
@@ -518,6 +519,9 @@ struct Flattener {
             out.iterations += arap(uv, 0.95, 0.99);
             if (!flipped(uv).empty() && !repair(uv)) uv = safe;
         }
+        if (opt.remove_overlaps)
+            out.overlap_iterations = remove_overlaps(p, loop, uv, {springs, spring_len, opt.keep_seam_lengths ? spring_w : 0.0},
+                                                     {.margin_mm = opt.overlap_margin_mm}, progress, 0.99, 0.995).iterations;
         out.uv = std::move(uv);
         measure_strain(p, out);
         out.boundary_overlaps = check_layout(p, out.uv).boundary_crossings > 0;

@@ -19,8 +19,10 @@
 //    each other at the ratio ARAP wants, which keeps the interior at ARAP's strain.
 //  - Checks: flipped (inverted or degenerate) triangles are repaired (local untangling, then a
 //    guaranteed fold-free Tutte-based restart if needed): the output never has flipped triangles.
-//    A boundary that crosses itself (the piece overlapping itself) is detected (layout_check.h)
-//    and reported in FlatPatch::boundary_overlaps.
+//    A boundary that crosses itself (the piece overlapping itself) is relaxed again with the
+//    overlap penalty of flatten_overlap.h (unless options.remove_overlaps is off), still without
+//    flipped triangles; what remains is detected (layout_check.h) and reported in
+//    FlatPatch::boundary_overlaps.
 //  - Output: uv per patch vertex in mm, counter-clockwise as the patch is seen from outside;
 //    face_strain, mean/max edge strain (pattern/strain.h) and the report fields.
 //  - `progress` (ops/progress.h) is called with the fraction done; when it returns false, flatten
@@ -54,6 +56,9 @@ struct FlattenOptions {
     double seam_tolerance = 0.003;
     //! A start layout (one point per vertex, fold-free) instead of LSCM: for re-flattening.
     std::vector<Vec2> initial_uv;
+    //! The overlap penalty (flatten_overlap.h) after ARAP when the outline crosses itself.
+    bool remove_overlaps = true;
+    double overlap_margin_mm = 0.5;
 };
 
 //! Flattens `patch`; see the contract above. Throws TopologyError, InvalidInput, SolverError,

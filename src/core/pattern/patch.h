@@ -41,6 +41,7 @@ struct FlatPatch {
     bool boundary_overlaps = false;  //!< the outline crosses itself: the piece overlaps itself
     int flips_repaired = 0;          //!< flipped triangles found and repaired on the way
     int iterations = 0;              //!< ARAP iterations run
+    int overlap_iterations = 0;      //!< steps of the overlap penalty (flatten_overlap.h), 0: none needed
 };
 
 }  // namespace easytoy
