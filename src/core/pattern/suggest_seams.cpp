@@ -1,0 +1,551 @@
+// src/core/pattern/suggest_seams.cpp — see suggest_seams.h.
+#include "core/pattern/suggest_seams.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <queue>
+#include <set>
+#include <unordered_map>
+
+#include "core/mesh/normals.h"
+#include "core/ops/mesh_arrays.h"
+#include "core/pattern/crease_seams.h"
+#include "core/pattern/flatten.h"
+#include "core/pattern/flatten_patches.h"
+#include "core/pattern/plane_section.h"
+#include "core/pattern/seam_anchor.h"
+#include "core/pattern/seam_cut.h"
+#include "core/pattern/suggest_cut.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Centroid and principal axes of a patch's surface (area-weighted triangle centroids), axes by
+// increasing spread: axis[0] the one it is thinnest along, axis[2] the one it is longest along.
+struct Frame {
+    Vec3 centroid;
+    std::array<Vec3, 3> axis;
+};
+
+Frame principal_frame(const Patch& p) {
+    double area = 0;
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+    for (const auto& t : p.triangles) {
+        const Vec3 a = p.positions[t[0]], b = p.positions[t[1]], q = p.positions[t[2]];
+        const double w = 0.5 * norm(cross(b - a, q - a));
+        const Vec3 g = (1.0 / 3) * (a + b + q);
+        const Eigen::Vector3d e(g.x, g.y, g.z);
+        area += w;
+        c += w * e;
+        m += w * e * e.transpose();
+    }
+    Frame f;
+    if (!(area > 0)) return f;
+    c /= area;
+    m = m / area - c * c.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(m);
+    f.centroid = {c.x(), c.y(), c.z()};
+    for (int k = 0; k < 3; ++k) f.axis[k] = {es.eigenvectors()(0, k), es.eigenvectors()(1, k), es.eigenvectors()(2, k)};
+    return f;
+}
+
+// Cuts still needed to make a patch a disk: 2g + b − 1 with b borders, 1 for a closed sphere.
+int cuts_needed(const PatchTopology& t) {
+    const int genus = std::max(0, (2 - t.boundary_loops - t.euler) / 2);
+    return t.boundary_loops == 0 ? std::max(1, 2 * genus) : 2 * genus + t.boundary_loops - 1;
+}
+
+// Order-dependent hash of a patch (positions and triangles), to reuse flattenings of the pieces a
+// new seam did not touch.
+std::uint64_t fingerprint(const Patch& p) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](std::uint64_t x) { h = (h ^ x) * 1099511628211ull; };
+    for (const Vec3& v : p.positions)
+        for (double c : {v.x, v.y, v.z}) {
+            std::uint64_t bits;
+            std::memcpy(&bits, &c, sizeof bits);
+            mix(bits);
+        }
+    for (const auto& t : p.triangles) mix((std::uint64_t(t[0]) << 42) ^ (std::uint64_t(t[1]) << 21) ^ t[2]);
+    return h;
+}
+
+struct Candidate {
+    std::vector<Seam> seams;
+    bool dart = false;
+};
+
+class Suggester {
+public:
+    Suggester(const Mesh& mesh, const std::vector<Seam>& existing, const SuggestSeamsOptions& options,
+              const ProgressCallback* progress)
+        : mesh_(mesh), options_(options), progress_(progress), n_user_(existing.size()), seams_(existing) {
+        normals_ = vertex_normals(mesh);
+        const SurfaceMesh& sm = mesh.surface();
+        double sum = 0;
+        std::size_t n = 0;
+        for (EdgeId e : sm.edges()) sum += norm(mesh.position(sm.vertex(e, 0)) - mesh.position(sm.vertex(e, 1))), ++n;
+        edge_ = n > 0 ? sum / static_cast<double>(n) : 1.0;
+    }
+
+    SuggestSeamsResult run();
+
+private:
+    void report(double f) const {
+        if (progress_ && *progress_ && !(*progress_)(std::clamp(f, 0.0, 1.0))) throw OperationCancelled();
+    }
+    ProgressCallback window(double lo, double hi) const {
+        return [this, lo, hi](double f) {
+            return !(progress_ && *progress_) || (*progress_)(std::clamp(lo + (hi - lo) * f, 0.0, 1.0));
+        };
+    }
+    SurfaceAnchor anchor(const SeamCut& cut, const Patch& p, std::uint32_t triangle, Vec3 point) const {
+        return anchor_on_face(mesh_, normals_, FaceId(cut.original_face[p.source_face[triangle]]), point);
+    }
+    std::optional<SurfaceAnchor> attach(std::vector<Seam>& seams, int seam, const SurfaceAnchor& at) const;
+    std::optional<Candidate> from_points(const SeamCut& cut, const Patch& p, const std::vector<SectionPoint>& pts,
+                                         bool closed, std::array<int, 2> end_seam) const;
+    std::optional<Candidate> shortest_path_between_borders(const SeamCut& cut, const Patch& p) const;
+    std::optional<Candidate> disk_candidate(const SeamCut& cut, const Patch& p, const PatchTopology& t) const;
+    std::optional<Candidate> dart_candidate(const SeamCut& cut, const Patch& p, const FlatPatch& flat) const;
+    std::optional<Candidate> split_candidate(const SeamCut& cut, const Patch& p, int axis) const;
+    //! Mean edge strain of a patch by plain ARAP (flatten_patches' first pass), cached.
+    const std::pair<double, FlatPatch>& measure(const Patch& p, const ProgressCallback& cb);
+    //! The candidate cut in, and the worst strain of the pieces its new seam borders (kInf if it
+    //! cannot be cut or makes a piece that is not a disk).
+    double evaluate(const Candidate& c, SeamCut& cut_out, double lo, double hi);
+
+    const Mesh& mesh_;
+    SuggestSeamsOptions options_;
+    const ProgressCallback* progress_;
+    std::size_t n_user_;
+    std::vector<Seam> seams_;
+    std::vector<char> is_dart_;  // per proposal
+    std::vector<Vec3> normals_;
+    double edge_ = 1;
+    std::unordered_map<std::uint64_t, std::pair<double, FlatPatch>> cache_;
+};
+
+// The anchor where a new seam ending at `at` (on seam `seam`) joins it: a proposal gets `at`
+// inserted into its path (at the segment nearest to it) unless an anchor of it is already there;
+// an existing seam is joined at its nearest anchor.
+std::optional<SurfaceAnchor> Suggester::attach(std::vector<Seam>& seams, int seam, const SurfaceAnchor& at) const {
+    if (seam < 0 || static_cast<std::size_t>(seam) >= seams.size()) return std::nullopt;
+    Seam& s = seams[static_cast<std::size_t>(seam)];
+    const std::size_t n = s.path.size();
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < n; ++i)
+        if (norm(s.path[i].point - at.point) < norm(s.path[nearest].point - at.point)) nearest = i;
+    if (static_cast<std::size_t>(seam) < n_user_ || norm(s.path[nearest].point - at.point) < 0.05 * edge_)
+        return s.path[nearest];
+    std::size_t best = 0;
+    double best_d = kInf;
+    const std::size_t segments = s.closed ? n : n - 1;
+    for (std::size_t i = 0; i < segments; ++i) {
+        const Vec3 a = s.path[i].point, e = s.path[(i + 1) % n].point - a;
+        const double t = std::clamp(dot(at.point - a, e) / std::max(dot(e, e), 1e-300), 0.0, 1.0);
+        const double d = norm(a + t * e - at.point);
+        if (d < best_d) best_d = d, best = i;
+    }
+    s.path.insert(s.path.begin() + static_cast<std::ptrdiff_t>(best + 1), at);
+    return at;
+}
+
+std::optional<Candidate> Suggester::from_points(const SeamCut& cut, const Patch& p, const std::vector<SectionPoint>& pts,
+                                                bool closed, std::array<int, 2> end_seam) const {
+    Candidate c;
+    c.seams = seams_;
+    Seam s;
+    s.closed = closed;
+    for (const SectionPoint& q : pts) s.path.push_back(anchor(cut, p, q.triangle, q.position));
+    if (!closed) {
+        if (s.path.size() < 2) return std::nullopt;
+        const auto a = attach(c.seams, end_seam[0], s.path.front());
+        const auto b = attach(c.seams, end_seam[1], s.path.back());
+        if (!a || !b) return std::nullopt;
+        s.path.front() = *a;
+        s.path.back() = *b;
+        // Interior anchors a hair from a joined end would make slivers.
+        std::vector<SurfaceAnchor> kept{s.path.front()};
+        for (std::size_t i = 1; i + 1 < s.path.size(); ++i)
+            if (norm(s.path[i].point - a->point) > 0.3 * edge_ && norm(s.path[i].point - b->point) > 0.3 * edge_)
+                kept.push_back(s.path[i]);
+        kept.push_back(s.path.back());
+        s.path = std::move(kept);
+        if (s.path.front() == s.path.back()) return std::nullopt;
+    } else if (s.path.size() < 3) {
+        return std::nullopt;
+    }
+    c.seams.push_back(std::move(s));
+    return c;
+}
+
+// The shortest way along the patch's interior edges from its first border to any other.
+std::optional<Candidate> Suggester::shortest_path_between_borders(const SeamCut& cut, const Patch& p) const {
+    const std::size_t nv = p.positions.size();
+    std::vector<int> loop_of(nv, -1);
+    for (std::size_t l = 0; l < p.boundary_loops.size(); ++l)
+        for (std::uint32_t v : p.boundary_loops[l]) loop_of[v] = static_cast<int>(l);
+    std::vector<std::vector<std::uint32_t>> adj(nv);
+    std::vector<std::uint32_t> tri_of(nv, 0);
+    for (std::uint32_t f = 0; f < p.triangles.size(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            adj[p.triangles[f][k]].push_back(p.triangles[f][(k + 1) % 3]);
+            adj[p.triangles[f][(k + 1) % 3]].push_back(p.triangles[f][k]);
+            tri_of[p.triangles[f][k]] = f;
+        }
+    std::vector<double> dist(nv, kInf);
+    std::vector<std::uint32_t> from(nv, 0);
+    using Item = std::pair<double, std::uint32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    for (std::uint32_t v : p.boundary_loops[0]) dist[v] = 0, from[v] = v, queue.push({0.0, v});
+    std::int64_t goal = -1;
+    while (!queue.empty() && goal < 0) {
+        const auto [d, v] = queue.top();
+        queue.pop();
+        if (d > dist[v]) continue;
+        if (loop_of[v] > 0) {
+            goal = v;
+            break;
+        }
+        for (std::uint32_t w : adj[v]) {
+            if (loop_of[w] == 0) continue;  // along the first border is no way across
+            const double nd = d + norm(p.positions[w] - p.positions[v]);
+            if (nd < dist[w]) dist[w] = nd, from[w] = v, queue.push({nd, w});
+        }
+    }
+    if (goal < 0) return std::nullopt;
+    std::vector<SectionPoint> pts;
+    for (auto v = static_cast<std::uint32_t>(goal);; v = from[v]) {
+        pts.push_back({p.positions[v], tri_of[v]});
+        if (from[v] == v) break;
+    }
+    auto seam_at = [&](std::uint32_t v) {
+        const auto& loop = p.boundary_loops[static_cast<std::size_t>(loop_of[v])];
+        const auto k = static_cast<std::size_t>(std::find(loop.begin(), loop.end(), v) - loop.begin());
+        return p.boundary_seam[static_cast<std::size_t>(loop_of[v])][k];
+    };
+    auto first = static_cast<std::uint32_t>(goal), last = first;
+    for (last = first; from[last] != last;) last = from[last];
+    return from_points(cut, p, pts, false, {seam_at(first), seam_at(last)});
+}
+
+std::optional<Candidate> Suggester::disk_candidate(const SeamCut& cut, const Patch& p, const PatchTopology& t) const {
+    const Frame f = principal_frame(p);
+    if (t.boundary_loops == 0) {
+        // Front/back: across the thinnest axis first, the longest loop.
+        for (int axis = 0; axis < 3; ++axis) {
+            const SectionCurve* best = nullptr;
+            const auto curves = plane_section(p, f.centroid, f.axis[axis]);
+            for (const SectionCurve& c : curves)
+                if (c.closed && c.points.size() >= 3 && (!best || c.length > best->length)) best = &c;
+            if (best) return from_points(cut, p, best->points, true, {-1, -1});
+        }
+        return std::nullopt;
+    }
+    // Several borders: the shortest planar arc joining two of them.
+    std::optional<SectionCurve> best;
+    for (int axis = 0; axis < 3; ++axis)
+        for (const SectionCurve& c : plane_section(p, f.centroid, f.axis[axis]))
+            if (!c.closed && c.end_loop[0] >= 0 && c.end_loop[1] >= 0 && c.end_loop[0] != c.end_loop[1] &&
+                (!best || c.length < best->length))
+                best = c;
+    if (best) return from_points(cut, p, best->points, false, best->end_seam);
+    return shortest_path_between_borders(cut, p);
+}
+
+std::optional<Candidate> Suggester::split_candidate(const SeamCut& cut, const Patch& p, int axis) const {
+    const Frame f = principal_frame(p);
+    const SectionCurve* best = nullptr;
+    const auto curves = plane_section(p, f.centroid, f.axis[static_cast<std::size_t>(axis)]);
+    for (const SectionCurve& c : curves)
+        if (!c.closed && c.end_seam[0] >= 0 && c.end_seam[1] >= 0 && (!best || c.length > best->length)) best = &c;
+    if (!best) return std::nullopt;
+    return from_points(cut, p, best->points, false, best->end_seam);
+}
+
+std::optional<Candidate> Suggester::dart_candidate(const SeamCut& cut, const Patch& p, const FlatPatch& flat) const {
+    SuggestedCut dart;
+    try {
+        dart = suggest_cut(p, flat);
+    } catch (const InvalidInput&) {
+        return std::nullopt;
+    }
+    if (dart.path.size() < 2) return std::nullopt;
+    // The seam of the border edge leaving the dart's start.
+    int seam = -1;
+    for (std::size_t l = 0; l < p.boundary_loops.size() && seam < 0; ++l)
+        for (std::size_t k = 0; k < p.boundary_loops[l].size(); ++k)
+            if (p.boundary_loops[l][k] == dart.path.front().vertex) {
+                seam = p.boundary_seam[l][k];
+                break;
+            }
+    Candidate c;
+    c.seams = seams_;
+    c.dart = true;
+    Seam s;
+    for (const CutPoint& q : dart.path) s.path.push_back(anchor(cut, p, q.face, q.position));
+    const auto a = attach(c.seams, seam, s.path.front());
+    if (!a) return std::nullopt;
+    s.path.front() = *a;
+    c.seams.push_back(std::move(s));
+    return c;
+}
+
+const std::pair<double, FlatPatch>& Suggester::measure(const Patch& p, const ProgressCallback& cb) {
+    const std::uint64_t key = fingerprint(p);
+    if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+    FlattenOptions plain;
+    plain.keep_seam_lengths = false;
+    std::pair<double, FlatPatch> entry{kInf, {}};
+    try {
+        entry.second = flatten(p, plain, &cb);
+        entry.first = entry.second.mean_edge_strain;
+    } catch (const OperationCancelled&) {
+        throw;
+    } catch (const Error&) {
+        // Not flattenable (not a disk, or the solver failed): a piece to cut further.
+    }
+    return cache_.emplace(key, std::move(entry)).first->second;
+}
+
+double Suggester::evaluate(const Candidate& c, SeamCut& cut_out, double lo, double hi) {
+    report(lo);
+    try {
+        cut_out = cut_along_seams(mesh_, c.seams);
+    } catch (const OperationCancelled&) {
+        throw;
+    } catch (const Error&) {
+        return kInf;
+    }
+    const int seam = static_cast<int>(c.seams.size()) - 1;
+    std::vector<std::size_t> touched;
+    for (std::size_t i = 0; i < cut_out.patches.size(); ++i) {
+        const Patch& p = cut_out.patches[i];
+        bool on = false;
+        for (const auto& ls : p.boundary_seam) on = on || std::find(ls.begin(), ls.end(), seam) != ls.end();
+        if (!on) continue;
+        if (!cut_out.topology[i].is_disk) return kInf;
+        touched.push_back(i);
+    }
+    double worst = touched.empty() ? kInf : 0;
+    for (std::size_t k = 0; k < touched.size(); ++k) {
+        const double a = lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(touched.size());
+        const double b = lo + (hi - lo) * static_cast<double>(k + 1) / static_cast<double>(touched.size());
+        worst = std::max(worst, measure(cut_out.patches[touched[k]], window(a, b)).first);
+    }
+    return worst;
+}
+
+std::string percent(double f) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f %%", 100 * f);
+    return buf;
+}
+
+// Seam labels: A, B, … Z, AA, AB, … (as the seam op names them).
+std::string label_for(std::size_t n) {
+    std::string s;
+    ++n;
+    while (n > 0) {
+        --n;
+        s.insert(s.begin(), static_cast<char>('A' + n % 26));
+        n /= 26;
+    }
+    return s;
+}
+
+SuggestSeamsResult Suggester::run() {
+    const double target = options_.max_strain;
+    report(0);
+    // 1. Creases (kept only if the mesh can be cut along them).
+    if (options_.creases) {
+        std::vector<Seam> with = seams_;
+        for (Seam& s : crease_seams(mesh_, options_.crease_angle_deg)) with.push_back(std::move(s));
+        if (with.size() > seams_.size()) {
+            try {
+                (void)cut_along_seams(mesh_, with);
+                seams_ = std::move(with);
+            } catch (const TopologyError&) {
+            }
+        }
+    }
+    SeamCut cut = cut_along_seams(mesh_, seams_);  // bad existing seams: their error, as the user sees it
+    report(0.05);
+    // 2. Every piece a disk.
+    for (int guard = 0;; ++guard) {
+        std::size_t bad = cut.patches.size();
+        for (std::size_t i = 0; i < cut.patches.size() && bad == cut.patches.size(); ++i)
+            if (!cut.topology[i].is_disk) bad = i;
+        if (bad == cut.patches.size()) break;
+        const PatchTopology& t = cut.topology[bad];
+        const int genus = std::max(0, (2 - t.boundary_loops - t.euler) / 2);
+        std::optional<Candidate> c;
+        if (genus == 0 || t.boundary_loops == 0) c = disk_candidate(cut, cut.patches[bad], t);
+        int before = 0, after = 0;
+        SeamCut next;
+        if (c) {
+            for (const PatchTopology& q : cut.topology) before += q.is_disk ? 0 : cuts_needed(q);
+            try {
+                next = cut_along_seams(mesh_, c->seams);
+                for (const PatchTopology& q : next.topology) after += q.is_disk ? 0 : cuts_needed(q);
+            } catch (const TopologyError&) {
+                c.reset();
+            }
+        }
+        if (!c || after >= before || guard > 64)
+            throw TopologyError("suggest_seams: " + t.message + " (no planar seam opens it; draw that seam with the "
+                                "Seam tool, then suggest again)");
+        seams_ = std::move(c->seams);
+        is_dart_.resize(seams_.size() - n_user_, 0);
+        cut = std::move(next);
+        report(0.1);
+    }
+    // 3. Strain: cut the worst piece until all are under the target.
+    std::set<std::uint64_t> stuck;
+    std::unordered_map<std::uint64_t, double> verified;  // flatten_patches' strain, where higher
+    SuggestSeamsResult result;
+    int verifications = 0;
+    double done = 0.1;
+    for (int step = 0;; ++step) {
+        std::vector<double> strain(cut.patches.size());
+        for (std::size_t i = 0; i < cut.patches.size(); ++i) {
+            const std::uint64_t key = fingerprint(cut.patches[i]);
+            strain[i] = measure(cut.patches[i], window(done, done)).first;
+            if (auto it = verified.find(key); it != verified.end()) strain[i] = std::max(strain[i], it->second);
+        }
+        std::size_t worst = cut.patches.size();
+        for (std::size_t i = 0; i < cut.patches.size(); ++i)
+            if (strain[i] > target && !stuck.count(fingerprint(cut.patches[i])) &&
+                (worst == cut.patches.size() || strain[i] > strain[worst]))
+                worst = i;
+        const bool full = static_cast<int>(cut.patches.size()) >= options_.max_pieces;
+        if (worst == cut.patches.size() || full) {
+            // 4. The pieces as flatten_patches makes them.
+            const double lo = done, hi = done + 0.5 * (1 - done);
+            done = hi;  // if it has to go on, from here
+            std::vector<FlatPatch> flats;
+            std::string failure;
+            try {
+                const ProgressCallback cb = window(lo, hi);
+                flats = flatten_patches(cut.patches, FlattenOptions{}, &cb);
+            } catch (const OperationCancelled&) {
+                throw;
+            } catch (const Error& e) {
+                failure = e.what();
+            }
+            bool again = false;
+            result.piece_strain.clear();
+            for (std::size_t i = 0; i < cut.patches.size(); ++i) {
+                const double s = failure.empty() ? flats[i].mean_edge_strain : strain[i];
+                result.piece_strain.push_back(s);
+                if (s > target && s > strain[i] && !full) {
+                    verified[fingerprint(cut.patches[i])] = s;
+                    again = true;
+                }
+            }
+            if (again && ++verifications < 3) continue;
+            result.pieces = static_cast<int>(cut.patches.size());
+            result.worst_strain = *std::max_element(result.piece_strain.begin(), result.piece_strain.end());
+            result.reached = result.worst_strain <= target && failure.empty();
+            result.message = std::to_string(result.pieces) + " pieces, worst mean strain " + percent(result.worst_strain) +
+                             " (target " + percent(target) + ")";
+            if (!failure.empty()) result.message += "; flattening failed: " + failure;
+            else if (!result.reached && full)
+                result.message += ": stopped at " + std::to_string(options_.max_pieces) + " pieces";
+            else if (!result.reached)
+                result.message += ": no seam lowered the strain of the pieces still over it";
+            break;
+        }
+        // Candidates for the worst piece: a dart, the splits across its longest and middle axes.
+        const Patch& piece = cut.patches[worst];
+        const double hi = done + 0.8 * (1 - done) * 0.25;
+        std::vector<std::optional<Candidate>> candidates;
+        if (options_.darts) {
+            const auto& flat = measure(piece, window(done, done));
+            if (std::isfinite(flat.first)) candidates.push_back(dart_candidate(cut, piece, flat.second));
+        }
+        candidates.push_back(split_candidate(cut, piece, 2));
+        candidates.push_back(split_candidate(cut, piece, 1));
+        // The dart when it alone is enough; else the better split; else a dart that helps.
+        double split_score = kInf, dart_score = kInf;
+        std::size_t split = candidates.size(), dart = candidates.size();
+        SeamCut split_cut, dart_cut;
+        for (std::size_t k = 0; k < candidates.size(); ++k) {
+            if (!candidates[k]) continue;
+            SeamCut trial;
+            const double a = done + (hi - done) * static_cast<double>(k) / static_cast<double>(candidates.size());
+            const double b = done + (hi - done) * static_cast<double>(k + 1) / static_cast<double>(candidates.size());
+            const double score = evaluate(*candidates[k], trial, a, b);
+            if (candidates[k]->dart) {
+                dart_score = score, dart = k, dart_cut = std::move(trial);
+                if (score <= target) break;  // no extra piece needed
+            } else if (score < split_score) {
+                split_score = score, split = k, split_cut = std::move(trial);
+            }
+        }
+        std::size_t best = candidates.size();
+        if (dart < candidates.size() && dart_score <= target) {
+            best = dart, cut = std::move(dart_cut);
+        } else if (split < candidates.size() && split_score < strain[worst]) {
+            best = split, cut = std::move(split_cut);
+        } else if (dart < candidates.size() && dart_score < strain[worst]) {
+            best = dart, cut = std::move(dart_cut);
+        } else {
+            stuck.insert(fingerprint(piece));
+            continue;
+        }
+        seams_ = std::move(candidates[best]->seams);
+        is_dart_.resize(seams_.size() - n_user_, 0);
+        is_dart_.back() = candidates[best]->dart;
+        done = hi;
+        report(done);
+    }
+    // The proposals, named.
+    std::set<std::string> taken;
+    for (std::size_t i = 0; i < n_user_; ++i) taken.insert(seams_[i].id);
+    std::size_t next = 0;
+    for (std::size_t i = n_user_; i < seams_.size(); ++i) {
+        Seam s = seams_[i];
+        while (taken.count(label_for(next))) ++next;
+        s.id = label_for(next++);
+        s.points.clear();
+        s.outline = false;
+        result.seams.push_back(std::move(s));
+    }
+    for (char d : is_dart_) result.darts += d;
+    report(1);
+    return result;
+}
+
+}  // namespace
+
+SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& existing, const SuggestSeamsOptions& options,
+                                 const ProgressCallback* progress) {
+    if (mesh.empty()) throw InvalidInput("suggest_seams: the mesh is empty (nothing to sew)");
+    if (!(options.max_strain > 0 && options.max_strain < 1))
+        throw InvalidInput("suggest_seams: the target strain must be between 0 and 1 (a fraction: 0.03 is 3 %), not " +
+                           std::to_string(options.max_strain));
+    if (options.max_pieces < 2)
+        throw InvalidInput("suggest_seams: max_pieces must be at least 2, not " + std::to_string(options.max_pieces));
+    try {
+        (void)opposite_halfedges(to_arrays(mesh));
+    } catch (const TopologyError& e) {
+        throw TopologyError(std::string("suggest_seams needs a closed surface: ") + e.what());
+    }
+    Suggester s(mesh, existing, options, progress);
+    return s.run();
+}
+
+}  // namespace easytoy

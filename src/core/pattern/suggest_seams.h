@@ -1,0 +1,79 @@
+// src/core/pattern/suggest_seams.h — "Suggest seams" (issue 9): proposes seams for an object so
+// that every piece, cut (pattern/seam_cut) and flattened (pattern/flatten_patches), has a mean
+// edge strain at or under a target (PatternSettings::max_strain, 3 % by default), with few pieces.
+//
+// The algorithm, and why:
+//  1. Creases first (pattern/crease_seams): a flat piece cannot fold over a sharp edge without
+//     stretching, and a maker sews along it anyway (a cylinder's cap rims, a cube's edges, where a
+//     limb was merged onto a body). A cylinder becomes two flat caps and a tube here.
+//  2. Disks: a piece must be a topological disk to lie flat. A closed piece gets the classic
+//     front/back split: its section by the plane through its centroid perpendicular to its
+//     shortest principal axis (the plane it is thinnest across, so the loop runs round its
+//     silhouette), the longest loop of it. A piece with several borders (a tube) gets the
+//     shortest arc joining two of them among its sections by the planes through its centroid
+//     perpendicular to its principal axes (a cylinder's side: a straight generator), else the
+//     shortest path along its edges. A piece with a handle is refused (TopologyError).
+//  3. Strain: the piece with the highest strain is cut by one seam, greedily, and the loop goes
+//     on until every piece is under the target or `max_pieces` is reached. Candidates: a dart
+//     (pattern/suggest_cut: from the border into the area of highest strain energy) and the
+//     longest border-to-border arc of the piece's sections by the planes through its centroid
+//     perpendicular to its longest and to its middle principal axes (halving it across its length
+//     or its width). Each candidate is cut in and its new pieces flattened; the dart wins when it
+//     alone brings the piece under the target (no extra piece to sew), else the split whose worse
+//     half has the lower strain. Why planar sections through the centroid: they halve a piece
+//     where it is longest, and a long piece is what strains (the strain of a piece of a surface
+//     of curvature K and width w grows like K·w²: gores of a sphere halve their strain every time
+//     their width is divided by √2), and they come out as smooth, straight-looking seams.
+//     A piece whose candidates all fail (cannot be cut or do not lower its strain) is left as it
+//     is and reported.
+//  4. The final pieces are flattened by flatten_patches (which ties the two sides of every seam
+//     to the same length, raising the strain a little); a piece found over the target there goes
+//     back into step 3.
+//
+// Seams come out as Seam values like those the seam tool makes (surface-anchored paths,
+// object-local; no drawn points), an anchor at every mesh edge the section crosses (so seam_cut
+// follows the section exactly), ids "A", "B", … not used by `existing`. A seam that ends on
+// another proposed seam has that point inserted into the other seam's path too (equal anchors:
+// one vertex, so the pieces separate exactly); one that ends on an existing seam ends at that
+// seam's nearest anchor. Existing seams are kept as they are.
+// Cost: per added seam, 3 cuts of the whole mesh and 3 flattenings of one piece, plus one
+// flatten_patches at the end: a few seconds for a 20k-face sphere (see bench/).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+#include "core/ops/progress.h"
+#include "core/pattern/seam.h"
+
+namespace easytoy {
+
+struct SuggestSeamsOptions {
+    double max_strain = 0.03;   //!< target mean edge strain of every piece (fraction)
+    int max_pieces = 24;        //!< stop adding pieces here (the result says the target was missed)
+    bool creases = true;        //!< step 1
+    double crease_angle_deg = 40;
+    bool darts = true;          //!< darts as candidates in step 3
+};
+
+struct SuggestSeamsResult {
+    std::vector<Seam> seams;           //!< the proposals only, in the order they were added
+    std::vector<double> piece_strain;  //!< per piece of existing + proposed seams (flatten_patches)
+    int pieces = 0;
+    int darts = 0;                     //!< how many proposals are darts (open seams ending inside)
+    double worst_strain = 0;           //!< max of piece_strain
+    bool reached = false;              //!< every piece at or under max_strain
+    std::string message;               //!< what was reached, e.g. "6 pieces, worst mean strain 2.4 %
+                                       //!< (target 3 %)", or why it stopped short
+};
+
+//! See the contract above. `progress` gets 0..1 (an estimate: how many pieces are still over the
+//! target is not known in advance); returning false throws OperationCancelled.
+//! \throw InvalidInput for an empty mesh, a target outside (0, 1) or max_pieces < 2; as
+//!        cut_along_seams for bad existing seams
+//! \throw TopologyError for an open or non-manifold mesh (naming an edge) or a piece with a
+//!        handle that no planar seam can open (naming where)
+SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& existing,
+                                 const SuggestSeamsOptions& options = {}, const ProgressCallback* progress = nullptr);
+
+}  // namespace easytoy

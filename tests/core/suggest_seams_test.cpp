@@ -1,0 +1,208 @@
+// tests/core/suggest_seams_test.cpp — "Suggest seams" (pattern/suggest_seams.h): the proposals
+// are cut and flattened again here by the ordinary pipeline (seam_cut + flatten_patches) and the
+// pieces measured against bounds reasoned from the shapes:
+//  - Sphere. A gore of a sphere between meridians Δλ apart strains like K·w² (K = 1/R², w its
+//    width): issue 9 measured 1.27 % mean edge strain for 6 gores (60°), so 4 lunes of 90° come
+//    to ≈ 1.27 · (90/60)² ≈ 2.9 % and 3 lunes of 120° ≈ 5 %. A hemisphere (the best two-piece
+//    layout) is far over: its rim of 2πR must lie round a disk whose radius, the distance from
+//    pole to rim, is πR/2, i.e. 2πR against π²R, 57 % apart before the stretch is shared out.
+//    So 3 % needs at least 3 pieces, and halving pieces (4 lunes, then up to 8 octant-sized
+//    pieces of ≤ 90° each way, ≈ 1.5 %) needs at most 8.
+//  - Elongated ellipsoid (semi-axes 20, 20, 60). Its curvature is mostly far lower than a
+//    sphere's: on the equator K = 1/(20 · 180) (the meridian's radius of curvature there is
+//    c²/a = 180 mm), so a front or back half, about w = π·20 mm wide, has K·w² ≈ 1.1 against
+//    (π/2)² ≈ 2.5 for the sphere's 90° lune (≈ 2.9 %): ≈ 1.3 % in its long middle, more in the
+//    small, round tips (radius of curvature a²/c = 6.7 mm). So the front/back split (two pieces,
+//    the least any closed surface needs) is about enough; at most 4 pieces.
+//  - Cylinder with caps: creases at the rims, two flat caps (strain 0, area πr²) and a side that
+//    opens into a rectangle (developable: strain ≈ 0, area 2πrh): exactly 3 pieces.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <set>
+
+#include "core/mesh/validate.h"
+#include "core/model/primitive.h"
+#include "core/pattern/flatten_patches.h"
+#include "core/pattern/seam_cut.h"
+#include "core/pattern/suggest_seams.h"
+#include "core/util/errors.h"
+#include "seam_test_support.h"
+
+namespace easytoy {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+struct Check {
+    SeamCut cut;
+    std::vector<FlatPatch> flats;
+    double worst = 0;
+};
+
+// The proposals (plus `existing`) cut and flattened by the ordinary pipeline.
+Check recut(const Mesh& mesh, const std::vector<Seam>& existing, const SuggestSeamsResult& r) {
+    std::vector<Seam> all = existing;
+    all.insert(all.end(), r.seams.begin(), r.seams.end());
+    Check c;
+    c.cut = cut_along_seams(mesh, all);
+    const MeshReport rep = validate(c.cut.mesh);
+    EXPECT_TRUE(rep.ok) << (rep.problems.empty() ? "" : rep.problems.front());
+    for (std::size_t i = 0; i < c.cut.topology.size(); ++i)
+        EXPECT_TRUE(c.cut.topology[i].is_disk) << c.cut.topology[i].message;
+    c.flats = flatten_patches(c.cut.patches);
+    for (const FlatPatch& f : c.flats) {
+        c.worst = std::max(c.worst, f.mean_edge_strain);
+        EXPECT_FALSE(f.boundary_overlaps);
+    }
+    return c;
+}
+
+void expect_named(const SuggestSeamsResult& r, const std::vector<Seam>& existing) {
+    std::set<std::string> ids;
+    for (const Seam& s : existing) ids.insert(s.id);
+    for (const Seam& s : r.seams) {
+        EXPECT_FALSE(s.id.empty());
+        EXPECT_TRUE(ids.insert(s.id).second) << "duplicate seam id " << s.id;
+        EXPECT_GE(s.path.size(), 2u);
+    }
+}
+
+TEST(SuggestSeams, SphereReachesThreePercentWithAFewGores) {
+    const Mesh sphere = make_primitive(PrimitiveShape::Sphere, {0, 0, 0}, {100, 100, 100}, {.edge_mm = 3});
+    std::vector<double> seen;
+    const ProgressCallback progress = [&](double f) {
+        seen.push_back(f);
+        return true;
+    };
+    const SuggestSeamsResult r = suggest_seams(sphere, {}, {}, &progress);
+    std::cout << "sphere, " << sphere.num_faces() << " faces: " << r.message << ", " << r.darts << " darts\n";
+    EXPECT_TRUE(r.reached) << r.message;
+    EXPECT_GE(r.pieces, 3) << r.message;
+    EXPECT_LE(r.pieces, 8) << r.message;
+    expect_named(r, {});
+    const Check c = recut(sphere, {}, r);
+    EXPECT_EQ(static_cast<int>(c.cut.patches.size()), r.pieces);
+    EXPECT_LE(c.worst, 0.03) << r.message;
+    ASSERT_EQ(r.piece_strain.size(), c.flats.size());
+    // The pieces cover the sphere: their areas sum to the mesh's.
+    double area = 0;
+    for (const Patch& p : c.cut.patches) area += test::patch_area(p);
+    EXPECT_NEAR(area, test::mesh_area(sphere), 1e-6 * area);
+    // Progress ran forwards from 0 to 1.
+    ASSERT_FALSE(seen.empty());
+    EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+    for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i] + 1e-12, seen[i - 1]);
+}
+
+TEST(SuggestSeams, ElongatedEllipsoidReachesTheTarget) {
+    const Mesh egg = make_primitive(PrimitiveShape::Sphere, {0, 0, 0}, {40, 40, 120}, {.edge_mm = 2});
+    const SuggestSeamsResult r = suggest_seams(egg, {});
+    std::cout << "ellipsoid, " << egg.num_faces() << " faces: " << r.message << ", " << r.darts << " darts\n";
+    EXPECT_TRUE(r.reached) << r.message;
+    EXPECT_GE(r.pieces, 2) << r.message;
+    EXPECT_LE(r.pieces, 4) << r.message;
+    const Check c = recut(egg, {}, r);
+    EXPECT_LE(c.worst, 0.03) << r.message;
+}
+
+TEST(SuggestSeams, CylinderComesOutAsSideAndTwoCaps) {
+    const double radius = 30, height = 100;
+    const Mesh cyl = make_primitive(PrimitiveShape::Cylinder, {0, 0, 0}, {2 * radius, height, 2 * radius}, {.edge_mm = 3});
+    const SuggestSeamsResult r = suggest_seams(cyl, {});
+    std::cout << "cylinder, " << cyl.num_faces() << " faces: " << r.message << ", " << r.darts << " darts\n";
+    EXPECT_TRUE(r.reached) << r.message;
+    EXPECT_EQ(r.pieces, 3) << r.message;
+    EXPECT_EQ(r.darts, 0);
+    const Check c = recut(cyl, {}, r);
+    ASSERT_EQ(c.cut.patches.size(), 3u);
+    int caps = 0, sides = 0;
+    for (std::size_t i = 0; i < 3; ++i) {
+        const double a = test::patch_area(c.cut.patches[i]);
+        // The polygonal rim loses a little area against the circle (edge 3 mm on r = 30: < 1 %).
+        if (std::abs(a / (kPi * radius * radius) - 1) < 0.02) {
+            ++caps;
+            EXPECT_LT(c.flats[i].mean_edge_strain, 0.001);
+        } else if (std::abs(a / (2 * kPi * radius * height) - 1) < 0.02) {
+            ++sides;
+            EXPECT_LT(c.flats[i].mean_edge_strain, 0.005);
+        }
+    }
+    EXPECT_EQ(caps, 2);
+    EXPECT_EQ(sides, 1);
+}
+
+TEST(SuggestSeams, KeepsExistingSeamsAndJoinsThem) {
+    // The user's equator splits the sphere into two hemispheres; the proposals cut them further
+    // and end on the equator at its own anchors.
+    const Mesh& sphere = test::sphere();
+    MeshPicker picker(sphere);
+    std::vector<Seam> existing{test::equator(picker, 48)};
+    const SuggestSeamsResult r = suggest_seams(sphere, existing, {.creases = false});
+    std::cout << "sphere with an equator: " << r.message << ", " << r.darts << " darts\n";
+    EXPECT_TRUE(r.reached) << r.message;
+    expect_named(r, existing);
+    const Check c = recut(sphere, existing, r);
+    EXPECT_LE(c.worst, 0.03);
+    EXPECT_GE(c.cut.patches.size(), 4u);  // each hemisphere cut at least once
+    EXPECT_LE(c.cut.patches.size(), 8u);
+    for (const Seam& s : r.seams) {
+        if (s.closed) continue;
+        // An open proposal ends on a seam: on the equator, at one of its anchors, or on another proposal.
+        for (const SurfaceAnchor& end : {s.path.front(), s.path.back()}) {
+            bool on = false;
+            for (const SurfaceAnchor& a : existing[0].path) on = on || a == end;
+            for (const Seam& t : r.seams)
+                if (&t != &s)
+                    for (const SurfaceAnchor& a : t.path) on = on || a == end;
+            EXPECT_TRUE(on || r.darts > 0) << "seam " << s.id << " ends off every other seam";
+        }
+    }
+}
+
+TEST(SuggestSeams, CancelThrowsOperationCancelled) {
+    const Mesh& sphere = test::sphere();
+    int calls = 0;
+    const ProgressCallback stop = [&](double) { return ++calls < 5; };
+    EXPECT_THROW(suggest_seams(sphere, {}, {}, &stop), OperationCancelled);
+}
+
+TEST(SuggestSeams, BadInputIsRefusedClearly) {
+    EXPECT_THROW(
+        {
+            try {
+                suggest_seams(Mesh{}, {});
+            } catch (const InvalidInput& e) {
+                EXPECT_NE(std::string(e.what()).find("empty"), std::string::npos) << e.what();
+                throw;
+            }
+        },
+        InvalidInput);
+    // An open mesh: the sphere without one triangle.
+    TriangleSoup soup = test::sphere().to_soup();
+    soup.triangles.pop_back();
+    const Mesh open = Mesh::from_soup(soup);
+    EXPECT_THROW(
+        {
+            try {
+                suggest_seams(open, {});
+            } catch (const TopologyError& e) {
+                EXPECT_NE(std::string(e.what()).find("closed"), std::string::npos) << e.what();
+                throw;
+            }
+        },
+        TopologyError);
+    EXPECT_THROW(suggest_seams(test::sphere(), {}, {.max_strain = 0}), InvalidInput);
+    EXPECT_THROW(suggest_seams(test::sphere(), {}, {.max_strain = 1.5}), InvalidInput);
+    EXPECT_THROW(suggest_seams(test::sphere(), {}, {.max_pieces = 1}), InvalidInput);
+    // A bad existing seam is named as seam_cut names it.
+    Seam bad;
+    bad.id = "Q";
+    bad.path.resize(1);
+    EXPECT_THROW(suggest_seams(test::sphere(), {bad}), InvalidInput);
+}
+
+}  // namespace
+}  // namespace easytoy
