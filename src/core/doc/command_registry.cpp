@@ -24,6 +24,7 @@ const CommandRegistry& CommandRegistry::builtin() {
         register_paint_commands(r);
         register_seam_commands(r);
         register_pattern_commands(r);
+        register_suggest_seams_commands(r);
         return r;
     }();
     return registry;

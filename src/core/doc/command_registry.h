@@ -62,5 +62,6 @@ void register_boolean_commands(CommandRegistry& registry);
 void register_paint_commands(CommandRegistry& registry);  // paint_curve, paint_stroke, fill, paint_layer
 void register_seam_commands(CommandRegistry& registry);   // seam, seam_edit
 void register_pattern_commands(CommandRegistry& registry);  // patterns
+void register_suggest_seams_commands(CommandRegistry& registry);  // suggest_seams
 
 }  // namespace easytoy
