@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <optional>
@@ -446,11 +447,17 @@ SuggestSeamsResult Suggester::run() {
                 failure = e.what();
             }
             bool again = false;
+            int blown = 0;
             result.piece_strain.clear();
             for (std::size_t i = 0; i < cut.patches.size(); ++i) {
                 const double s = failure.empty() ? flats[i].mean_edge_strain : strain[i];
                 result.piece_strain.push_back(s);
-                if (s > target && s > strain[i] && !full) {
+                // Tying the seam sides raises the strain a little; far more than that is the
+                // flattening failing on the piece (plain ARAP laid it out fine), which more seams
+                // would not cure: reported, not chased.
+                if (s > 4 * target && s > 4 * strain[i]) {
+                    ++blown;
+                } else if (s > target && s > strain[i] && !full) {
                     verified[fingerprint(cut.patches[i])] = s;
                     again = true;
                 }
@@ -462,13 +469,16 @@ SuggestSeamsResult Suggester::run() {
             result.message = std::to_string(result.pieces) + " pieces, worst mean strain " + percent(result.worst_strain) +
                              " (target " + percent(target) + ")";
             if (!failure.empty()) result.message += "; flattening failed: " + failure;
+            else if (blown > 0)
+                result.message += "; flatten_patches strains " + std::to_string(blown) +
+                                  " piece(s) far more than plain ARAP does (a flattening problem, not the seams)";
             else if (!result.reached && full)
                 result.message += ": stopped at " + std::to_string(options_.max_pieces) + " pieces";
             else if (!result.reached)
                 result.message += ": no seam lowered the strain of the pieces still over it";
             break;
         }
-        // Candidates for the worst piece: a dart, the splits across its longest and middle axes.
+        // Candidates for the worst piece: a dart, the splits across each of its axes.
         const Patch& piece = cut.patches[worst];
         const double hi = done + 0.8 * (1 - done) * 0.25;
         std::vector<std::optional<Candidate>> candidates;
@@ -476,9 +486,9 @@ SuggestSeamsResult Suggester::run() {
             const auto& flat = measure(piece, window(done, done));
             if (std::isfinite(flat.first)) candidates.push_back(dart_candidate(cut, piece, flat.second));
         }
-        candidates.push_back(split_candidate(cut, piece, 2));
-        candidates.push_back(split_candidate(cut, piece, 1));
-        // The dart when it alone is enough; else the better split; else a dart that helps.
+        for (int axis : {2, 1, 0}) candidates.push_back(split_candidate(cut, piece, axis));
+        // The dart when it alone is enough (a dart that only helps would be one more seam to sew
+        // for a piece still over the target), else the better split if it helps.
         double split_score = kInf, dart_score = kInf;
         std::size_t split = candidates.size(), dart = candidates.size();
         SeamCut split_cut, dart_cut;
@@ -495,13 +505,14 @@ SuggestSeamsResult Suggester::run() {
                 split_score = score, split = k, split_cut = std::move(trial);
             }
         }
+        if (std::getenv("EASYTOY_SUGGEST_DEBUG"))
+            std::fprintf(stderr, "step %d: %zu pieces, worst %zu at %.4f: dart %.4f split %.4f (%zu)\n", step,
+                         cut.patches.size(), worst, strain[worst], dart_score, split_score, split);
         std::size_t best = candidates.size();
         if (dart < candidates.size() && dart_score <= target) {
             best = dart, cut = std::move(dart_cut);
         } else if (split < candidates.size() && split_score < strain[worst]) {
             best = split, cut = std::move(split_cut);
-        } else if (dart < candidates.size() && dart_score < strain[worst]) {
-            best = dart, cut = std::move(dart_cut);
         } else {
             stuck.insert(fingerprint(piece));
             continue;
