@@ -5,7 +5,11 @@
 // EASYTOY_SOAK_STEPS sets the length (default 10,000); the seed is fixed so a failure replays.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -36,7 +40,51 @@ std::string fingerprint(const Document& doc) {
         s += c.id + ":";
         for (const Vec2& p : c.curve.control_points()) s += std::to_string(p.x) + "," + std::to_string(p.y) + ";";
     }
+    // Paint layers and seams: ids, order, what the user sees of them and their paths' lengths.
+    for (const SceneObject& o : doc.objects()) {
+        s += o.id + "{";
+        for (const PaintLayer& l : o.paint)
+            s += l.id + "/" + std::to_string(l.color.r * 65536 + l.color.g * 256 + l.color.b) + "/" +
+                 std::to_string(l.width_mm) + (l.visible ? "v" : "h") + std::to_string(l.path.size()) + ",";
+        s += "|";
+        for (const Seam& sm : o.seams) s += sm.id + "/" + std::to_string(sm.path.size()) + ",";
+        s += "}";
+    }
+    const PatternSettings& ps = doc.pattern_settings();
+    s += "patterns:" + std::to_string(ps.seam_allowance_mm) + "," + std::to_string(ps.max_strain);
     return s;
+}
+
+//! Every paint and seam anchor lies on a live face of its object's mesh, with barycentric
+//! coordinates summing to 1 and finite numbers: what the texture baker and the seam cut rely on.
+std::string bad_anchor(const SceneObject& o) {
+    const auto& sm = o.mesh->surface();
+    const std::size_t slots = sm.number_of_faces() + sm.number_of_removed_faces();
+    auto check = [&](const std::vector<SurfaceAnchor>& path, const std::string& what) -> std::string {
+        for (std::size_t i = 0; i < path.size(); ++i) {
+            const SurfaceAnchor& a = path[i];
+            const Vec3 b = a.barycentric;
+            if (a.face >= slots || sm.is_removed(FaceId(a.face)))
+                return what + " anchor " + std::to_string(i) + " is on face " + std::to_string(a.face) +
+                       ", not a face of the mesh";
+            if (!std::isfinite(a.point.x + a.point.y + a.point.z) || std::abs(b.x + b.y + b.z - 1) > 1e-6)
+                return what + " anchor " + std::to_string(i) + " has bad coordinates";
+        }
+        return {};
+    };
+    for (const PaintLayer& l : o.paint)
+        if (auto e = check(l.path, "paint layer " + l.id); !e.empty()) return e;
+    for (const Seam& s : o.seams)
+        if (auto e = check(s.path, "seam " + s.id); !e.empty()) return e;
+    return {};
+}
+
+//! Resident memory of this process, MB (Linux); 0 if unknown.
+double resident_mb() {
+    std::ifstream in("/proc/self/statm");
+    std::size_t pages = 0, resident = 0;
+    if (!(in >> pages >> resident)) return 0;
+    return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1 << 20);
 }
 
 //! Where an object's vertex centroid appears on the screen (view-plane mm).
@@ -69,6 +117,7 @@ public:
             return objects[pick(static_cast<int>(objects.size()))];
         };
         auto fresh = [&](const char* stem) { return doc.unique_id(std::string(stem) + std::to_string(counter_++)); };
+        if (!objects.empty() && objects.size() >= 2 && pick(100) < 15) return surface_step(doc, objects);
         const int kind = pick(100);
         if (kind < 12 || objects.size() < 2) {
             static const char* shapes[] = {"sphere", "cylinder", "cube", "cone"};
@@ -174,6 +223,86 @@ public:
     }
 
 private:
+    //! Painting, seams and patterns on one object, aimed at where it appears on the screen:
+    //! paint_curve, paint_stroke, fill, paint_layer edits, seam (stroke, loop or outline),
+    //! seam_edit, now and then patterns. Some miss the object or name nothing (clean refusals).
+    json surface_step(const Document& doc, const std::vector<std::string>& objects) {
+        const std::string id = objects[pick(static_cast<int>(objects.size()))];
+        const SceneObject& o = doc.object(id);
+        const Vec2 at = screen_center(doc, id);
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "#%02x%02x%02x", pick(256), pick(256), pick(256));
+        auto wiggle = [&](double half, int n) {
+            json pts = json::array();
+            const double tilt = uniform(-1, 1);
+            for (int i = 0; i < n; ++i) {
+                const double t = -half + 2 * half * i / (n - 1);
+                pts.push_back({at.x + t, at.y + tilt * t + uniform(-1.5, 1.5)});
+            }
+            return pts;
+        };
+        auto loop = [&](double r, int n) {
+            json pts = json::array();
+            const double cx = at.x + uniform(-3, 3), cy = at.y + uniform(-3, 3);
+            for (int i = 0; i < n; ++i) {
+                const double t = 2 * M_PI * i / n, w = r * uniform(0.8, 1.2);
+                pts.push_back({cx + w * std::cos(t), cy + w * std::sin(t)});
+            }
+            return pts;
+        };
+        const int kind = pick(100);
+        if (kind < 22) {
+            json step = {{"op", "paint_curve"}, {"points", wiggle(uniform(3, 20), 4 + pick(5))}, {"color", hex},
+                         {"width", pick(30) == 0 ? -1.0 : uniform(1, 6)}};
+            if (pick(2)) step["object"] = id;
+            return step;
+        }
+        if (kind < 32)
+            return {{"op", "paint_stroke"}, {"points", wiggle(uniform(2, 12), 6 + pick(10))}, {"color", hex},
+                    {"width", uniform(1, 4)}, {"object", id}};
+        if (kind < 48) {
+            json step = {{"op", "fill"}, {"region", loop(uniform(2, 12), 5 + pick(6))}, {"color", hex}};
+            if (pick(2)) step["object"] = id;
+            return step;
+        }
+        if (kind < 62 && !o.paint.empty()) {
+            const PaintLayer& l = o.paint[pick(static_cast<int>(o.paint.size()))];
+            json step = {{"op", "paint_layer"}, {"object", id}, {"layer", pick(30) ? l.id : "nothing"}};
+            switch (pick(6)) {
+                case 0: step["remove"] = true; break;
+                case 1: step["visible"] = pick(2) == 0; break;
+                case 2: step["color"] = hex; break;
+                case 3: step["width"] = uniform(0.5, 8); break;
+                case 4: step["move_to"] = pick(static_cast<int>(o.paint.size()) + 1); break;
+                default:
+                    if (l.kind == PaintKind::Curve) {
+                        const int i = pick(l.curve.control_point_count());
+                        const Vec2 p = l.curve.control_point(i);
+                        step["move_point"] = i;
+                        step["to"] = {p.x + uniform(-3, 3), p.y + uniform(-3, 3)};
+                    } else {
+                        step["remove"] = true;
+                    }
+            }
+            return step;
+        }
+        if (kind < 80) {
+            switch (pick(3)) {
+                case 0: return {{"op", "seam"}, {"outline", id}};
+                case 1: return {{"op", "seam"}, {"points", loop(uniform(3, 10), 6 + pick(4))}, {"closed", true}, {"object", id}};
+                default: return {{"op", "seam"}, {"points", wiggle(uniform(5, 25), 5 + pick(4))}, {"object", id}};
+            }
+        }
+        if (kind < 92 && !o.seams.empty())
+            return {{"op", "seam_edit"}, {"object", id}, {"seam", o.seams[pick(static_cast<int>(o.seams.size()))].id},
+                    {"remove", true}};
+        // Patterns: cut, flatten and lay out every sewn object (refused while a patch is not a
+        // disk); rare, since it is the slow step.
+        if (kind < 95 && !o.seams.empty())
+            return {{"op", "patterns"}, {"seam_allowance_mm", uniform(3, 10)}, {"max_strain", uniform(0.02, 0.06)}};
+        return {{"op", "paint_base"}, {"object", id}, {"color", hex}};
+    }
+
     std::mt19937 rng_;
     int counter_ = 0;
 };
@@ -198,6 +327,7 @@ std::vector<std::string> run(Document& doc, const json& step) {
 TEST(Soak, TenThousandRandomStepsNeverCrashOrBreakAMesh) {
     const char* env = std::getenv("EASYTOY_SOAK_STEPS");
     const int steps = env ? std::atoi(env) : 10000;
+    const double resident_at_start = resident_mb();
     Document doc;
     const std::size_t budget = std::size_t{64} << 20;  // small, so the oldest steps get dropped
     doc.set_history_budget(budget);
@@ -254,6 +384,10 @@ TEST(Soak, TenThousandRandomStepsNeverCrashOrBreakAMesh) {
             ASSERT_TRUE(ok) << "step " << i << " (" << step.dump() << ") left object " << o.id
                             << " invalid: " << r.to_json().dump();
         }
+        for (const SceneObject& o : doc.objects()) {
+            const std::string bad = bad_anchor(o);
+            ASSERT_TRUE(bad.empty()) << "step " << i << " (" << step.dump() << ") left object " << o.id << ": " << bad;
+        }
         ASSERT_LE(doc.history_bytes(), budget + (std::size_t{8} << 20)) << "step " << i;
     }
     std::string summary;
@@ -265,4 +399,19 @@ TEST(Soak, TenThousandRandomStepsNeverCrashOrBreakAMesh) {
     EXPECT_GT(done["deform_disk"] + done["deform_articulate"] + done["deform_box"], 0);
     EXPECT_GT(done["smooth"] + done["refine"] + done["simplify"], 0);
     EXPECT_GT(done["merge"] + done["cut"] + done["symmetrize"], 0);
+    if (steps >= 2000) {
+        EXPECT_GT(done["paint_curve"] + done["paint_stroke"], 0);
+        EXPECT_GT(done["fill"], 0);
+        EXPECT_GT(done["paint_layer"], 0);
+        EXPECT_GT(done["seam"], 0);
+        EXPECT_GT(done["patterns"], 0);
+    }
+    // Independently of the history's own estimate: what the process holds at the end is the
+    // scene plus a history bounded by the budget (the scene is a few MB; allocator slack and
+    // caches get a generous margin). Sanitizers keep freed memory in quarantine: not checked there.
+#if !defined(__SANITIZE_ADDRESS__)
+    const double grown = resident_mb() - resident_at_start;
+    std::cout << "resident memory grew by " << grown << " MB (history budget " << (budget >> 20) << " MB)\n";
+    EXPECT_LT(grown, 3.0 * static_cast<double>(budget >> 20) + 100) << "memory is not bounded by the history budget";
+#endif
 }

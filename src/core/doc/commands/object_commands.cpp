@@ -14,6 +14,16 @@
 
 namespace easytoy {
 
+std::size_t surface_bytes(const SceneObject& o) {
+    std::size_t bytes = 0;
+    for (const PaintLayer& l : o.paint)
+        bytes += sizeof l + l.id.capacity() + l.path.capacity() * sizeof(SurfaceAnchor) + l.points.capacity() * sizeof(Vec2) +
+                 static_cast<std::size_t>(l.curve.control_point_count()) * 3 * sizeof(double);
+    for (const Seam& s : o.seams)
+        bytes += sizeof s + s.id.capacity() + s.path.capacity() * sizeof(SurfaceAnchor) + s.points.capacity() * sizeof(Vec2);
+    return bytes;
+}
+
 // --- AddObjectCommand ---
 
 AddObjectCommand::AddObjectCommand(SceneObject object, nlohmann::json step, std::string label)
@@ -80,6 +90,13 @@ void ReplaceObjectsCommand::revert(Document& doc) {
         if (find_in(after_, o.id)) doc.replace_object(o);
         else doc.insert_object(o, k < removed_at_before_.size() ? removed_at_before_[k++] : doc.objects().size());
     }
+}
+
+std::size_t ReplaceObjectsCommand::extra_bytes() const {
+    std::size_t bytes = 256;
+    for (const SceneObject& o : before_) bytes += surface_bytes(o);
+    for (const SceneObject& o : after_) bytes += surface_bytes(o);
+    return bytes;
 }
 
 void ReplaceObjectsCommand::held_meshes(std::vector<const Mesh*>& out) const {

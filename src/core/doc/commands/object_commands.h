@@ -14,6 +14,11 @@
 
 namespace easytoy {
 
+//! What an object's paint layers and seams take in memory (their anchors, points and curves; the
+//! mesh is counted apart, as it is shared): the undo budget counts it, since a painted object's
+//! layers can outweigh a small mesh.
+std::size_t surface_bytes(const SceneObject& o);
+
 //! Adds one object at the end of the scene (primitive, import, copy, inflate…).
 class AddObjectCommand : public Command {
 public:
@@ -24,6 +29,7 @@ public:
     void revert(Document& doc) override;
     nlohmann::json to_json() const override { return step_; }
     void held_meshes(std::vector<const Mesh*>& out) const override { out.push_back(object_.mesh.get()); }
+    std::size_t extra_bytes() const override { return 256 + surface_bytes(object_); }
 
 private:
     SceneObject object_;
@@ -41,6 +47,7 @@ public:
     void revert(Document& doc) override;
     nlohmann::json to_json() const override { return {{"op", "delete"}, {"object", object_.id}}; }
     void held_meshes(std::vector<const Mesh*>& out) const override { out.push_back(object_.mesh.get()); }
+    std::size_t extra_bytes() const override { return 256 + surface_bytes(object_); }
 
 private:
     SceneObject object_;
@@ -61,6 +68,7 @@ public:
     void revert(Document& doc) override;
     nlohmann::json to_json() const override { return step_; }
     void held_meshes(std::vector<const Mesh*>& out) const override;
+    std::size_t extra_bytes() const override;
 
 private:
     static void swap_in(Document& doc, const std::vector<SceneObject>& from, const std::vector<SceneObject>& to,
