@@ -22,3 +22,5 @@ foreach(kind ${FUZZ_TARGETS})
   target_compile_definitions(fuzz_${kind} PRIVATE EASYTOY_FUZZ_FORMAT="${kind}")
   target_link_libraries(fuzz_${kind} PRIVATE easytoy_core)
 endforeach()
+# The project target packs entry-form inputs into a zip itself.
+target_link_libraries(fuzz_etoy PRIVATE PkgConfig::LIBZIP)

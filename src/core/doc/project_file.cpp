@@ -26,6 +26,8 @@ static_assert(std::endian::native == std::endian::little, "mesh buffers are writ
 constexpr char kMeshMagic[8] = {'E', 'T', 'M', 'E', 'S', 'H', '1', '\0'};
 // Fixed entry time, so the same document always gives the same bytes (1 Jan 2000, UTC).
 constexpr time_t kEntryTime = 946684800;
+// Deflate's largest expansion (a run of one byte) is about 1032:1.
+constexpr std::size_t kMaxDeflateRatio = 1032;
 
 std::string mesh_to_bytes(const Mesh& mesh) {
     const TriangleSoup soup = mesh.to_soup();
@@ -154,6 +156,7 @@ public:
         : name_(std::move(name)), limits_(limits) {
         zip_error_t error;
         zip_error_init(&error);
+        archive_bytes_ = bytes.size();
         source_ = zip_source_buffer_create(bytes.data(), bytes.size(), 0, &error);
         if (!source_) throw IoError(name_ + ": cannot read the project");
         archive_ = zip_open_from_source(source_, ZIP_RDONLY | ZIP_CHECKCONS, &error);
@@ -174,6 +177,23 @@ public:
             throw IoError(name_ + ": the project has no entry " + entry);
         if (st.size > limits_.max_entry_bytes || total_ + st.size > limits_.max_total_bytes)
             throw IoError(name_ + ": entry " + entry + " is too large (" + std::to_string(st.size) + " bytes)");
+        // The size in the zip header is only a claim, and the buffer is allocated from it: bound
+        // it by what the entry's compressed bytes can expand to, so a 1 KB file cannot make us
+        // allocate 1 GB. Only stored and deflated entries (what save_project writes) are read:
+        // other methods (bzip2, xz, zstd) reach far higher ratios.
+        if (!(st.valid & ZIP_STAT_COMP_SIZE) || !(st.valid & ZIP_STAT_COMP_METHOD) || st.comp_size > archive_bytes_)
+            throw IoError(name_ + ": entry " + entry + " is damaged (its compressed size is missing or too large)");
+        if (st.comp_method == ZIP_CM_STORE && st.size != st.comp_size)
+            throw IoError(name_ + ": entry " + entry + " is damaged (stored, but its two sizes differ)");
+        if (st.comp_method != ZIP_CM_STORE && st.comp_method != ZIP_CM_DEFLATE)
+            throw IoError(name_ + ": entry " + entry + " uses compression method " + std::to_string(st.comp_method) +
+                          " (EasyToy projects use deflate or none)");
+        if (st.size > kMaxDeflateRatio * st.comp_size + 1024)
+            throw IoError(name_ + ": entry " + entry + " is damaged (it claims " + std::to_string(st.size) +
+                          " bytes from " + std::to_string(st.comp_size) + " compressed bytes)");
+        // Many objects may name the same entry: the total read is bounded the same way.
+        if (total_ + st.size > kMaxDeflateRatio * archive_bytes_ + (std::size_t{1} << 20))
+            throw IoError(name_ + ": the entries expand to more than the file can hold (entry " + entry + ")");
         zip_file_t* f = zip_fopen(archive_, entry.c_str(), 0);
         if (!f) throw IoError(name_ + ": cannot open entry " + entry + ": " + zip_strerror(archive_));
         std::string data(st.size, '\0');
@@ -191,6 +211,7 @@ private:
     zip_source_t* source_ = nullptr;
     zip_t* archive_ = nullptr;
     std::size_t total_ = 0;
+    std::size_t archive_bytes_ = 0;
 };
 
 }  // namespace
