@@ -192,6 +192,53 @@ TEST(ProjectFile, RefusesBadFilesAndLeavesTheDocumentAlone) {
     EXPECT_EQ(snapshot(doc), before);
 }
 
+// A one-entry zip archive written byte by byte, whose headers claim `claimed` uncompressed bytes
+// for `data` (compression `method`: 0 stored, 8 deflate, 12 bzip2); the CRC is not checked before
+// the sizes are.
+std::string zip_claiming(std::uint16_t method, const std::string& data, std::uint32_t claimed) {
+    std::string z;
+    auto u16 = [&](std::uint16_t v) { z += char(v & 0xFF), z += char(v >> 8); };
+    auto u32 = [&](std::uint32_t v) { u16(std::uint16_t(v & 0xFFFF)), u16(std::uint16_t(v >> 16)); };
+    const std::string name = "document.json";
+    const auto size = static_cast<std::uint32_t>(data.size());
+    auto fields = [&] {  // from "version needed" to "extra length", same in both headers
+        u16(20), u16(0), u16(method), u16(0), u16(0x21), u32(0), u32(size), u32(claimed);
+        u16(static_cast<std::uint16_t>(name.size())), u16(0);
+    };
+    u32(0x04034b50), fields(), z += name, z += data;
+    const auto cd = static_cast<std::uint32_t>(z.size());
+    u32(0x02014b50), u16(20), fields(), u16(0), u16(0), u16(0), u32(0), u32(0), z += name;
+    const auto cd_size = static_cast<std::uint32_t>(z.size()) - cd;
+    u32(0x06054b50), u16(0), u16(0), u16(1), u16(1), u32(cd_size), u32(cd), u16(0);
+    return z;
+}
+
+TEST(ProjectFile, HeaderSizesCannotMakeAFewBytesAllocateGigabytes) {
+    // 1 GB claimed for 10 bytes: the reader must refuse before allocating (default limits allow
+    // 2 GiB entries, so only the bound by the compressed size stops it).
+    Document doc;
+    step(doc, {{"op", "primitive"}, {"id", "keep"}, {"shape", "cube"}, {"size", {10, 10, 10}}, {"edge_mm", 2}});
+    const auto before = snapshot(doc);
+    auto refusal = [&](const std::string& bytes) {
+        try {
+            load_project_from_bytes(doc, bytes, "hostile.etoy");
+        } catch (const IoError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const std::string ten(10, 'x');
+    EXPECT_NE(refusal(zip_claiming(0, ten, 1u << 30)).find("stored, but its two sizes differ"), std::string::npos);
+    EXPECT_NE(refusal(zip_claiming(8, ten, 1u << 30)).find("claims 1073741824 bytes from 10 compressed bytes"),
+              std::string::npos);
+    EXPECT_NE(refusal(zip_claiming(12, ten, 100)).find("compression method 12"), std::string::npos);
+    // The writer's archives (deflate) are far inside the bound.
+    const auto bytes = project_to_bytes(doc);
+    Document other;
+    EXPECT_NO_THROW(load_project_from_bytes(other, std::string(bytes.begin(), bytes.end()), "ok.etoy"));
+    EXPECT_EQ(snapshot(doc), before);
+}
+
 TEST(Recipe, RefusesPathsOutsideTheOutFolder) {
     const fs::path out = "/tmp/out";
     EXPECT_EQ(resolve_output_path(out, "a/b.glb"), out / "a/b.glb");
