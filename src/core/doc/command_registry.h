@@ -11,6 +11,7 @@
 
 #include "core/doc/command.h"
 #include "core/doc/step_args.h"
+#include "core/ops/progress.h"
 
 namespace easytoy {
 
@@ -22,6 +23,11 @@ struct StepContext {
     std::vector<std::string>* warnings = nullptr;
     //! Long steps report their progress 0..1 here; returning false cancels (OperationCancelled).
     std::function<bool(double)> progress = {};
+    //! Reports the fraction done to `progress`; throws OperationCancelled when it says stop.
+    //! Steps call it between their phases, so a cancel is honoured within one phase.
+    void poll(double fraction) const {
+        if (progress && !progress(fraction)) throw OperationCancelled();
+    }
     //! A path from a step resolved against input_dir (absolute paths are kept for inputs).
     std::filesystem::path resolve_input(const std::string& path) const;
     void warn(const std::string& message) const {

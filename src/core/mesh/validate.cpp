@@ -2,6 +2,8 @@
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
+#include "core/mesh/polling_points.h"
+
 #include <nlohmann/json.hpp>
 
 #include <iterator>
@@ -105,7 +107,10 @@ MeshReport validate(const Mesh& mesh, const ValidateOptions& options) {
     if (options.check_self_intersections && r.faces > 0 && r.manifold) {
         std::vector<std::pair<FaceId, FaceId>> pairs;
         try {
-            PMP::self_intersections(sm, std::back_inserter(pairs));
+            PMP::self_intersections(sm, std::back_inserter(pairs),
+                                    CGAL::parameters::vertex_point_map(PollingPointMap(sm, options.progress, 1.0)));
+        } catch (const OperationCancelled&) {
+            throw;
         } catch (...) {
             pairs.resize(std::max<std::size_t>(pairs.size(), 1));
         }

@@ -8,12 +8,16 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/ops/progress.h"
 
 namespace easytoy {
 
 struct ValidateOptions {
     bool check_self_intersections = true;  //!< O(n log n) with an AABB tree; the slow part
     double degenerate_area_mm2 = 1e-12;    //!< faces at or below this area count as degenerate
+    //! Polled during the self-intersection test (mesh/polling_points.h); when it returns false,
+    //! validate() throws OperationCancelled. Not owned; may be null.
+    const ProgressCallback* progress = nullptr;
 };
 
 //! What validate() found. `ok` means: non-empty, closed, 2-manifold, every component
@@ -43,7 +47,7 @@ struct MeshReport {
 };
 
 //! Checks a mesh. O(n) plus O(n log n) for self-intersections. Never throws on a bad mesh: the
-//! report says what is wrong.
+//! report says what is wrong. \throw OperationCancelled only through options.progress
 MeshReport validate(const Mesh& mesh, const ValidateOptions& options = {});
 
 }  // namespace easytoy

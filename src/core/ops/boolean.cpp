@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/mesh/polling_points.h"
 #include "core/mesh/validate.h"
 #include "core/ops/band.h"
 #include "core/util/errors.h"
@@ -41,6 +42,46 @@ struct OriginVisitor : PMP::Corefinement::Default_visitor<SurfaceMesh> {
         tags(tm_tgt)[f_new] = found ? src[f_old] : 0;
     }
 };
+
+// Polls a progress callback from the corefinement's step hooks, so that merging or cutting a
+// large object can be cancelled mid-way (the corefinement of two 250k-face parts takes seconds).
+// OperationCancelled unwinds out of CGAL, which only worked on copies of the inputs. The hooks
+// are const in CGAL's visitor concept, hence the mutable counters.
+template <typename Base>
+struct ProgressVisitor : Base {
+    const ProgressCallback* progress = nullptr;
+    double from = 0, to = 1;  //!< the share of the caller's progress the corefinement stands for
+    mutable std::size_t steps = 0, total = 1;
+    mutable double at = 0;  //!< fraction of the corefinement done, 0..1
+
+    void poll(double f) const {
+        at = std::clamp(f, at, 1.0);
+        if (progress && *progress && !(*progress)(from + (to - from) * at)) throw OperationCancelled();
+    }
+    // Every 256th step: a step is one face or edge, a few microseconds.
+    void step(double lo, double hi) const {
+        if ((++steps & 255) == 0) poll(lo + (hi - lo) * static_cast<double>(steps) / static_cast<double>(total));
+    }
+    void start(std::size_t n, double f) const {
+        steps = 0;
+        total = std::max<std::size_t>(n, 1);
+        poll(f);
+    }
+    void start_filtering_intersections() const { poll(0); }
+    void progress_filtering_intersections(double d) const { poll(0.4 * d); }
+    void start_handling_edge_face_intersections(std::size_t n) const { start(n, 0.4); }
+    void edge_face_intersections_step() const { step(0.4, 0.55); }
+    void start_handling_intersection_of_coplanar_faces(std::size_t n) const { start(n, 0.55); }
+    void intersection_of_coplanar_faces_step() const { step(0.55, 0.6); }
+    void start_triangulating_faces(std::size_t n) const { start(n, 0.6); }
+    void triangulating_faces_step() const { step(0.6, 0.85); }
+    void start_building_output() const { poll(0.85); }
+    void end_building_output() const { poll(1.0); }
+};
+
+void poll_progress(const ProgressCallback& progress, double f) {
+    if (progress && !progress(f)) throw OperationCancelled();
+}
 
 std::string fmt(const char* format, double value) {
     char buf[64];
@@ -156,9 +197,11 @@ std::string self_intersecting(const std::string& name) {
 
 }  // namespace
 
-void check_solid(const Mesh& mesh, const std::string& name) {
+void check_solid(const Mesh& mesh, const std::string& name, const ProgressCallback& progress) {
     check_closed_solid(mesh, name);
-    if (PMP::does_self_intersect(mesh.surface())) throw TopologyError(self_intersecting(name));
+    const PollingPointMap points(mesh.surface(), &progress);
+    if (PMP::does_self_intersect(mesh.surface(), CGAL::parameters::vertex_point_map(points)))
+        throw TopologyError(self_intersecting(name));
 }
 
 MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
@@ -166,6 +209,7 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
         throw InvalidInput("the blend radius must be a non-negative number of mm");
     const std::string& na = options.names[0];
     const std::string& nb = options.names[1];
+    poll_progress(options.progress, 0);
     if (options.check_whole_inputs) {
         check_solid(a, na);
         check_solid(b, nb);
@@ -179,12 +223,18 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
     const std::string apart = "Wrong placement: " + na + " and " + nb + " do not meet — move one so they overlap";
     if (!boxes_overlap(a, b)) throw TopologyError(apart);
 
+    poll_progress(options.progress, 0.1);
     SurfaceMesh ca = a.surface(), cb = b.surface();
     auto curve = ca.add_property_map<EdgeId, bool>("e:_curve", false).first;
     bool manifold = false;
+    ProgressVisitor<PMP::Corefinement::Default_visitor<SurfaceMesh>> visitor;
+    visitor.progress = &options.progress;
+    visitor.from = 0.15;
+    visitor.to = 0.75;
     try {
         // The corefinement checks the faces near the intersection for self-intersections itself.
-        manifold = PMP::corefine_and_compute_union(ca, cb, ca, CGAL::parameters::throw_on_self_intersection(true),
+        manifold = PMP::corefine_and_compute_union(ca, cb, ca,
+                                                   CGAL::parameters::throw_on_self_intersection(true).visitor(visitor),
                                                    CGAL::parameters::default_values(),
                                                    CGAL::parameters::edge_is_constrained_map(curve));
     } catch (const PMP::Corefinement::Self_intersection_exception&) {
@@ -193,6 +243,7 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
     }
     const std::string touch = "Wrong placement: " + na + " and " + nb + " only touch — move one so they overlap";
     if (!manifold) throw TopologyError(touch);
+    poll_progress(options.progress, 0.75);
     ca.collect_garbage();
     Mesh& u = result.mesh;
     u.surface() = std::move(ca);
@@ -226,6 +277,7 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
                             " meet tangentially, so their union has no clean surface (" + why +
                             ") — move one so they cross clearly");
 
+    poll_progress(options.progress, 0.85);
     if (options.blend) {
         const double radius = options.blend_radius_mm > 0 ? options.blend_radius_mm : 3.0 * edge;
         result.blended = blend(u, points, on_curve, radius, edge, result.notes);
@@ -248,7 +300,7 @@ Mesh intersect(const Mesh& a, const Mesh& b) {
     return out;
 }
 
-SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter) {
+SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter, const ProgressCallback& progress) {
     SurfaceMesh cs = solid.surface(), cc = cutter.surface();
     OriginVisitor::tags(cs);
     auto cutter_tags = OriginVisitor::tags(cc);
@@ -260,7 +312,8 @@ SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter) {
     out[PMP::Corefinement::INTERSECTION] = &inside;
     out[PMP::Corefinement::TM1_MINUS_TM2] = &outside;
     std::array<bool, 4> ok{};
-    OriginVisitor visitor;
+    ProgressVisitor<OriginVisitor> visitor;
+    visitor.progress = &progress;
     try {
         ok = PMP::corefine_and_compute_boolean_operations(
             cs, cc, out, CGAL::parameters::throw_on_self_intersection(true).visitor(visitor),

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/ops/progress.h"
 
 namespace easytoy {
 
@@ -32,6 +33,9 @@ struct MergeOptions {
     bool check_whole_inputs = false;
     //! Names used in messages ("the body", "the head").
     std::array<std::string, 2> names{"the first part", "the second part"};
+    //! Called with the fraction done, also from inside the corefinement; false cancels the merge
+    //! (OperationCancelled), leaving the inputs as they were.
+    ProgressCallback progress = {};
 };
 
 struct MergeResult {
@@ -62,7 +66,8 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options = {}
 
 //! Throws TopologyError (naming `name`) unless `mesh` is a closed, outward-oriented 2-manifold
 //! without degenerate faces or self-intersections. O(n log n).
-void check_solid(const Mesh& mesh, const std::string& name);
+//! \throw OperationCancelled when `progress` (polled during the self-intersection test) says stop
+void check_solid(const Mesh& mesh, const std::string& name, const ProgressCallback& progress = {});
 
 //! The two sides of a solid split by another closed solid (the cut's swept stroke).
 struct SolidSplit {
@@ -76,7 +81,8 @@ struct SolidSplit {
 //! Cost: one corefinement, O((n + m) log).
 //! \pre  `solid` passes check_solid(); `cutter` is a closed solid
 //! \throw TopologyError if a side would not be a 2-manifold (the cutter only grazes the solid)
-SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter);
+//! \throw OperationCancelled when `progress` (polled inside the corefinement) returns false
+SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter, const ProgressCallback& progress = {});
 
 //! The intersection A ∩ B of two closed solids (used to check merges: vol(A ∪ B) = vol(A) +
 //! vol(B) − vol(A ∩ B)); empty when they do not overlap. One corefinement, O((n + m) log).

@@ -210,7 +210,12 @@ void finish_side(Mesh& side, double edge) {
 }  // namespace
 
 CutResult cut(const Mesh& mesh, const Affine& to_view, const std::vector<Vec2>& stroke_in, const CutOptions& options) {
-    check_solid(mesh, options.name);
+    auto poll = [&](double f) {
+        if (options.progress && !options.progress(f)) throw OperationCancelled();
+    };
+    poll(0);
+    check_solid(mesh, options.name, options.progress);
+    poll(0.2);
     // The object in the view frame: its silhouette's box and its depth range.
     Rect r{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
            -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
@@ -243,7 +248,10 @@ CutResult cut(const Mesh& mesh, const Affine& to_view, const std::vector<Vec2>& 
 
     Mesh cutter = prism(region, wmin - margin, wmax + margin);
     cutter.transform(to_view.inverse());
-    SolidSplit split = split_by_solid(mesh, cutter);
+    poll(0.25);
+    const ProgressCallback split_progress = [&](double f) { return !options.progress || options.progress(0.25 + 0.4 * f); };
+    SolidSplit split = split_by_solid(mesh, cutter, split_progress);
+    poll(0.65);
     if (split.inside.empty() || split.outside.empty())
         throw TopologyError("the cut stroke does not cross " + options.name +
                             " — draw it across the object's outline");
@@ -252,11 +260,16 @@ CutResult cut(const Mesh& mesh, const Affine& to_view, const std::vector<Vec2>& 
     result.right = std::move(split.inside);
     result.left = std::move(split.outside);
     finish_side(result.right, edge);
+    poll(0.7);
     finish_side(result.left, edge);
+    poll(0.75);
     result.volume_left = mesh_volume(result.left);
     result.volume_right = mesh_volume(result.right);
     for (const Mesh* side : {&result.left, &result.right}) {
-        const MeshReport rep = validate(*side);
+        poll(side == &result.left ? 0.8 : 0.9);
+        ValidateOptions vo;
+        vo.progress = &options.progress;
+        const MeshReport rep = validate(*side, vo);
         if (!rep.ok)
             throw TopologyError("the cut leaves a side of " + options.name + " that is not a clean solid (" +
                                 (rep.problems.empty() ? std::string("invalid") : rep.problems.front()) +

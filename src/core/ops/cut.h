@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/ops/progress.h"
 
 namespace easytoy {
 
@@ -23,6 +24,9 @@ struct CutOptions {
     double cap_edge_mm = 0;
     //! Name used in messages ("the body").
     std::string name = "the object";
+    //! Called with the fraction done (also from inside the corefinement); false cancels the cut
+    //! (OperationCancelled).
+    ProgressCallback progress = {};
 };
 
 //! Both sides of the cut, in the mesh's coordinates; each is a closed, outward 2-manifold (it may

@@ -152,7 +152,9 @@ SymmetrizeResult mirror_half(const Mesh& mesh, const PlaneFrame& frame, double e
             if (std::abs(joined.position(v).x) < radius) band.push_back(v);
         if (fair_vertices(joined, band)) {
             symmetrize_positions(joined, result.mirror);
-            if (validate(joined).ok) result.seam_smoothed = true;
+            ValidateOptions vo;
+            vo.progress = &options.progress;
+            if (validate(joined, vo).ok) result.seam_smoothed = true;
             else result.notes.push_back("the seam was left sharp: smoothing it would fold the surface");
         } else {
             result.notes.push_back("the seam was left sharp: fairing the band failed");
@@ -160,7 +162,9 @@ SymmetrizeResult mirror_half(const Mesh& mesh, const PlaneFrame& frame, double e
         if (!result.seam_smoothed) joined = sharp;
     }
     if (!result.seam_smoothed) {
-        const MeshReport r = validate(joined);
+        ValidateOptions vo;
+        vo.progress = &options.progress;
+        const MeshReport r = validate(joined, vo);
         if (!r.ok)
             throw TopologyError("the mirrored " + options.name + " is not a clean solid (" +
                                 (r.problems.empty() ? std::string("invalid") : r.problems.front()) +
@@ -179,6 +183,7 @@ SymmetrizeResult symmetrize(const Mesh& mesh, const MirrorPlane& plane, const Sy
     if (options.seam_radius_mm < 0 || !std::isfinite(options.seam_radius_mm))
         throw InvalidInput("the seam radius must be a non-negative number of mm");
     if (mesh.empty()) throw InvalidInput(options.name + " has no surface");
+    if (options.progress && !options.progress(0)) throw OperationCancelled();
     {
         ValidateOptions vo;
         vo.check_self_intersections = false;

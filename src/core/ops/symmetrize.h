@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/ops/progress.h"
 
 namespace easytoy {
 
@@ -23,6 +24,8 @@ struct SymmetrizeOptions {
     double seam_radius_mm = 0;
     //! Name used in messages ("the body").
     std::string name = "the object";
+    //! Polled (with 0) during the checks of the result; false cancels (OperationCancelled).
+    ProgressCallback progress = {};
 };
 
 struct SymmetrizeResult {

@@ -94,8 +94,12 @@ SceneObject baked(const SceneObject& o, Mesh mesh) {
 std::unique_ptr<Command> make_merge_command(const StepArgs& a, const Document& doc, const StepContext& ctx) {
     a.allow_only({"stroke", "blend", "blend_radius_mm"});
     const std::vector<Vec2> stroke = a.points("stroke", 2, 100'000);
+    // Each pick builds a picker of every object (about 0.7 s of CPU for two 330k-face objects):
+    // the cancel is looked at between them.
     const auto first = pick_object(doc, stroke.front());
+    ctx.poll(0);
     const auto last = pick_object(doc, stroke.back());
+    ctx.poll(0);
     if (!first)
         throw InvalidInput("the stroke's first end is not on any object — start it on one of the two parts to merge");
     if (!last)
@@ -115,10 +119,13 @@ std::unique_ptr<Command> make_merge_command(const StepArgs& a, const Document& d
     if (a.has("blend_radius_mm") && !(options.blend_radius_mm > 0))
         throw InvalidInput("field \"blend_radius_mm\" must be positive");
     options.names = {quoted(keep.id), quoted(other.id)};
+    options.progress = [&ctx](double f) { return !ctx.progress || ctx.progress(0.9 * f); };
     MergeResult r = merge(*keep.mesh, b, options);
+    ctx.poll(0.9);
     for (const std::string& note : r.notes) ctx.warn(note);
     std::vector<SceneObject> before{keep, other}, after{baked(keep, std::move(r.mesh))};
     carry_merged(keep, other, other_to_keep, after.front());
+    ctx.poll(1.0);
     return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(),
                                                    "Merge " + other.id + " into " + keep.id, false);
 }
@@ -146,7 +153,9 @@ std::unique_ptr<Command> make_cut_command(const StepArgs& a, const Document& doc
     const Affine to_view = view_plane_frame(doc.camera()).inverse().compose(o.transform);
     CutOptions options;
     options.name = quoted(o.id);
+    options.progress = [&ctx](double f) { return !ctx.progress || ctx.progress(0.9 * f); };
     CutResult r = cut(*o.mesh, to_view, stroke, options);
+    ctx.poll(0.9);
     std::vector<SceneObject> after;
     std::string label = "Cut " + o.id;
     switch (keep) {
@@ -164,8 +173,8 @@ std::unique_ptr<Command> make_cut_command(const StepArgs& a, const Document& doc
             break;
         }
     }
-    (void)ctx;
     for (SceneObject& part : after) carry_surface(o, part);
+    ctx.poll(1.0);
     std::vector<SceneObject> before{o};
     return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(), label, false);
 }
@@ -202,7 +211,10 @@ std::unique_ptr<Command> make_symmetrize_command(const StepArgs& a, const Docume
     SymmetrizeOptions options;
     options.name = quoted(o.id);
     options.smooth_seam = a.boolean_or("smooth_seam", true);
+    options.progress = [&ctx](double f) { return !ctx.progress || ctx.progress(0.8 * f); };
+    ctx.poll(0);
     SymmetrizeResult r = symmetrize(o.world_mesh(), plane, options);
+    ctx.poll(0.8);
     for (const std::string& note : r.notes) ctx.warn(note);
     // Back into the object's local coordinates: its placement (and so its handles) stays.
     const Affine to_local = o.transform.inverse();
@@ -216,6 +228,7 @@ std::unique_ptr<Command> make_symmetrize_command(const StepArgs& a, const Docume
     const Vec3 n_local{m.m[0] * n.x + m.m[3] * n.y + m.m[6] * n.z, m.m[1] * n.x + m.m[4] * n.y + m.m[7] * n.z,
                        m.m[2] * n.x + m.m[5] * n.y + m.m[8] * n.z};
     carry_mirrored(o, p_local, n_local, after.front());
+    ctx.poll(1.0);
     return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(), "Symmetrize " + o.id,
                                                    false);
 }

@@ -73,8 +73,10 @@ ScenePick require_pick(const Document& doc, Vec2 uv, const char* what, const std
 // Swaps the deformed mesh in, after telling whether the moved part now crosses the surface.
 std::unique_ptr<Command> finish(const SceneObject& before, Mesh mesh, const std::vector<VertexId>& moved,
                                 const StepArgs& a, const StepContext& ctx, std::string label) {
+    ctx.poll(0.6);
     const std::string w = self_intersection_warning(before.id, count_moved_self_intersections(mesh, faces_around(mesh, moved)));
     if (!w.empty()) ctx.warn(w);
+    ctx.poll(0.9);
     SceneObject after = before;
     after.mesh = std::make_shared<const Mesh>(std::move(mesh));
     after.source_curve.clear();  // the deformation bakes the inflated shape
@@ -89,10 +91,13 @@ std::unique_ptr<Command> make_deform_disk_command(const StepArgs& a, const Docum
     const double radius = a.number("radius");
     if (!(radius > 0)) throw InvalidInput("field \"radius\" must be a positive geodesic distance (mm)");
     const Vec2 drag = a.vec2("drag");
+    ctx.poll(0);
     const ScenePick pick = require_pick(doc, center, "the disk's centre");
+    ctx.poll(0.2);
     const SceneObject& before = doc.object(pick.object);
     const VertexId o = nearest_corner(*before.mesh, pick.face, pick.local);
     const DiskSelection disk(*before.mesh, o, radius, before.transform);
+    ctx.poll(0.4);
     const Vec3 n = disk.normal_world();
     const Camera& cam = doc.camera();
     const double magnitude = disk_drag_magnitude(drag, {dot(n, cam.u_axis()), dot(n, cam.v_axis())});
@@ -111,7 +116,9 @@ std::unique_ptr<Command> make_deform_articulate_command(const StepArgs& a, const
     ArticulateOptions options;
     options.band_mm = a.number_or("band", 0.0);
     if (a.has("band") && !(options.band_mm > 0)) throw InvalidInput("field \"band\" must be a positive width (mm)");
+    ctx.poll(0);
     const ScenePick pick = require_pick(doc, joint, "the joint");
+    ctx.poll(0.1);
     const SceneObject& before = doc.object(pick.object);
     std::optional<VertexId> seed;
     if (auto end = pick_surface(doc, bone_end, before.id)) seed = nearest_corner(*before.mesh, end->face, end->local);
@@ -134,6 +141,7 @@ std::unique_ptr<Command> make_deform_articulate_command(const StepArgs& a, const
     }
     const ArticulateSelection part(*before.mesh, object_to_view(before, doc.camera()), joint, bone_end, seed,
                                    region_vertices.empty() ? nullptr : &region_vertices, options);
+    ctx.poll(0.4);
     Mesh mesh = *before.mesh;
     part.apply(mesh, articulate_angle(joint, bone_end, to));
     return finish(before, std::move(mesh), part.vertices(), a, ctx, "Bend " + before.id);
@@ -165,8 +173,10 @@ std::unique_ptr<Command> make_deform_box_command(const StepArgs& a, const Docume
         nu = grid_count(g[0], 0), nv = grid_count(g[1], 1);
     }
     const Affine to_view = object_to_view(before, doc.camera());
+    ctx.poll(0);
     BoxLattice lattice = make_box_lattice(*before.mesh, to_view, axis[0], axis[1], nu, nv);
     const BoxSelection box(*before.mesh, to_view, lattice);
+    ctx.poll(0.4);
     const auto& drags = a.json().contains("drags") ? a.json()["drags"] : nlohmann::json::array();
     if (!a.has("drags")) throw InvalidInput("missing field \"drags\" (a list of {\"from\": [u,v], \"to\": [u,v]})");
     if (!drags.is_array() || drags.size() > 1000) throw InvalidInput("field \"drags\" must be a list of {\"from\": [u,v], \"to\": [u,v]}");

@@ -46,9 +46,11 @@ Mesh working_copy(const SceneObject& o) {
     return m;
 }
 
-void check_result(const Mesh& m, const SceneObject& o, const std::string& what, bool self_intersections = true) {
+void check_result(const Mesh& m, const SceneObject& o, const std::string& what, const StepContext& ctx,
+                  bool self_intersections = true) {
     ValidateOptions options;
     options.check_self_intersections = self_intersections;
+    options.progress = &ctx.progress;
     const MeshReport r = validate(m, options);
     if (r.ok) return;
     std::string why = r.problems.empty() ? "it is not a valid solid" : r.problems.front();
@@ -92,7 +94,9 @@ std::unique_ptr<Command> make_simplify_command(const StepArgs& a, const Document
                       r.faces, before.id.c_str());
         ctx.warn(buf);
     }
-    check_result(m, before, "simplifying");
+    ctx.poll(1.0);
+    check_result(m, before, "simplifying", ctx);
+    ctx.poll(1.0);
     return replace_mesh(before, std::move(m), a, "Simplify " + before.id);
 }
 
@@ -112,7 +116,9 @@ std::unique_ptr<Command> make_smooth_command(const StepArgs& a, const Document& 
     o.fade_rings = static_cast<int>(a.integer_or("fade_rings", o.fade_rings, 1000));
     o.progress = ctx.progress;
     if (!smooth(m, region, o)) throw OperationCancelled();
-    check_result(m, before, "smoothing");
+    ctx.poll(1.0);
+    check_result(m, before, "smoothing", ctx);
+    ctx.poll(1.0);
     return replace_mesh(before, std::move(m), a, "Smooth " + before.id);
 }
 
@@ -130,7 +136,9 @@ std::unique_ptr<Command> make_refine_command(const StepArgs& a, const Document& 
     if (!refine(m, region, o)) throw OperationCancelled();
     // Midpoint splitting leaves the surface where it was, so it cannot make it cross itself: only
     // Loop positions need the (costly, O(n log n)) intersection test.
-    check_result(m, before, "refining", o.loop_positions);
+    ctx.poll(1.0);
+    check_result(m, before, "refining", ctx, o.loop_positions);
+    ctx.poll(1.0);
     return replace_mesh(before, std::move(m), a, "Refine " + before.id);
 }
 

@@ -68,13 +68,16 @@ double width_of(const StepArgs& a) {
     return w;
 }
 
-std::unique_ptr<Command> add_layer(const StepArgs& a, const SceneObject& o, PaintLayer layer, const std::string& what) {
+std::unique_ptr<Command> add_layer(const StepArgs& a, const SceneObject& o, PaintLayer layer, const std::string& what,
+                                   const StepContext& ctx) {
     if (!o.mesh || o.mesh->empty()) throw InvalidInput("object " + quoted(o.id) + " has no surface to paint");
+    ctx.poll(0.3);
     try {
         rebuild_path(layer, *o.mesh, o.transform, paint_spacing_mm(layer));
     } catch (const InvalidInput& e) {
         throw InvalidInput(std::string(e.what()) + " (object " + quoted(o.id) + ")");
     }
+    ctx.poll(0.9);
     SceneObject after = o;
     const std::string label = what + " on " + o.id;
     after.paint.push_back(std::move(layer));
@@ -82,7 +85,8 @@ std::unique_ptr<Command> add_layer(const StepArgs& a, const SceneObject& o, Pain
     return std::make_unique<ReplaceObjectsCommand>(std::move(b), std::move(c), a.json(), label);
 }
 
-std::unique_ptr<Command> make_paint_curve(const StepArgs& a, const Document& doc, const StepContext&) {
+std::unique_ptr<Command> make_paint_curve(const StepArgs& a, const Document& doc, const StepContext& ctx) {
+    ctx.poll(0);
     a.allow_only({"points", "color", "width", "object", "id"});
     const std::vector<Vec2> pts = a.points("points", 2, 100'000);
     const SceneObject& o = painted_object(a, doc, pts, "paint curve");
@@ -93,10 +97,11 @@ std::unique_ptr<Command> make_paint_curve(const StepArgs& a, const Document& doc
     l.width_mm = width_of(a);
     l.view = doc.camera();
     l.curve = fit_stroke(pts, false);
-    return add_layer(a, o, std::move(l), "Paint curve");
+    return add_layer(a, o, std::move(l), "Paint curve", ctx);
 }
 
-std::unique_ptr<Command> make_paint_stroke(const StepArgs& a, const Document& doc, const StepContext&) {
+std::unique_ptr<Command> make_paint_stroke(const StepArgs& a, const Document& doc, const StepContext& ctx) {
+    ctx.poll(0);
     a.allow_only({"points", "color", "width", "object", "id"});
     const std::vector<Vec2> pts = a.points("points", 2, 100'000);
     const SceneObject& o = painted_object(a, doc, pts, "paint stroke");
@@ -107,10 +112,11 @@ std::unique_ptr<Command> make_paint_stroke(const StepArgs& a, const Document& do
     l.width_mm = width_of(a);
     l.view = doc.camera();
     l.points = pts;
-    return add_layer(a, o, std::move(l), "Paint stroke");
+    return add_layer(a, o, std::move(l), "Paint stroke", ctx);
 }
 
-std::unique_ptr<Command> make_fill(const StepArgs& a, const Document& doc, const StepContext&) {
+std::unique_ptr<Command> make_fill(const StepArgs& a, const Document& doc, const StepContext& ctx) {
+    ctx.poll(0);
     a.allow_only({"region", "color", "object", "id"});
     const std::vector<Vec2> pts = a.points("region", 3, 100'000);
     const SceneObject& o = painted_object(a, doc, pts, "fill outline");
@@ -120,7 +126,7 @@ std::unique_ptr<Command> make_fill(const StepArgs& a, const Document& doc, const
     l.color = step_color(a, doc);
     l.view = doc.camera();
     l.points = pts;
-    return add_layer(a, o, std::move(l), "Fill");
+    return add_layer(a, o, std::move(l), "Fill", ctx);
 }
 
 std::unique_ptr<Command> make_paint_layer(const StepArgs& a, const Document& doc, const StepContext& ctx) {

@@ -79,8 +79,9 @@ void join_ends_to_seams(std::vector<SurfaceAnchor>& path, const SeamEndSnap& sna
     if (!snapped.end) join(false);
 }
 
-std::unique_ptr<Command> make_seam(const StepArgs& a, const Document& doc, const StepContext&) {
+std::unique_ptr<Command> make_seam(const StepArgs& a, const Document& doc, const StepContext& ctx) {
     a.allow_only({"points", "closed", "outline", "object", "id"});
+    ctx.poll(0);
     Seam s;
     s.view = doc.camera();
     const SceneObject* o = nullptr;
@@ -101,6 +102,7 @@ std::unique_ptr<Command> make_seam(const StepArgs& a, const Document& doc, const
             if (!id) throw InvalidInput("the seam does not touch any object: draw it on the surface");
             o = &doc.object(*id);
         }
+        ctx.poll(0.3);
         SeamEndSnap snap;
         if (!s.closed) snap = snap_to_seam_ends(pts, o->seams, s.view, o->transform, kSnapMm / s.view.zoom);
         s.points = pts;
@@ -112,6 +114,7 @@ std::unique_ptr<Command> make_seam(const StepArgs& a, const Document& doc, const
             throw InvalidInput(std::string(e.what()) + " (object " + quoted(o->id) + ")");
         }
     }
+    ctx.poll(0.9);
     s.id = new_seam_id(a, *o);
     SceneObject after = *o;
     const std::string label = "Seam " + s.id + " on " + o->id;
