@@ -296,7 +296,7 @@ void MainWindow::build_toolbars() {
     model->addSeparator();
     for (const char* n : {"tool_merge", "tool_cut", "tool_symmetrize", "symmetrize_lr"}) model->addAction(action(n));
     model->addSeparator();
-    for (const char* n : {"tool_seam", "seam_outline", "seams_show", "patterns_view", "pattern_export"})
+    for (const char* n : {"tool_seam", "seam_outline", "seam_suggest", "seams_show", "patterns_view", "pattern_export"})
         model->addAction(action(n));
 
     build_paint_toolbar();

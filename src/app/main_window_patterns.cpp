@@ -53,6 +53,15 @@ void MainWindow::build_pattern_actions() {
     connect(patterns_panel_, &QDockWidget::visibilityChanged, this, [this](bool on) {
         if (on) patterns_panel_->rebuild();
     });
+    // Suggest seams: proposals on a worker thread, shown in the Patterns dock (Accept all / Reject).
+    connect(make_action("seam_suggest", tr("Suggest seams"), "seam_suggest", {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N)},
+                        tr("Propose seams for the selected part so every piece stretches less than the strain target, "
+                           "with few pieces; accept or reject them in the Patterns view")),
+            &QAction::triggered, this, [this] {
+                patterns_panel_->show();
+                patterns_panel_->raise();
+                patterns_panel_->suggest_seams();
+            });
     connect(make_action("pattern_export", tr("Export pattern…"), "pattern_export",
                         {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E)},
                         tr("Write the pattern pieces: PDF at 1:1 tiled on paper, SVG, DXF, PNG or the JSON report")),

@@ -211,6 +211,7 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     stuffing->addWidget(stuff_);
     stuffing->addWidget(show_stuffed_);
     v->addLayout(stuffing);
+    build_suggest_row(v);
     stuff_timer_ = new QTimer(this);
     stuff_timer_->setInterval(100);
     connect(stuff_timer_, &QTimer::timeout, this, &PatternPanel::poll_stuffing);
@@ -243,7 +244,9 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
 PatternPanel::~PatternPanel() {
     if (cancel_) *cancel_ = true;
     if (stuff_cancel_) *stuff_cancel_ = true;
+    if (suggest_cancel_) *suggest_cancel_ = true;
     if (job_.valid()) job_.wait();
+    if (suggest_job_.valid()) suggest_job_.wait();
     if (stuff_job_.valid()) stuff_job_.wait();
 }
 

@@ -11,11 +11,14 @@
 #include <future>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "core/doc/pattern_build.h"
 #include "core/doc/preview_build.h"
+#include "core/pattern/suggest_seams.h"
 
 class QLabel;
+class QBoxLayout;
 class QCheckBox;
 class QComboBox;
 class QPushButton;
@@ -63,6 +66,15 @@ public:
     //! Starts a build now (the window calls it when the dock is shown).
     void rebuild();
     void export_to_file();
+    //! "Suggest seams" for the selected object: proposes seams on a worker thread (progress in the
+    //! status line; clicking again cancels), shows them on the model in their own colour, and
+    //! offers Accept all (one undoable suggest_seams step) or Reject.
+    void suggest_seams();
+    void accept_suggestion();
+    void reject_suggestion();
+    //! The proposal shown, if any (for the tests).
+    const SuggestSeamsResult* suggestion() const { return suggestion_ ? &*suggestion_ : nullptr; }
+    bool suggesting() const { return suggest_job_.valid(); }
 
 private:
     void schedule();
@@ -74,6 +86,10 @@ private:
     void stuff();
     void poll_stuffing();
     void show_stuffed(bool on);
+    //! The Suggest seams row (pattern_panel_suggest.cpp).
+    void build_suggest_row(QBoxLayout* layout);
+    void poll_suggestion();
+    void show_suggestion(bool on);
 
     Editor& editor_;
     Viewport& viewport_;
@@ -99,6 +115,17 @@ private:
     std::shared_ptr<const StuffedPreview> stuffed_;
     std::map<std::string, MeshPtr> stuffed_meshes_;
     std::map<std::string, std::vector<Color>> stuffed_colors_;
+    // Suggest seams (issue 9).
+    QPushButton* suggest_ = nullptr;
+    QPushButton* accept_ = nullptr;
+    QPushButton* reject_ = nullptr;
+    QTimer* suggest_timer_ = nullptr;
+    std::future<SuggestSeamsResult> suggest_job_;
+    std::shared_ptr<std::atomic<bool>> suggest_cancel_;
+    std::shared_ptr<std::atomic<int>> suggest_percent_;
+    std::string suggest_object_;
+    double suggest_target_ = 0.03;
+    std::optional<SuggestSeamsResult> suggestion_;
 };
 
 }  // namespace easytoy

@@ -28,6 +28,46 @@ std::vector<ScreenPoint> seam_on_screen(const Viewport& viewport, const Camera& 
     return out;
 }
 
+namespace {
+
+// One seam: the side facing the viewer solid, the far side dotted, its label near the middle.
+void draw_seam(QPainter& p, const Viewport& viewport, const Camera& cam, const SceneObject& o, const Seam& s,
+               const QColor& ink) {
+    const auto pts = seam_on_screen(viewport, cam, o, s);
+    const std::size_t n = pts.size();
+    QColor faint = ink;
+    faint.setAlpha(90);
+    for (std::size_t i = 0; i + 1 < n + (s.closed ? 1 : 0); ++i) {
+        const ScreenPoint& a = pts[i];
+        const ScreenPoint& b = pts[(i + 1) % n];
+        const bool front = a.front && b.front;
+        p.setPen(QPen(front ? ink : faint, front ? 2.2 : 1.2, front ? Qt::SolidLine : Qt::DotLine, Qt::RoundCap));
+        p.drawLine(a.px, b.px);
+    }
+    // The label at the first front-facing anchor near the middle.
+    for (std::size_t k = 0; k < n; ++k) {
+        const ScreenPoint& q = pts[(n / 2 + k) % n];
+        if (!q.front) continue;
+        // Text as a path: the OpenGL paint engine's glyph cache garbles small text on
+        // some drivers (Mesa's llvmpipe), a filled path draws the same everywhere.
+        QFont font = p.font();
+        font.setPixelSize(11);
+        font.setBold(true);
+        QPainterPath text;
+        text.addText(0, 0, font, QString::fromStdString(s.id));
+        const QRectF tb = text.boundingRect();
+        const QRectF r(q.px + QPointF(6, -18), QSizeF(tb.width() + 8, 15));
+        p.setPen(Qt::NoPen);
+        p.setBrush(ink);
+        p.drawRoundedRect(r, 4, 4);
+        p.setBrush(QColor(255, 255, 255));
+        p.drawPath(text.translated(r.left() + 4 - tb.left(), r.center().y() - tb.center().y()));
+        break;
+    }
+}
+
+}  // namespace
+
 void draw_seams(QPainter& p, const Viewport& viewport, const Document& doc) {
     const Camera& cam = doc.camera();
     p.save();
@@ -35,39 +75,18 @@ void draw_seams(QPainter& p, const Viewport& viewport, const Document& doc) {
     const QColor ink(20, 90, 200);
     for (const SceneObject& o : doc.objects()) {
         if (!o.visible) continue;
-        for (const Seam& s : o.seams) {
-            const auto pts = seam_on_screen(viewport, cam, o, s);
-            const std::size_t n = pts.size();
-            for (std::size_t i = 0; i + 1 < n + (s.closed ? 1 : 0); ++i) {
-                const ScreenPoint& a = pts[i];
-                const ScreenPoint& b = pts[(i + 1) % n];
-                const bool front = a.front && b.front;
-                p.setPen(QPen(front ? ink : QColor(20, 90, 200, 90), front ? 2.2 : 1.2, front ? Qt::SolidLine : Qt::DotLine,
-                              Qt::RoundCap));
-                p.drawLine(a.px, b.px);
-            }
-            // The label at the first front-facing anchor near the middle.
-            for (std::size_t k = 0; k < n; ++k) {
-                const ScreenPoint& q = pts[(n / 2 + k) % n];
-                if (!q.front) continue;
-                // Text as a path: the OpenGL paint engine's glyph cache garbles small text on
-                // some drivers (Mesa's llvmpipe), a filled path draws the same everywhere.
-                QFont font = p.font();
-                font.setPixelSize(11);
-                font.setBold(true);
-                QPainterPath text;
-                text.addText(0, 0, font, QString::fromStdString(s.id));
-                const QRectF tb = text.boundingRect();
-                const QRectF r(q.px + QPointF(6, -18), QSizeF(tb.width() + 8, 15));
-                p.setPen(Qt::NoPen);
-                p.setBrush(ink);
-                p.drawRoundedRect(r, 4, 4);
-                p.setBrush(QColor(255, 255, 255));
-                p.drawPath(text.translated(r.left() + 4 - tb.left(), r.center().y() - tb.center().y()));
-                break;
-            }
-        }
+        for (const Seam& s : o.seams) draw_seam(p, viewport, cam, o, s, ink);
     }
+    p.restore();
+}
+
+void draw_proposed_seams(QPainter& p, const Viewport& viewport, const Document& doc, const std::string& object,
+                         const std::vector<Seam>& seams) {
+    const SceneObject* o = doc.find_object(object);
+    if (!o || !o->visible) return;
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing);
+    for (const Seam& s : seams) draw_seam(p, viewport, doc.camera(), *o, s, QColor(214, 30, 160));
     p.restore();
 }
 

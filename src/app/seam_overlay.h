@@ -23,4 +23,8 @@ std::vector<ScreenPoint> seam_on_screen(const Viewport& viewport, const Camera& 
 //! Draws every visible object's seams with their labels.
 void draw_seams(QPainter& p, const Viewport& viewport, const Document& doc);
 
+//! Draws seams proposed for `object` (not in the document yet) in the proposal colour, magenta.
+void draw_proposed_seams(QPainter& p, const Viewport& viewport, const Document& doc, const std::string& object,
+                         const std::vector<Seam>& seams);
+
 }  // namespace easytoy

@@ -78,6 +78,7 @@ void Viewport::paintGL() {
         if (!tool_ || !tool_->shows_curves()) draw_free_curves(p, *this, editor_.doc());
         if (region_) region_->paint(p, *this);
         if (seams_visible_) draw_seams(p, *this, editor_.doc());
+        if (!proposed_seams_.empty()) draw_proposed_seams(p, *this, editor_.doc(), proposed_object_, proposed_seams_);
         if (!highlight_.empty()) {
             p.setPen(QPen(QColor(245, 140, 30), 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
             const Camera& cam = editor_.doc().camera();

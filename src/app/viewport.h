@@ -55,6 +55,13 @@ public:
         update();
     }
     bool overlay_visible() const { return overlay_; }
+    //! Proposed seams (Suggest seams) drawn over `object` in their own colour until replaced
+    //! (an empty object id: none).
+    void set_proposed_seams(std::string object, std::vector<Seam> seams) {
+        proposed_object_ = std::move(object);
+        proposed_seams_ = std::move(seams);
+        update();
+    }
 
     // --- the one mapping between widget pixels (logical) and view-plane millimetres ---
     double mm_per_pixel() const;
@@ -122,6 +129,8 @@ private:
     bool overlay_ = false;
     bool seams_visible_ = true;
     std::vector<std::vector<Vec3>> highlight_;
+    std::string proposed_object_;
+    std::vector<Seam> proposed_seams_;
     QString gl_error_;
     enum class Drag { None, Orbit, Pan } nav_ = Drag::None;
     QPointF nav_last_;

@@ -170,6 +170,10 @@ svg("seam", f'<path d="M4 19 C8 8 15 16 20 5" fill="none" stroke="#1a5ac8" strok
             f'<circle cx="4" cy="19" r="1.8" fill="{A}" {S} stroke-width="1"/><circle cx="20" cy="5" r="1.8" fill="{A}" {S} stroke-width="1"/>')
 svg("seam_outline", f'<ellipse cx="12" cy="12" rx="8" ry="9" fill="{A}" {S}/>'
                     f'<ellipse cx="12" cy="12" rx="8" ry="9" fill="none" stroke="#1a5ac8" stroke-width="1.6" stroke-dasharray="3 2"/>')
+svg("seam_suggest", f'<ellipse cx="11" cy="13" rx="8" ry="8.5" fill="{A}" {S}/>'
+                    f'<path d="M3 13 C7 10 15 10 19 13" fill="none" stroke="#d61ea0" stroke-width="1.6" stroke-dasharray="3 2"/>'
+                    f'<path d="M11 4.5 C8.5 8 8.5 18 11 21.5" fill="none" stroke="#d61ea0" stroke-width="1.6" stroke-dasharray="3 2"/>'
+                    f'<path d="M19 2 L20 4.5 L22.5 5.5 L20 6.5 L19 9 L18 6.5 L15.5 5.5 L18 4.5 Z" fill="#ffd84a" stroke="#33415c" stroke-width="0.8"/>')
 svg("seams_show", f'<path d="M2 12 C6 6 18 6 22 12 C18 18 6 18 2 12 Z" fill="none" {S}/>'
                   f'<circle cx="12" cy="12" r="3" fill="{B}" {S}/>'
                   f'<line x1="4" y1="19" x2="20" y2="19" stroke="#1a5ac8" stroke-width="1.6" stroke-dasharray="3 2"/>')
