@@ -42,6 +42,11 @@ void run(benchmark::State& state, FabricPreset preset, std::size_t direct_vertic
     state.counters["converged"] = r.converged;
     state.counters["hausdorff_mm"] = r.deviation.hausdorff_mm;
     state.counters["volume_ratio"] = r.deviation.volume_ratio;
+    state.counters["factorizations"] = r.stats.factorizations;
+    state.counters["factor_s"] = r.stats.factor_s;
+    state.counters["assemble_s"] = r.stats.assemble_s;
+    state.counters["line_search_s"] = r.stats.line_search_s;
+    state.counters["solve_total_s"] = r.stats.solve_total_s;
 }
 
 void BM_SimulateToy10kFelt(benchmark::State& state) { run(state, FabricPreset::Felt); }

@@ -7,6 +7,7 @@
 #include <future>
 #include <numbers>
 
+#include "core/doc/preview_build.h"
 #include "core/model/primitive.h"
 #include "core/pattern/fabric.h"
 #include "core/pattern/simulate.h"
@@ -240,4 +241,29 @@ TEST(Deviation, ScaledAndDentedSphere) {
     EXPECT_GT(e.worst_region_centre.z, 0.9 * R);
     EXPECT_GT(e.worst_region.size(), 3u);
     for (auto v : e.worst_region) EXPECT_GT(shell.positions[v].z, 0.7 * R);
+}
+
+// The suggestion names the place: thirds of the bounding box on each axis (y up, z to the viewer).
+TEST(PreviewSuggestion, NamesThePlaceOnTheModel) {
+    const Vec3 lo{-30, -30, -30}, hi{30, 30, 30};
+    EXPECT_EQ(place_name({0, 0, 0}, lo, hi), "middle");
+    EXPECT_EQ(place_name({0, 25, 29}, lo, hi), "top front");
+    EXPECT_EQ(place_name({-25, -25, -25}, lo, hi), "bottom back left");
+    EXPECT_EQ(place_name({21, 0, 0}, lo, hi), "right");
+    // A unit-cube-like shell whose vertex 0 (top front) is 4 mm out: the suggestion says so.
+    ObjectPreview pv;
+    pv.object = "cube";
+    pv.shell.positions = {{0, 30, 30}, {-30, -30, -30}, {30, -30, -30}, {30, 30, -30}};
+    pv.result.deviation.vertex_mm = {4.0, 0.5, 0.5, 0.5};
+    pv.result.deviation.worst_vertex = 0;
+    pv.result.deviation.worst_region_centre = {0, 30, 30};
+    pv.result.deviation.worst_bulges_out = true;
+    pv.transform = Affine::translation({0, 10, 0});  // world: y 40, still the top
+    const std::string s = deviation_suggestion(pv);
+    EXPECT_NE(s.find("bulges out 4.0 mm at the top front"), std::string::npos) << s;
+    EXPECT_NE(s.find("(0, 40, 30) mm"), std::string::npos) << s;
+    EXPECT_NE(s.find("dart"), std::string::npos) << s;
+    pv.result.deviation.worst_bulges_out = false;
+    EXPECT_NE(deviation_suggestion(pv).find("sinks in 4.0 mm"), std::string::npos);
+    EXPECT_NE(deviation_suggestion(pv).find("seam"), std::string::npos);
 }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 
 #include "core/mesh/io.h"
@@ -64,6 +65,41 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
     return out;
 }
 
+std::string place_name(Vec3 point, Vec3 lo, Vec3 hi) {
+    // -1 … 1 across the bounds on each axis; the outer thirds get a word.
+    auto t = [](double v, double a, double b) { return b > a ? 2 * (v - a) / (b - a) - 1 : 0.0; };
+    const double tx = t(point.x, lo.x, hi.x), ty = t(point.y, lo.y, hi.y), tz = t(point.z, lo.z, hi.z);
+    std::string s;
+    auto add = [&](const char* w) {
+        if (!s.empty()) s += ' ';
+        s += w;
+    };
+    if (ty > 1.0 / 3) add("top");
+    if (ty < -1.0 / 3) add("bottom");
+    if (tz > 1.0 / 3) add("front");
+    if (tz < -1.0 / 3) add("back");
+    if (tx > 1.0 / 3) add("right");
+    if (tx < -1.0 / 3) add("left");
+    return s.empty() ? "middle" : s;
+}
+
+std::string deviation_suggestion(const ObjectPreview& pv) {
+    const Deviation& d = pv.result.deviation;
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const Vec3& p : pv.shell.positions) {
+        const Vec3 w = pv.transform.apply(p);
+        lo = {std::min(lo.x, w.x), std::min(lo.y, w.y), std::min(lo.z, w.z)};
+        hi = {std::max(hi.x, w.x), std::max(hi.y, w.y), std::max(hi.z, w.z)};
+    }
+    const Vec3 c = pv.transform.apply(d.worst_region_centre);
+    const double mm = d.worst_vertex < d.vertex_mm.size() ? d.vertex_mm[d.worst_vertex] : 0.0;
+    char buf[320];
+    std::snprintf(buf, sizeof buf, "the toy %s %.1f mm at the %s, near (%.0f, %.0f, %.0f) mm: %s", d.worst_bulges_out ? "bulges out" : "sinks in",
+                  mm, place_name(c, lo, hi).c_str(), c.x, c.y, c.z,
+                  d.worst_bulges_out ? "add a dart there to take it in" : "add a seam there to hold the hollow");
+    return buf;
+}
+
 void write_preview_shape(const StuffedPreview& preview, const std::filesystem::path& path) {
     std::vector<Mesh> meshes;
     meshes.reserve(preview.objects.size());
@@ -94,8 +130,7 @@ nlohmann::json preview_report(const StuffedPreview& preview) {
                            {"residual", pv.result.residual},
                            {"max_strain", pv.result.max_strain},
                            {"largest_deviation_at", {c.x, c.y, c.z}},
-                           {"suggestion", d.worst_bulges_out ? "add a dart here: the toy bulges out"
-                                                             : "add a seam here: the stuffing pushes this hollow out"}});
+                           {"suggestion", deviation_suggestion(pv)}});
         // Volumes for the overall ratio: the design's from the shell, the stuffed one by the ratio.
         double v = 0;
         for (const auto& t : pv.shell.triangles) {

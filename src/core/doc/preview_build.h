@@ -36,6 +36,14 @@ struct StuffedPreview {
 StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabric, double firmness,
                              const std::function<bool(double)>& progress = {});
 
+//! Where a point lies on a toy whose bounds are [lo, hi] (world, y up, z towards the viewer), in
+//! words: "top front", "bottom left", "middle" (each axis thirds; the viewer's left and right).
+std::string place_name(Vec3 point, Vec3 lo, Vec3 hi);
+//! The suggestion for the largest deviation of one object, naming the place on the model and how
+//! far the stuffed toy is off there: "the toy bulges 8.0 mm out at the top front, near (12, 80,
+//! 30) mm: add a dart there to take it in" (or, sinking in, "… add a seam there …").
+std::string deviation_suggestion(const ObjectPreview& preview);
+
 //! The simulated toy as a mesh file (.obj/.glb/.stl/.ply), world millimetres.
 void write_preview_shape(const StuffedPreview& preview, const std::filesystem::path& path);
 //! The deviation report: per object hausdorff_mm, volume_ratio, iterations, converged, and where

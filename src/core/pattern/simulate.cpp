@@ -4,6 +4,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -14,6 +15,9 @@
 namespace easytoy {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string where(Vec3 p) {
     std::ostringstream s;
@@ -48,6 +52,7 @@ double max_vertex_norm(const Eigen::VectorXd& v) {
     for (Eigen::Index i = 0; i < v.size(); i += 3) m = std::max(m, v.segment<3>(i).norm());
     return m;
 }
+
 
 }  // namespace
 
@@ -141,6 +146,8 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
     result.residual = max_vertex_norm(g) / force_ref;
     const double residual0 = std::max(result.residual, options.tolerance * 1.0001);
     std::vector<Eigen::Vector3d> normals(shell.triangles.size());
+    SolveStats& prof = result.stats;
+    const auto start = Clock::now();
     for (int it = 0; it < options.max_iterations; ++it) {
         if (result.residual < options.tolerance) {
             result.converged = true;
@@ -154,14 +161,21 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
         for (std::size_t t = 0; t < shell.triangles.size(); ++t) normals[t] = normal_of(x, shell.triangles[t]);
         bool accepted = false;
         for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
+            auto t0 = Clock::now();
             energy.hessian(x, mu, H);
+            prof.assemble_s += since(t0);
+            t0 = Clock::now();
+            ++prof.factorizations;
             if (direct) {
                 solver.factorize(H);
+                prof.factor_s += since(t0);
                 if (solver.info() != Eigen::Success || (solver.vectorD().array() <= 0).any()) {
                     mu = std::max(10 * mu, mu_min);
                     continue;
                 }
+                t0 = Clock::now();
                 d = solver.solve(-g);
+                prof.solve_s += since(t0);
             } else {
                 cg.factorize(H);
                 if (cg.info() != Eigen::Success) {
@@ -187,7 +201,9 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
             // (p·V is large), so a step that lowers the force residual is accepted there too.
             const double noise = 1e-11 * (std::abs(e) + options.pressure * std::abs(ShellEnergy::volume(x, shell.triangles)) + 1e-300);
             double alpha = 1;
+            t0 = Clock::now();
             for (int ls = 0; ls < 30; ++ls, alpha *= 0.5) {
+                ++prof.energy_evaluations;
                 xt = x + alpha * d;
                 bool flipped = false;
                 for (std::size_t t = 0; t < shell.triangles.size() && !flipped; ++t)
@@ -205,6 +221,8 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
                     break;
                 }
             }
+            prof.line_search_s += since(t0);
+            if (alpha < 1) ++prof.shortened_steps;
             if (!accepted) mu = std::max(10 * mu, mu_min);
             else if (alpha == 1) mu = std::max(mu / 4, mu_min);
         }
@@ -213,6 +231,7 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
         if (!accepted) break;  // stalled: report what was reached, not converged
     }
     if (!result.converged && result.residual < options.tolerance) result.converged = true;
+    prof.solve_total_s = since(start);
     if (progress && !progress(1.0)) throw OperationCancelled();
 
     result.positions.resize(n);

@@ -67,6 +67,15 @@ struct Deviation {
     bool worst_bulges_out = true;
 };
 
+//! Where the solve's time went (wall seconds of this thread) and how much work it did.
+struct SolveStats {
+    int factorizations = 0;       //!< Hessian factorisations (one per damping attempt)
+    int energy_evaluations = 0;   //!< energy + gradient evaluations in the line search
+    int shortened_steps = 0;      //!< accepted or failed steps the line search cut below 1
+    double assemble_s = 0, factor_s = 0, solve_s = 0, line_search_s = 0;
+    double solve_total_s = 0;     //!< the Newton loop, without validation and deviation
+};
+
 struct SimulationResult {
     std::vector<Vec3> positions;  //!< the stuffed toy, mm
     int iterations = 0;
@@ -76,6 +85,7 @@ struct SimulationResult {
     bool converged = false;
     double max_strain = 0;  //!< largest principal strain of any triangle (0.01 = 1 %)
     Deviation deviation;
+    SolveStats stats;
 };
 
 //! Refuses a shell the simulation cannot sew: mismatched sizes, indices out of range, non-finite
