@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <map>
 #include <cmath>
+#include <numbers>
 
 #include "app/editor.h"
 #include "app/viewport.h"
@@ -216,6 +217,13 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     connect(stuff_timer_, &QTimer::timeout, this, &PatternPanel::poll_stuffing);
     connect(stuff_, &QPushButton::clicked, this, &PatternPanel::stuff);
     connect(show_stuffed_, &QCheckBox::toggled, this, &PatternPanel::show_stuffed);
+    // A shown preview follows the edits: 0.5 s after the last one it is stuffed again.
+    restuff_timer_ = new QTimer(this);
+    restuff_timer_->setSingleShot(true);
+    restuff_timer_->setInterval(500);
+    connect(restuff_timer_, &QTimer::timeout, this, &PatternPanel::restuff_when_ready);
+    connect(fabric_, &QComboBox::currentIndexChanged, this, [this] { request_restuff(); });
+    connect(firmness_, &QSlider::valueChanged, this, [this] { request_restuff(); });
     setWidget(body);
 
     debounce_ = new QTimer(this);
@@ -232,9 +240,10 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     connect(&editor_, &Editor::changed, this, [this](const ChangeEvent& e) {
         if (e.kind != ChangeKind::CameraChanged && e.kind != ChangeKind::BackgroundChanged && e.kind != ChangeKind::History) {
             schedule();
-            // The stuffed toy belongs to the pieces it was sewn from: an edit makes it stale.
-            if (show_stuffed_ && show_stuffed_->isChecked()) show_stuffed_->setChecked(false);
-            if (show_stuffed_) show_stuffed_->setEnabled(false);
+            // The stuffed toy belongs to the pieces it was sewn from: an edit makes it stale. Shown,
+            // it is greyed and stuffed again; hidden, it is dropped.
+            if (show_stuffed_ && show_stuffed_->isChecked()) request_restuff();
+            else if (show_stuffed_) show_stuffed_->setEnabled(false);
         }
     });
     status_->setText(tr("No seams yet"));
@@ -250,8 +259,45 @@ PatternPanel::~PatternPanel() {
 void PatternPanel::stuff() {
     if (stuff_job_.valid()) {  // running: this click cancels
         *stuff_cancel_ = true;
+        restuff_ = false;
+        restuff_timer_->stop();
         return;
     }
+    start_stuffing();
+}
+
+void PatternPanel::request_restuff() {
+    if (!stuffed_ || !show_stuffed_->isChecked()) return;
+    restuff_ = true;
+    if (stuff_job_.valid()) *stuff_cancel_ = true;  // out of date already
+    if (!stuffed_stale_) {
+        stuffed_stale_ = true;
+        // The shown toy in grey until the new one arrives.
+        std::map<std::string, std::vector<Color>> grey;
+        for (const auto& [name, colors] : stuffed_colors_) grey[name].assign(colors.size(), Color{165, 165, 165});
+        viewport_.set_face_colors(std::move(grey));
+        viewport_.set_highlight({});
+    }
+    status_->setText(tr("The stuffed toy is out of date: stuffing again when the edits pause…"));
+    restuff_timer_->start();
+}
+
+void PatternPanel::restuff_when_ready() {
+    if (!restuff_) return;
+    // The pieces first (their build is debounced too), and the cancelled run must have returned.
+    if (busy() || stuff_job_.valid()) {
+        restuff_timer_->start();
+        return;
+    }
+    restuff_ = false;
+    if (!set_) {
+        status_->setText(tr("The stuffed toy is out of date: the seams make no pieces now"));
+        return;
+    }
+    start_stuffing();
+}
+
+void PatternPanel::start_stuffing() {
     if (!set_) {
         editor_.report_error(tr("There are no pattern pieces to stuff yet: draw seams first"));
         return;
@@ -285,7 +331,7 @@ void PatternPanel::poll_stuffing() {
     try {
         stuffed_ = stuff_job_.get();
     } catch (const OperationCancelled&) {
-        status_->setText(tr("Stuffing cancelled"));
+        if (!restuff_) status_->setText(tr("Stuffing cancelled"));
         return;
     } catch (const std::exception& e) {
         status_->setText(QString::fromStdString(e.what()));
@@ -313,29 +359,57 @@ void PatternPanel::poll_stuffing() {
             const QColor q = heat(d, scale / 2);
             c.push_back(Color{std::uint8_t(q.red()), std::uint8_t(q.green()), std::uint8_t(q.blue())});
         }
-        const Vec3 w = pv.transform.apply(pv.result.deviation.worst_region_centre);
-        summary += tr("%1: %2 mm off at most, volume %3 %%4; largest near (%5, %6, %7) mm: %8. ")
+        summary += tr("%1: %2 mm off at most, volume %3 %%4; %5 (ringed). ")
                        .arg(QString::fromStdString(pv.object))
                        .arg(pv.result.deviation.hausdorff_mm, 0, 'f', 1)
                        .arg(pv.result.deviation.volume_ratio * 100, 0, 'f', 0)
                        .arg(pv.result.converged ? QString() : tr(" (not converged)"))
-                       .arg(w.x, 0, 'f', 0)
-                       .arg(w.y, 0, 'f', 0)
-                       .arg(w.z, 0, 'f', 0)
-                       .arg(pv.result.deviation.worst_bulges_out ? tr("a dart would take it in")
-                                                                 : tr("a seam would hold the hollow"));
+                       .arg(QString::fromStdString(deviation_suggestion(pv)));
     }
     status_->setText(summary);
+    stuffed_stale_ = restuff_;
+    if (restuff_) return;  // a newer edit is waiting: its run follows
     show_stuffed_->setEnabled(true);
     if (show_stuffed_->isChecked()) show_stuffed(true);
     else show_stuffed_->setChecked(true);
 }
 
+void PatternPanel::show_worst_marker() {
+    // A ring around the largest deviation of each object, on the stuffed toy, facing out.
+    std::vector<std::vector<Vec3>> rings;
+    for (const ObjectPreview& pv : stuffed_->objects) {
+        const auto& pos = pv.result.positions;
+        const std::uint32_t w = pv.result.deviation.worst_vertex;
+        if (w >= pos.size()) continue;
+        Vec3 nrm{}, lo = pos[0], hi = pos[0];
+        for (const Vec3& q : pos)
+            lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)}, hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
+        for (const auto& t : pv.shell.triangles)
+            if (t[0] == w || t[1] == w || t[2] == w) nrm = nrm + cross(pos[t[1]] - pos[t[0]], pos[t[2]] - pos[t[0]]);
+        if (norm(nrm) <= 0) continue;
+        nrm = (1 / norm(nrm)) * nrm;
+        const Vec3 a = std::abs(nrm.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+        Vec3 u = cross(nrm, a);
+        u = (1 / norm(u)) * u;
+        const Vec3 v = cross(nrm, u);
+        const double r = 0.05 * norm(hi - lo);
+        std::vector<Vec3> ring;
+        for (int k = 0; k < 32; ++k) {
+            const double t = 2 * std::numbers::pi * k / 32;
+            ring.push_back(pv.transform.apply(pos[w] + r * std::cos(t) * u + r * std::sin(t) * v));
+        }
+        rings.push_back(std::move(ring));
+    }
+    viewport_.set_highlight(std::move(rings));
+}
+
 void PatternPanel::show_stuffed(bool on) {
     if (on && stuffed_) {
         viewport_.set_preview_meshes(stuffed_meshes_);
-        viewport_.set_face_colors(stuffed_colors_);
+        viewport_.set_face_colors(stuffed_stale_ ? std::map<std::string, std::vector<Color>>{} : stuffed_colors_);
+        if (!stuffed_stale_) show_worst_marker();
     } else {
+        viewport_.set_highlight({});
         viewport_.set_preview_meshes({});
         show_strain_on_model();
     }

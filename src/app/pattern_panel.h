@@ -63,6 +63,11 @@ public:
     //! Starts a build now (the window calls it when the dock is shown).
     void rebuild();
     void export_to_file();
+    //! The last stuffed preview (null before the first); stale after an edit until re-stuffed.
+    std::shared_ptr<const StuffedPreview> stuffed() const { return stuffed_; }
+    bool stuffed_stale() const { return stuffed_stale_; }
+    //! True while a stuffing runs or an automatic re-stuffing waits to start.
+    bool stuffing() const { return stuff_job_.valid() || restuff_; }
 
 private:
     void schedule();
@@ -74,6 +79,13 @@ private:
     void stuff();
     void poll_stuffing();
     void show_stuffed(bool on);
+    void start_stuffing();
+    //! After an edit or a fabric/firmness change with the preview shown: grey the shown toy
+    //! (stale) and stuff the new pieces again once the edits pause (the running one cancelled).
+    void request_restuff();
+    void restuff_when_ready();
+    //! The largest-deviation place on the model: a ring around it (viewport highlight).
+    void show_worst_marker();
 
     Editor& editor_;
     Viewport& viewport_;
@@ -99,6 +111,9 @@ private:
     std::shared_ptr<const StuffedPreview> stuffed_;
     std::map<std::string, MeshPtr> stuffed_meshes_;
     std::map<std::string, std::vector<Color>> stuffed_colors_;
+    QTimer* restuff_timer_ = nullptr;
+    bool restuff_ = false;
+    bool stuffed_stale_ = false;
 };
 
 }  // namespace easytoy
