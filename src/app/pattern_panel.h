@@ -75,6 +75,11 @@ public:
     //! The proposal shown, if any (for the tests).
     const SuggestSeamsResult* suggestion() const { return suggestion_ ? &*suggestion_ : nullptr; }
     bool suggesting() const { return suggest_job_.valid(); }
+    //! The last stuffed preview (null before the first); stale after an edit until re-stuffed.
+    std::shared_ptr<const StuffedPreview> stuffed() const { return stuffed_; }
+    bool stuffed_stale() const { return stuffed_stale_; }
+    //! True while a stuffing runs or an automatic re-stuffing waits to start.
+    bool stuffing() const { return stuff_job_.valid() || restuff_; }
 
 private:
     void schedule();
@@ -90,6 +95,13 @@ private:
     void build_suggest_row(QBoxLayout* layout);
     void poll_suggestion();
     void show_suggestion(bool on);
+    void start_stuffing();
+    //! After an edit or a fabric/firmness change with the preview shown: grey the shown toy
+    //! (stale) and stuff the new pieces again once the edits pause (the running one cancelled).
+    void request_restuff();
+    void restuff_when_ready();
+    //! The largest-deviation place on the model: a ring around it (viewport highlight).
+    void show_worst_marker();
 
     Editor& editor_;
     Viewport& viewport_;
@@ -126,6 +138,9 @@ private:
     std::string suggest_object_;
     double suggest_target_ = 0.03;
     std::optional<SuggestSeamsResult> suggestion_;
+    QTimer* restuff_timer_ = nullptr;
+    bool restuff_ = false;
+    bool stuffed_stale_ = false;
 };
 
 }  // namespace easytoy
