@@ -53,7 +53,9 @@ inline Mesh uv_sphere(std::size_t faces, double r, Vec3 center = {}) {
 }
 
 //! Two overlapping spheres of `faces` triangles each, radius 50 mm: "big" at the origin and
-//! "other" at x = 60 mm (for merge), in the front view (u = x, v = y).
+//! "other" about 60 mm to its right (for merge), in the front view (u = x, v = y). The offset is
+//! off the grid on purpose: the same latitude-longitude grid shifted by whole cells meets itself
+//! in edges and vertices that coincide, which merge refuses as a tangential meeting.
 inline void big_scene(Document& doc, std::size_t faces) {
     SceneObject big;
     big.id = "big";
@@ -61,7 +63,7 @@ inline void big_scene(Document& doc, std::size_t faces) {
     doc.insert_object(std::move(big), 0);
     SceneObject other;
     other.id = "other";
-    other.mesh = std::make_shared<const Mesh>(uv_sphere(faces, 50, {60, 0, 0}));
+    other.mesh = std::make_shared<const Mesh>(uv_sphere(faces, 50, {60.3, 1.7, 2.9}));
     doc.insert_object(std::move(other), 1);
 }
 
