@@ -16,6 +16,7 @@
 #include <list>
 #include <unordered_map>
 
+#include "core/mesh/validate.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
@@ -122,7 +123,30 @@ double default_inflate_edge(const InflateRegion& region) {
     return std::max(std::sqrt(std::max(area, 0.0)) / 28.0, 1e-3);
 }
 
+namespace {
+Mesh inflate_once(const InflateRegion& region, const InflateOptions& options);
+}  // namespace
+
 Mesh inflate(const InflateRegion& region, const InflateOptions& options) {
+    // Now and then an outline gives a zero-area triangle (three nearly collinear points of the
+    // remeshed cross-section, found by the soak test): the mesh would not be a valid solid. A
+    // slightly shorter edge meshes the region differently; after three tries it is refused.
+    InflateOptions o = options;
+    for (int attempt = 0;; ++attempt) {
+        Mesh mesh = inflate_once(region, o);
+        ValidateOptions vo;
+        vo.check_self_intersections = false;
+        const MeshReport r = validate(mesh, vo);
+        if (r.degenerate_faces == 0) return mesh;
+        if (attempt == 3)
+            throw TopologyError("inflating this curve gives " + std::to_string(r.degenerate_faces) +
+                                " degenerate triangles: change edge_mm a little or move a control point");
+        o.edge_mm = 0.97 * (o.edge_mm > 0 ? o.edge_mm : default_inflate_edge(region));
+    }
+}
+
+namespace {
+Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
     check_polygon(region.outer, "the outline");
     for (const auto& h : region.holes) check_polygon(h, "a hole");
     if (!(options.thickness > 0) || !std::isfinite(options.thickness))
@@ -380,6 +404,7 @@ Mesh inflate(const InflateRegion& region, const InflateOptions& options) {
     }
     return mesh;
 }
+}  // namespace
 
 void rescale_thickness(Mesh& mesh, double r_old, double r_new) {
     if (!(r_old > 0) || !(r_new > 0) || !std::isfinite(r_old) || !std::isfinite(r_new))

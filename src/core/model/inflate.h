@@ -32,6 +32,8 @@ struct InflateOptions {
 //! \throw InvalidInput: fewer than 3 points, a degenerate or tiny region, non-finite numbers, curves
 //!        that cross each other or themselves, a hole outside the outline or inside another hole,
 //!        a non-positive thickness, too many faces for the edge length
+//! \throw TopologyError: the remeshing keeps giving a zero-area triangle (tried with edges 3, 6
+//!        and 9 % shorter before giving up); no face of the result is degenerate
 Mesh inflate(const InflateRegion& region, const InflateOptions& options = {});
 
 //! Changes the thickness of a mesh made by inflate() from r_old to r_new without re-meshing:
