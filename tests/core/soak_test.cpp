@@ -17,6 +17,7 @@
 #include <set>
 
 #include "core/doc/command_registry.h"
+#include "core/doc/commands/object_commands.h"
 #include "core/doc/document.h"
 #include "core/mesh/validate.h"
 #include "core/util/errors.h"
@@ -407,11 +408,19 @@ TEST(Soak, TenThousandRandomStepsNeverCrashOrBreakAMesh) {
         EXPECT_GT(done["patterns"], 0);
     }
     // Independently of the history's own estimate: what the process holds at the end is the
-    // scene plus a history bounded by the budget (the scene is a few MB; allocator slack and
-    // caches get a generous margin). Sanitizers keep freed memory in quarantine: not checked there.
+    // scene plus a history bounded by the budget, with a generous margin for allocator slack
+    // (freed blocks the allocator keeps). Sanitizers keep freed memory in quarantine: not checked.
 #if !defined(__SANITIZE_ADDRESS__)
+    std::set<const Mesh*> meshes;
+    double scene_mb = 0;
+    for (const SceneObject& o : doc.objects()) {
+        if (meshes.insert(o.mesh.get()).second) scene_mb += static_cast<double>(o.mesh->memory_bytes()) / (1 << 20);
+        scene_mb += static_cast<double>(surface_bytes(o)) / (1 << 20);
+    }
     const double grown = resident_mb() - resident_at_start;
-    std::cout << "resident memory grew by " << grown << " MB (history budget " << (budget >> 20) << " MB)\n";
-    EXPECT_LT(grown, 3.0 * static_cast<double>(budget >> 20) + 100) << "memory is not bounded by the history budget";
+    std::cout << "resident memory grew by " << grown << " MB (scene " << scene_mb << " MB, history budget "
+              << (budget >> 20) << " MB, " << doc.objects().size() << " objects)\n";
+    EXPECT_LT(grown, 2.0 * (scene_mb + static_cast<double>(budget >> 20)) + 150)
+        << "memory is not bounded by the scene and the history budget";
 #endif
 }
