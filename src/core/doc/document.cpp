@@ -142,6 +142,7 @@ void Document::reset() {
     camera_ = Camera{};
     background_.reset();
     pattern_settings_ = PatternSettings{};
+    pattern_cache_.reset();
     history_.clear();
     saved_state_ = history_.state();
     notify({ChangeKind::Reset, {}});

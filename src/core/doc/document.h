@@ -24,6 +24,7 @@
 namespace easytoy {
 
 struct StuffedPreview;  // core/doc/preview_build.h
+struct PatternCache;    // core/doc/pattern_cache.h
 
 struct SceneObject {
     std::string id;
@@ -129,6 +130,10 @@ public:
     //! an edit: any later edit makes it stale, and it is not saved.
     const std::shared_ptr<const StuffedPreview>& preview() const { return preview_; }
     void set_preview(std::shared_ptr<const StuffedPreview> p) { preview_ = std::move(p); }
+    //! The patterns built last and what they were built from (pattern_cache.h decides whether
+    //! they still hold). Derived, not an edit, not saved; filled while reading, hence const.
+    const std::shared_ptr<const PatternCache>& pattern_cache() const { return pattern_cache_; }
+    void set_pattern_cache(std::shared_ptr<const PatternCache> c) const { pattern_cache_ = std::move(c); }
 
     //! Camera changes are not edits (not undoable), as in every modelling program.
     void set_camera(const Camera& camera);
@@ -168,6 +173,7 @@ private:
     PatternSettings pattern_settings_;
     std::optional<Color> picked_color_;
     std::shared_ptr<const StuffedPreview> preview_;
+    mutable std::shared_ptr<const PatternCache> pattern_cache_;
     UndoStack history_;
     std::uint64_t saved_state_ = 0;
     std::vector<std::pair<int, Listener>> listeners_;

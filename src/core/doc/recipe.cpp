@@ -10,6 +10,7 @@
 #include "core/doc/command_registry.h"
 #include "core/doc/document.h"
 #include "core/doc/pattern_build.h"
+#include "core/doc/pattern_cache.h"
 #include "core/doc/pick_color.h"
 #include "core/doc/preview_build.h"
 #include "core/util/atomic_file.h"
@@ -92,9 +93,9 @@ void do_export(Document& doc, const StepArgs& a, const RecipeOptions& o, StepRep
     }
     if (ext == "svg" || ext == "pdf" || ext == "dxf" || ext == "png" || ext == "json") {
         if (a.has("object")) throw InvalidInput("a pattern export covers every object with seams: drop \"object\"");
-        const PatternSet set = build_patterns(doc);
+        const auto set = cached_patterns(doc);  // reuses the patterns step's pieces when nothing changed
         ensure_parent(path);
-        write_pattern_file(set, doc.pattern_settings(), path);
+        write_pattern_file(*set, doc.pattern_settings(), path);
         report.wrote.push_back(rel);
         return;
     }
@@ -167,8 +168,7 @@ void do_preview(Document& doc, const StepArgs& a, const RecipeOptions&, StepRepo
     a.allow_only({"fabric", "firmness"});
     const std::string fabric = a.string_or("fabric", "felt");
     const double firmness = a.number_or("firmness", 0.8);
-    const PatternSet set = build_patterns(doc);
-    auto preview = std::make_shared<StuffedPreview>(build_preview(set, fabric, firmness));
+    auto preview = std::make_shared<StuffedPreview>(build_preview(*cached_patterns(doc), fabric, firmness));
     for (const ObjectPreview& pv : preview->objects) {
         char buf[200];
         std::snprintf(buf, sizeof buf, "%s: %s after %d iterations, Hausdorff %.2f mm, volume ratio %.3f", pv.object.c_str(),

@@ -6,6 +6,7 @@
 
 #include "core/doc/command_registry.h"
 #include "core/doc/pattern_build.h"
+#include "core/doc/pattern_cache.h"
 #include "core/doc/surface_json.h"
 #include "core/util/errors.h"
 
@@ -30,17 +31,18 @@ private:
 
 std::unique_ptr<Command> make_patterns(const StepArgs& a, const Document& doc, const StepContext& ctx) {
     a.allow_only({"seam_allowance_mm", "seam_allowance_by_seam", "seam_allowance_by_piece", "paper", "max_strain",
-                  "auto_darts", "fabric_width_mm", "one_piece_per_page"});
+                  "auto_darts", "fabric_width_mm", "one_piece_per_page", "print_texture"});
     nlohmann::json merged = pattern_settings_to_json(doc.pattern_settings());
     for (const auto& [k, v] : a.json().items())
         if (k != "op") merged[k] = v;
     const PatternSettings after = pattern_settings_from_json(merged);
     if (after.auto_darts)
         throw NotImplemented("\"auto_darts\": true is not built yet: use the Suggest cut tool on a piece instead");
-    // Whether the seams cut the surface into flat pieces does not depend on the settings: the
-    // document as it is answers it. The pieces are rebuilt from the seams whenever exported.
-    const PatternSet set = build_patterns(doc, ctx.progress);
-    for (const PatternPiece& p : set.pieces)
+    // Built with the new settings, so that the exports that follow find them in the document's
+    // pattern cache (pattern_cache.h) and do not build them again; a refusal (a patch that is
+    // not a disk) comes here, with the place a seam is missing.
+    const auto set = cached_patterns(doc, after, ctx.progress);
+    for (const PatternPiece& p : set->pieces)
         if (p.duplicate_of < 0 && p.count > 1) ctx.warn(p.name + ": " + p.count_text);
     return std::make_unique<SetPatternSettingsCommand>(doc.pattern_settings(), after, a.json());
 }
