@@ -10,6 +10,7 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -122,6 +123,21 @@ void PatternView::paintEvent(QPaintEvent*) {
                 p.setBrush(heat(k < fl.face_strain.size() ? fl.face_strain[k] : 0, target));
                 p.drawPolygon(tri);
             }
+        } else if (!piece.texture.empty()) {
+            // The painted texture that the exports print inside the piece (flat per triangle).
+            p.setPen(Qt::NoPen);
+            for (std::size_t k = 0; k < piece.texture.size(); ++k) {
+                QPolygonF tri;
+                for (Vec2 uv : piece.texture[k]) {
+                    const Vec2 q = pl.apply(uv);
+                    tri << t.map(QPointF(q.x, q.y));
+                }
+                const auto& c = piece.texture_colors[k];
+                const QColor mean((c[0].r + c[1].r + c[2].r) / 3, (c[0].g + c[1].g + c[2].g) / 3, (c[0].b + c[1].b + c[2].b) / 3);
+                p.setPen(QPen(mean, 0));  // a hairline in the fill colour closes the gaps between triangles
+                p.setBrush(mean);
+                p.drawPolygon(tri);
+            }
         }
         p.setPen(QPen(QColor(30, 30, 30), 1, Qt::DashLine));
         p.setBrush(Qt::NoBrush);
@@ -178,11 +194,16 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     heat_ = new QCheckBox(tr("Strain"), body);
     heat_->setToolTip(tr("Colour the pieces and the model by how much the fabric stretches (green: under 1.5 %, red: "
                          "6 % or more)"));
+    texture_ = new QCheckBox(tr("Paint"), body);
+    texture_->setObjectName("pattern_print_texture");
+    texture_->setToolTip(tr("Print the painted texture inside each piece (PDF, SVG, PNG exports)"));
+    texture_->setChecked(editor_.doc().pattern_settings().print_texture);
     auto* export_button = new QPushButton(tr("Export…"), body);
     export_button->setObjectName("pattern_export");
     export_button->setToolTip(tr("Write the pattern: PDF at 1:1 tiled on paper, SVG, DXF, PNG or the JSON report"));
     row->addWidget(status_, 1);
     row->addWidget(heat_);
+    row->addWidget(texture_);
     row->addWidget(export_button);
     v->addLayout(row);
     // The stuffed-toy preview: fabric, firmness, and the simulated toy over the model.
@@ -228,8 +249,20 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     connect(heat_, &QCheckBox::toggled, view_, &PatternView::set_heat_map);
     connect(heat_, &QCheckBox::toggled, this, &PatternPanel::show_strain_on_model);
     connect(export_button, &QPushButton::clicked, this, &PatternPanel::export_to_file);
+    // Through the patterns op, so that the choice is undoable and saved with the project.
+    connect(texture_, &QCheckBox::toggled, this, [this](bool on) {
+        if (on == editor_.doc().pattern_settings().print_texture) return;
+        if (!editor_.run_step({{"op", "patterns"}, {"print_texture", on}})) {
+            const QSignalBlocker block(texture_);
+            texture_->setChecked(editor_.doc().pattern_settings().print_texture);
+        }
+    });
     connect(view_, &PatternView::piece_clicked, this, &PatternPanel::highlight);
     connect(&editor_, &Editor::changed, this, [this](const ChangeEvent& e) {
+        if (texture_->isChecked() != editor_.doc().pattern_settings().print_texture) {  // undo, open
+            const QSignalBlocker block(texture_);
+            texture_->setChecked(editor_.doc().pattern_settings().print_texture);
+        }
         if (e.kind != ChangeKind::CameraChanged && e.kind != ChangeKind::BackgroundChanged && e.kind != ChangeKind::History) {
             schedule();
             // The stuffed toy belongs to the pieces it was sewn from: an edit makes it stale.

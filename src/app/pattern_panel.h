@@ -80,6 +80,7 @@ private:
     PatternView* view_ = nullptr;
     QLabel* status_ = nullptr;
     QCheckBox* heat_ = nullptr;
+    QCheckBox* texture_ = nullptr;  //!< PatternSettings::print_texture
     QTimer* debounce_ = nullptr;
     QTimer* poll_timer_ = nullptr;
     std::shared_ptr<const PatternSet> set_;

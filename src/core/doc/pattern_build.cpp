@@ -15,6 +15,7 @@
 #include "core/pattern/pattern_png.h"
 #include "core/pattern/pattern_report.h"
 #include "core/pattern/pattern_sheet.h"
+#include "core/pattern/piece_shape.h"
 #include "core/pattern/pattern_svg.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
@@ -25,11 +26,48 @@ namespace {
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
+// The barycentric weights of q in the original face `of` (which the cut face holding q lies in).
+Vec3 weights_in(const Mesh& mesh, std::uint32_t of, Vec3 q) {
+    const auto oc = mesh.corners(FaceId(of));
+    const Vec3 p0 = mesh.position(oc[0]), p1 = mesh.position(oc[1]), p2 = mesh.position(oc[2]);
+    const Vec3 e0 = p1 - p0, e1 = p2 - p0, e2 = q - p0;
+    const double d00 = dot(e0, e0), d01 = dot(e0, e1), d11 = dot(e1, e1), d20 = dot(e2, e0), d21 = dot(e2, e1);
+    const double den = d00 * d11 - d01 * d01;
+    if (!(std::abs(den) > 1e-30)) return {1.0 / 3, 1.0 / 3, 1.0 / 3};
+    const double v = (d11 * d20 - d01 * d21) / den, u = (d00 * d21 - d01 * d20) / den;
+    return {1 - v - u, v, u};
+}
+
+// The paint printed inside each piece (PatternSettings::print_texture): every flat triangle of
+// its patch, in the piece's coordinates (mirrored like the outline when the piece was), with the
+// paint colours of its 3D corners, read in the original face its cut face lies in.
+void add_textures(const SceneObject& o, const PaintField* field, const SeamCut& cut, std::vector<PatternPiece>& pieces,
+                  const std::vector<FlatPatch>& flats) {
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        const Patch& patch = cut.patches[i];
+        PatternPiece& piece = pieces[i];
+        const double mirror = piece.flipped ? -1 : 1;
+        piece.texture.reserve(patch.triangles.size());
+        piece.texture_colors.reserve(patch.triangles.size());
+        for (std::size_t f = 0; f < patch.triangles.size(); ++f) {
+            const auto& t = patch.triangles[f];
+            const std::uint32_t of = cut.original_face[patch.source_face[f]];
+            std::array<Vec2, 3> corners;
+            std::array<Color, 3> colors;
+            for (int k = 0; k < 3; ++k) {
+                const Vec2 q = flats[i].uv[t[k]];
+                corners[k] = {mirror * q.x, q.y};
+                colors[k] = field ? field->color_at(of, weights_in(*o.mesh, of, patch.positions[t[k]])) : o.base_color;
+            }
+            piece.texture.push_back(corners);
+            piece.texture_colors.push_back(colors);
+        }
+    }
+}
+
 // The colour that covers most of each patch (area-weighted over its faces' centres).
-std::map<int, Color> patch_colors(const SceneObject& o, const SeamCut& cut) {
+std::map<int, Color> patch_colors(const SceneObject& o, const PaintField* field, const SeamCut& cut) {
     std::map<int, Color> colors;
-    std::unique_ptr<PaintField> field;
-    if (!o.paint.empty()) field = std::make_unique<PaintField>(*o.mesh, o.base_color, o.paint, 0.5);
     const Mesh& m = cut.mesh;
     std::vector<std::map<std::uint32_t, double>> votes(cut.patches.size());
     for (FaceId f : m.surface().faces()) {
@@ -38,20 +76,9 @@ std::map<int, Color> patch_colors(const SceneObject& o, const SeamCut& cut) {
         const double area = 0.5 * norm(cross(b - a, d - a));
         Color col = o.base_color;
         if (field) {
-            // The cut face lies inside its original face: the barycentric weights of its centre there.
+            // The cut face lies inside its original face: the colour at its centre there.
             const std::uint32_t of = cut.original_face[f.idx()];
-            const auto oc = o.mesh->corners(FaceId(of));
-            const Vec3 p0 = o.mesh->position(oc[0]), p1 = o.mesh->position(oc[1]), p2 = o.mesh->position(oc[2]);
-            const Vec3 q = (1.0 / 3) * (a + b + d);
-            const Vec3 e0 = p1 - p0, e1 = p2 - p0, e2 = q - p0;
-            const double d00 = dot(e0, e0), d01 = dot(e0, e1), d11 = dot(e1, e1), d20 = dot(e2, e0), d21 = dot(e2, e1);
-            const double den = d00 * d11 - d01 * d01;
-            Vec3 w{1.0 / 3, 1.0 / 3, 1.0 / 3};
-            if (std::abs(den) > 1e-30) {
-                const double v = (d11 * d20 - d01 * d21) / den, u = (d00 * d21 - d01 * d20) / den;
-                w = {1 - v - u, v, u};
-            }
-            col = field->color_at(of, w);
+            col = field->color_at(of, weights_in(*o.mesh, of, (1.0 / 3) * (a + b + d)));
         }
         const std::uint32_t key = (std::uint32_t(col.r) << 16) | (std::uint32_t(col.g) << 8) | col.b;
         votes[cut.patch_of_face[f.idx()]][key] += area;
@@ -127,12 +154,21 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
             if (auto it = settings.seam_allowance_by_piece.find(name); it != settings.seam_allowance_by_piece.end())
                 op.options.piece_allowance_mm[int(p)] = it->second;
         }
-        op.options.colors = patch_colors(*o, op.cut);
+        std::unique_ptr<PaintField> field;
+        if (!o->paint.empty()) field = std::make_unique<PaintField>(*o->mesh, o->base_color, o->paint, 0.5);
+        op.options.colors = patch_colors(*o, field.get(), op.cut);
         // The world's up in the object's local frame (normals and directions: the transpose of
         // the inverse is not needed for a direction, the inverse's linear part is).
         const Affine inv = o->transform.inverse();
         op.options.up = normalized(inv.apply_linear({0, 1, 0}));
+        // Printed textures take part in telling twins apart, so duplicates are marked after them.
+        op.options.detect_duplicates = !settings.print_texture;
         op.pieces = build_pieces(op.cut.patches, op.flats, op.options);
+        if (settings.print_texture) {
+            add_textures(*o, field.get(), op.cut, op.pieces, op.flats);
+            mark_duplicates(op.pieces);
+            op.options.detect_duplicates = true;
+        }
         const int object_index = int(set.objects.size());
         const int offset = int(set.pieces.size());
         for (std::size_t p = 0; p < op.pieces.size(); ++p) {

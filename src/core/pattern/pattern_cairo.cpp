@@ -38,6 +38,28 @@ void draw_sheet(cairo_t* cr, const Sheet& sheet) {
         path(p.cutting);
         cairo_set_source_rgb(cr, fill.r / 255.0, fill.g / 255.0, fill.b / 255.0);
         cairo_fill(cr);
+        if (!p.texture.empty()) {
+            // The paint inside the sewing line: one Gouraud-shaded patch per flat triangle, all
+            // in one mesh pattern so that neighbouring triangles show no hairline between them.
+            cairo_pattern_t* mesh = cairo_pattern_create_mesh();
+            for (std::size_t t = 0; t < p.texture.size(); ++t) {
+                cairo_mesh_pattern_begin_patch(mesh);
+                for (int k = 0; k < 3; ++k) {
+                    const Vec2 q = to(p.texture[t][k]);
+                    if (k == 0) cairo_mesh_pattern_move_to(mesh, q.x, q.y);
+                    else cairo_mesh_pattern_line_to(mesh, q.x, q.y);
+                }
+                for (int k = 0; k < 4; ++k) {
+                    const Color c = p.texture_colors[t][k % 3];
+                    cairo_mesh_pattern_set_corner_color_rgb(mesh, static_cast<unsigned>(k), c.r / 255.0, c.g / 255.0, c.b / 255.0);
+                }
+                cairo_mesh_pattern_end_patch(mesh);
+            }
+            path(p.sewing);
+            cairo_set_source(cr, mesh);
+            cairo_fill(cr);
+            cairo_pattern_destroy(mesh);
+        }
         cairo_set_source_rgb(cr, 0, 0, 0);
         path(p.cutting);
         cairo_set_line_width(cr, 0.6);

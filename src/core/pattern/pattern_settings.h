@@ -17,6 +17,7 @@ struct PatternSettings {
     bool auto_darts = false;        //!< add darts until every piece is under max_strain
     double fabric_width_mm = 1500;  //!< layout width of the fabric
     bool one_piece_per_page = false;
+    bool print_texture = false;     //!< the object's paint printed inside each piece
     friend bool operator==(const PatternSettings&, const PatternSettings&) = default;
 };
 

@@ -17,6 +17,8 @@ SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
     SheetPiece s;
     s.name = p.name;
     s.color = p.color;
+    for (const auto& t : p.texture) s.texture.push_back({pl.apply(t[0]), pl.apply(t[1]), pl.apply(t[2])});
+    s.texture_colors = p.texture_colors;
     for (Vec2 q : p.outline) s.sewing.push_back(pl.apply(q));
     for (Vec2 q : p.allowance) s.cutting.push_back(pl.apply(q));
     // Keep text readable: baselines point rightwards (within ±90°).

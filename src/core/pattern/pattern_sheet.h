@@ -7,7 +7,8 @@
 // `margin_mm`. Per piece: the sewing line (solid thin), the cutting line (solid bold), a
 // light fill in its fabric colour, notches as 4 mm ticks from the sewing line outwards (never
 // beyond the cutting line) with their labels just inside, seam labels, name and count text at
-// the centroid, and the grain-line arrow (shaft plus a two-stroke head).
+// the centroid, and the grain-line arrow (shaft plus a two-stroke head); and the piece's painted
+// texture, when it has one (PatternSettings::print_texture), placed with it.
 #pragma once
 #include <string>
 #include <utility>
@@ -34,6 +35,9 @@ struct SheetPiece {
     std::vector<std::pair<Vec2, Vec2>> notches;
     std::vector<std::pair<Vec2, Vec2>> grain;  //!< shaft first, then the head's two strokes
     std::vector<SheetText> texts;
+    //! PatternPiece::texture placed on the sheet (empty: not printed): triangles, corner colours.
+    std::vector<std::array<Vec2, 3>> texture;
+    std::vector<std::array<Color, 3>> texture_colors;
 };
 
 struct Sheet {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numbers>
 #include <sstream>
 
@@ -51,6 +52,22 @@ std::string pattern_svg(const std::vector<Sheet>& sheets) {
         for (const SheetPiece& p : sheet.pieces) {
             o << "<g class=\"piece\" id=\"piece-" << p.piece << "\">\n";
             o << "<path class=\"fill\" fill=\"" << rgb(lighten(p.color, 0.35)) << "\" stroke=\"none\" d=\"" << path(p.cutting) << "\"/>\n";
+            if (!p.texture.empty()) {
+                // The paint: flat triangles (SVG has no Gouraud shading), one path per colour,
+                // stroked in that colour so that neighbours leave no hairline between them.
+                std::map<std::string, std::string> by_color;
+                for (std::size_t t = 0; t < p.texture.size(); ++t) {
+                    const auto& c = p.texture_colors[t];
+                    const Color mean{static_cast<std::uint8_t>((c[0].r + c[1].r + c[2].r + 1) / 3),
+                                     static_cast<std::uint8_t>((c[0].g + c[1].g + c[2].g + 1) / 3),
+                                     static_cast<std::uint8_t>((c[0].b + c[1].b + c[2].b + 1) / 3)};
+                    by_color[rgb(mean)] += path({p.texture[t][0], p.texture[t][1], p.texture[t][2]}) + ' ';
+                }
+                o << "<g class=\"texture\">\n";
+                for (const auto& [c, d] : by_color)
+                    o << "<path fill=\"" << c << "\" stroke=\"" << c << "\" stroke-width=\"0.05\" d=\"" << d << "\"/>\n";
+                o << "</g>\n";
+            }
             o << "<path class=\"cutting\" d=\"" << path(p.cutting) << "\"/>\n";
             o << "<path class=\"sewing\" d=\"" << path(p.sewing) << "\"/>\n";
             for (const auto& [a, b] : p.notches)

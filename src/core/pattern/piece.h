@@ -81,6 +81,10 @@ struct PatternPiece {
     Color color{255, 255, 255};
     bool flipped = false;                   //!< the flat patch was CW and has been mirrored
     double area_mm2 = 0;                    //!< inside the sewing line
+    //! The painted texture printed inside the piece (PatternSettings::print_texture; empty when
+    //! off): per flat triangle its corners, in the outline's coordinates, and their paint colours.
+    std::vector<std::array<Vec2, 3>> texture;
+    std::vector<std::array<Color, 3>> texture_colors;
 };
 
 struct PieceOptions {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 
 namespace easytoy {
@@ -167,6 +168,27 @@ bool congruent(const std::vector<Vec2>& a, const std::vector<Vec2>& b_in, bool r
     return false;
 }
 
+// Printed textures of two pieces agree when they use the same colours over the same areas (within
+// 2 % of the piece's area): a mirrored pair of a symmetric toy does, a face painted on one side
+// only does not. Pieces without texture agree.
+static bool same_texture(const PatternPiece& a, const PatternPiece& b) {
+    if (a.texture.empty() && b.texture.empty()) return true;
+    std::map<std::uint32_t, double> area;
+    double total = 0;
+    auto add = [&](const PatternPiece& p, double sign) {
+        for (std::size_t t = 0; t < p.texture.size(); ++t) {
+            const auto& q = p.texture[t];
+            const double w = std::abs(cross(q[1] - q[0], q[2] - q[0])) / 6;  // a third of the area
+            for (Color c : p.texture_colors[t]) area[(std::uint32_t(c.r) << 16) | (std::uint32_t(c.g) << 8) | c.b] += sign * w;
+            total += w;
+        }
+    };
+    add(a, 1), add(b, -1);
+    double off = 0;
+    for (const auto& [c, w] : area) off += std::abs(w);
+    return off <= 0.02 * total;
+}
+
 void mark_duplicates(std::vector<PatternPiece>& pieces) {
     for (std::size_t i = 0; i < pieces.size(); ++i) {
         PatternPiece& p = pieces[i];
@@ -177,7 +199,7 @@ void mark_duplicates(std::vector<PatternPiece>& pieces) {
         int mirrored = 0;
         for (std::size_t j = i + 1; j < pieces.size(); ++j) {
             PatternPiece& q = pieces[j];
-            if (q.duplicate_of >= 0 || !(q.color == p.color)) continue;
+            if (q.duplicate_of >= 0 || !(q.color == p.color) || !same_texture(p, q)) continue;
             if (congruent(p.outline, q.outline, false, tol)) {
                 q.duplicate_of = static_cast<int>(i);
             } else if (congruent(p.outline, q.outline, true, tol)) {

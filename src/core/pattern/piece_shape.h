@@ -9,7 +9,9 @@
 //     within tol of the other (compared on 128 points resampled by arc length). Shapes are
 //     aligned by centroid and principal axes; when the two principal moments are within 5 %
 //     (no reliable axis, e.g. a disc), every whole degree is tried.
-//   - mark_duplicates: sets duplicate_of/count/mirrored_pair/count_text as piece.h describes.
+//   - mark_duplicates: sets duplicate_of/count/mirrored_pair/count_text as piece.h describes;
+//     pieces with a printed texture (PatternPiece::texture) are duplicates only when their
+//     textures also cover the same area with each colour (within 2 % of the piece's area).
 #pragma once
 #include <vector>
 
