@@ -505,9 +505,6 @@ SuggestSeamsResult Suggester::run() {
                 split_score = score, split = k, split_cut = std::move(trial);
             }
         }
-        if (std::getenv("EASYTOY_SUGGEST_DEBUG"))
-            std::fprintf(stderr, "step %d: %zu pieces, worst %zu at %.4f: dart %.4f split %.4f (%zu)\n", step,
-                         cut.patches.size(), worst, strain[worst], dart_score, split_score, split);
         std::size_t best = candidates.size();
         if (dart < candidates.size() && dart_score <= target) {
             best = dart, cut = std::move(dart_cut);
