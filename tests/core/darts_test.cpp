@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/doc/document.h"
@@ -77,4 +78,59 @@ TEST(Darts, MergedBodySplitFrontBackFlattensWithoutFolds) {
                     "flips repaired %d\n",
                     i, p.triangles.size(), 100 * mean, 100 * f.max_edge_strain, area, perimeter, f.flips_repaired);
     }
+}
+
+// The suggest_cut op on a 60 mm sphere split front/back: the dart goes from the outline seam
+// into the middle of the front half (the pole of that hemisphere, where its flattened strain
+// peaks), and that half then lies flatter: a dart is a wedge the flat piece no longer has to
+// stretch across (flatten_test: a slit to the pole of a hemisphere halves its strain). Undo
+// gives the seams back as they were; a bad piece number is refused, the document unchanged.
+TEST(Darts, SuggestCutOpAddsADartThatRelievesTheHemisphere) {
+    Document doc;
+    json steps = json::array({{{"op", "view"}, {"preset", "front"}},
+                              {{"op", "primitive"}, {"id", "ball"}, {"shape", "sphere"}, {"center", {0, 0, 0}},
+                               {"size", {60, 60, 60}}, {"edge_mm", 1.5}},
+                              {{"op", "seam"}, {"outline", "ball"}}});
+    run_recipe(doc, {{"easytoy_recipe", 1}, {"steps", steps}}, {});
+    const PatternSet before = build_patterns(doc);
+    ASSERT_EQ(before.objects[0].flats.size(), 2u);
+    const double strain_before = before.objects[0].flats[0].mean_edge_strain;
+
+    EXPECT_THROW(run_recipe(doc, {{"easytoy_recipe", 1}, {"steps", {{{"op", "suggest_cut"}, {"object", "ball"}, {"piece", 3}}}}}, {}),
+                 std::exception);
+    ASSERT_EQ(doc.objects()[0].seams.size(), 1u);
+
+    run_recipe(doc, {{"easytoy_recipe", 1}, {"steps", {{{"op", "suggest_cut"}, {"object", "ball"}, {"piece", 1}}}}}, {});
+    const SceneObject& o = doc.objects()[0];
+    ASSERT_EQ(o.seams.size(), 2u);
+    const Seam& dart = o.seams[1];
+    EXPECT_FALSE(dart.closed);
+    // It starts on the outline seam (the same anchor) and ends inside the front or back half, on the
+    // sphere, at least a third of the way to that half's pole (the hemisphere's strain peak).
+    EXPECT_TRUE(std::any_of(o.seams[0].path.begin(), o.seams[0].path.end(),
+                            [&](const SurfaceAnchor& a) { return a == dart.path.front(); }));
+    const Vec3 tip = dart.path.back().point;
+    EXPECT_NEAR(norm(tip), 30.0, 0.1);
+    EXPECT_GT(std::abs(tip.z), 10.0);
+
+    const PatternSet after = build_patterns(doc);
+    const ObjectPattern& op = after.objects[0];
+    ASSERT_EQ(op.cut.patches.size(), 2u);  // a dart splits nothing
+    // The darted half: the one whose boundary has the dart (seam 1) on it.
+    std::size_t darted = 2;
+    for (std::size_t i = 0; i < 2; ++i)
+        for (const auto& l : op.cut.patches[i].boundary_seam)
+            if (std::find(l.begin(), l.end(), 1) != l.end()) darted = i;
+    ASSERT_LT(darted, 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+        const LayoutCheck c = check_layout(op.cut.patches[i], op.flats[i].uv);
+        EXPECT_EQ(c.flipped_triangles, 0u);
+    }
+    const double strain_after = op.flats[darted].mean_edge_strain;
+    EXPECT_LT(strain_after, strain_before);
+    std::printf("60 mm sphere, front half: mean strain %.2f %% -> %.2f %% with the dart (%zu anchors)\n", 100 * strain_before,
+                100 * strain_after, dart.path.size());
+
+    doc.undo();
+    EXPECT_EQ(doc.objects()[0].seams.size(), 1u);
 }
