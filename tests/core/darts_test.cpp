@@ -25,6 +25,10 @@ json sphere(const std::string& id, Vec3 c, Vec3 size) {
             {"size", {size.x, size.y, size.z}}, {"edge_mm", 2.5}, {"color", "#b07840"}};
 }
 
+bool same_seam(const Seam& a, const Seam& b) {
+    return a.id == b.id && a.closed == b.closed && a.outline == b.outline && a.points == b.points && a.path == b.path;
+}
+
 json merge(Vec2 a, Vec2 b) { return {{"op", "merge"}, {"stroke", {{a.x, a.y}, {b.x, b.y}}}}; }
 
 }  // namespace
@@ -133,4 +137,68 @@ TEST(Darts, SuggestCutOpAddsADartThatRelievesTheHemisphere) {
 
     doc.undo();
     EXPECT_EQ(doc.objects()[0].seams.size(), 1u);
+}
+
+// patterns with auto_darts on the same front/back sphere (a coarser mesh, to keep it quick): each
+// half is a hemisphere at ~11 % mean strain, far over the 3 % target, so each gets darts while
+// they lower its strain (at most 3). The worst piece ends lower than without darts (the single
+// dart above already shows a slit to the pole relieves a hemisphere), the darts are ordinary
+// open seams starting on the outline, and undo gives back exactly the one outline seam.
+TEST(Darts, PatternsAutoDartsLowersTheWorstStrainInOneUndoStep) {
+    Document doc;
+    json steps = json::array({{{"op", "view"}, {"preset", "front"}},
+                              {{"op", "primitive"}, {"id", "ball"}, {"shape", "sphere"}, {"center", {0, 0, 0}},
+                               {"size", {60, 60, 60}}, {"edge_mm", 2.5}},
+                              {{"op", "seam"}, {"outline", "ball"}}});
+    run_recipe(doc, {{"easytoy_recipe", 1}, {"steps", steps}}, {});
+    const Seam outline = doc.objects()[0].seams.at(0);
+    auto worst = [](const PatternSet& s) {
+        double w = 0;
+        for (const FlatPatch& f : s.objects.at(0).flats) w = std::max(w, f.mean_edge_strain);
+        return w;
+    };
+    const double worst_before = worst(build_patterns(doc));
+    EXPECT_GT(worst_before, 0.05);  // a hemisphere cannot lie within a few percent
+
+    std::vector<std::string> warnings;
+    RecipeOptions options;
+    options.on_step = [&](const StepReport& r) { warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end()); };
+    run_recipe(doc, {{"easytoy_recipe", 1}, {"steps", {{{"op", "patterns"}, {"auto_darts", true}}}}}, options);
+    EXPECT_TRUE(doc.pattern_settings().auto_darts);
+    const SceneObject& o = doc.objects()[0];
+    ASSERT_GE(o.seams.size(), 2u);
+    ASSERT_LE(o.seams.size(), 1u + 2 * 3);
+    EXPECT_TRUE(same_seam(o.seams[0], outline));
+    for (std::size_t k = 1; k < o.seams.size(); ++k) {
+        SCOPED_TRACE(k);
+        EXPECT_FALSE(o.seams[k].closed);
+        EXPECT_GE(o.seams[k].path.size(), 2u);
+        // Its border end is an anchor of the outline or of a dart before it (a piece's border).
+        bool on_border = false;
+        for (std::size_t j = 0; j < k; ++j)
+            on_border = on_border || std::any_of(o.seams[j].path.begin(), o.seams[j].path.end(),
+                                                 [&](const SurfaceAnchor& a) { return a == o.seams[k].path.front(); });
+        EXPECT_TRUE(on_border);
+        EXPECT_NEAR(norm(o.seams[k].path.back().point), 30.0, 0.1);  // the tip on the sphere
+    }
+    const PatternSet after = build_patterns(doc);
+    ASSERT_EQ(after.objects[0].cut.patches.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i)
+        EXPECT_EQ(check_layout(after.objects[0].cut.patches[i], after.objects[0].flats[i].uv).flipped_triangles, 0u);
+    const double worst_after = worst(after);
+    EXPECT_LT(worst_after, worst_before);
+    // One report per piece over the target, naming it.
+    const auto reports = std::count_if(warnings.begin(), warnings.end(),
+                                       [](const std::string& w) { return w.rfind("auto_darts: ball ", 0) == 0; });
+    EXPECT_EQ(reports, 2);
+    for (const std::string& w : warnings) std::printf("  %s\n", w.c_str());
+    std::printf("60 mm sphere, auto_darts: worst mean strain %.2f %% -> %.2f %% with %zu darts\n", 100 * worst_before,
+                100 * worst_after, o.seams.size() - 1);
+
+    doc.undo();
+    ASSERT_EQ(doc.objects()[0].seams.size(), 1u);
+    EXPECT_TRUE(same_seam(doc.objects()[0].seams[0], outline));
+    EXPECT_FALSE(doc.pattern_settings().auto_darts);
+    doc.redo();
+    EXPECT_GE(doc.objects()[0].seams.size(), 2u);
 }

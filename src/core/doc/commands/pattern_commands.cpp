@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "core/doc/command_registry.h"
 #include "core/doc/commands/object_commands.h"
@@ -35,33 +38,6 @@ private:
     nlohmann::json step_;
 };
 
-std::unique_ptr<Command> make_patterns(const StepArgs& a, const Document& doc, const StepContext& ctx) {
-    a.allow_only({"seam_allowance_mm", "seam_allowance_by_seam", "seam_allowance_by_piece", "paper", "max_strain",
-                  "auto_darts", "fabric_width_mm", "one_piece_per_page"});
-    nlohmann::json merged = pattern_settings_to_json(doc.pattern_settings());
-    for (const auto& [k, v] : a.json().items())
-        if (k != "op") merged[k] = v;
-    const PatternSettings after = pattern_settings_from_json(merged);
-    if (after.auto_darts)
-        throw NotImplemented("\"auto_darts\": true is not built yet: use the Suggest cut tool on a piece instead");
-    // Whether the seams cut the surface into flat pieces does not depend on the settings: the
-    // document as it is answers it. The pieces are rebuilt from the seams whenever exported.
-    const PatternSet set = build_patterns(doc, ctx.progress);
-    // What the maker needs to hear: which pieces will not lie as the model does (how many to cut
-    // is printed on each piece).
-    for (std::size_t i = 0; i < set.pieces.size(); ++i) {
-        const PatternPiece& p = set.pieces[i];
-        const auto [object, patch] = set.piece_source[i];
-        const double strain = set.objects[object].flats[patch].mean_edge_strain;
-        if (p.duplicate_of >= 0 || !(strain > after.max_strain)) continue;
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "mean strain %.1f %% exceeds the %.1f %% target", 100 * strain,
-                      100 * after.max_strain);
-        ctx.warn(p.name + ": " + buf + ": add darts or seams (Suggest cut in the Patterns dock)");
-    }
-    return std::make_unique<SetPatternSettingsCommand>(doc.pattern_settings(), after, a.json());
-}
-
 std::string in_quotes(const std::string& s) { return "\"" + s + "\""; }
 
 // A free seam label (A, B, … Z, AA, …) on the object.
@@ -73,41 +49,22 @@ std::string free_seam_label(const SceneObject& o) {
     }
 }
 
-// suggest_cut {object, [piece]}: the dart "Suggest cut" proposes for a piece (pattern/
-// suggest_cut.h; default: the object's piece with the highest mean strain), added as an open
-// seam from the piece's border to the tip. The path is anchored on the object's own mesh by
-// closest point; its border end is joined onto the nearest anchor of the seam it starts from,
-// so that the dart and that seam share a vertex when the surface is cut (a T-junction, not a
-// slit a hair away from the border).
-std::unique_ptr<Command> make_suggest_cut(const StepArgs& a, const Document& doc, const StepContext& ctx) {
-    a.allow_only({"object", "piece", "id"});
-    const SceneObject& o = doc.object(a.string("object"));
-    if (o.seams.empty())
-        throw InvalidInput("suggest_cut: object " + in_quotes(o.id) + " has no seams: a dart starts on a piece's border "
-                           "(add a seam first, e.g. {\"op\": \"seam\", \"outline\": " + in_quotes(o.id) + "})");
-    const PatternSet set = build_patterns(std::vector<SceneObject>{o}, doc.pattern_settings(), ctx.progress);
-    const ObjectPattern& op = set.objects.at(0);
-    std::size_t piece = 0;
-    if (a.has("piece")) {
-        const long long k = a.integer_or("piece", 1);
-        if (k < 1 || static_cast<std::size_t>(k) > op.cut.patches.size())
-            throw InvalidInput("suggest_cut: object " + in_quotes(o.id) + " has pieces 1 to " +
-                               std::to_string(op.cut.patches.size()) + ", not " + std::to_string(k));
-        piece = static_cast<std::size_t>(k - 1);
-    } else {
-        for (std::size_t i = 1; i < op.flats.size(); ++i)
-            if (op.flats[i].mean_edge_strain > op.flats[piece].mean_edge_strain) piece = i;
-    }
+// The dart Suggest cut proposes for piece `piece` of `o` (built as `op`), as an open seam named
+// `id`: anchored on the object's own mesh by closest point, its border end joined onto the
+// nearest anchor of the seam it starts from, so that the dart and that seam share a vertex when
+// the surface is cut (a T-junction, not a slit a hair away from the border).
+// \throw InvalidInput when the piece has no dart to suggest or it is shorter than 0.1 mm
+Seam dart_seam(const SceneObject& o, const ObjectPattern& op, std::size_t piece, std::string id, const Camera& view,
+               double* length = nullptr) {
     const SuggestedCut cut = suggest_cut(op.cut.patches[piece], op.flats[piece]);
     if (cut.path.size() < 2)
         throw InvalidInput("suggest_cut: piece " + std::to_string(piece + 1) + " of " + in_quotes(o.id) +
                            " has no dart to suggest");
+    if (length) *length = cut.length;
     const MeshPicker picker(*o.mesh);
     Seam dart;
-    dart.id = a.has("id") ? a.string("id") : free_seam_label(o);
-    if (std::any_of(o.seams.begin(), o.seams.end(), [&](const Seam& sm) { return sm.id == dart.id; }))
-        throw InvalidInput("suggest_cut: object " + in_quotes(o.id) + " already has a seam named " + in_quotes(dart.id));
-    dart.view = doc.camera();
+    dart.id = std::move(id);
+    dart.view = view;
     for (const CutPoint& c : cut.path) {
         const SurfaceHit h = picker.closest_point(c.position);
         const auto cn = o.mesh->corners(h.face);
@@ -132,9 +89,236 @@ std::unique_ptr<Command> make_suggest_cut(const StepArgs& a, const Document& doc
     if (dart.path.size() < 2)
         throw InvalidInput("suggest_cut: the dart of piece " + std::to_string(piece + 1) + " of " + in_quotes(o.id) +
                            " is shorter than 0.1 mm");
+    return dart;
+}
+
+// A point well inside patch `i` (the centroid of the sampled triangle farthest from its
+// outline): it tells which patch of a rebuilt cut is that piece, since a dart slits a piece but
+// does not move faces to another one, and the patch order of a new cut is not promised.
+Vec3 inner_point(const Patch& p) {
+    Vec3 best{0, 0, 0};
+    double best_d = -1;
+    const std::size_t step = std::max<std::size_t>(1, p.triangles.size() / 400);
+    for (std::size_t t = 0; t < p.triangles.size(); t += step) {
+        const auto& tri = p.triangles[t];
+        const Vec3 c = (1.0 / 3) * (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]);
+        double d = std::numeric_limits<double>::infinity();
+        for (const auto& loop : p.boundary_loops)
+            for (std::uint32_t v : loop) d = std::min(d, norm(p.positions[v] - c));
+        if (d > best_d) best_d = d, best = c;
+    }
+    return best;
+}
+
+// The patch of `op` with the triangle centroid nearest to `q`.
+std::size_t patch_at(const ObjectPattern& op, const Vec3& q) {
+    std::size_t best = 0;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < op.cut.patches.size(); ++i) {
+        const Patch& p = op.cut.patches[i];
+        for (const auto& tri : p.triangles) {
+            const Vec3 c = (1.0 / 3) * (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]);
+            if (const double d = norm(c - q); d < best_d) best_d = d, best = i;
+        }
+    }
+    return best;
+}
+
+constexpr int kMaxAutoDartsPerPiece = 3;
+
+// auto_darts: every piece of `o` over the strain target gets the dart Suggest cut proposes, the
+// object's patterns are rebuilt and the dart is kept only if that piece's mean strain went down;
+// up to kMaxAutoDartsPerPiece darts a piece. Returns the object with the kept darts (its seams
+// are ordinary seams); says per piece what was reached.
+SceneObject add_auto_darts(const SceneObject& o, const PatternSettings& settings, const Camera& view,
+                           const StepContext& ctx) {
+    SceneObject cur = o;
+    PatternSet set = build_patterns(std::vector<SceneObject>{cur}, settings, ctx.progress);
+    const std::size_t n = set.objects.at(0).cut.patches.size();
+    std::vector<Vec3> inner;
+    std::vector<double> start;
+    for (std::size_t i = 0; i < n; ++i) {
+        inner.push_back(inner_point(set.objects[0].cut.patches[i]));
+        start.push_back(set.objects[0].flats[i].mean_edge_strain);
+    }
+    std::vector<std::string> kept(n), why_stopped(n);
+    std::vector<int> darts(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::size_t at = patch_at(set.objects[0], inner[i]);
+        // Now, after the darts of the pieces before (they share seams, so their flattening moves).
+        double strain = set.objects[0].flats[at].mean_edge_strain;
+        for (int k = 0; k < kMaxAutoDartsPerPiece && strain > settings.max_strain; ++k) {
+            ctx.poll((i + k / double(kMaxAutoDartsPerPiece)) / double(n));
+            SceneObject candidate = cur;
+            try {
+                candidate.seams.push_back(dart_seam(cur, set.objects[0], at, free_seam_label(cur), view));
+            } catch (const InvalidInput&) {
+                why_stopped[i] = "no further dart to suggest";
+                break;
+            }
+            PatternSet next;
+            try {
+                next = build_patterns(std::vector<SceneObject>{candidate}, settings, ctx.progress);
+            } catch (const OperationCancelled&) {
+                throw;
+            } catch (const std::exception&) {  // the dart made a piece that cannot be laid flat
+                why_stopped[i] = "the next dart would not cut cleanly";
+                break;
+            }
+            if (next.objects.at(0).cut.patches.size() != n) {
+                why_stopped[i] = "the next dart would split the piece";
+                break;
+            }
+            const std::size_t next_at = patch_at(next.objects[0], inner[i]);
+            const double s = next.objects[0].flats[next_at].mean_edge_strain;
+            if (!(s < strain)) {
+                why_stopped[i] = "the next dart would not lower the strain";
+                break;
+            }
+            kept[i] += (kept[i].empty() ? "" : ", ") + candidate.seams.back().id;
+            ++darts[i];
+            strain = s;
+            cur = std::move(candidate);
+            set = std::move(next);
+            at = next_at;
+        }
+    }
+    // What was reached, from the final build: a later piece's darts move the pieces it shares seams with.
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!(start[i] > settings.max_strain)) continue;
+        const double strain = set.objects[0].flats[patch_at(set.objects[0], inner[i])].mean_edge_strain;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "auto_darts: %s %zu: mean strain %.1f %% -> %.1f %% with %d dart%s", o.id.c_str(),
+                      i + 1, 100 * start[i], 100 * strain, darts[i], darts[i] == 1 ? "" : "s");
+        std::string msg = buf;
+        if (darts[i]) msg += " (" + kept[i] + ")";
+        if (strain > settings.max_strain) {
+            std::snprintf(buf, sizeof buf, ", still over the %.1f %% target", 100 * settings.max_strain);
+            msg += buf;
+            msg += ": " + (!why_stopped[i].empty()                ? why_stopped[i]
+                           : darts[i] == kMaxAutoDartsPerPiece ? std::to_string(kMaxAutoDartsPerPiece) + " darts is the most added"
+                                                               : std::string("the darts of a piece beside it moved it"));
+        }
+        ctx.warn(msg);
+    }
+    return cur;
+}
+
+// The patterns step: the settings and, with auto_darts, the darts it added, as one undo step.
+class PatternsCommand : public Command {
+public:
+    PatternsCommand(PatternSettings before, PatternSettings after, nlohmann::json step,
+                    std::vector<SceneObject> objects_before, std::vector<SceneObject> objects_after)
+        : settings_(std::move(before), std::move(after), step), step_(step) {
+        if (!objects_after.empty())
+            darts_ = std::make_unique<ReplaceObjectsCommand>(std::move(objects_before), std::move(objects_after), step,
+                                                             "Pattern settings");
+    }
+    std::string op() const override { return "patterns"; }
+    std::string label() const override { return darts_ ? "Pattern settings and darts" : "Pattern settings"; }
+    void apply(Document& doc) override {
+        if (darts_) darts_->apply(doc);
+        try {
+            settings_.apply(doc);
+        } catch (...) {
+            if (darts_) darts_->revert(doc);
+            throw;
+        }
+    }
+    void revert(Document& doc) override {
+        settings_.revert(doc);
+        try {
+            if (darts_) darts_->revert(doc);
+        } catch (...) {
+            settings_.apply(doc);
+            throw;
+        }
+    }
+    nlohmann::json to_json() const override { return step_; }
+    void held_meshes(std::vector<const Mesh*>& out) const override {
+        if (darts_) darts_->held_meshes(out);
+    }
+    std::size_t extra_bytes() const override { return 256 + (darts_ ? darts_->extra_bytes() : 0); }
+
+private:
+    SetPatternSettingsCommand settings_;
+    std::unique_ptr<ReplaceObjectsCommand> darts_;
+    nlohmann::json step_;
+};
+
+std::unique_ptr<Command> make_patterns(const StepArgs& a, const Document& doc, const StepContext& ctx) {
+    a.allow_only({"seam_allowance_mm", "seam_allowance_by_seam", "seam_allowance_by_piece", "paper", "max_strain",
+                  "auto_darts", "fabric_width_mm", "one_piece_per_page"});
+    nlohmann::json merged = pattern_settings_to_json(doc.pattern_settings());
+    for (const auto& [k, v] : a.json().items())
+        if (k != "op") merged[k] = v;
+    const PatternSettings after = pattern_settings_from_json(merged);
+    // auto_darts runs when this step asks for it (not on every later settings change, which would
+    // add darts each time): the darts it keeps are ordinary seams of this undo step.
+    std::vector<SceneObject> objects_before, objects_after;
+    const bool add_darts = a.has("auto_darts") && after.auto_darts;
+    if (add_darts) {
+        for (const SceneObject& o : doc.objects()) {
+            if (!o.visible || !o.mesh || o.seams.empty()) continue;
+            SceneObject darted = add_auto_darts(o, after, doc.camera(), ctx);
+            if (darted.seams.size() == o.seams.size()) continue;
+            objects_before.push_back(o);
+            objects_after.push_back(std::move(darted));
+        }
+    }
+    // Whether the seams cut the surface into flat pieces does not depend on the settings: the
+    // document as it is answers it. The pieces are rebuilt from the seams whenever exported.
+    std::vector<SceneObject> scene = doc.objects();
+    for (SceneObject& o : scene)
+        for (const SceneObject& d : objects_after)
+            if (d.id == o.id) o = d;
+    const PatternSet set = build_patterns(scene, after, ctx.progress);
+    // What the maker needs to hear: which pieces will not lie as the model does (how many to cut
+    // is printed on each piece).
+    for (std::size_t i = 0; i < set.pieces.size(); ++i) {
+        const PatternPiece& p = set.pieces[i];
+        const auto [object, patch] = set.piece_source[i];
+        const double strain = set.objects[object].flats[patch].mean_edge_strain;
+        if (p.duplicate_of >= 0 || !(strain > after.max_strain)) continue;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "mean strain %.1f %% exceeds the %.1f %% target", 100 * strain,
+                      100 * after.max_strain);
+        ctx.warn(p.name + ": " + buf + ": add darts or seams (Suggest cut in the Patterns dock)");
+    }
+    return std::make_unique<PatternsCommand>(doc.pattern_settings(), after, a.json(), std::move(objects_before),
+                                             std::move(objects_after));
+}
+
+// suggest_cut {object, [piece]}: the dart "Suggest cut" proposes for a piece (pattern/
+// suggest_cut.h; default: the object's piece with the highest mean strain), added as an open
+// seam from the piece's border to the tip (dart_seam).
+std::unique_ptr<Command> make_suggest_cut(const StepArgs& a, const Document& doc, const StepContext& ctx) {
+    a.allow_only({"object", "piece", "id"});
+    const SceneObject& o = doc.object(a.string("object"));
+    if (o.seams.empty())
+        throw InvalidInput("suggest_cut: object " + in_quotes(o.id) + " has no seams: a dart starts on a piece's border "
+                           "(add a seam first, e.g. {\"op\": \"seam\", \"outline\": " + in_quotes(o.id) + "})");
+    const PatternSet set = build_patterns(std::vector<SceneObject>{o}, doc.pattern_settings(), ctx.progress);
+    const ObjectPattern& op = set.objects.at(0);
+    std::size_t piece = 0;
+    if (a.has("piece")) {
+        const long long k = a.integer_or("piece", 1);
+        if (k < 1 || static_cast<std::size_t>(k) > op.cut.patches.size())
+            throw InvalidInput("suggest_cut: object " + in_quotes(o.id) + " has pieces 1 to " +
+                               std::to_string(op.cut.patches.size()) + ", not " + std::to_string(k));
+        piece = static_cast<std::size_t>(k - 1);
+    } else {
+        for (std::size_t i = 1; i < op.flats.size(); ++i)
+            if (op.flats[i].mean_edge_strain > op.flats[piece].mean_edge_strain) piece = i;
+    }
+    const std::string id = a.has("id") ? a.string("id") : free_seam_label(o);
+    if (std::any_of(o.seams.begin(), o.seams.end(), [&](const Seam& sm) { return sm.id == id; }))
+        throw InvalidInput("suggest_cut: object " + in_quotes(o.id) + " already has a seam named " + in_quotes(id));
+    double length = 0;
+    Seam dart = dart_seam(o, op, piece, id, doc.camera(), &length);
     char buf[128];
     std::snprintf(buf, sizeof buf, "dart %s on %s %zu: %.1f mm into the strain peak", dart.id.c_str(), o.id.c_str(),
-                  piece + 1, cut.length);
+                  piece + 1, length);
     ctx.warn(buf);
     SceneObject after = o;
     const std::string label = "Dart " + dart.id + " on " + o.id;
