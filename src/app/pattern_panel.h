@@ -74,6 +74,11 @@ private:
     void stuff();
     void poll_stuffing();
     void show_stuffed(bool on);
+    //! Suggest cut (issue 9): the dart pattern/suggest_cut proposes for the selected piece (or the
+    //! worst one), shown on the model until Accept (the suggest_cut op, undoable) or Reject.
+    void propose_cut();
+    void accept_cut();
+    void clear_cut_proposal();
 
     Editor& editor_;
     Viewport& viewport_;
@@ -99,6 +104,12 @@ private:
     std::shared_ptr<const StuffedPreview> stuffed_;
     std::map<std::string, MeshPtr> stuffed_meshes_;
     std::map<std::string, std::vector<Color>> stuffed_colors_;
+    // Suggest cut: the proposal shown, as the object and its 0-based patch the op will dart.
+    QPushButton* suggest_cut_ = nullptr;
+    QPushButton* accept_cut_ = nullptr;
+    QPushButton* reject_cut_ = nullptr;
+    std::string proposal_object_;
+    int proposal_patch_ = -1;
 };
 
 }  // namespace easytoy

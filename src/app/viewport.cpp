@@ -87,6 +87,7 @@ void Viewport::paintGL() {
                 p.drawPolygon(poly);
             }
         }
+        if (proposal_.size() >= 2) draw_proposal(p);
         if (tool_) tool_->paint_overlay(p);
     }
     if (overlay_) {
@@ -95,6 +96,21 @@ void Viewport::paintGL() {
         last_frame_ms_ = double(timer.nsecsElapsed()) / 1e6;
         draw_overlay(last_frame_ms_);
     }
+}
+
+// The proposed dart: a dashed magenta line over a white halo (it must stand out on the orange
+// piece outline and on the blue seams), a dot at its tip.
+void Viewport::draw_proposal(QPainter& p) const {
+    const Camera& cam = editor_.doc().camera();
+    QPolygonF line;
+    for (Vec3 w : proposal_) line << to_pixel(cam.to_view(w));
+    p.setPen(QPen(QColor(255, 255, 255, 220), 6, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p.drawPolyline(line);
+    p.setPen(QPen(QColor(200, 20, 160), 3, Qt::DashLine, Qt::RoundCap, Qt::RoundJoin));
+    p.drawPolyline(line);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(200, 20, 160));
+    p.drawEllipse(line.back(), 5, 5);
 }
 
 void Viewport::draw_overlay(double frame_ms) {

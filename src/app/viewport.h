@@ -16,6 +16,8 @@
 #include "app/renderer.h"
 #include "core/mesh/pick.h"
 
+class QPainter;
+
 namespace easytoy {
 
 class Editor;
@@ -54,6 +56,13 @@ public:
         highlight_ = std::move(loops);
         update();
     }
+    //! A proposed dart (Suggest cut): a world polyline from a piece's border to the tip, drawn
+    //! over the model until the user accepts or rejects it (empty: none).
+    void set_proposal(std::vector<Vec3> path) {
+        proposal_ = std::move(path);
+        update();
+    }
+    const std::vector<Vec3>& proposal() const { return proposal_; }
     bool overlay_visible() const { return overlay_; }
 
     // --- the one mapping between widget pixels (logical) and view-plane millimetres ---
@@ -110,6 +119,7 @@ protected:
 private:
     void cleanup_gl();
     void draw_overlay(double frame_ms);
+    void draw_proposal(QPainter& p) const;
 
     struct PickEntry {
         MeshPtr mesh;
@@ -125,6 +135,7 @@ private:
     bool overlay_ = false;
     bool seams_visible_ = true;
     std::vector<std::vector<Vec3>> highlight_;
+    std::vector<Vec3> proposal_;
     QString gl_error_;
     enum class Drag { None, Orbit, Pan } nav_ = Drag::None;
     QPointF nav_last_;

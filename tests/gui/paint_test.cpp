@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QLabel>
 #include <QListWidget>
+#include <QPushButton>
 #include <QTemporaryDir>
 #include <QToolBar>
 #include <QtTest>
@@ -139,6 +140,43 @@ private slots:
         QCOMPARE(dock->patterns()->objects.front().cut.patches.size(), std::size_t{2});
         // Right-click on the new seam removes it.
         QTest::mouseClick(&v, Qt::RightButton, {}, v.to_pixel({-10, 0}).toPoint());
+        QCOMPARE(w.editor().doc().object("sphere").seams.size(), std::size_t{1});
+    }
+
+    // Suggest cut in the Patterns dock: no piece selected, it proposes a dart into the worst
+    // piece, shown on the model; Reject clears it; Accept adds it as a seam (one undo step).
+    void suggest_cut_proposes_accepts_and_rejects_a_dart() {
+        MainWindow w;
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.action("add_sphere")->trigger();
+        w.editor().select("sphere");
+        w.action("seam_outline")->trigger();
+        auto* dock = w.findChild<PatternPanel*>("patterns_dock");
+        QVERIFY(dock);
+        if (!dock->isVisible()) w.action("patterns_view")->trigger();
+        dock->raise();
+        QTRY_VERIFY_WITH_TIMEOUT(dock->patterns() != nullptr && !dock->busy(), 20000);
+        auto* suggest = dock->findChild<QPushButton*>("suggest_cut");
+        auto* accept = dock->findChild<QPushButton*>("suggest_cut_accept");
+        auto* reject = dock->findChild<QPushButton*>("suggest_cut_reject");
+        QVERIFY(suggest && accept && reject);
+        QVERIFY(!accept->isEnabled());
+        suggest->click();
+        QVERIFY(w.viewport().proposal().size() >= 2);
+        QVERIFY(accept->isEnabled());
+        reject->click();
+        QVERIFY(w.viewport().proposal().empty());
+        QCOMPARE(w.editor().doc().object("sphere").seams.size(), std::size_t{1});
+        suggest->click();
+        accept->click();
+        QCOMPARE(w.editor().doc().object("sphere").seams.size(), std::size_t{2});
+        QVERIFY(!w.editor().doc().object("sphere").seams[1].closed);
+        QVERIFY(w.viewport().proposal().empty());
+        QTRY_VERIFY_WITH_TIMEOUT(dock->patterns() != nullptr && !dock->busy(), 20000);
+        QCOMPARE(dock->patterns()->objects.front().cut.patches.size(), std::size_t{2});  // a dart splits nothing
+        w.action("undo")->trigger();
         QCOMPARE(w.editor().doc().object("sphere").seams.size(), std::size_t{1});
     }
 
