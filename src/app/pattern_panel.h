@@ -102,6 +102,11 @@ private:
     void restuff_when_ready();
     //! The largest-deviation place on the model: a ring around it (viewport highlight).
     void show_worst_marker();
+    //! Suggest cut (issue 9): the dart pattern/suggest_cut proposes for the selected piece (or the
+    //! worst one), shown on the model until Accept (the suggest_cut op, undoable) or Reject.
+    void propose_cut();
+    void accept_cut();
+    void clear_cut_proposal();
 
     Editor& editor_;
     Viewport& viewport_;
@@ -142,6 +147,12 @@ private:
     QTimer* restuff_timer_ = nullptr;
     bool restuff_ = false;
     bool stuffed_stale_ = false;
+    // Suggest cut: the proposal shown, as the object and its 0-based patch the op will dart.
+    QPushButton* suggest_cut_ = nullptr;
+    QPushButton* accept_cut_ = nullptr;
+    QPushButton* reject_cut_ = nullptr;
+    std::string proposal_object_;
+    int proposal_patch_ = -1;
 };
 
 }  // namespace easytoy
