@@ -8,7 +8,9 @@ target_link_libraries(easytoy_core
   PRIVATE easytoy_warnings PkgConfig::LIBZIP Threads::Threads TinyGLTF::TinyGLTF)
 target_compile_definitions(easytoy_core PUBLIC CGAL_EIGEN3_ENABLED EASYTOY_VERSION="${PROJECT_VERSION}")
 # The Surface_mesh headers are the slow part of almost every core file: compile them once.
-target_precompile_headers(easytoy_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mesh/mesh.h)
+# Written as <core/mesh/mesh.h> so the generated header holds no absolute path and ccache hits
+# across clones and worktrees.
+target_precompile_headers(easytoy_core PRIVATE "<core/mesh/mesh.h>")
 # stb_image (reference images), from Debian's libstb-dev.
 target_link_libraries(easytoy_core PRIVATE PkgConfig::STB)
 # Pattern pieces: Clipper (libpolyclipping-dev) offsets the seam allowance; cairo writes PDF/PNG.
