@@ -1,6 +1,11 @@
 #include "app/editor.h"
 
+#include <memory>
+
+#include "app/step_progress.h"
+
 #include "core/doc/command_registry.h"
+#include "core/ops/progress.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
@@ -19,12 +24,29 @@ Editor::Editor(QObject* parent) : QObject(parent) {
 Editor::~Editor() { doc_.unsubscribe(token_); }
 
 bool Editor::run_step(const nlohmann::json& step, std::function<bool(double)> progress) {
+    if (busy_) {
+        emit error(tr("Another operation is still running: wait for it or cancel it first"));
+        return false;
+    }
+    struct Busy {
+        bool& flag;
+        explicit Busy(bool& f) : flag(f) { flag = true; }
+        ~Busy() { flag = false; }
+    } busy(busy_);
+    std::unique_ptr<StepProgress> dialog;
+    if (!progress && progress_parent_) {
+        dialog = std::make_unique<StepProgress>(progress_parent_, StepProgress::label_for(step));
+        progress = dialog->callback();
+    }
     std::vector<std::string> warnings;
     StepContext ctx;
     ctx.warnings = &warnings;
     ctx.progress = std::move(progress);
     try {
         doc_.execute(CommandRegistry::builtin().make(step, doc_, ctx));
+    } catch (const OperationCancelled&) {
+        emit warning(tr("Cancelled: nothing was changed"));
+        return false;
     } catch (const Error& e) {
         emit error(QString::fromStdString(e.what()));
         return false;

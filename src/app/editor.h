@@ -7,6 +7,7 @@
 #pragma once
 #include <QObject>
 #include <QString>
+#include <QWidget>
 #include <nlohmann/json.hpp>
 
 #include <functional>
@@ -28,8 +29,15 @@ public:
     //! Makes and executes the step's command. On an easytoy::Error the scene is unchanged,
     //! error() is emitted with the message and false is returned. Repair warnings (import) go to
     //! warning().
-    //! `progress` (optional) is told how far a long step is; returning false cancels it.
+    //! `progress` (optional) is told how far a long step is; returning false cancels it. Without
+    //! one, and with a progress parent set, a step that runs past half a second shows a
+    //! StepProgress dialog with Cancel. A step asked for while another runs (from a timer during
+    //! the progress dialog) is refused with error() and false.
     bool run_step(const nlohmann::json& step, std::function<bool(double)> progress = {});
+    //! The window the progress dialogs of long steps belong to (nullptr: no dialogs).
+    void set_progress_parent(QWidget* parent) { progress_parent_ = parent; }
+    //! True while a step runs.
+    bool busy() const { return busy_; }
     bool undo();
     bool redo();
 
@@ -53,6 +61,8 @@ private:
     Document doc_;
     int token_ = 0;
     std::string selected_;
+    QWidget* progress_parent_ = nullptr;
+    bool busy_ = false;
 };
 
 }  // namespace easytoy

@@ -54,6 +54,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setWindowIcon(QIcon(":/icons/easytoy.svg"));
     setAcceptDrops(true);
     editor_ = new Editor(this);
+    editor_->set_progress_parent(this);  // long steps show progress with Cancel
     viewport_ = new Viewport(*editor_, this);
     setCentralWidget(viewport_);
     message_ = new CursorMessage(this);

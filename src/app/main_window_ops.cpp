@@ -5,8 +5,6 @@
 // second; cancelling leaves the object as it was.
 #include <QAction>
 #include <QActionGroup>
-#include <QApplication>
-#include <QProgressDialog>
 #include <QStatusBar>
 
 #include "app/editor.h"
@@ -78,22 +76,7 @@ void MainWindow::run_smoothness_op(const std::string& op) {
 
     const SceneObject& before = editor_->doc().object(object);
     const std::size_t faces_before = before.mesh ? before.mesh->num_faces() : 0;
-    const QString what = op == "simplify" ? tr("Simplifying") : op == "smooth" ? tr("Smoothing") : tr("Refining");
-    QProgressDialog progress(tr("%1 %2…").arg(what, QString::fromStdString(object)), tr("Cancel"), 0, 100, this);
-    progress.setWindowModality(Qt::WindowModal);
-    progress.setMinimumDuration(500);
-    progress.setAutoClose(false);
-    progress.setValue(0);
-    auto report = [&progress](double fraction) {
-        progress.setValue(int(fraction * 100));
-        // Until the (modal) dialog shows, user input waits, so nothing can start a second edit.
-        QApplication::processEvents(progress.isVisible() ? QEventLoop::AllEvents : QEventLoop::ExcludeUserInputEvents);
-        return !progress.wasCanceled();
-    };
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    const bool ok = editor_->run_step(step, report);
-    QApplication::restoreOverrideCursor();
-    progress.close();
+    const bool ok = editor_->run_step(step);  // a progress dialog with Cancel after half a second
     if (!ok) return;
     const SceneObject* after = editor_->doc().find_object(object);
     const std::size_t faces_after = after && after->mesh ? after->mesh->num_faces() : 0;

@@ -104,6 +104,21 @@ TEST(Merge, BlendMakesAValidFilletCloseToTheSharpUnion) {
     EXPECT_LT(crease_blended, 0.5 * crease_sharp) << crease_sharp;
 }
 
+// Two equal fine spheres placed symmetrically: the intersection circle passes (almost) through
+// rings of vertices of both, and the corefinement left zero-area slivers there, which used to
+// refuse the merge as "meet tangentially" before the blend could re-mesh them (seen in the window
+// at 0.6-0.8 mm edges). The union must exist and be the analytic lens union.
+TEST(Merge, SymmetricFineSpheresBlendTheirRoundingSlivers) {
+    const double r = 40, d = 60;
+    const Mesh a = sphere(2 * r, {}, 0.8), b = sphere(2 * r, {0, d, 0}, 0.8);
+    const MergeResult m = merge(a, b);
+    expect_valid(m.mesh, "blended union");
+    EXPECT_TRUE(m.blended);
+    const double expected = mesh_volume(a) + mesh_volume(b) - lens_volume(r, r, d);
+    // The fillet adds a little volume in the crease: within 1 %.
+    EXPECT_NEAR(validate(m.mesh).volume, expected, 0.01 * expected);
+}
+
 TEST(Merge, RefusesPlacementsThatCannotGiveACleanSolid) {
     const Mesh a = sphere(40, {}, 3);
     auto refused = [](const Mesh& x, const Mesh& y, const std::string& part) {

@@ -75,7 +75,15 @@ struct ProgressVisitor : Base {
     void intersection_of_coplanar_faces_step() const { step(0.55, 0.6); }
     void start_triangulating_faces(std::size_t n) const { start(n, 0.6); }
     void triangulating_faces_step() const { step(0.6, 0.85); }
-    void start_building_output() const { poll(0.85); }
+    //! Faces the output will roughly have (both inputs'), to scale the output phase's progress.
+    std::size_t output_faces = 1;
+    void start_building_output() const { start(output_faces, 0.85); }
+    // The output is built face by face (every face of the result copied or moved): polled too,
+    // or a 500k-face merge went seconds without a poll.
+    void before_face_copy(FaceId f, const SurfaceMesh& src, SurfaceMesh& tgt) {
+        Base::before_face_copy(f, src, tgt);
+        step(0.85, 0.99);
+    }
     void end_building_output() const { poll(1.0); }
 };
 
@@ -147,15 +155,20 @@ bool clean(const Mesh& m, const std::vector<FaceId>& near, std::string& why) {
 
 // Blends the band around the intersection curve: re-mesh (the corefinement leaves slivers along
 // the curve), then fair. Returns false (mesh untouched) if the faired band is not a clean solid.
+// `progress` is polled between the phases (each is O(band) or one pass over the mesh).
 bool blend(Mesh& mesh, const std::vector<Vec3>& curve, const std::vector<VertexId>& on_curve, double radius,
-           double edge, std::vector<std::string>& notes) {
+           double edge, std::vector<std::string>& notes, const ProgressCallback& progress) {
     Mesh work = mesh;
+    poll_progress(progress, 0.87);
     edge = std::min(edge, 0.5 * radius);
     std::vector<VertexId> patch;
-    if (!remesh_patch(work, faces_near(work, curve, radius, on_curve), edge, 3, &patch)) {
+    const std::vector<FaceId> near = faces_near(work, curve, radius, on_curve);
+    poll_progress(progress, 0.88);
+    if (!remesh_patch(work, near, edge, 3, &patch)) {
         notes.push_back("the blend was skipped: the band around the intersection could not be re-meshed");
         return false;
     }
+    poll_progress(progress, 0.91);
     const std::vector<VertexId> band = band_vertices(work, curve, radius, patch);
     std::vector<Vec3> before;
     for (VertexId v : band) before.push_back(work.position(v));
@@ -163,6 +176,7 @@ bool blend(Mesh& mesh, const std::vector<Vec3>& curve, const std::vector<VertexI
         notes.push_back("the blend was skipped: fairing the band failed; the union is sharp");
         return false;
     }
+    poll_progress(progress, 0.94);
     double moved = 0;
     for (std::size_t i = 0; i < band.size(); ++i) moved = std::max(moved, norm(work.position(band[i]) - before[i]));
     std::string why;
@@ -171,6 +185,7 @@ bool blend(Mesh& mesh, const std::vector<Vec3>& curve, const std::vector<VertexI
                         " mm; the union is sharp");
         return false;
     }
+    poll_progress(progress, 0.97);
     work.compact();
     mesh = std::move(work);
     return true;
@@ -229,6 +244,7 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
     bool manifold = false;
     ProgressVisitor<PMP::Corefinement::Default_visitor<SurfaceMesh>> visitor;
     visitor.progress = &options.progress;
+    visitor.output_faces = a.num_faces() + b.num_faces();
     visitor.from = 0.15;
     visitor.to = 0.75;
     try {
@@ -245,10 +261,12 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
     if (!manifold) throw TopologyError(touch);
     poll_progress(options.progress, 0.75);
     ca.collect_garbage();
+    poll_progress(options.progress, 0.77);
     Mesh& u = result.mesh;
     u.surface() = std::move(ca);
     auto ucurve = u.surface().property_map<EdgeId, bool>("e:_curve").first;
     const std::vector<VertexId> on_curve = curve_vertices(u, ucurve, result.curve_edges);
+    poll_progress(options.progress, 0.79);
     std::vector<Vec3> points;
     for (VertexId v : on_curve) points.push_back(u.position(v));
     result.volume_union = mesh_volume(u);
@@ -272,16 +290,20 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
     const double edge = std::min(mean_edge_length(a), mean_edge_length(b));
     u.surface().remove_property_map(ucurve);
     std::string why;
-    if (!clean(u, faces_near(u, points, 2 * edge, on_curve), why))
-        throw TopologyError("Wrong placement: " + na + " and " + nb +
-                            " meet tangentially, so their union has no clean surface (" + why +
-                            ") — move one so they cross clearly");
-
+    poll_progress(options.progress, 0.81);
+    // Slivers of zero area along the curve are rounding artefacts where the curve passes (almost)
+    // through input vertices, e.g. two equal fine spheres placed symmetrically: the blend re-meshes
+    // that band, and checks the band it made, so only an unblended union must be clean as it is.
+    const bool raw_clean = clean(u, faces_near(u, points, 2 * edge, on_curve), why);
     poll_progress(options.progress, 0.85);
     if (options.blend) {
         const double radius = options.blend_radius_mm > 0 ? options.blend_radius_mm : 3.0 * edge;
-        result.blended = blend(u, points, on_curve, radius, edge, result.notes);
+        result.blended = blend(u, points, on_curve, radius, edge, result.notes, options.progress);
     }
+    if (!raw_clean && !result.blended)
+        throw TopologyError("Wrong placement: " + na + " and " + nb +
+                            " meet tangentially, so their union has no clean surface (" + why +
+                            ") — move one so they cross clearly");
     return result;
 }
 
@@ -314,6 +336,7 @@ SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter, const ProgressC
     std::array<bool, 4> ok{};
     ProgressVisitor<OriginVisitor> visitor;
     visitor.progress = &progress;
+    visitor.output_faces = solid.num_faces() + cutter.num_faces();
     try {
         ok = PMP::corefine_and_compute_boolean_operations(
             cs, cc, out, CGAL::parameters::throw_on_self_intersection(true).visitor(visitor),
