@@ -323,31 +323,54 @@ struct Flattener {
         return uv;
     }
 
-    // The largest step t in (0, 1] along uv + t·d that keeps every triangle counter-clockwise
-    // (uv must be fold-free), times a margin so that no triangle is left degenerate: each
-    // triangle's signed area is a quadratic in t, positive at 0; its first positive root bounds t.
-    double fold_free_step(const std::vector<Vec2>& uv, const std::vector<Vec2>& d) const {
-        double t = 1.0;
-        for (const auto& tri : p.triangles) {
-            const Vec2 e1 = uv[tri[1]] - uv[tri[0]], e2 = uv[tri[2]] - uv[tri[0]];
-            const Vec2 f1 = d[tri[1]] - d[tri[0]], f2 = d[tri[2]] - d[tri[0]];
-            const double c = cross(e1, e2), b = cross(e1, f2) + cross(f1, e2), a = cross(f1, f2);
-            double root = std::numeric_limits<double>::infinity();
-            if (std::abs(a) < 1e-14 * (std::abs(b) + std::abs(c))) {
-                if (b < 0) root = -c / b;
-            } else {
-                const double disc = b * b - 4 * a * c;
-                if (disc >= 0) {
-                    const double sq = std::sqrt(disc);
-                    // The roots without cancellation: q = −(b + sign(b)·√disc)/2, roots q/a, c/q.
-                    const double q = -0.5 * (b + (b < 0 ? -sq : sq));
-                    for (double r : {q / a, q != 0 ? c / q : std::numeric_limits<double>::infinity()})
-                        if (r > 0) root = std::min(root, r);
-                }
+    // The largest step t in (0, 1] along uv + t·d that keeps triangle `tri` counter-clockwise (uv
+    // fold-free), times a margin so that it is not left degenerate: its signed area is a
+    // quadratic in t, positive at 0; its first positive root bounds t.
+    static double fold_free_root(const std::vector<Vec2>& uv, const std::vector<Vec2>& d, const std::array<std::uint32_t, 3>& tri) {
+        const Vec2 e1 = uv[tri[1]] - uv[tri[0]], e2 = uv[tri[2]] - uv[tri[0]];
+        const Vec2 f1 = d[tri[1]] - d[tri[0]], f2 = d[tri[2]] - d[tri[0]];
+        const double c = cross(e1, e2), b = cross(e1, f2) + cross(f1, e2), a = cross(f1, f2);
+        double root = std::numeric_limits<double>::infinity();
+        if (std::abs(a) < 1e-14 * (std::abs(b) + std::abs(c))) {
+            if (b < 0) root = -c / b;
+        } else {
+            const double disc = b * b - 4 * a * c;
+            if (disc >= 0) {
+                const double sq = std::sqrt(disc);
+                // The roots without cancellation: q = −(b + sign(b)·√disc)/2, roots q/a, c/q.
+                const double q = -0.5 * (b + (b < 0 ? -sq : sq));
+                for (double r : {q / a, q != 0 ? c / q : std::numeric_limits<double>::infinity()})
+                    if (r > 0) root = std::min(root, r);
             }
-            t = std::min(t, 0.8 * root);
         }
-        return std::max(t, 0.0);
+        return std::clamp(0.8 * root, 0.0, 1.0);
+    }
+
+    // A step from fold-free uv along d that folds nothing. Each vertex goes as far as the
+    // triangles round it allow (one global fraction would let the one triangle about to fold
+    // stop the whole piece: the outline of a repaired fold then never got its length back);
+    // vertices of a triangle that the unequal fractions still fold stay where they are, until
+    // nothing folds (at worst nothing moves).
+    void fold_free_move(std::vector<Vec2>& uv, const std::vector<Vec2>& d) const {
+        std::vector<double> t(n, 1.0);
+        for (const auto& tri : p.triangles) {
+            const double r = fold_free_root(uv, d, tri);
+            for (std::uint32_t v : tri) t[v] = std::min(t[v], r);
+        }
+        std::vector<Vec2> next(n);
+        for (int round = 0; round < 50; ++round) {
+            for (std::size_t v = 0; v < n; ++v) next[v] = uv[v] + t[v] * d[v];
+            bool folded = false;
+            for (const auto& tri : p.triangles)
+                if (!(cross(next[tri[1]] - next[tri[0]], next[tri[2]] - next[tri[0]]) > 0)) {
+                    folded = true;
+                    for (std::uint32_t v : tri) t[v] = 0;
+                }
+            if (!folded) {
+                uv.swap(next);
+                return;
+            }
+        }
     }
 
     // Local/global iterations from uv; progress from f0 to f1. `fold_free`: each global step is
@@ -399,14 +422,15 @@ struct Flattener {
                 }
             rhs(pin, 0) += pin_w * pinned.x;
             rhs(pin, 1) += pin_w * pinned.y;
-            if (it > 0 && last - energy <= opt.tolerance * last) break;
+            // (The fold-free move, vertex by vertex, may raise the energy a little on the way
+            // to its length: it stops when the energy settles, not at the first rise.)
+            if (it > 0 && (fold_free ? std::abs(last - energy) : last - energy) <= opt.tolerance * last) break;
             last = energy;
             const Eigen::MatrixXd x = solve_arap(rhs);
             if (fold_free) {
                 std::vector<Vec2> d(n);
                 for (std::size_t v = 0; v < n; ++v) d[v] = Vec2{x(v, 0), x(v, 1)} - uv[v];
-                const double t = fold_free_step(uv, d);
-                for (std::size_t v = 0; v < n; ++v) uv[v] = uv[v] + t * d[v];
+                fold_free_move(uv, d);
             } else {
                 for (std::size_t v = 0; v < n; ++v) uv[v] = {x(v, 0), x(v, 1)};
             }
@@ -576,6 +600,12 @@ struct Flattener {
             // to happen instead, a restart from the Tutte disc that ARAP folded again, gave the
             // teddy's body a round piece at 80 % strain.
             uv = start;
+            out.iterations += arap(uv, 0.95, 0.99, true);
+        } else if (!bad.empty() && opt.keep_seam_lengths) {
+            // The repair straightened the outline where it had folded (at a neck, at a seam's
+            // short edges), and that shortens it: on the teddy's body by up to 2 %, so the two
+            // sides of its seam no longer matched. The springs pull it back to its length, every
+            // step shortened so that it does not fold again.
             out.iterations += arap(uv, 0.95, 0.99, true);
         }
         if (opt.remove_overlaps)

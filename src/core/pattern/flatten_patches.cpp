@@ -3,10 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace easytoy {
 
 namespace {
+
+// A seam's common 2D/3D ratio stays within 1 ± this (see flatten_patches.h).
+constexpr double kMaxSeamStretch = 0.047;
 
 // Per seam index: the 3D and 2D lengths of a patch's boundary edges on that seam.
 struct SeamLengths {
@@ -35,7 +39,7 @@ SeamLengths seam_lengths(const Patch& p, const std::vector<Vec2>& uv) {
 
 std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options,
                                        const ProgressCallback* progress) {
-    const double steps = 2.0 * static_cast<double>(std::max<std::size_t>(1, patches.size()));
+    const double steps = 3.0 * static_cast<double>(std::max<std::size_t>(1, patches.size()));
     auto stage = [&](std::size_t k) {
         return ProgressCallback([progress, k, steps](double f) {
             return !(progress && *progress) || (*progress)((static_cast<double>(k) + f) / steps);
@@ -60,7 +64,8 @@ std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const 
     tied.keep_seam_lengths = true;
     tied.seam_ratio.assign(all.l3.size(), 1.0);
     for (std::size_t k = 0; k < all.l3.size(); ++k)
-        if (all.l3[k] > 0) tied.seam_ratio[k] = all.l2[k] / all.l3[k];
+        if (all.l3[k] > 0)
+            tied.seam_ratio[k] = std::clamp(all.l2[k] / all.l3[k], 1 - kMaxSeamStretch, 1 + kMaxSeamStretch);
     // Pass 2, from pass 1's layout, for the patches with a side off its seam's ratio by more than
     // a fifth of the tolerance (identical gores are not).
     for (std::size_t i = 0; i < patches.size(); ++i) {
@@ -75,6 +80,34 @@ std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const 
             continue;
         }
         FlattenOptions o = tied;
+        o.initial_uv = out[i].uv;
+        out[i] = flatten(patches[i], o, &cb);
+    }
+    // Pass 3: a side that could not reach its seam's ratio (its outline would fold there, at a
+    // neck or a concave bend, so the fold-free relaxation held it back: the merged body's back
+    // reached +1.6 % where +4.7 % was asked) sets the ratio for its seam: the sides that did
+    // reach it are relaxed again to the shortest side's ratio, which they can reach by shrinking.
+    for (std::size_t i = 0; i < patches.size(); ++i) sides[i] = seam_lengths(patches[i], out[i].uv);
+    std::vector<double> lo(tied.seam_ratio.size(), std::numeric_limits<double>::infinity()), hi(lo.size(), 0.0);
+    for (const SeamLengths& s : sides)
+        for (std::size_t k = 0; k < s.l3.size() && k < lo.size(); ++k)
+            if (s.l3[k] > 0) lo[k] = std::min(lo[k], s.l2[k] / s.l3[k]), hi[k] = std::max(hi[k], s.l2[k] / s.l3[k]);
+    FlattenOptions fitted = tied;
+    bool any = false;
+    for (std::size_t k = 0; k < lo.size(); ++k)
+        if (hi[k] > lo[k] * (1 + 0.5 * options.seam_tolerance)) fitted.seam_ratio[k] = lo[k], any = true;
+    for (std::size_t i = 0; i < patches.size(); ++i) {
+        const ProgressCallback cb = stage(2 * patches.size() + i);
+        bool off = false;
+        for (std::size_t k = 0; any && k < sides[i].l3.size(); ++k)
+            if (sides[i].l3[k] > 0 && fitted.seam_ratio[k] != tied.seam_ratio[k] &&
+                sides[i].l2[k] / sides[i].l3[k] > fitted.seam_ratio[k] * (1 + 0.2 * options.seam_tolerance))
+                off = true;
+        if (!off) {
+            if (!cb(1.0)) throw OperationCancelled();
+            continue;
+        }
+        FlattenOptions o = fitted;
         o.initial_uv = out[i].uv;
         out[i] = flatten(patches[i], o, &cb);
     }

@@ -40,7 +40,11 @@ struct Cutter {
     double snap = 0;      // anchors this close to a vertex or edge land on it
     double plane_tol = 0; // vertices this close to a walk's plane are on it
     double edge = 1;      // mean edge length of the input
-    double move_tol = 0;  // a crossing this close to a free vertex moves the vertex onto it
+    // A crossing within this fraction of its edge from a free vertex moves the vertex onto it.
+    // Why so far (a twentieth of the edge, not a hair): a crossing at 1 % of an edge leaves a
+    // triangle with a 1 % side along the seam; flattening such slivers on a piece's outline folds
+    // them, and the seam sides of the teddy's body then differed by 1.5 %.
+    double move_fraction = 0.05;
     std::vector<char> pinned;  // anchors and seam vertices: never moved
 
     std::uint32_t src(std::uint32_t h) const { return tri[h / 3][h % 3]; }
@@ -147,14 +151,52 @@ struct Cutter {
         if (best == kNone) best = face;
         for (std::uint32_t v : tri[best])
             if (norm(pos[v] - p) <= snap) return v;
+        // Anchors are often closer together than the mesh's edges (an outline seam has one every
+        // ~0.7 mm): one a few % of an edge from a vertex or an edge would leave a sliver on the
+        // seam, which flattening folds (the teddy's body had ~100 such seam edges and its seam
+        // sides differed by 2 %). So a vertex that close takes the anchor (a free one moves onto
+        // it; a held one, an anchor or seam vertex, is used as it is, a hair from the anchor),
+        // and an edge that close is split there, its new vertex moved onto the anchor.
+        const Vec3 fa = pos[tri[best][0]], fb = pos[tri[best][1]], fc = pos[tri[best][2]];
+        const double near = move_fraction * (norm(fb - fa) + norm(fc - fb) + norm(fa - fc)) / 3;
+        std::uint32_t closest = kNone;
+        for (std::uint32_t v : tri[best])
+            if (norm(pos[v] - p) <= near && (closest == kNone || norm(pos[v] - p) < norm(pos[closest] - p))) closest = v;
+        if (closest != kNone) {
+            if (pinned[closest]) return closest;
+            if (can_move(closest, p)) {
+                pos[closest] = p;
+                return closest;
+            }
+        }
         for (std::uint32_t k = 0; k < 3; ++k) {
             const std::uint32_t h = 3 * best + k;
             const Vec3 a = pos[src(h)], e = pos[dst(h)] - a;
             const double t = dot(p - a, e) / dot(e, e);
             const Vec3 q = a + t * e;
-            if (t > 0 && t < 1 && norm(q - p) <= snap) return split_edge(h, q);
+            if (t > 0 && t < 1 && norm(q - p) <= std::max(snap, near)) {
+                // Split there, then the new vertex onto the anchor itself (keeping anchors exact).
+                const std::uint32_t x = split_edge(h, q);
+                if (can_move(x, p)) pos[x] = p;
+                return x;
+            }
         }
         return split_face(best, p);
+    }
+
+    // Whether vertex v may move to q (along one of its edges) without folding a face round it
+    // or leaving one with less than a quarter of its area: a move of a twentieth of an edge on a
+    // mesh with a thin triangle at v could.
+    bool can_move(std::uint32_t v, Vec3 q) const {
+        std::uint32_t h = out[v];
+        do {
+            const std::uint32_t f = h / 3, k = h % 3;
+            const Vec3 b = pos[tri[f][(k + 1) % 3]], c = pos[tri[f][(k + 2) % 3]];
+            const Vec3 before = cross(b - pos[v], c - pos[v]), after = cross(b - q, c - q);
+            if (!(dot(before, after) > 0.25 * dot(before, before))) return false;
+            h = opp[prv(h)];
+        } while (h != out[v]);
+        return true;
     }
 
     std::uint32_t halfedge_between(std::uint32_t v, std::uint32_t w) const {
@@ -196,11 +238,11 @@ struct Cutter {
             if (!on_a && !on_b && (da > 0) != (db > 0)) {
                 // A crossing a hair from a vertex would leave a sliver: the vertex (if no seam
                 // holds it) moves onto the plane along the edge instead.
-                const double t = da / (da - db), len = norm(pos[b] - pos[a]);
+                const double t = da / (da - db);
                 const Vec3 q = pos[a] + t * (pos[b] - pos[a]);
-                if (t * len < move_tol && !pinned[a])
+                if (t < move_fraction && !pinned[a] && can_move(a, q))
                     add(a, kNone, q, true);
-                else if ((1 - t) * len < move_tol && !pinned[b])
+                else if (1 - t < move_fraction && !pinned[b] && can_move(b, q))
                     add(b, kNone, q, true);
                 else
                     add(kNone, e, q);
@@ -370,7 +412,6 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
     c.edge = mean_edge;
     c.snap = 1e-4 * mean_edge;
     c.plane_tol = 1e-10 * mean_edge;
-    c.move_tol = 1e-4 * mean_edge;
     // Anchor positions from the input faces, before any face is split.
     std::vector<std::vector<Vec3>> anchor_point(seams.size());
     for (std::size_t s = 0; s < seams.size(); ++s)

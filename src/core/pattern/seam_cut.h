@@ -54,11 +54,14 @@ struct SeamCut {
 //! cross each other, share end anchors (equal anchors become one vertex, so loops close), and end
 //! inside a patch (a slit or dart: its two sides are both on that patch's boundary, its interior
 //! vertices duplicated, its tip not). A closed seam also joins its last anchor to its first.
-//! No slivers: an anchor within 1e-4 of the mean edge length of an existing vertex or edge
-//! snaps onto it; the plane walk treats vertices within 1e-10 of the plane as on it, and when it
-//! crosses an edge within 1e-4 of an edge length from a vertex that no seam or anchor holds, it
-//! moves that vertex along the edge onto the crossing (the surface moves by that hair, so areas
-//! change by ~1e-8 relative, no more).
+//! No slivers on a seam: an anchor within 1e-4 of the mean edge length of an existing vertex or
+//! edge lands on it; one within 5 % of its face's edge length of a vertex takes that vertex (a
+//! free one moves onto the anchor; an anchor or seam vertex is used as it is), and one that close
+//! to an edge splits it, the new vertex moved onto the anchor. The plane walk treats vertices
+//! within 1e-10 of the plane as on it, and when it crosses an edge within 5 % of its length from
+//! a vertex that no seam or anchor holds, it moves that vertex along the edge onto the crossing
+//! (unless that would fold a face round it). The surface moves by these few % of an edge, along
+//! itself: areas change by ~1e-5 relative.
 //! Cost: O(n) to copy the mesh and build the patches, plus O(faces crossed × valence) for the
 //! seams: the walk is local, never all-pairs (≈0.2 s CPU for 137k faces and 6 seams, nearly all
 //! of it the O(n) copies in and out and the patch building; the walks take a few ms).

@@ -5,10 +5,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/doc/command_registry.h"
@@ -127,6 +129,24 @@ std::size_t patch_at(const ObjectPattern& op, const Vec3& q) {
 
 constexpr int kMaxAutoDartsPerPiece = 3;
 
+// The worst mean strain, before and after a dart on piece `darted` (an index into `inner`, the
+// pieces' inner points: the patch order of a new cut is not promised), over the pieces it
+// affects: the darted one and every piece whose strain it changed by more than 0.01 %. Pieces it
+// leaves alone do not count: a dart that helps its piece must not be refused because an
+// unrelated piece is worse.
+std::pair<double, double> worst_affected(const ObjectPattern& before, const ObjectPattern& after,
+                                         const std::vector<Vec3>& inner, std::size_t darted) {
+    double worst_before = 0, worst_after = 0;
+    for (std::size_t j = 0; j < inner.size(); ++j) {
+        const double b = before.flats.at(patch_at(before, inner[j])).mean_edge_strain;
+        const double a = after.flats.at(patch_at(after, inner[j])).mean_edge_strain;
+        if (j != darted && std::abs(a - b) <= 1e-4) continue;
+        worst_before = std::max(worst_before, b);
+        worst_after = std::max(worst_after, a);
+    }
+    return {worst_before, worst_after};
+}
+
 // auto_darts: every piece of `o` over the strain target gets the dart Suggest cut proposes, the
 // object's patterns are rebuilt and the dart is kept only if that piece's mean strain went down;
 // up to kMaxAutoDartsPerPiece darts a piece. Returns the object with the kept darts (its seams
@@ -172,8 +192,13 @@ SceneObject add_auto_darts(const SceneObject& o, const PatternSettings& settings
             }
             const std::size_t next_at = patch_at(next.objects[0], inner[i]);
             const double s = next.objects[0].flats[next_at].mean_edge_strain;
-            if (!(s < strain)) {
-                why_stopped[i] = "the next dart would not lower the strain";
+            // Judged by every piece the dart moves, not the darted one alone: the pieces sewn to
+            // it are flattened with it (flatten_patches ties the sides of their common seams),
+            // so a dart that relaxes its piece can strain a neighbour more than it gains.
+            const auto [worst_before, worst_after] = worst_affected(set.objects[0], next.objects[0], inner, i);
+            if (!(worst_after < worst_before)) {
+                why_stopped[i] = s < strain ? "the next dart would strain a piece sewn to it more"
+                                            : "the next dart would not lower the strain";
                 break;
             }
             kept[i] += (kept[i].empty() ? "" : ", ") + candidate.seams.back().id;
