@@ -93,6 +93,7 @@ private:
     void show_stuffed(bool on);
     //! The Suggest seams row (pattern_panel_suggest.cpp).
     void build_suggest_row(QBoxLayout* layout);
+    void build_cut_row(QBoxLayout* layout, QWidget* body);  // pattern_panel_cut.cpp
     void poll_suggestion();
     void show_suggestion(bool on);
     void start_stuffing();
