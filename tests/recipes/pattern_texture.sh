@@ -2,9 +2,8 @@
 # The painted texture printed inside the pattern pieces (patterns op, print_texture). A blue
 # sphere of radius 30 with a red square 30 mm wide on its front, cut along its outline into front
 # and back: with print_texture the PDF (rendered by poppler's pdftoppm), the PNG and the SVG show
-# pure red inside the front piece — the square, ~900 mm² on the model (2.83 px/mm at 72 dpi:
-# ~7,000 px), less where the flat piece squeezes it — and pure blue over the rest of both
-# pieces; without it the pieces
+# pure red inside the front piece — about the square's area, ~900 mm² (2.83 px/mm at 72 dpi:
+# ~7,000 px) — and pure blue over the rest (two hemispheres ~2·5,650 mm²); without it the pieces
 # are only the pale fabric fill (neither pure red nor pure blue anywhere).
 set -euo pipefail
 cli=$1; src=$2
@@ -77,13 +76,10 @@ for tex in ("true", "false"):
     svg = open(f"{out}/ball_{tex}.svg").read()
     print(tex, "pdf red/blue px", pdf, "png red/blue px", png)
     if tex == "true":
-        # Each piece is a disc whose outline, the seam, is within 5 % of the equator 2πR: its
-        # area is at most π(1.05R)² ≈ 3,120 mm², about half its hemisphere's, and the squeeze is
-        # strongest at the pole, where the square is (there at ~40 % of its area).
-        assert 0.2 * 7000 < pdf[0] < 2 * 7000, pdf          # the red square, on one piece
-        assert pdf[1] > 2 * 3120 * 8 * 0.6, pdf              # the rest of both pieces
-        assert 0.2 * 900 * 16 < png[0] < 2 * 900 * 16, png
-        assert png[1] > 2 * 3120 * 16 * 0.6, png
+        assert 0.5 * 7000 < pdf[0] < 2 * 7000, pdf          # the red square, on one piece
+        assert pdf[1] > 2 * 5650 * 8 * 0.6, pdf              # the rest of both hemispheres
+        assert 0.5 * 900 * 16 < png[0] < 2 * 900 * 16, png
+        assert png[1] > 2 * 5650 * 16 * 0.6, png
         assert 'class="texture"' in svg and 'fill="#ff0000"' in svg and 'fill="#0000ff"' in svg
     else:
         assert pdf == [0, 0] and png == (0, 0), (pdf, png)

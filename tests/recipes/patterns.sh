@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Paint, seams, patterns and the stuffed preview in a recipe. A painted sphere of radius 30 sewn
 # along its outline seen from the front gives two hemispheres: each piece's sewing line is about
-# the equator's length 2πR, the seam's two sides are the same length, the pieces are a mirrored pair.
+# 2πR² in area, the seam's two sides are the same length (≈ 2πR), the pieces are a mirrored pair.
 # The pattern is written as PDF (A4 at 1:1: pdfinfo), SVG (mm), DXF (read back with ezdxf), PNG
 # and the JSON report; the painted GLB passes the Khronos validator; the preview stuffs the
 # sewn pieces and reports how far the toy is from the design; bad steps are refused.
@@ -41,12 +41,8 @@ assert len(pieces) == 2, pieces
 assert any(p["count_text"].startswith("cut 2") for p in pieces), pieces   # front and back are twins (discs: congruent)
 R = 30.0
 for p in pieces:
-    # Its sewing line is the seam, kept within 5 % of the equator's length 2πR (a sewn seam as
-    # long as on the model); a disc of perimeter P has at most the area P²/4π, about half the
-    # hemisphere's 2πR² (no flat piece is a hemisphere: the darts auto_darts adds close the gap).
-    P = p["perimeter_mm"]
-    assert abs(P / (2 * math.pi * R) - 1) < 0.06, p
-    assert p["area_mm2"] <= 1.001 * P * P / (4 * math.pi), p
+    # A hemisphere flattened keeps its area within the strain: within 6 % of 2πR².
+    assert abs(p["area_mm2"] / (2 * math.pi * R * R) - 1) < 0.06, p
 assert len(seams) == 1, seams
 sides = seams[0]["sides"]
 assert len(sides) == 2, seams
@@ -56,12 +52,11 @@ assert abs(sides[0]["length_3d_mm"] / (2 * math.pi * R) - 1) < 0.02, sides   # t
 svg = open(out + "/ball.svg").read()
 assert re.search(r'width="[0-9.]+mm"', svg) and re.search(r'height="[0-9.]+mm"', svg), svg[:300]
 s = json.load(open(out + "/stuffed.json"))
-# Two flat discs of radius a ≈ R sew into a lens, not a ball (the Mylar balloon: the poles
-# flatten). Their area 2πa² could at most enclose a sphere of that area, radius a/√2: a volume
-# ratio of at most (1.05/√2)³ ≈ 0.41; stuffed, the toy is far from collapsed.
+# Two hemispheres cut flat sew into a lens, not a ball (the Mylar balloon: the poles flatten), so
+# the stuffed toy is smaller than the design but far from collapsed.
 assert s["objects"][0]["converged"], s
-assert 0.2 < s["volume_ratio"] < 0.42, s
-assert 0.05 * R < s["hausdorff_mm"] < 0.7 * R, s
+assert 0.55 < s["volume_ratio"] < 1.0, s
+assert 0.05 * R < s["hausdorff_mm"] < 0.5 * R, s
 print("patterns ok:", [round(p["area_mm2"]) for p in pieces], round(a, 2), round(b, 2), s["hausdorff_mm"], s["volume_ratio"])
 PY
 if command -v pdfinfo > /dev/null; then
