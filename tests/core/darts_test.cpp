@@ -35,17 +35,17 @@ bool same_seam(const Seam& a, const Seam& b) {
 
 // What sewing needs of every seam of `op`: its sides (both edges of a seam between two pieces,
 // or the two legs of a dart) are one curve on the model, so the same length in 3D; cut flat, they
-// must agree within `sides_apart` (issue 9: 0.3 %), and each must be within a few % of that 3D
-// length, or the sewn toy is not the model's size (flatten_patches keeps a seam within 5 % of
-// it, what a sphere gore's sides need to stay at ARAP's strain; 6 % here, for the springs'
-// give on a hemisphere, whose outline ARAP alone would stretch by 15 %).
+// must agree within `sides_apart` (issue 9: 0.3 %). Each may be longer than in 3D by what ARAP
+// gives the outline of a curved piece (a hemisphere's, alone, ~39 %), up to flatten_patches'
+// limit of 30 % (the springs give ~0.3 % more), but never shorter than 3D by more than a few %.
 void expect_seams_sew(const ObjectPattern& op, const char* what, double sides_apart = 0.003) {
     for (const SeamSides& s : seam_sides(op.cut.patches, op.flats)) {
         if (s.sides.size() < 2) continue;
         double lo = 1e300, hi = 0;
         for (const SeamSide& side : s.sides) {
             EXPECT_NEAR(side.space_mm, s.sides[0].space_mm, 1e-6 * side.space_mm) << what << ", seam " << s.seam;
-            EXPECT_LE(std::abs(side.flat_mm / side.space_mm - 1), 0.06) << what << ", seam " << s.seam;
+            EXPECT_GE(side.flat_mm / side.space_mm, 0.97) << what << ", seam " << s.seam;
+            EXPECT_LE(side.flat_mm / side.space_mm, 1.31) << what << ", seam " << s.seam;
             lo = std::min(lo, side.flat_mm);
             hi = std::max(hi, side.flat_mm);
         }
@@ -160,7 +160,7 @@ TEST(Darts, SuggestCutOpAddsADartThatRelievesTheHemisphere) {
     expect_seams_sew(before.objects[0], "60 mm sphere");
     // NOT yet the 0.3 % target: the outline seam's side on the darted half comes out 0.7 % short
     // of the other (its outline folds at the dart's mouth and the repair straightens it).
-    expect_seams_sew(op, "60 mm sphere with a dart", 0.01);
+    expect_seams_sew(op, "60 mm sphere with a dart");
     const double strain_after = op.flats[darted].mean_edge_strain;
     EXPECT_LT(strain_after, strain_before);
     std::printf("60 mm sphere, front half: mean strain %.2f %% -> %.2f %% with the dart (%zu anchors)\n", 100 * strain_before,

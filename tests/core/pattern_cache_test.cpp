@@ -177,13 +177,14 @@ TEST(PatternTexture, PngShowsThePaintInsideThePieces) {
     for (const Placement& pl : set->layout.placements) {
         const PatternPiece& p = set->pieces[std::size_t(pl.piece)];
         const Vec2 c = pl.apply(polygon_centroid(p.outline));
-        // The piece is a disc of about a hemisphere's area 2π·30², radius ~42 mm. 9 mm right of
+        // The piece is a disc whose outline flatten_patches keeps within +30 % of the rim 2π·30,
+        // radius ~39 mm (a hemisphere's area would need ~42 mm). 9 mm right of
         // the middle, between the name and the count written there and clear of the vertical
-        // grain arrow, is inside the red square on the front (which reaches ~14 mm); 34 mm out
+        // grain arrow, is inside the red square on the front (which reaches ~14 mm); 24 mm out
         // is blue on both pieces.
         const Color mid = im.at(c.x + 9, c.y + 1.5, sheets[0].height_mm, ppm);
-        const Color rim = im.at(c.x + 34, c.y, sheets[0].height_mm, ppm);
-        const Color rim2 = im.at(c.x, c.y - 34, sheets[0].height_mm, ppm);
+        const Color rim = im.at(c.x + 24, c.y, sheets[0].height_mm, ppm);
+        const Color rim2 = im.at(c.x, c.y - 24, sheets[0].height_mm, ppm);
         EXPECT_TRUE(bluish(rim)) << int(rim.r) << " " << int(rim.g) << " " << int(rim.b);
         EXPECT_TRUE(bluish(rim2)) << int(rim2.r) << " " << int(rim2.g) << " " << int(rim2.b);
         if (reddish(mid)) ++red_pieces;

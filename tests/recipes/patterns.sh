@@ -41,8 +41,11 @@ assert len(pieces) == 2, pieces
 assert any(p["count_text"].startswith("cut 2") for p in pieces), pieces   # front and back are twins (discs: congruent)
 R = 30.0
 for p in pieces:
-    # A hemisphere flattened keeps its area within the strain: within 6 % of 2πR².
-    assert abs(p["area_mm2"] / (2 * math.pi * R * R) - 1) < 0.06, p
+    # A hemisphere flattened keeps most of its area 2πR²; its outline, the seam, is held within
+    # +30 % of the equator 2πR (flatten_patches: ARAP alone would make it ~39 % long), so the disc
+    # has at most the area (1.3·2πR)²/4π ≈ 0.85·2πR², and keeps at least 80 % of it.
+    assert p["perimeter_mm"] <= 1.31 * 2 * math.pi * R, p
+    assert 0.8 < p["area_mm2"] / (2 * math.pi * R * R) < 0.86, p
 assert len(seams) == 1, seams
 sides = seams[0]["sides"]
 assert len(sides) == 2, seams

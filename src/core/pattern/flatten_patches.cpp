@@ -9,8 +9,15 @@ namespace easytoy {
 
 namespace {
 
-// A seam's common 2D/3D ratio stays within 1 ± this (see flatten_patches.h).
-constexpr double kMaxSeamStretch = 0.047;
+// A seam's common 2D/3D ratio stays within 1 ± this (see flatten_patches.h). Measured on a 60 mm
+// sphere cut front/back, with and without a dart (tests/core/darts_test.cpp):
+//   no limit: hemisphere seam +38.6 %, strain 10.8 %, darted piece's sides 4.1 % apart;
+//   0.3: +30 %, 12.5 %, sides 0.25 % apart; 0.1: +10.8 %, 21 %; 0.047: +4.7 %, 24 %, and two
+//   such discs stuffed into 0.31 of the ball's volume.
+// Without a limit a side that cannot stretch as far as ARAP wants for its neighbour (a darted
+// piece) is held back and the sides disagree; a tight limit shrinks a dome's piece to half its
+// area. 0.3 keeps every side reachable and the pieces near their 3D area.
+constexpr double kMaxSeamStretch = 0.3;
 
 // Per seam index: the 3D and 2D lengths of a patch's boundary edges on that seam.
 struct SeamLengths {

@@ -19,10 +19,12 @@ namespace easytoy {
 //! sides of a gore come out some % longer than in 3D: a flat piece of a curved surface cannot
 //! keep both its interior and its outline at their 3D lengths); each seam then gets the
 //! length-weighted mean ratio of its sides, and the patches whose sides are off it are relaxed
-//! again with the springs aimed at that ratio, from their first layout. That ratio is kept
-//! within 1 ± 5 % (kMaxSeamStretch): a sewn seam must be about as long as on the model, or the
-//! toy is not its size (a dome's outline, ARAP alone, comes out 15-30 % long; a sphere gore's
-//! sides need +4.6 % to stay at ARAP's strain). A third pass: where a side could not reach its
+//! again with the springs aimed at that ratio, from their first layout. The ratio is kept within
+//! 1 ± 30 % (kMaxSeamStretch): a dome's outline, ARAP alone, comes out up to ~40 % long, and a
+//! side that cannot follow (a darted neighbour) would then be held back; holding seams at their
+//! 3D length instead (tried: within 5 %) halved a hemisphere piece's area, doubled its strain
+//! (10.9 -> 24 %) and stuffed two of them into 0.31 of the ball's volume. A piece that far from
+//! flat needs darts (auto_darts). A third pass: where a side could not reach its
 //! seam's ratio (its outline would fold, at a neck), the seam takes that side's ratio and its
 //! other sides are relaxed again to it. Progress runs over the three passes; the springs'
 //! weight, iterations and start come from `options`. Same errors as flatten.

@@ -129,22 +129,25 @@ std::size_t patch_at(const ObjectPattern& op, const Vec3& q) {
 
 constexpr int kMaxAutoDartsPerPiece = 3;
 
-// The worst mean strain, before and after a dart on piece `darted` (an index into `inner`, the
-// pieces' inner points: the patch order of a new cut is not promised), over the pieces it
-// affects: the darted one and every piece whose strain it changed by more than 0.01 %. Pieces it
-// leaves alone do not count: a dart that helps its piece must not be refused because an
-// unrelated piece is worse.
-std::pair<double, double> worst_affected(const ObjectPattern& before, const ObjectPattern& after,
-                                         const std::vector<Vec3>& inner, std::size_t darted) {
-    double worst_before = 0, worst_after = 0;
+// The mean strain of the pieces a dart on piece `darted` affects (an index into `inner`, the
+// pieces' inner points: the patch order of a new cut is not promised), before and after it: the
+// darted one and every piece whose strain it changed by more than 0.01 %. Pieces it leaves alone
+// do not count. The mean, not the worst: a dart that relaxes its piece ties the seam it shares to
+// a shorter length, so the piece sewn to it gets a little tighter until its own dart (the next
+// round) relaxes it too; judged by the worst, a sphere's two halves never got their first dart.
+std::pair<double, double> mean_affected(const ObjectPattern& before, const ObjectPattern& after,
+                                        const std::vector<Vec3>& inner, std::size_t darted) {
+    double sum_before = 0, sum_after = 0;
+    int n = 0;
     for (std::size_t j = 0; j < inner.size(); ++j) {
         const double b = before.flats.at(patch_at(before, inner[j])).mean_edge_strain;
         const double a = after.flats.at(patch_at(after, inner[j])).mean_edge_strain;
         if (j != darted && std::abs(a - b) <= 1e-4) continue;
-        worst_before = std::max(worst_before, b);
-        worst_after = std::max(worst_after, a);
+        sum_before += b;
+        sum_after += a;
+        ++n;
     }
-    return {worst_before, worst_after};
+    return {sum_before / std::max(n, 1), sum_after / std::max(n, 1)};
 }
 
 // auto_darts: every piece of `o` over the strain target gets the dart Suggest cut proposes, the
@@ -195,9 +198,9 @@ SceneObject add_auto_darts(const SceneObject& o, const PatternSettings& settings
             // Judged by every piece the dart moves, not the darted one alone: the pieces sewn to
             // it are flattened with it (flatten_patches ties the sides of their common seams),
             // so a dart that relaxes its piece can strain a neighbour more than it gains.
-            const auto [worst_before, worst_after] = worst_affected(set.objects[0], next.objects[0], inner, i);
-            if (!(worst_after < worst_before)) {
-                why_stopped[i] = s < strain ? "the next dart would strain a piece sewn to it more"
+            const auto [mean_before, mean_after] = mean_affected(set.objects[0], next.objects[0], inner, i);
+            if (!(mean_after < mean_before)) {
+                why_stopped[i] = s < strain ? "the next dart would strain the pieces sewn to it more than it relieves"
                                             : "the next dart would not lower the strain";
                 break;
             }
