@@ -19,9 +19,15 @@ namespace easytoy {
 //! sides of a gore come out some % longer than in 3D: a flat piece of a curved surface cannot
 //! keep both its interior and its outline at their 3D lengths); each seam then gets the
 //! length-weighted mean ratio of its sides, and the patches whose sides are off it are relaxed
-//! again with the springs aimed at that ratio, from their first layout. Progress runs over both
-//! passes; the springs' weight, iterations and start come from `options`. Same errors as
-//! flatten.
+//! again with the springs aimed at that ratio, from their first layout. The ratio is kept within
+//! 1 ± 30 % (kMaxSeamStretch): a dome's outline, ARAP alone, comes out up to ~40 % long, and a
+//! side that cannot follow (a darted neighbour) would then be held back; holding seams at their
+//! 3D length instead (tried: within 5 %) halved a hemisphere piece's area, doubled its strain
+//! (10.9 -> 24 %) and stuffed two of them into 0.31 of the ball's volume. A piece that far from
+//! flat needs darts (auto_darts). A third pass: where a side could not reach its
+//! seam's ratio (its outline would fold, at a neck), the seam takes that side's ratio and its
+//! other sides are relaxed again to it. Progress runs over the three passes; the springs'
+//! weight, iterations and start come from `options`. Same errors as flatten.
 std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options = {},
                                        const ProgressCallback* progress = nullptr);
 

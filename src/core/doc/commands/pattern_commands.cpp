@@ -5,10 +5,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/doc/command_registry.h"
@@ -127,6 +129,27 @@ std::size_t patch_at(const ObjectPattern& op, const Vec3& q) {
 
 constexpr int kMaxAutoDartsPerPiece = 3;
 
+// The mean strain of the pieces a dart on piece `darted` affects (an index into `inner`, the
+// pieces' inner points: the patch order of a new cut is not promised), before and after it: the
+// darted one and every piece whose strain it changed by more than 0.01 %. Pieces it leaves alone
+// do not count. The mean, not the worst: a dart that relaxes its piece ties the seam it shares to
+// a shorter length, so the piece sewn to it gets a little tighter until its own dart (the next
+// round) relaxes it too; judged by the worst, a sphere's two halves never got their first dart.
+std::pair<double, double> mean_affected(const ObjectPattern& before, const ObjectPattern& after,
+                                        const std::vector<Vec3>& inner, std::size_t darted) {
+    double sum_before = 0, sum_after = 0;
+    int n = 0;
+    for (std::size_t j = 0; j < inner.size(); ++j) {
+        const double b = before.flats.at(patch_at(before, inner[j])).mean_edge_strain;
+        const double a = after.flats.at(patch_at(after, inner[j])).mean_edge_strain;
+        if (j != darted && std::abs(a - b) <= 1e-4) continue;
+        sum_before += b;
+        sum_after += a;
+        ++n;
+    }
+    return {sum_before / std::max(n, 1), sum_after / std::max(n, 1)};
+}
+
 // auto_darts: every piece of `o` over the strain target gets the dart Suggest cut proposes, the
 // object's patterns are rebuilt and the dart is kept only if that piece's mean strain went down;
 // up to kMaxAutoDartsPerPiece darts a piece. Returns the object with the kept darts (its seams
@@ -172,8 +195,13 @@ SceneObject add_auto_darts(const SceneObject& o, const PatternSettings& settings
             }
             const std::size_t next_at = patch_at(next.objects[0], inner[i]);
             const double s = next.objects[0].flats[next_at].mean_edge_strain;
-            if (!(s < strain)) {
-                why_stopped[i] = "the next dart would not lower the strain";
+            // Judged by every piece the dart moves, not the darted one alone: the pieces sewn to
+            // it are flattened with it (flatten_patches ties the sides of their common seams),
+            // so a dart that relaxes its piece can strain a neighbour more than it gains.
+            const auto [mean_before, mean_after] = mean_affected(set.objects[0], next.objects[0], inner, i);
+            if (!(mean_after < mean_before)) {
+                why_stopped[i] = s < strain ? "the next dart would strain the pieces sewn to it more than it relieves"
+                                            : "the next dart would not lower the strain";
                 break;
             }
             kept[i] += (kept[i].empty() ? "" : ", ") + candidate.seams.back().id;
