@@ -140,7 +140,7 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
     const double mu_min = 1e-10 * diag_scale;
     double mu = 1e-6 * diag_scale;
 
-    Eigen::VectorXd g, gt, d, xt;
+    Eigen::VectorXd g, gt, d, dc, xt;
     double e = energy.gradient(x, g);
     SimulationResult result;
     result.residual = max_vertex_norm(g) / force_ref;
@@ -192,6 +192,15 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
                 continue;
             }
             if (step > max_step) d *= max_step / step;
+            // Each vertex moves at most one mean edge per step: a slack (wrinkling) region's
+            // Newton move can be far too long, and one global line search would then shorten
+            // the step everywhere else too (10k-triangle felt cow: 115 -> 105 iterations).
+            dc = d;
+            for (Eigen::Index i = 0; i < dc.size(); i += 3) {
+                const double l = dc.segment<3>(i).norm();
+                if (l > mean_edge) dc.segment<3>(i) *= mean_edge / l;
+            }
+            if (g.dot(dc) < 0) d.swap(dc);
             const double gd = g.dot(d);
             if (!(gd < 0)) {
                 mu *= 10;
