@@ -18,8 +18,3 @@ endforeach()
 add_test(NAME gui.recovery COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recovery.sh
   $<TARGET_FILE:easytoy> $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(gui.recovery PROPERTIES LABELS gui TIMEOUT 180 SKIP_RETURN_CODE 77)
-
-# gui.preview stuffs the window's default 40 mm sphere in felt three times; each run takes over a
-# minute on a loaded 2-core machine (115-odd Newton steps on a wrinkling lens), past the limit.
-# Disabled until it stuffs a coarser sphere or fleece (issue 11 note); the core preview tests run.
-set_tests_properties(gui.preview PROPERTIES DISABLED TRUE)

@@ -42,8 +42,12 @@ private slots:
         w.resize(1400, 900);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.action("add_sphere")->trigger();  // 40 mm across
+        // A coarse 40 mm sphere (3 mm edges, ~1.7k triangles): the window's default 1 mm edges make
+        // ~11k triangles, a felt stuffing of which takes a minute on a loaded 2-core machine; the
+        // 10k-triangle solve time has its own benchmark (bench/simulate_bench).
         const double R = 20;
+        QVERIFY(w.editor().run_step({{"op", "primitive"}, {"id", "sphere"}, {"shape", "sphere"},
+                                     {"size", {2 * R, 2 * R, 2 * R}}, {"edge_mm", 3.0}}));
         w.editor().select("sphere");
         w.action("seam_outline")->trigger();
         auto* dock = w.findChild<PatternPanel*>("patterns_dock");
