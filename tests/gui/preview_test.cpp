@@ -65,14 +65,19 @@ private slots:
         QTRY_VERIFY2_WITH_TIMEOUT(dock->stuffed() != nullptr && !dock->stuffing(), qPrintable(status->text()), 60000);
         QVERIFY(!dock->stuffed_stale());
         const ObjectPreview felt = dock->stuffed()->objects.front();  // a copy: the next run replaces it
-        // Two hemispheres laid flat are two near-discs of area 2πR² (radius a ≈ √2 R); sewn at the
-        // rim and stuffed they make the Mylar lens, 2a/K ≈ 2.16 R wide and 2aJ/K ≈ 1.29 R thick,
-        // not the ball: a few millimetres off at the poles and the rim, less volume than the ball.
+        // Two hemispheres laid flat are two near-discs whose rim, the seam, flatten_patches holds
+        // within +30 % of the equator 2πR (radius a ≤ 1.3 R, area ≤ 0.85·2πR²); sewn at the rim and
+        // stuffed they make the Mylar lens, 2a/K ≤ 1.98 R wide and 2aJ/K ≤ 1.19 R thick, not the
+        // ball: a few millimetres off at the poles and the rim, and as an oblate spheroid at most
+        // (0.99)²·0.59 ≈ 0.58 of the ball's volume (a little more: felt stretches a little), at
+        // least 0.27 (discs of radius R).
+        qInfo("felt: hausdorff %.2f mm, volume ratio %.3f", felt.result.deviation.hausdorff_mm,
+              felt.result.deviation.volume_ratio);
         QVERIFY(felt.result.converged);
         QVERIFY(felt.result.deviation.hausdorff_mm > 0.05 * R);
         QVERIFY(felt.result.deviation.hausdorff_mm < 0.5 * R);
-        QVERIFY(felt.result.deviation.volume_ratio > 0.55);
-        QVERIFY(felt.result.deviation.volume_ratio < 1.0);
+        QVERIFY(felt.result.deviation.volume_ratio > 0.27);
+        QVERIFY(felt.result.deviation.volume_ratio < 0.7);
         // The summary names the place and what to do there.
         const QString text = status->text();
         QVERIFY2(text.contains("mm at the") && (text.contains("dart") || text.contains("seam")), qPrintable(text));
