@@ -438,7 +438,7 @@ void PatternPanel::show_worst_marker() {
         }
         rings.push_back(std::move(ring));
     }
-    viewport_.set_highlight(std::move(rings));
+    viewport_.set_highlight(std::move(rings), true);  // dashed where the place is on the far side
 }
 
 void PatternPanel::show_stuffed(bool on) {

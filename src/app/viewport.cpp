@@ -80,9 +80,17 @@ void Viewport::paintGL() {
         if (seams_visible_) draw_seams(p, *this, editor_.doc());
         if (!proposed_seams_.empty()) draw_proposed_seams(p, *this, editor_.doc(), proposed_object_, proposed_seams_);
         if (!highlight_.empty()) {
-            p.setPen(QPen(QColor(245, 140, 30), 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+            const QPen front(QColor(245, 140, 30), 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+            const QPen back(QColor(245, 140, 30, 170), 2.5, Qt::DashLine, Qt::RoundCap, Qt::RoundJoin);
             const Camera& cam = editor_.doc().camera();
             for (const auto& loop : highlight_) {
+                bool facing = true;
+                if (highlight_rings_ && loop.size() >= 3) {
+                    Vec3 n{};  // Newell's normal: along the outward normal for a ring wound around it
+                    for (std::size_t k = 0; k < loop.size(); ++k) n = n + cross(loop[k], loop[(k + 1) % loop.size()]);
+                    facing = dot(n, cam.w_axis()) >= 0;
+                }
+                p.setPen(facing ? front : back);
                 QPolygonF poly;
                 for (Vec3 w : loop) poly << to_pixel(cam.to_view(w));
                 p.drawPolygon(poly);

@@ -51,9 +51,12 @@ public:
         state_.face_colors = std::move(colors);
         update();
     }
-    //! World polylines drawn highlighted over the model (a pattern piece's patch outline).
-    void set_highlight(std::vector<std::vector<Vec3>> loops) {
+    //! World polylines drawn highlighted over the model (a pattern piece's patch outline). With
+    //! `facing_rings`, each loop is a marker ring wound counter-clockwise around its outward
+    //! normal: drawn solid where it faces the viewer, dashed and fainter on the far side.
+    void set_highlight(std::vector<std::vector<Vec3>> loops, bool facing_rings = false) {
         highlight_ = std::move(loops);
+        highlight_rings_ = facing_rings;
         update();
     }
     //! A proposed dart (Suggest cut): a world polyline from a piece's border to the tip, drawn
@@ -142,6 +145,7 @@ private:
     bool overlay_ = false;
     bool seams_visible_ = true;
     std::vector<std::vector<Vec3>> highlight_;
+    bool highlight_rings_ = false;
     std::string proposed_object_;
     std::vector<Seam> proposed_seams_;
     std::vector<Vec3> proposal_;
