@@ -43,6 +43,11 @@ if(EASYTOY_FUZZ)
 endif()
 if(EASYTOY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC's -Wmaybe-uninitialized gives false positives under ASan (its manual says so), e.g. in
+  # CGAL's boost::optional and Epic_converter: the sanitizers themselves check the real thing.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 

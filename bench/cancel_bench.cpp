@@ -55,9 +55,10 @@ void run_step(benchmark::State& state, double cancel_after) {
         StepContext ctx;
         ctx.progress = probe.callback();
         const auto start = test::Clock::now();
+        bool done = false;
         try {
             doc.execute(CommandRegistry::builtin().make(step, doc, ctx));
-            doc.undo();
+            done = true;
             cancelled = false;
         } catch (const OperationCancelled&) {
             cancelled = true;
@@ -67,6 +68,11 @@ void run_step(benchmark::State& state, double cancel_after) {
         }
         const auto end = test::Clock::now();
         const double end_cpu = test::thread_cpu_seconds();
+        if (done) doc.undo();  // not timed: the next iteration starts from the same scene
+        if (end_cpu - probe.last_cpu > probe.longest_gap) {  // the tail after the last call
+            probe.gap_from = probe.last_fraction;
+            probe.gap_to = 2;
+        }
         // Wall time of the whole step, or (cancelled) CPU time from the request to the end.
         state.SetIterationTime(cancel_after >= 0 && cancelled ? end_cpu - probe.requested_cpu()
                                                               : std::chrono::duration<double>(end - start).count());
@@ -75,6 +81,10 @@ void run_step(benchmark::State& state, double cancel_after) {
     state.counters["calls"] = probe.calls;
     state.counters["longest_gap_ms"] = 1000 * probe.longest_gap;
     state.counters["cancelled"] = cancelled ? 1 : 0;
+    // Where the longest gap was: the progress fractions either side (to 2: after the last call,
+    // the step's own work after its operation and the bench's undo).
+    state.counters["gap_from"] = probe.gap_from;
+    state.counters["gap_to"] = probe.gap_to;
 }
 
 void BM_Step500k(benchmark::State& state) { run_step(state, -1); }

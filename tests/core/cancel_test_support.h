@@ -110,16 +110,23 @@ struct CancelProbe {
     double longest_gap = 0;      //!< CPU seconds between two calls (or the start and the first)
     int calls = 0;
     bool cancelled = false;
+    double last_fraction = -1;                 //!< the fraction of the latest call (-1: none yet)
+    double gap_from = -1, gap_to = -1;         //!< the fractions either side of the longest gap
 
     void restart() {
         start = Clock::now();
         start_cpu = last_cpu = thread_cpu_seconds();
     }
     double requested_cpu() const { return start_cpu + std::max(0.0, cancel_after); }
-    bool operator()(double) {
+    bool operator()(double f) {
         const double now = thread_cpu_seconds();
-        longest_gap = std::max(longest_gap, now - last_cpu);
+        if (now - last_cpu > longest_gap) {
+            longest_gap = now - last_cpu;
+            gap_from = last_fraction;
+            gap_to = f;
+        }
         last_cpu = now;
+        last_fraction = f;
         ++calls;
         if (cancel_after >= 0 && now >= requested_cpu()) cancelled = true;
         return !cancelled;

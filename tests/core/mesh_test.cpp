@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
 
+#include "core/mesh/near_faces.h"
 #include "core/mesh/normals.h"
 #include "core/mesh/pick.h"
 #include "core/mesh/validate.h"
@@ -198,4 +200,80 @@ TEST(Pick, FindsTheNearestVisiblePoint) {
     SurfaceHit near = picker.closest_point({0, 0, 200});
     EXPECT_NEAR(near.point.z, 120, 0.05);  // a facet near the pole
     EXPECT_LE(near.point.z, 120 + 1e-9);
+}
+
+// The one-ray scan (no tree) finds what the tree finds: the same exact-sphere answers as above,
+// and the same face and point for rays through a grid that covers the sphere and misses it.
+TEST(Pick, OneRayScanAgreesWithTheTree) {
+    const Mesh sphere = make_primitive(PrimitiveShape::Sphere, {}, {40, 40, 40}, {.edge_mm = 1});
+    const Affine place = Affine::translation({0, 0, 100});
+    const MeshPicker picker(sphere, place);
+    Camera front;
+    auto hit = first_hit(sphere, place, front.ray({10, 5}));
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->point.z, 100 + std::sqrt(400.0 - 125.0), 0.05);
+    EXPECT_NEAR(hit->point.x, 10, 1e-9);
+    const Vec3 w = hit->barycentric;
+    EXPECT_NEAR(w.x + w.y + w.z, 1.0, 1e-12);
+    // The barycentric weights give the point back from the face's corners.
+    const auto c = sphere.corners(hit->face);
+    const Vec3 back_point = place.apply(w.x * sphere.position(c[0]) + w.y * sphere.position(c[1]) +
+                                        w.z * sphere.position(c[2]));
+    EXPECT_NEAR(norm(back_point - hit->point), 0, 1e-9);
+    EXPECT_FALSE(first_hit(sphere, place, front.ray({30, 0})));
+    Camera behind;
+    behind.preset = ViewPreset::Back;
+    auto far = first_hit(sphere, place, behind.ray({0, 0}));
+    ASSERT_TRUE(far);
+    EXPECT_NEAR(far->point.z, 80, 0.05);
+    int hits = 0;
+    for (double u = -22; u <= 22; u += 1.37)
+        for (double v = -22; v <= 22; v += 1.91) {
+            const Ray ray = front.ray({u, v});
+            const auto a = first_hit(sphere, place, ray);
+            const auto b = picker.first_hit(ray);
+            ASSERT_EQ(a.has_value(), b.has_value()) << u << ", " << v;
+            if (!a) continue;
+            ++hits;
+            EXPECT_NEAR(a->distance, b->distance, 1e-9);
+            EXPECT_NEAR(norm(a->point - b->point), 0, 1e-9);
+        }
+    // The grid's points within the silhouette (radius 20): about π·20² / (1.37·1.91) of them.
+    EXPECT_NEAR(hits, std::numbers::pi * 400 / (1.37 * 1.91), 25);
+}
+
+// The faces near a few points: every face with a corner within the radius, and the face the full
+// tree finds closest to each point, are among them; faces far away are not.
+TEST(NearFaces, CoversEveryFaceWithinTheRadius) {
+    const Mesh sphere = make_primitive(PrimitiveShape::Sphere, {}, {40, 40, 40}, {.edge_mm = 1});
+    const std::vector<Vec3> points{{20.3, 0, 0}, {0, -19.5, 0.2}, {0, 0, 20}, {3, 4, 5}};
+    const double radius = 1.5;
+    const std::vector<FaceId> near = faces_near_points(sphere, points, radius);
+    std::set<FaceId> in(near.begin(), near.end());
+    const MeshPicker all(sphere);
+    for (Vec3 p : points) {
+        const SurfaceHit hit = all.closest_point(p);
+        if (hit.distance <= radius) {
+            EXPECT_TRUE(in.count(hit.face)) << p.x << " " << p.y << " " << p.z;
+        }
+    }
+    std::size_t corner_near = 0, far = 0;
+    for (FaceId f : sphere.surface().faces()) {
+        double closest_corner = 1e9;
+        for (VertexId v : sphere.corners(f))
+            for (Vec3 p : points) closest_corner = std::min(closest_corner, norm(sphere.position(v) - p));
+        if (closest_corner <= radius) {
+            ++corner_near;
+            EXPECT_TRUE(in.count(f));
+        }
+        // Cells of side r, a point's 3×3×3 block, faces of ~1 mm: nothing beyond 2√3·r + 1 mm.
+        if (closest_corner > 2 * std::sqrt(3.0) * radius + 1 && in.count(f)) ++far;
+    }
+    EXPECT_GT(corner_near, 20u);
+    EXPECT_EQ(far, 0u);
+    EXPECT_LT(near.size(), sphere.num_faces() / 10);
+    // (3, 4, 5) is inside the ball, 12.9 mm from the surface: it adds nothing.
+    EXPECT_TRUE(faces_near_points(sphere, std::vector<Vec3>{{3, 4, 5}}, radius).empty());
+    EXPECT_TRUE(faces_near_points(sphere, points, 0).empty());
+    EXPECT_TRUE(faces_near_points(sphere, {}, radius).empty());
 }

@@ -4,6 +4,8 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/util/errors.h"
@@ -34,10 +36,14 @@ struct MeshPicker::Impl {
     Tree tree;
 };
 
-MeshPicker::MeshPicker(const Mesh& mesh, const Affine& to_world) : impl_(std::make_unique<Impl>()) {
-    impl_->triangles.reserve(mesh.num_faces());
-    impl_->faces.reserve(mesh.num_faces());
-    for (FaceId f : mesh.surface().faces()) {
+MeshPicker::MeshPicker(const Mesh& mesh, const Affine& to_world)
+    : MeshPicker(mesh, std::vector<FaceId>(mesh.surface().faces().begin(), mesh.surface().faces().end()), to_world) {}
+
+MeshPicker::MeshPicker(const Mesh& mesh, const std::vector<FaceId>& faces, const Affine& to_world)
+    : impl_(std::make_unique<Impl>()) {
+    impl_->triangles.reserve(faces.size());
+    impl_->faces.reserve(faces.size());
+    for (FaceId f : faces) {
         auto c = mesh.corners(f);
         impl_->triangles.emplace_back(to_point(to_world.apply(mesh.position(c[0]))),
                                       to_point(to_world.apply(mesh.position(c[1]))),
@@ -47,6 +53,36 @@ MeshPicker::MeshPicker(const Mesh& mesh, const Affine& to_world) : impl_(std::ma
     impl_->tree.insert(impl_->triangles.cbegin(), impl_->triangles.cend());
     impl_->tree.build();
     if (!impl_->triangles.empty()) impl_->tree.accelerate_distance_queries();
+}
+
+std::optional<SurfaceHit> first_hit(const Mesh& mesh, const Affine& to_world, const Ray& ray) {
+    // Möller–Trumbore, in world coordinates.
+    constexpr double kTolerance = 1e-9;
+    std::optional<SurfaceHit> best;
+    double best_t = std::numeric_limits<double>::infinity();
+    for (FaceId f : mesh.surface().faces()) {
+        const auto c = mesh.corners(f);
+        const Vec3 a = to_world.apply(mesh.position(c[0]));
+        const Vec3 e1 = to_world.apply(mesh.position(c[1])) - a;
+        const Vec3 e2 = to_world.apply(mesh.position(c[2])) - a;
+        const Vec3 p = cross(ray.direction, e2);
+        const double det = dot(e1, p);
+        const double scale = norm(e1) * norm(e2) * norm(ray.direction);
+        if (!(std::abs(det) > 1e-12 * scale)) continue;  // parallel to the face's plane (or degenerate)
+        const double inv = 1.0 / det;
+        const Vec3 s = ray.origin - a;
+        const double u = dot(s, p) * inv;
+        if (u < -kTolerance || u > 1 + kTolerance) continue;
+        const Vec3 q = cross(s, e1);
+        const double v = dot(ray.direction, q) * inv;
+        if (v < -kTolerance || u + v > 1 + kTolerance) continue;
+        const double t = dot(e2, q) * inv;
+        if (!(t >= 0) || t >= best_t) continue;
+        best_t = t;
+        const Vec3 point = ray.origin + t * ray.direction;
+        best = SurfaceHit{f, point, {1 - u - v, u, v}, norm(point - ray.origin)};
+    }
+    return best;
 }
 
 MeshPicker::~MeshPicker() = default;

@@ -18,9 +18,17 @@ struct SurfaceHit {
 //! An AABB tree over a mesh placed in the world by `to_world`. Building is O(n log n); each
 //! query O(log n). The picker copies the triangles, so the mesh may change or die afterwards
 //! (the hits then refer to the old faces).
+//! The first surface point of `mesh` (placed by `to_world`) that `ray` meets, by testing every
+//! triangle: O(F) with no set-up, so for one ray it is far cheaper than building a MeshPicker
+//! (10 ms against ~1 s for 500k faces). A ray through an edge or a vertex hits (the faces there
+//! are tested with a tolerance of 1e-9 of their barycentric range); one in a face's plane does not.
+std::optional<SurfaceHit> first_hit(const Mesh& mesh, const Affine& to_world, const Ray& ray);
+
 class MeshPicker {
 public:
     explicit MeshPicker(const Mesh& mesh, const Affine& to_world = {});
+    //! Over only `faces` of the mesh (e.g. those near what is looked for: mesh/near_faces.h).
+    MeshPicker(const Mesh& mesh, const std::vector<FaceId>& faces, const Affine& to_world = {});
     ~MeshPicker();
     MeshPicker(MeshPicker&&) noexcept;
     MeshPicker& operator=(MeshPicker&&) noexcept;

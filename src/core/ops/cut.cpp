@@ -173,7 +173,9 @@ Mesh prism(std::vector<Vec2> region, double w0, double w1) {
 }
 
 // Re-meshes the cap faces (flag "f:cap") of a side to the object's edge length.
-void finish_side(Mesh& side, double edge) {
+// `progress` (may be null or empty) is polled after the re-meshing and during the check of its
+// result (with 1.0: done, for the caller to scale): on a 250k-face side they take seconds.
+void finish_side(Mesh& side, double edge, const ProgressCallback* progress) {
     if (side.empty()) return;
     SurfaceMesh& sm = side.surface();
     auto [cap, found] = sm.property_map<FaceId, bool>("f:cap");
@@ -196,10 +198,13 @@ void finish_side(Mesh& side, double edge) {
     for (double crease_deg : {25.0, 0.0}) {
         Mesh remeshed = side;
         const bool swapped = remesh_patch(remeshed, faces, edge, 3, nullptr, crease_deg);
+        if (progress && *progress && !(*progress)(1.0)) throw OperationCancelled();
         remeshed.compact();
         if (auto [c, has] = remeshed.surface().property_map<FaceId, bool>("f:cap"); has)
             remeshed.surface().remove_property_map(c);
-        if (swapped && validate(remeshed).ok) {
+        ValidateOptions vo;
+        vo.progress = progress;
+        if (swapped && validate(remeshed, vo).ok) {
             side = std::move(remeshed);
             return;
         }
@@ -259,9 +264,15 @@ CutResult cut(const Mesh& mesh, const Affine& to_view, const std::vector<Vec2>& 
     CutResult result;
     result.right = std::move(split.inside);
     result.left = std::move(split.outside);
-    finish_side(result.right, edge);
+    const ProgressCallback right_progress = [&](double f) {
+        return !options.progress || options.progress(0.65 + 0.05 * f);
+    };
+    finish_side(result.right, edge, &right_progress);
     poll(0.7);
-    finish_side(result.left, edge);
+    const ProgressCallback left_progress = [&](double f) {
+        return !options.progress || options.progress(0.7 + 0.05 * f);
+    };
+    finish_side(result.left, edge, &left_progress);
     poll(0.75);
     result.volume_left = mesh_volume(result.left);
     result.volume_right = mesh_volume(result.right);

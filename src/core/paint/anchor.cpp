@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
+#include "core/mesh/near_faces.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
@@ -161,29 +163,48 @@ std::size_t reanchor_with(std::vector<SurfaceAnchor>& path, const Mesh& after, b
 
 }  // namespace
 
-std::size_t reanchor(std::vector<SurfaceAnchor>& path, const Mesh& before, const Mesh& after, double max_distance_mm) {
+std::size_t reanchor_paths(std::span<std::vector<SurfaceAnchor>* const> paths, const Mesh& before, const Mesh& after,
+                           double max_distance_mm) {
+    std::size_t dropped = 0;
     if (after.empty()) {
-        const std::size_t n = path.size();
-        path.clear();
-        return n;
+        for (std::vector<SurfaceAnchor>* path : paths) {
+            dropped += path->size();
+            path->clear();
+        }
+        return dropped;
     }
+    std::vector<Vec3> points;
+    for (const std::vector<SurfaceAnchor>* path : paths)
+        for (const SurfaceAnchor& a : *path) points.push_back(a.point);
+    if (points.empty()) return 0;
     const bool same = same_connectivity(before, after);
     std::unique_ptr<MeshPicker> picker;
-    if (!same) picker = std::make_unique<MeshPicker>(after);
-    return reanchor_with(path, after, same, picker.get(), max_distance_mm);
+    if (!same) {
+        const std::vector<FaceId> near = faces_near_points(after, points, max_distance_mm);
+        if (near.empty()) {  // every anchor was cut away
+            for (std::vector<SurfaceAnchor>* path : paths) path->clear();
+            return points.size();
+        }
+        picker = std::make_unique<MeshPicker>(after, near);
+    }
+    for (std::vector<SurfaceAnchor>* path : paths) dropped += reanchor_with(*path, after, same, picker.get(), max_distance_mm);
+    return dropped;
+}
+
+std::size_t reanchor(std::vector<SurfaceAnchor>& path, const Mesh& before, const Mesh& after, double max_distance_mm) {
+    std::vector<SurfaceAnchor>* one[] = {&path};
+    return reanchor_paths(one, before, after, max_distance_mm);
 }
 
 std::size_t reanchor_layers(std::vector<PaintLayer>& layers, const Mesh& before, const Mesh& after,
                             double max_distance_mm) {
-    const bool same = !after.empty() && same_connectivity(before, after);
-    std::unique_ptr<MeshPicker> picker;
-    if (!same && !after.empty()) picker = std::make_unique<MeshPicker>(after);
+    std::vector<std::vector<SurfaceAnchor>*> paths;
+    for (PaintLayer& l : layers) paths.push_back(&l.path);
+    reanchor_paths(paths, before, after, max_distance_mm);
     std::size_t removed = 0;
     std::vector<PaintLayer> kept;
     kept.reserve(layers.size());
     for (PaintLayer& l : layers) {
-        if (after.empty()) l.path.clear();
-        else reanchor_with(l.path, after, same, picker.get(), max_distance_mm);
         if (l.path.size() < (l.kind == PaintKind::Fill ? 3u : 2u)) {
             ++removed;
             continue;

@@ -49,10 +49,16 @@ bool same_connectivity(const Mesh& before, const Mesh& after);
 //! barycentric weights stay and point/normal are recomputed; otherwise every anchor moves to the
 //! closest point of `after` from its stored point, and anchors that end farther than
 //! max_distance_mm from where they were (cut away) are dropped. Returns how many were dropped.
-//! O(n) with the same connectivity, else O(F log F) for the tree + O(n log F).
+//! O(n) with the same connectivity, else O(F) to find the faces within max_distance_mm of an
+//! anchor (mesh/near_faces.h) and a closest-point tree over only those: an anchor farther than
+//! that from every face is dropped whatever the face.
 std::size_t reanchor(std::vector<SurfaceAnchor>& path, const Mesh& before, const Mesh& after, double max_distance_mm);
 
-//! Re-anchors every layer (one picker for all) and removes the layers left with fewer than 2
+//! reanchor() for several paths with one tree (a merge carries all the seams of a part at once).
+std::size_t reanchor_paths(std::span<std::vector<SurfaceAnchor>* const> paths, const Mesh& before, const Mesh& after,
+                           double max_distance_mm);
+
+//! Re-anchors every layer (one tree for all) and removes the layers left with fewer than 2
 //! (Fill: 3) anchors. Returns how many layers were removed.
 std::size_t reanchor_layers(std::vector<PaintLayer>& layers, const Mesh& before, const Mesh& after,
                             double max_distance_mm);

@@ -19,8 +19,7 @@ std::optional<ObjectHit> pick_object(const Document& doc, Vec2 uv) {
     std::optional<ObjectHit> best;
     for (const SceneObject& o : doc.objects()) {
         if (!o.visible || !o.mesh) continue;
-        const MeshPicker picker(*o.mesh, o.transform);
-        if (auto hit = picker.first_hit(ray); hit && (!best || hit->distance < best->hit.distance))
+        if (auto hit = first_hit(*o.mesh, o.transform, ray); hit && (!best || hit->distance < best->hit.distance))
             best = ObjectHit{o.id, *hit};
     }
     return best;
@@ -94,8 +93,8 @@ SceneObject baked(const SceneObject& o, Mesh mesh) {
 std::unique_ptr<Command> make_merge_command(const StepArgs& a, const Document& doc, const StepContext& ctx) {
     a.allow_only({"stroke", "blend", "blend_radius_mm"});
     const std::vector<Vec2> stroke = a.points("stroke", 2, 100'000);
-    // Each pick builds a picker of every object (about 0.7 s of CPU for two 330k-face objects):
-    // the cancel is looked at between them.
+    // Each pick tests every triangle of every object (tens of ms for 500k faces): the cancel is
+    // looked at between them.
     const auto first = pick_object(doc, stroke.front());
     ctx.poll(0);
     const auto last = pick_object(doc, stroke.back());

@@ -20,7 +20,8 @@ struct ObjectHit {
 };
 
 //! The nearest visible object surface under view-plane point `uv` of the document's camera.
-//! Builds one AABB tree per visible object (O(n log n)); the GUI keeps its own cached pickers.
+//! Tests every triangle of every visible object (O(n), no tree); the GUI keeps its own cached
+//! pickers for the many rays of a drag.
 std::optional<ObjectHit> pick_object(const Document& doc, Vec2 uv);
 
 //! The object a cut stroke crosses: the one hit first at most of 64 points spread along the

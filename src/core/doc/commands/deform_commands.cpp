@@ -29,8 +29,7 @@ std::optional<ScenePick> pick_surface(const Document& doc, Vec2 uv, const std::s
     for (const SceneObject& o : doc.objects()) {
         if (!o.visible || !o.mesh || o.mesh->empty()) continue;
         if (!only.empty() && o.id != only) continue;
-        const MeshPicker picker(*o.mesh, o.transform);
-        if (auto hit = picker.first_hit(ray); hit && hit->distance < best_distance) {
+        if (auto hit = first_hit(*o.mesh, o.transform, ray); hit && hit->distance < best_distance) {
             best_distance = hit->distance;
             best = ScenePick{o.id, hit->face, hit->point, o.transform.inverse().apply(hit->point)};
         }

@@ -13,7 +13,9 @@ namespace {
 bool has_surface_data(const SceneObject& o) { return !o.paint.empty() || !o.seams.empty(); }
 
 void reanchor_seams(std::vector<Seam>& seams, const Mesh& before, const Mesh& after, double tol) {
-    for (Seam& s : seams) reanchor(s.path, before, after, tol);
+    std::vector<std::vector<SurfaceAnchor>*> paths;
+    for (Seam& s : seams) paths.push_back(&s.path);
+    reanchor_paths(paths, before, after, tol);
     seams.erase(std::remove_if(seams.begin(), seams.end(),
                                [](const Seam& s) { return s.path.size() < (s.closed ? 3u : 2u); }),
                 seams.end());
