@@ -1,6 +1,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Under ASan/UBSan (./test --sanitize) everything runs 3–5 times slower: the time limits grow
+# with it (EASYTOY_TIMEOUT_SCALE multiplies each test's TIMEOUT).
+if(EASYTOY_SANITIZE)
+  set(EASYTOY_TIMEOUT_SCALE 5)
+else()
+  set(EASYTOY_TIMEOUT_SCALE 1)
+endif()
+function(easytoy_timeout out seconds)
+  math(EXPR scaled "${seconds} * ${EASYTOY_TIMEOUT_SCALE}")
+  set(${out} ${scaled} PARENT_SCOPE)
+endfunction()
+easytoy_timeout(recipe_timeout 600)
+easytoy_timeout(discovery_timeout 60)
+easytoy_timeout(core_timeout 1500)
+
 # One executable per core module: tests/core/<module>_test.cpp -> test_<module>.
 file(GLOB EASYTOY_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 foreach(src ${EASYTOY_CORE_TESTS})
@@ -12,7 +27,8 @@ foreach(src ${EASYTOY_CORE_TESTS})
     EASYTOY_TESTDATA="${PROJECT_SOURCE_DIR}/../shared/testdata"
     EASYTOY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     EASYTOY_CLI="$<TARGET_FILE:easytoy-cli>")
-  gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+  gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT ${discovery_timeout}
+    PROPERTIES LABELS core TIMEOUT ${core_timeout})
 endforeach()
 
 # Recipe tests: each tests/recipes/*.sh runs easytoy-cli on recipes and checks the outputs.
@@ -20,7 +36,7 @@ file(GLOB EASYTOY_RECIPE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rec
 foreach(script ${EASYTOY_RECIPE_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME recipe.${name} COMMAND bash ${script} $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(recipe.${name} PROPERTIES LABELS recipe TIMEOUT 600)
+  set_tests_properties(recipe.${name} PROPERTIES LABELS recipe TIMEOUT ${recipe_timeout})
 endforeach()
 
 add_subdirectory(fuzz)

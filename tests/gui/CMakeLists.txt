@@ -2,6 +2,8 @@
 # One executable per file: tests/gui/<name>_test.cpp -> test_gui_<name>, ctest gui.<name>. Each
 # gets its own recovery folder, so autosave never writes into the user's.
 find_package(Qt6 REQUIRED COMPONENTS Test)
+easytoy_timeout(gui_timeout 120)
+easytoy_timeout(recovery_timeout 180)
 file(GLOB EASYTOY_GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${EASYTOY_GUI_TESTS})
   get_filename_component(file ${src} NAME_WE)
@@ -10,11 +12,11 @@ foreach(src ${EASYTOY_GUI_TESTS})
   set_target_properties(test_gui_${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(test_gui_${name} PRIVATE easytoy_app_lib easytoy_warnings Qt6::Test)
   add_test(NAME gui.${name} COMMAND test_gui_${name})
-  set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 120
+  set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT ${gui_timeout}
     ENVIRONMENT EASYTOY_RECOVERY_DIR=${CMAKE_CURRENT_BINARY_DIR}/recovery-${name})
 endforeach()
 
 # Kill -9 in the middle of work, restart, recover (drives the real executable with xdotool).
 add_test(NAME gui.recovery COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recovery.sh
   $<TARGET_FILE:easytoy> $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR})
-set_tests_properties(gui.recovery PROPERTIES LABELS gui TIMEOUT 180 SKIP_RETURN_CODE 77)
+set_tests_properties(gui.recovery PROPERTIES LABELS gui TIMEOUT ${recovery_timeout} SKIP_RETURN_CODE 77)
