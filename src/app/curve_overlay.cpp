@@ -74,8 +74,10 @@ void draw_curve(QPainter& p, const Viewport& viewport, const Camera& now, const 
 
 bool is_inflated(const Document& doc, const std::string& curve_id) {
     return std::any_of(doc.objects().begin(), doc.objects().end(), [&](const SceneObject& o) {
-        return o.source_curve == curve_id ||
-               std::find(o.hole_curves.begin(), o.hole_curves.end(), curve_id) != o.hole_curves.end();
+        auto in = [&](const std::vector<std::string>& ids) {
+            return std::find(ids.begin(), ids.end(), curve_id) != ids.end();
+        };
+        return o.source_curve == curve_id || in(o.hole_curves) || in(o.drawn_from);
     });
 }
 

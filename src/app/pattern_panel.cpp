@@ -116,9 +116,7 @@ void PatternView::paintEvent(QPaintEvent*) {
             for (std::size_t k = 0; k < pa.triangles.size(); ++k) {
                 QPolygonF tri;
                 for (std::uint32_t v : pa.triangles[k]) {
-                    Vec2 uv = fl.uv[v];
-                    if (piece.flipped) uv.x = -uv.x;
-                    const Vec2 q = pl.apply(uv);
+                    const Vec2 q = pl.apply(piece.from_flat(fl.uv[v]));
                     tri << t.map(QPointF(q.x, q.y));
                 }
                 p.setBrush(heat(k < fl.face_strain.size() ? fl.face_strain[k] : 0, target));

@@ -407,6 +407,8 @@ TEST(OpsCommands, AnInflatedObjectIsBakedByTheEdit) {
     run_step(doc, {{"op", "inflate"}, {"id", "body"}, {"curve", "c"}});
     run_step(doc, {{"op", "smooth"}, {"object", "body"}, {"iterations", 3}});
     EXPECT_TRUE(doc.object("body").source_curve.empty());
+    // The sketch is inside the part now: remembered as drawn from, so it is not shown as a free curve.
+    EXPECT_EQ(doc.object("body").drawn_from, std::vector<std::string>{"c"});
     const auto after_smooth = doc.object("body").mesh;
     // A later curve edit no longer regenerates (and so undoes) the smoothed shape.
     run_step(doc, {{"op", "curve_edit"}, {"curve", "c"}, {"move", 0}, {"to", {0, -40}}});
@@ -414,6 +416,31 @@ TEST(OpsCommands, AnInflatedObjectIsBakedByTheEdit) {
     doc.undo();
     doc.undo();
     EXPECT_EQ(doc.object("body").source_curve, "c");
+    EXPECT_TRUE(doc.object("body").drawn_from.empty());
+}
+
+// A merge bakes both parts: the merged object was drawn from both sketches (saved and read back),
+// and a new curve does not take the name of one of them.
+TEST(OpsCommands, AMergeRemembersBothSketches) {
+    Document doc;
+    run_step(doc, {{"op", "sketch"}, {"id", "a"}, {"closed", true},
+                   {"points", {{-40, -20}, {0, -20}, {0, 20}, {-40, 20}}}});
+    run_step(doc, {{"op", "sketch"}, {"id", "b"}, {"closed", true},
+                   {"points", {{-10, -15}, {30, -15}, {30, 15}, {-10, 15}}}});
+    run_step(doc, {{"op", "inflate"}, {"id", "left"}, {"curve", "a"}, {"edge_mm", 3}});
+    run_step(doc, {{"op", "inflate"}, {"id", "right"}, {"curve", "b"}, {"edge_mm", 3}});
+    run_step(doc, {{"op", "merge"}, {"stroke", {{-30, 0}, {20, 0}}}});
+    ASSERT_EQ(doc.objects().size(), 1u);
+    const SceneObject& merged = doc.objects().front();
+    EXPECT_TRUE(merged.source_curve.empty());
+    EXPECT_EQ(merged.drawn_from, (std::vector<std::string>{"a", "b"}));
+    const std::vector<std::uint8_t> bytes = project_to_bytes(doc);
+    Document back;
+    load_project_from_bytes(back, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                            "merged.etoy");
+    EXPECT_EQ(back.objects().front().drawn_from, (std::vector<std::string>{"a", "b"}));
+    EXPECT_EQ(project_to_bytes(back), bytes);
+    EXPECT_NE(doc.unique_id("a"), "a");
 }
 
 TEST(OpsCommands, CancellingThroughTheContextThrowsAndChangesNothing) {

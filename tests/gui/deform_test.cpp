@@ -36,9 +36,7 @@ private slots:
 
     void init() {
         window_ = std::make_unique<MainWindow>();
-        window_->resize(1000, 750);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        QVERIFY(gui_test::show_window(*window_, 1000, 750));
     }
     void cleanup() { window_.reset(); }
 

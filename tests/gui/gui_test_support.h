@@ -2,6 +2,8 @@
 #pragma once
 #include <QSettings>
 #include <QTemporaryDir>
+#include <QTest>
+#include <QWidget>
 
 namespace easytoy::gui_test {
 
@@ -13,6 +15,13 @@ inline bool isolate_settings(const QTemporaryDir& dir) {
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir.path());
     QSettings().clear();
     return true;
+}
+
+//! Gives the window its size, shows it and waits until it is on screen (false if it never is).
+inline bool show_window(QWidget& window, int width, int height) {
+    window.resize(width, height);
+    window.show();
+    return QTest::qWaitForWindowExposed(&window);
 }
 
 }  // namespace easytoy::gui_test

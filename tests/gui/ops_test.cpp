@@ -82,9 +82,7 @@ private slots:
 
     void lasso_selects_a_region_that_the_ops_use() {
         MainWindow w;
-        w.resize(1200, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(gui_test::show_window(w, 1200, 900));
         w.action("add_sphere")->trigger();
         const std::size_t f0 = faces(w, "sphere");
         Viewport& v = w.viewport();

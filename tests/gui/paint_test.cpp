@@ -43,9 +43,7 @@ private slots:
 
     void paint_a_curve_see_it_and_erase_it() {
         MainWindow w;
-        w.resize(1200, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(gui_test::show_window(w, 1200, 900));
         w.action("add_sphere")->trigger();
         w.action("paint_red")->trigger();
         Viewport& v = w.viewport();
@@ -84,9 +82,7 @@ private slots:
 
     void fill_and_layers_panel() {
         MainWindow w;
-        w.resize(1200, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(gui_test::show_window(w, 1200, 900));
         w.action("add_sphere")->trigger();
         Viewport& v = w.viewport();
         w.action("paint_yellow")->trigger();
@@ -112,9 +108,7 @@ private slots:
 
     void seams_make_pieces_in_the_patterns_dock() {
         MainWindow w;
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(gui_test::show_window(w, 1400, 900));
         w.action("add_sphere")->trigger();
         w.editor().select("sphere");
         w.action("seam_outline")->trigger();
@@ -147,9 +141,7 @@ private slots:
     // piece, shown on the model; Reject clears it; Accept adds it as a seam (one undo step).
     void suggest_cut_proposes_accepts_and_rejects_a_dart() {
         MainWindow w;
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(gui_test::show_window(w, 1400, 900));
         w.action("add_sphere")->trigger();
         w.editor().select("sphere");
         w.action("seam_outline")->trigger();

@@ -39,9 +39,7 @@ private slots:
 
     void stuff_the_sphere_and_follow_the_edits() {
         MainWindow w;
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(gui_test::show_window(w, 1400, 900));
         // A coarse 40 mm sphere (3 mm edges, ~1.7k triangles): the window's default 1 mm edges make
         // ~11k triangles, a felt stuffing of which takes a minute on a loaded 2-core machine; the
         // 10k-triangle solve time has its own benchmark (bench/simulate_bench).

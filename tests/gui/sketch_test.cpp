@@ -54,9 +54,7 @@ private slots:
 
     void init() {
         window_ = std::make_unique<MainWindow>();
-        window_->resize(1000, 750);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        QVERIFY(gui_test::show_window(*window_, 1000, 750));
         window_->action("tool_sketch")->trigger();
         QVERIFY(window_->action("tool_sketch")->isChecked());
         QVERIFY(window_->action("tool_sketch")->toolTip() == "Sketch curve (S)");

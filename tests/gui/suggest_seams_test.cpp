@@ -23,9 +23,7 @@ private slots:
 
     void suggest_accept_undo_and_reject() {
         MainWindow w;
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(gui_test::show_window(w, 1400, 900));
         w.action("add_sphere")->trigger();
         w.editor().select("sphere");
         auto* dock = w.findChild<PatternPanel*>("patterns_dock");

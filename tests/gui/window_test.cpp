@@ -118,9 +118,7 @@ private slots:
 
     void render_shows_the_object_where_expected() {
         MainWindow w;
-        w.resize(900, 700);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(gui_test::show_window(w, 900, 700));
         Editor& e = w.editor();
         QVERIFY(e.run_step({{"op", "primitive"}, {"id", "ball"}, {"shape", "sphere"}, {"center", {60, 0, 0}},
                             {"size", {40, 40, 40}}, {"color", "#d02020"}}));

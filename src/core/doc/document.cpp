@@ -42,12 +42,31 @@ std::size_t Document::index_of(std::string_view id) const {
     return objects_.size();
 }
 
+void bake_curves(SceneObject& object) {
+    auto add = [&](const std::string& id) {
+        if (!id.empty() && std::find(object.drawn_from.begin(), object.drawn_from.end(), id) == object.drawn_from.end())
+            object.drawn_from.push_back(id);
+    };
+    add(object.source_curve);
+    for (const std::string& id : object.hole_curves) add(id);
+    object.source_curve.clear();
+    object.hole_curves.clear();
+}
+
 std::string Document::unique_id(std::string_view stem) const {
+    // Not the name of a curve a baked object was drawn from either (that curve may be gone): a
+    // new curve of that name would be taken for the sketch inside the part and not shown.
+    auto free = [&](const std::string& id) {
+        if (name_taken(id)) return false;
+        for (const SceneObject& o : objects_)
+            if (std::find(o.drawn_from.begin(), o.drawn_from.end(), id) != o.drawn_from.end()) return false;
+        return true;
+    };
     std::string base(stem.empty() ? "object" : stem);
-    if (!name_taken(base)) return base;
+    if (free(base)) return base;
     for (int i = 2;; ++i) {
         std::string candidate = base + "_" + std::to_string(i);
-        if (!name_taken(candidate)) return candidate;
+        if (free(candidate)) return candidate;
     }
 }
 

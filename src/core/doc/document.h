@@ -34,6 +34,9 @@ struct SceneObject {
     std::string source_curve;              //!< id of the outline it was inflated from; empty if none
     std::vector<std::string> hole_curves;  //!< ids of the holes' curves
     double thickness = 1.0;                //!< the inflation's r when source_curve is set
+    //! The curves it was inflated from before an edit baked it (bake_curves): no longer followed
+    //! by the shape, and not drawn as free curves either (they are inside the part now).
+    std::vector<std::string> drawn_from;
     double edge_mm = 0;                    //!< the inflation's edge length (0: automatic)
     bool visible = true;
     //! Paint layers, bottom first, anchored on `mesh` (object-local).
@@ -44,6 +47,10 @@ struct SceneObject {
     //! The mesh with the transform applied (a copy).
     Mesh world_mesh() const;
 };
+
+//! An edit that the shape no longer follows its curves through (merge, cut, smooth, deform…):
+//! source_curve and hole_curves move to drawn_from, so a later curve edit leaves it alone.
+void bake_curves(SceneObject& object);
 
 //! A sketched curve: an editable cubic B-spline on the view plane of `view`, the camera it was
 //! drawn with (its (u, v) are that view's plane coordinates).

@@ -39,14 +39,13 @@ Vec3 weights_in(const Mesh& mesh, std::uint32_t of, Vec3 q) {
 }
 
 // The paint printed inside each piece (PatternSettings::print_texture): every flat triangle of
-// its patch, in the piece's coordinates (mirrored like the outline when the piece was), with the
+// its patch, in the piece's coordinates (mirrored and turned like the outline), with the
 // paint colours of its 3D corners, read in the original face its cut face lies in.
 void add_textures(const SceneObject& o, const PaintField* field, const SeamCut& cut, std::vector<PatternPiece>& pieces,
                   const std::vector<FlatPatch>& flats) {
     for (std::size_t i = 0; i < pieces.size(); ++i) {
         const Patch& patch = cut.patches[i];
         PatternPiece& piece = pieces[i];
-        const double mirror = piece.flipped ? -1 : 1;
         piece.texture.reserve(patch.triangles.size());
         piece.texture_colors.reserve(patch.triangles.size());
         for (std::size_t f = 0; f < patch.triangles.size(); ++f) {
@@ -55,8 +54,7 @@ void add_textures(const SceneObject& o, const PaintField* field, const SeamCut& 
             std::array<Vec2, 3> corners;
             std::array<Color, 3> colors;
             for (int k = 0; k < 3; ++k) {
-                const Vec2 q = flats[i].uv[t[k]];
-                corners[k] = {mirror * q.x, q.y};
+                corners[k] = piece.from_flat(flats[i].uv[t[k]]);
                 colors[k] = field ? field->color_at(of, weights_in(*o.mesh, of, patch.positions[t[k]])) : o.base_color;
             }
             piece.texture.push_back(corners);

@@ -278,6 +278,7 @@ std::vector<std::uint8_t> project_to_bytes(const ProjectSnapshot& doc) {
             jo["thickness"] = o.thickness;
             jo["edge_mm"] = o.edge_mm;
         }
+        if (!o.drawn_from.empty()) jo["drawn_from"] = o.drawn_from;
         objects.push_back(std::move(jo));
     }
     j["objects"] = std::move(objects);
@@ -360,6 +361,7 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
             o.base_color = parse_color(jo.value("base_color", std::string("#ecc896")));
             o.source_curve = jo.value("source_curve", std::string());
             o.hole_curves = jo.value("hole_curves", std::vector<std::string>{});
+            o.drawn_from = jo.value("drawn_from", std::vector<std::string>{});
             o.thickness = jo.value("thickness", 1.0);
             o.edge_mm = jo.value("edge_mm", 0.0);
             o.visible = jo.value("visible", true);

@@ -317,6 +317,14 @@ std::vector<PatternPiece> build_pieces(const std::vector<Patch>& patches, const 
             for (Vec2& p : uv) p.x = -p.x;
             for (Vec2& p : piece.outline) p.x = -p.x;
         }
+        // Turned so that the grain line points along +y (the rotation keeps every length).
+        const GrainLine grain = grain_line(patch, uv, piece.outline, options.up);
+        const Vec2 along = grain.to - grain.from;
+        piece.turn_rad = norm(along) > 0 ? std::atan2(along.x, along.y) : 0.0;
+        const double cs = std::cos(piece.turn_rad), sn = std::sin(piece.turn_rad);
+        auto turn = [&](Vec2 q) { return Vec2{cs * q.x - sn * q.y, sn * q.x + cs * q.y}; };
+        for (Vec2& q : piece.outline) q = turn(q);
+        piece.grain = {turn(grain.from), turn(grain.to)};
         piece.area_mm2 = polygon_area(piece.outline);
         if (!(piece.area_mm2 > 0)) throw TopologyError(where + ": its flat outline has no area");
         piece.outline_seam = patch.boundary_seam[0];
@@ -333,7 +341,6 @@ std::vector<PatternPiece> build_pieces(const std::vector<Patch>& patches, const 
             piece.edge_allowance_mm.push_back(w);
         }
         piece.allowance = allowance_outline(piece.outline, piece.edge_allowance_mm, where);
-        piece.grain = grain_line(patch, uv, piece.outline, options.up);
         loops[i] = loop;
     }
 
@@ -371,6 +378,12 @@ std::vector<PatternPiece> build_pieces(const std::vector<Patch>& patches, const 
 
     if (options.detect_duplicates) mark_duplicates(pieces);
     return pieces;
+}
+
+Vec2 PatternPiece::from_flat(Vec2 uv) const {
+    if (flipped) uv.x = -uv.x;
+    const double cs = std::cos(turn_rad), sn = std::sin(turn_rad);
+    return {cs * uv.x - sn * uv.y, sn * uv.x + cs * uv.y};
 }
 
 std::vector<SeamSides> seam_sides(const std::vector<Patch>& patches, const std::vector<FlatPatch>& flats) {

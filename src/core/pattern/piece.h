@@ -32,7 +32,9 @@
 // Grain line: the flat image of the model's up direction (options.up, default +y): the
 // area-weighted mean gradient of the height up·p over the flat piece, so the fabric's straight
 // grain runs vertically on the toy. When the piece lies nearly flat to up (|mean gradient| <
-// 0.3, e.g. a top cap), the grain follows the piece's main axis (largest second moment).
+// 0.3, e.g. a top cap), the grain follows the piece's main axis (largest second moment). The
+// piece is then turned so that its grain line points up (+y), the way a layout on fabric and the
+// pages print it: the straight grain of every piece runs along the fabric's length.
 #pragma once
 #include <map>
 #include <string>
@@ -80,11 +82,18 @@ struct PatternPiece {
     GrainLine grain;
     Color color{255, 255, 255};
     bool flipped = false;                   //!< the flat patch was CW and has been mirrored
+    //! Then turned by this angle (counter-clockwise, about the flat origin) so that the grain
+    //! line points along +y: laid out at 0° or 180°, every piece's grain runs along the fabric.
+    double turn_rad = 0;
     double area_mm2 = 0;                    //!< inside the sewing line
     //! The painted texture printed inside the piece (PatternSettings::print_texture; empty when
     //! off): per flat triangle its corners, in the outline's coordinates, and their paint colours.
     std::vector<std::array<Vec2, 3>> texture;
     std::vector<std::array<Color, 3>> texture_colors;
+
+    //! A point of the flat patch (FlatPatch::uv) in the piece's coordinates: mirrored if
+    //! `flipped`, then turned by `turn_rad`.
+    Vec2 from_flat(Vec2 uv) const;
 };
 
 struct PieceOptions {

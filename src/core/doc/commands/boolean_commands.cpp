@@ -85,8 +85,7 @@ std::string quoted(const std::string& id) { return "\"" + id + "\""; }
 SceneObject baked(const SceneObject& o, Mesh mesh) {
     SceneObject n = o;
     n.mesh = std::make_shared<const Mesh>(std::move(mesh));
-    n.source_curve.clear();
-    n.hole_curves.clear();
+    bake_curves(n);
     return n;
 }
 
@@ -123,6 +122,12 @@ std::unique_ptr<Command> make_merge_command(const StepArgs& a, const Document& d
     ctx.poll(0.9);
     for (const std::string& note : r.notes) ctx.warn(note);
     std::vector<SceneObject> before{keep, other}, after{baked(keep, std::move(r.mesh))};
+    // The other part's sketch is inside the merged one now too.
+    SceneObject other_baked = other;
+    bake_curves(other_baked);
+    std::vector<std::string>& drawn_from = after.front().drawn_from;
+    for (const std::string& id : other_baked.drawn_from)
+        if (std::find(drawn_from.begin(), drawn_from.end(), id) == drawn_from.end()) drawn_from.push_back(id);
     carry_merged(keep, other, other_to_keep, after.front());
     ctx.poll(1.0);
     return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(),

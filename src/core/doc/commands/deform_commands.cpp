@@ -78,8 +78,7 @@ std::unique_ptr<Command> finish(const SceneObject& before, Mesh mesh, const std:
     ctx.poll(0.9);
     SceneObject after = before;
     after.mesh = std::make_shared<const Mesh>(std::move(mesh));
-    after.source_curve.clear();  // the deformation bakes the inflated shape
-    after.hole_curves.clear();
+    bake_curves(after);  // the deformation bakes the inflated shape
     std::vector<SceneObject> b{before}, c{std::move(after)};
     return std::make_unique<ReplaceObjectsCommand>(std::move(b), std::move(c), a.json(), std::move(label));
 }

@@ -60,8 +60,7 @@ void check_result(const Mesh& m, const SceneObject& o, const std::string& what, 
 std::unique_ptr<Command> replace_mesh(const SceneObject& before, Mesh mesh, const StepArgs& a, std::string label) {
     SceneObject after = before;
     after.mesh = std::make_shared<const Mesh>(std::move(mesh));
-    after.source_curve.clear();  // baked: a curve edit must not regenerate the edited shape
-    after.hole_curves.clear();
+    bake_curves(after);  // baked: a curve edit must not regenerate the edited shape
     std::vector<SceneObject> b{before}, c{std::move(after)};
     return std::make_unique<ReplaceObjectsCommand>(std::move(b), std::move(c), a.json(), std::move(label));
 }
