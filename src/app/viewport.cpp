@@ -29,7 +29,12 @@ Viewport::Viewport(Editor& editor, QWidget* parent) : QOpenGLWidget(parent), edi
     connect(&editor_, &Editor::selection_changed, this, [this] { update(); });
 }
 
-Viewport::~Viewport() { cleanup_gl(); }
+Viewport::~Viewport() {
+    // The context outlives this part of the object (QOpenGLWidget's destructor destroys it): its
+    // aboutToBeDestroyed must not call cleanup_gl on a Viewport that is already gone (UBSan).
+    if (context()) disconnect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::cleanup_gl);
+    cleanup_gl();
+}
 
 void Viewport::cleanup_gl() {
     if (!context()) return;

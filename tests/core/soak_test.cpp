@@ -328,7 +328,7 @@ std::vector<std::string> run(Document& doc, const json& step) {
 TEST(Soak, TenThousandRandomStepsNeverCrashOrBreakAMesh) {
     const char* env = std::getenv("EASYTOY_SOAK_STEPS");
     const int steps = env ? std::atoi(env) : 10000;
-    const double resident_at_start = resident_mb();
+    [[maybe_unused]] const double resident_at_start = resident_mb();  // not read under ASan
     Document doc;
     const std::size_t budget = std::size_t{64} << 20;  // small, so the oldest steps get dropped
     doc.set_history_budget(budget);

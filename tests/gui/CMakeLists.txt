@@ -4,6 +4,16 @@
 find_package(Qt6 REQUIRED COMPONENTS Test)
 easytoy_timeout(gui_timeout 120)
 easytoy_timeout(recovery_timeout 180)
+# Under the sanitizers Mesa's driver is preloaded, so it is not unloaded before LeakSanitizer
+# names the frames of what it keeps for the process (tests/sanitize/lsan.supp).
+set(gui_sanitizer_env)
+if(EASYTOY_SANITIZE)
+  find_file(EASYTOY_MESA_DRI swrast_dri.so PATHS /usr/lib/x86_64-linux-gnu/dri /usr/lib/dri NO_DEFAULT_PATH)
+  if(EASYTOY_MESA_DRI)
+    set(gui_sanitizer_env "LD_PRELOAD=${EASYTOY_MESA_DRI}"
+        "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:verify_asan_link_order=0")
+  endif()
+endif()
 file(GLOB EASYTOY_GUI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${EASYTOY_GUI_TESTS})
   get_filename_component(file ${src} NAME_WE)
@@ -13,7 +23,10 @@ foreach(src ${EASYTOY_GUI_TESTS})
   target_link_libraries(test_gui_${name} PRIVATE easytoy_app_lib easytoy_warnings Qt6::Test)
   add_test(NAME gui.${name} COMMAND test_gui_${name})
   set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT ${gui_timeout}
-    ENVIRONMENT EASYTOY_RECOVERY_DIR=${CMAKE_CURRENT_BINARY_DIR}/recovery-${name})
+    ENVIRONMENT "EASYTOY_RECOVERY_DIR=${CMAKE_CURRENT_BINARY_DIR}/recovery-${name}")
+  if(gui_sanitizer_env)
+    set_property(TEST gui.${name} APPEND PROPERTY ENVIRONMENT ${gui_sanitizer_env})
+  endif()
 endforeach()
 
 # Kill -9 in the middle of work, restart, recover (drives the real executable with xdotool).

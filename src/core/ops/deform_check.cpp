@@ -28,7 +28,8 @@ using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, FaceId, CGAL::B
 struct Stop {};
 }  // namespace
 
-std::size_t count_moved_self_intersections(const Mesh& mesh, const std::vector<FaceId>& moved, std::size_t cap) {
+std::size_t count_moved_self_intersections(const Mesh& mesh, const std::vector<FaceId>& moved, std::size_t cap,
+                                           const ProgressCallback* progress) {
     if (moved.empty() || cap == 0) return 0;
     const SurfaceMesh& sm = mesh.surface();
     auto box_of = [&](FaceId f) {
@@ -53,8 +54,9 @@ std::size_t count_moved_self_intersections(const Mesh& mesh, const std::vector<F
     const auto seg = gt.construct_segment_3_object();
     const auto tri = gt.construct_triangle_3_object();
     const auto inter = gt.do_intersect_3_object();
-    std::size_t count = 0;
+    std::size_t count = 0, pairs = 0;
     auto callback = [&](const Box* p, const Box* q) {
+        if ((++pairs & 4095) == 0 && progress && *progress && !(*progress)(1.0)) throw OperationCancelled();
         const FaceId f = p->info(), g = q->info();
         if (f == g) return;
         if (is_moved[g.idx()] && !(f < g)) return;  // a pair of moved faces is seen twice

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/ops/progress.h"
 
 namespace easytoy {
 
@@ -15,8 +16,10 @@ std::vector<FaceId> faces_around(const Mesh& mesh, const std::vector<VertexId>& 
 //! `moved` (faces sharing an edge or a vertex only count when they overlap beyond it, as in
 //! CGAL's self_intersections), counted up to `cap`. Only the moved faces are tested against the
 //! whole mesh (box intersection), so a small deformation of a large mesh is checked quickly.
-//! Cost: O((n + k) log n) for n faces and k moved ones.
+//! Cost: O((n + k) log n) for n faces and k moved ones (seconds when half of a 500k-face mesh
+//! moved): `progress` (may be null) is polled with 1.0 every few thousand pairs of boxes, and
+//! OperationCancelled thrown when it returns false.
 std::size_t count_moved_self_intersections(const Mesh& mesh, const std::vector<FaceId>& moved,
-                                           std::size_t cap = 1000);
+                                           std::size_t cap = 1000, const ProgressCallback* progress = nullptr);
 
 }  // namespace easytoy
