@@ -37,6 +37,73 @@ std::vector<Vec2> star(double r_out, double r_in, int points, int per_edge) {
     return p;
 }
 
+std::vector<Vec2> ellipse(double a, double b, int n) {
+    std::vector<Vec2> p;
+    for (int i = 0; i < n; ++i) {
+        const double t = 2 * std::numbers::pi * i / n;
+        p.push_back({a * std::cos(t), b * std::sin(t)});
+    }
+    return p;
+}
+
+// A bean: the band of half-width w around an arc of radius `bend` spanning `span` radians
+// (centred on the +y axis), with round ends.
+std::vector<Vec2> bean(double bend, double w, double span, int n) {
+    std::vector<Vec2> p;
+    const double a0 = std::numbers::pi / 2 - span / 2, a1 = std::numbers::pi / 2 + span / 2;
+    auto on_arc = [&](double a, double r) { return Vec2{r * std::cos(a), r * std::sin(a) - bend}; };
+    for (int i = 0; i <= n; ++i) p.push_back(on_arc(a0 + (a1 - a0) * i / n, bend + w));  // outer side
+    const Vec2 c1 = on_arc(a1, bend);
+    for (int i = 1; i < n / 4; ++i) {  // round end at a1
+        const double t = a1 + std::numbers::pi * i / (n / 4);
+        p.push_back({c1.x + w * std::cos(t), c1.y + w * std::sin(t)});
+    }
+    for (int i = n; i >= 0; --i) p.push_back(on_arc(a0 + (a1 - a0) * i / n, bend - w));  // inner side
+    const Vec2 c0 = on_arc(a0, bend);
+    for (int i = 1; i < n / 4; ++i) {  // round end at a0
+        const double t = a0 + std::numbers::pi + std::numbers::pi * i / (n / 4);
+        p.push_back({c0.x + w * std::cos(t), c0.y + w * std::sin(t)});
+    }
+    return p;
+}
+
+Vec3 face_normal(const Mesh& m, FaceId f) {
+    auto c = m.corners(f);
+    return normalized(cross(m.position(c[1]) - m.position(c[0]), m.position(c[2]) - m.position(c[0])));
+}
+
+// The largest angle (degrees) between the normals of two adjacent faces that both pass `keep`
+// (a test on a face's three corners).
+template <typename Keep>
+double worst_dihedral_deg(const Mesh& m, Keep keep) {
+    const SurfaceMesh& sm = m.surface();
+    auto kept = [&](FaceId f) {
+        for (VertexId v : m.corners(f))
+            if (!keep(m.position(v))) return false;
+        return true;
+    };
+    double worst = 0;
+    for (EdgeId e : sm.edges()) {
+        const FaceId f = sm.face(sm.halfedge(e, 0)), g = sm.face(sm.halfedge(e, 1));
+        if (!kept(f) || !kept(g)) continue;
+        const double c = std::clamp(dot(face_normal(m, f), face_normal(m, g)), -1.0, 1.0);
+        worst = std::max(worst, std::acos(c) * 180 / std::numbers::pi);
+    }
+    return worst;
+}
+
+// Half the depth of the mesh at the vertices within `tol` of the point (u, v) of the view plane.
+double half_depth_at(const Mesh& m, Vec2 q, double tol) {
+    double hi = 0, lo = 0;
+    for (VertexId v : m.surface().vertices()) {
+        const Vec3 p = m.position(v);
+        if (std::hypot(p.x - q.x, p.y - q.y) > tol) continue;
+        hi = std::max(hi, p.z);
+        lo = std::min(lo, p.z);
+    }
+    return 0.5 * (hi - lo);
+}
+
 void expect_valid(const Mesh& m, int genus = 0) {
     MeshReport r = validate(m);
     EXPECT_TRUE(r.ok) << r.to_json().dump();
@@ -106,6 +173,83 @@ TEST(Inflate, StarAndConcaveShapesAreValid) {
         c.push_back({22 * std::cos(a), 22 * std::sin(a)});
     }
     expect_valid(inflate({c, {}}, {.thickness = 0.6}));
+}
+
+// The paper's round section: across its local width every part is an ellipse of radii (1, r),
+// so a long ellipse of half-width b is 2·r·b deep at its middle (the Poisson height made it 39 %
+// thicker: √2·b for a strip) and its spine has no ridge.
+TEST(Inflate, LongEllipseIsRoundAcrossItsWidth) {
+    const double a = 80, b = 15;
+    for (double r : {1.0, 0.5}) {
+        Mesh m = inflate({ellipse(a, b, 400), {}}, {.thickness = r});
+        expect_valid(m);
+        EXPECT_NEAR(2 * half_depth_at(m, {0, 0}, 1.5), 2 * r * b, 0.03 * 2 * r * b) << "r = " << r;
+        // Halfway to the tip the local half-width is b·√(1 − (x/a)²) (the inscribed circle there
+        // is limited by the opposite side, the ellipse being so long).
+        const double x = 0.5 * a, w = b * std::sqrt(1 - 0.25);
+        EXPECT_NEAR(half_depth_at(m, {x, 0}, 1.5), r * w, 0.04 * r * w) << "r = " << r;
+        // Along the spine, away from the tips and the rim: no two adjacent faces at more than 10°.
+        const double spine = worst_dihedral_deg(m, [&](Vec3 p) {
+            const double local = b * std::sqrt(std::max(0.0, 1 - (p.x / a) * (p.x / a)));
+            return std::abs(p.x) < 0.6 * a && std::abs(p.y) < 0.5 * local;
+        });
+        EXPECT_LE(spine, 10.0) << "r = " << r;
+    }
+}
+
+TEST(Inflate, BeanIsRoundAlongItsCurvedSpine) {
+    const double bend = 60, w = 14;
+    Mesh m = inflate({bean(bend, w, 2.0, 200), {}}, {.thickness = 1.0});
+    expect_valid(m);
+    // On the arc's centreline, away from the ends, the section is a circle of radius w.
+    for (double a : {-0.6, -0.3, 0.0, 0.3, 0.6}) {
+        const Vec2 q{bend * std::cos(std::numbers::pi / 2 + a), bend * std::sin(std::numbers::pi / 2 + a) - bend};
+        EXPECT_NEAR(half_depth_at(m, q, 1.5), w, 0.03 * w) << "at " << a << " rad";
+    }
+    const double spine = worst_dihedral_deg(m, [&](Vec3 p) {
+        const double rho = std::hypot(p.x, p.y + bend), angle = std::atan2(p.y + bend, p.x) - std::numbers::pi / 2;
+        return std::abs(rho - bend) < 0.5 * w && std::abs(angle) < 0.7;
+    });
+    EXPECT_LE(spine, 10.0);
+}
+
+TEST(Inflate, StarArmsAreRound) {
+    // Arm along +y: tip (0, 50), inner corners at radius 20, ±36° off the axis. The arm is a
+    // wedge of half-angle α; its medial balls grow as s·sin α with the distance s from the tip, and
+    // their union is the round cone of the same half-angle: across the arm, at every height, the
+    // section is the circle of the arm's half-width there, w(y) = (50 − y)·tan α.
+    Mesh s = inflate({star(50, 20, 5, 20), {}}, {.thickness = 1.0});
+    expect_valid(s);
+    const Vec2 tip{0, 50}, corner{20 * std::sin(std::numbers::pi / 5), 20 * std::cos(std::numbers::pi / 5)};
+    const double tan_alpha = corner.x / (tip.y - corner.y);
+    for (double y : {24.0, 28.0, 32.0}) {
+        const double w = (tip.y - y) * tan_alpha;
+        EXPECT_NEAR(half_depth_at(s, {0, y}, 1.0), w, 0.04 * w) << "at y = " << y;
+    }
+    // No ridge along the arm: away from the tip and the rim, adjacent faces meet at under 20°
+    // (the arm is only 12–18 mm across there, at the default ~2 mm edges).
+    const double spine = worst_dihedral_deg(s, [&](Vec3 p) {
+        return p.y > 22 && p.y < 36 && std::abs(p.x) < 0.5 * (tip.y - p.y) * tan_alpha;
+    });
+    EXPECT_LE(spine, 20.0);
+}
+
+// Replays give the same design: the same curve inflates to the same mesh, vertex for vertex.
+TEST(Inflate, IsDeterministic) {
+    const InflateRegion long_part{ellipse(80, 15, 300), {}};
+    const Mesh first = inflate(long_part);
+    for (int run = 0; run < 3; ++run) {
+        const Mesh again = inflate(long_part);
+        ASSERT_EQ(again.num_faces(), first.num_faces());
+        const TriangleSoup a = first.to_soup(), b = again.to_soup();
+        ASSERT_EQ(a.vertices.size(), b.vertices.size());
+        for (std::size_t i = 0; i < a.vertices.size(); ++i) {
+            ASSERT_EQ(a.vertices[i].x, b.vertices[i].x);
+            ASSERT_EQ(a.vertices[i].y, b.vertices[i].y);
+            ASSERT_EQ(a.vertices[i].z, b.vertices[i].z);
+        }
+        ASSERT_EQ(a.triangles, b.triangles);
+    }
 }
 
 TEST(Inflate, HoleMakesARing) {

@@ -9,15 +9,14 @@
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/boost/graph/selection.h>
 
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
-
 #include <cmath>
 #include <list>
 #include <unordered_map>
 
 #include "core/mesh/validate.h"
+#include "core/model/round_section.h"
 #include "core/util/errors.h"
+#include "core/util/limits.h"
 
 namespace easytoy {
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -71,8 +70,16 @@ std::vector<Vec2> resample(const std::vector<Vec2>& p, double spacing) {
 
 void check_polygon(const std::vector<Vec2>& p, const char* what) {
     if (p.size() < 3) throw InvalidInput(std::string(what) + " needs at least 3 points");
-    for (Vec2 q : p)
+    Vec2 lo{p[0]}, hi{p[0]};
+    for (Vec2 q : p) {
         if (!std::isfinite(q.x) || !std::isfinite(q.y)) throw InvalidInput(std::string(what) + " has a non-finite point");
+        if (std::max(std::abs(q.x), std::abs(q.y)) > kMaxCoordinateMm)
+            throw InvalidInput(std::string(what) + " has a point farther than " + format_mm(kMaxCoordinateMm) + " from the view centre");
+        lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
+        hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+    }
+    if (std::max(hi.x - lo.x, hi.y - lo.y) > kMaxPartSizeMm)
+        throw InvalidInput(std::string(what) + " is larger than " + format_mm(kMaxPartSizeMm) + ": draw it smaller");
 }
 
 bool inside(const std::vector<Vec2>& polygon, Vec2 q) {
@@ -161,6 +168,7 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
     }
     const double edge = options.edge_mm > 0 ? options.edge_mm : default_inflate_edge(region);
     if (!std::isfinite(edge) || options.edge_mm < 0) throw InvalidInput("edge_mm must be a positive number");
+    if (options.edge_mm > 0 && options.edge_mm < kMinEdgeMm) throw InvalidInput("edge_mm must be at least " + format_mm(kMinEdgeMm));
     const double estimate = 4.0 * area_outer / (0.433 * edge * edge);
     if (estimate > static_cast<double>(options.max_faces))
         throw InvalidInput("inflating at " + std::to_string(edge) + " mm would make about " +
@@ -169,6 +177,7 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
     // 1. Quality constrained Delaunay mesh of the region, the boundaries at the edge length.
     CDT cdt;
     std::size_t inserted = 0;
+    std::vector<std::vector<Vec2>> loops;  // the boundaries as meshed, for the section's height
     auto insert_loop = [&](const std::vector<Vec2>& loop) {
         std::vector<Vec2> pts = resample(loop, edge);
         if (std::abs(signed_area(pts)) < 1e-12 * size * size) throw InvalidInput("a curve encloses no area");
@@ -178,15 +187,19 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
             throw InvalidInput("the curve crosses itself: draw the outline without loops");
         cdt.insert_constraint(cg.begin(), cg.end(), true);
         inserted += cg.size();
+        loops.push_back(std::move(pts));
     };
     insert_loop(region.outer);
     for (const auto& h : region.holes) insert_loop(h);
     if (cdt.number_of_vertices() != inserted)
         throw InvalidInput("the curves cross or touch each other: a hole must lie strictly inside the outline");
 
-    std::list<Point2> seeds;  // points in the regions not to mesh (outside and holes)
+    // The maps below are keyed by handles (addresses): whatever is built from iterating them is
+    // sorted first, so that the same curve gives the same mesh, byte for byte, in every run.
+    std::vector<Point2> seeds;  // points in the regions not to mesh (outside and holes)
     for (auto& [f, d] : nesting(cdt))
         if (d % 2 == 0) seeds.push_back(CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()));
+    std::sort(seeds.begin(), seeds.end());
     CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), Criteria(0.125, edge), false);
 
     // An edge inside the region whose two ends are on a boundary (across a sharp tip or a narrow
@@ -211,11 +224,13 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
             }
         }
         if (extra.empty()) break;
+        std::sort(extra.begin(), extra.end());
+        extra.erase(std::unique(extra.begin(), extra.end()), extra.end());
         for (const Point2& q : extra) cdt.insert(q);
         in_domain = nesting(cdt);
     }
 
-    // 2. Poisson height field: cotangent Laplacian, lumped source 4, h = 0 on the boundaries.
+    // 2. The round section's height at every vertex of the triangulation (round_section.h).
     std::unordered_map<CDT::Vertex_handle, int> index;
     std::vector<CDT::Vertex_handle> verts;
     std::vector<std::array<int, 3>> tris;
@@ -234,44 +249,14 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
     const int n = static_cast<int>(verts.size());
     std::vector<bool> boundary(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) boundary[static_cast<std::size_t>(i)] = cdt.are_there_incident_constraints(verts[static_cast<std::size_t>(i)]);
-    std::vector<int> unknown(static_cast<std::size_t>(n), -1);
-    int m = 0;
-    for (int i = 0; i < n; ++i)
-        if (!boundary[static_cast<std::size_t>(i)]) unknown[static_cast<std::size_t>(i)] = m++;
     auto pos = [&](int i) {
         const Point2& p = verts[static_cast<std::size_t>(i)]->point();
         return Vec2{p.x(), p.y()};
     };
+    const RoundSection section(std::move(loops));
     std::vector<double> h(static_cast<std::size_t>(n), 0.0);
-    if (m > 0) {
-        std::vector<Eigen::Triplet<double>> entries;
-        Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m);
-        for (const auto& t : tris) {
-            const Vec2 p[3] = {pos(t[0]), pos(t[1]), pos(t[2])};
-            const double area = 0.5 * cross(p[1] - p[0], p[2] - p[0]);
-            for (int k = 0; k < 3; ++k) {
-                const int a = t[static_cast<std::size_t>((k + 1) % 3)], b = t[static_cast<std::size_t>((k + 2) % 3)];
-                const Vec2 ea = p[(k + 1) % 3] - p[k], eb = p[(k + 2) % 3] - p[k];
-                const double w = 0.5 * dot(ea, eb) / std::max(std::abs(cross(ea, eb)), 1e-300);
-                const int ua = unknown[static_cast<std::size_t>(a)], ub = unknown[static_cast<std::size_t>(b)];
-                if (ua >= 0) entries.emplace_back(ua, ua, w);
-                if (ub >= 0) entries.emplace_back(ub, ub, w);
-                if (ua >= 0 && ub >= 0) {
-                    entries.emplace_back(ua, ub, -w);
-                    entries.emplace_back(ub, ua, -w);
-                }
-                const int uk = unknown[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])];
-                if (uk >= 0) rhs[uk] += 4.0 * area / 3.0;
-            }
-        }
-        Eigen::SparseMatrix<double> L(m, m);
-        L.setFromTriplets(entries.begin(), entries.end());
-        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
-        if (solver.info() != Eigen::Success) throw SolverError("inflate: the height field could not be solved");
-        Eigen::VectorXd x = solver.solve(rhs);
-        for (int i = 0; i < n; ++i)
-            if (unknown[static_cast<std::size_t>(i)] >= 0) h[static_cast<std::size_t>(i)] = std::max(0.0, x[unknown[static_cast<std::size_t>(i)]]);
-    }
+    for (int i = 0; i < n; ++i)
+        if (!boundary[static_cast<std::size_t>(i)]) h[static_cast<std::size_t>(i)] = section.height_squared(pos(i));
 
     // 3. Front and back halves sharing the silhouette.
     const double r = options.thickness;
@@ -331,25 +316,17 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
     sm.remove_property_map(selected);
     sm.collect_garbage();
 
-    // 5. Put every vertex back on z = ±r√h(u, v), h interpolated in the triangulation.
+    // 5. Put every vertex back on z = ±r·√H(u, v), H the round section's height (exact, not
+    //    interpolated, so the remeshed band lies on the same surface as the rest).
     CDT::Face_handle hint;
-    // The interpolated height at q, or −1 when q is outside the region.
+    // The section's squared height at q, or −1 when q is outside the region.
     auto height_at = [&](Vec2 q) {
         CDT::Face_handle f = cdt.locate(Point2(q.x, q.y), hint);
         if (f == nullptr || cdt.is_infinite(f)) return -1.0;
         auto d = in_domain.find(f);
         if (d == in_domain.end() || d->second % 2 == 0) return -1.0;
         hint = f;
-        const Vec2 a = {f->vertex(0)->point().x(), f->vertex(0)->point().y()};
-        const Vec2 b = {f->vertex(1)->point().x(), f->vertex(1)->point().y()};
-        const Vec2 c = {f->vertex(2)->point().x(), f->vertex(2)->point().y()};
-        const double area = cross(b - a, c - a);
-        const double wa = cross(b - q, c - q) / area, wb = cross(c - q, a - q) / area, wc = 1 - wa - wb;
-        auto hv = [&](int k) {
-            auto it = index.find(f->vertex(k));
-            return it == index.end() ? 0.0 : h[static_cast<std::size_t>(it->second)];
-        };
-        return std::max(0.0, wa * hv(0) + wb * hv(1) + wc * hv(2));
+        return section.height_squared(q);
     };
     // Returns false (and leaves the vertex) when its (u, v) is outside the region.
     auto lift = [&](VertexId v, Vec2 q) {

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "core/util/errors.h"
+#include "core/util/limits.h"
 
 namespace easytoy {
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -154,9 +155,16 @@ Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const Primitiv
             throw InvalidInput("a primitive's size must be three positive numbers (mm)");
     if (!std::isfinite(center.x) || !std::isfinite(center.y) || !std::isfinite(center.z))
         throw InvalidInput("a primitive's centre must be three finite numbers (mm)");
+    for (int i = 0; i < 3; ++i)
+        if (size[i] > kMaxPartSizeMm)
+            throw InvalidInput("a primitive's size must be at most " + format_mm(kMaxPartSizeMm) + " along each axis");
+    if (std::max({std::abs(center.x), std::abs(center.y), std::abs(center.z)}) > kMaxCoordinateMm)
+        throw InvalidInput("a primitive's centre must lie within " + format_mm(kMaxCoordinateMm) + " of the origin");
     const double largest = std::max({size.x, size.y, size.z});
     const double edge = options.edge_mm > 0 ? options.edge_mm : largest / 40.0;
     if (!std::isfinite(edge) || options.edge_mm < 0) throw InvalidInput("edge_mm must be a positive number");
+    if (options.edge_mm > 0 && options.edge_mm < kMinEdgeMm)
+        throw InvalidInput("edge_mm must be at least " + format_mm(kMinEdgeMm));
     // Surface area bound (the box around the shape) over the area of one equilateral triangle.
     const double area = 2 * (size.x * size.y + size.y * size.z + size.x * size.z);
     const double estimate = area / (0.433 * edge * edge);
