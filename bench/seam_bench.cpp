@@ -59,7 +59,7 @@ void BM_SeamCutSphere140kSixGores(benchmark::State& state) {
         SeamCut cut = cut_along_seams(m, seams);
         patches = cut.patches.size();
         disks = 0;
-        for (const PatchTopology& t : cut.topology) disks += t.is_disk ? 1 : 0;
+        for (const DiskCheck& t : cut.topology) disks += t.is_disk ? 1 : 0;
         benchmark::DoNotOptimize(cut);
     }
     state.counters["faces_in"] = static_cast<double>(m.num_faces());

@@ -39,6 +39,10 @@ foreach(script ${EASYTOY_RECIPE_TESTS})
   set_tests_properties(recipe.${name} PROPERTIES LABELS recipe TIMEOUT ${recipe_timeout})
 endforeach()
 
+# Source checks: no class or struct name defined twice (an ODR violation that compiles).
+add_test(NAME lint.odr COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-odr ${PROJECT_SOURCE_DIR}/src)
+set_tests_properties(lint.odr PROPERTIES LABELS lint TIMEOUT 60)
+
 add_subdirectory(fuzz)
 
 if(EASYTOY_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)

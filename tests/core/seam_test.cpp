@@ -155,7 +155,7 @@ TEST(SeamCut, TorusCutOnceIsATubeAndIsRefusedWithAMessage) {
     const SeamCut cut = cut_along_seams(t, {s});
     expect_valid_cut(t, cut);
     ASSERT_EQ(cut.patches.size(), 1u);
-    const PatchTopology& top = cut.topology[0];
+    const DiskCheck& top = cut.topology[0];
     EXPECT_FALSE(top.is_disk);
     EXPECT_EQ(top.euler, 0);
     EXPECT_EQ(top.boundary_loops, 2);

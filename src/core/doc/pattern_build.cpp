@@ -129,7 +129,7 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
         } catch (const Error& e) {
             throw TopologyError("object " + quoted(o->id) + ": " + e.what());
         }
-        for (const PatchTopology& t : op.cut.topology)
+        for (const DiskCheck& t : op.cut.topology)
             if (!t.is_disk) throw TopologyError("object " + quoted(o->id) + ": " + t.message);
         const std::size_t n = op.cut.patches.size();
         const double faces = double(o->mesh->num_faces());

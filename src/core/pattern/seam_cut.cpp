@@ -322,8 +322,8 @@ std::string location(Vec3 p) {
 
 }  // namespace
 
-PatchTopology patch_topology(const Patch& patch) {
-    PatchTopology t;
+DiskCheck disk_check(const Patch& patch) {
+    DiskCheck t;
     std::size_t boundary = 0;
     for (const auto& loop : patch.boundary_loops) boundary += loop.size();
     const auto V = static_cast<long>(patch.positions.size()), F = static_cast<long>(patch.triangles.size());
@@ -570,7 +570,7 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
             p.boundary_loops.push_back(std::move(loop));
             p.boundary_seam.push_back(std::move(loop_seam));
         }
-        result.topology.push_back(patch_topology(p));
+        result.topology.push_back(disk_check(p));
     }
     return result;
 }

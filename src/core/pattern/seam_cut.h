@@ -20,7 +20,7 @@ namespace easytoy {
 
 //! What a patch's topology allows. A disk (Euler characteristic V − E + F = 1, one boundary loop)
 //! can be flattened; anything else needs more seams, and `message` says where.
-struct PatchTopology {
+struct DiskCheck {
     bool is_disk = false;
     int euler = 0;           //!< V − E + F of the patch's own triangle list
     int boundary_loops = 0;
@@ -46,8 +46,8 @@ struct SeamCut {
     //! in several patches: map it through `original_face` to ask which.
     std::vector<std::uint32_t> patch_of_face;
     std::vector<Patch> patches;
-    //! Per patch, its topology check (patch_topology()).
-    std::vector<PatchTopology> topology;
+    //! Per patch, its topology check (disk_check()).
+    std::vector<DiskCheck> topology;
 };
 
 //! Cuts `mesh` along the paths of `seams` (anchors on `mesh`'s faces, object-local). Seams may
@@ -75,6 +75,6 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams);
 
 //! Topology of one patch from its own triangle list and boundary loops (pieces are refused by
 //! pattern/flatten when !is_disk, with `message`). O(patch size).
-PatchTopology patch_topology(const Patch& patch);
+DiskCheck disk_check(const Patch& patch);
 
 }  // namespace easytoy
