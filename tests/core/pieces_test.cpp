@@ -577,5 +577,16 @@ TEST(Report, AreasStrainsAndSeamSides) {
     EXPECT_NEAR((*a)["sides"][1]["length_mm"].get<double>(), 303, 1e-9);
     EXPECT_NEAR((*a)["sides"][1]["length_3d_mm"].get<double>(), 300, 1e-9);
     EXPECT_NEAR((*a)["length_difference_mm"].get<double>(), 3, 1e-9);
+    // One stretch of seam A is shared (x = 200, 300 mm on the model); seams 1 and 2 have no
+    // second side, so they pair with nothing. B is stretched 1 % along y: 303 mm flat.
+    const auto& pairs = report["pairs"];
+    ASSERT_EQ(pairs.size(), 1u) << pairs.dump();
+    EXPECT_EQ(pairs[0]["seam"], "A");
+    EXPECT_EQ(pairs[0]["pieces"][0], pieces[0].name);
+    EXPECT_EQ(pairs[0]["pieces"][1], pieces[1].name);
+    EXPECT_NEAR(pairs[0]["lengths_mm"][0].get<double>(), 300, 1e-9);
+    EXPECT_NEAR(pairs[0]["lengths_mm"][1].get<double>(), 303, 1e-9);
+    EXPECT_NEAR(pairs[0]["length_3d_mm"].get<double>(), 300, 1e-9);
+    EXPECT_NEAR(pairs[0]["difference_pct"].get<double>(), 100.0 * 3 / 301.5, 1e-9);
     EXPECT_THROW(pattern_report(patches, flats, {}), InvalidInput);
 }

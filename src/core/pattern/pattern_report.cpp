@@ -2,7 +2,10 @@
 #include "core/pattern/pattern_report.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 
+#include "core/pattern/sewing_pairs.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
@@ -27,19 +30,27 @@ nlohmann::json pattern_report(const std::vector<Patch>& patches, const std::vect
                                     {"mirrored_pair", p.mirrored_pair},
                                     {"duplicate_of", p.duplicate_of}});
     }
+    // Every stretch of seam between two pieces, with both flat lengths: what gets sewn together.
+    const std::vector<SewingPair> pairs = sewing_pairs(patches, flats);
+    std::map<int, double> worst_mm;  // per seam, the largest difference of one of its pairs
+    report["pairs"] = nlohmann::json::array();
+    for (const SewingPair& q : pairs) {
+        worst_mm[q.seam] = std::max(worst_mm[q.seam], std::abs(q.flat_a_mm - q.flat_b_mm));
+        report["pairs"].push_back({{"seam", seam_name(options, q.seam)},
+                                   {"pieces", {pieces[static_cast<std::size_t>(q.patch_a)].name, pieces[static_cast<std::size_t>(q.patch_b)].name}},
+                                   {"lengths_mm", {q.flat_a_mm, q.flat_b_mm}},
+                                   {"length_3d_mm", q.space_mm},
+                                   {"difference_pct", q.difference_pct()}});
+    }
     report["seams"] = nlohmann::json::array();
     for (const SeamSides& s : seam_sides(patches, flats)) {
         nlohmann::json sides = nlohmann::json::array();
-        double lo = 1e300, hi = -1e300;
-        for (const SeamSide& side : s.sides) {
+        for (const SeamSide& side : s.sides)
             sides.push_back({{"patch", side.patch}, {"length_mm", side.flat_mm}, {"length_3d_mm", side.space_mm}});
-            lo = std::min(lo, side.flat_mm);
-            hi = std::max(hi, side.flat_mm);
-        }
         report["seams"].push_back({{"seam", s.seam},
                                    {"label", seam_name(options, s.seam)},
                                    {"sides", sides},
-                                   {"length_difference_mm", s.sides.empty() ? 0.0 : hi - lo}});
+                                   {"length_difference_mm", worst_mm.count(s.seam) ? worst_mm[s.seam] : 0.0}});
     }
     return report;
 }

@@ -4,8 +4,12 @@
 // "mean_edge_strain", "max_edge_strain" (fractions, from the FlatPatch), "count", "count_text",
 // "mirrored_pair", "duplicate_of" (-1 or a piece index)}], "seams": [{"seam", "label",
 // "sides": [{"patch", "length_mm" (flat, what is sewn), "length_3d_mm"}],
-// "length_difference_mm" (largest − smallest flat side)}]}. `pieces` are build_pieces' output
-// for these patches; the seam labels come from `options`.
+// "length_difference_mm" (the worst sewing pair of the seam: the largest |a − b| of its pairs)}],
+// "pairs": [{"seam" (label), "pieces": [name a, name b], "lengths_mm": [a, b] (flat),
+// "length_3d_mm", "difference_pct" (|a − b| over their mean)}]} — one pair per stretch of seam
+// shared by two pieces (sewing_pairs.h), so a seam along several pieces lists each stretch and
+// its sides, rather than comparing sides that are never sewn together. `pieces` are
+// build_pieces' output for these patches; the seam labels come from `options`.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <vector>

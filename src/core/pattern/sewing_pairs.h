@@ -1,0 +1,31 @@
+// src/core/pattern/sewing_pairs.h — which piece edges get sewn to which: every stretch of a seam
+// shared by two pieces (or by the two legs of a dart in one piece), with both flat lengths.
+//
+// A seam may run along several pieces (a front/back loop crossed by a side seam): its sides are
+// then several stretches, each sewn to a different piece, and only the two sides of one stretch
+// must have the same length. The two sides are found through Patch::source_vertex: a boundary
+// edge u→v (source vertices) of one patch is sewn to the boundary edge v→u of the other side.
+// A stretch is a maximal run of consecutive boundary edges of one loop with the same seam and the
+// same piece on the other side.
+//
+// Cost: O(boundary edges · log). Throws InvalidInput when flats and patches do not match.
+#pragma once
+#include <vector>
+
+#include "core/pattern/patch.h"
+
+namespace easytoy {
+
+struct SewingPair {
+    int seam = -1;
+    int patch_a = 0, patch_b = 0;  //!< patch indices; equal for the two legs of a dart
+    double flat_a_mm = 0, flat_b_mm = 0;  //!< flat lengths of the two sides (what is sewn)
+    double space_mm = 0;                  //!< 3D length of the stretch on the model
+    //! |a − b| over their mean, in % (0 when both are 0).
+    double difference_pct() const;
+};
+
+//! One entry per stretch, ordered by seam, then by the first side's patch and position.
+std::vector<SewingPair> sewing_pairs(const std::vector<Patch>& patches, const std::vector<FlatPatch>& flats);
+
+}  // namespace easytoy
