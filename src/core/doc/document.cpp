@@ -53,6 +53,18 @@ void bake_curves(SceneObject& object) {
     object.hole_curves.clear();
 }
 
+std::string Document::free_seam_label(const SceneObject& object, const std::vector<SceneObject>& pending) const {
+    auto taken = [&](const std::string& label) {
+        auto in = [&](const SceneObject& o) {
+            return std::any_of(o.seams.begin(), o.seams.end(), [&](const Seam& s) { return s.id == label; });
+        };
+        return in(object) || std::any_of(objects_.begin(), objects_.end(), in) ||
+               std::any_of(pending.begin(), pending.end(), in);
+    };
+    for (std::size_t i = 0;; ++i)
+        if (!taken(seam_label(i))) return seam_label(i);
+}
+
 std::string Document::unique_id(std::string_view stem) const {
     // Not the name of a curve a baked object was drawn from either (that curve may be gone): a
     // new curve of that name would be taken for the sketch inside the part and not shown.

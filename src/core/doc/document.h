@@ -104,6 +104,12 @@ public:
     std::size_t index_of(std::string_view id) const;
     //! `stem` if free, else stem_2, stem_3, …
     std::string unique_id(std::string_view stem) const;
+    //! The first seam label (A, B, …) that no seam of the scene has, nor a seam of `object` (the
+    //! edited copy of one of its objects, whose seams may not be in the scene yet): outline seams
+    //! of the ears, the muzzle and the body get letters of their own, so the letters on the
+    //! pieces say which edges go together. The seams of `pending` (edited objects of the same
+    //! step, not in the scene yet) count as taken too.
+    std::string free_seam_label(const SceneObject& object, const std::vector<SceneObject>& pending = {}) const;
     const std::vector<SceneCurve>& curves() const { return curves_; }
     const SceneCurve* find_curve(std::string_view id) const;
     //! \throw InvalidInput "there is no curve named …"

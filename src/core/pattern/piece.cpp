@@ -1,6 +1,8 @@
 // src/core/pattern/piece.cpp — see piece.h for the contract.
 #include "core/pattern/piece.h"
 
+#include "core/pattern/seam.h"
+
 #include <polyclipping/clipper.hpp>
 
 #include <algorithm>
@@ -129,10 +131,7 @@ Vec2 outward(const Side& s, Vec2 tangent) {
 }  // namespace
 
 std::string default_seam_name(int seam) {
-    if (seam < 0) return "";
-    std::string s;
-    for (int n = seam + 1; n > 0; n = (n - 1) / 26) s.insert(s.begin(), static_cast<char>('A' + (n - 1) % 26));
-    return s;
+    return seam < 0 ? "" : seam_label(static_cast<std::size_t>(seam));
 }
 
 std::string seam_name(const PieceOptions& options, int seam) {

@@ -22,4 +22,11 @@ struct Seam {
     std::vector<SurfaceAnchor> path;  //!< the surface polyline, object-local
 };
 
+//! The n-th seam label (n from 0): A, B, … Z, AA, AB, … — the one home of the naming scheme.
+inline std::string seam_label(std::size_t n) {
+    std::string s;
+    for (std::size_t k = n + 1; k > 0; k = (k - 1) / 26) s.insert(s.begin(), static_cast<char>('A' + (k - 1) % 26));
+    return s;
+}
+
 }  // namespace easytoy

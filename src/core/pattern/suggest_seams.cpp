@@ -62,7 +62,7 @@ Frame principal_frame(const Patch& p) {
 }
 
 // Cuts still needed to make a patch a disk: 2g + b − 1 with b borders, 1 for a closed sphere.
-int cuts_needed(const PatchTopology& t) {
+int cuts_needed(const DiskCheck& t) {
     const int genus = std::max(0, (2 - t.boundary_loops - t.euler) / 2);
     return t.boundary_loops == 0 ? std::max(1, 2 * genus) : 2 * genus + t.boundary_loops - 1;
 }
@@ -118,7 +118,7 @@ private:
     std::optional<Candidate> from_points(const SeamCut& cut, const Patch& p, const std::vector<SectionPoint>& pts,
                                          bool closed, std::array<int, 2> end_seam) const;
     std::optional<Candidate> shortest_path_between_borders(const SeamCut& cut, const Patch& p) const;
-    std::optional<Candidate> disk_candidate(const SeamCut& cut, const Patch& p, const PatchTopology& t) const;
+    std::optional<Candidate> disk_candidate(const SeamCut& cut, const Patch& p, const DiskCheck& t) const;
     std::optional<Candidate> dart_candidate(const SeamCut& cut, const Patch& p, const FlatPatch& flat) const;
     std::optional<Candidate> split_candidate(const SeamCut& cut, const Patch& p, int axis) const;
     //! Mean edge strain of a patch by plain ARAP (flatten_patches' first pass), cached.
@@ -242,7 +242,7 @@ std::optional<Candidate> Suggester::shortest_path_between_borders(const SeamCut&
     return from_points(cut, p, pts, false, {seam_at(first), seam_at(last)});
 }
 
-std::optional<Candidate> Suggester::disk_candidate(const SeamCut& cut, const Patch& p, const PatchTopology& t) const {
+std::optional<Candidate> Suggester::disk_candidate(const SeamCut& cut, const Patch& p, const DiskCheck& t) const {
     const Frame f = principal_frame(p);
     if (t.boundary_loops == 0) {
         // Front/back: across the thinnest axis first, the longest loop.
@@ -355,18 +355,6 @@ std::string percent(double f) {
     return buf;
 }
 
-// Seam labels: A, B, … Z, AA, AB, … (as the seam op names them).
-std::string label_for(std::size_t n) {
-    std::string s;
-    ++n;
-    while (n > 0) {
-        --n;
-        s.insert(s.begin(), static_cast<char>('A' + n % 26));
-        n /= 26;
-    }
-    return s;
-}
-
 SuggestSeamsResult Suggester::run() {
     const double target = options_.max_strain;
     report(0);
@@ -390,17 +378,17 @@ SuggestSeamsResult Suggester::run() {
         for (std::size_t i = 0; i < cut.patches.size() && bad == cut.patches.size(); ++i)
             if (!cut.topology[i].is_disk) bad = i;
         if (bad == cut.patches.size()) break;
-        const PatchTopology& t = cut.topology[bad];
+        const DiskCheck& t = cut.topology[bad];
         const int genus = std::max(0, (2 - t.boundary_loops - t.euler) / 2);
         std::optional<Candidate> c;
         if (genus == 0 || t.boundary_loops == 0) c = disk_candidate(cut, cut.patches[bad], t);
         int before = 0, after = 0;
         SeamCut next;
         if (c) {
-            for (const PatchTopology& q : cut.topology) before += q.is_disk ? 0 : cuts_needed(q);
+            for (const DiskCheck& q : cut.topology) before += q.is_disk ? 0 : cuts_needed(q);
             try {
                 next = cut_along_seams(mesh_, c->seams);
-                for (const PatchTopology& q : next.topology) after += q.is_disk ? 0 : cuts_needed(q);
+                for (const DiskCheck& q : next.topology) after += q.is_disk ? 0 : cuts_needed(q);
             } catch (const TopologyError&) {
                 c.reset();
             }
@@ -526,8 +514,8 @@ SuggestSeamsResult Suggester::run() {
     std::size_t next = 0;
     for (std::size_t i = n_user_; i < seams_.size(); ++i) {
         Seam s = seams_[i];
-        while (taken.count(label_for(next))) ++next;
-        s.id = label_for(next++);
+        while (taken.count(seam_label(next))) ++next;
+        s.id = seam_label(next++);
         s.points.clear();
         s.outline = false;
         result.seams.push_back(std::move(s));

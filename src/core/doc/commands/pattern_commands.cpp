@@ -43,15 +43,6 @@ private:
 
 std::string in_quotes(const std::string& s) { return "\"" + s + "\""; }
 
-// A free seam label (A, B, … Z, AA, …) on the object.
-std::string free_seam_label(const SceneObject& o) {
-    for (std::size_t i = 0;; ++i) {
-        std::string id;
-        for (std::size_t n = i + 1; n > 0; n = (n - 1) / 26) id.insert(id.begin(), static_cast<char>('A' + (n - 1) % 26));
-        if (std::none_of(o.seams.begin(), o.seams.end(), [&](const Seam& sm) { return sm.id == id; })) return id;
-    }
-}
-
 // The dart Suggest cut proposes for piece `piece` of `o` (built as `op`), as an open seam named
 // `id`: anchored on the object's own mesh by closest point, its border end joined onto the
 // nearest anchor of the seam it starts from, so that the dart and that seam share a vertex when
@@ -154,8 +145,8 @@ std::pair<double, double> mean_affected(const ObjectPattern& before, const Objec
 // object's patterns are rebuilt and the dart is kept only if that piece's mean strain went down;
 // up to kMaxAutoDartsPerPiece darts a piece. Returns the object with the kept darts (its seams
 // are ordinary seams); says per piece what was reached.
-SceneObject add_auto_darts(const SceneObject& o, const PatternSettings& settings, const Camera& view,
-                           const StepContext& ctx) {
+SceneObject add_auto_darts(const SceneObject& o, const Document& doc, const std::vector<SceneObject>& pending,
+                           const PatternSettings& settings, const Camera& view, const StepContext& ctx) {
     SceneObject cur = o;
     PatternSet set = build_patterns(std::vector<SceneObject>{cur}, settings, ctx.progress);
     const std::size_t n = set.objects.at(0).cut.patches.size();
@@ -175,7 +166,7 @@ SceneObject add_auto_darts(const SceneObject& o, const PatternSettings& settings
             ctx.poll((i + k / double(kMaxAutoDartsPerPiece)) / double(n));
             SceneObject candidate = cur;
             try {
-                candidate.seams.push_back(dart_seam(cur, set.objects[0], at, free_seam_label(cur), view));
+                candidate.seams.push_back(dart_seam(cur, set.objects[0], at, doc.free_seam_label(cur, pending), view));
             } catch (const InvalidInput&) {
                 why_stopped[i] = "no further dart to suggest";
                 break;
@@ -289,7 +280,7 @@ std::unique_ptr<Command> make_patterns(const StepArgs& a, const Document& doc, c
     if (add_darts) {
         for (const SceneObject& o : doc.objects()) {
             if (!o.visible || !o.mesh || o.seams.empty()) continue;
-            SceneObject darted = add_auto_darts(o, after, doc.camera(), ctx);
+            SceneObject darted = add_auto_darts(o, doc, objects_after, after, doc.camera(), ctx);
             if (darted.seams.size() == o.seams.size()) continue;
             objects_before.push_back(o);
             objects_after.push_back(std::move(darted));
@@ -348,7 +339,7 @@ std::unique_ptr<Command> make_suggest_cut(const StepArgs& a, const Document& doc
         for (std::size_t i = 1; i < op.flats.size(); ++i)
             if (op.flats[i].mean_edge_strain > op.flats[piece].mean_edge_strain) piece = i;
     }
-    const std::string id = a.has("id") ? a.string("id") : free_seam_label(o);
+    const std::string id = a.has("id") ? a.string("id") : doc.free_seam_label(o);
     if (std::any_of(o.seams.begin(), o.seams.end(), [&](const Seam& sm) { return sm.id == id; }))
         throw InvalidInput("suggest_cut: object " + in_quotes(o.id) + " already has a seam named " + in_quotes(id));
     double length = 0;

@@ -22,30 +22,16 @@ constexpr double kSeamSpacingMm = 1.0;
 // A seam end this close (view-plane mm at zoom 1, about 6 px on a 900 px high view) snaps.
 constexpr double kSnapMm = 2.0;
 
-// Seam labels: A, B, … Z, AA, AB, …
-std::string label_for(std::size_t n) {
-    std::string s;
-    ++n;
-    while (n > 0) {
-        --n;
-        s.insert(s.begin(), static_cast<char>('A' + n % 26));
-        n /= 26;
-    }
-    return s;
-}
-
-std::string new_seam_id(const StepArgs& a, const SceneObject& o) {
-    auto taken = [&](const std::string& id) {
-        return std::any_of(o.seams.begin(), o.seams.end(), [&](const Seam& s) { return s.id == id; });
-    };
+// The step's `id`, or the first label free in the whole scene (Document::free_seam_label).
+std::string new_seam_id(const StepArgs& a, const SceneObject& o, const Document& doc) {
     if (a.has("id")) {
         const std::string id = a.string("id");
         if (id.empty()) throw InvalidInput("field \"id\" is empty");
-        if (taken(id)) throw InvalidInput("object " + quoted(o.id) + " already has a seam named " + quoted(id));
+        if (std::any_of(o.seams.begin(), o.seams.end(), [&](const Seam& s) { return s.id == id; }))
+            throw InvalidInput("object " + quoted(o.id) + " already has a seam named " + quoted(id));
         return id;
     }
-    for (std::size_t i = 0;; ++i)
-        if (!taken(label_for(i))) return label_for(i);
+    return doc.free_seam_label(o);
 }
 
 // An end of a new open seam that lands near any existing seam (not only its ends: a dart starts
@@ -115,7 +101,7 @@ std::unique_ptr<Command> make_seam(const StepArgs& a, const Document& doc, const
         }
     }
     ctx.poll(0.9);
-    s.id = new_seam_id(a, *o);
+    s.id = new_seam_id(a, *o, doc);
     SceneObject after = *o;
     const std::string label = "Seam " + s.id + " on " + o->id;
     after.seams.push_back(std::move(s));

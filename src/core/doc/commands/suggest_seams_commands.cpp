@@ -27,6 +27,7 @@ std::unique_ptr<Command> make_suggest_seams(const StepArgs& a, const Document& d
     SceneObject after = o;
     for (Seam s : r.seams) {
         s.view = doc.camera();
+        s.id = doc.free_seam_label(after);  // letters free in the whole scene, not only on this object
         after.seams.push_back(std::move(s));
     }
     const std::string label = "Suggest seams on " + o.id + " (" + std::to_string(r.seams.size()) + " seams)";
