@@ -97,6 +97,10 @@ std::string pattern_pdf(const std::vector<PatternPiece>& pieces, const Layout& l
     const int total = pdf_page_count(sheets, o);
     std::string bytes;
     cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(append, &bytes, paper.x * kPtPerMm, paper.y * kPtPerMm);
+    // A fixed creation date (cairo writes the clock's otherwise), so the same design always gives
+    // the same bytes, as the project file's entries do.
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "EasyToy");
     cairo_t* cr = cairo_create(surface);
     int page = 0;
     for (std::size_t si = 0; si < std::max<std::size_t>(sheets.size(), 1); ++si) {
