@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/mesh/canonical_order.h"
 #include "core/mesh/polling_points.h"
 #include "core/mesh/validate.h"
 #include "core/ops/band.h"
@@ -265,7 +266,12 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
     Mesh& u = result.mesh;
     u.surface() = std::move(ca);
     auto ucurve = u.surface().property_map<EdgeId, bool>("e:_curve").first;
-    const std::vector<VertexId> on_curve = curve_vertices(u, ucurve, result.curve_edges);
+    std::vector<VertexId> on_curve = curve_vertices(u, ucurve, result.curve_edges);
+    // The corefinement numbers the union's elements in an order that depends on memory addresses
+    // (canonical_order.h): renumbered, the blend below walks the same mesh in every run.
+    const Renumbering renumber = canonical_order(u);
+    for (VertexId& v : on_curve) v = VertexId(renumber.vertex[v.idx()]);
+    std::sort(on_curve.begin(), on_curve.end());
     poll_progress(options.progress, 0.79);
     std::vector<Vec3> points;
     for (VertexId v : on_curve) points.push_back(u.position(v));
@@ -288,7 +294,6 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
     if (result.volume_overlap < options.min_overlap_fraction * smaller) throw TopologyError(touch);
     // The parts' own resolution (the edges at the curve are cut short by the corefinement).
     const double edge = std::min(mean_edge_length(a), mean_edge_length(b));
-    u.surface().remove_property_map(ucurve);
     std::string why;
     poll_progress(options.progress, 0.81);
     // Slivers of zero area along the curve are rounding artefacts where the curve passes (almost)
@@ -350,13 +355,18 @@ SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter, const ProgressC
         throw TopologyError("the cut only grazes the object, so a side would not be a clean solid — draw the stroke "
                             "clearly across it");
     SolidSplit split;
+    // Each side renumbered (canonical_order.h: the corefinement's order depends on addresses),
+    // its cap faces (those that came from the cutter) marked "f:cap".
     auto finish = [](SurfaceMesh& sm, Mesh& into) {
         sm.collect_garbage();
         auto tags = sm.property_map<FaceId, int>(kOrigin).first;
-        auto cap = sm.add_property_map<FaceId, bool>("f:cap", false).first;
-        for (FaceId f : sm.faces()) cap[f] = tags[f] == 1;
-        sm.remove_property_map(tags);
+        std::vector<std::uint32_t> caps;
+        for (FaceId f : sm.faces())
+            if (tags[f] == 1) caps.push_back(static_cast<std::uint32_t>(f.idx()));
         into.surface() = std::move(sm);
+        const Renumbering renumber = canonical_order(into);
+        auto cap = into.surface().add_property_map<FaceId, bool>("f:cap", false).first;
+        for (std::uint32_t f : caps) cap[FaceId(renumber.face[f])] = true;
     };
     finish(inside, split.inside);
     finish(outside, split.outside);

@@ -1,0 +1,30 @@
+// src/core/mesh/canonical_order.h — renumbers a mesh so that its bytes depend on its shape only,
+// not on the order in which an algorithm happened to create its elements.
+//
+// CGAL's corefinement (merge, cut) reports the pairs of intersecting triangles in an order that
+// breaks ties by the boxes' memory addresses, so the same two parts give the same union with its
+// vertices and faces numbered differently from run to run (ASLR); everything after it that walks
+// the mesh in index order (the blend's remeshing and fairing) then gives different triangles.
+// Renumbering right after the corefinement makes a replay give the same bytes.
+//
+// Vertices are sorted by position (x, then y, then z; ties keep their old order), faces by their
+// corner triple (new indices, rotated to start at the smallest, orientation kept). Cost:
+// O(n log n). Property maps are not carried over: the caller re-marks what it needs through the
+// returned maps. The mesh must be a valid triangle mesh (Mesh::from_soup rebuilds it).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh/mesh.h"
+
+namespace easytoy {
+
+struct Renumbering {
+    std::vector<std::uint32_t> vertex;  //!< old vertex index -> new (UINT32_MAX: removed)
+    std::vector<std::uint32_t> face;    //!< old face index -> new (UINT32_MAX: removed)
+};
+
+//! Renumbers `mesh` in place (garbage collected) and says where every element went.
+Renumbering canonical_order(Mesh& mesh);
+
+}  // namespace easytoy
