@@ -14,6 +14,8 @@ namespace easytoy {
 namespace {
 
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+// Edges shorter than this fraction of the input's mean edge are welded after the seams are in.
+constexpr double kWeldFraction = 0.05;
 
 // Halfedge h = 3f + k runs from tri[f][k] to tri[f][(k + 1) % 3] (the mesh_arrays layout).
 inline std::uint32_t nxt(std::uint32_t h) { return h % 3 == 2 ? h - 2 : h + 1; }
@@ -303,6 +305,181 @@ struct Cutter {
         chain.insert(chain.end(), visited.begin(), visited.end());
         return true;
     }
+
+    // --- Welding: no edge shorter than a fraction of the mesh's edges -------------------------
+    //
+    // Anchors a hair from a held vertex, a seam doubling back on itself or several seams meeting
+    // leave edges of a hundredth of the mesh's edge length on the seams (the merged teddy body's
+    // outline had triangles of 1e-4 mm²). Flat, any error of a tenth of a millimetre on such an
+    // edge is a strain of hundreds of %, and flattening them folds the outline. Every edge shorter
+    // than `min_len` is collapsed before the patches are made, so both sides of a seam lose the
+    // same edges: a free vertex moves onto a seam vertex, a seam vertex onto the next one along
+    // its seam; ends of open seams, crossings and junctions (rank 2) never move. A weld that would
+    // pinch a vertex, join two different seams, or turn a face over is not made at all: the
+    // arrays are left as they were and false is returned.
+
+    // 0: off the seams; 1: inside one seam; 2: an end, a crossing or a junction of seams.
+    std::vector<char> vertex_rank() const {
+        std::vector<int> degree(pos.size(), 0), first(pos.size(), -1);
+        std::vector<char> rank(pos.size(), 0);
+        for (std::uint32_t h = 0; h < label.size(); ++h) {
+            if (label[h] < 0) continue;
+            const std::uint32_t v = src(h);
+            ++degree[v];
+            if (first[v] < 0) first[v] = label[h];
+            else if (first[v] != label[h]) rank[v] = 2;
+        }
+        for (std::size_t v = 0; v < pos.size(); ++v)
+            if (degree[v] > 0 && rank[v] == 0) rank[v] = degree[v] == 2 ? 1 : 2;
+        return rank;
+    }
+
+    bool weld_short_edges(double min_len, std::vector<std::vector<std::uint32_t>>& chains,
+                          const std::vector<char>& closed) {
+        // Phase 1: which vertices join which (union-find, shortest edges first). A vertex whose
+        // move turned a face over in an earlier round is frozen (never moves) in the next.
+        std::vector<char> rank = vertex_rank();
+        for (std::size_t s = 0; s < chains.size(); ++s)
+            if (!closed[s] && !chains[s].empty()) rank[chains[s].front()] = rank[chains[s].back()] = 2;
+        std::vector<std::pair<double, std::uint32_t>> shorts;
+        for (std::uint32_t h = 0; h < opp.size(); ++h) {
+            if (h > opp[h]) continue;
+            const double l = norm(pos[dst(h)] - pos[src(h)]);
+            if (l < min_len) shorts.emplace_back(l, h);
+        }
+        if (shorts.empty()) return true;
+        std::sort(shorts.begin(), shorts.end());
+        std::vector<char> frozen(pos.size(), 0);
+        std::vector<std::uint32_t> root(pos.size()), index;
+        auto find = [&](std::uint32_t x) {
+            while (root[x] != x) x = root[x] = root[root[x]];
+            return x;
+        };
+        std::vector<Vec3> new_pos;
+        std::vector<std::array<std::uint32_t, 3>> new_tri;
+        std::vector<int> new_label;
+        std::vector<std::uint32_t> new_origin;
+        for (int round = 0;; ++round) {
+            if (round == 8) return false;
+            std::iota(root.begin(), root.end(), 0u);
+            std::vector<char> set_frozen = frozen;  // per root: a member is frozen
+            bool any = false;
+            for (const auto& [length, h] : shorts) {
+                std::uint32_t a = find(src(h)), b = find(dst(h));
+                if (a == b || norm(pos[a] - pos[b]) >= min_len) continue;
+                const bool seam_edge = label[h] >= 0;
+                if (seam_edge ? (rank[a] == 2 && rank[b] == 2) : std::min(rank[a], rank[b]) > 0) continue;
+                if (rank[b] > rank[a] || (rank[b] == rank[a] && b < a)) std::swap(a, b);
+                if (set_frozen[b]) {  // b's set may not move: a's, if it may
+                    if (rank[a] != rank[b] || set_frozen[a]) continue;
+                    std::swap(a, b);
+                }
+                root[b] = a;  // b's set moves onto a
+                set_frozen[a] = set_frozen[a] || set_frozen[b];
+                any = true;
+            }
+            if (!any) return true;
+            // Phase 2: the welded arrays; a face turned over freezes the corners that moved.
+            index.assign(pos.size(), kNone);
+            new_pos.clear();
+            new_tri.clear();
+            new_label.clear();
+            new_origin.clear();
+            bool flipped = false;
+            for (std::uint32_t f = 0; f < tri.size(); ++f) {
+                std::array<std::uint32_t, 3> t{};
+                for (int k = 0; k < 3; ++k) t[static_cast<std::size_t>(k)] = find(tri[f][static_cast<std::size_t>(k)]);
+                if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
+                const Vec3 before = cross(pos[tri[f][1]] - pos[tri[f][0]], pos[tri[f][2]] - pos[tri[f][0]]);
+                const Vec3 after = cross(pos[t[1]] - pos[t[0]], pos[t[2]] - pos[t[0]]);
+                if (!(dot(before, after) > 0.05 * dot(before, before))) {
+                    for (std::uint32_t v : tri[f])
+                        if (find(v) != v) frozen[v] = 1;
+                    flipped = true;
+                    continue;
+                }
+                for (auto& v : t) {
+                    if (index[v] == kNone) {
+                        index[v] = static_cast<std::uint32_t>(new_pos.size());
+                        new_pos.push_back(pos[v]);
+                    }
+                    v = index[v];
+                }
+                new_tri.push_back(t);
+                for (int k = 0; k < 3; ++k) new_label.push_back(label[3 * f + static_cast<std::uint32_t>(k)]);
+                new_origin.push_back(origin[f]);
+            }
+            if (!flipped) break;
+        }
+        MeshArrays welded{new_pos, new_tri};
+        std::vector<std::uint32_t> new_opp;
+        try {
+            new_opp = opposite_halfedges(welded);
+        } catch (const TopologyError&) {
+            return false;
+        }
+        // No pinched vertex: the faces round each vertex form one fan.
+        std::vector<std::uint32_t> corners(new_pos.size(), 0), new_out(new_pos.size(), kNone);
+        for (std::uint32_t h = 0; h < 3 * new_tri.size(); ++h) {
+            const std::uint32_t v = new_tri[h / 3][h % 3];
+            ++corners[v];
+            new_out[v] = h;
+        }
+        for (std::uint32_t v = 0; v < new_pos.size(); ++v) {
+            std::uint32_t h = new_out[v], n = 0;
+            do {
+                ++n;
+                h = new_opp[h % 3 == 0 ? h + 2 : h - 1];
+            } while (h != new_out[v] && n <= corners[v]);
+            if (n != corners[v]) return false;
+        }
+        // Phase 3: the seams' chains on the welded vertices, and the edge labels again from them
+        // (each seam edge is a step of its chain): two seams on one edge, or a step that is no
+        // longer an edge, and nothing is welded.
+        std::vector<std::vector<std::uint32_t>> new_chains = chains;
+        for (auto& chain : new_chains) {
+            std::vector<std::uint32_t> next;
+            for (std::uint32_t v : chain) {
+                const std::uint32_t w = index[find(v)];
+                if (w == kNone) return false;
+                if (next.empty() || next.back() != w) next.push_back(w);
+            }
+            chain = std::move(next);
+        }
+        for (std::size_t s = 0; s < new_chains.size(); ++s)
+            if (closed[s] && new_chains[s].size() > 1 && new_chains[s].back() == new_chains[s].front()) new_chains[s].pop_back();
+        std::fill(new_label.begin(), new_label.end(), -1);
+        for (std::size_t s = 0; s < new_chains.size(); ++s) {
+            const auto& chain = new_chains[s];
+            const std::size_t steps = closed[s] ? chain.size() : (chain.empty() ? 0 : chain.size() - 1);
+            if (closed[s] && chain.size() < 3) return false;
+            for (std::size_t i = 0; i < steps; ++i) {
+                const std::uint32_t v = chain[i], w = chain[(i + 1) % chain.size()];
+                std::uint32_t h = new_out[v], n = 0, found = kNone;
+                do {  // round v's fan for the halfedge v -> w
+                    if (new_tri[h / 3][(h % 3 + 1) % 3] == w) found = h;
+                    h = new_opp[h % 3 == 0 ? h + 2 : h - 1];
+                } while (h != new_out[v] && ++n <= corners[v]);
+                if (found == kNone) return false;
+                const int seam = static_cast<int>(s);
+                if ((new_label[found] >= 0 && new_label[found] != seam)) return false;
+                new_label[found] = new_label[new_opp[found]] = seam;
+            }
+        }
+        chains = std::move(new_chains);
+        std::vector<char> new_pinned(new_pos.size(), 0);
+        for (std::uint32_t v = 0; v < pos.size(); ++v)
+            if (index[find(v)] != kNone && pinned[v]) new_pinned[index[find(v)]] = 1;
+        pos = std::move(new_pos);
+        tri = std::move(new_tri);
+        label = std::move(new_label);
+        opp = std::move(new_opp);
+        origin = std::move(new_origin);
+        out = std::move(new_out);
+        pinned = std::move(new_pinned);
+        next_piece.assign(tri.size(), kNone);  // the anchors are all placed: no more locating
+        return true;
+    }
 };
 
 Vec3 checked_barycentric(const SurfaceAnchor& a, const std::vector<Seam>& seams, std::size_t s, std::size_t i) {
@@ -458,6 +635,13 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
                                             "next (are they on different parts, or too far apart?)");
         }
         if (seam.closed && chain.size() > 1 && chain.back() == chain.front()) chain.pop_back();
+    }
+
+    // No edge much shorter than the mesh's own (see weld_short_edges).
+    {
+        std::vector<char> closed(seams.size());
+        for (std::size_t s = 0; s < seams.size(); ++s) closed[s] = seams[s].closed;
+        c.weld_short_edges(kWeldFraction * mean_edge, result.seam_vertices, closed);
     }
 
     // The cut mesh and its edge labels.
