@@ -187,7 +187,7 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
 
 nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& settings) {
     nlohmann::json objects = nlohmann::json::array();
-    nlohmann::json pieces = nlohmann::json::array(), seams = nlohmann::json::array();
+    nlohmann::json pieces = nlohmann::json::array(), seams = nlohmann::json::array(), pairs = nlohmann::json::array();
     for (const ObjectPattern& op : set.objects) {
         nlohmann::json r = pattern_report(op.cut.patches, op.flats, op.pieces, op.options);
         if (r.contains("pieces"))
@@ -200,12 +200,18 @@ nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& 
                 s["object"] = op.object;
                 seams.push_back(s);
             }
+        if (r.contains("pairs"))
+            for (auto& q : r["pairs"]) {
+                q["object"] = op.object;
+                pairs.push_back(q);
+            }
     }
     return {{"easytoy_pattern_report", 1},
             {"units", "mm"},
             {"settings", pattern_settings_to_json(settings)},
             {"pieces", pieces},
             {"seams", seams},
+            {"pairs", pairs},
             {"layout", {{"fabric_width_mm", set.layout.width_mm}, {"length_mm", set.layout.length_mm}}}};
 }
 

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <queue>
+#include <tuple>
 
 #include "core/ops/mesh_arrays.h"
 #include "core/util/errors.h"
@@ -306,6 +308,68 @@ struct Cutter {
         return true;
     }
 
+    // The seam segment from va to vb along existing edges, when no plane walk gets there (the
+    // outline of a merged toy can jump where a limb meets the body, and a plane through two
+    // anchors there runs into held vertices): the shortest path of edges (Dijkstra) that passes
+    // through no held vertex and no seam edge, within the walk's length limit. Appends the
+    // vertices after va to `chain`; false when there is none.
+    bool edge_path(std::uint32_t va, std::uint32_t vb, int seam, std::vector<std::uint32_t>& chain) {
+        const double limit = 4 * norm(pos[vb] - pos[va]) + 8 * edge;
+        std::vector<std::pair<std::uint32_t, double>> touched;  // vertex, its distance (to reset)
+        std::vector<double>& dist = scratch_dist;
+        std::vector<std::uint32_t>& from = scratch_from;
+        dist.resize(pos.size(), std::numeric_limits<double>::infinity());
+        from.resize(pos.size(), kNone);
+        using Item = std::pair<double, std::uint32_t>;
+        std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+        dist[va] = 0;
+        touched.push_back({va, 0});
+        queue.push({0, va});
+        bool reached = false;
+        while (!queue.empty()) {
+            const auto [d, v] = queue.top();
+            queue.pop();
+            if (d > dist[v]) continue;
+            if (v == vb) {
+                reached = true;
+                break;
+            }
+            if (v != va && pinned[v]) continue;  // no path through a held vertex
+            std::uint32_t h = out[v];
+            do {
+                const std::uint32_t w = dst(h);
+                const double nd = d + norm(pos[w] - pos[v]);
+                if (label[h] < 0 && nd <= limit && nd < dist[w]) {
+                    if (dist[w] == std::numeric_limits<double>::infinity()) touched.push_back({w, 0});
+                    dist[w] = nd;
+                    from[w] = v;
+                    queue.push({nd, w});
+                }
+                h = opp[prv(h)];
+            } while (h != out[v]);
+        }
+        std::vector<std::uint32_t> path;
+        if (reached)
+            for (std::uint32_t v = vb; v != va; v = from[v]) path.push_back(v);
+        for (const auto& [v, unused] : touched) {
+            dist[v] = std::numeric_limits<double>::infinity();
+            from[v] = kNone;
+        }
+        if (!reached) return false;
+        std::reverse(path.begin(), path.end());
+        std::uint32_t prev = va;
+        for (std::uint32_t w : path) {
+            const std::uint32_t h = halfedge_between(prev, w);
+            label[h] = label[opp[h]] = seam;
+            pinned[prev] = pinned[w] = 1;
+            prev = w;
+        }
+        chain.insert(chain.end(), path.begin(), path.end());
+        return true;
+    }
+    std::vector<double> scratch_dist;
+    std::vector<std::uint32_t> scratch_from;
+
     // --- Welding: no edge shorter than a fraction of the mesh's edges -------------------------
     //
     // Anchors a hair from a held vertex, a seam doubling back on itself or several seams meeting
@@ -533,117 +597,11 @@ DiskCheck disk_check(const Patch& patch) {
     return t;
 }
 
-SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
-    const SurfaceMesh& sm = mesh.surface();
-    // Input face ids (with garbage) -> array index, and input vertex positions for the anchors.
-    std::vector<std::uint32_t> face_index(sm.num_faces(), kNone);
-    std::vector<std::uint32_t> face_id;
-    for (FaceId f : sm.faces()) {
-        face_index[f.idx()] = static_cast<std::uint32_t>(face_id.size());
-        face_id.push_back(static_cast<std::uint32_t>(f.idx()));
-    }
-    for (std::size_t s = 0; s < seams.size(); ++s) {
-        const Seam& seam = seams[s];
-        if (seam.path.empty()) throw InvalidInput(seam_name(seams, s) + " has no path on the surface");
-        if (seam.closed && seam.path.size() < 3)
-            throw InvalidInput(seam_name(seams, s) + " is closed but has only " + std::to_string(seam.path.size()) +
-                               " anchors (a loop needs at least 3)");
-        if (!seam.closed && seam.path.size() < 2)
-            throw InvalidInput(seam_name(seams, s) + " has a single anchor (an open seam needs at least 2)");
-        for (std::size_t i = 0; i < seam.path.size(); ++i) {
-            const std::uint32_t f = seam.path[i].face;
-            if (f >= face_index.size() || face_index[f] == kNone)
-                throw InvalidInput(seam_name(seams, s) + ", anchor " + std::to_string(i) + " refers to face " +
-                                   std::to_string(f) + ", but the mesh has " + std::to_string(sm.number_of_faces()) +
-                                   " faces");
-            checked_barycentric(seam.path[i], seams, s, i);
-        }
-    }
-
-    MeshArrays arrays = to_arrays(mesh);
-    Cutter c;
-    c.opp = opposite_halfedges(arrays);  // throws TopologyError naming an open edge
-    c.pos = std::move(arrays.pos);
-    c.tri = std::move(arrays.tri);
-    const std::size_t nf0 = c.tri.size();
-    // Room for the seams' new faces, so the arrays rarely move while they grow.
-    const std::size_t room = nf0 + nf0 / 16 + 1024;
-    c.tri.reserve(room);
-    c.opp.reserve(3 * room);
-    c.label.reserve(3 * room);
-    c.origin.reserve(room);
-    c.next_piece.reserve(room);
-    c.pos.reserve(c.pos.size() + room / 2);
-    c.out.reserve(c.pos.capacity());
-    c.pinned.reserve(c.pos.capacity());
-    c.label.assign(3 * nf0, -1);
-    c.out.assign(c.pos.size(), kNone);
-    c.pinned.assign(c.pos.size(), 0);
-    for (std::uint32_t h = 0; h < 3 * nf0; ++h) c.out[c.src(h)] = h;
-    c.origin.resize(nf0);
-    std::iota(c.origin.begin(), c.origin.end(), 0u);
-    c.next_piece.assign(nf0, kNone);
-    double edge_sum = 0;
-    for (std::uint32_t h = 0; h < 3 * nf0; ++h) edge_sum += norm(c.pos[c.dst(h)] - c.pos[c.src(h)]);
-    const double mean_edge = nf0 > 0 ? edge_sum / static_cast<double>(3 * nf0) : 1.0;
-    c.edge = mean_edge;
-    c.snap = 1e-4 * mean_edge;
-    c.plane_tol = 1e-10 * mean_edge;
-    // Anchor positions from the input faces, before any face is split.
-    std::vector<std::vector<Vec3>> anchor_point(seams.size());
-    for (std::size_t s = 0; s < seams.size(); ++s)
-        for (std::size_t i = 0; i < seams[s].path.size(); ++i) {
-            const SurfaceAnchor& a = seams[s].path[i];
-            // Mesh::corners order is (t1, t2, t0) of the array triangle.
-            const Vec3 w = checked_barycentric(a, seams, s, i);
-            const auto& t = c.tri[face_index[a.face]];
-            anchor_point[s].push_back(w.z * c.pos[t[0]] + w.x * c.pos[t[1]] + w.y * c.pos[t[2]]);
-        }
-    // Every anchor becomes a vertex first, so that the walks below run between vertices.
-    std::vector<std::vector<std::uint32_t>> anchor_vertex(seams.size());
-    for (std::size_t s = 0; s < seams.size(); ++s)
-        for (std::size_t i = 0; i < seams[s].path.size(); ++i) {
-            const std::uint32_t v = c.insert_point(face_index[seams[s].path[i].face], anchor_point[s][i]);
-            c.pinned[v] = 1;
-            anchor_vertex[s].push_back(v);
-        }
-
+// Phase: the cut mesh, its edge labels, the patches (faces joined across unlabelled edges) and
+// their boundary loops, from the cutter's arrays and the seams' vertex chains.
+SeamCut assemble(const Cutter& c, const std::vector<std::vector<std::uint32_t>>& chains, const std::vector<std::uint32_t>& face_id) {
     SeamCut result;
-    result.seam_vertices.resize(seams.size());
-    for (std::size_t s = 0; s < seams.size(); ++s) {
-        const Seam& seam = seams[s];
-        const std::size_t n = seam.path.size();
-        std::vector<std::uint32_t>& chain = result.seam_vertices[s];
-        chain.push_back(anchor_vertex[s][0]);
-        const std::size_t segments = seam.closed ? n : n - 1;
-        for (std::size_t i = 0; i < segments; ++i) {
-            const std::size_t j = (i + 1) % n;
-            const std::uint32_t va = anchor_vertex[s][i], vb = anchor_vertex[s][j];
-            if (va == vb) continue;
-            const Vec3 pa = c.pos[va], pb = c.pos[vb];
-            Vec3 mean = normalized(seam.path[i].normal) + normalized(seam.path[j].normal);
-            const Vec3 plane = cross(pb - pa, mean);
-            const std::string where = seam_name(seams, s) + " between anchors " + std::to_string(i) + " and " +
-                                      std::to_string(j) + " (" + location(pa) + ")";
-            if (!(norm(plane) > 1e-9 * norm(pb - pa) * norm(mean)))
-                throw InvalidInput(where + ": the two anchors lie along the surface normal (or have no normals)");
-            const Vec3 unit = normalized(plane);
-            // Starting the wrong way round the plane's curve is caught by the length limit; then
-            // the other direction is tried.
-            if (!c.walk(va, vb, unit, static_cast<int>(s), false, chain) && !c.walk(va, vb, unit, static_cast<int>(s), true, chain))
-                throw TopologyError(where + ": the seam cannot be followed on the surface from one anchor to the "
-                                            "next (are they on different parts, or too far apart?)");
-        }
-        if (seam.closed && chain.size() > 1 && chain.back() == chain.front()) chain.pop_back();
-    }
-
-    // No edge much shorter than the mesh's own (see weld_short_edges).
-    {
-        std::vector<char> closed(seams.size());
-        for (std::size_t s = 0; s < seams.size(); ++s) closed[s] = seams[s].closed;
-        c.weld_short_edges(kWeldFraction * mean_edge, result.seam_vertices, closed);
-    }
-
+    result.seam_vertices = chains;
     // The cut mesh and its edge labels.
     const std::size_t nf = c.tri.size();
     result.original_face.resize(nf);
@@ -756,6 +714,175 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
         }
         result.topology.push_back(disk_check(p));
     }
+    return result;
+}
+
+// Patches smaller than 1 % of the object's area (or than 100 mm² when that is under a tenth of
+// it) are slivers: a seam doubling back or two seams almost meeting cut them off, and nobody
+// can sew a piece of a few mm². Each is joined to the neighbour it shares the longest seam with
+// (those seam edges are no longer cut), as long as no piece stops being a disk.
+double patch_area(const Patch& p) {
+    double a = 0;
+    for (const auto& t : p.triangles) a += 0.5 * norm(cross(p.positions[t[1]] - p.positions[t[0]], p.positions[t[2]] - p.positions[t[0]]));
+    return a;
+}
+
+std::size_t non_disks(const SeamCut& cut) {
+    return static_cast<std::size_t>(std::count_if(cut.topology.begin(), cut.topology.end(), [](const DiskCheck& t) { return !t.is_disk; }));
+}
+
+void merge_slivers(Cutter& c, SeamCut& result, const std::vector<std::uint32_t>& face_id) {
+    for (int pass = 0; pass < 8; ++pass) {
+        std::vector<double> area(result.patches.size());
+        double total = 0;
+        for (std::size_t i = 0; i < area.size(); ++i) total += area[i] = patch_area(result.patches[i]);
+        std::size_t sliver = area.size();
+        for (std::size_t i = 0; i < area.size(); ++i)
+            if ((area[i] < 0.01 * total || (area[i] < 100 && area[i] < 0.1 * total)) && (sliver == area.size() || area[i] < area[sliver]))
+                sliver = i;
+        if (sliver == area.size()) return;
+        // The neighbour across the longest stretch of seam.
+        std::vector<double> shared(area.size(), 0);
+        for (std::uint32_t h = 0; h < c.label.size(); ++h)
+            if (c.label[h] >= 0 && result.patch_of_face[h / 3] == sliver && result.patch_of_face[c.opp[h] / 3] != sliver)
+                shared[result.patch_of_face[c.opp[h] / 3]] += norm(c.pos[c.dst(h)] - c.pos[c.src(h)]);
+        const std::size_t into = static_cast<std::size_t>(std::max_element(shared.begin(), shared.end()) - shared.begin());
+        if (!(shared[into] > 0)) return;
+        // First its whole border uncut (a loop of seam that only cuts off the sliver goes away
+        // with no slit left behind), else only the stretch along that neighbour.
+        auto uncut = [&](bool whole) {
+            Cutter trial = c;
+            for (std::uint32_t h = 0; h < trial.label.size(); ++h)
+                if (trial.label[h] >= 0 && result.patch_of_face[h / 3] == sliver &&
+                    (whole || result.patch_of_face[trial.opp[h] / 3] == into))
+                    trial.label[h] = trial.label[trial.opp[h]] = -1;
+            SeamCut next = assemble(trial, result.seam_vertices, face_id);
+            next.slivers_merged = result.slivers_merged;
+            return std::pair<Cutter, SeamCut>{std::move(trial), std::move(next)};
+        };
+        auto [trial, next] = uncut(true);
+        if (non_disks(next) > non_disks(result)) std::tie(trial, next) = uncut(false);
+        if (non_disks(next) > non_disks(result)) return;
+        c = std::move(trial);
+        result = std::move(next);
+        ++result.slivers_merged;
+    }
+}
+
+SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
+    const SurfaceMesh& sm = mesh.surface();
+    // Input face ids (with garbage) -> array index, and input vertex positions for the anchors.
+    std::vector<std::uint32_t> face_index(sm.num_faces(), kNone);
+    std::vector<std::uint32_t> face_id;
+    for (FaceId f : sm.faces()) {
+        face_index[f.idx()] = static_cast<std::uint32_t>(face_id.size());
+        face_id.push_back(static_cast<std::uint32_t>(f.idx()));
+    }
+    for (std::size_t s = 0; s < seams.size(); ++s) {
+        const Seam& seam = seams[s];
+        if (seam.path.empty()) throw InvalidInput(seam_name(seams, s) + " has no path on the surface");
+        if (seam.closed && seam.path.size() < 3)
+            throw InvalidInput(seam_name(seams, s) + " is closed but has only " + std::to_string(seam.path.size()) +
+                               " anchors (a loop needs at least 3)");
+        if (!seam.closed && seam.path.size() < 2)
+            throw InvalidInput(seam_name(seams, s) + " has a single anchor (an open seam needs at least 2)");
+        for (std::size_t i = 0; i < seam.path.size(); ++i) {
+            const std::uint32_t f = seam.path[i].face;
+            if (f >= face_index.size() || face_index[f] == kNone)
+                throw InvalidInput(seam_name(seams, s) + ", anchor " + std::to_string(i) + " refers to face " +
+                                   std::to_string(f) + ", but the mesh has " + std::to_string(sm.number_of_faces()) +
+                                   " faces");
+            checked_barycentric(seam.path[i], seams, s, i);
+        }
+    }
+
+    MeshArrays arrays = to_arrays(mesh);
+    Cutter c;
+    c.opp = opposite_halfedges(arrays);  // throws TopologyError naming an open edge
+    c.pos = std::move(arrays.pos);
+    c.tri = std::move(arrays.tri);
+    const std::size_t nf0 = c.tri.size();
+    // Room for the seams' new faces, so the arrays rarely move while they grow.
+    const std::size_t room = nf0 + nf0 / 16 + 1024;
+    c.tri.reserve(room);
+    c.opp.reserve(3 * room);
+    c.label.reserve(3 * room);
+    c.origin.reserve(room);
+    c.next_piece.reserve(room);
+    c.pos.reserve(c.pos.size() + room / 2);
+    c.out.reserve(c.pos.capacity());
+    c.pinned.reserve(c.pos.capacity());
+    c.label.assign(3 * nf0, -1);
+    c.out.assign(c.pos.size(), kNone);
+    c.pinned.assign(c.pos.size(), 0);
+    for (std::uint32_t h = 0; h < 3 * nf0; ++h) c.out[c.src(h)] = h;
+    c.origin.resize(nf0);
+    std::iota(c.origin.begin(), c.origin.end(), 0u);
+    c.next_piece.assign(nf0, kNone);
+    double edge_sum = 0;
+    for (std::uint32_t h = 0; h < 3 * nf0; ++h) edge_sum += norm(c.pos[c.dst(h)] - c.pos[c.src(h)]);
+    const double mean_edge = nf0 > 0 ? edge_sum / static_cast<double>(3 * nf0) : 1.0;
+    c.edge = mean_edge;
+    c.snap = 1e-4 * mean_edge;
+    c.plane_tol = 1e-10 * mean_edge;
+    // Anchor positions from the input faces, before any face is split.
+    std::vector<std::vector<Vec3>> anchor_point(seams.size());
+    for (std::size_t s = 0; s < seams.size(); ++s)
+        for (std::size_t i = 0; i < seams[s].path.size(); ++i) {
+            const SurfaceAnchor& a = seams[s].path[i];
+            // Mesh::corners order is (t1, t2, t0) of the array triangle.
+            const Vec3 w = checked_barycentric(a, seams, s, i);
+            const auto& t = c.tri[face_index[a.face]];
+            anchor_point[s].push_back(w.z * c.pos[t[0]] + w.x * c.pos[t[1]] + w.y * c.pos[t[2]]);
+        }
+    // Every anchor becomes a vertex first, so that the walks below run between vertices.
+    std::vector<std::vector<std::uint32_t>> anchor_vertex(seams.size());
+    for (std::size_t s = 0; s < seams.size(); ++s)
+        for (std::size_t i = 0; i < seams[s].path.size(); ++i) {
+            const std::uint32_t v = c.insert_point(face_index[seams[s].path[i].face], anchor_point[s][i]);
+            c.pinned[v] = 1;
+            anchor_vertex[s].push_back(v);
+        }
+
+    SeamCut result;
+    result.seam_vertices.resize(seams.size());
+    for (std::size_t s = 0; s < seams.size(); ++s) {
+        const Seam& seam = seams[s];
+        const std::size_t n = seam.path.size();
+        std::vector<std::uint32_t>& chain = result.seam_vertices[s];
+        chain.push_back(anchor_vertex[s][0]);
+        const std::size_t segments = seam.closed ? n : n - 1;
+        for (std::size_t i = 0; i < segments; ++i) {
+            const std::size_t j = (i + 1) % n;
+            const std::uint32_t va = anchor_vertex[s][i], vb = anchor_vertex[s][j];
+            if (va == vb) continue;
+            const Vec3 pa = c.pos[va], pb = c.pos[vb];
+            Vec3 mean = normalized(seam.path[i].normal) + normalized(seam.path[j].normal);
+            const Vec3 plane = cross(pb - pa, mean);
+            const std::string where = seam_name(seams, s) + " between anchors " + std::to_string(i) + " and " +
+                                      std::to_string(j) + " (" + location(pa) + ")";
+            if (!(norm(plane) > 1e-9 * norm(pb - pa) * norm(mean)))
+                throw InvalidInput(where + ": the two anchors lie along the surface normal (or have no normals)");
+            const Vec3 unit = normalized(plane);
+            // Starting the wrong way round the plane's curve is caught by the length limit; then
+            // the other direction is tried.
+            if (!c.walk(va, vb, unit, static_cast<int>(s), false, chain) && !c.walk(va, vb, unit, static_cast<int>(s), true, chain) &&
+                !c.edge_path(va, vb, static_cast<int>(s), chain))
+                throw TopologyError(where + ": the seam cannot be followed on the surface from one anchor to the "
+                                            "next (are they on different parts, or too far apart?)");
+        }
+        if (seam.closed && chain.size() > 1 && chain.back() == chain.front()) chain.pop_back();
+    }
+
+    // No edge much shorter than the mesh's own (see weld_short_edges).
+    {
+        std::vector<char> closed(seams.size());
+        for (std::size_t s = 0; s < seams.size(); ++s) closed[s] = seams[s].closed;
+        c.weld_short_edges(kWeldFraction * mean_edge, result.seam_vertices, closed);
+    }
+
+    result = assemble(c, result.seam_vertices, face_id);
+    merge_slivers(c, result, face_id);
     return result;
 }
 

@@ -48,6 +48,9 @@ struct SeamCut {
     std::vector<Patch> patches;
     //! Per patch, its topology check (disk_check()).
     std::vector<DiskCheck> topology;
+    //! Sliver patches (under 1 % of the area, or 100 mm²) joined to a neighbour: their seam
+    //! stretch is not cut.
+    int slivers_merged = 0;
 };
 
 //! Cuts `mesh` along the paths of `seams` (anchors on `mesh`'s faces, object-local). Seams may
