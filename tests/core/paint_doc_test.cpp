@@ -245,3 +245,42 @@ TEST(PaintDoc, ASquareFillStaysInsideItsCorners) {
     for (double x : {-20.0, -12.0, 12.0, 20.0})
         for (double y : {-20.0, -12.0, 12.0, 20.0}) EXPECT_EQ(color_near(o, on_sphere(x, y)), kBrown) << x << ", " << y;
 }
+
+// A burst of width changes on one curve (the window's Up/Down) becomes one undo step when run as
+// one gesture: the merged step leads from the first state to the last and replays as the last
+// step; the stripe's colour follows at a point 3 mm off its middle, inside 8 mm and outside 4 mm.
+TEST(PaintDoc, WidthStepsOfOneGestureMergeIntoOneUndoStep) {
+    Document doc;
+    painted_ball(doc);
+    const std::string layer = doc.object("ball").paint[1].id;
+    auto width = [&](double w) {
+        StepContext ctx;
+        return CommandRegistry::builtin().make(
+            {{"op", "paint_layer"}, {"object", "ball"}, {"layer", layer}, {"width", w}}, doc, ctx);
+    };
+    const Vec3 off_middle{-3, 0, -std::sqrt(30.0 * 30 - 9)};  // on the back, 3 mm beside the stripe's line
+    EXPECT_EQ(color_near(doc.object("ball"), off_middle), kBrown);
+    const std::size_t steps = doc.history().undo_count();
+    doc.execute(width(5));
+    EXPECT_TRUE(doc.execute_merged(width(6.5)));
+    const std::uint64_t state = doc.history().state();
+    EXPECT_TRUE(doc.execute_merged(width(8)));
+    EXPECT_NE(doc.history().state(), state) << "a merged step is a new state (the title's \"modified\")";
+    EXPECT_EQ(doc.history().undo_count(), steps + 1);
+    EXPECT_EQ(doc.object("ball").paint[1].width_mm, 8);
+    EXPECT_EQ(color_near(doc.object("ball"), off_middle), kCream);
+    EXPECT_EQ(doc.history().next_undo()->to_json()["width"], 8);
+    ASSERT_TRUE(doc.undo());
+    EXPECT_EQ(doc.object("ball").paint[1].width_mm, 4);
+    EXPECT_EQ(color_near(doc.object("ball"), off_middle), kBrown);
+    ASSERT_TRUE(doc.redo());
+    EXPECT_EQ(doc.object("ball").paint[1].width_mm, 8);
+    // After an undo nothing merges (the redo list is not empty); another edit of the layer never does.
+    ASSERT_TRUE(doc.undo());
+    EXPECT_FALSE(doc.execute_merged(width(6)));
+    EXPECT_EQ(doc.history().undo_count(), steps + 1);
+    StepContext ctx;
+    EXPECT_FALSE(doc.execute_merged(CommandRegistry::builtin().make(
+        {{"op", "paint_layer"}, {"object", "ball"}, {"layer", layer}, {"visible", false}}, doc, ctx)));
+    EXPECT_EQ(doc.history().undo_count(), steps + 2);
+}

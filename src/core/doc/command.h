@@ -31,6 +31,14 @@ public:
     virtual void held_meshes(std::vector<const Mesh*>& out) const { (void)out; }
     //! Bytes held besides meshes (curves, strokes…).
     virtual std::size_t extra_bytes() const { return 256; }
+    //! Folds `next`, applied right after this command as the same gesture going on (a burst of
+    //! width presses on one paint curve), into this one, so that one undo reverts both (like
+    //! QUndoCommand::mergeWith). True when merged: this command then leads to next's state, and
+    //! to_json() and label() are next's. The default refuses.
+    virtual bool merge_with(const Command& next) {
+        (void)next;
+        return false;
+    }
 
     //! Set by the UndoStack when pushed: identifies the document state this command leads to.
     std::uint64_t serial = 0;

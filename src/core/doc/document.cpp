@@ -119,6 +119,14 @@ void Document::execute(std::unique_ptr<Command> command) {
     notify({ChangeKind::History, {}});
 }
 
+bool Document::execute_merged(std::unique_ptr<Command> command) {
+    if (!command) throw InvalidInput("no command to execute");
+    command->apply(*this);
+    const bool merged = history_.push_merged(std::move(command), current_meshes());
+    notify({ChangeKind::History, {}});
+    return merged;
+}
+
 bool Document::undo() {
     auto c = history_.take_undo();
     if (!c) return false;

@@ -119,6 +119,9 @@ public:
     //! Applies the command and records it for undo. If apply() throws, nothing is recorded and
     //! the scene is unchanged (the command's strong guarantee); the exception propagates.
     void execute(std::unique_ptr<Command> command);
+    //! execute(), then the command joins the newest undo step when that step takes it
+    //! (UndoStack::push_merged): the caller knows both are one gesture. True when merged.
+    bool execute_merged(std::unique_ptr<Command> command);
     bool can_undo() const { return history_.can_undo(); }
     bool can_redo() const { return history_.can_redo(); }
     //! Undoes the newest command; false when there is none.

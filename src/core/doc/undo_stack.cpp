@@ -39,6 +39,19 @@ void UndoStack::push(std::unique_ptr<Command> command, const std::vector<const M
     }
 }
 
+bool UndoStack::push_merged(std::unique_ptr<Command> command, const std::vector<const Mesh*>& current) {
+    if (done_.empty() || !undone_.empty() || !done_.back()->merge_with(*command)) {
+        push(std::move(command), current);
+        return false;
+    }
+    done_.back()->serial = next_serial_++;  // a state of its own: "modified" sees the change
+    while (done_.size() > 1 && memory_bytes(current) > budget_) {
+        done_.pop_front();
+        ++dropped_;
+    }
+    return true;
+}
+
 std::unique_ptr<Command> UndoStack::take_undo() {
     if (done_.empty()) return nullptr;
     auto c = std::move(done_.back());

@@ -29,6 +29,10 @@ public:
     //! Records an applied command; clears the redo list. `current` lists the meshes the document
     //! shows now (not charged to the history).
     void push(std::unique_ptr<Command> command, const std::vector<const Mesh*>& current);
+    //! Records an applied command into the newest one when that one takes it (Command::merge_with)
+    //! and nothing is waiting to be redone; else as push(). The merged step gets a new state().
+    //! True when merged.
+    bool push_merged(std::unique_ptr<Command> command, const std::vector<const Mesh*>& current);
     std::unique_ptr<Command> take_undo();
     void put_undone(std::unique_ptr<Command> command) { undone_.push_back(std::move(command)); }
     std::unique_ptr<Command> take_redo();

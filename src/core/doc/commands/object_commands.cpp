@@ -4,6 +4,7 @@
 
 #include <stb/stb_image.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 
@@ -90,6 +91,27 @@ void ReplaceObjectsCommand::revert(Document& doc) {
         if (find_in(after_, o.id)) doc.replace_object(o);
         else doc.insert_object(o, k < removed_at_before_.size() ? removed_at_before_[k++] : doc.objects().size());
     }
+}
+
+bool ReplaceObjectsCommand::merge_with(const Command& next) {
+    const auto* n = dynamic_cast<const ReplaceObjectsCommand*>(&next);
+    if (!n || n->op() != op() || !step_.is_object() || !n->step_.is_object() || step_.size() != n->step_.size())
+        return false;
+    // The same fields naming the same things (object, layer…): only the values set differ.
+    for (const auto& [key, value] : step_.items())
+        if (!n->step_.contains(key) || (value.is_string() && n->step_[key] != value)) return false;
+    auto ids = [](const std::vector<SceneObject>& v) {
+        std::vector<std::string> out;
+        for (const SceneObject& o : v) out.push_back(o.id);
+        std::sort(out.begin(), out.end());
+        return out;
+    };
+    const auto mine = ids(before_);
+    if (ids(after_) != mine || ids(n->before_) != mine || ids(n->after_) != mine) return false;
+    after_ = n->after_;
+    step_ = n->step_;
+    label_ = n->label_;
+    return true;
 }
 
 std::size_t ReplaceObjectsCommand::extra_bytes() const {

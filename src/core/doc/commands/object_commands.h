@@ -69,6 +69,10 @@ public:
     nlohmann::json to_json() const override { return step_; }
     void held_meshes(std::vector<const Mesh*>& out) const override;
     std::size_t extra_bytes() const override;
+    //! Takes a next ReplaceObjectsCommand of the same op, with the same fields naming the same
+    //! things (only numbers and flags differ: a width, a thickness), that replaces the same objects
+    //! in place (none added or removed by either): before stays, after and the step become next's.
+    bool merge_with(const Command& next) override;
 
 private:
     static void swap_in(Document& doc, const std::vector<SceneObject>& from, const std::vector<SceneObject>& to,
