@@ -24,6 +24,19 @@ Editor::Editor(QObject* parent) : QObject(parent) {
 Editor::~Editor() { doc_.unsubscribe(token_); }
 
 bool Editor::run_step(const nlohmann::json& step, std::function<bool(double)> progress) {
+    return run(step, std::move(progress), false);
+}
+
+bool Editor::run_gesture_step(const nlohmann::json& step, const std::string& gesture) {
+    const bool merge = !gesture.empty() && gesture == gesture_ && doc_.history().state() == gesture_state_ &&
+                       doc_.history().state() != 0;
+    if (!run(step, {}, merge)) return false;
+    gesture_ = gesture;
+    gesture_state_ = doc_.history().state();
+    return true;
+}
+
+bool Editor::run(const nlohmann::json& step, std::function<bool(double)> progress, bool merge) {
     if (busy_) {
         emit error(tr("Another operation is still running: wait for it or cancel it first"));
         return false;
@@ -43,7 +56,9 @@ bool Editor::run_step(const nlohmann::json& step, std::function<bool(double)> pr
     ctx.warnings = &warnings;
     ctx.progress = std::move(progress);
     try {
-        doc_.execute(CommandRegistry::builtin().make(step, doc_, ctx));
+        auto command = CommandRegistry::builtin().make(step, doc_, ctx);
+        if (merge) doc_.execute_merged(std::move(command));
+        else doc_.execute(std::move(command));
     } catch (const OperationCancelled&) {
         emit warning(tr("Cancelled: nothing was changed"));
         return false;

@@ -34,6 +34,10 @@ public:
     //! StepProgress dialog with Cancel. A step asked for while another runs (from a timer during
     //! the progress dialog) is refused with error() and false.
     bool run_step(const nlohmann::json& step, std::function<bool(double)> progress = {});
+    //! run_step() for the repeated steps of one gesture (Up/Down on a paint curve's width): when
+    //! the newest undo step was run here with the same `gesture` and nothing was done or undone
+    //! since, the two become one undo step (Command::merge_with).
+    bool run_gesture_step(const nlohmann::json& step, const std::string& gesture);
     //! The window the progress dialogs of long steps belong to (nullptr: no dialogs).
     void set_progress_parent(QWidget* parent) { progress_parent_ = parent; }
     //! True while a step runs.
@@ -58,11 +62,16 @@ signals:
     void warning(const QString& message);
 
 private:
+    bool run(const nlohmann::json& step, std::function<bool(double)> progress, bool merge);
+
     Document doc_;
     int token_ = 0;
     std::string selected_;
     QWidget* progress_parent_ = nullptr;
     bool busy_ = false;
+    //! The gesture of the newest step run_gesture_step() ran, and the history state it left.
+    std::string gesture_;
+    std::uint64_t gesture_state_ = 0;
 };
 
 }  // namespace easytoy

@@ -71,6 +71,11 @@ PaintLayersPanel::PaintLayersPanel(Editor& editor, PaintState& state, QWidget* p
         const std::string id = item->data(Qt::UserRole).toString().toStdString();
         for (const PaintLayer& l : o->paint)
             if (l.id == id && l.kind == PaintKind::Curve && !l.curve.empty()) {
+                // The width box shows the curve's width, so Up/Down go on from it (set with no
+                // curve edited, so that setting it edits nothing).
+                state_.edit_object.clear();
+                state_.edit_layer.clear();
+                state_.set_width_mm(l.width_mm);
                 state_.edit_object = o->id;
                 state_.edit_layer = id;
                 editor_.doc().set_camera(l.view);

@@ -3,6 +3,7 @@
 #include <QImage>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -316,6 +317,7 @@ void Renderer::sync_paint(GpuMesh& gpu, const Mesh& mesh, Color base, const std:
                    return p.layers[i].id != layers[i].id;  // reordered: the stack changed
                });
     }
+    const auto started = std::chrono::steady_clock::now();
     AtlasOptions options;
     options.texels_per_mm = kTexelsPerMm;
     if (full) {
@@ -337,6 +339,7 @@ void Renderer::sync_paint(GpuMesh& gpu, const Mesh& mesh, Color base, const std:
     p.base = base;
     upload_uvs(gpu, mesh);
     upload_texture(p);
+    last_paint_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
 }
 
 void Renderer::sync_meshes(const Document& doc, const RenderState& s) {

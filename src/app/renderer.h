@@ -115,11 +115,14 @@ private:
     bool initialized_ = false;
     std::size_t triangles_drawn_ = 0, uploads_ = 0;
     std::size_t paint_bakes_ = 0, paint_updates_ = 0;
+    double last_paint_ms_ = 0;
 
 public:
     //! Full paint bakes and incremental re-bakes since start (checked by the tests).
     std::size_t paint_bakes() const { return paint_bakes_; }
     std::size_t paint_updates() const { return paint_updates_; }
+    //! What the last bake or re-bake took, texture upload included (ms).
+    double last_paint_ms() const { return last_paint_ms_; }
 };
 
 }  // namespace easytoy

@@ -1,16 +1,24 @@
 // GUI tests of painting and sewing: the paint tools draw on the model with the mouse and the
-// window shows the paint (read back from the framebuffer); the eraser removes a layer; the
+// window shows the paint (read back from the framebuffer); a width change re-bakes the curve just
+// drawn (the stripe measured in the frame); the eraser removes a layer; the
 // eyedropper picks a colour; the Seam tool and Outline seam add seams, and the Patterns dock
 // builds the pieces on its worker thread without blocking the window.
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QToolBar>
 #include <QtTest>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
 
 #include "gui_test_support.h"
 #include "app/editor.h"
@@ -32,6 +40,28 @@ std::vector<QPoint> line(QPointF a, QPointF b, int n = 30) {
     std::vector<QPoint> p;
     for (int i = 0; i <= n; ++i) p.push_back((a + (b - a) * (double(i) / n)).toPoint());
     return p;
+}
+
+// How tall the red stripe is in the frame the window shows, in mm, on the column through view
+// point (u, 0): from its first red pixel to its last.
+double stripe_mm(Viewport& v, double u) {
+    const QImage frame = v.grabFramebuffer();
+    const double dpr = frame.devicePixelRatio();
+    const int x = int(std::lround(v.to_pixel({u, 0}).x() * dpr));
+    int top = -1, bottom = -1;
+    for (int y = 0; y < frame.height(); ++y) {
+        const QColor c = frame.pixelColor(x, y);
+        if (c.red() > c.green() + 60 && c.red() > c.blue() + 60) {
+            if (top < 0) top = y;
+            bottom = y;
+        }
+    }
+    return top < 0 ? 0 : (bottom - top + 1) / dpr * v.mm_per_pixel();
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0 : v[v.size() / 2];
 }
 
 }  // namespace
@@ -78,6 +108,91 @@ private slots:
         QCOMPARE(w.editor().doc().object("sphere").paint.size(), std::size_t{0});
         w.action("undo")->trigger();
         QCOMPARE(w.editor().doc().object("sphere").paint.size(), std::size_t{1});
+    }
+
+    // Issue 26: Up/Down and the width box re-bake the curve just drawn at once, the stripe the
+    // window shows takes the new width, a burst of changes is one undo step, and on a 50k-triangle
+    // part the step plus the re-bake fit in a 16 ms frame.
+    void width_change_rebakes_the_edited_curve_at_once() {
+        MainWindow w;
+        QVERIFY(gui_test::show_window(w, 1200, 900));
+        Editor& e = w.editor();
+        // A sphere of 80 mm with 1.05 mm edges: about 50k triangles.
+        QVERIFY(e.run_step({{"op", "primitive"}, {"id", "ball"}, {"shape", "sphere"}, {"size", {80, 80, 80}}, {"edge_mm", 1.05}}));
+        const std::size_t faces = e.doc().object("ball").mesh->num_faces();
+        QVERIFY2(faces > 45'000 && faces < 60'000, qPrintable(QString::number(faces)));
+        Viewport& v = w.viewport();
+        Camera c = e.doc().camera();
+        c.zoom = 3;  // 100 mm high: about 0.13 mm a pixel
+        e.doc().set_camera(c);
+        w.action("paint_red")->trigger();
+        w.action("tool_paint_curve")->trigger();
+        drag(&v, line(v.to_pixel({-25, 0}), v.to_pixel({25, 0})));
+        QCOMPARE(e.doc().object("ball").paint.size(), std::size_t{1});
+        const std::string layer = e.doc().object("ball").paint[0].id;
+        auto width = [&] { return e.doc().object("ball").paint[0].width_mm; };
+        QCOMPARE(width(), 3.0);
+        // Measured with the select tool, so the curve's control points are not drawn over it.
+        auto seen = [&] {
+            w.action("tool_select")->trigger();
+            const double mm = stripe_mm(v, 3);
+            w.action("tool_paint_curve")->trigger();
+            return mm;
+        };
+        const double seen3 = seen();
+        QVERIFY2(std::abs(seen3 - 3) < 0.4, qPrintable(QString::number(seen3)));
+        const std::size_t undo_before = e.doc().history().undo_count();
+        const std::size_t bakes = v.renderer().paint_bakes(), updates = v.renderer().paint_updates();
+
+        // Up ×5: 3 → 3.8 → 4.8 → 6 → 7.5 → 9.4 mm (the box keeps a tenth), each re-baked at once.
+        std::vector<double> step_ms, bake_ms;
+        for (int i = 0; i < 5; ++i) {
+            QElapsedTimer clock;
+            clock.start();
+            QTest::keyClick(&v, Qt::Key_Up);
+            step_ms.push_back(double(clock.nsecsElapsed()) / 1e6);
+            v.grabFramebuffer();  // the frame that shows it
+            bake_ms.push_back(v.renderer().last_paint_ms());
+        }
+        QCOMPARE(width(), 9.4);
+        auto* box = w.findChild<QDoubleSpinBox*>("paint_width");
+        QVERIFY(box);
+        QCOMPARE(box->value(), 9.4);
+        QCOMPARE(e.doc().history().undo_count(), undo_before + 1);  // one undo step for the burst
+        QCOMPARE(v.renderer().paint_bakes(), bakes);                // re-baked in part, never all
+        QVERIFY(v.renderer().paint_updates() >= updates + 5);
+        const double seen9 = seen();
+        QVERIFY2(std::abs(seen9 - 9.4) < 0.4, qPrintable(QString::number(seen9)));
+
+        // Typing 6 in the box: the same curve, the same undo step.
+        box->setFocus();
+        box->selectAll();
+        QTest::keyClicks(box, "6");
+        QTest::keyClick(box, Qt::Key_Return);
+        QCOMPARE(width(), 6.0);
+        QCOMPARE(e.doc().history().undo_count(), undo_before + 1);
+        const double seen6 = seen();
+        QVERIFY2(std::abs(seen6 - 6) < 0.4, qPrintable(QString::number(seen6)));
+        const nlohmann::json recorded = e.doc().history().next_undo()->to_json();
+        QCOMPARE(recorded, (nlohmann::json{{"op", "paint_layer"}, {"object", "ball"}, {"layer", layer}, {"width", 6.0}}));
+
+        // One undo: the stripe is 3 mm again.
+        w.action("undo")->trigger();
+        QCOMPARE(width(), 3.0);
+        const double seen_undone = seen();
+        QVERIFY2(std::abs(seen_undone - 3) < 0.4, qPrintable(QString::number(seen_undone)));
+
+        // Another tool's width (a freehand stroke's) leaves the curve alone.
+        w.action("tool_paint_stroke")->trigger();
+        QTest::keyClick(&v, Qt::Key_Up);
+        QCOMPARE(width(), 3.0);
+
+        qInfo("stripe seen: %.2f mm at 3, %.2f mm at 9.4, %.2f mm at 6, %.2f mm after undo", seen3, seen9, seen6, seen_undone);
+        const double step = median(step_ms), bake = median(bake_ms);
+        qInfo("paint width on %zu triangles: step %.2f ms, re-bake %.2f ms (medians of 5; max %.2f + %.2f)", faces,
+              step, bake, *std::max_element(step_ms.begin(), step_ms.end()),
+              *std::max_element(bake_ms.begin(), bake_ms.end()));
+        QVERIFY2(step + bake <= 16, qPrintable(QString("%1 + %2 ms").arg(step).arg(bake)));
     }
 
     void fill_and_layers_panel() {

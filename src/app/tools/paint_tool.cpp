@@ -13,6 +13,7 @@
 #include "core/doc/step_args.h"
 #include "core/paint/anchor.h"
 #include "core/util/errors.h"
+#include "core/view/view_orientation.h"
 
 namespace easytoy {
 
@@ -20,18 +21,14 @@ namespace {
 
 constexpr double kGrabPx = 7;
 
-// Same orientation: view-plane coordinates of one map to the other by a shift only, so control
-// points drawn in `a` can be shown and dragged in `b`.
-bool same_orientation(const Camera& a, const Camera& b) {
-    return norm(a.u_axis() - b.u_axis()) < 1e-9 && norm(a.v_axis() - b.v_axis()) < 1e-9;
-}
-
 QColor qcolor(Color c) { return QColor(c.r, c.g, c.b); }
 
 }  // namespace
 
 PaintTool::PaintTool(Mode mode, PaintState& state, Editor& editor, Viewport& viewport, QObject* parent)
-    : Tool(editor, viewport, parent), mode_(mode), state_(state) {}
+    : Tool(editor, viewport, parent), mode_(mode), state_(state) {
+    if (mode_ == Mode::Curve) connect(&state_, &PaintState::width_changed, this, &PaintTool::apply_width);
+}
 
 QString PaintTool::hint() const {
     switch (mode_) {
@@ -44,9 +41,13 @@ QString PaintTool::hint() const {
     return {};
 }
 
-void PaintTool::activate() { viewport_.update(); }
+void PaintTool::activate() {
+    active_ = true;
+    viewport_.update();
+}
 
 void PaintTool::deactivate() {
+    active_ = false;
     drawing_ = false;
     stroke_.clear();
     if (dragged_ >= 0) viewport_.set_preview_paint({}, {});
@@ -60,7 +61,7 @@ const PaintLayer* PaintTool::edited_curve() const {
     if (!o) return nullptr;
     for (const PaintLayer& l : o->paint)
         if (l.id == state_.edit_layer && l.kind == PaintKind::Curve && !l.curve.empty() &&
-            same_orientation(l.view, editor_.doc().camera()))
+            same_orientation(l.view, editor_.doc().camera()))  // its control points map by a shift
             return &l;
     return nullptr;
 }
@@ -215,6 +216,19 @@ void PaintTool::finish_stroke() {
         emit status(tr("Drag the curve's control points to reshape it; click on it to add one, right-click one to "
                        "delete it"));
     }
+}
+
+void PaintTool::apply_width() {
+    if (!active_ || dragged_ >= 0 || state_.edit_object.empty()) return;
+    const SceneObject* o = editor_.doc().find_object(state_.edit_object);
+    if (!o) return;
+    const auto l = std::find_if(o->paint.begin(), o->paint.end(), [&](const PaintLayer& x) {
+        return x.id == state_.edit_layer && x.kind == PaintKind::Curve;
+    });
+    if (l == o->paint.end() || l->width_mm == state_.width_mm()) return;
+    editor_.run_gesture_step({{"op", "paint_layer"}, {"object", o->id}, {"layer", l->id}, {"width", state_.width_mm()}},
+                             "paint width " + o->id + "/" + l->id);
+    viewport_.update();
 }
 
 bool PaintTool::key_press(QKeyEvent* event) {

@@ -2,7 +2,9 @@
 // B-spline of a width, whose control points can then be dragged, added with a click on the curve
 // and deleted with a right-click, the paint following live), freehand stroke, and fill (a closed
 // loop on the surface). Each ends in the paint_curve / paint_stroke / fill / paint_layer step.
-// Up/Down change the width.
+// Up/Down change the width. While the curve tool is active, a width change (Up/Down, the width
+// box) also re-bakes the edited curve at once: one paint_layer width step, and a burst of them on
+// one curve is one undo step (Editor::run_gesture_step).
 #pragma once
 #include <QPointF>
 
@@ -40,9 +42,12 @@ private:
     int control_point_at(QPointF px) const;
     void finish_stroke();
     void preview_drag(Vec2 to);
+    //! Gives the edited curve the current width (the curve tool, while active).
+    void apply_width();
 
     Mode mode_;
     PaintState& state_;
+    bool active_ = false;
     bool drawing_ = false;
     std::vector<Vec2> stroke_;  //!< view-plane mm
     int dragged_ = -1;          //!< control point being dragged
