@@ -56,13 +56,20 @@ void MainWindow::run_smoothness_op(const std::string& op) {
     if (viewport_->tool()) viewport_->tool()->commit_pending();
     std::string object;
     nlohmann::json step = {{"op", op}};
+    // An edit keeps the camera. The step reads its lasso on the current view plane, so a lasso
+    // drawn before a zoom or pan is shifted onto it; after a turn of the view the step runs in
+    // the lasso's own view and the camera comes back (a camera move is not an edit).
+    std::optional<Camera> come_back;
     if (region_->active()) {
         object = region_->object();
-        // The lasso's points are in the view it was drawn in: go back there, so the step means
-        // what the user saw (a camera move is not an edit).
-        if (!(editor_->doc().camera() == region_->view())) editor_->doc().set_camera(region_->view());
+        std::optional<std::vector<Vec2>> stroke = region_->stroke_in(editor_->doc().camera());
+        if (!stroke) {
+            come_back = editor_->doc().camera();
+            editor_->doc().set_camera(region_->view());
+            stroke = region_->stroke();
+        }
         nlohmann::json lasso = nlohmann::json::array();
-        for (Vec2 p : region_->stroke()) lasso.push_back(to_json(p));
+        for (Vec2 p : *stroke) lasso.push_back(to_json(p));
         step["region"] = std::move(lasso);
         if (region_->through()) step["through"] = true;
     } else {
@@ -77,6 +84,7 @@ void MainWindow::run_smoothness_op(const std::string& op) {
     const SceneObject& before = editor_->doc().object(object);
     const std::size_t faces_before = before.mesh ? before.mesh->num_faces() : 0;
     const bool ok = editor_->run_step(step);  // a progress dialog with Cancel after half a second
+    if (come_back) editor_->doc().set_camera(*come_back);
     if (!ok) return;
     const SceneObject* after = editor_->doc().find_object(object);
     const std::size_t faces_after = after && after->mesh ? after->mesh->num_faces() : 0;

@@ -6,6 +6,7 @@
 #include "app/editor.h"
 #include "app/viewport.h"
 #include "core/util/errors.h"
+#include "core/view/view_orientation.h"
 
 namespace easytoy {
 
@@ -33,6 +34,14 @@ QString RegionSelection::set(const std::string& object, std::vector<Vec2> stroke
     transform_ = o->transform;
     emit changed();
     return {};
+}
+
+std::optional<std::vector<Vec2>> RegionSelection::stroke_in(const Camera& now) const {
+    if (!same_orientation(now, view_)) return std::nullopt;
+    std::vector<Vec2> out;
+    out.reserve(stroke_.size());
+    for (Vec2 uv : stroke_) out.push_back(now.to_view(view_.to_world(uv)));
+    return out;
 }
 
 void RegionSelection::clear() {

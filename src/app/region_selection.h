@@ -9,6 +9,7 @@
 #include <QObject>
 #include <QString>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ public:
     const std::string& object() const { return object_; }
     const std::vector<Vec2>& stroke() const { return stroke_; }
     const Camera& view() const { return view_; }
+    //! The lasso on the view plane of `now` when `now` looks the way the lasso's view did (zoomed
+    //! or panned since: the same faces lie under it); nullopt when the view has turned.
+    std::optional<std::vector<Vec2>> stroke_in(const Camera& now) const;
     bool through() const { return through_; }
     std::size_t face_count() const { return region_.faces.size(); }
 

@@ -1,6 +1,7 @@
 // GUI tests of the smoothness actions: they sit on the modeling toolbar with icons and tooltips,
 // act on the selected object through one undoable command, and the lasso tool selects a region
-// with the mouse that the actions then act on locally, until Esc clears it.
+// with the mouse that the actions then act on locally, until Esc clears it, without moving the
+// camera.
 #include <QAction>
 #include <QApplication>
 #include <QSettings>
@@ -15,7 +16,9 @@
 #include "app/editor.h"
 #include "app/main_window.h"
 #include "app/region_selection.h"
+#include "app/renderer.h"
 #include "app/viewport.h"
+#include "core/view/view_orientation.h"
 
 using namespace easytoy;
 
@@ -115,6 +118,57 @@ private slots:
         // A lasso beside the object selects nothing and says so (no region, no change).
         drag(&v, circle((centre + QPointF(400, 0)).toPoint(), r));
         QVERIFY(!region->active());
+    }
+
+    // Issue 26: lasso, zoom and pan, then Simplify, Smooth, Refine: the view stays where it is
+    // (the same camera, so the same view-projection matrix) and the ops act on the lassoed faces.
+    // After a turn of the view too: the step runs in the lasso's view and the camera comes back.
+    void region_edits_keep_the_camera() {
+        MainWindow w;
+        QVERIFY(gui_test::show_window(w, 1200, 900));
+        w.action("add_sphere")->trigger();
+        const std::size_t f0 = faces(w, "sphere");
+        Viewport& v = w.viewport();
+        Document& doc = w.editor().doc();
+        w.action("tool_region")->trigger();
+        drag(&v, circle(v.to_pixel({0, 0}).toPoint(), 10 / v.mm_per_pixel()));
+        auto* region = w.findChild<RegionSelection*>();
+        QVERIFY(region && region->active());
+        const std::size_t selected = region->face_count();
+        // Zoom in about a point off the centre (so the target moves too), and pan.
+        v.zoom_by(2.5, v.to_pixel({6, 4}));
+        v.pan(QPointF(40, -25));
+        const Camera zoomed = doc.camera();
+        QVERIFY(!(zoomed == region->view()));
+        const double aspect = double(v.width()) / v.height();
+        const QMatrix4x4 matrix = Renderer::view_projection(zoomed, aspect, 1000);
+        int camera_moves = 0;
+        QObject::connect(&w.editor(), &Editor::changed, &w, [&](const ChangeEvent& e) {
+            if (e.kind == ChangeKind::CameraChanged) ++camera_moves;
+        });
+        for (const char* op : {"refine", "smooth", "simplify"}) {
+            w.action(op)->trigger();
+            QCOMPARE(w.editor().doc().history().next_undo()->op(), std::string(op));
+            QVERIFY2(doc.camera() == zoomed, op);
+            QCOMPARE(Renderer::view_projection(doc.camera(), aspect, 1000), matrix);
+        }
+        QCOMPARE(camera_moves, 0);
+        // The ops used the lasso: refine split the region's faces, not the whole sphere's.
+        w.action("undo")->trigger();
+        w.action("undo")->trigger();
+        QVERIFY(faces(w, "sphere") >= f0 + 3 * selected);
+        QVERIFY(faces(w, "sphere") < 2 * f0);
+        w.action("undo")->trigger();
+        QCOMPARE(faces(w, "sphere"), f0);
+
+        // Turned 30° since the lasso: the region is still the lassoed faces, the view stays turned.
+        v.orbit(QPointF(-75, 0));
+        const Camera turned = doc.camera();
+        QVERIFY(!same_orientation(turned, region->view()));
+        w.action("refine")->trigger();
+        QVERIFY(doc.camera() == turned);
+        QVERIFY(faces(w, "sphere") >= f0 + 3 * selected);
+        QVERIFY(faces(w, "sphere") < 2 * f0);
     }
 
 private:
