@@ -68,7 +68,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             update_undo_actions();
             update_title();
         }
-        if (e.kind == ChangeKind::BackgroundChanged || e.kind == ChangeKind::Reset) sync_background_actions();
+        if (e.kind == ChangeKind::BackgroundChanged || e.kind == ChangeKind::CameraChanged || e.kind == ChangeKind::Reset)
+            sync_background_actions();  // the drawing of the view now shown
     });
     connect(viewport_, &Viewport::gl_failed, this, &MainWindow::show_error);
 

@@ -176,10 +176,11 @@ void MainWindow::build_view_actions() {
 
     connect(make_action("reference_open", tr("Open reference image…"), "reference_open",
                         {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B)},
-                        tr("Put a PNG or JPEG drawing behind the model, on the view plane")),
+                        tr("Put a PNG or JPEG drawing behind the model in this view (front, side, back…: each view "
+                           "has its own, shown only there)")),
             &QAction::triggered, this, &MainWindow::open_reference);
     QAction* show = make_action("reference_show", tr("Show reference image"), "reference_show", {Qt::Key_B},
-                                tr("Show or hide the reference drawing"));
+                                tr("Show or hide this view's reference drawing"));
     show->setCheckable(true);
     connect(show, &QAction::triggered, this, [this](bool on) {
         if (!editor_->run_step({{"op", "background"}, {"visible", on}})) sync_background_actions();
@@ -188,7 +189,7 @@ void MainWindow::build_view_actions() {
     connect(make_action("reference_width", tr("Reference image width…"), "", {QKeySequence(Qt::ALT | Qt::Key_B)},
                         tr("Type the drawing's width in millimetres, so the toy comes out at the drawn size")),
             &QAction::triggered, this, [this] {
-                const auto& bg = editor_->doc().background();
+                const Background* bg = editor_->doc().background();
                 if (!bg) return;
                 bool ok = false;
                 const double w = QInputDialog::getDouble(this, tr("Reference image width"),
@@ -197,7 +198,7 @@ void MainWindow::build_view_actions() {
                 if (ok) editor_->run_step({{"op", "background"}, {"width_mm", w}});
             });
     connect(make_action("reference_remove", tr("Remove reference image"), "", {QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_B)},
-                        tr("Take the drawing away (undo brings it back)")),
+                        tr("Take this view's drawing away (undo brings it back)")),
             &QAction::triggered, this, [this] { editor_->run_step({{"op", "background"}, {"remove", true}}); });
 
     QAction* overlay = make_action("debug_overlay", tr("Debug overlay"), "", {Qt::Key_F12},
@@ -400,11 +401,12 @@ void MainWindow::paint_selected(Color color) {
 }
 
 void MainWindow::sync_background_actions() {
-    const auto& bg = editor_->doc().background();
+    // The current view's drawing (each view has its own): no dead menu entries without one.
+    const Background* bg = editor_->doc().background();
     action("reference_show")->setChecked(bg && bg->visible);
-    // No dead menu entries: width and remove need a drawing.
-    action("reference_width")->setEnabled(bg.has_value());
-    action("reference_remove")->setEnabled(bg.has_value());
+    action("reference_show")->setEnabled(bg != nullptr);
+    action("reference_width")->setEnabled(bg != nullptr);
+    action("reference_remove")->setEnabled(bg != nullptr);
 }
 
 }  // namespace easytoy

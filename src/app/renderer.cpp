@@ -169,8 +169,9 @@ void Renderer::release() {
     meshes_.clear();
     glDeleteBuffers(1, &quad_vbo_);
     glDeleteVertexArrays(1, &quad_vao_);
-    if (texture_) glDeleteTextures(1, &texture_);
-    texture_ = 0;
+    for (GpuImage& image : images_)
+        if (image.texture) glDeleteTextures(1, &image.texture);
+    images_.clear();
     mesh_program_.reset();
     image_program_.reset();
     initialized_ = false;
@@ -394,31 +395,45 @@ void Renderer::sync_meshes(const Document& doc, const RenderState& s) {
 void Renderer::sync_background(const Document& doc) {
     if (!background_dirty_) return;
     background_dirty_ = false;
-    const auto& bg = doc.background();
-    if (!bg) {
-        texture_bytes_.clear();
-        return;
+    // One texture per view's drawing, in the document's order; a drawing whose image did not
+    // change (only its size, place or visibility did) keeps its texture.
+    std::vector<GpuImage> old = std::move(images_);
+    images_.clear();
+    for (const Background& bg : doc.backgrounds()) {
+        const auto same = std::find_if(old.begin(), old.end(), [&](const GpuImage& g) { return g.texture && g.bytes == bg.bytes; });
+        if (same != old.end()) {
+            images_.push_back(std::move(*same));
+            same->texture = 0;
+            continue;
+        }
+        GpuImage& image = images_.emplace_back();
+        image.bytes = bg.bytes;
+        QImage decoded = QImage::fromData(bg.bytes.data(), int(bg.bytes.size()));
+        if (decoded.isNull()) continue;  // the core checked the header; a broken body just shows nothing
+        decoded = decoded.convertToFormat(QImage::Format_RGBA8888);
+        glGenTextures(1, &image.texture);
+        glBindTexture(GL_TEXTURE_2D, image.texture);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, decoded.width(), decoded.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     decoded.constBits());
+        glGenerateMipmap(GL_TEXTURE_2D);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     }
-    if (texture_ && bg->bytes == texture_bytes_) return;  // only size, place or visibility changed
-    QImage image = QImage::fromData(bg->bytes.data(), int(bg->bytes.size()));
-    if (image.isNull()) return;  // the core checked the header; a broken body just shows nothing
-    image = image.convertToFormat(QImage::Format_RGBA8888);
-    if (!texture_) glGenTextures(1, &texture_);
-    glBindTexture(GL_TEXTURE_2D, texture_);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width(), image.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 image.constBits());
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    texture_bytes_ = bg->bytes;
+    for (GpuImage& g : old)
+        if (g.texture) glDeleteTextures(1, &g.texture);
 }
 
 void Renderer::draw_background(const Document& doc, const RenderState& s) {
-    const auto& bg = doc.background();
-    if (!bg || !bg->visible || !texture_ || bg->width_px <= 0) return;
+    // Only the drawing of the view the camera looks along shows (a front drawing is not behind
+    // the model in the side view).
+    const Background* bg = doc.background_in(s.camera);
+    if (!bg) return;
+    const auto k = static_cast<std::size_t>(bg - doc.backgrounds().data());
+    const GLuint texture = k < images_.size() ? images_[k].texture : 0;
+    if (!bg->visible || !texture || bg->width_px <= 0) return;
     // The image centre is given in view-plane mm measured from the world origin's projection, so
     // the drawing stays put under the model when the view pans or zooms.
     const Vec2 origin = s.camera.to_view({0, 0, 0});
@@ -432,7 +447,7 @@ void Renderer::draw_background(const Document& doc, const RenderState& s) {
                                                         float((c.x + w / 2) / hw), float((c.y + h / 2) / hh)));
     image_program_->setUniformValue("u_image", 0);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, texture_);
+    glBindTexture(GL_TEXTURE_2D, texture);
     glBindVertexArray(quad_vao_);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     glBindVertexArray(0);

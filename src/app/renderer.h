@@ -1,5 +1,5 @@
-// src/app/renderer.h — draws a Document with OpenGL 3.3 core: the reference image as a textured
-// quad on the view plane, the objects shaded / wireframe / wireframe over shaded / translucent,
+// src/app/renderer.h — draws a Document with OpenGL 3.3 core: the reference drawing of the view
+// the camera looks along as a textured quad on the view plane, the objects shaded / wireframe / wireframe over shaded / translucent,
 // and the selection outline. Parallel projection built from the core Camera's axes and
 // view_height_mm(), so what is drawn is exactly what recipes and picking compute.
 //
@@ -60,7 +60,7 @@ public:
     //! Frees every GL object; needs the context current.
     void release();
     void render(const Document& doc, const RenderState& state);
-    //! The reference image must be decoded again (its bytes may have changed).
+    //! The reference drawings must be looked at again (one may have been set, changed or removed).
     void background_changed() { background_dirty_ = true; }
 
     std::size_t triangles_drawn() const { return triangles_drawn_; }
@@ -109,8 +109,13 @@ private:
 
     std::unique_ptr<QOpenGLShaderProgram> mesh_program_, image_program_;
     std::map<std::string, GpuMesh> meshes_;
-    GLuint quad_vao_ = 0, quad_vbo_ = 0, texture_ = 0;
-    std::vector<std::uint8_t> texture_bytes_;  //!< the encoded image the texture was made from
+    //! A reference drawing's texture and the encoded image it was made from.
+    struct GpuImage {
+        std::vector<std::uint8_t> bytes;
+        GLuint texture = 0;
+    };
+    GLuint quad_vao_ = 0, quad_vbo_ = 0;
+    std::vector<GpuImage> images_;  //!< one per Document::backgrounds(), in its order
     bool background_dirty_ = true;
     bool initialized_ = false;
     std::size_t triangles_drawn_ = 0, uploads_ = 0;

@@ -289,14 +289,14 @@ TEST(Document, TheReferenceImageIsSetResizedAndRemovedWithUndo) {
     ASSERT_TRUE(doc.background());
     EXPECT_EQ(doc.background()->width_mm, 250.5) << "undo brings the image back as it was";
     auto refused = [&](const json& s, const std::string& text) {
-        const auto before = doc.background();
+        const std::vector<Background> before = doc.backgrounds();
         try {
             run(s);
             ADD_FAILURE() << "no error for " << s.dump();
         } catch (const InvalidInput& e) {
             EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
         }
-        EXPECT_EQ(doc.background(), before);
+        EXPECT_TRUE(doc.backgrounds() == before);
     };
     refused({{"op", "background"}, {"remove", true}, {"width_mm", 3}}, "give no other field with it");
     run({{"op", "background"}, {"remove", true}});

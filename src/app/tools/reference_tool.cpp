@@ -33,7 +33,7 @@ void ReferenceTool::deactivate() {
 void ReferenceTool::mouse_press(QMouseEvent* event) {
     if (event->button() != Qt::LeftButton) return;
     if (!editor_.doc().background()) {
-        editor_.report_error(tr("There is no reference image: open one first (View > Open reference image)"));
+        editor_.report_error(tr("There is no reference image in this view: open one first (View > Open reference image)"));
         return;
     }
     dragging_ = true;
@@ -60,7 +60,7 @@ bool ReferenceTool::wheel(QWheelEvent* event) {
 }
 
 void ReferenceTool::commit() {
-    const auto& bg = editor_.doc().background();
+    const Background* bg = editor_.doc().background();
     const Vec2 offset = viewport_.background_preview_offset();
     const double scale = scale_;
     scale_ = 1;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/util/errors.h"
+#include "core/view/view_orientation.h"
 
 namespace easytoy {
 
@@ -167,7 +168,7 @@ void Document::reset() {
     objects_.clear();
     curves_.clear();
     camera_ = Camera{};
-    background_.reset();
+    backgrounds_.clear();
     pattern_settings_ = PatternSettings{};
     pattern_cache_.reset();
     history_.clear();
@@ -215,8 +216,42 @@ void Document::replace_object(SceneObject object) {
     notify({ChangeKind::ObjectChanged, id});
 }
 
-void Document::set_background(std::optional<Background> background) {
-    background_ = std::move(background);
+const Background* Document::background_in(const Camera& view) const {
+    for (const Background& b : backgrounds_)
+        if (same_orientation(b.view, view)) return &b;
+    return nullptr;
+}
+
+namespace {
+
+// The order drawings are kept in: by preset, then yaw, then pitch.
+bool view_before(const Camera& a, const Camera& b) {
+    if (a.preset != b.preset) return static_cast<int>(a.preset) < static_cast<int>(b.preset);
+    if (a.yaw_deg != b.yaw_deg) return a.yaw_deg < b.yaw_deg;
+    return a.pitch_deg < b.pitch_deg;
+}
+
+void put_background(std::vector<Background>& all, const Camera& view, std::optional<Background> b) {
+    std::erase_if(all, [&](const Background& x) { return same_orientation(x.view, view); });
+    if (!b) return;
+    b->view = orientation_of(same_orientation(b->view, view) ? b->view : view);
+    const auto at = std::find_if(all.begin(), all.end(), [&](const Background& x) { return view_before(b->view, x.view); });
+    all.insert(at, std::move(*b));
+}
+
+}  // namespace
+
+void Document::set_background(const Camera& view, std::optional<Background> background) {
+    put_background(backgrounds_, view, std::move(background));
+    notify({ChangeKind::BackgroundChanged, {}});
+}
+
+void Document::set_backgrounds(std::vector<Background> backgrounds) {
+    backgrounds_.clear();
+    for (Background& b : backgrounds) {
+        const Camera view = b.view;
+        put_background(backgrounds_, view, std::move(b));
+    }
     notify({ChangeKind::BackgroundChanged, {}});
 }
 

@@ -60,14 +60,18 @@ struct SceneCurve {
     Camera view;
 };
 
-//! The reference drawing on the view plane: the encoded image file as it was opened.
+//! A reference drawing on the view plane of the view it was set in (the paper's Figure 2): the
+//! encoded image file as it was opened. It shows only while the camera looks that way, so a front
+//! drawing does not stand behind the model in the side view; each view can have its own.
 struct Background {
     std::string file_name;             //!< original name, for messages and the project file
     std::vector<std::uint8_t> bytes;   //!< PNG or JPEG, as read
     int width_px = 0, height_px = 0;
     double width_mm = 200;  //!< shown this wide on the view plane
-    Vec2 center{};          //!< view-plane position of the image centre (mm)
+    Vec2 center{};          //!< view-plane position of the image centre (mm), from the world origin's
     bool visible = true;
+    //! The view it belongs to: only its orientation counts (orientation_of(): zoom 1, target 0).
+    Camera view;
     friend bool operator==(const Background&, const Background&) = default;
 };
 
@@ -111,7 +115,13 @@ public:
     //! True when `id` names an object or a curve (they share one name space).
     bool name_taken(std::string_view id) const { return find_object(id) || find_curve(id); }
     const Camera& camera() const { return camera_; }
-    const std::optional<Background>& background() const { return background_; }
+    //! The reference drawings, at most one per view orientation, in the order of their views
+    //! (preset, yaw, pitch), so the same drawings are always stored alike.
+    const std::vector<Background>& backgrounds() const { return backgrounds_; }
+    //! The drawing of the view that looks like `view` (same_orientation), nullptr if none.
+    const Background* background_in(const Camera& view) const;
+    //! The drawing of the current view (the one the window shows), nullptr if none.
+    const Background* background() const { return background_in(camera_); }
     //! How patterns are made and printed (seam allowance, paper…); edited by the patterns op.
     const PatternSettings& pattern_settings() const { return pattern_settings_; }
 
@@ -148,7 +158,7 @@ public:
     //! Camera changes are not edits (not undoable), as in every modelling program.
     void set_camera(const Camera& camera);
 
-    //! Everything removed: empty scene, default camera, no background, empty history.
+    //! Everything removed: empty scene, default camera, no reference drawing, empty history.
     void reset();
     //! True when the scene differs from the last mark_saved() (or from the empty start).
     bool modified() const { return history_.state() != saved_state_; }
@@ -166,7 +176,12 @@ public:
     SceneObject take_object(std::string_view id);
     //! Replaces the object with the same id (mesh, transform, colour…).
     void replace_object(SceneObject object);
-    void set_background(std::optional<Background> background);
+    //! Sets the drawing of `view`'s orientation (replacing the one there), or removes it with
+    //! nullopt; the other views' drawings stay. The drawing's own `view` is set from `view` unless
+    //! it already looks that way.
+    void set_background(const Camera& view, std::optional<Background> background);
+    //! Replaces every drawing (the project reader); two for one view: the last one stays.
+    void set_backgrounds(std::vector<Background> backgrounds);
     void set_pattern_settings(const PatternSettings& settings);
     void insert_curve(SceneCurve curve, std::size_t index);
     SceneCurve take_curve(std::string_view id);
@@ -179,7 +194,7 @@ private:
     std::vector<SceneObject> objects_;
     std::vector<SceneCurve> curves_;
     Camera camera_;
-    std::optional<Background> background_;
+    std::vector<Background> backgrounds_;
     PatternSettings pattern_settings_;
     std::optional<Color> picked_color_;
     std::shared_ptr<const StuffedPreview> preview_;

@@ -14,8 +14,10 @@
 namespace easytoy {
 
 Color pick_background_color(const Document& doc, Vec2 at) {
-    const auto& bg = doc.background();
-    if (!bg) throw InvalidInput("there is no reference image to pick a colour from");
+    const Background* bg = doc.background();
+    if (!bg)
+        throw InvalidInput(doc.backgrounds().empty() ? "there is no reference image to pick a colour from"
+                                                     : "there is no reference image in this view to pick a colour from");
     // As the window draws it: the image centre is `center` from the world origin's projection.
     const Vec2 c = bg->center + doc.camera().to_view({0, 0, 0});
     int w = 0, h = 0, channels = 0;

@@ -17,6 +17,7 @@
 #include "core/mesh/mesh.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/view/view_orientation.h"
 
 namespace easytoy {
 
@@ -217,7 +218,7 @@ private:
 }  // namespace
 
 ProjectSnapshot snapshot_of(const Document& doc) {
-    return {doc.objects(), doc.curves(), doc.camera(), doc.background(), doc.pattern_settings()};
+    return {doc.objects(), doc.curves(), doc.camera(), doc.backgrounds(), doc.pattern_settings()};
 }
 
 std::vector<std::uint8_t> project_to_bytes(const Document& doc) { return project_to_bytes(snapshot_of(doc)); }
@@ -292,16 +293,27 @@ std::vector<std::uint8_t> project_to_bytes(const ProjectSnapshot& doc) {
     }
     j["curves"] = std::move(curves);
     if (!(doc.pattern_settings == PatternSettings{})) j["patterns"] = pattern_settings_to_json(doc.pattern_settings);
-    if (const auto& bg = doc.background) {
-        const std::string entry = "images/" + std::string(bg->bytes.size() > 1 && bg->bytes[0] == 0xFF ? "background.jpg" : "background.png");
-        zip.add(entry, std::string(bg->bytes.begin(), bg->bytes.end()), false);
-        j["background"] = {{"image", entry},
-                           {"file_name", bg->file_name},
-                           {"width_px", bg->width_px},
-                           {"height_px", bg->height_px},
-                           {"width_mm", bg->width_mm},
-                           {"center", {bg->center.x, bg->center.y}},
-                           {"visible", bg->visible}};
+    if (!doc.backgrounds.empty()) {
+        // One image per view's drawing: images/background_N.png (or .jpg), N in the stored order.
+        nlohmann::json backgrounds = nlohmann::json::array();
+        for (std::size_t k = 0; k < doc.backgrounds.size(); ++k) {
+            const Background& bg = doc.backgrounds[k];
+            const bool jpeg = bg.bytes.size() > 1 && bg.bytes[0] == 0xFF;
+            const std::string entry = "images/background_" + std::to_string(k) + (jpeg ? ".jpg" : ".png");
+            zip.add(entry, std::string(bg.bytes.begin(), bg.bytes.end()), false);
+            const Camera view = orientation_of(bg.view);
+            backgrounds.push_back({{"image", entry},
+                                   {"file_name", bg.file_name},
+                                   {"width_px", bg.width_px},
+                                   {"height_px", bg.height_px},
+                                   {"width_mm", bg.width_mm},
+                                   {"center", {bg.center.x, bg.center.y}},
+                                   {"visible", bg.visible},
+                                   {"view", {{"preset", to_string(view.preset)},
+                                             {"yaw_deg", view.yaw_deg},
+                                             {"pitch_deg", view.pitch_deg}}}});
+        }
+        j["backgrounds"] = std::move(backgrounds);
     }
     zip.add("document.json", j.dump(2) + "\n", true);
     return zip.finish();
@@ -337,7 +349,7 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
     std::vector<SceneObject> objects;
     std::vector<SceneCurve> curves;
     Camera camera;
-    std::optional<Background> background;
+    std::vector<Background> backgrounds;
     PatternSettings pattern_settings;
     try {
         if (!j.is_object() || !j.contains("easytoy_project") || !j["easytoy_project"].is_number_integer())
@@ -394,8 +406,9 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
             }
         }
         if (j.contains("patterns")) pattern_settings = pattern_settings_from_json(j["patterns"]);
-        if (j.contains("background")) {
-            const auto& jb = j["background"];
+        // Version 3: "backgrounds", one drawing per view. Before: one "background" for every view,
+        // read as the front view's (where reference drawings were set).
+        auto read_background = [&](const nlohmann::json& jb) {
             Background b;
             const std::string data = zip.read(jb.at("image").get<std::string>());
             b.bytes.assign(data.begin(), data.end());
@@ -407,8 +420,13 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
             auto c = jb.value("center", std::array<double, 2>{0, 0});
             b.center = {c[0], c[1]};
             b.visible = jb.value("visible", true);
-            background = std::move(b);
-        }
+            if (jb.contains("view")) b.view = orientation_of(Camera::from_json(jb.at("view")));
+            backgrounds.push_back(std::move(b));
+        };
+        if (j.contains("backgrounds"))
+            for (const auto& jb : j.at("backgrounds")) read_background(jb);
+        else if (j.contains("background"))
+            read_background(j["background"]);
     } catch (const nlohmann::json::exception& e) {
         throw IoError(name + ": document.json is malformed (" + e.what() + ")");
     } catch (const InvalidInput& e) {
@@ -419,7 +437,7 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
     for (SceneCurve& c : curves) doc.insert_curve(std::move(c), doc.curves().size());
     for (SceneObject& o : objects) doc.insert_object(std::move(o), doc.objects().size());
     doc.set_camera(camera);
-    doc.set_background(std::move(background));
+    doc.set_backgrounds(std::move(backgrounds));
     doc.set_pattern_settings(pattern_settings);
     doc.mark_saved();
 }

@@ -1,5 +1,5 @@
 // src/core/doc/project_file.h — the .etoy project file: one zip container holding
-// document.json (format version, camera, objects, background settings), one binary buffer per
+// document.json (format version, camera, objects, reference drawings), one binary buffer per
 // mesh (meshes/N.bin: exact doubles) and the reference image as it was opened. The format is
 // described in docs/file-format.md.
 #pragma once
@@ -16,7 +16,8 @@ namespace easytoy {
 
 //! The format version this build writes. Older versions are upgraded on reading; newer ones are
 //! refused with a message saying which version is needed.
-inline constexpr int kProjectFormatVersion = 2;  // 2: paint layers, seams, pattern settings
+//! 2: paint layers, seams, pattern settings; 3: a reference drawing per view ("backgrounds").
+inline constexpr int kProjectFormatVersion = 3;
 
 //! What a project file holds, taken from a Document in a moment: meshes are shared, not copied,
 //! so the snapshot is cheap and can be written on another thread while the user goes on.
@@ -24,7 +25,7 @@ struct ProjectSnapshot {
     std::vector<SceneObject> objects;
     std::vector<SceneCurve> curves;
     Camera camera;
-    std::optional<Background> background;
+    std::vector<Background> backgrounds;
     PatternSettings pattern_settings;
 };
 ProjectSnapshot snapshot_of(const Document& doc);

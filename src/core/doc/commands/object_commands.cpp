@@ -12,6 +12,7 @@
 #include "core/mesh/io.h"
 #include "core/model/primitive.h"
 #include "core/util/errors.h"
+#include "core/view/view_orientation.h"
 
 namespace easytoy {
 
@@ -128,9 +129,9 @@ void ReplaceObjectsCommand::held_meshes(std::vector<const Mesh*>& out) const {
 
 // --- SetBackgroundCommand ---
 
-SetBackgroundCommand::SetBackgroundCommand(std::optional<Background> before, std::optional<Background> after,
-                                           nlohmann::json step)
-    : before_(std::move(before)), after_(std::move(after)), step_(std::move(step)) {}
+SetBackgroundCommand::SetBackgroundCommand(Camera view, std::optional<Background> before,
+                                           std::optional<Background> after, nlohmann::json step)
+    : view_(orientation_of(view)), before_(std::move(before)), after_(std::move(after)), step_(std::move(step)) {}
 
 std::size_t SetBackgroundCommand::extra_bytes() const {
     return 256 + (before_ ? before_->bytes.size() : 0) + (after_ ? after_->bytes.size() : 0);
@@ -242,46 +243,102 @@ std::vector<std::uint8_t> read_image_file(const std::filesystem::path& path) {
     return bytes;
 }
 
+// The view a background step means: "view" as a preset name or as {preset, yaw_deg, pitch_deg}
+// (the view op's fields), else the current one.
+Camera background_view(const StepArgs& a, const Document& doc) {
+    if (!a.has("view")) return orientation_of(doc.camera());
+    const nlohmann::json& j = a.json().at("view");
+    Camera c;
+    if (j.is_string()) {
+        c.preset = parse_view_preset(j.get<std::string>());
+        return c;
+    }
+    if (!j.is_object()) throw InvalidInput("field \"view\" is a view name (\"front\", \"right\"…) or {preset, yaw_deg, pitch_deg}");
+    const StepArgs v(j);
+    v.allow_only({"preset", "yaw_deg", "pitch_deg"});
+    c.preset = parse_view_preset(v.string_or("preset", "front"));
+    c.yaw_deg = v.number_or("yaw_deg", 0.0);
+    c.pitch_deg = v.number_or("pitch_deg", 0.0);
+    return c;
+}
+
+// The drawing a step without "image" changes or removes: the one of its view; without "view",
+// when the current view has none and there is exactly one drawing, that one (a recipe written
+// when there was a single drawing for every view still runs).
+const Background* edited_background(const StepArgs& a, const Document& doc, Camera& view) {
+    view = background_view(a, doc);
+    if (const Background* b = doc.background_in(view)) return b;
+    if (!a.has("view") && doc.backgrounds().size() == 1) {
+        view = doc.backgrounds().front().view;
+        return &doc.backgrounds().front();
+    }
+    return nullptr;
+}
+
+Background read_background_image(const StepArgs& a, const StepContext& ctx, const std::string& image) {
+    Background b;
+    const auto path = ctx.resolve_input(image);
+    b.file_name = path.filename().string();
+    b.bytes = read_image_file(path);
+    int channels = 0;
+    const bool png = b.bytes.size() > 8 && b.bytes[0] == 0x89 && b.bytes[1] == 'P';
+    const bool jpeg = b.bytes.size() > 3 && b.bytes[0] == 0xFF && b.bytes[1] == 0xD8;
+    if ((!png && !jpeg) || b.bytes.size() > static_cast<std::size_t>(INT32_MAX) ||
+        !stbi_info_from_memory(b.bytes.data(), static_cast<int>(b.bytes.size()), &b.width_px, &b.height_px, &channels))
+        throw IoError(path.string() + ": not a PNG or JPEG image");
+    if (b.width_px <= 0 || b.height_px <= 0 || static_cast<long long>(b.width_px) * b.height_px > 100'000'000LL)
+        throw IoError(path.string() + ": the image is empty or over 100 megapixels");
+    b.width_mm = a.number_or("width_mm", 200.0);
+    if (!(b.width_mm > 0)) throw InvalidInput("field \"width_mm\" must be positive");
+    b.center = a.has("center") ? a.vec2("center") : Vec2{};
+    b.visible = a.boolean_or("visible", true);
+    return b;
+}
+
+std::string view_name(const Camera& view) {
+    std::string name = to_string(view.preset);
+    if (view.yaw_deg != 0 || view.pitch_deg != 0) name += " (turned)";
+    return name;
+}
+
 std::unique_ptr<Command> make_background_command(const StepArgs& a, const Document& doc, const StepContext& ctx) {
-    a.allow_only({"image", "width_mm", "center", "visible", "remove"});
-    std::optional<Background> after;
+    a.allow_only({"image", "width_mm", "center", "visible", "remove", "view"});
+    Camera view;
+    const Background* current = edited_background(a, doc, view);
+    std::optional<Background> before = current ? std::optional<Background>(*current) : std::nullopt;
     if (a.boolean_or("remove", false)) {
         if (a.has("image") || a.has("width_mm") || a.has("center") || a.has("visible"))
             throw InvalidInput("field \"remove\" takes the reference image away: give no other field with it");
-        if (!doc.background()) throw InvalidInput("there is no reference image to remove");
-        return std::make_unique<SetBackgroundCommand>(doc.background(), std::nullopt, a.json());
+        if (!current)
+            throw InvalidInput(doc.backgrounds().empty()
+                                   ? "there is no reference image to remove"
+                                   : "there is no reference image to remove in the " + view_name(view) + " view");
+        return std::make_unique<SetBackgroundCommand>(view, std::move(before), std::nullopt, a.json());
     }
     const std::string image = a.string_or("image", "");
+    std::optional<Background> after;
     if (!image.empty()) {
-        Background b;
-        const auto path = ctx.resolve_input(image);
-        b.file_name = path.filename().string();
-        b.bytes = read_image_file(path);
-        int channels = 0;
-        const bool png = b.bytes.size() > 8 && b.bytes[0] == 0x89 && b.bytes[1] == 'P';
-        const bool jpeg = b.bytes.size() > 3 && b.bytes[0] == 0xFF && b.bytes[1] == 0xD8;
-        if ((!png && !jpeg) || b.bytes.size() > static_cast<std::size_t>(INT32_MAX) ||
-            !stbi_info_from_memory(b.bytes.data(), static_cast<int>(b.bytes.size()), &b.width_px, &b.height_px,
-                                   &channels))
-            throw IoError(path.string() + ": not a PNG or JPEG image");
-        if (b.width_px <= 0 || b.height_px <= 0 || static_cast<long long>(b.width_px) * b.height_px > 100'000'000LL)
-            throw IoError(path.string() + ": the image is empty or over 100 megapixels");
-        b.width_mm = a.number_or("width_mm", 200.0);
-        if (!(b.width_mm > 0)) throw InvalidInput("field \"width_mm\" must be positive");
-        b.center = a.has("center") ? a.vec2("center") : Vec2{};
-        b.visible = a.boolean_or("visible", true);
-        after = std::move(b);
-    } else if (doc.background()) {
-        // Without an image the step edits the current one (size, place, visibility).
-        after = doc.background();
+        view = background_view(a, doc);  // a new drawing goes to the view named, or the current one
+        after = read_background_image(a, ctx, image);
+        after->view = orientation_of(view);
+        const Background* there = doc.background_in(view);
+        before = there ? std::optional<Background>(*there) : std::nullopt;
+    } else if (current) {
+        // Without an image the step edits the view's drawing (size, place, visibility).
+        after = *current;
         after->width_mm = a.number_or("width_mm", after->width_mm);
         if (!(after->width_mm > 0)) throw InvalidInput("field \"width_mm\" must be positive");
         if (a.has("center")) after->center = a.vec2("center");
         after->visible = a.boolean_or("visible", after->visible);
     } else if (a.has("width_mm") || a.has("center") || a.has("visible")) {
-        throw InvalidInput("there is no reference image to change: give \"image\"");
+        throw InvalidInput(doc.backgrounds().empty()
+                               ? "there is no reference image to change: give \"image\""
+                               : "there is no reference image in the " + view_name(view) +
+                                     " view to change: give \"image\"");
+    } else {
+        return std::make_unique<SetBackgroundCommand>(view, before, before, a.json());  // nothing to change
     }
-    return std::make_unique<SetBackgroundCommand>(doc.background(), std::move(after), a.json());
+    return std::make_unique<SetBackgroundCommand>(view, std::move(before), std::move(after), a.json());
 }
 
 }  // namespace

@@ -83,18 +83,20 @@ private:
     std::string label_;
 };
 
-//! Sets or clears the reference drawing.
+//! Sets, changes or clears the reference drawing of one view; the other views' stay.
 class SetBackgroundCommand : public Command {
 public:
-    SetBackgroundCommand(std::optional<Background> before, std::optional<Background> after, nlohmann::json step);
+    SetBackgroundCommand(Camera view, std::optional<Background> before, std::optional<Background> after,
+                         nlohmann::json step);
     std::string op() const override { return "background"; }
     std::string label() const override { return after_ ? "Set reference image" : "Remove reference image"; }
-    void apply(Document& doc) override { doc.set_background(after_); }
-    void revert(Document& doc) override { doc.set_background(before_); }
+    void apply(Document& doc) override { doc.set_background(view_, after_); }
+    void revert(Document& doc) override { doc.set_background(view_, before_); }
     nlohmann::json to_json() const override { return step_; }
     std::size_t extra_bytes() const override;
 
 private:
+    Camera view_;
     std::optional<Background> before_, after_;
     nlohmann::json step_;
 };
