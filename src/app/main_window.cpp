@@ -59,6 +59,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setCentralWidget(viewport_);
     message_ = new CursorMessage(this);
     hint_label_ = new QLabel(this);
+    hint_label_->setObjectName("tool_hint");
     statusBar()->addWidget(hint_label_, 1);
 
     connect(editor_, &Editor::error, this, &MainWindow::show_error);

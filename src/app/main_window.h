@@ -86,6 +86,8 @@ private:
     void build_toolbars();
     QToolBar* make_toolbar(const QString& name, const QString& title, Qt::ToolBarArea area);
     void activate_tool(Tool* tool);
+    //! The tool's status notes go to the status bar, and the hint label keeps up with its stage.
+    void watch_tool_status(Tool* tool);
     void add_primitive(PrimitiveShape shape);
     void add_primitive_at(PrimitiveShape shape, Vec3 centre);
     void edit_selected_curve();

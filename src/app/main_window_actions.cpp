@@ -64,7 +64,7 @@ void MainWindow::build_tool_actions() {
         a->setCheckable(true);
         tool_group_->addAction(a);
         connect(a, &QAction::triggered, this, [this, tool] { activate_tool(tool); });
-        connect(tool, &Tool::status, this, [this](const QString& note) { statusBar()->showMessage(note, 8000); });
+        watch_tool_status(tool);
         return a;
     };
     place_tool_ = new PlaceTool(*editor_, *viewport_, this);
@@ -306,6 +306,15 @@ void MainWindow::build_toolbars() {
 void MainWindow::activate_tool(Tool* tool) {
     viewport_->set_tool(tool);
     hint_label_->setText(tool->hint());
+}
+
+void MainWindow::watch_tool_status(Tool* tool) {
+    // The note shows for a while; the hint under it (shown again when the note times out)
+    // follows the tool's stage, so it never asks again for what was already done.
+    connect(tool, &Tool::status, this, [this, tool](const QString& note) {
+        statusBar()->showMessage(note, 8000);
+        if (viewport_->tool() == tool) hint_label_->setText(tool->hint());
+    });
 }
 
 void MainWindow::edit_selected_curve() {

@@ -26,7 +26,7 @@ void MainWindow::build_ops_actions() {
     lasso->setCheckable(true);
     tool_group_->addAction(lasso);
     connect(lasso, &QAction::triggered, this, [this] { activate_tool(region_tool_); });
-    connect(region_tool_, &Tool::status, this, [this](const QString& note) { statusBar()->showMessage(note, 8000); });
+    watch_tool_status(region_tool_);
 
     QAction* clear = make_action("region_clear", tr("Clear region"), "lasso_clear", {QKeySequence(Qt::SHIFT | Qt::Key_L)},
                                  tr("Forget the lassoed region: the tools act on the whole selected object again"));

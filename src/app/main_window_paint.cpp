@@ -83,7 +83,7 @@ void MainWindow::build_paint_actions() {
         a->setCheckable(true);
         tool_group_->addAction(a);
         connect(a, &QAction::triggered, this, [this, tool] { activate_tool(tool); });
-        connect(tool, &Tool::status, this, [this](const QString& note) { statusBar()->showMessage(note, 8000); });
+        watch_tool_status(tool);
         return a;
     };
     paint_curve_tool_ = new PaintTool(PaintTool::Mode::Curve, *paint_state_, *editor_, *viewport_, this);

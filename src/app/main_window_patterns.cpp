@@ -20,7 +20,7 @@ void MainWindow::build_pattern_actions() {
     a->setCheckable(true);
     tool_group_->addAction(a);
     connect(a, &QAction::triggered, this, [this, seam] { activate_tool(seam); });
-    connect(seam, &Tool::status, this, [this](const QString& note) { statusBar()->showMessage(note, 8000); });
+    watch_tool_status(seam);
 
     connect(make_action("seam_outline", tr("Outline seam"), "seam_outline", {QKeySequence(Qt::SHIFT | Qt::Key_N)},
                         tr("Sew the selected part along its outline as seen now: the classic front and back pieces")),

@@ -179,6 +179,8 @@ void BoxDeformTool::mouse_release(QMouseEvent* event) {
             {"grid", {nu_, nv_}},
             {"drags", {{{"from", to_json(drag_from_)}, {"to", to_json(to)}}}}};
         if (!editor_.run_step(step)) rebuild();
+        else emit status(tr("Deformed %1: drag another control point; click a side to add one, right-click one to "
+                            "delete it; Esc ends").arg(QString::fromStdString(object_)));
     }
     viewport_.set_preview_meshes({});
 }

@@ -1,5 +1,6 @@
 // The local disk tool: O and its normal arrow, the geodesic disk as a colour ramp, Up/Down for r,
 // a live drag, one deform_disk step on release.
+#include <QFontMetricsF>
 #include <QPainter>
 
 #include <cmath>
@@ -16,6 +17,9 @@ namespace easytoy {
 namespace {
 const QColor kInk(0x33, 0x41, 0x5c);
 constexpr double kGrabPx = 14;
+constexpr double kArrowPx = 60;   // the arrow of a normal in the view plane
+constexpr double kFlatArrow = 0.05;  // shorter (relative): the normal points at the viewer, no head
+constexpr double kRingPx = 9;     // the ⊙ drawn around O then
 
 // The colour ramp of the disk: pale yellow at the rim (c = 0) to red at O (c = 1).
 QColor ramp(double c) { return QColor::fromHsvF(0.16 * (1 - c), 0.35 + 0.6 * c, 1.0); }
@@ -139,7 +143,7 @@ bool DiskDeformTool::key_press(QKeyEvent* event) {
         return true;
     }
     if ((event->key() != Qt::Key_Up && event->key() != Qt::Key_Down) || dragging_) return false;
-    const double step = event->modifiers() & Qt::ShiftModifier ? 1.03 : 1.15;
+    const double step = event->modifiers() & Qt::ShiftModifier ? kFineRadiusStep : kRadiusStep;
     if (!(radius_ > 0)) radius_ = 10;
     radius_ = std::clamp(event->key() == Qt::Key_Up ? radius_ * step : radius_ / step, 0.5, 2000.0);
     if (!object_.empty()) rebuild();
@@ -176,28 +180,56 @@ void DiskDeformTool::paint_overlay(QPainter& p) {
         p.drawEllipse(viewport_.to_pixel(cam.to_view(q)), 2.2, 2.2);
     }
     // O and its normal, as an arrow on the screen (a ring when the normal points at the viewer).
-    const Vec3 nw = disk_->normal_world();
-    const QPointF c = viewport_.to_pixel(cam.to_view(disk_->center_world() + (dragging_ ? shift : Vec3{})));
-    const QPointF d(dot(nw, cam.u_axis()), -dot(nw, cam.v_axis()));
-    const QPointF tip = c + 60 * d;
+    const QLineF arrow = arrow_px();
+    const QPointF c = arrow.p1(), tip = arrow.p2(), d = (tip - c) / kArrowPx;
     p.setPen(QPen(kInk, 2.5, Qt::SolidLine, Qt::RoundCap));
     p.setBrush(Qt::NoBrush);
     p.drawLine(c, tip);
     const double len = std::hypot(d.x(), d.y());
-    if (len > 0.05) {
+    if (len > kFlatArrow) {
         const QPointF u = d / len, side(-u.y(), u.x());
         p.setBrush(kInk);
         p.drawPolygon(QPolygonF({tip + 4 * u, tip - 8 * u + 5 * side, tip - 8 * u - 5 * side}));
     }
-    if (dot(nw, w) > 0.9) {  // pointing out of the screen: the usual ⊙
+    if (dot(disk_->normal_world(), w) > 0.9) {  // pointing out of the screen: the usual ⊙
         p.setBrush(Qt::NoBrush);
-        p.drawEllipse(c, 9, 9);
+        p.drawEllipse(c, kRingPx, kRingPx);
     }
     p.setBrush(Qt::white);
     p.setPen(QPen(kInk, 1.5));
     p.drawEllipse(c, 4.5, 4.5);
+    // The label on a light card (it stands over the colour ramp), away from the arrow.
+    const QRectF label = radius_label_px();
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(255, 255, 255, 200));
+    p.drawRoundedRect(label, 3, 3);
     p.setPen(kInk);
-    p.drawText(c + QPointF(10, -10), tr("r = %1 mm").arg(radius_, 0, 'f', 1));
+    p.drawText(label, Qt::AlignCenter, radius_text());
+}
+
+QLineF DiskDeformTool::arrow_px() const {
+    if (!disk_) return {};
+    const Camera& cam = editor_.doc().camera();
+    const Vec3 shift = dragging_ ? magnitude_ * disk_->normal_world() : Vec3{};
+    const Vec3 nw = disk_->normal_world();
+    const QPointF c = viewport_.to_pixel(cam.to_view(disk_->center_world() + shift));
+    const QPointF d(dot(nw, cam.u_axis()), -dot(nw, cam.v_axis()));
+    return {c, c + kArrowPx * d};
+}
+
+QString DiskDeformTool::radius_text() const { return tr("r = %1 mm").arg(radius_, 0, 'f', 1); }
+
+QRectF DiskDeformTool::radius_label_px() const {
+    const QLineF arrow = arrow_px();
+    const QSizeF size = QFontMetricsF(viewport_.font()).size(0, radius_text()) + QSizeF(8, 4);
+    // Straight back from the arrow (to the right when it points at the viewer), clear of O's ring
+    // and of the arrowhead, which can reach back past O when the arrow is short.
+    const double len = arrow.length();
+    const QPointF back = len > kFlatArrow * kArrowPx ? -(arrow.p2() - arrow.p1()) / len : QPointF(1, 0);
+    const double reach = std::abs(back.x()) * size.width() / 2 + std::abs(back.y()) * size.height() / 2;
+    QRectF r(QPointF(), size);
+    r.moveCenter(arrow.p1() + (kRingPx + 4 + reach) * back);
+    return r;
 }
 
 }  // namespace easytoy

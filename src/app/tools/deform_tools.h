@@ -4,7 +4,9 @@
 // session replays. A result whose surface crosses itself is reported in the status bar by the
 // command's warning.
 #pragma once
+#include <QLineF>
 #include <QPointF>
+#include <QRectF>
 
 #include <memory>
 #include <optional>
@@ -21,8 +23,9 @@ namespace easytoy {
 struct ChangeEvent;
 
 //! Local disk (D): click an object to choose O (its normal is drawn as an arrow, the geodesic disk
-//! as a colour ramp), Up/Down change r, drag from O to extrude (towards where the arrow points on
-//! screen) or intrude; release commits.
+//! as a colour ramp), Up/Down change r by kRadiusStep (Shift: kFineRadiusStep), drag from O to
+//! extrude (towards where the arrow points on screen) or intrude; release commits. The radius
+//! label stands beside O on the side away from the arrow.
 class DiskDeformTool : public Tool {
     Q_OBJECT
 public:
@@ -36,14 +39,22 @@ public:
     bool key_press(QKeyEvent* event) override;
     void paint_overlay(QPainter& painter) override;
 
+    //! Up/Down multiply or divide the radius by this (Shift: the fine step).
+    static constexpr double kRadiusStep = 1.05, kFineRadiusStep = 1.01;
+
     double radius() const { return radius_; }
     const DiskSelection* selection() const { return disk_.get(); }
+    //! What the overlay draws for O, in widget pixels: the arrow from O to its tip (zero length
+    //! when no disk), and the radius label's box.
+    QLineF arrow_px() const;
+    QRectF radius_label_px() const;
 
 private:
     bool choose(Vec2 uv);
     void rebuild();
     void on_change(const ChangeEvent& e);
     void cancel_drag();
+    QString radius_text() const;
 
     std::string object_;
     Vec2 center_uv_{};
