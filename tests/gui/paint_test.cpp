@@ -179,6 +179,7 @@ private slots:
         // One undo: the stripe is 3 mm again.
         w.action("undo")->trigger();
         QCOMPARE(width(), 3.0);
+        QCOMPARE(box->value(), 3.0);  // the box shows the curve's width again
         const double seen_undone = seen();
         QVERIFY2(std::abs(seen_undone - 3) < 0.4, qPrintable(QString::number(seen_undone)));
 

@@ -27,7 +27,11 @@ QColor qcolor(Color c) { return QColor(c.r, c.g, c.b); }
 
 PaintTool::PaintTool(Mode mode, PaintState& state, Editor& editor, Viewport& viewport, QObject* parent)
     : Tool(editor, viewport, parent), mode_(mode), state_(state) {
-    if (mode_ == Mode::Curve) connect(&state_, &PaintState::width_changed, this, &PaintTool::apply_width);
+    if (mode_ != Mode::Curve) return;
+    connect(&state_, &PaintState::width_changed, this, &PaintTool::apply_width);
+    connect(&editor_, &Editor::changed, this, [this](const ChangeEvent& e) {
+        if (active_ && e.kind == ChangeKind::ObjectChanged && e.id == state_.edit_object) show_edited_width();
+    });
 }
 
 QString PaintTool::hint() const {
@@ -218,17 +222,30 @@ void PaintTool::finish_stroke() {
     }
 }
 
+const PaintLayer* PaintTool::width_target() const {
+    const SceneObject* o = state_.edit_object.empty() ? nullptr : editor_.doc().find_object(state_.edit_object);
+    if (!o) return nullptr;
+    for (const PaintLayer& l : o->paint)
+        if (l.id == state_.edit_layer && l.kind == PaintKind::Curve) return &l;
+    return nullptr;
+}
+
 void PaintTool::apply_width() {
-    if (!active_ || dragged_ >= 0 || state_.edit_object.empty()) return;
-    const SceneObject* o = editor_.doc().find_object(state_.edit_object);
-    if (!o) return;
-    const auto l = std::find_if(o->paint.begin(), o->paint.end(), [&](const PaintLayer& x) {
-        return x.id == state_.edit_layer && x.kind == PaintKind::Curve;
-    });
-    if (l == o->paint.end() || l->width_mm == state_.width_mm()) return;
-    editor_.run_gesture_step({{"op", "paint_layer"}, {"object", o->id}, {"layer", l->id}, {"width", state_.width_mm()}},
-                             "paint width " + o->id + "/" + l->id);
+    if (!active_ || showing_width_ || dragged_ >= 0) return;
+    const PaintLayer* l = width_target();
+    if (!l || l->width_mm == state_.width_mm()) return;
+    editor_.run_gesture_step(
+        {{"op", "paint_layer"}, {"object", state_.edit_object}, {"layer", l->id}, {"width", state_.width_mm()}},
+        "paint width " + state_.edit_object + "/" + l->id);
     viewport_.update();
+}
+
+void PaintTool::show_edited_width() {
+    const PaintLayer* l = width_target();
+    if (!l || l->width_mm == state_.width_mm()) return;
+    showing_width_ = true;
+    state_.set_width_mm(l->width_mm);
+    showing_width_ = false;
 }
 
 bool PaintTool::key_press(QKeyEvent* event) {

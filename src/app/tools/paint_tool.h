@@ -44,10 +44,15 @@ private:
     void preview_drag(Vec2 to);
     //! Gives the edited curve the current width (the curve tool, while active).
     void apply_width();
+    //! The width box shows the edited curve's width again (after an undo or redo of it).
+    void show_edited_width();
+    //! The edited curve, whatever the view (nullptr if none).
+    const PaintLayer* width_target() const;
 
     Mode mode_;
     PaintState& state_;
     bool active_ = false;
+    bool showing_width_ = false;  //!< show_edited_width() is setting the box: not an edit
     bool drawing_ = false;
     std::vector<Vec2> stroke_;  //!< view-plane mm
     int dragged_ = -1;          //!< control point being dragged
