@@ -59,6 +59,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setCentralWidget(viewport_);
     message_ = new CursorMessage(this);
     hint_label_ = new QLabel(this);
+    hint_label_->setObjectName("tool_hint");
     statusBar()->addWidget(hint_label_, 1);
 
     connect(editor_, &Editor::error, this, &MainWindow::show_error);
@@ -68,7 +69,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             update_undo_actions();
             update_title();
         }
-        if (e.kind == ChangeKind::BackgroundChanged || e.kind == ChangeKind::Reset) sync_background_actions();
+        if (e.kind == ChangeKind::BackgroundChanged || e.kind == ChangeKind::CameraChanged || e.kind == ChangeKind::Reset)
+            sync_background_actions();  // the drawing of the view now shown
     });
     connect(viewport_, &Viewport::gl_failed, this, &MainWindow::show_error);
 

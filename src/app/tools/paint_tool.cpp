@@ -13,6 +13,7 @@
 #include "core/doc/step_args.h"
 #include "core/paint/anchor.h"
 #include "core/util/errors.h"
+#include "core/view/view_orientation.h"
 
 namespace easytoy {
 
@@ -20,18 +21,18 @@ namespace {
 
 constexpr double kGrabPx = 7;
 
-// Same orientation: view-plane coordinates of one map to the other by a shift only, so control
-// points drawn in `a` can be shown and dragged in `b`.
-bool same_orientation(const Camera& a, const Camera& b) {
-    return norm(a.u_axis() - b.u_axis()) < 1e-9 && norm(a.v_axis() - b.v_axis()) < 1e-9;
-}
-
 QColor qcolor(Color c) { return QColor(c.r, c.g, c.b); }
 
 }  // namespace
 
 PaintTool::PaintTool(Mode mode, PaintState& state, Editor& editor, Viewport& viewport, QObject* parent)
-    : Tool(editor, viewport, parent), mode_(mode), state_(state) {}
+    : Tool(editor, viewport, parent), mode_(mode), state_(state) {
+    if (mode_ != Mode::Curve) return;
+    connect(&state_, &PaintState::width_changed, this, &PaintTool::apply_width);
+    connect(&editor_, &Editor::changed, this, [this](const ChangeEvent& e) {
+        if (active_ && e.kind == ChangeKind::ObjectChanged && e.id == state_.edit_object) show_edited_width();
+    });
+}
 
 QString PaintTool::hint() const {
     switch (mode_) {
@@ -44,9 +45,13 @@ QString PaintTool::hint() const {
     return {};
 }
 
-void PaintTool::activate() { viewport_.update(); }
+void PaintTool::activate() {
+    active_ = true;
+    viewport_.update();
+}
 
 void PaintTool::deactivate() {
+    active_ = false;
     drawing_ = false;
     stroke_.clear();
     if (dragged_ >= 0) viewport_.set_preview_paint({}, {});
@@ -60,7 +65,7 @@ const PaintLayer* PaintTool::edited_curve() const {
     if (!o) return nullptr;
     for (const PaintLayer& l : o->paint)
         if (l.id == state_.edit_layer && l.kind == PaintKind::Curve && !l.curve.empty() &&
-            same_orientation(l.view, editor_.doc().camera()))
+            same_orientation(l.view, editor_.doc().camera()))  // its control points map by a shift
             return &l;
     return nullptr;
 }
@@ -215,6 +220,32 @@ void PaintTool::finish_stroke() {
         emit status(tr("Drag the curve's control points to reshape it; click on it to add one, right-click one to "
                        "delete it"));
     }
+}
+
+const PaintLayer* PaintTool::width_target() const {
+    const SceneObject* o = state_.edit_object.empty() ? nullptr : editor_.doc().find_object(state_.edit_object);
+    if (!o) return nullptr;
+    for (const PaintLayer& l : o->paint)
+        if (l.id == state_.edit_layer && l.kind == PaintKind::Curve) return &l;
+    return nullptr;
+}
+
+void PaintTool::apply_width() {
+    if (!active_ || showing_width_ || dragged_ >= 0) return;
+    const PaintLayer* l = width_target();
+    if (!l || l->width_mm == state_.width_mm()) return;
+    editor_.run_gesture_step(
+        {{"op", "paint_layer"}, {"object", state_.edit_object}, {"layer", l->id}, {"width", state_.width_mm()}},
+        "paint width " + state_.edit_object + "/" + l->id);
+    viewport_.update();
+}
+
+void PaintTool::show_edited_width() {
+    const PaintLayer* l = width_target();
+    if (!l || l->width_mm == state_.width_mm()) return;
+    showing_width_ = true;
+    state_.set_width_mm(l->width_mm);
+    showing_width_ = false;
 }
 
 bool PaintTool::key_press(QKeyEvent* event) {

@@ -69,6 +69,10 @@ public:
     nlohmann::json to_json() const override { return step_; }
     void held_meshes(std::vector<const Mesh*>& out) const override;
     std::size_t extra_bytes() const override;
+    //! Takes a next ReplaceObjectsCommand of the same op, with the same fields naming the same
+    //! things (only numbers and flags differ: a width, a thickness), that replaces the same objects
+    //! in place (none added or removed by either): before stays, after and the step become next's.
+    bool merge_with(const Command& next) override;
 
 private:
     static void swap_in(Document& doc, const std::vector<SceneObject>& from, const std::vector<SceneObject>& to,
@@ -79,18 +83,20 @@ private:
     std::string label_;
 };
 
-//! Sets or clears the reference drawing.
+//! Sets, changes or clears the reference drawing of one view; the other views' stay.
 class SetBackgroundCommand : public Command {
 public:
-    SetBackgroundCommand(std::optional<Background> before, std::optional<Background> after, nlohmann::json step);
+    SetBackgroundCommand(Camera view, std::optional<Background> before, std::optional<Background> after,
+                         nlohmann::json step);
     std::string op() const override { return "background"; }
     std::string label() const override { return after_ ? "Set reference image" : "Remove reference image"; }
-    void apply(Document& doc) override { doc.set_background(after_); }
-    void revert(Document& doc) override { doc.set_background(before_); }
+    void apply(Document& doc) override { doc.set_background(view_, after_); }
+    void revert(Document& doc) override { doc.set_background(view_, before_); }
     nlohmann::json to_json() const override { return step_; }
     std::size_t extra_bytes() const override;
 
 private:
+    Camera view_;
     std::optional<Background> before_, after_;
     nlohmann::json step_;
 };
