@@ -39,6 +39,16 @@ foreach(script ${EASYTOY_RECIPE_TESTS})
   set_tests_properties(recipe.${name} PROPERTIES LABELS recipe TIMEOUT ${recipe_timeout})
 endforeach()
 
+# Replays are deterministic: the sample teddy and every corpus toy, each run twice in two
+# processes, write the same bytes (one test a recipe, so ctest spreads them over both cores).
+file(GLOB EASYTOY_REPLAY_RECIPES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/corpus/*.json)
+foreach(recipe ${PROJECT_SOURCE_DIR}/examples/teddy.json ${EASYTOY_REPLAY_RECIPES})
+  get_filename_component(name ${recipe} NAME_WE)
+  add_test(NAME determinism.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism/replay_twice.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} ${recipe})
+  set_tests_properties(determinism.${name} PROPERTIES LABELS determinism TIMEOUT ${recipe_timeout})
+endforeach()
+
 # Source checks: no class or struct name defined twice (an ODR violation that compiles).
 add_test(NAME lint.odr COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-odr ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(lint.odr PROPERTIES LABELS lint TIMEOUT 60)
