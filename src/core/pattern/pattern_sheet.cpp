@@ -12,6 +12,7 @@ namespace easytoy {
 namespace {
 
 constexpr double kNotchMm = 4;
+constexpr double kAdvancePerCap = 0.71;  // mean character width over cap height (sans)
 
 SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
     SheetPiece s;
@@ -41,9 +42,18 @@ SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
         const Vec2 d = pl.apply_linear(l.direction);
         s.texts.push_back({pl.apply(l.position), readable(std::atan2(d.y, d.x)), 3.5, l.label});
     }
+    // The name and count at the centroid, smaller on a small piece so that they stay inside it
+    // (a text's width is about 0.71 of its cap height a character) and never run over the next.
     const Vec2 c = pl.apply(polygon_centroid(p.outline));
-    s.texts.push_back({c + Vec2{0, 4}, 0, 6, p.name});
-    s.texts.push_back({c + Vec2{0, -4}, 0, 4, p.count_text});
+    double x0 = 1e300, x1 = -1e300;
+    for (Vec2 q : s.sewing) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x);
+    auto fitted = [&](double size, const std::string& text) {
+        const double room = 0.8 * std::max(x1 - x0, 0.0);
+        return std::clamp(room / (kAdvancePerCap * std::max<std::size_t>(text.size(), 1)), 1.0, size);
+    };
+    const double name_size = fitted(6, p.name), count_size = fitted(4, p.count_text);
+    s.texts.push_back({c + Vec2{0, 0.7 * name_size}, 0, name_size, p.name});
+    s.texts.push_back({c + Vec2{0, -0.6 * name_size - count_size}, 0, count_size, p.count_text});
     const Vec2 from = pl.apply(p.grain.from), to = pl.apply(p.grain.to);
     const Vec2 dir = norm(to - from) > 0 ? (1.0 / norm(to - from)) * (to - from) : Vec2{0, 1};
     const Vec2 side{-dir.y, dir.x};

@@ -24,8 +24,8 @@
 // t = L/2 with L the mean of the two sides' lengths. Labels: seam label + number ("A1", "A2"…),
 // numbered by t, identical on both sides.
 //
-// Cut count: a piece congruent to an earlier one (same shape within max(0.5 mm, 0.2 % of its
-// bounding-box diagonal), same colour) is marked duplicate_of that piece, which then says "cut 2" (congruent by a rotation)
+// Cut count: a piece congruent to an earlier one (areas within 0.5 %, same shape within max(1 mm,
+// 0.5 % of its bounding-box diagonal), same colour) is marked duplicate_of that piece, which then says "cut 2" (congruent by a rotation)
 // or "cut 2, one mirrored" (congruent only by a reflection: a symmetric pair). Duplicates are
 // kept in the list (1:1 with patches) but layout and exports skip them by default.
 //

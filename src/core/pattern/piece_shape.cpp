@@ -144,7 +144,7 @@ bool congruent(const std::vector<Vec2>& a, const std::vector<Vec2>& b_in, bool r
         std::reverse(b.begin(), b.end());
     }
     const double area_a = polygon_area(a), area_b = polygon_area(b);
-    if (std::abs(area_a - area_b) > 0.01 * std::abs(area_a)) return false;
+    if (std::abs(area_a - area_b) > 0.005 * std::abs(area_a)) return false;  // twins: areas within 0.5 %
     if (std::abs(polygon_perimeter(a) - polygon_perimeter(b)) > 0.02 * polygon_perimeter(a) + 2 * tolerance) return false;
     const Moments ma = moments(a), mb = moments(b);
     // Samples of each against the other's exact outline (samples against samples would cut
@@ -195,7 +195,10 @@ void mark_duplicates(std::vector<PatternPiece>& pieces) {
         if (p.duplicate_of >= 0) continue;
         double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
         for (Vec2 q : p.outline) lo_x = std::min(lo_x, q.x), hi_x = std::max(hi_x, q.x), lo_y = std::min(lo_y, q.y), hi_y = std::max(hi_y, q.y);
-        const double tol = std::max(0.5, 0.002 * std::hypot(hi_x - lo_x, hi_y - lo_y));
+        // Within what a plush maker cuts to (a millimetre, or 0.5 % of a big piece): the halves of
+        // a symmetric toy are flattened each on its own mesh, which is symmetric only to the
+        // meshing, and came out a little over 0.5 mm apart at the star's tips.
+        const double tol = std::max(1.0, 0.005 * std::hypot(hi_x - lo_x, hi_y - lo_y));
         int mirrored = 0;
         for (std::size_t j = i + 1; j < pieces.size(); ++j) {
             PatternPiece& q = pieces[j];

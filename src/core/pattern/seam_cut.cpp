@@ -720,7 +720,7 @@ SeamCut assemble(const Cutter& c, const std::vector<std::vector<std::uint32_t>>&
 // Patches smaller than 1 % of the object's area (or than 100 mm² when that is under a tenth of
 // it) are slivers: a seam doubling back or two seams almost meeting cut them off, and nobody
 // can sew a piece of a few mm². Each is joined to the neighbour it shares the longest seam with
-// (those seam edges are no longer cut), as long as no piece stops being a disk.
+// (those seam edges are no longer cut), as long as every piece stays a disk.
 double patch_area(const Patch& p) {
     double a = 0;
     for (const auto& t : p.triangles) a += 0.5 * norm(cross(p.positions[t[1]] - p.positions[t[0]], p.positions[t[2]] - p.positions[t[0]]));
@@ -732,6 +732,9 @@ std::size_t non_disks(const SeamCut& cut) {
 }
 
 void merge_slivers(Cutter& c, SeamCut& result, const std::vector<std::uint32_t>& face_id) {
+    // Only a cut whose pieces are all disks, the one that gets flattened: the intermediate cuts
+    // of suggest_seams, with pieces still to open, keep their structure.
+    if (non_disks(result) > 0) return;
     for (int pass = 0; pass < 8; ++pass) {
         std::vector<double> area(result.patches.size());
         double total = 0;
@@ -761,8 +764,8 @@ void merge_slivers(Cutter& c, SeamCut& result, const std::vector<std::uint32_t>&
             return std::pair<Cutter, SeamCut>{std::move(trial), std::move(next)};
         };
         auto [trial, next] = uncut(true);
-        if (non_disks(next) > non_disks(result)) std::tie(trial, next) = uncut(false);
-        if (non_disks(next) > non_disks(result)) return;
+        if (non_disks(next) > 0) std::tie(trial, next) = uncut(false);
+        if (non_disks(next) > 0) return;
         c = std::move(trial);
         result = std::move(next);
         ++result.slivers_merged;
