@@ -6,6 +6,7 @@
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -13,6 +14,7 @@
 #include <QSignalBlocker>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <QWheelEvent>
 
 #include <algorithm>
 #include <map>
@@ -49,10 +51,13 @@ PatternView::PatternView(QWidget* parent) : QWidget(parent) {
     setObjectName("pattern_view");
     setMinimumSize(240, 200);
     setAutoFillBackground(true);
+    setFocusPolicy(Qt::ClickFocus);
+    setToolTip(tr("Wheel: zoom; right or middle drag: pan; double click or Home: fit"));
 }
 
 void PatternView::set_patterns(std::shared_ptr<const PatternSet> set) {
     set_ = std::move(set);
+    sheets_ = set_ ? make_sheets(set_->pieces, set_->layout) : std::vector<Sheet>{};
     if (!set_ || selected_ >= int(set_->pieces.size())) selected_ = -1;
     update();
 }
@@ -68,6 +73,61 @@ void PatternView::select(int piece) {
 }
 
 QTransform PatternView::sheet_transform() const {
+    // The user's zoom about the widget's centre, then the pan, over the fitted view.
+    const QPointF centre(width() / 2.0, height() / 2.0);
+    QTransform user;
+    user.translate(centre.x() + pan_.x(), centre.y() + pan_.y());
+    user.scale(zoom_, zoom_);
+    user.translate(-centre.x(), -centre.y());
+    return fitted_transform() * user;
+}
+
+void PatternView::zoom_by(double factor, QPointF about) {
+    const double next = std::clamp(zoom_ * factor, 1.0 / 4, 64.0);
+    // Keep the sheet point under `about` where it is.
+    const QPointF centre(width() / 2.0, height() / 2.0);
+    const QPointF rel = about - centre - pan_;
+    pan_ += rel - rel * (next / zoom_);
+    zoom_ = next;
+    update();
+}
+
+void PatternView::fit() {
+    zoom_ = 1;
+    pan_ = {};
+    update();
+}
+
+void PatternView::wheelEvent(QWheelEvent* event) {
+    const double steps = event->angleDelta().y() / 120.0;
+    if (steps != 0) zoom_by(std::pow(1.2, steps), event->position());
+    event->accept();
+}
+
+void PatternView::keyPressEvent(QKeyEvent* event) {
+    const QPointF centre(width() / 2.0, height() / 2.0);
+    switch (event->key()) {
+    case Qt::Key_Plus:
+    case Qt::Key_Equal: zoom_by(1.25, centre); break;
+    case Qt::Key_Minus: zoom_by(1 / 1.25, centre); break;
+    case Qt::Key_Home: fit(); break;
+    default: QWidget::keyPressEvent(event); return;
+    }
+    event->accept();
+}
+
+void PatternView::mouseDoubleClickEvent(QMouseEvent*) { fit(); }
+
+void PatternView::mouseMoveEvent(QMouseEvent* event) {
+    if (!panning_) return;
+    pan_ += event->position() - drag_from_;
+    drag_from_ = event->position();
+    update();
+}
+
+void PatternView::mouseReleaseEvent(QMouseEvent*) { panning_ = false; }
+
+QTransform PatternView::fitted_transform() const {
     if (!set_ || set_->layout.width_mm <= 0) return {};
     // The used part of the fabric (its bounding box), fitted into the widget, y up.
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
@@ -146,22 +206,38 @@ void PatternView::paintEvent(QPaintEvent*) {
             const Vec2 a = pl.apply(n.position), b = pl.apply(n.position + 4.0 * n.normal);
             p.drawLine(t.map(QPointF(a.x, a.y)), t.map(QPointF(b.x, b.y)));
         }
-        // Name and count at the middle, when there is room.
-        if (px_per_mm > 0.25) {
-            QPointF c;
-            for (QPointF q : sew) c += q;
-            c /= std::max<qsizetype>(1, sew.size());
-            p.setPen(QColor(20, 20, 20));
-            p.drawText(QRectF(c - QPointF(60, 14), QSizeF(120, 28)), Qt::AlignCenter,
-                       QString::fromStdString(piece.name + "\n" + piece.count_text));
-        }
     }
+    // The texts the exports print, at their size: the name and count, the grain line's word, the
+    // seam letters along every seam and the notches' numbers; a text under 5 px is left out.
+    p.setPen(QColor(20, 20, 20));
+    for (const Sheet& sheet : sheets_)
+        for (const SheetPiece& sp : sheet.pieces)
+            for (const SheetText& text : sp.texts) {
+                const double px = text.size_mm * px_per_mm * 1.4;  // cap height -> font size
+                if (px < 5) continue;
+                QFont font = p.font();
+                font.setPixelSize(std::max(1, int(std::lround(std::min(px, 48.0)))));
+                p.setFont(font);
+                const QPointF at = t.map(QPointF(text.at.x, text.at.y));
+                p.save();
+                p.translate(at);
+                p.rotate(-text.angle * 180 / std::numbers::pi);  // y is flipped on the widget
+                const QString s = QString::fromStdString(text.text);
+                double w = QFontMetricsF(font).horizontalAdvance(s);
+                p.drawText(QPointF(-w / 2, 0), s);
+                p.restore();
+            }
     p.setPen(QColor(90, 90, 90));
     p.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignTop | Qt::AlignRight,
                tr("fabric %1 mm wide, %2 mm used").arg(set_->layout.width_mm, 0, 'f', 0).arg(set_->layout.length_mm, 0, 'f', 0));
 }
 
 void PatternView::mousePressEvent(QMouseEvent* event) {
+    if (event->button() == Qt::RightButton || event->button() == Qt::MiddleButton) {
+        panning_ = true;
+        drag_from_ = event->position();
+        return;
+    }
     if (!set_) return;
     const QTransform t = sheet_transform();
     for (const Placement& pl : set_->layout.placements) {
@@ -174,6 +250,9 @@ void PatternView::mousePressEvent(QMouseEvent* event) {
         }
     }
     selected_ = -1;
+    // A left drag off the pieces pans too.
+    panning_ = true;
+    drag_from_ = event->position();
     update();
     emit piece_clicked(-1);
 }

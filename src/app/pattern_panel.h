@@ -12,9 +12,11 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "core/doc/pattern_build.h"
 #include "core/doc/preview_build.h"
+#include "core/pattern/pattern_sheet.h"
 #include "core/pattern/suggest_seams.h"
 
 class QLabel;
@@ -45,13 +47,31 @@ signals:
 protected:
     void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+
+public:
+    //! The wheel zooms about the cursor (+/− keys about the centre), a right or middle drag, or a
+    //! left drag off the pieces, pans; a double click or Home fits the pieces again.
+    double zoom() const { return zoom_; }
+    void zoom_by(double factor, QPointF about);
+    void fit();
 
 private:
-    //! Sheet mm → widget px.
+    //! Sheet mm → widget px: the fitted view, then the user's zoom and pan.
     QTransform sheet_transform() const;
+    QTransform fitted_transform() const;
     std::shared_ptr<const PatternSet> set_;
+    std::vector<Sheet> sheets_;  //!< the pieces as the exports draw them (their texts: names, seam letters)
     bool heat_ = false;
     int selected_ = -1;
+    double zoom_ = 1;
+    QPointF pan_;
+    QPointF drag_from_;
+    bool panning_ = false;
 };
 
 class PatternPanel : public QDockWidget {
