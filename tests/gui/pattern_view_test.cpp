@@ -1,0 +1,88 @@
+// GUI test of the Patterns dock's view: the wheel zooms about the cursor (the sheet point under it
+// stays put), a right drag pans, a double click fits again; the seam letters the exports print
+// are drawn on the pieces.
+#include <QApplication>
+#include <QLabel>
+#include <QWheelEvent>
+#include <QtTest>
+
+#include <cmath>
+
+#include "app/editor.h"
+#include "app/main_window.h"
+#include "app/pattern_panel.h"
+#include "core/pattern/pattern_sheet.h"
+#include "gui_test_support.h"
+
+using namespace easytoy;
+
+namespace {
+
+// The share of the view's pixels that are not its background (the pieces).
+double covered(QWidget* view) {
+    const QImage img = view->grab().toImage();
+    int n = 0;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x)
+            if (img.pixelColor(x, y) != QColor(250, 249, 245)) ++n;
+    return double(n) / (img.width() * img.height());
+}
+
+void wheel(QWidget* w, QPointF at, int steps) {
+    QWheelEvent e(at, w->mapToGlobal(at), QPoint(), QPoint(0, 120 * steps), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase,
+                  false);
+    QApplication::sendEvent(w, &e);
+}
+
+}  // namespace
+
+class PatternViewTest : public QObject {
+    Q_OBJECT
+private slots:
+    void zooms_pans_and_fits() {
+        MainWindow w;
+        QVERIFY(gui_test::show_window(w, 1400, 900));
+        w.action("add_sphere")->trigger();
+        w.editor().select("sphere");
+        w.action("seam_outline")->trigger();
+        auto* dock = w.findChild<PatternPanel*>("patterns_dock");
+        QVERIFY(dock);
+        if (!dock->isVisible()) w.action("patterns_view")->trigger();
+        dock->raise();
+        QTRY_VERIFY_WITH_TIMEOUT(dock->patterns() != nullptr && !dock->busy(), 20000);
+        auto* view = dock->findChild<PatternView*>("pattern_view");
+        QVERIFY(view);
+        // The seam letter is one of the texts drawn on the pieces, as in the exports.
+        bool letter = false;
+        for (const Sheet& s : make_sheets(dock->patterns()->pieces, dock->patterns()->layout))
+            for (const SheetPiece& p : s.pieces)
+                for (const SheetText& t : p.texts) letter = letter || t.text == w.editor().doc().object("sphere").seams[0].id;
+        QVERIFY(letter);
+        const double fitted = covered(view);
+        QVERIFY(fitted > 0.02);
+        // Two wheel steps in at the centre: 1.2² larger, the pieces cover more of the view.
+        const QPointF centre(view->width() / 2.0, view->height() / 2.0);
+        wheel(view, centre, 2);
+        QVERIFY(std::abs(view->zoom() - 1.44) < 1e-9);
+        QTRY_VERIFY(covered(view) > 1.3 * fitted);
+        // A right drag pans: the picture moves with the mouse.
+        const QImage before = view->grab().toImage();
+        QTest::mousePress(view, Qt::RightButton, {}, centre.toPoint());
+        QMouseEvent move(QEvent::MouseMove, centre + QPointF(40, 0), view->mapToGlobal(centre + QPointF(40, 0)), Qt::NoButton,
+                         Qt::RightButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &move);
+        QTest::mouseRelease(view, Qt::RightButton, {}, (centre + QPointF(40, 0)).toPoint());
+        QVERIFY(view->grab().toImage() != before);
+        QCOMPARE(view->zoom(), 1.44);
+        // A double click fits again: the same picture as at first.
+        QTest::mouseDClick(view, Qt::LeftButton, {}, QPoint(5, 5));
+        QCOMPARE(view->zoom(), 1.0);
+        QTRY_VERIFY(std::abs(covered(view) - fitted) < 1e-9);
+        // Zooming out below a quarter is refused: the pieces never vanish.
+        wheel(view, centre, -20);
+        QCOMPARE(view->zoom(), 0.25);
+    }
+};
+
+QTEST_MAIN(PatternViewTest)
+#include "pattern_view_test.moc"
