@@ -9,6 +9,16 @@ grep -q '"op":"export"' "$out/log.txt"
 grep -q "wrote $out/teddy.glb" "$out/log.txt"
 test -s "$out/teddy.glb"
 node "$src/tools/validate-gltf.js" "$out/teddy.glb"
+# One glTF node per object, named after it (docs/recipes.md, export), also with the paint baked.
+python3 - "$out/teddy.glb" <<'PY'
+import json, struct, sys
+b = open(sys.argv[1], "rb").read()
+n = struct.unpack("<I", b[12:16])[0]
+gltf = json.loads(b[20:20 + n])
+names = [node["name"] for node in gltf["nodes"]]
+assert sorted(names) == ["body", "ear_left", "ear_right", "muzzle"], names
+assert gltf["scenes"][0]["nodes"] == list(range(len(names))), gltf["scenes"]
+PY
 report=$("$cli" check "$out/teddy.glb")
 echo "$report"
 python3 - "$report" <<'PY'

@@ -50,7 +50,8 @@ void export_scene_objects(const std::vector<const SceneObject*>& objects, const 
         all.height += im.height;
     }
     all.rgba.assign(std::size_t(all.width) * std::size_t(all.height) * 4, 255);
-    TexturedSoup scene;
+    TexturedSoup scene;                 // every object in one soup (OBJ: one object)
+    std::vector<TexturedSoup> placed(objects.size());  // each in world mm (GLB: a node each)
     int y = 0;
     for (std::size_t k = 0; k < objects.size(); ++k) {
         const AtlasImage& im = images[k];
@@ -76,9 +77,19 @@ void export_scene_objects(const std::vector<const SceneObject*>& objects, const 
             if (mirror) std::swap(t[1], t[2]);
             scene.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
         }
+        TexturedSoup& own = placed[k];
+        own.positions.assign(scene.positions.begin() + base, scene.positions.end());
+        own.normals.assign(scene.normals.begin() + base, scene.normals.end());
+        own.uvs.assign(scene.uvs.begin() + base, scene.uvs.end());
+        for (std::size_t i = scene.triangles.size() - s.triangles.size(); i < scene.triangles.size(); ++i) {
+            const auto& t = scene.triangles[i];
+            own.triangles.push_back({t[0] - base, t[1] - base, t[2] - base});
+        }
         y += im.height;
     }
-    if (ext == "glb") write_textured_glb(scene, all, path, "EasyToy");
+    std::vector<TexturedPart> parts;
+    for (std::size_t k = 0; k < objects.size(); ++k) parts.push_back({objects[k]->id, &placed[k]});
+    if (ext == "glb") write_textured_glb(parts, all, path, "EasyToy");
     else write_textured_obj(scene, all, path, "EasyToy");
 }
 

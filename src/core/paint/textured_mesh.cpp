@@ -101,16 +101,15 @@ std::vector<std::uint8_t> encode_png(const AtlasImage& image) {
 
 void write_textured_glb(const TexturedSoup& soup, const AtlasImage& image, const std::filesystem::path& path,
                         const std::string& name) {
-    if (soup.triangles.empty()) throw IoError("cannot write " + path.string() + ": the painted object has no triangles");
+    write_textured_glb(std::vector<TexturedPart>{{name, &soup}}, image, path, name);
+}
+
+void write_textured_glb(const std::vector<TexturedPart>& parts, const AtlasImage& image, const std::filesystem::path& path,
+                        const std::string& name) {
+    if (parts.empty() || std::all_of(parts.begin(), parts.end(), [](const TexturedPart& p) { return p.soup->triangles.empty(); }))
+        throw IoError("cannot write " + path.string() + ": the painted object has no triangles");
     tinygltf::Model model = gltf::new_model();
-    std::vector<float> uv;
-    uv.reserve(2 * soup.uvs.size());
-    for (const Vec2& t : soup.uvs) uv.insert(uv.end(), {static_cast<float>(t.x), static_cast<float>(t.y)});
-    const int a_pos = gltf::add_positions(model, soup.positions);
-    const int a_nrm = gltf::add_normals(model, soup.normals);
-    const int a_uv = gltf::add_accessor(model, uv.data(), uv.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER,
-                                        TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, soup.uvs.size());
-    const int a_idx = gltf::add_triangles(model, soup.triangles);
+    // One image, sampler, texture and material, shared by every part.
     const std::vector<std::uint8_t> png = encode_png(image);
     tinygltf::Image img;
     img.bufferView = gltf::add_view(model, png.data(), png.size());
@@ -133,24 +132,33 @@ void write_textured_glb(const TexturedSoup& soup, const AtlasImage& image, const
     material.pbrMetallicRoughness.metallicFactor = 0.0;
     material.pbrMetallicRoughness.roughnessFactor = 1.0;
     model.materials.push_back(material);
-    tinygltf::Primitive prim;
-    prim.attributes["POSITION"] = a_pos;
-    prim.attributes["NORMAL"] = a_nrm;
-    prim.attributes["TEXCOORD_0"] = a_uv;
-    prim.indices = a_idx;
-    prim.material = 0;
-    prim.mode = TINYGLTF_MODE_TRIANGLES;
-    tinygltf::Mesh mesh;
-    mesh.name = name;
-    mesh.primitives.push_back(prim);
-    model.meshes.push_back(mesh);
-    tinygltf::Node node;
-    node.name = name;
-    node.mesh = 0;
-    model.nodes.push_back(node);
     tinygltf::Scene scene;
     scene.name = "EasyToy";
-    scene.nodes.push_back(0);
+    // One mesh and one node a part (an object of the scene).
+    for (const TexturedPart& part : parts) {
+        const TexturedSoup& soup = *part.soup;
+        if (soup.triangles.empty()) continue;
+        std::vector<float> uv;
+        uv.reserve(2 * soup.uvs.size());
+        for (const Vec2& t : soup.uvs) uv.insert(uv.end(), {static_cast<float>(t.x), static_cast<float>(t.y)});
+        tinygltf::Primitive prim;
+        prim.attributes["POSITION"] = gltf::add_positions(model, soup.positions);
+        prim.attributes["NORMAL"] = gltf::add_normals(model, soup.normals);
+        prim.attributes["TEXCOORD_0"] = gltf::add_accessor(model, uv.data(), uv.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER,
+                                                           TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, soup.uvs.size());
+        prim.indices = gltf::add_triangles(model, soup.triangles);
+        prim.material = 0;
+        prim.mode = TINYGLTF_MODE_TRIANGLES;
+        tinygltf::Mesh mesh;
+        mesh.name = part.name;
+        mesh.primitives.push_back(prim);
+        model.meshes.push_back(mesh);
+        tinygltf::Node node;
+        node.name = part.name;
+        node.mesh = static_cast<int>(model.meshes.size() - 1);
+        model.nodes.push_back(node);
+        scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+    }
     model.scenes.push_back(scene);
     model.defaultScene = 0;
     gltf::write_glb_file(model, path);

@@ -39,6 +39,15 @@ std::vector<std::uint8_t> encode_png(const AtlasImage& image);
 //! (one-texel fragments stay exact), clamped. Metres, like write_glb. \throw IoError
 void write_textured_glb(const TexturedSoup& soup, const AtlasImage& image, const std::filesystem::path& path,
                         const std::string& name = "object");
+//! A named piece of a scene written as its own glTF node.
+struct TexturedPart {
+    std::string name;
+    const TexturedSoup* soup = nullptr;
+};
+//! The same with one mesh and one node per part (each object of a scene its own node, as
+//! docs/recipes.md says), all sharing the one texture `image`.
+void write_textured_glb(const std::vector<TexturedPart>& parts, const AtlasImage& image, const std::filesystem::path& path,
+                        const std::string& name = "object");
 //! Writes path (.obj), and beside it path.stem().mtl and path.stem().png. OBJ's v runs up, so
 //! it stores 1 − v. Millimetres, like write_obj. \throw IoError
 void write_textured_obj(const TexturedSoup& soup, const AtlasImage& image, const std::filesystem::path& path,
