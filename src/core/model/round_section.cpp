@@ -34,11 +34,8 @@ constexpr double kFanStep = 10 * std::numbers::pi / 180;  // directions across a
 // than (skip_loop, skip_index): a vertex w in front of p (s = (w − p)·n > 0) limits t to
 // |w − p|² / (2 s).
 double RoundSection::shrinking_ball(Vec2 p, Vec2 n, std::size_t skip_loop, std::size_t skip_index) const {
-    double extent = 0;
-    for (const auto& loop : loops_)
-        for (Vec2 q : loop) extent = std::max({extent, std::abs(q.x), std::abs(q.y)});
-    const double tiny = 1e-12 * (extent + 1);
-    double t = 4 * extent + 1;
+    const double tiny = 1e-12 * (extent_ + 1);
+    double t = 4 * extent_ + 1;
     for (std::size_t m = 0; m < loops_.size(); ++m)
         for (std::size_t k = 0; k < loops_[m].size(); ++k) {
             if (m == skip_loop && k == skip_index) continue;
@@ -50,6 +47,8 @@ double RoundSection::shrinking_ball(Vec2 p, Vec2 n, std::size_t skip_loop, std::
 }
 
 RoundSection::RoundSection(std::vector<std::vector<Vec2>> loops) : loops_(std::move(loops)) {
+    for (const auto& loop : loops_)
+        for (Vec2 q : loop) extent_ = std::max({extent_, std::abs(q.x), std::abs(q.y)});
     const std::size_t none = std::numeric_limits<std::size_t>::max();
     radius_.resize(loops_.size());
     for (std::size_t l = 0; l < loops_.size(); ++l) {

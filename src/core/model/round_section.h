@@ -48,6 +48,7 @@ private:
     std::vector<std::vector<Vec2>> loops_;
     std::vector<std::vector<double>> radius_;  //!< R at every boundary vertex, along its bisector
     std::vector<Ball> balls_;
+    double extent_ = 0;  //!< the largest |coordinate| of the boundary (tolerances, "no limit")
     double shrinking_ball(Vec2 p, Vec2 n, std::size_t skip_loop, std::size_t skip_index) const;
 };
 
