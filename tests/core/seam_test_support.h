@@ -98,9 +98,10 @@ inline void expect_valid_cut(const Mesh& input, const SeamCut& cut) {
     EXPECT_TRUE(r.ok) << (r.problems.empty() ? "" : r.problems.front());
     // Splitting faces keeps the area exactly; only vertices moved onto a seam or an anchor (by at
     // most 5 % of an edge, along an edge or within their face's plane, so that no sliver is left
-    // on a seam) change it: each by less than its star's area times 5 % of the bend between its
-    // faces, well under 1e-4 of the whole on these meshes (spot: 2e-5).
-    EXPECT_NEAR(mesh_area(cut.mesh), mesh_area(input), 1e-4 * mesh_area(input));
+    // on a seam) and edges under 20 % of the mean welded on the seams change it: each by less
+    // than its star's area times the move's share of an edge times the bend between its faces,
+    // under 1e-3 of the whole on these meshes (spot, 5,856 coarse faces: 2e-4).
+    EXPECT_NEAR(mesh_area(cut.mesh), mesh_area(input), 1e-3 * mesh_area(input));
     double patches = 0;
     for (const Patch& p : cut.patches) patches += patch_area(p);
     EXPECT_NEAR(patches, mesh_area(cut.mesh), 1e-9 * mesh_area(input));

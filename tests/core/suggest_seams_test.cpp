@@ -87,10 +87,12 @@ TEST(SuggestSeams, SphereReachesThreePercentWithAFewGores) {
     EXPECT_EQ(static_cast<int>(c.cut.patches.size()), r.pieces);
     EXPECT_LE(c.worst, 0.03) << r.message;
     ASSERT_EQ(r.piece_strain.size(), c.flats.size());
-    // The pieces cover the sphere: their areas sum to the mesh's.
+    // The pieces cover the sphere: their areas sum to the mesh's, up to the seam vertices welded
+    // along the seams (each moves by under 20 % of an edge along a chord of the sphere: 4e-6 of
+    // the area here).
     double area = 0;
     for (const Patch& p : c.cut.patches) area += test::patch_area(p);
-    EXPECT_NEAR(area, test::mesh_area(sphere), 1e-6 * area);
+    EXPECT_NEAR(area, test::mesh_area(sphere), 2e-5 * area);
     // Progress ran forwards from 0 to 1.
     ASSERT_FALSE(seen.empty());
     EXPECT_DOUBLE_EQ(seen.back(), 1.0);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <queue>
 #include <tuple>
@@ -16,8 +17,10 @@ namespace easytoy {
 namespace {
 
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-// Edges shorter than this fraction of the input's mean edge are welded after the seams are in.
-constexpr double kWeldFraction = 0.05;
+// Edges shorter than this fraction of the input's mean edge are welded after the seams are in
+// (seam_cut.h). Measured on the corpus bear's middle seam: at 0.05 its flat pieces kept edges of
+// 0.1 mm beside the seam, stretched to 2.3 mm (1,687 %); at 0.2 the worst edge is 86 %.
+constexpr double kWeldFraction = 0.2;
 
 // Halfedge h = 3f + k runs from tri[f][k] to tri[f][(k + 1) % 3] (the mesh_arrays layout).
 inline std::uint32_t nxt(std::uint32_t h) { return h % 3 == 2 ? h - 2 : h + 1; }
@@ -398,8 +401,63 @@ struct Cutter {
         return rank;
     }
 
+    // The halfedge a -> b, or kNone.
+    std::uint32_t halfedge(std::uint32_t a, std::uint32_t b) const {
+        std::uint32_t h = out[a];
+        for (std::size_t n = 0; h != kNone && n < tri.size(); ++n) {
+            if (dst(h) == b) return h;
+            h = opp[prv(h)];
+            if (h == out[a]) break;
+        }
+        return kNone;
+    }
+
+    // A seam chain records the vertices its walk made; an edge of it split later (another seam
+    // ending on it inserts its end there: the ring's strokes on its outline) leaves a step that
+    // is no longer an edge. The vertices in between, along that seam's labelled edges, go back in.
+    void refresh_chains(std::vector<std::vector<std::uint32_t>>& chains, const std::vector<char>& closed) const {
+        for (std::size_t s = 0; s < chains.size(); ++s) {
+            auto& chain = chains[s];
+            const std::size_t steps = closed[s] ? chain.size() : (chain.empty() ? 0 : chain.size() - 1);
+            std::vector<std::uint32_t> next;
+            for (std::size_t i = 0; i < steps; ++i) {
+                const std::uint32_t v = chain[i], w = chain[(i + 1) % chain.size()];
+                next.push_back(v);
+                if (v == w || halfedge(v, w) != kNone) continue;
+                // Along edges labelled s from v to w, breadth first, a few steps at most.
+                std::vector<std::pair<std::uint32_t, std::uint32_t>> seen{{v, kNone}};  // (vertex, parent index)
+                std::size_t found = kNone;
+                for (std::size_t k = 0; k < seen.size() && found == kNone && seen.size() < 64; ++k) {
+                    const std::uint32_t x = seen[k].first;
+                    std::uint32_t h = out[x];
+                    for (std::size_t n = 0; h != kNone && n < 64; ++n) {
+                        const std::uint32_t y = dst(h);
+                        bool known = false;
+                        for (const auto& q : seen) known = known || q.first == y;
+                        if (label[h] == static_cast<int>(s) && !known) {
+                            seen.push_back({y, static_cast<std::uint32_t>(k)});
+                            if (y == w) {
+                                found = seen.size() - 1;
+                                break;
+                            }
+                        }
+                        h = opp[prv(h)];
+                        if (h == out[x]) break;
+                    }
+                }
+                if (found == kNone) continue;  // left as it was: the weld then keeps its hands off
+                std::vector<std::uint32_t> between;
+                for (std::size_t k = seen[found].second; k != 0; k = seen[k].second) between.push_back(seen[k].first);
+                next.insert(next.end(), between.rbegin(), between.rend());
+            }
+            if (!closed[s] && !chain.empty()) next.push_back(chain.back());
+            chain = std::move(next);
+        }
+    }
+
     bool weld_short_edges(double min_len, std::vector<std::vector<std::uint32_t>>& chains,
                           const std::vector<char>& closed) {
+        refresh_chains(chains, closed);
         // Phase 1: which vertices join which (union-find, shortest edges first). A vertex whose
         // move turned a face over in an earlier round is frozen (never moves) in the next.
         std::vector<char> rank = vertex_rank();
@@ -423,6 +481,12 @@ struct Cutter {
         std::vector<std::array<std::uint32_t, 3>> new_tri;
         std::vector<int> new_label;
         std::vector<std::uint32_t> new_origin;
+        // Phases 1-3 again, with more vertices frozen, when two seams would come to share an
+        // edge (hand-drawn seams meeting at a corner of the cat's middle seam did).
+        std::vector<std::uint32_t> new_opp, corners, new_out;
+        std::vector<std::vector<std::uint32_t>> new_chains;
+        for (int attempt = 0;; ++attempt) {
+        if (attempt == 16) return false;
         for (int round = 0;; ++round) {
             if (round == 8) return false;
             std::iota(root.begin(), root.end(), 0u);
@@ -475,32 +539,69 @@ struct Cutter {
             }
             if (!flipped) break;
         }
+        // The vertices that moved into any of these (welded) vertices stay where they are in the
+        // next attempt; false when none had moved (nothing to undo).
+        auto freeze_into = [&](const std::vector<char>& bad) {
+            bool any_frozen = false;
+            for (std::uint32_t v = 0; v < pos.size(); ++v) {
+                const std::uint32_t w = index[find(v)];
+                if (find(v) != v && w != kNone && bad[w] && !frozen[v]) frozen[v] = 1, any_frozen = true;
+            }
+            return any_frozen;
+        };
+        // An edge with other than one face on each side (two collapses pinched it): undone.
+        {
+            std::vector<std::uint64_t> sides;
+            sides.reserve(3 * new_tri.size());
+            for (const auto& t : new_tri)
+                for (int k = 0; k < 3; ++k) sides.push_back((std::uint64_t{t[k]} << 32) | t[(k + 1) % 3]);
+            std::sort(sides.begin(), sides.end());
+            std::vector<char> bad(new_pos.size(), 0);
+            bool any_bad = false;
+            for (std::size_t i = 0; i < sides.size(); ++i) {
+                const std::uint64_t e = sides[i], r = (e << 32) | (e >> 32);
+                if ((i + 1 < sides.size() && sides[i + 1] == e) || !std::binary_search(sides.begin(), sides.end(), r))
+                    bad[e >> 32] = bad[e & 0xffffffffu] = 1, any_bad = true;
+            }
+            if (any_bad) {
+                if (!freeze_into(bad)) return false;
+                continue;
+            }
+        }
         MeshArrays welded{new_pos, new_tri};
-        std::vector<std::uint32_t> new_opp;
         try {
             new_opp = opposite_halfedges(welded);
         } catch (const TopologyError&) {
             return false;
         }
         // No pinched vertex: the faces round each vertex form one fan.
-        std::vector<std::uint32_t> corners(new_pos.size(), 0), new_out(new_pos.size(), kNone);
+        corners.assign(new_pos.size(), 0);
+        new_out.assign(new_pos.size(), kNone);
         for (std::uint32_t h = 0; h < 3 * new_tri.size(); ++h) {
             const std::uint32_t v = new_tri[h / 3][h % 3];
             ++corners[v];
             new_out[v] = h;
         }
-        for (std::uint32_t v = 0; v < new_pos.size(); ++v) {
-            std::uint32_t h = new_out[v], n = 0;
-            do {
-                ++n;
-                h = new_opp[h % 3 == 0 ? h + 2 : h - 1];
-            } while (h != new_out[v] && n <= corners[v]);
-            if (n != corners[v]) return false;
+        {
+            std::vector<char> pinched(new_pos.size(), 0);
+            bool any_pinched = false;
+            for (std::uint32_t v = 0; v < new_pos.size(); ++v) {
+                std::uint32_t h = new_out[v], n = 0;
+                do {
+                    ++n;
+                    h = new_opp[h % 3 == 0 ? h + 2 : h - 1];
+                } while (h != new_out[v] && n <= corners[v]);
+                if (n != corners[v]) pinched[v] = 1, any_pinched = true;
+            }
+            if (any_pinched) {
+                if (!freeze_into(pinched)) return false;
+                continue;
+            }
         }
         // Phase 3: the seams' chains on the welded vertices, and the edge labels again from them
         // (each seam edge is a step of its chain): two seams on one edge, or a step that is no
         // longer an edge, and nothing is welded.
-        std::vector<std::vector<std::uint32_t>> new_chains = chains;
+        new_chains = chains;
         for (auto& chain : new_chains) {
             std::vector<std::uint32_t> next;
             for (std::uint32_t v : chain) {
@@ -513,7 +614,11 @@ struct Cutter {
         for (std::size_t s = 0; s < new_chains.size(); ++s)
             if (closed[s] && new_chains[s].size() > 1 && new_chains[s].back() == new_chains[s].front()) new_chains[s].pop_back();
         std::fill(new_label.begin(), new_label.end(), -1);
-        for (std::size_t s = 0; s < new_chains.size(); ++s) {
+        std::uint32_t conflict[2] = {kNone, kNone};
+        std::vector<char> moved(new_pos.size(), 0);  // per welded vertex: a vertex moved into it
+        for (std::uint32_t v = 0; v < pos.size(); ++v)
+            if (find(v) != v && index[find(v)] != kNone) moved[index[find(v)]] = 1;
+        for (std::size_t s = 0; s < new_chains.size() && conflict[0] == kNone; ++s) {
             const auto& chain = new_chains[s];
             const std::size_t steps = closed[s] ? chain.size() : (chain.empty() ? 0 : chain.size() - 1);
             if (closed[s] && chain.size() < 3) return false;
@@ -524,11 +629,29 @@ struct Cutter {
                     if (new_tri[h / 3][(h % 3 + 1) % 3] == w) found = h;
                     h = new_opp[h % 3 == 0 ? h + 2 : h - 1];
                 } while (h != new_out[v] && ++n <= corners[v]);
-                if (found == kNone) return false;
+                if (found == kNone) {  // the weld took the edge away (both its faces collapsed)
+                    if (!moved[v] && !moved[w]) return false;
+                    conflict[0] = v, conflict[1] = w;
+                    break;
+                }
                 const int seam = static_cast<int>(s);
-                if ((new_label[found] >= 0 && new_label[found] != seam)) return false;
+                if (new_label[found] >= 0 && new_label[found] != seam) {
+                    // Two seams on one edge. If the weld made it so, that weld is undone below;
+                    // if they shared it already (two drawn seams overlapping), the first keeps it,
+                    // as the walk left it.
+                    if (!moved[v] && !moved[w]) continue;
+                    conflict[0] = v, conflict[1] = w;
+                    break;
+                }
                 new_label[found] = new_label[new_opp[found]] = seam;
             }
+        }
+        if (conflict[0] == kNone) break;
+        // Two seams on one edge, or a seam step lost: the vertices that moved into its ends stay
+        // where they are.
+        std::vector<char> ends(new_pos.size(), 0);
+        ends[conflict[0]] = ends[conflict[1]] = 1;
+        if (!freeze_into(ends)) return false;
         }
         chains = std::move(new_chains);
         std::vector<char> new_pinned(new_pos.size(), 0);
@@ -735,37 +858,61 @@ void merge_slivers(Cutter& c, SeamCut& result, const std::vector<std::uint32_t>&
     // Only a cut whose pieces are all disks, the one that gets flattened: the intermediate cuts
     // of suggest_seams, with pieces still to open, keep their structure.
     if (non_disks(result) > 0) return;
+    std::vector<Vec3> given_up;  // a point of each sliver that could not be merged
     for (int pass = 0; pass < 8; ++pass) {
         std::vector<double> area(result.patches.size());
         double total = 0;
         for (std::size_t i = 0; i < area.size(); ++i) total += area[i] = patch_area(result.patches[i]);
+        auto tried = [&](std::size_t i) {
+            for (const Vec3& q : given_up)
+                for (const Vec3& v : result.patches[i].positions)
+                    if (v == q) return true;
+            return false;
+        };
         std::size_t sliver = area.size();
         for (std::size_t i = 0; i < area.size(); ++i)
-            if ((area[i] < 0.01 * total || (area[i] < 100 && area[i] < 0.1 * total)) && (sliver == area.size() || area[i] < area[sliver]))
+            if ((area[i] < 0.01 * total || (area[i] < 100 && area[i] < 0.1 * total)) &&
+                (sliver == area.size() || area[i] < area[sliver]) && !tried(i))
                 sliver = i;
         if (sliver == area.size()) return;
-        // The neighbour across the longest stretch of seam.
+        // The neighbour across the longest stretch of seam, and the seam of that stretch.
         std::vector<double> shared(area.size(), 0);
+        std::map<std::pair<std::size_t, int>, double> by_seam;
         for (std::uint32_t h = 0; h < c.label.size(); ++h)
-            if (c.label[h] >= 0 && result.patch_of_face[h / 3] == sliver && result.patch_of_face[c.opp[h] / 3] != sliver)
-                shared[result.patch_of_face[c.opp[h] / 3]] += norm(c.pos[c.dst(h)] - c.pos[c.src(h)]);
+            if (c.label[h] >= 0 && result.patch_of_face[h / 3] == sliver && result.patch_of_face[c.opp[h] / 3] != sliver) {
+                const double l = norm(c.pos[c.dst(h)] - c.pos[c.src(h)]);
+                shared[result.patch_of_face[c.opp[h] / 3]] += l;
+                by_seam[{result.patch_of_face[c.opp[h] / 3], c.label[h]}] += l;
+            }
         const std::size_t into = static_cast<std::size_t>(std::max_element(shared.begin(), shared.end()) - shared.begin());
         if (!(shared[into] > 0)) return;
+        int along = -1;
+        for (const auto& [k, l] : by_seam)
+            if (k.first == into && (along < 0 || l > by_seam[{into, along}])) along = k.second;
         // First its whole border uncut (a loop of seam that only cuts off the sliver goes away
-        // with no slit left behind), else only the stretch along that neighbour.
-        auto uncut = [&](bool whole) {
+        // with no slit left behind), else only the stretch along that neighbour, else only that
+        // stretch's longest seam (a lens between two seams that run side by side for a while,
+        // as the ring's front and back strokes did over its rim: uncutting both would leave a
+        // hole in the neighbour).
+        enum class Uncut { Whole, Neighbour, Seam };
+        auto uncut = [&](Uncut what) {
             Cutter trial = c;
             for (std::uint32_t h = 0; h < trial.label.size(); ++h)
                 if (trial.label[h] >= 0 && result.patch_of_face[h / 3] == sliver &&
-                    (whole || result.patch_of_face[trial.opp[h] / 3] == into))
+                    (what == Uncut::Whole || (result.patch_of_face[trial.opp[h] / 3] == into &&
+                                              (what == Uncut::Neighbour || trial.label[h] == along))))
                     trial.label[h] = trial.label[trial.opp[h]] = -1;
             SeamCut next = assemble(trial, result.seam_vertices, face_id);
             next.slivers_merged = result.slivers_merged;
             return std::pair<Cutter, SeamCut>{std::move(trial), std::move(next)};
         };
-        auto [trial, next] = uncut(true);
-        if (non_disks(next) > 0) std::tie(trial, next) = uncut(false);
-        if (non_disks(next) > 0) return;
+        auto [trial, next] = uncut(Uncut::Whole);
+        if (non_disks(next) > 0) std::tie(trial, next) = uncut(Uncut::Neighbour);
+        if (non_disks(next) > 0) std::tie(trial, next) = uncut(Uncut::Seam);
+        if (non_disks(next) > 0) {
+            given_up.push_back(result.patches[sliver].positions.at(0));
+            continue;
+        }
         c = std::move(trial);
         result = std::move(next);
         ++result.slivers_merged;

@@ -63,8 +63,12 @@ struct SeamCut {
 //! to an edge splits it, the new vertex moved onto the anchor. The plane walk treats vertices
 //! within 1e-10 of the plane as on it, and when it crosses an edge within 5 % of its length from
 //! a vertex that no seam or anchor holds, it moves that vertex along the edge onto the crossing
-//! (unless that would fold a face round it). The surface moves by these few % of an edge, along
-//! itself: areas change by ~1e-5 relative.
+//! (unless that would fold a face round it). Then every edge shorter than 20 % of the mesh's
+//! mean edge is welded (a free vertex onto its other end, a seam vertex only along the seam;
+//! never a seam's end, never turning a face over, never putting two seams on one edge): the
+//! sliver triangles a seam leaves beside a vertex it passed close to became the flat pieces'
+//! worst edges (the corpus bear: 1,687 % max strain at 5 %, 86 % at 20 %). The surface moves by
+//! these fractions of an edge, along itself: areas change by 1e-5 to 2e-4 relative.
 //! Cost: O(n) to copy the mesh and build the patches, plus O(faces crossed × valence) for the
 //! seams: the walk is local, never all-pairs (≈0.2 s CPU for 137k faces and 6 seams, nearly all
 //! of it the O(n) copies in and out and the patch building; the walks take a few ms).

@@ -67,6 +67,22 @@ int cuts_needed(const DiskCheck& t) {
     return t.boundary_loops == 0 ? std::max(1, 2 * genus) : 2 * genus + t.boundary_loops - 1;
 }
 
+// A patch whose every border is sewn to itself (slits only, no edge sewn to another piece): a
+// closed part opened by a few open seams, like a merged bird's crease arcs. Laid flat whole it
+// strains like a closed surface (the bird: 100 %), and no split across it ends on two borders.
+bool slits_only(const Patch& p) {
+    std::set<std::uint64_t> sides;
+    auto key = [&p](std::uint32_t a, std::uint32_t b) {
+        return (std::uint64_t{p.source_vertex[a]} << 32) | p.source_vertex[b];
+    };
+    for (const auto& loop : p.boundary_loops)
+        for (std::size_t k = 0; k < loop.size(); ++k) sides.insert(key(loop[k], loop[(k + 1) % loop.size()]));
+    if (sides.empty()) return false;
+    for (std::uint64_t e : sides)
+        if (!sides.count((e << 32) | (e >> 32))) return false;
+    return true;
+}
+
 // Order-dependent hash of a patch (positions and triangles), to reuse flattenings of the pieces a
 // new seam did not touch.
 std::uint64_t fingerprint(const Patch& p) {
@@ -371,6 +387,19 @@ SuggestSeamsResult Suggester::run() {
         }
     }
     SeamCut cut = cut_along_seams(mesh_, seams_);  // bad existing seams: their error, as the user sees it
+    // Open crease arcs that only slit a closed part are dropped (the part gets its front/back
+    // split in step 2 instead); closed crease loops, and arcs that join into pieces, stay.
+    if (seams_.size() > n_user_ && std::any_of(cut.patches.begin(), cut.patches.end(), slits_only)) {
+        std::vector<Seam> kept(seams_.begin(), seams_.begin() + static_cast<std::ptrdiff_t>(n_user_));
+        for (std::size_t i = n_user_; i < seams_.size(); ++i)
+            if (seams_[i].closed) kept.push_back(seams_[i]);
+        try {
+            SeamCut again = cut_along_seams(mesh_, kept);
+            seams_ = std::move(kept);
+            cut = std::move(again);
+        } catch (const TopologyError&) {
+        }
+    }
     report(0.05);
     // 2. Every piece a disk.
     for (int guard = 0;; ++guard) {
