@@ -9,6 +9,8 @@
 
 #include "seam_test_support.h"
 #include "core/mesh/io.h"
+#include "core/pattern/flatten_patches.h"
+#include "core/pattern/pattern_check.h"
 #include "core/pattern/seam_project.h"
 #include "core/util/errors.h"
 
@@ -516,3 +518,48 @@ TEST(SeamProject, StrokeJumpingOntoAPartInFrontIsRefused) {
     // On A alone, left of B's outline, the same stroke is fine.
     EXPECT_NO_THROW(project_seam(two, {}, front, std::vector<Vec2>{{-40, 0}, {0, 0}}, false, 2.0));
 }
+
+namespace easytoy::test {
+namespace {
+
+Seam ring(const MeshPicker& picker, double lat_deg, const std::string& id, int n = 24) {
+    Seam s;
+    s.id = id;
+    s.closed = true;
+    for (int k = 0; k < n; ++k) s.path.push_back(sphere_anchor(picker, lat_deg, 360.0 * k / n + 7.3));
+    return s;
+}
+
+// A seam that passes close to the mesh's vertices splits the edges beside them into short
+// pieces, and the sliver triangles beside those became the flat pieces' worst edges (thousands of
+// % on the corpus). Rings at several latitudes meet the sphere's vertices at every distance from
+// 0 to half an edge; each cut must give two caps that pass every stage's check: disks, no
+// sliver, no flipped or degenerate flat triangle, no edge over 50 % strain, sides that match.
+void expect_caps_pass_the_stage_checks(std::initializer_list<double> latitudes) {
+    const MeshPicker picker(sphere());
+    for (double lat : latitudes) {
+        const SeamCut cut = cut_along_seams(sphere(), {ring(picker, lat, "A")});
+        expect_valid_cut(sphere(), cut);
+        ASSERT_EQ(cut.patches.size(), 2u) << lat;
+        const StageCheck patches = check_patches(cut.patches);
+        EXPECT_TRUE(patches.ok()) << "ring at latitude " << lat << ": " << patches.message();
+        const std::vector<FlatPatch> flats = flatten_patches(cut.patches);
+        const StageCheck flat = check_flats(cut.patches, flats);
+        EXPECT_TRUE(flat.ok()) << "ring at latitude " << lat << ": " << flat.message();
+        const StageCheck pairs = check_pairs(cut.patches, flats);
+        EXPECT_TRUE(pairs.ok()) << "ring at latitude " << lat << ": " << pairs.message();
+    }
+}
+
+}  // namespace
+
+TEST(SeamCut, SeamPassingCloseToVerticesLeavesPiecesThatPassTheStageChecks) {
+    expect_caps_pass_the_stage_checks({0.4, 1.5, 3.1, 7.7});
+}
+
+// Known open defect (issue 19): a ring at 21° cuts a cap larger than a hemisphere, whose flat
+// border has to shrink; flatten_patches then leaves the two sides of the seam 380.3 and 383.2 mm,
+// 0.75 % apart, over the 0.5 % rule. Disabled until the tied flattening reaches it.
+TEST(SeamCut, DISABLED_CapLargerThanAHemisphereHasMatchingSides) { expect_caps_pass_the_stage_checks({21.0}); }
+
+}  // namespace easytoy::test

@@ -678,12 +678,6 @@ Vec3 checked_barycentric(const SurfaceAnchor& a, const std::vector<Seam>& seams,
     return w;
 }
 
-std::string location(Vec3 p) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "around x=%.1f, y=%.1f, z=%.1f mm", p.x, p.y, p.z);
-    return buf;
-}
-
 }  // namespace
 
 DiskCheck disk_check(const Patch& patch) {

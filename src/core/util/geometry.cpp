@@ -7,6 +7,12 @@
 
 namespace easytoy {
 
+std::string location(Vec3 p) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "around x=%.1f, y=%.1f, z=%.1f mm", p.x, p.y, p.z);
+    return buf;
+}
+
 Color parse_color(const std::string& text) {
     auto hex = [&](char ch) -> int {
         if (ch >= '0' && ch <= '9') return ch - '0';

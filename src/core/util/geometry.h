@@ -74,4 +74,7 @@ struct Affine {
     friend bool operator==(const Affine&, const Affine&) = default;
 };
 
+//! "around x=1.0, y=-2.5, z=30.2 mm" (one decimal): where something is, for messages.
+std::string location(Vec3 p);
+
 }  // namespace easytoy

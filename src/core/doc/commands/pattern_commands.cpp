@@ -18,6 +18,7 @@
 #include "core/doc/pattern_build.h"
 #include "core/doc/pattern_cache.h"
 #include "core/mesh/pick.h"
+#include "core/pattern/pattern_check.h"
 #include "core/pattern/suggest_cut.h"
 #include "core/doc/surface_json.h"
 #include "core/util/errors.h"
@@ -119,6 +120,34 @@ std::size_t patch_at(const ObjectPattern& op, const Vec3& q) {
 }
 
 constexpr int kMaxAutoDartsPerPiece = 3;
+
+// The problems the stage checks find in a built pattern set, at most kMaxProblemsPerObject an
+// object (then how many more), pieces named as printed.
+std::vector<std::string> pattern_problems(const PatternSet& set) {
+    constexpr std::size_t kMaxProblemsPerObject = 4;
+    std::vector<std::string> out;
+    auto add = [&](const StageCheck& c, std::size_t& shown, std::size_t& more) {
+        for (const std::string& p : c.problems) {
+            if (shown == kMaxProblemsPerObject) {
+                ++more;
+                continue;
+            }
+            ++shown;
+            out.push_back(p);
+        }
+    };
+    for (const ObjectPattern& op : set.objects) {
+        std::size_t shown = 0, more = 0;
+        add(check_patches(op.cut.patches, {}, op.object), shown, more);
+        add(check_flats(op.cut.patches, op.flats, {}, op.object), shown, more);
+        add(check_pairs(op.cut.patches, op.flats, {}, op.object, op.options.seam_names), shown, more);
+        if (more) out.push_back(op.object + ": and " + std::to_string(more) + " more problem" + (more == 1 ? "" : "s"));
+    }
+    std::size_t shown = 0, more = 0;
+    add(check_sheets(set.pieces, set.layout), shown, more);
+    if (more) out.push_back("layout: and " + std::to_string(more) + " more problem" + (more == 1 ? "" : "s"));
+    return out;
+}
 
 // The mean strain of the pieces a dart on piece `darted` affects (an index into `inner`, the
 // pieces' inner points: the patch order of a new cut is not promised), before and after it: the
@@ -313,6 +342,8 @@ std::unique_ptr<Command> make_patterns(const StepArgs& a, const Document& doc, c
                       100 * after.max_strain);
         ctx.warn(p.name + ": " + buf + ": add darts or seams (Suggest cut in the Patterns dock)");
     }
+    // And what would make a piece hard to cut or sew: each stage's check (pattern_check.h).
+    for (const std::string& problem : pattern_problems(*set)) ctx.warn(problem);
     return std::make_unique<PatternsCommand>(doc.pattern_settings(), after, a.json(), std::move(objects_before),
                                              std::move(objects_after));
 }
