@@ -41,17 +41,13 @@ endforeach()
 
 # Replays are deterministic: the sample teddy and every corpus toy, each run twice in two
 # processes, write the same bytes (one test a recipe, so ctest spreads them over both cores).
-# Known open defect: a patterns step with auto_darts does not yet always give the same darts
-# (the bunny's differed in 1 of 3 clean runs, session 7), so the toys that use it are left out
-# here until that is found; `bash tests/determinism/replay_twice.sh CLI .` still runs them all.
+# The toys whose patterns use auto_darts are in again: their darts differed once in session 7
+# (bunny, 1 of 3 clean runs); with today's seam cut they gave the same bytes in every run since
+# (the five of them replayed twice, the bunny's darted patterns also under valgrind, 0 errors,
+# and with MALLOC_PERTURB_ 85 and 170).
 file(GLOB EASYTOY_REPLAY_RECIPES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/corpus/*.json)
 foreach(recipe ${PROJECT_SOURCE_DIR}/examples/teddy.json ${EASYTOY_REPLAY_RECIPES})
   get_filename_component(name ${recipe} NAME_WE)
-  file(READ ${recipe} recipe_text)
-  string(REGEX MATCH "\"auto_darts\": *true" uses_auto_darts "${recipe_text}")
-  if(uses_auto_darts)
-    continue()
-  endif()
   add_test(NAME determinism.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism/replay_twice.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} ${recipe})
   set_tests_properties(determinism.${name} PROPERTIES LABELS determinism TIMEOUT ${recipe_timeout})
