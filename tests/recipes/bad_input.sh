@@ -28,7 +28,7 @@ expect 2 'there is no object named "ghost"' '{"easytoy_recipe":1,"steps":[{"op":
 expect 2 'unknown field "colour"' '{"easytoy_recipe":1,"steps":[{"op":"primitive","id":"a","shape":"cube","size":[5,5,5],"colour":"#ffffff"}]}'
 expect 2 'would need about' '{"easytoy_recipe":1,"steps":[{"op":"primitive","id":"a","shape":"sphere","size":[5e3,5e3,5e3],"edge_mm":1}]}'
 # Extreme numbers are refused with the limit (docs/recipes.md, Limits), never a signal (SIGFPE).
-expect 2 'step 1 (primitive): a primitive'"'"'s size must be at most 10000 mm' '{"easytoy_recipe":1,"steps":[{"op":"primitive","id":"a","shape":"sphere","center":[0,0,0],"size":[1e308,1e308,1e308]}]}'
+expect 2 'step 1 (primitive): a primitive'"'"'s size must be from 1 mm to 10000 mm' '{"easytoy_recipe":1,"steps":[{"op":"primitive","id":"a","shape":"sphere","center":[0,0,0],"size":[1e308,1e308,1e308]}]}'
 expect 2 'must lie within 100000 mm of the origin' '{"easytoy_recipe":1,"steps":[{"op":"primitive","id":"a","shape":"sphere","center":[1e300,0,0],"size":[10,10,10]}]}'
 expect 2 'edge_mm must be at least 0.01 mm' '{"easytoy_recipe":1,"steps":[{"op":"primitive","id":"a","shape":"sphere","size":[10,10,10],"edge_mm":1e-300}]}'
 expect 2 'is larger than 10000 mm' '{"easytoy_recipe":1,"steps":[{"op":"sketch","id":"c","closed":true,"points":[[0,0],[2e4,0],[2e4,2e4],[0,2e4]]},{"op":"inflate","id":"a","curve":"c"}]}'

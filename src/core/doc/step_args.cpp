@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/util/errors.h"
+#include "core/util/limits.h"
 
 namespace easytoy {
 
@@ -14,6 +15,13 @@ double finite(const nlohmann::json& v, const std::string& what) {
     const double d = v.get<double>();
     if (!std::isfinite(d)) throw InvalidInput(what + " must be a finite number");
     return d;
+}
+
+// A point of the view plane (mm) no farther from the origin than any part may be.
+Vec2 within_reach(Vec2 p, const std::string& what) {
+    if (std::abs(p.x) > kMaxCoordinateMm || std::abs(p.y) > kMaxCoordinateMm)
+        throw InvalidInput(what + " must lie within " + format_mm(kMaxCoordinateMm) + " of the origin");
+    return p;
 }
 }  // namespace
 
@@ -82,7 +90,7 @@ bool StepArgs::boolean_or(const char* key, bool fallback) const {
 Vec2 StepArgs::vec2(const char* key) const {
     const auto& v = at(key);
     if (!v.is_array() || v.size() != 2) throw InvalidInput(quoted(key) + " must be [u, v] (two numbers, mm)");
-    return {finite(v[0], quoted(key) + "[0]"), finite(v[1], quoted(key) + "[1]")};
+    return within_reach({finite(v[0], quoted(key) + "[0]"), finite(v[1], quoted(key) + "[1]")}, quoted(key));
 }
 
 Vec3 StepArgs::vec3(const char* key) const {
@@ -104,7 +112,7 @@ std::vector<Vec2> StepArgs::points(const char* key, std::size_t min_count, std::
     for (std::size_t i = 0; i < v.size(); ++i) {
         const std::string what = quoted(key) + " point " + std::to_string(i);
         if (!v[i].is_array() || v[i].size() != 2) throw InvalidInput(what + " must be [u, v]");
-        out.push_back({finite(v[i][0], what), finite(v[i][1], what)});
+        out.push_back(within_reach({finite(v[i][0], what), finite(v[i][1], what)}, what));
     }
     return out;
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/util/errors.h"
 #include "core/util/geometry.h"
 
 namespace easytoy {
@@ -42,6 +43,17 @@ private:
     const nlohmann::json& at(const char* key) const;
     const nlohmann::json& j_;
 };
+
+//! Runs `make` and names `key` in what it refuses (InvalidInput gets the prefix 'field "key": '):
+//! for steps whose later checks are about one field (a stroke's points that miss the surface).
+template <class F>
+auto naming_field(const char* key, F&& make) {
+    try {
+        return make();
+    } catch (const InvalidInput& e) {
+        throw InvalidInput(std::string("field \"") + key + "\": " + e.what());
+    }
+}
 
 //! JSON forms used when commands write their steps back.
 nlohmann::json to_json(Vec2 p);

@@ -156,10 +156,11 @@ Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const Primitiv
     if (!std::isfinite(center.x) || !std::isfinite(center.y) || !std::isfinite(center.z))
         throw InvalidInput("a primitive's centre must be three finite numbers (mm)");
     for (int i = 0; i < 3; ++i)
-        if (size[i] > kMaxPartSizeMm)
-            throw InvalidInput("a primitive's size must be at most " + format_mm(kMaxPartSizeMm) + " along each axis");
+        if (size[i] > kMaxPartSizeMm || size[i] < kMinPartSizeMm)
+            throw InvalidInput("a primitive's size must be from " + format_mm(kMinPartSizeMm) + " to " +
+                               format_mm(kMaxPartSizeMm) + " along each axis");
     if (std::max({std::abs(center.x), std::abs(center.y), std::abs(center.z)}) > kMaxCoordinateMm)
-        throw InvalidInput("a primitive's centre must lie within " + format_mm(kMaxCoordinateMm) + " of the origin");
+        throw InvalidInput("a primitive's centre (\"center\") must lie within " + format_mm(kMaxCoordinateMm) + " of the origin");
     const double largest = std::max({size.x, size.y, size.z});
     const double edge = options.edge_mm > 0 ? options.edge_mm : largest / 40.0;
     if (!std::isfinite(edge) || options.edge_mm < 0) throw InvalidInput("edge_mm must be a positive number");

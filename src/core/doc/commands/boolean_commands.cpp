@@ -11,6 +11,7 @@
 #include "core/ops/boolean.h"
 #include "core/ops/cut.h"
 #include "core/util/errors.h"
+#include "core/util/limits.h"
 
 namespace easytoy {
 
@@ -114,8 +115,11 @@ std::unique_ptr<Command> make_merge_command(const StepArgs& a, const Document& d
     MergeOptions options;
     options.blend = a.boolean_or("blend", true);
     options.blend_radius_mm = a.number_or("blend_radius_mm", 0.0);
-    if (a.has("blend_radius_mm") && !(options.blend_radius_mm > 0))
-        throw InvalidInput("field \"blend_radius_mm\" must be positive");
+    // Under half a millimetre the fillet's re-meshing (at half the radius) would make millions of
+    // triangles along the seam; over the largest part it is the whole part.
+    if (a.has("blend_radius_mm") && !(options.blend_radius_mm >= kMinBlendRadiusMm && options.blend_radius_mm <= kMaxPartSizeMm))
+        throw InvalidInput("field \"blend_radius_mm\" must be from " + format_mm(kMinBlendRadiusMm) + " to " +
+                           format_mm(kMaxPartSizeMm));
     options.names = {quoted(keep.id), quoted(other.id)};
     options.progress = [&ctx](double f) { return !ctx.progress || ctx.progress(0.9 * f); };
     MergeResult r = merge(*keep.mesh, b, options);

@@ -79,7 +79,7 @@ std::unique_ptr<Command> make_sketch_command(const StepArgs& a, const Document& 
     a.allow_only({"id", "points", "closed"});
     SceneCurve c;
     c.id = check_new_id(a, doc);
-    c.curve = fit_stroke(a.points("points", 2, 100'000), a.boolean_or("closed", false));
+    c.curve = naming_field("points", [&] { return fit_stroke(a.points("points", 2, 100'000), a.boolean_or("closed", false)); });
     c.view = doc.camera();
     return std::make_unique<AddCurveCommand>(std::move(c), a.json());
 }

@@ -181,7 +181,7 @@ std::unique_ptr<Command> make_deform_box_command(const StepArgs& a, const Docume
     if (!a.has("drags")) throw InvalidInput("missing field \"drags\" (a list of {\"from\": [u,v], \"to\": [u,v]})");
     if (!drags.is_array() || drags.size() > 1000) throw InvalidInput("field \"drags\" must be a list of {\"from\": [u,v], \"to\": [u,v]}");
     for (std::size_t k = 0; k < drags.size(); ++k) {
-        const std::string what = "drag " + std::to_string(k);
+        const std::string what = "field \"drags\", drag " + std::to_string(k);
         if (!drags[k].is_object()) throw InvalidInput(what + " must be {\"from\": [u,v], \"to\": [u,v]}");
         const StepArgs d(drags[k]);
         d.allow_only({"from", "to"});

@@ -12,6 +12,7 @@
 #include "core/mesh/io.h"
 #include "core/model/primitive.h"
 #include "core/util/errors.h"
+#include "core/util/limits.h"
 #include "core/view/view_orientation.h"
 
 namespace easytoy {
@@ -186,7 +187,9 @@ std::unique_ptr<Command> make_import_command(const StepArgs& a, const Document& 
     for (const std::string& w : r.warnings) ctx.warn(a.string("path") + ": " + w);
     if (a.has("scale_to_mm")) {
         const double target = a.number("scale_to_mm");
-        if (!(target > 0)) throw InvalidInput("field \"scale_to_mm\" must be positive");
+        if (!(target >= kMinPartSizeMm && target <= kMaxPartSizeMm))
+            throw InvalidInput("field \"scale_to_mm\" must be from " + format_mm(kMinPartSizeMm) + " to " +
+                               format_mm(kMaxPartSizeMm) + " (the largest extent of the imported part)");
         auto [lo, hi] = r.mesh.bounds();
         const double largest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
         if (!(largest > 0)) throw InvalidInput("the imported mesh has no extent to scale");

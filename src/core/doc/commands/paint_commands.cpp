@@ -96,8 +96,10 @@ std::unique_ptr<Command> make_paint_curve(const StepArgs& a, const Document& doc
     l.color = step_color(a, doc);
     l.width_mm = width_of(a);
     l.view = doc.camera();
-    l.curve = fit_stroke(pts, false);
-    return add_layer(a, o, std::move(l), "Paint curve", ctx);
+    return naming_field("points", [&] {
+        l.curve = fit_stroke(pts, false);
+        return add_layer(a, o, std::move(l), "Paint curve", ctx);
+    });
 }
 
 std::unique_ptr<Command> make_paint_stroke(const StepArgs& a, const Document& doc, const StepContext& ctx) {
@@ -112,7 +114,7 @@ std::unique_ptr<Command> make_paint_stroke(const StepArgs& a, const Document& do
     l.width_mm = width_of(a);
     l.view = doc.camera();
     l.points = pts;
-    return add_layer(a, o, std::move(l), "Paint stroke", ctx);
+    return naming_field("points", [&] { return add_layer(a, o, std::move(l), "Paint stroke", ctx); });
 }
 
 std::unique_ptr<Command> make_fill(const StepArgs& a, const Document& doc, const StepContext& ctx) {
@@ -126,7 +128,7 @@ std::unique_ptr<Command> make_fill(const StepArgs& a, const Document& doc, const
     l.color = step_color(a, doc);
     l.view = doc.camera();
     l.points = pts;
-    return add_layer(a, o, std::move(l), "Fill", ctx);
+    return naming_field("region", [&] { return add_layer(a, o, std::move(l), "Fill", ctx); });
 }
 
 std::unique_ptr<Command> make_paint_layer(const StepArgs& a, const Document& doc, const StepContext& ctx) {

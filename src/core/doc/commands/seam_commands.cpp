@@ -97,7 +97,7 @@ std::unique_ptr<Command> make_seam(const StepArgs& a, const Document& doc, const
             attach_snapped_ends(s.path, snap);
             if (!s.closed) join_ends_to_seams(s.path, snap, o->seams, s.view, o->transform, kSnapMm / s.view.zoom);
         } catch (const InvalidInput& e) {
-            throw InvalidInput(std::string(e.what()) + " (object " + quoted(o->id) + ")");
+            throw InvalidInput(std::string("field \"points\": ") + e.what() + " (object " + quoted(o->id) + ")");
         }
     }
     ctx.poll(0.9);
