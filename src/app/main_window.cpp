@@ -11,10 +11,13 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QToolBar>
+
+#include <algorithm>
 
 #include "app/cursor_message.h"
 #include "app/editor.h"
@@ -101,6 +104,28 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
+    fit_to_screen();
+    // Keys go to the view from the start (they went nowhere until a click).
+    viewport_->setFocus(Qt::OtherFocusReason);
+}
+
+// 1280×860 does not fit a 1280×800 laptop screen: the painting toolbar and the status bar were
+// off it. The title bar and borders are not in geometry() before the window is shown, so room
+// is left for them.
+void MainWindow::fit_to_screen() {
+    const QScreen* s = screen() ? screen() : QGuiApplication::primaryScreen();
+    if (!s) return;
+    const QRect avail = s->availableGeometry();
+    constexpr int kFrameW = 16, kFrameH = 48;
+    const int frame_w = std::max(kFrameW, frameGeometry().width() - geometry().width());
+    const int frame_h = std::max(kFrameH, frameGeometry().height() - geometry().height());
+    const QSize fit(std::max(320, std::min(width(), avail.width() - frame_w)),
+                    std::max(240, std::min(height(), avail.height() - frame_h)));
+    if (fit != size()) resize(fit);
+    QPoint at = pos();
+    at.setX(std::clamp(at.x(), avail.left(), std::max(avail.left(), avail.right() - fit.width() - frame_w + 1)));
+    at.setY(std::clamp(at.y(), avail.top(), std::max(avail.top(), avail.bottom() - fit.height() - frame_h + 1)));
+    if (at != pos()) move(at);
 }
 
 MainWindow::~MainWindow() {

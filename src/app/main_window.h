@@ -51,6 +51,9 @@ public:
 
     Editor& editor() { return *editor_; }
     Viewport& viewport() { return *viewport_; }
+    //! Shrinks and moves the window so that all of it, frame included, is on its screen (done on
+    //! start, after the saved geometry is restored).
+    void fit_to_screen();
     //! The action with this objectName ("add_sphere", "view_front"…), nullptr if none.
     QAction* action(const QString& name) const { return actions_.value(name, nullptr); }
 

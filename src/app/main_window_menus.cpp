@@ -1,12 +1,18 @@
 // Menus, recent files and the help guide. Menus repeat the toolbar actions (one level deep, no
 // nested panels needed) and add the file operations.
 #include <QAction>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QFileInfo>
 #include <QMenu>
 #include <QMenuBar>
-#include <QMessageBox>
+#include <QScreen>
 #include <QSettings>
+#include <QTextBrowser>
 #include <QToolBar>
+#include <QVBoxLayout>
+
+#include <algorithm>
 
 #include "app/main_window.h"
 
@@ -109,13 +115,31 @@ void MainWindow::add_recent(const QString& path) {
     settings.setValue("recent_files", files);
 }
 
+// The guide: a first toy step by step, then every tool and shortcut. A scrolling, resizable
+// dialog no taller than the screen (a message box grew to the text's 2,135 px, its OK button
+// off-screen); Esc or Close shuts it.
 void MainWindow::show_help() {
-    QMessageBox box(this);
+    QDialog box(this);
+    box.setObjectName("guide_dialog");
     box.setWindowTitle(tr("EasyToy guide"));
-    box.setTextFormat(Qt::RichText);
-    box.setText(tr(
+    auto* text = new QTextBrowser(&box);
+    text->setObjectName("guide_text");
+    text->setOpenExternalLinks(false);
+    text->setHtml(tr(
         "<h3>EasyToy</h3>"
         "<p>Design a plush toy from simple round parts. World units are millimetres.</p>"
+        "<b>Your first toy, step by step</b><ol>"
+        "<li><b>Draw the body.</b> Press <i>S</i> (Sketch curve) and drag a closed shape in the front view; end "
+        "near where you started.</li>"
+        "<li><b>Inflate it.</b> Press <i>Enter</i>: the curve becomes a round part. Up/Down make it thicker or "
+        "flatter.</li>"
+        "<li><b>Add the head, ears, arms.</b> Sketch and inflate more parts, or add a sphere with <i>Alt+1</i>; "
+        "move them with Select <i>V</i> so they overlap the body.</li>"
+        "<li><b>Join them.</b> Press <i>M</i> (Merge) and draw a stroke from the body into each part.</li>"
+        "<li><b>Paint the face.</b> Pick a swatch, press <i>P</i> and draw the eyes and mouth on the surface.</li>"
+        "<li><b>Sew it.</b> Select the toy and press <i>Shift+N</i> (Outline seam): front and back pieces. Open the "
+        "Patterns view <i>Ctrl+P</i> to see them and <i>Ctrl+Shift+E</i> to print the pattern at 1:1.</li></ol>"
+        "<p>Every step can be undone with Ctrl+Z. Save with Ctrl+S.</p>"
         "<b>Navigation toolbar (top)</b><table>"
         "<tr><td>Select/Move <i>V</i></td><td>click selects, drag moves in the screen plane; the round handle "
         "above the selection turns it (Shift: 15° steps), the square one at its corner scales it</td></tr>"
@@ -195,6 +219,13 @@ void MainWindow::show_help() {
         "<b>Files</b><p>Ctrl+N new, Ctrl+O open, Ctrl+S save (.etoy), Ctrl+I import mesh, Ctrl+E export "
         "(GLB, OBJ, STL, PLY). Drop a project, mesh or image on the window to open or import it.</p>"
         "<p>F12 shows the debug overlay (frame time, triangles).</p>"));
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &box);
+    connect(buttons, &QDialogButtonBox::rejected, &box, &QDialog::reject);
+    auto* layout = new QVBoxLayout(&box);
+    layout->addWidget(text);
+    layout->addWidget(buttons);
+    const QRect screen = box.screen() ? box.screen()->availableGeometry() : QRect(0, 0, 1280, 800);
+    box.resize(std::min(760, screen.width() * 9 / 10), std::min(900, screen.height() * 8 / 10));
     box.exec();
 }
 

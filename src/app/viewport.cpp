@@ -1,5 +1,6 @@
 #include "app/viewport.h"
 
+#include <QGuiApplication>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QPainter>
@@ -103,6 +104,7 @@ void Viewport::paintGL() {
         }
         if (proposal_.size() >= 2) draw_proposal(p);
         if (tool_) tool_->paint_overlay(p);
+        draw_start_hint(p);
     }
     if (overlay_) {
         // Wait for the GPU so the overlay shows the real cost of the frame, not just submission.
@@ -110,6 +112,30 @@ void Viewport::paintGL() {
         last_frame_ms_ = double(timer.nsecsElapsed()) / 1e6;
         draw_overlay(last_frame_ms_);
     }
+}
+
+QString Viewport::start_hint() const {
+    const Document& doc = editor_.doc();
+    if (!doc.objects().empty() || !doc.curves().empty() || QGuiApplication::mouseButtons() != Qt::NoButton) return {};
+    return tr("Start here: press S and drag a closed shape for the body, then Enter to make it round.\n"
+              "Or add a sphere with Alt+1.   F1: the guide, with a first toy step by step.");
+}
+
+// A new user saw an empty view and no hint at all; the only text was about seams, the last step.
+void Viewport::draw_start_hint(QPainter& p) const {
+    const QString text = start_hint();
+    if (text.isEmpty()) return;
+    QFont font = p.font();
+    font.setPointSizeF(font.pointSizeF() * 1.15);
+    p.setFont(font);
+    const QRect area = rect().adjusted(24, 24, -24, -24);
+    QRect box = p.fontMetrics().boundingRect(area, Qt::AlignCenter | Qt::TextWordWrap, text).adjusted(-16, -12, 16, 12);
+    box.moveCenter(QPoint(rect().center().x(), rect().top() + rect().height() / 3));
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(255, 255, 255, 225));
+    p.drawRoundedRect(box, 8, 8);
+    p.setPen(QColor(40, 60, 90));
+    p.drawText(box, Qt::AlignCenter | Qt::TextWordWrap, text);
 }
 
 // The proposed dart: a dashed magenta line over a white halo (it must stand out on the orange

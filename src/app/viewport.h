@@ -130,6 +130,12 @@ private:
     void cleanup_gl();
     void draw_overlay(double frame_ms);
     void draw_proposal(QPainter& p) const;
+    //! On an empty design (no part, no curve, nothing being drawn): where to start, centred.
+    void draw_start_hint(QPainter& p) const;
+public:
+    //! The text draw_start_hint shows (empty when the design is not empty).
+    QString start_hint() const;
+private:
 
     struct PickEntry {
         MeshPtr mesh;

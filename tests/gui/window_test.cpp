@@ -2,6 +2,14 @@
 // presets, undo, an offscreen render, and the toolbar layout surviving a restart. Run under Xvfb
 // with Mesa's software OpenGL (./test does this). Logic is tested in the core tests, not here.
 #include <QAction>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QPushButton>
+#include <QScreen>
+#include <QScrollBar>
+#include <QStatusBar>
+#include <QTextBrowser>
+#include <QTimer>
 #include <QApplication>
 #include <QSettings>
 #include <QTemporaryDir>
@@ -162,6 +170,64 @@ private slots:
             w.reset_layout();
             QCOMPARE(w.toolBarArea(tb), Qt::BottomToolBarArea);
         }
+    }
+
+    // Issue 21: the window opened 1280×860 on an 800-pixel screen, the painting toolbar and the
+    // status bar off it.
+    void window_fits_its_screen() {
+        MainWindow w;
+        const QRect avail = w.screen()->availableGeometry();
+        QVERIFY(avail.contains(QRect(w.pos(), w.size())));
+        w.resize(avail.width() + 900, avail.height() + 700);
+        w.move(avail.left() + 300, avail.top() + 200);
+        w.fit_to_screen();
+        QVERIFY(w.width() <= avail.width() && w.height() <= avail.height() - 40);  // room for a title bar
+        QVERIFY(avail.contains(QRect(w.pos(), w.size())));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(avail.contains(w.frameGeometry()));
+        // The status bar and the bottom toolbar are inside the window, and so on the screen.
+        auto* paint = w.findChild<QToolBar*>("painting_toolbar");
+        QVERIFY(paint && paint->isVisible());
+        QVERIFY(w.rect().contains(QRect(paint->mapTo(&w, QPoint(0, 0)), paint->size())));
+        QVERIFY(w.statusBar()->isVisible() && w.statusBar()->geometry().bottom() <= w.rect().bottom());
+    }
+
+    // Issue 21: nothing said where to start. The empty view says it, until there is a part or a
+    // curve; undoing back to empty shows it again.
+    void empty_view_says_where_to_start() {
+        MainWindow w;
+        const QString hint = w.viewport().start_hint();
+        QVERIFY(hint.contains("press S") && hint.contains("Enter") && hint.contains("F1"));
+        w.action("add_sphere")->trigger();
+        QVERIFY(w.viewport().start_hint().isEmpty());
+        w.action("undo")->trigger();
+        QVERIFY(w.editor().doc().objects().empty());
+        QVERIFY(!w.viewport().start_hint().isEmpty());
+    }
+
+    // Issue 21: the guide was a message box 2,135 px tall with its OK button off-screen, and a
+    // reference table only. Now: it fits the screen, scrolls, starts with a first toy step by step.
+    void guide_fits_scrolls_and_walks_through_a_first_toy() {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        bool checked = false;
+        QTimer::singleShot(300, [&] {
+            auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+            if (!dialog || dialog->objectName() != "guide_dialog") return;
+            const QRect avail = dialog->screen()->availableGeometry();
+            auto* text = dialog->findChild<QTextBrowser*>("guide_text");
+            auto* buttons = dialog->findChild<QDialogButtonBox*>();
+            checked = avail.contains(dialog->frameGeometry()) && text && buttons &&
+                      text->verticalScrollBar()->maximum() > 0 &&
+                      text->toPlainText().contains("Your first toy, step by step") &&
+                      text->toPlainText().contains("Outline seam") && buttons->isVisible();
+            if (buttons) buttons->button(QDialogButtonBox::Close)->click();
+            else dialog->reject();
+        });
+        w.action("help_guide")->trigger();
+        QVERIFY(checked);
     }
 
 private:
