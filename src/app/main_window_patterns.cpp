@@ -25,8 +25,14 @@ void MainWindow::build_pattern_actions() {
     connect(make_action("seam_outline", tr("Outline seam"), "seam_outline", {QKeySequence(Qt::SHIFT | Qt::Key_N)},
                         tr("Sew the selected part along its outline as seen now: the classic front and back pieces")),
             &QAction::triggered, this, [this] {
-                if (const SceneObject* o = editor_->require_selection())
-                    editor_->run_step({{"op", "seam"}, {"outline", o->id}});
+                const SceneObject* o = editor_->require_selection();
+                if (!o) return;
+                const QString id = QString::fromStdString(o->id);
+                if (editor_->run_step({{"op", "seam"}, {"outline", o->id}}))
+                    statusBar()->showMessage(tr("“%1” is sewn along its outline: a front and a back piece. "
+                                                "The Patterns view (Ctrl+P) shows them")
+                                                 .arg(id),
+                                             8000);
             });
     QAction* show = make_action("seams_show", tr("Show seams"), "seams_show", {QKeySequence(Qt::ALT | Qt::Key_N)},
                                 tr("Show or hide the seams drawn on the model"));

@@ -4,6 +4,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -58,6 +59,9 @@ private slots:
         QCOMPARE(doc.objects().size(), std::size_t{1});
         QCOMPARE(doc.objects()[0].id, std::string("head"));
         QVERIFY(validate(doc.objects()[0].world_mesh()).ok);
+        // Issue 21: success is not silent; the message names what went into what.
+        const QString said = window_->statusBar()->currentMessage();
+        QVERIFY2(said.contains("Merged “body” into “head”") && said.contains("1 part"), qPrintable(said));
         window_->action("undo")->trigger();
         QCOMPARE(doc.objects().size(), std::size_t{2});
     }

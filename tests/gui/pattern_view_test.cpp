@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QLabel>
 #include <QWheelEvent>
+#include <QStatusBar>
 #include <QtTest>
 
 #include <cmath>
@@ -45,6 +46,9 @@ private slots:
         w.action("add_sphere")->trigger();
         w.editor().select("sphere");
         w.action("seam_outline")->trigger();
+        // Issue 21: the outline seam says what it did.
+        QVERIFY2(w.statusBar()->currentMessage().contains("“sphere” is sewn along its outline"),
+                 qPrintable(w.statusBar()->currentMessage()));
         auto* dock = w.findChild<PatternPanel*>("patterns_dock");
         QVERIFY(dock);
         if (!dock->isVisible()) w.action("patterns_view")->trigger();

@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -78,6 +79,14 @@ private slots:
         const std::string id = doc.objects().front().id;
         QVERIFY(doc.objects().front().source_curve == curve.id);
         QVERIFY(window_->editor().selected() == id);
+        // Issue 21: the hint says Enter confirms; a second Enter does that (it was the error
+        // 'Curve curve is already inflated') and says what to do next.
+        QTest::keyClick(&v, Qt::Key_Return);
+        QCOMPARE(doc.objects().size(), std::size_t{1});
+        const QString said = window_->statusBar()->currentMessage();
+        QVERIFY2(said.contains(QString::fromStdString("“" + id + "” is done")) && said.contains("Merge (M)") &&
+                     !said.contains("already inflated"),
+                 qPrintable(said));
 
         // Up previews at once and lands as one set_thickness after the pause.
         QTest::keyClick(&v, Qt::Key_Up);

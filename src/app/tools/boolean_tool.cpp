@@ -85,7 +85,20 @@ void BooleanTool::finish_stroke(Qt::KeyboardModifiers modifiers) {
         }
     points.push_back(to_json(stroke_.back()));
     if (mode_ == Mode::Merge) {
-        editor_.run_step({{"op", "merge"}, {"stroke", points}});
+        // Say what became of what (a merge said nothing: the status bar kept the old hint).
+        std::vector<std::pair<std::string, const void*>> before;  // id, mesh: the kept part's mesh is new
+        for (const SceneObject& o : editor_.doc().objects()) before.push_back({o.id, o.mesh.get()});
+        if (!editor_.run_step({{"op", "merge"}, {"stroke", points}})) return;
+        QStringList gone;
+        std::string kept;
+        for (const auto& [id, mesh] : before) {
+            const SceneObject* o = editor_.doc().find_object(id);
+            if (!o) gone << QString("“%1”").arg(QString::fromStdString(id));
+            else if (o->mesh.get() != mesh) kept = id;
+        }
+        emit status(tr("Merged %1 into “%2”: %n part(s) in the design now. Ctrl+Z undoes it", nullptr,
+                       static_cast<int>(editor_.doc().objects().size()))
+                        .arg(gone.join(", "), QString::fromStdString(kept)));
         return;
     }
     std::string keep = "larger";  // the default: the smaller side is removed

@@ -403,9 +403,14 @@ bool SketchTool::inflate_selection() {
     }
     for (const std::string& id : selection_)
         if (is_inflated(doc, id)) {
-            editor_.report_error(tr("Curve %1 is already inflated: Up/Down change its thickness, dragging its control "
-                                    "points reshapes it")
-                                     .arg(QString::fromStdString(id)));
+            // The hint after inflating says "Enter confirms": a second Enter does that, it is not
+            // an error (it said 'Curve curve is already inflated').
+            const SceneObject* part = nullptr;
+            for (const SceneObject& o : doc.objects())
+                if (o.source_curve == id) part = &o;
+            emit status(tr("“%1” is done. Next: sketch another part (S) or add one (Alt+1), then Merge (M) the parts "
+                           "that touch; its curve stays editable (E)")
+                            .arg(QString::fromStdString(part ? part->id : id)));
             return false;
         }
     // The largest curve is the outline, the others are its holes (the core checks they lie inside).
