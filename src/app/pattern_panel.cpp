@@ -21,14 +21,20 @@
 #include <cmath>
 #include <numbers>
 
+#include "app/color_legend.h"
 #include "app/editor.h"
 #include "app/viewport.h"
+#include "core/pattern/pattern_settings.h"
 #include "core/ops/progress.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
 
 namespace {
+
+// The strain the colours are scaled to: yellow at it, red at twice it (PatternSettings::max_strain's
+// default, the target the warnings use).
+const double kStrainTarget = PatternSettings{}.max_strain;
 
 QPolygonF placed(const std::vector<Vec2>& pts, const Placement& pl) {
     QPolygonF poly;
@@ -37,12 +43,6 @@ QPolygonF placed(const std::vector<Vec2>& pts, const Placement& pl) {
         poly << QPointF(q.x, q.y);
     }
     return poly;
-}
-
-// Strain 0 → green, max_strain → yellow, twice that or more → red.
-QColor heat(double strain, double target) {
-    const double t = std::clamp(strain / (2 * target), 0.0, 1.0);
-    return t < 0.5 ? QColor::fromRgbF(float(2 * t), 0.75f, 0.2f) : QColor::fromRgbF(1.f, float(0.75 * (2 - 2 * t)), 0.2f);
 }
 
 }  // namespace
@@ -171,7 +171,7 @@ void PatternView::paintEvent(QPaintEvent*) {
             const ObjectPattern& op = set_->objects[std::size_t(oi)];
             const Patch& pa = op.cut.patches[std::size_t(patch)];
             const FlatPatch& fl = op.flats[std::size_t(patch)];
-            const double target = 0.03;
+            const double target = kStrainTarget;
             p.setPen(Qt::NoPen);
             for (std::size_t k = 0; k < pa.triangles.size(); ++k) {
                 QPolygonF tri;
@@ -179,7 +179,7 @@ void PatternView::paintEvent(QPaintEvent*) {
                     const Vec2 q = pl.apply(piece.from_flat(fl.uv[v]));
                     tri << t.map(QPointF(q.x, q.y));
                 }
-                p.setBrush(heat(k < fl.face_strain.size() ? fl.face_strain[k] : 0, target));
+                p.setBrush(heat_color(k < fl.face_strain.size() ? fl.face_strain[k] : 0, target));
                 p.drawPolygon(tri);
             }
         } else if (!piece.texture.empty()) {
@@ -230,6 +230,10 @@ void PatternView::paintEvent(QPaintEvent*) {
     p.setPen(QColor(90, 90, 90));
     p.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignTop | Qt::AlignRight,
                tr("fabric %1 mm wide, %2 mm used").arg(set_->layout.width_mm, 0, 'f', 0).arg(set_->layout.length_mm, 0, 'f', 0));
+    if (heat_) {
+        p.setFont(font());
+        draw_color_legend(p, rect(), strain_legend(kStrainTarget), false);
+    }
 }
 
 void PatternView::mousePressEvent(QMouseEvent* event) {
@@ -269,7 +273,12 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     status_ = new QLabel(body);
     status_->setObjectName("pattern_status");
     status_->setWordWrap(true);
+    // Its text never widens the dock (that shifted the model sideways): it wraps in the width the
+    // dock has.
+    status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    status_->setMinimumWidth(0);
     heat_ = new QCheckBox(tr("Strain"), body);
+    heat_->setObjectName("pattern_strain");
     heat_->setToolTip(tr("Colour the pieces and the model by how much the fabric stretches (green: under 1.5 %, red: "
                          "6 % or more)"));
     texture_ = new QCheckBox(tr("Paint"), body);
@@ -471,7 +480,7 @@ void PatternPanel::poll_stuffing() {
         for (const auto& t : pv.shell.triangles) {
             const double d = (pv.result.deviation.vertex_mm[t[0]] + pv.result.deviation.vertex_mm[t[1]] +
                               pv.result.deviation.vertex_mm[t[2]]) / 3;
-            const QColor q = heat(d, scale / 2);
+            const QColor q = heat_color(d, scale / 2);
             c.push_back(Color{std::uint8_t(q.red()), std::uint8_t(q.green()), std::uint8_t(q.blue())});
         }
         summary += tr("%1: %2 mm off at most, volume %3 %%4; %5 (ringed). ")
@@ -521,7 +530,8 @@ void PatternPanel::show_worst_marker() {
 void PatternPanel::show_stuffed(bool on) {
     if (on && stuffed_) {
         viewport_.set_preview_meshes(stuffed_meshes_);
-        viewport_.set_face_colors(stuffed_stale_ ? std::map<std::string, std::vector<Color>>{} : stuffed_colors_);
+        viewport_.set_face_colors(stuffed_stale_ ? std::map<std::string, std::vector<Color>>{} : stuffed_colors_,
+                                  stuffed_stale_ ? ColorLegend{} : ColorLegend{tr("Stuffed toy: distance from the design"), tr("on it"), tr("5 % of its size"), tr("10 % or more")});
         if (!stuffed_stale_) show_worst_marker();
     } else {
         viewport_.set_highlight({});
@@ -613,12 +623,13 @@ void PatternPanel::show_strain_on_model() {
             }
             std::vector<Color>& c = colors[op.object];
             for (FaceId f : o->mesh->surface().faces()) {
-                const QColor q = heat(strain[f.idx()], 0.03);
+                const QColor q = heat_color(strain[f.idx()], kStrainTarget);
                 c.push_back(Color{std::uint8_t(q.red()), std::uint8_t(q.green()), std::uint8_t(q.blue())});
             }
         }
     }
-    viewport_.set_face_colors(std::move(colors));
+    const bool shown = !colors.empty();
+    viewport_.set_face_colors(std::move(colors), shown ? strain_legend(kStrainTarget) : ColorLegend{});
 }
 
 void PatternPanel::highlight(int piece) {

@@ -104,6 +104,7 @@ void Viewport::paintGL() {
         }
         if (proposal_.size() >= 2) draw_proposal(p);
         if (tool_) tool_->paint_overlay(p);
+        draw_color_legend(p, rect(), legend_, true);
         draw_start_hint(p);
     }
     if (overlay_) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/color_legend.h"
 #include "app/renderer.h"
 #include "core/mesh/pick.h"
 
@@ -46,11 +47,14 @@ public:
         update();
     }
     bool seams_visible() const { return seams_visible_; }
-    //! Objects drawn in these per-face colours (a heat map) until called again (empty: none).
-    void set_face_colors(std::map<std::string, std::vector<Color>> colors) {
+    //! Objects drawn in these per-face colours (a heat map) until called again (empty: none),
+    //! with `legend` in the view's bottom-right corner saying what they mean.
+    void set_face_colors(std::map<std::string, std::vector<Color>> colors, ColorLegend legend = {}) {
         state_.face_colors = std::move(colors);
+        legend_ = state_.face_colors.empty() ? ColorLegend{} : std::move(legend);
         update();
     }
+    const ColorLegend& legend() const { return legend_; }
     //! World polylines drawn highlighted over the model (a pattern piece's patch outline). With
     //! `facing_rings`, each loop is a marker ring wound counter-clockwise around its outward
     //! normal: drawn solid where it faces the viewer, dashed and fainter on the far side.
@@ -153,6 +157,7 @@ private:
     std::vector<std::vector<Vec3>> highlight_;
     bool highlight_rings_ = false;
     std::string proposed_object_;
+    ColorLegend legend_;
     std::vector<Seam> proposed_seams_;
     std::vector<Vec3> proposal_;
     QString gl_error_;

@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QLabel>
 #include <QWheelEvent>
+#include <QCheckBox>
 #include <QStatusBar>
 #include <QtTest>
 
@@ -12,6 +13,7 @@
 #include "app/editor.h"
 #include "app/main_window.h"
 #include "app/pattern_panel.h"
+#include "app/viewport.h"
 #include "core/pattern/pattern_sheet.h"
 #include "gui_test_support.h"
 
@@ -85,6 +87,49 @@ private slots:
         // Zooming out below a quarter is refused: the pieces never vanish.
         wheel(view, centre, -20);
         QCOMPARE(view->zoom(), 0.25);
+    }
+
+    // Issue 21: strain colours with no legend. Ticking Strain colours the model and the pieces and
+    // shows a colour bar with its % scale in both; unticking removes it. The dock keeps its width
+    // while its text changes.
+    void strain_colours_have_a_legend() {
+        MainWindow w;
+        QVERIFY(gui_test::show_window(w, 1400, 900));
+        w.action("add_sphere")->trigger();
+        w.editor().select("sphere");
+        auto* dock = w.findChild<PatternPanel*>("patterns_dock");
+        QVERIFY(dock);
+        if (!dock->isVisible()) w.action("patterns_view")->trigger();
+        dock->raise();
+        QTest::qWait(100);
+        const int width = dock->width();
+        w.action("seam_outline")->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(dock->patterns() != nullptr && !dock->busy(), 20000);
+        QCOMPARE(dock->width(), width);
+        auto* strain = dock->findChild<QCheckBox*>("pattern_strain");
+        auto* view = dock->findChild<PatternView*>("pattern_view");
+        QVERIFY(strain && view);
+        QVERIFY(w.viewport().legend().empty());
+        const QImage plain = view->grab().toImage();
+        strain->setChecked(true);
+        const ColorLegend& legend = w.viewport().legend();
+        QCOMPARE(legend.title, QString("Fabric stretch"));
+        QCOMPARE(legend.low, QString("0 %"));
+        QCOMPARE(legend.mid, QString("3 %"));
+        QVERIFY(legend.high.startsWith("6 %"));
+        // The dock draws the same bar: its bottom-left corner now holds the bar's red end.
+        const QImage heat = view->grab().toImage();
+        QVERIFY(heat != plain);
+        bool red = false;
+        for (int y = heat.height() * 3 / 4; y < heat.height(); ++y)
+            for (int x = 0; x < std::min(heat.width(), 260); ++x) {
+                const QColor c = heat.pixelColor(x, y);
+                red = red || (c.red() > 230 && c.green() < 60 && c.blue() < 80);
+            }
+        QVERIFY(red);
+        strain->setChecked(false);
+        QVERIFY(w.viewport().legend().empty());
+        QCOMPARE(dock->width(), width);
     }
 };
 
