@@ -62,6 +62,32 @@ private slots:
     }
     void cleanup() { window_.reset(); }
 
+    // Issue 21: the thickness gauge sat in the lower left and hid a part drawn there. It moves to
+    // the corner that covers least of the part.
+    void gauge_keeps_clear_of_the_part() {
+        Viewport& v = window_->viewport();
+        Document& doc = window_->editor().doc();
+        const QPoint lower_left(110, v.height() - 100);
+        stroke(&v, circle(lower_left, 80));
+        QTest::keyClick(&v, Qt::Key_Return);
+        QCOMPARE(doc.objects().size(), std::size_t{1});
+        auto* sketch = window_->findChild<SketchTool*>();
+        QVERIFY(sketch);
+        const QRectF gauge = sketch->gauge_box(doc.objects().front());
+        const QRectF part(lower_left - QPointF(85, 85), QSizeF(170, 170));
+        QVERIFY2(!gauge.intersects(part), qPrintable(QString("gauge at %1, %2").arg(gauge.left()).arg(gauge.top())));
+        QVERIFY(QRectF(v.rect()).contains(gauge));
+        // A part in the middle leaves the gauge where it always was, lower left.
+        window_->action("undo")->trigger();
+        window_->action("undo")->trigger();
+        QVERIFY(doc.objects().empty() && doc.curves().empty());
+        stroke(&v, circle(QPoint(v.width() / 2, v.height() / 2), 60));
+        QTest::keyClick(&v, Qt::Key_Return);
+        QCOMPARE(doc.objects().size(), std::size_t{1});
+        const QRectF middle = sketch->gauge_box(doc.objects().front());
+        QVERIFY(middle.left() < v.width() / 4.0 && middle.top() > v.height() / 2.0);
+    }
+
     void stroke_enter_up_undo() {
         Viewport& v = window_->viewport();
         Document& doc = window_->editor().doc();

@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include <QRectF>
+
 #include "app/tools/tool.h"
 #include "core/curve/bspline.h"
 #include "core/mesh/mesh.h"
@@ -53,6 +55,9 @@ public:
     bool shows_curves() const override { return true; }
     void commit_pending() override { commit_thickness(); }
 
+    //! Where the thickness gauge of part `o` is drawn (view pixels): the corner of the view that
+    //! covers least of the part.
+    QRectF gauge_box(const SceneObject& o) const;
     //! The selected curves, the active one (drawn with filled control points) last.
     const std::vector<std::string>& selection() const { return selection_; }
     //! Makes these curves the selection (E: the outline and holes of an object, for editing).
@@ -88,7 +93,7 @@ private:
 
     // sketch_tool_paint.cpp
     void paint_stroke(QPainter& p) const;
-    void paint_gauge(QPainter& p, double r) const;
+    void paint_gauge(QPainter& p, const SceneObject& o, double r) const;
 
     std::vector<std::string> selection_;
     Gesture gesture_ = Gesture::None;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "app/curve_overlay.h"
 #include "app/editor.h"
@@ -47,7 +48,7 @@ void SketchTool::paint_overlay(QPainter& p) {
         p.drawLine(hover_.at - QPointF(0, 3.5), hover_.at + QPointF(0, 3.5));
     }
     paint_stroke(p);
-    if (const SceneObject* o = thickness_target()) paint_gauge(p, o->id == thick_id_ ? thick_r_ : o->thickness);
+    if (const SceneObject* o = thickness_target()) paint_gauge(p, *o, o->id == thick_id_ ? thick_r_ : o->thickness);
 }
 
 void SketchTool::paint_stroke(QPainter& p) const {
@@ -64,9 +65,40 @@ void SketchTool::paint_stroke(QPainter& p) const {
     p.setBrush(Qt::NoBrush);
 }
 
-void SketchTool::paint_gauge(QPainter& p, double r) const {
+// The gauge goes in the corner of the view that covers least of the part (it sat in the lower
+// left and hid a part drawn there): the part's box, its corners projected, against each corner.
+QRectF SketchTool::gauge_box(const SceneObject& o) const {
+    const QSizeF size(150, 118);
+    constexpr double kMargin = 12;
+    const auto [lo, hi] = o.mesh->bounds();
+    const Camera& cam = editor_.doc().camera();
+    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+    for (int k = 0; k < 8; ++k) {
+        const Vec3 local{k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z};
+        const QPointF px = viewport_.to_pixel(cam.to_view(o.transform.apply(local)));
+        x0 = std::min(x0, px.x()), y0 = std::min(y0, px.y()), x1 = std::max(x1, px.x()), y1 = std::max(y1, px.y());
+    }
+    const QRectF part(QPointF(x0, y0), QPointF(x1, y1));  // (QRectF::united drops empty rects)
+    const double w = viewport_.width(), h = viewport_.height();
+    const QRectF corners[] = {
+        {QPointF(kMargin, h - kMargin - size.height()), size},                 // lower left first
+        {QPointF(w - kMargin - size.width(), h - kMargin - size.height()), size},
+        {QPointF(kMargin, kMargin), size},
+        {QPointF(w - kMargin - size.width(), kMargin), size},
+    };
+    QRectF best = corners[0];
+    double least = std::numeric_limits<double>::infinity();
+    for (const QRectF& c : corners) {
+        const QRectF over = c.intersected(part);
+        const double covered = over.isValid() ? over.width() * over.height() : 0.0;
+        if (covered < least) least = covered, best = c;
+    }
+    return best;
+}
+
+void SketchTool::paint_gauge(QPainter& p, const SceneObject& o, double r) const {
     // The cross-section of the part: an ellipse of radii (1, r), the paper's thickness widget.
-    const QRectF box(12, viewport_.height() - 12 - 118, 150, 118);
+    const QRectF box = gauge_box(o);
     p.setPen(QPen(QColor(0, 0, 0, 60), 1));
     p.setBrush(QColor(255, 255, 255, 215));
     p.drawRoundedRect(box, 6, 6);
