@@ -418,7 +418,12 @@ bool SketchTool::inflate_selection() {
     std::stable_sort(ids.begin(), ids.end(), [&](const std::string& a, const std::string& b) {
         return enclosed_area(doc.curve(a).curve) > enclosed_area(doc.curve(b).curve);
     });
-    const std::string id = doc.unique_id("part");
+    // Readable names for a toy's first parts (they were "part", "part_3"…, and the messages used
+    // them): the first part sketched is the body, the second the head, then part 3, part 4…
+    const std::size_t parts = doc.objects().size();
+    const std::string id = parts == 0 ? doc.unique_id("body")
+                           : parts == 1 ? doc.unique_id("head")
+                                        : doc.unique_id("part_" + std::to_string(parts + 1));
     nlohmann::json step = {{"op", "inflate"}, {"id", id}, {"thickness", 1.0}};
     if (ids.size() == 1) step["curve"] = ids.front();
     else step["curves"] = ids;
