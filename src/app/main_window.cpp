@@ -16,6 +16,8 @@
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QToolBar>
+#include <QDialog>
+#include <QTimer>
 
 #include <algorithm>
 
@@ -105,8 +107,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
     fit_to_screen();
-    // Keys go to the view from the start (they went nowhere until a click).
+    // Keys go to the view from the start, and again after every dialog (eventFilter): they went
+    // nowhere until a click.
     viewport_->setFocus(Qt::OtherFocusReason);
+    qApp->installEventFilter(this);
 }
 
 // 1280×860 does not fit a 1280×800 laptop screen: the painting toolbar and the status bar were
@@ -126,6 +130,22 @@ void MainWindow::fit_to_screen() {
     at.setX(std::clamp(at.x(), avail.left(), std::max(avail.left(), avail.right() - fit.width() - frame_w + 1)));
     at.setY(std::clamp(at.y(), avail.top(), std::max(avail.top(), avail.bottom() - fit.height() - frame_h + 1)));
     if (at != pos()) move(at);
+}
+
+// A modal dialog of this window closing (a file dialog, the colour dialog, a question, the
+// guide): the window is activated again and the view takes the keys, unless another dialog is
+// still open.
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() == QEvent::Hide) {
+        const auto* dialog = qobject_cast<QDialog*>(watched);
+        if (dialog && dialog->isModal() && dialog->parentWidget() && dialog->parentWidget()->window() == this)
+            QTimer::singleShot(0, this, [this] {
+                if (QApplication::activeModalWidget()) return;
+                activateWindow();
+                viewport_->setFocus(Qt::ActiveWindowFocusReason);
+            });
+    }
+    return QMainWindow::eventFilter(watched, event);
 }
 
 MainWindow::~MainWindow() {

@@ -228,6 +228,8 @@ private slots:
         });
         w.action("help_guide")->trigger();
         QVERIFY(checked);
+        // Issue 21: keys go to the view after a dialog, without a click first.
+        QTRY_VERIFY_WITH_TIMEOUT(w.viewport().hasFocus(), 3000);
     }
 
 private:
