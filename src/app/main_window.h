@@ -156,6 +156,7 @@ private:
     Tool* paint_curve_tool_ = nullptr;
     QDoubleSpinBox* paint_width_spin_ = nullptr;
     QAction* current_color_action_ = nullptr;
+    QLabel* current_color_chip_ = nullptr;  //!< the colour painted with now (not a button)
     QSlider* opacity_slider_ = nullptr;
     QMenu* recent_menu_ = nullptr;
     QString path_;                 //!< the project file, empty until saved or opened

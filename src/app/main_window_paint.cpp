@@ -60,8 +60,11 @@ void MainWindow::build_paint_actions() {
         a->setIcon(swatch_icon(QColor(s.hex)));
         connect(a, &QAction::triggered, this, [this, hex = std::string(s.hex)] { paint_state_->set_color(parse_color(hex)); });
     }
-    current_color_action_ = make_action("paint_color", tr("Custom colour…"), "", {QKeySequence(Qt::CTRL | Qt::Key_K)},
-                                        tr("Choose any colour to paint with"));
+    // The colour dialog is opened on purpose, from its own button with its own icon: the current
+    // colour used to be this button, drawn like one more swatch, and a click on it opened a modal
+    // dialog the user did not expect.
+    current_color_action_ = make_action("paint_color", tr("Any colour…"), "color_any", {QKeySequence(Qt::CTRL | Qt::Key_K)},
+                                        tr("Choose any colour to paint with, in the colour dialog"));
     connect(current_color_action_, &QAction::triggered, this, [this] {
         const QColor c = QColorDialog::getColor(qcolor(paint_state_->color()), this, tr("Paint colour"));
         if (c.isValid()) paint_state_->set_color(from_qcolor(c));
@@ -133,8 +136,15 @@ void MainWindow::build_paint_toolbar() {
     });
     paint->addWidget(paint_width_spin_);
     paint->addSeparator();
-    paint->addAction(current_color_action_);
+    // The current colour, apart from the swatches: a framed chip with a caption, not a button.
+    current_color_chip_ = new QLabel(paint);
+    current_color_chip_->setObjectName("paint_current");
+    current_color_chip_->setFrameShape(QFrame::StyledPanel);
+    current_color_chip_->setMargin(2);
+    paint->addWidget(current_color_chip_);
+    paint->addSeparator();
     for (const Swatch& s : kSwatches) paint->addAction(action(QString("paint_") + s.name));
+    paint->addAction(current_color_action_);
     paint->addSeparator();
     paint->addAction(action("paint_base"));
     paint->addAction(action("paint_custom"));
@@ -143,10 +153,22 @@ void MainWindow::build_paint_toolbar() {
 }
 
 void MainWindow::sync_paint_widgets() {
-    if (current_color_action_) {
-        current_color_action_->setIcon(swatch_icon(qcolor(paint_state_->color())));
-        current_color_action_->setToolTip(
-            tr("Current colour %1: click for any colour (Ctrl+K)").arg(QString::fromStdString(to_string(paint_state_->color()))));
+    if (current_color_chip_) {
+        const QColor c = qcolor(paint_state_->color());
+        QPixmap chip(56, 24);
+        chip.fill(Qt::transparent);
+        QPainter p(&chip);
+        p.setRenderHint(QPainter::Antialiasing);
+        p.setPen(QPen(QColor(0x33, 0x41, 0x5c), 1.5));
+        p.setBrush(c);
+        p.drawRoundedRect(QRectF(1, 1, 54, 22), 4, 4);
+        p.setPen(c.lightnessF() > 0.55 ? QColor(30, 30, 30) : QColor(255, 255, 255));
+        p.drawText(QRectF(1, 1, 54, 22), Qt::AlignCenter, tr("now"));
+        p.end();
+        current_color_chip_->setPixmap(chip);
+        current_color_chip_->setToolTip(tr("The colour you paint with now, %1: pick a swatch, the eyedropper (I), or "
+                                           "Any colour… (Ctrl+K) to change it")
+                                            .arg(QString::fromStdString(to_string(paint_state_->color()))));
     }
     if (paint_width_spin_ && std::abs(paint_width_spin_->value() - paint_state_->width_mm()) > 1e-9)
         paint_width_spin_->setValue(paint_state_->width_mm());

@@ -4,6 +4,7 @@
 #include <QAction>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QLabel>
 #include <QPushButton>
 #include <QScreen>
 #include <QScrollBar>
@@ -230,6 +231,23 @@ private slots:
         QVERIFY(checked);
         // Issue 21: keys go to the view after a dialog, without a click first.
         QTRY_VERIFY_WITH_TIMEOUT(w.viewport().hasFocus(), 3000);
+    }
+
+    // Issue 21: the current colour looked like a swatch, and clicking it opened a modal dialog.
+    // It is a chip apart from the swatches now, not a button; the dialog has its own button.
+    void current_colour_is_a_chip_not_a_button() {
+        MainWindow w;
+        auto* chip = w.findChild<QLabel*>("paint_current");
+        QVERIFY(chip);
+        auto* bar = w.findChild<QToolBar*>("painting_toolbar");
+        QVERIFY(bar && bar->isAncestorOf(chip));
+        w.action("paint_red")->trigger();
+        QCOMPARE(chip->pixmap().toImage().pixelColor(6, 12), QColor("#d94f4f"));
+        QVERIFY(chip->toolTip().contains("paint with now"));
+        w.action("paint_blue")->trigger();
+        QCOMPARE(chip->pixmap().toImage().pixelColor(6, 12), QColor("#4f9bd9"));
+        QCOMPARE(w.action("paint_color")->text(), QString("Any colour…"));
+        QVERIFY(!w.action("paint_color")->icon().pixmap(24, 24).isNull());
     }
 
 private:

@@ -183,6 +183,14 @@ svg("patterns", f'<path d="M3 5 L10 4 L11 11 L4 13 Z" fill="{A}" {S}/>'
 svg("pattern_export", f'<rect x="5" y="3" width="14" height="18" rx="1.5" fill="#ffffff" {S}/>'
                       f'<path d="M8 8 C10 6 14 6 16 8 C17 11 15 15 12 16 C9 15 7 11 8 8 Z" fill="{A}" stroke="#33415c" stroke-width="1" stroke-dasharray="1.6 1.2"/>'
                       f'<line x1="8" y1="19" x2="16" y2="19" {S}/>')
+# Any colour…: a colour wheel of six wedges (the colour dialog), apart from the current-colour chip.
+import math
+wedges = ""
+for i, c in enumerate(["#d94f4f", "#f2c14e", "#5fb36b", "#4fc3c9", "#4f9bd9", "#b07cd9"]):
+    a0, a1 = math.radians(60 * i - 90), math.radians(60 * (i + 1) - 90)
+    x0, y0, x1, y1 = 12 + 8.5 * math.cos(a0), 12 + 8.5 * math.sin(a0), 12 + 8.5 * math.cos(a1), 12 + 8.5 * math.sin(a1)
+    wedges += f'<path d="M12 12 L{x0:.2f} {y0:.2f} A8.5 8.5 0 0 1 {x1:.2f} {y1:.2f} Z" fill="{c}" stroke="none"/>'
+svg("color_any", wedges + f'<circle cx="12" cy="12" r="8.5" fill="none" {S}/><circle cx="12" cy="12" r="3" fill="#ffffff" {S}/>')
 files = sorted(f for f in os.listdir(D) if f.endswith(".svg"))
 open(os.path.join(D, "icons.qrc"), "w").write('<RCC>\n  <qresource prefix="/icons">\n' +
     "".join(f'    <file>{f}</file>\n' for f in files) + '  </qresource>\n</RCC>\n')
