@@ -281,7 +281,9 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     heat_->setObjectName("pattern_strain");
     heat_->setToolTip(tr("Colour the pieces and the model by how much the fabric stretches (green: under 1.5 %, red: "
                          "6 % or more)"));
-    texture_ = new QCheckBox(tr("Paint"), body);
+    // Said in full (a box labelled only "Paint" left the eyes out of the printed pattern unseen),
+    // on a row of its own so that the dock keeps its width.
+    texture_ = new QCheckBox(tr("Print the paint on the pieces"), body);
     texture_->setObjectName("pattern_print_texture");
     texture_->setToolTip(tr("Print the painted texture inside each piece (PDF, SVG, PNG exports)"));
     texture_->setChecked(editor_.doc().pattern_settings().print_texture);
@@ -290,9 +292,9 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     export_button->setToolTip(tr("Write the pattern: PDF at 1:1 tiled on paper, SVG, DXF, PNG or the JSON report"));
     row->addWidget(status_, 1);
     row->addWidget(heat_);
-    row->addWidget(texture_);
     row->addWidget(export_button);
     v->addLayout(row);
+    v->addWidget(texture_);
     // The stuffed-toy preview: fabric, firmness, and the simulated toy over the model.
     auto* stuffing = new QHBoxLayout;
     fabric_ = new QComboBox(body);
