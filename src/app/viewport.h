@@ -55,6 +55,9 @@ public:
         update();
     }
     const ColorLegend& legend() const { return legend_; }
+    //! Where to start, shown while the design has no part and no curve and no button is held
+    //! (empty otherwise).
+    QString start_hint() const;
     //! World polylines drawn highlighted over the model (a pattern piece's patch outline). With
     //! `facing_rings`, each loop is a marker ring wound counter-clockwise around its outward
     //! normal: drawn solid where it faces the viewer, dashed and fainter on the far side.
@@ -134,12 +137,8 @@ private:
     void cleanup_gl();
     void draw_overlay(double frame_ms);
     void draw_proposal(QPainter& p) const;
-    //! On an empty design (no part, no curve, nothing being drawn): where to start, centred.
+    //! On an empty design (no part, no curve, nothing being drawn): start_hint(), centred.
     void draw_start_hint(QPainter& p) const;
-public:
-    //! The text draw_start_hint shows (empty when the design is not empty).
-    QString start_hint() const;
-private:
 
     struct PickEntry {
         MeshPtr mesh;
