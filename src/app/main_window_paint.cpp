@@ -22,16 +22,26 @@ namespace easytoy {
 
 namespace {
 
-QIcon swatch_icon(QColor color) {
-    QPixmap pixmap(64, 64);
+// A rounded chip of `color` with the icons' ink border (`border` px, inset by 1.5 × that), and
+// an optional caption in black or white, whichever reads on the colour.
+QPixmap color_chip(QColor color, QSize size, double border, double radius, const QString& caption = {}) {
+    QPixmap pixmap(size);
     pixmap.fill(Qt::transparent);
     QPainter p(&pixmap);
     p.setRenderHint(QPainter::Antialiasing);
-    p.setPen(QPen(QColor(0x33, 0x41, 0x5c), 4));
+    p.setPen(QPen(QColor(0x33, 0x41, 0x5c), border));
     p.setBrush(color);
-    p.drawRoundedRect(QRectF(6, 6, 52, 52), 12, 12);
-    return QIcon(pixmap);
+    const double inset = 1.5 * border;
+    const QRectF box(inset, inset, size.width() - 2 * inset, size.height() - 2 * inset);
+    p.drawRoundedRect(box, radius, radius);
+    if (!caption.isEmpty()) {
+        p.setPen(color.lightnessF() > 0.55 ? QColor(30, 30, 30) : QColor(255, 255, 255));
+        p.drawText(box, Qt::AlignCenter, caption);
+    }
+    return pixmap;
 }
+
+QIcon swatch_icon(QColor color) { return QIcon(color_chip(color, QSize(64, 64), 4, 12)); }
 
 struct Swatch {
     const char* name;
@@ -154,18 +164,7 @@ void MainWindow::build_paint_toolbar() {
 
 void MainWindow::sync_paint_widgets() {
     if (current_color_chip_) {
-        const QColor c = qcolor(paint_state_->color());
-        QPixmap chip(56, 24);
-        chip.fill(Qt::transparent);
-        QPainter p(&chip);
-        p.setRenderHint(QPainter::Antialiasing);
-        p.setPen(QPen(QColor(0x33, 0x41, 0x5c), 1.5));
-        p.setBrush(c);
-        p.drawRoundedRect(QRectF(1, 1, 54, 22), 4, 4);
-        p.setPen(c.lightnessF() > 0.55 ? QColor(30, 30, 30) : QColor(255, 255, 255));
-        p.drawText(QRectF(1, 1, 54, 22), Qt::AlignCenter, tr("now"));
-        p.end();
-        current_color_chip_->setPixmap(chip);
+        current_color_chip_->setPixmap(color_chip(qcolor(paint_state_->color()), QSize(56, 24), 1.5, 4, tr("now")));
         current_color_chip_->setToolTip(tr("The colour you paint with now, %1: pick a swatch, the eyedropper (I), or "
                                            "Any colour… (Ctrl+K) to change it")
                                             .arg(QString::fromStdString(to_string(paint_state_->color()))));
