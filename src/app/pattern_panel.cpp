@@ -398,13 +398,11 @@ void PatternPanel::request_restuff() {
     if (stuff_job_.valid()) *stuff_cancel_ = true;  // out of date already
     if (!stuffed_stale_) {
         stuffed_stale_ = true;
-        // The shown toy in grey until the new one arrives.
-        std::map<std::string, std::vector<Color>> grey;
-        for (const auto& [name, colors] : stuffed_colors_) grey[name].assign(colors.size(), Color{165, 165, 165});
-        viewport_.set_face_colors(std::move(grey));
-        viewport_.set_highlight({});
+        // Hidden at once, the design shown, until the new one arrives: an out-of-date stuffed toy
+        // drawn in place of the design made an undo look as if it had lost the eyes.
+        show_stuffed(true);
     }
-    status_->setText(tr("The stuffed toy is out of date: stuffing again when the edits pause…"));
+    status_->setText(tr("The stuffed toy is out of date: hidden until it is stuffed again, when the edits pause…"));
     restuff_timer_->start();
 }
 
@@ -485,11 +483,11 @@ void PatternPanel::poll_stuffing() {
             const QColor q = heat_color(d, scale / 2);
             c.push_back(Color{std::uint8_t(q.red()), std::uint8_t(q.green()), std::uint8_t(q.blue())});
         }
-        summary += tr("%1: %2 mm off at most, volume %3 %%4; %5 (ringed). ")
+        summary += tr("%1: %2 mm off at most, volume %3 %%4; %5 (the place is ringed). ")
                        .arg(QString::fromStdString(pv.object))
                        .arg(pv.result.deviation.hausdorff_mm, 0, 'f', 1)
                        .arg(pv.result.deviation.volume_ratio * 100, 0, 'f', 0)
-                       .arg(pv.result.converged ? QString() : tr(" (not converged)"))
+                       .arg(pv.result.converged ? QString() : " (" + QString::fromStdString(convergence_note(pv.result)) + ")")
                        .arg(QString::fromStdString(deviation_suggestion(pv)));
     }
     status_->setText(summary);
@@ -530,11 +528,12 @@ void PatternPanel::show_worst_marker() {
 }
 
 void PatternPanel::show_stuffed(bool on) {
-    if (on && stuffed_) {
+    showing_stuffed_ = on && stuffed_ && !stuffed_stale_;
+    if (showing_stuffed_) {
         viewport_.set_preview_meshes(stuffed_meshes_);
-        viewport_.set_face_colors(stuffed_stale_ ? std::map<std::string, std::vector<Color>>{} : stuffed_colors_,
-                                  stuffed_stale_ ? ColorLegend{} : ColorLegend{tr("Stuffed toy: distance from the design"), tr("on it"), tr("5 % of its size"), tr("10 % or more")});
-        if (!stuffed_stale_) show_worst_marker();
+        viewport_.set_face_colors(stuffed_colors_, ColorLegend{tr("Stuffed toy: distance from the design"), tr("on it"),
+                                                               tr("5 % of its size"), tr("10 % or more")});
+        show_worst_marker();
     } else {
         viewport_.set_highlight({});
         viewport_.set_preview_meshes({});

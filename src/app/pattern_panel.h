@@ -98,6 +98,8 @@ public:
     //! The last stuffed preview (null before the first); stale after an edit until re-stuffed.
     std::shared_ptr<const StuffedPreview> stuffed() const { return stuffed_; }
     bool stuffed_stale() const { return stuffed_stale_; }
+    //! The stuffed toy is drawn in place of the design (never while it is stale).
+    bool showing_stuffed() const { return showing_stuffed_; }
     //! True while a stuffing runs or an automatic re-stuffing waits to start.
     bool stuffing() const { return stuff_job_.valid() || restuff_; }
 
@@ -168,6 +170,7 @@ private:
     QTimer* restuff_timer_ = nullptr;
     bool restuff_ = false;
     bool stuffed_stale_ = false;
+    bool showing_stuffed_ = false;
     // Suggest cut: the proposal shown, as the object and its 0-based patch the op will dart.
     QPushButton* suggest_cut_ = nullptr;
     QPushButton* accept_cut_ = nullptr;

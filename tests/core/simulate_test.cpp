@@ -261,9 +261,25 @@ TEST(PreviewSuggestion, NamesThePlaceOnTheModel) {
     pv.transform = Affine::translation({0, 10, 0});  // world: y 40, still the top
     const std::string s = deviation_suggestion(pv);
     EXPECT_NE(s.find("bulges out 4.0 mm at the top front"), std::string::npos) << s;
-    EXPECT_NE(s.find("(0, 40, 30) mm"), std::string::npos) << s;
+    EXPECT_EQ(s.find("(0, 40, 30)"), std::string::npos) << s;  // words, not raw coordinates
+    EXPECT_EQ(s.find(" mm)"), std::string::npos) << s;
     EXPECT_NE(s.find("dart"), std::string::npos) << s;
     pv.result.deviation.worst_bulges_out = false;
     EXPECT_NE(deviation_suggestion(pv).find("sinks in 4.0 mm"), std::string::npos);
     EXPECT_NE(deviation_suggestion(pv).find("seam"), std::string::npos);
+}
+
+// A solve that did not converge says which way it ended and how far off it was.
+TEST(PreviewSuggestion, SaysWhyASolveDidNotConverge) {
+    SimulationResult r;
+    r.converged = true;
+    EXPECT_EQ(convergence_note(r), "");
+    r.converged = false;
+    r.iterations = 300;
+    r.residual = 0.021;
+    const std::string cap = convergence_note(r);
+    EXPECT_NE(cap.find("stopped after 300 steps"), std::string::npos) << cap;
+    EXPECT_NE(cap.find("2.1 %"), std::string::npos) << cap;
+    r.iterations = 41;
+    EXPECT_NE(convergence_note(r).find("stalled after 41 steps"), std::string::npos) << convergence_note(r);
 }

@@ -62,6 +62,7 @@ private slots:
         QVERIFY(dock->stuffing());  // on the worker: the window keeps running
         QTRY_VERIFY2_WITH_TIMEOUT(dock->stuffed() != nullptr && !dock->stuffing(), qPrintable(status->text()), 60000);
         QVERIFY(!dock->stuffed_stale());
+        QVERIFY(dock->showing_stuffed());
         const ObjectPreview felt = dock->stuffed()->objects.front();  // a copy: the next run replaces it
         // Two hemispheres laid flat are two near-discs whose rim, the seam, flatten_patches holds
         // within +30 % of the equator 2πR (radius a ≤ 1.3 R, area ≤ 0.85·2πR²); sewn at the rim and
@@ -79,12 +80,14 @@ private slots:
         // The summary names the place and what to do there.
         const QString text = status->text();
         QVERIFY2(text.contains("mm at the") && (text.contains("dart") || text.contains("seam")), qPrintable(text));
+        QVERIFY2(!text.contains(" mm)") && !text.contains("near ("), qPrintable(text));  // words, not coordinates
         QVERIFY2(text.contains(QString::number(felt.result.deviation.hausdorff_mm, 'f', 1)), qPrintable(text));
 
         // Fleece instead of felt: stale at once, then stuffed again by itself. The same pieces in a
         // fabric 50× softer under the same pressure stretch and hold more.
         fabric->setCurrentText("fleece");
         QVERIFY(dock->stuffed_stale());
+        QVERIFY(!dock->showing_stuffed());  // hidden at once: never an out-of-date toy drawn as current
         QTRY_VERIFY2_WITH_TIMEOUT(!dock->stuffing() && !dock->stuffed_stale(), qPrintable(status->text()), 60000);
         QVERIFY(dock->stuffed()->objects.front().result.deviation.volume_ratio > felt.result.deviation.volume_ratio);
         QCOMPARE(dock->stuffed()->fabric, std::string("fleece"));
@@ -97,6 +100,16 @@ private slots:
         QVERIFY(dock->stuffed_stale());
         QTRY_VERIFY2_WITH_TIMEOUT(!dock->busy() && !dock->stuffing() && !dock->stuffed_stale(), qPrintable(status->text()), 60000);
         QVERIFY(dock->stuffed()->objects.front().result.converged);
+        QVERIFY(dock->showing_stuffed());
+
+        // Undo the slit: the stuffed toy of the slit pieces is hidden at once, the design shown,
+        // and the toy of the pieces without it comes back when stuffed again.
+        w.editor().undo();
+        QCOMPARE(w.editor().doc().object("sphere").seams.size(), std::size_t{1});
+        QVERIFY(dock->stuffed_stale());
+        QVERIFY(!dock->showing_stuffed());
+        QTRY_VERIFY2_WITH_TIMEOUT(!dock->busy() && !dock->stuffing() && !dock->stuffed_stale(), qPrintable(status->text()), 60000);
+        QVERIFY(dock->showing_stuffed());
     }
 
 private:

@@ -94,9 +94,20 @@ std::string deviation_suggestion(const ObjectPreview& pv) {
     const Vec3 c = pv.transform.apply(d.worst_region_centre);
     const double mm = d.worst_vertex < d.vertex_mm.size() ? d.vertex_mm[d.worst_vertex] : 0.0;
     char buf[320];
-    std::snprintf(buf, sizeof buf, "the toy %s %.1f mm at the %s, near (%.0f, %.0f, %.0f) mm: %s", d.worst_bulges_out ? "bulges out" : "sinks in",
-                  mm, place_name(c, lo, hi).c_str(), c.x, c.y, c.z,
+    std::snprintf(buf, sizeof buf, "the toy %s %.1f mm at the %s: %s", d.worst_bulges_out ? "bulges out" : "sinks in", mm,
+                  place_name(c, lo, hi).c_str(),
                   d.worst_bulges_out ? "add a dart there to take it in" : "add a seam there to hold the hollow");
+    return buf;
+}
+
+std::string convergence_note(const SimulationResult& r, const SimulateOptions& options) {
+    if (r.converged) return {};
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "not converged: %s after %d steps with the forces out of balance by %.2g %% of the stuffing's push "
+                  "on a point, where %.2g %% is needed (the shape is close, not final)",
+                  r.iterations >= options.max_iterations ? "stopped" : "the solver stalled", r.iterations,
+                  100 * r.residual, 100 * options.tolerance);
     return buf;
 }
 

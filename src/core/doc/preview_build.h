@@ -40,9 +40,13 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
 //! words: "top front", "bottom left", "middle" (each axis thirds; the viewer's left and right).
 std::string place_name(Vec3 point, Vec3 lo, Vec3 hi);
 //! The suggestion for the largest deviation of one object, naming the place on the model and how
-//! far the stuffed toy is off there: "the toy bulges 8.0 mm out at the top front, near (12, 80,
-//! 30) mm: add a dart there to take it in" (or, sinking in, "… add a seam there …").
+//! far the stuffed toy is off there, in words, not coordinates: "the toy bulges out 8.0 mm at the
+//! top front: add a dart there to take it in" (or, sinking in, "… add a seam there …").
 std::string deviation_suggestion(const ObjectPreview& preview);
+//! Empty for a converged solve; else why the shape shown is not final: "not converged: stopped
+//! after 300 steps with the forces out of balance by 2.1 % of the stuffing's push on a point
+//! (the shape is close, not final)", or "… the solver stalled after 41 steps …".
+std::string convergence_note(const SimulationResult& result, const SimulateOptions& options = {});
 
 //! The simulated toy as a mesh file (.obj/.glb/.stl/.ply), world millimetres.
 void write_preview_shape(const StuffedPreview& preview, const std::filesystem::path& path);
