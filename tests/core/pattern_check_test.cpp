@@ -86,6 +86,7 @@ TEST(PatternCheck, FlippedAndDegenerateFlatTrianglesAreFound) {
     const auto t = *std::find_if(p.triangles.begin(), p.triangles.end(),
                                  [&](const auto& tri) { return !border[tri[0]] && !border[tri[1]] && !border[tri[2]]; });
     Vec2& a = flats[0].uv[t[0]];
+    const Vec2 a0 = a;
     const Vec2 b = flats[0].uv[t[1]], c = flats[0].uv[t[2]];
     const Vec2 d = c - b;
     const double along = dot(a - b, d) / dot(d, d);
@@ -95,8 +96,9 @@ TEST(PatternCheck, FlippedAndDegenerateFlatTrianglesAreFound) {
     ASSERT_FALSE(flipped.ok());
     EXPECT_NE(flipped.message().find("piece 1: "), std::string::npos) << flipped.message();
     EXPECT_NE(flipped.message().find("flipped flat triangle"), std::string::npos) << flipped.message();
-    // Onto the edge (no area): degenerate, and its edges are far off their 3D lengths.
-    a = foot + 1e-9 * (c - b);
+    // A millionth of its height off the edge, on its own side (on the edge itself, rounding
+    // decides the sign): degenerate, and its edges are far off their 3D lengths.
+    a = foot + 1e-6 * (a0 - foot);
     const StageCheck flat = check_flats(s.cut.patches, flats);
     EXPECT_NE(flat.message().find("degenerate flat triangle"), std::string::npos) << flat.message();
 }

@@ -563,3 +563,74 @@ TEST(SeamCut, SeamPassingCloseToVerticesLeavesPiecesThatPassTheStageChecks) {
 TEST(SeamCut, DISABLED_CapLargerThanAHemisphereHasMatchingSides) { expect_caps_pass_the_stage_checks({21.0}); }
 
 }  // namespace easytoy::test
+
+namespace easytoy::test {
+
+// The sphere with `n` caps of the kind an exact union leaves where two parts meet: a vertex
+// inserted into a triangle a hair (1e-3 of the edge) from one of its edges, so the triangle on
+// that edge has an angle near 180°. Every fifth cap is put in a triangle that touches the
+// equator band (|y| < 4 mm), where the seam runs.
+Mesh sphere_with_caps(int n) {
+    TriangleSoup soup = sphere().to_soup();
+    const std::size_t faces = soup.triangles.size();
+    int made = 0;
+    for (std::size_t f = 0; f < faces && made < n; f += 37) {
+        const auto t = soup.triangles[f];
+        const Vec3 a = soup.vertices[t[0]], b = soup.vertices[t[1]], c = soup.vertices[t[2]];
+        const bool near_equator = std::abs((a.y + b.y + c.y) / 3) < 4;
+        if (near_equator != (made % 5 == 4)) continue;
+        const Vec3 mid = 0.5 * (a + b);
+        const Vec3 p = mid + 1e-3 * (c - mid);
+        const auto v = static_cast<std::uint32_t>(soup.vertices.size());
+        soup.vertices.push_back(p);
+        soup.triangles[f] = {t[0], t[1], v};  // the cap
+        soup.triangles.push_back({t[1], t[2], v});
+        soup.triangles.push_back({t[2], t[0], v});
+        ++made;
+    }
+    EXPECT_EQ(made, n);
+    return Mesh::from_soup(soup);
+}
+
+double max_angle_deg(const Patch& p) {
+    double worst = 0;
+    for (const auto& t : p.triangles)
+        for (int k = 0; k < 3; ++k) {
+            const Vec3 o = p.positions[t[k]], u = p.positions[t[(k + 1) % 3]] - o, w = p.positions[t[(k + 2) % 3]] - o;
+            worst = std::max(worst, std::acos(std::clamp(dot(u, w) / (norm(u) * norm(w)), -1.0, 1.0)) * 180 / kPi);
+        }
+    return worst;
+}
+
+}  // namespace easytoy::test
+
+// Caps (an angle near 180°: a vertex almost on the opposite edge) have a large negative cotangent
+// weight, and flat they folded the teddy's outline at its armpits. The cut flips their long edge
+// when no seam runs along it: the pieces have no angle over 160°, the surface keeps its area (a
+// cap is 1e-3 of an edge high, so the flips move it by about that), and the caps near the seam do
+// not spoil its sides.
+TEST(SeamCut, CapsLeftByAUnionAreFlippedAway) {
+    const Mesh capped = sphere_with_caps(20);
+    double worst_before = 0;
+    {
+        Patch whole;
+        const TriangleSoup s = capped.to_soup();
+        whole.positions = s.vertices;
+        whole.triangles = s.triangles;
+        worst_before = max_angle_deg(whole);
+    }
+    EXPECT_GT(worst_before, 179.0);
+    const MeshPicker picker(capped);
+    const SeamCut cut = cut_along_seams(capped, {equator(picker)});
+    expect_valid_cut(capped, cut);
+    ASSERT_EQ(cut.patches.size(), 2u);
+    double area = 0;
+    for (const Patch& p : cut.patches) {
+        EXPECT_LE(max_angle_deg(p), 160.0);
+        area += patch_area(p);
+    }
+    EXPECT_NEAR(area, mesh_area(capped), 1e-4 * mesh_area(capped));
+    const std::vector<FlatPatch> flats = flatten_patches(cut.patches);
+    EXPECT_TRUE(check_flats(cut.patches, flats).ok()) << check_flats(cut.patches, flats).message();
+    EXPECT_TRUE(check_pairs(cut.patches, flats).ok()) << check_pairs(cut.patches, flats).message();
+}

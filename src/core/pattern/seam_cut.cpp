@@ -21,6 +21,8 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 // (seam_cut.h). Measured on the corpus bear's middle seam: at 0.05 its flat pieces kept edges of
 // 0.1 mm beside the seam, stretched to 2.3 mm (1,687 %); at 0.2 the worst edge is 86 %.
 constexpr double kWeldFraction = 0.2;
+// A triangle with an angle over this is a cap, whose long edge is flipped when it is on no seam.
+constexpr double kCapDegrees = 160;
 
 // Halfedge h = 3f + k runs from tri[f][k] to tri[f][(k + 1) % 3] (the mesh_arrays layout).
 inline std::uint32_t nxt(std::uint32_t h) { return h % 3 == 2 ? h - 2 : h + 1; }
@@ -667,6 +669,120 @@ struct Cutter {
         next_piece.assign(tri.size(), kNone);  // the anchors are all placed: no more locating
         return true;
     }
+
+    // --- Relaxing: no short edge left at a free vertex ---------------------------------------
+    //
+    // A short edge the weld had to leave (collapsing it would have turned a face over: the
+    // merged teddy's crotch kept a 0.07 mm edge from a free vertex to its outline, stretched by
+    // 971 % once flat) is lengthened instead: its free end (off the seams, not an anchor) moves
+    // to the centre of its neighbours, in its tangent plane, when no face round it turns over or
+    // keeps less than a twentieth of its area. The surface moves by a fraction of an edge, along
+    // itself. Returns the number of moves.
+    int relax_short_edges(double min_len) {
+        const std::vector<char> rank = vertex_rank();
+        auto free_vertex = [&](std::uint32_t v) { return rank[v] == 0 && !pinned[v] && out[v] != kNone; };
+        int moves = 0;
+        for (int pass = 0; pass < 4; ++pass) {
+            std::vector<std::uint32_t> ends;
+            for (std::uint32_t h = 0; h < opp.size(); ++h)
+                if (norm(pos[dst(h)] - pos[src(h)]) < min_len && free_vertex(src(h))) ends.push_back(src(h));
+            std::sort(ends.begin(), ends.end());
+            ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+            int this_pass = 0;
+            for (std::uint32_t v : ends) {
+                // The fan round v: its neighbours and its faces.
+                Vec3 centre{}, normal{};
+                std::vector<std::uint32_t> fan;
+                std::uint32_t h = out[v];
+                do {
+                    fan.push_back(h);
+                    centre = centre + pos[dst(h)];
+                    normal = normal + cross(pos[dst(h)] - pos[v], pos[dst(nxt(h))] - pos[v]);
+                    h = opp[prv(h)];
+                } while (h != out[v] && fan.size() <= tri.size());
+                if (h != out[v] || !(norm(normal) > 0)) continue;
+                centre = (1.0 / static_cast<double>(fan.size())) * centre;
+                const Vec3 n = normalized(normal), d = centre - pos[v];
+                const Vec3 q = pos[v] + (d - dot(d, n) * n);
+                bool ok = true;
+                for (std::uint32_t g : fan) {
+                    const Vec3 b = pos[dst(g)], c = pos[dst(nxt(g))];
+                    const Vec3 before = cross(b - pos[v], c - pos[v]), after = cross(b - q, c - q);
+                    if (!(dot(before, after) > 0.05 * dot(before, before))) ok = false;
+                }
+                if (!ok) continue;
+                pos[v] = q;
+                ++this_pass;
+            }
+            moves += this_pass;
+            if (this_pass == 0) break;
+        }
+        return moves;
+    }
+
+    // --- Flips: no cap off the seams ---------------------------------------------------------
+    //
+    // A cap is a triangle with one angle near 180°: its apex lies almost on its long edge. The
+    // exact union leaves them where two parts meet (the teddy's armpits, crotch and neck), and a
+    // seam walk leaves them beside a vertex it passed close to. Flat, a cap's cotangent weight is
+    // large and negative, and ARAP folds the piece there. Flipping the long edge (when it is on
+    // no seam) replaces the cap and its neighbour by two triangles that meet at the apex: the
+    // surface moves by at most the cap's height, and the labels and the input faces stay.
+    // Returns the number of flips made.
+    int flip_caps(double cap_deg) {
+        const double cap_cos = std::cos(cap_deg * 3.14159265358979323846 / 180);
+        auto cos_at = [&](std::uint32_t f, int k) {  // cosine of the angle of face f at corner k
+            const Vec3 p = pos[tri[f][k]], u = pos[tri[f][(k + 1) % 3]] - p, w = pos[tri[f][(k + 2) % 3]] - p;
+            const double d = norm(u) * norm(w);
+            return d > 0 ? dot(u, w) / d : -1.0;
+        };
+        auto worst_cos = [&](std::uint32_t f) { return std::min({cos_at(f, 0), cos_at(f, 1), cos_at(f, 2)}); };
+        auto normal_of = [&](std::uint32_t a, std::uint32_t b, std::uint32_t d) {
+            return cross(pos[b] - pos[a], pos[d] - pos[a]);
+        };
+        int flips = 0;
+        for (int pass = 0; pass < 8; ++pass) {
+            int this_pass = 0;
+            for (std::uint32_t f = 0; f < tri.size(); ++f) {
+                int k = -1;  // the obtuse corner, if f is a cap
+                for (int j = 0; j < 3; ++j)
+                    if (cos_at(f, j) < cap_cos) k = j;
+                if (k < 0) continue;
+                const std::uint32_t h = 3 * f + static_cast<std::uint32_t>((k + 1) % 3);  // the long edge a -> b
+                if (label[h] >= 0) continue;
+                const std::uint32_t o = opp[h], g = o / 3;
+                const std::uint32_t a = src(h), b = dst(h), c = tri[f][k], d = dst(nxt(o));
+                if (c == d || halfedge(c, d) != kNone) continue;
+                // The new faces (c, a, d) and (d, b, c) must face the old ones' way and be better.
+                const Vec3 nf = normal_of(a, b, c), ng = normal_of(b, a, d);
+                const Vec3 n1 = normal_of(c, a, d), n2 = normal_of(d, b, c);
+                const Vec3 up = nf + ng;
+                if (!(dot(n1, up) > 0 && dot(n2, up) > 0 && dot(n1, ng) > 0 && dot(n2, ng) > 0)) continue;
+                const double before = std::min(worst_cos(f), worst_cos(g));
+                const std::uint32_t xf1 = opp[nxt(h)], xf2 = opp[prv(h)];  // b->c, c->a
+                const std::uint32_t yg1 = opp[nxt(o)], yg2 = opp[prv(o)];  // a->d, d->b
+                const int lf1 = label[nxt(h)], lf2 = label[prv(h)], lg1 = label[nxt(o)], lg2 = label[prv(o)];
+                const auto old_f = tri[f], old_g = tri[g];
+                tri[f] = {c, a, d};
+                tri[g] = {d, b, c};
+                if (std::min(worst_cos(f), worst_cos(g)) <= before) {
+                    tri[f] = old_f, tri[g] = old_g;
+                    continue;
+                }
+                // Halfedges: f = c->a, a->d, d->c; g = d->b, b->c, c->d.
+                link(3 * f + 0, xf2), label[3 * f + 0] = lf2;
+                link(3 * f + 1, yg1), label[3 * f + 1] = lg1;
+                link(3 * g + 0, yg2), label[3 * g + 0] = lg2;
+                link(3 * g + 1, xf1), label[3 * g + 1] = lf1;
+                link(3 * f + 2, 3 * g + 2), label[3 * f + 2] = label[3 * g + 2] = -1;
+                out[c] = 3 * f + 0, out[a] = 3 * f + 1, out[d] = 3 * g + 0, out[b] = 3 * g + 1;
+                ++this_pass;
+            }
+            flips += this_pass;
+            if (this_pass == 0) break;
+        }
+        return flips;
+    }
 };
 
 Vec3 checked_barycentric(const SurfaceAnchor& a, const std::vector<Seam>& seams, std::size_t s, std::size_t i) {
@@ -1024,6 +1140,8 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
         for (std::size_t s = 0; s < seams.size(); ++s) closed[s] = seams[s].closed;
         c.weld_short_edges(kWeldFraction * mean_edge, result.seam_vertices, closed);
     }
+    c.relax_short_edges(kWeldFraction * mean_edge);
+    c.flip_caps(kCapDegrees);
 
     result = assemble(c, result.seam_vertices, face_id);
     merge_slivers(c, result, face_id);

@@ -67,8 +67,12 @@ struct SeamCut {
 //! mean edge is welded (a free vertex onto its other end, a seam vertex only along the seam;
 //! never a seam's end, never turning a face over, never putting two seams on one edge): the
 //! sliver triangles a seam leaves beside a vertex it passed close to became the flat pieces'
-//! worst edges (the corpus bear: 1,687 % max strain at 5 %, 86 % at 20 %). The surface moves by
-//! these fractions of an edge, along itself: areas change by 1e-5 to 2e-4 relative.
+//! worst edges (the corpus bear: 1,687 % max strain at 5 %, 86 % at 20 %). A short edge the weld
+//! must leave (it would turn a face over) has its free end (off the seams) moved to the centre of
+//! its neighbours, in its tangent plane. Last, every cap (an angle over 160°: the exact union leaves
+//! them where parts meet) has its long edge flipped when no seam runs along it (the merged teddy:
+//! max edge strain 971 % → 81 %). The surface moves by these fractions of an edge, along itself:
+//! areas change by 1e-5 to 2e-4 relative.
 //! Cost: O(n) to copy the mesh and build the patches, plus O(faces crossed × valence) for the
 //! seams: the walk is local, never all-pairs (≈0.2 s CPU for 137k faces and 6 seams, nearly all
 //! of it the O(n) copies in and out and the patch building; the walks take a few ms).
