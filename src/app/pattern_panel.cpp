@@ -437,7 +437,9 @@ void PatternPanel::start_stuffing() {
     status_->setText(tr("Stuffing…"));
     stuff_job_ = std::async(std::launch::async, [set, fabric, firmness, cancel, percent] {
         return std::make_shared<StuffedPreview>(build_preview(*set, fabric, firmness, [cancel, percent](double f) {
-            *percent = int(f * 100);
+            // Shown as the most reached so far: a solve's own estimate can dip when the line
+            // search backs off, and a bar that goes back reads as lost work.
+            *percent = std::max(percent->load(), int(f * 100));
             return !*cancel;
         }));
     });
@@ -531,8 +533,9 @@ void PatternPanel::show_stuffed(bool on) {
     showing_stuffed_ = on && stuffed_ && !stuffed_stale_;
     if (showing_stuffed_) {
         viewport_.set_preview_meshes(stuffed_meshes_);
-        viewport_.set_face_colors(stuffed_colors_, ColorLegend{tr("Stuffed toy: distance from the design"), tr("on it"),
-                                                               tr("5 % of its size"), tr("10 % or more")});
+        // Short labels: three under a 150-pixel bar ("5 % of its size" ran into "10 % or more").
+        viewport_.set_face_colors(stuffed_colors_, ColorLegend{tr("Stuffed toy: distance from the design, of its size"),
+                                                               tr("on it"), tr("5 %"), tr("10 %+")});
         show_worst_marker();
     } else {
         viewport_.set_highlight({});

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "core/mesh/io.h"
+#include "core/pattern/sim_mesh.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
@@ -37,7 +38,7 @@ SewnShell sewn_shell(const ObjectPattern& op) {
             for (int j = 0; j < 3; ++j)
                 if (pa.source_vertex[pt[std::size_t(j)]] == tri[std::size_t(k)]) rest[std::size_t(k)] = fl.uv[pt[std::size_t(j)]];
         shell.triangles.push_back(tri);
-        shell.rest.push_back(rest);
+        shell.rest.push_back(usable_rest({shell.positions[tri[0]], shell.positions[tri[1]], shell.positions[tri[2]]}, rest));
     }
     return shell;
 }
@@ -57,7 +58,18 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
         ObjectPreview pv;
         pv.object = op.object;
         pv.transform = op.transform;
-        pv.shell = sewn_shell(op);
+        // The preview's own mesh, from the pieces at about 2,500 triangles; a piece whose outline
+        // cannot be resampled (it crosses itself) leaves the object on the pattern's triangles.
+        double area = 0;
+        for (const Patch& pa : op.cut.patches)
+            for (const auto& t : pa.triangles)
+                area += 0.5 * norm(cross(pa.positions[t[1]] - pa.positions[t[0]], pa.positions[t[2]] - pa.positions[t[0]]));
+        try {
+            pv.shell = sim_mesh(op.cut.patches, op.flats, {sim_edge_for(area)});
+        } catch (const InvalidInput& e) {
+            pv.shell = sewn_shell(op);
+            pv.mesh_note = std::string("simulated on the pattern's own triangles (slower): ") + e.what();
+        }
         const ProgressCallback part = [&](double f) { return !progress || progress((double(i) + f) / double(n)); };
         pv.result = simulate(pv.shell, options, part);
         out.objects.push_back(std::move(pv));

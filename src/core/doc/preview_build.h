@@ -21,7 +21,10 @@ SewnShell sewn_shell(const ObjectPattern& pattern);
 struct ObjectPreview {
     std::string object;
     Affine transform;  //!< the object's placement (the shell is object-local)
+    //! The simulation mesh: the pieces re-meshed at the preview's resolution (pattern/sim_mesh),
+    //! or, when that cannot be made, the cut mesh itself (sewn_shell), said in `mesh_note`.
     SewnShell shell;
+    std::string mesh_note;
     SimulationResult result;
 };
 

@@ -171,10 +171,10 @@ void do_preview(Document& doc, const StepArgs& a, const RecipeOptions&, StepRepo
     auto preview = std::make_shared<StuffedPreview>(build_preview(*cached_patterns(doc), fabric, firmness));
     for (const ObjectPreview& pv : preview->objects) {
         char buf[200];
-        std::snprintf(buf, sizeof buf, "%s: %s after %d iterations, Hausdorff %.2f mm, volume ratio %.3f", pv.object.c_str(),
-                      pv.result.converged ? "converged" : "NOT converged", pv.result.iterations,
-                      pv.result.deviation.hausdorff_mm, pv.result.deviation.volume_ratio);
-        report.warnings.push_back(buf);
+        std::snprintf(buf, sizeof buf, "%s: %s after %d iterations on %zu triangles, Hausdorff %.2f mm, volume ratio %.3f",
+                      pv.object.c_str(), pv.result.converged ? "converged" : "NOT converged", pv.result.iterations,
+                      pv.shell.triangles.size(), pv.result.deviation.hausdorff_mm, pv.result.deviation.volume_ratio);
+        report.warnings.push_back(pv.mesh_note.empty() ? std::string(buf) : std::string(buf) + "; " + pv.mesh_note);
     }
     doc.set_preview(std::move(preview));
 }

@@ -1,0 +1,72 @@
+// Stuffed preview of the sample toy (issue 20): examples/teddy.json replayed without its exports
+// (modelling, paint, seams and patterns), then build_preview — the simulation mesh made
+// from the pieces (pattern/sim_mesh), every object sewn and stuffed — for felt, fleece and minky
+// at the default firmness. Target: at most 2 s wall time each. Counters: the simulation mesh's
+// triangles over all objects, the most Newton iterations of any object, and how many objects
+// converged of how many.
+#include <benchmark/benchmark.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/doc/document.h"
+#include "core/doc/pattern_build.h"
+#include "core/doc/preview_build.h"
+#include "core/doc/recipe.h"
+
+using namespace easytoy;
+
+namespace {
+
+const PatternSet& teddy_patterns() {
+    static const PatternSet set = [] {
+        const auto src = std::filesystem::path(__FILE__).parent_path().parent_path();
+        std::ifstream in(src / "examples" / "teddy.json");
+        std::stringstream text;
+        text << in.rdbuf();
+        nlohmann::json recipe = parse_recipe(text.str(), "teddy.json");
+        nlohmann::json steps = nlohmann::json::array();
+        for (const auto& s : recipe["steps"])
+            if (s["op"] != "export" && s["op"] != "save") steps.push_back(s);
+        recipe["steps"] = steps;
+        Document doc;
+        RecipeOptions o;
+        o.input_dir = src / "examples";
+        o.out_dir = std::filesystem::temp_directory_path();
+        run_recipe(doc, recipe, o);
+        return build_patterns(doc);
+    }();
+    return set;
+}
+
+void run(benchmark::State& state, const char* fabric) {
+    const PatternSet& set = teddy_patterns();
+    StuffedPreview p;
+    for (auto _ : state) {
+        p = build_preview(set, fabric, 0.8);
+        benchmark::DoNotOptimize(p.objects);
+    }
+    double triangles = 0, converged = 0, iterations = 0;
+    for (const ObjectPreview& o : p.objects) {
+        triangles += static_cast<double>(o.shell.triangles.size());
+        converged += o.result.converged;
+        iterations = std::max(iterations, static_cast<double>(o.result.iterations));
+    }
+    state.counters["triangles"] = triangles;
+    state.counters["max_iterations"] = iterations;
+    state.counters["converged"] = converged;
+    state.counters["objects"] = static_cast<double>(p.objects.size());
+}
+
+void BM_PreviewTeddyFelt(benchmark::State& state) { run(state, "felt"); }
+void BM_PreviewTeddyFleece(benchmark::State& state) { run(state, "fleece"); }
+void BM_PreviewTeddyMinky(benchmark::State& state) { run(state, "minky"); }
+BENCHMARK(BM_PreviewTeddyFelt)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_PreviewTeddyFleece)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_PreviewTeddyMinky)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

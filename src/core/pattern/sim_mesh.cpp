@@ -1,0 +1,456 @@
+// src/core/pattern/sim_mesh.cpp — see sim_mesh.h.
+#include "core/pattern/sim_mesh.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <string>
+
+#include "core/mesh/mesh.h"
+#include "core/mesh/pick.h"
+#include "core/ops/band.h"
+#include "core/ops/region.h"
+#include "core/util/errors.h"
+#include "core/util/limits.h"
+
+namespace easytoy {
+
+namespace {
+
+using K = Kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds>;
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+// More would take the solver minutes and gigabytes (10k triangles: ~5 s).
+constexpr double kMaxTriangles = 400000;
+// A flat triangle with less than this fraction of its 3D area (or turned over) is no rest shape.
+constexpr double kMinRestAreaRatio = 1e-3;
+
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+    return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+}
+
+std::string piece_label(const Patch& p) { return "piece " + std::to_string(p.index + 1); }
+
+// Phase 1: the seams as cut-mesh edges, their corners, and their stretches between corners.
+struct Seams {
+    std::vector<Vec3> pos;                        // per cut vertex
+    std::map<std::uint64_t, int> label;           // undirected cut edge -> seam
+    std::vector<std::vector<std::uint32_t>> adj;  // per cut vertex: its seam neighbours
+    std::vector<char> corner;                     // per cut vertex: a stretch ends here
+    std::vector<std::vector<std::uint32_t>> stretches;
+
+    explicit Seams(const std::vector<Patch>& patches) {
+        std::uint32_t n = 0;
+        for (const Patch& p : patches)
+            for (std::uint32_t s : p.source_vertex) n = std::max(n, s + 1);
+        pos.assign(n, Vec3{});
+        adj.assign(n, {});
+        for (const Patch& p : patches) {
+            for (std::size_t v = 0; v < p.positions.size(); ++v) pos[p.source_vertex[v]] = p.positions[v];
+            const auto& loop = p.boundary_loops[0];
+            for (std::size_t k = 0; k < loop.size(); ++k) {
+                const std::uint32_t a = p.source_vertex[loop[k]], b = p.source_vertex[loop[(k + 1) % loop.size()]];
+                const int s = p.boundary_seam[0][k];
+                if (s < 0)
+                    throw InvalidInput(piece_label(p) + " has an open border near " + location(p.positions[loop[k]]) +
+                                       ": the preview needs a closed toy");
+                if (label.emplace(edge_key(a, b), s).second) adj[a].push_back(b), adj[b].push_back(a);
+            }
+        }
+        for (auto& list : adj) std::sort(list.begin(), list.end());
+        corner.assign(n, 0);
+        for (std::uint32_t v = 0; v < n; ++v)
+            if (!adj[v].empty())
+                corner[v] = adj[v].size() != 2 || label.at(edge_key(v, adj[v][0])) != label.at(edge_key(v, adj[v][1]));
+        std::map<std::uint64_t, char> walked;
+        auto walk = [&](std::uint32_t from, std::uint32_t next) {
+            std::vector<std::uint32_t> chain{from};
+            std::uint32_t prev = from, v = next;
+            walked[edge_key(from, next)] = 1;
+            chain.push_back(v);
+            while (!corner[v]) {
+                const std::uint32_t w = adj[v][0] == prev ? adj[v][1] : adj[v][0];
+                walked[edge_key(v, w)] = 1;
+                prev = v, v = w;
+                chain.push_back(v);
+            }
+            stretches.push_back(std::move(chain));
+        };
+        for (std::uint32_t v = 0; v < n; ++v)
+            if (corner[v])
+                for (std::uint32_t w : adj[v])
+                    if (!walked.count(edge_key(v, w))) walk(v, w);
+        // Closed stretches without a corner: from their lowest vertex.
+        for (std::uint32_t v = 0; v < n; ++v)
+            if (!adj[v].empty() && !walked.count(edge_key(v, adj[v][0]))) {
+                corner[v] = 1;
+                walk(v, adj[v][0]);
+            }
+    }
+};
+
+// Phase 2: the samples of every stretch, at equal 3D arc length, as sim vertices. A stretch at
+// refinement level k takes 2^k times as many segments; once that reaches its own edges it keeps
+// every vertex of the chain (the pattern's own outline there).
+struct Samples {
+    std::vector<Vec3> positions;           // per sim vertex
+    std::vector<std::uint32_t> corner_id;  // per cut vertex: its sim vertex, if a corner or kept
+    // Per directed cut edge a -> b along its stretch: the samples inside it, (t from a, id).
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::pair<double, std::uint32_t>>> on_edge;
+    std::map<std::uint64_t, std::uint32_t> stretch_of;  // undirected cut edge -> stretch
+
+    Samples(const Seams& seams, double edge, const std::vector<int>& level) {
+        corner_id.assign(seams.pos.size(), kNone);
+        for (std::uint32_t v = 0; v < seams.pos.size(); ++v)
+            if (seams.corner[v]) {
+                corner_id[v] = static_cast<std::uint32_t>(positions.size());
+                positions.push_back(seams.pos[v]);
+            }
+        for (std::size_t c = 0; c < seams.stretches.size(); ++c) {
+            const auto& chain = seams.stretches[c];
+            for (std::size_t i = 0; i + 1 < chain.size(); ++i) stretch_of[edge_key(chain[i], chain[i + 1])] = static_cast<std::uint32_t>(c);
+            double length = 0;
+            for (std::size_t i = 0; i + 1 < chain.size(); ++i) length += norm(seams.pos[chain[i + 1]] - seams.pos[chain[i]]);
+            // A closed stretch (one corner, both ends) needs three segments to stay a loop.
+            const int min_segments = chain.front() == chain.back() ? 3 : 1;
+            const double wanted = std::ldexp(std::max<double>(min_segments, std::ceil(length / edge - 1e-9)), level[c]);
+            if (wanted >= static_cast<double>(chain.size() - 1)) {  // every vertex of the chain, kept as a corner is
+                for (std::size_t i = 1; i + 1 < chain.size(); ++i) {
+                    corner_id[chain[i]] = static_cast<std::uint32_t>(positions.size());
+                    positions.push_back(seams.pos[chain[i]]);
+                }
+                continue;
+            }
+            const int n = static_cast<int>(wanted);
+            std::size_t i = 0;
+            double at = 0;  // arc length at chain[i]
+            for (int j = 1; j < n; ++j) {
+                const double s = length * j / n;
+                while (i + 2 < chain.size() && at + norm(seams.pos[chain[i + 1]] - seams.pos[chain[i]]) < s)
+                    at += norm(seams.pos[chain[i + 1]] - seams.pos[chain[i]]), ++i;
+                const Vec3 a = seams.pos[chain[i]], b = seams.pos[chain[i + 1]];
+                const double l = norm(b - a);
+                const double t = l > 0 ? std::clamp((s - at) / l, 0.0, 1.0) : 0.5;
+                on_edge[{chain[i], chain[i + 1]}].emplace_back(t, static_cast<std::uint32_t>(positions.size()));
+                positions.push_back(a + t * (b - a));
+            }
+        }
+    }
+
+    // The samples strictly inside the piece edge a -> b, in order from a: (t from a, id).
+    std::vector<std::pair<double, std::uint32_t>> along(std::uint32_t a, std::uint32_t b) const {
+        if (auto it = on_edge.find({a, b}); it != on_edge.end()) return it->second;
+        std::vector<std::pair<double, std::uint32_t>> out;
+        if (auto it = on_edge.find({b, a}); it != on_edge.end())
+            for (auto r = it->second.rbegin(); r != it->second.rend(); ++r) out.emplace_back(1 - r->first, r->second);
+        return out;
+    }
+};
+
+// A piece's outline from the samples: points (flat), their sim vertices, and per segment (point
+// i to i + 1) the stretch it lies on.
+struct Outline {
+    std::vector<Vec2> points;
+    std::vector<std::uint32_t> ids;
+    std::vector<std::uint32_t> stretch;
+};
+
+Outline piece_outline(const Patch& p, const FlatPatch& flat, const Samples& samples) {
+    Outline o;
+    const auto& loop = p.boundary_loops[0];
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+        const std::uint32_t a = p.source_vertex[loop[k]], b = p.source_vertex[loop[(k + 1) % loop.size()]];
+        const Vec2 ua = flat.uv[loop[k]], ub = flat.uv[loop[(k + 1) % loop.size()]];
+        const std::uint32_t s = samples.stretch_of.at(edge_key(a, b));
+        if (samples.corner_id[a] != kNone) o.points.push_back(ua), o.ids.push_back(samples.corner_id[a]), o.stretch.push_back(s);
+        for (const auto& [t, id] : samples.along(a, b)) o.points.push_back(ua + t * (ub - ua)), o.ids.push_back(id), o.stretch.push_back(s);
+    }
+    return o;
+}
+
+// The stretches of every two outline segments that cross (not neighbours along it); O(n²).
+std::vector<std::uint32_t> crossing_stretches(const Outline& o) {
+    std::vector<std::uint32_t> out;
+    const std::size_t n = o.points.size();
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 2; j < n; ++j) {
+            if (i == 0 && j == n - 1) continue;
+            const Vec2 a = o.points[i], b = o.points[(i + 1) % n], c = o.points[j], d = o.points[(j + 1) % n];
+            const double o1 = cross(b - a, c - a), o2 = cross(b - a, d - a), o3 = cross(d - c, a - c), o4 = cross(d - c, b - c);
+            if ((o1 > 0) != (o2 > 0) && (o3 > 0) != (o4 > 0) && o1 * o2 <= 0 && o3 * o4 <= 0)
+                out.push_back(o.stretch[i]), out.push_back(o.stretch[j]);
+        }
+    return out;
+}
+
+// Phase 3 helper: the flat triangles of a piece in a uniform grid, to find the 3D point of a
+// flat one.
+class FlatLocator {
+public:
+    FlatLocator(const Patch& p, const std::vector<Vec2>& uv) : p_(p), uv_(uv) {
+        lo_ = hi_ = uv.empty() ? Vec2{} : uv[0];
+        for (Vec2 q : uv) lo_ = {std::min(lo_.x, q.x), std::min(lo_.y, q.y)}, hi_ = {std::max(hi_.x, q.x), std::max(hi_.y, q.y)};
+        const double area = std::max((hi_.x - lo_.x) * (hi_.y - lo_.y), 1e-12);
+        cell_ = std::sqrt(area / std::max<std::size_t>(1, p.triangles.size())) * 2;
+        nx_ = std::max(1, static_cast<int>((hi_.x - lo_.x) / cell_) + 1);
+        ny_ = std::max(1, static_cast<int>((hi_.y - lo_.y) / cell_) + 1);
+        cells_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), {});
+        for (std::uint32_t f = 0; f < p.triangles.size(); ++f) {
+            const auto& t = p.triangles[f];
+            Vec2 a = uv[t[0]], b = a;
+            for (int k = 1; k < 3; ++k)
+                a = {std::min(a.x, uv[t[k]].x), std::min(a.y, uv[t[k]].y)}, b = {std::max(b.x, uv[t[k]].x), std::max(b.y, uv[t[k]].y)};
+            for (int y = cy(a.y); y <= cy(b.y); ++y)
+                for (int x = cx(a.x); x <= cx(b.x); ++x) cells_[index(x, y)].push_back(f);
+        }
+    }
+
+    // The design point under flat point q: the triangle that holds it best (largest smallest
+    // barycentric weight), its weights clamped into it.
+    Vec3 point(Vec2 q) const {
+        double best = -std::numeric_limits<double>::infinity();
+        Vec3 at{};
+        auto test = [&](std::uint32_t f) {
+            const auto& t = p_.triangles[f];
+            const Vec2 a = uv_[t[0]], b = uv_[t[1]], c = uv_[t[2]];
+            const double d = cross(b - a, c - a);
+            if (!(std::abs(d) > 0)) return;
+            double w1 = cross(q - a, c - a) / d, w2 = cross(b - a, q - a) / d, w0 = 1 - w1 - w2;
+            const double worst = std::min({w0, w1, w2});
+            if (worst <= best) return;
+            best = worst;
+            w0 = std::max(w0, 0.0), w1 = std::max(w1, 0.0), w2 = std::max(w2, 0.0);
+            const double sum = w0 + w1 + w2;
+            at = (1 / sum) * (w0 * p_.positions[t[0]] + w1 * p_.positions[t[1]] + w2 * p_.positions[t[2]]);
+        };
+        const int x0 = cx(q.x), y0 = cy(q.y);
+        for (int ring = 0; ring <= 2 && best < -1e-9; ++ring)
+            for (int y = std::max(0, y0 - ring); y <= std::min(ny_ - 1, y0 + ring); ++y)
+                for (int x = std::max(0, x0 - ring); x <= std::min(nx_ - 1, x0 + ring); ++x)
+                    for (std::uint32_t f : cells_[index(x, y)]) test(f);
+        if (best < -1e-9)
+            for (std::uint32_t f = 0; f < p_.triangles.size(); ++f) test(f);
+        return at;
+    }
+
+private:
+    int cx(double x) const { return std::clamp(static_cast<int>((x - lo_.x) / cell_), 0, nx_ - 1); }
+    int cy(double y) const { return std::clamp(static_cast<int>((y - lo_.y) / cell_), 0, ny_ - 1); }
+    std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x); }
+    const Patch& p_;
+    const std::vector<Vec2>& uv_;
+    Vec2 lo_, hi_;
+    double cell_ = 1;
+    int nx_ = 1, ny_ = 1;
+    std::vector<std::vector<std::uint32_t>> cells_;
+};
+
+double segment_distance(Vec2 q, Vec2 a, Vec2 b) {
+    const Vec2 d = b - a;
+    const double l2 = dot(d, d);
+    const double t = l2 > 0 ? std::clamp(dot(q - a, d) / l2, 0.0, 1.0) : 0.0;
+    return norm(q - (a + t * d));
+}
+
+// Phase 3: one piece. Its outline from the samples, lattice points inside, the CDT, and the
+// triangles with their 3D points and flat rest shapes appended to the shell.
+void mesh_piece(const Patch& p, const FlatPatch& flat, const Outline& o, double edge, SewnShell& shell) {
+    const std::vector<Vec2>& outline = o.points;
+    const std::vector<std::uint32_t>& ids = o.ids;
+    std::vector<K::Point_2> cg;
+    for (Vec2 q : outline) cg.emplace_back(q.x, q.y);
+    if (outline.size() < 3 || !CGAL::is_simple_2(cg.begin(), cg.end(), K()))
+        throw InvalidInput(piece_label(p) + ": its flat outline crosses itself: the preview needs a piece that can be cut out");
+    CDT cdt;
+    std::vector<CDT::Vertex_handle> handles;
+    for (std::size_t i = 0; i < cg.size(); ++i) {
+        handles.push_back(cdt.insert(cg[i]));
+        handles.back()->info() = ids[i];
+    }
+    if (cdt.number_of_vertices() != cg.size())
+        throw InvalidInput(piece_label(p) + ": two points of its resampled outline coincide");
+    for (std::size_t i = 0; i < handles.size(); ++i) cdt.insert_constraint(handles[i], handles[(i + 1) % handles.size()]);
+    // Lattice points at least half an edge inside the outline.
+    Vec2 lo = outline[0], hi = outline[0];
+    for (Vec2 q : outline) lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)}, hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+    const FlatLocator locate(p, flat.uv);
+    const double row = edge * std::sqrt(3.0) / 2;
+    for (int i = 0; lo.y + (i + 0.5) * row < hi.y; ++i)
+        for (int j = 0; lo.x + (j + 0.5) * edge < hi.x; ++j) {
+            const Vec2 q{lo.x + (j + (i % 2 ? 1.0 : 0.5)) * edge, lo.y + (i + 0.5) * row};
+            if (!polygon_contains(outline, q)) continue;
+            bool clear = true;
+            for (std::size_t k = 0; k < outline.size() && clear; ++k)
+                clear = segment_distance(q, outline[k], outline[(k + 1) % outline.size()]) >= 0.5 * edge;
+            if (!clear) continue;
+            const CDT::Vertex_handle v = cdt.insert({q.x, q.y});
+            v->info() = static_cast<std::uint32_t>(shell.positions.size());
+            shell.positions.push_back(locate.point(q));
+        }
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+        std::array<Vec2, 3> rest;
+        std::array<std::uint32_t, 3> tri{};
+        for (int k = 0; k < 3; ++k) {
+            rest[static_cast<std::size_t>(k)] = {f->vertex(k)->point().x(), f->vertex(k)->point().y()};
+            tri[static_cast<std::size_t>(k)] = f->vertex(k)->info();
+        }
+        if (!polygon_contains(outline, (1.0 / 3) * (rest[0] + rest[1] + rest[2]))) continue;
+        shell.triangles.push_back(tri);
+        shell.rest.push_back(rest);
+    }
+}
+
+// Phase 3, for a piece whose flat outline crosses itself: its own triangles, its outline's
+// vertices the shared ones (every stretch round it at full resolution), each rest shape its flat
+// triangle or, where that is degenerate or turned over, the design's.
+void own_triangles(const Patch& p, const FlatPatch& flat, const Samples& samples, SewnShell& shell) {
+    std::vector<std::uint32_t> id(p.positions.size(), kNone);
+    for (std::uint32_t v : p.boundary_loops[0]) id[v] = samples.corner_id[p.source_vertex[v]];
+    for (std::size_t v = 0; v < id.size(); ++v)
+        if (id[v] == kNone) {
+            id[v] = static_cast<std::uint32_t>(shell.positions.size());
+            shell.positions.push_back(p.positions[v]);
+        }
+    for (const auto& t : p.triangles) {
+        shell.triangles.push_back({id[t[0]], id[t[1]], id[t[2]]});
+        shell.rest.push_back(usable_rest({p.positions[t[0]], p.positions[t[1]], p.positions[t[2]]},
+                                         {flat.uv[t[0]], flat.uv[t[1]], flat.uv[t[2]]}));
+    }
+}
+
+// The same piece at the preview's resolution: its triangles re-meshed in 3D (CGAL's isotropic
+// re-meshing, ops/band.h) at `edge`, the outline kept, every new vertex's flat point read in the
+// flat triangle under its nearest design point. Its own triangles when that fails.
+void coarse_own_triangles(const Patch& p, const FlatPatch& flat, const Samples& samples, double edge, SewnShell& shell) {
+    TriangleSoup soup;
+    soup.vertices = p.positions;
+    soup.triangles = p.triangles;
+    const Mesh design = Mesh::from_soup(soup);
+    Mesh work = design;
+    std::vector<FaceId> faces(work.surface().faces().begin(), work.surface().faces().end());
+    if (!remesh_patch(work, faces, edge, 3)) {
+        own_triangles(p, flat, samples, shell);
+        return;
+    }
+    const SurfaceMesh& sm = work.surface();
+    std::vector<std::uint32_t> id(sm.num_vertices(), kNone);
+    std::vector<Vec2> uv(sm.num_vertices());
+    // The outline's vertices are kept where they were, though not always as the same handles
+    // (the swap removes a vertex left without faces and adds it again): found by position.
+    std::map<std::array<double, 3>, std::uint32_t> outline_at;
+    for (std::uint32_t v : p.boundary_loops[0]) outline_at[{p.positions[v].x, p.positions[v].y, p.positions[v].z}] = v;
+    const MeshPicker picker(design);
+    for (VertexId v : sm.vertices()) {
+        const Vec3 q = work.position(v);
+        if (auto it = outline_at.find({q.x, q.y, q.z}); it != outline_at.end()) {
+            id[v.idx()] = samples.corner_id[p.source_vertex[it->second]];
+            uv[v.idx()] = flat.uv[it->second];
+            continue;
+        }
+        const SurfaceHit hit = picker.closest_point(q);
+        const auto c = design.corners(hit.face);
+        uv[v.idx()] = hit.barycentric.x * flat.uv[c[0].idx()] + hit.barycentric.y * flat.uv[c[1].idx()] +
+                      hit.barycentric.z * flat.uv[c[2].idx()];
+        id[v.idx()] = static_cast<std::uint32_t>(shell.positions.size());
+        shell.positions.push_back(q);
+    }
+    for (FaceId f : sm.faces()) {
+        const auto c = work.corners(f);
+        shell.triangles.push_back({id[c[0].idx()], id[c[1].idx()], id[c[2].idx()]});
+        shell.rest.push_back(usable_rest({work.position(c[0]), work.position(c[1]), work.position(c[2])},
+                                         {uv[c[0].idx()], uv[c[1].idx()], uv[c[2].idx()]}));
+    }
+}
+
+}  // namespace
+
+double sim_edge_for(double area_mm2, double triangles, double min_edge_mm) {
+    if (!(area_mm2 > 0) || !(triangles > 0)) return min_edge_mm;
+    return std::max(min_edge_mm, std::sqrt(4 * area_mm2 / (std::sqrt(3.0) * triangles)));
+}
+
+SewnShell sim_mesh(const std::vector<Patch>& patches, const std::vector<FlatPatch>& flats, const SimMeshOptions& options) {
+    if (!(options.edge_mm > 0) || !std::isfinite(options.edge_mm))
+        throw InvalidInput("sim_mesh: edge_mm must be a positive number of millimetres");
+    if (patches.size() != flats.size())
+        throw InvalidInput("sim_mesh: " + std::to_string(patches.size()) + " pieces but " + std::to_string(flats.size()) +
+                           " flat layouts");
+    for (const Patch& p : patches) {
+        if (p.boundary_loops.size() != 1 || p.boundary_seam.size() != 1 || p.boundary_seam[0].size() != p.boundary_loops[0].size())
+            throw InvalidInput("sim_mesh: " + piece_label(p) + " is not a disk with one seamed outline");
+        if (p.source_vertex.size() != p.positions.size() || flats[static_cast<std::size_t>(&p - patches.data())].uv.size() != p.positions.size())
+            throw InvalidInput("sim_mesh: " + piece_label(p) + " has mismatched vertex lists");
+    }
+    double area = 0;
+    for (const Patch& p : patches)
+        for (const auto& t : p.triangles)
+            area += 0.5 * norm(cross(p.positions[t[1]] - p.positions[t[0]], p.positions[t[2]] - p.positions[t[0]]));
+    if (area / (0.43 * options.edge_mm * options.edge_mm) > kMaxTriangles)
+        throw InvalidInput("sim_mesh: an edge of " + format_mm(options.edge_mm) + " would make more than " +
+                           std::to_string(static_cast<long long>(kMaxTriangles)) + " triangles on " +
+                           std::to_string(static_cast<long long>(area)) + " mm² of fabric");
+    const Seams seams(patches);
+    // Outlines that cross themselves once resampled (chords across a narrow notch: the corpus
+    // bear's ear) get their stretches there resampled twice as finely, for a few rounds, then at
+    // the pattern's own outline. A piece whose own outline crosses itself (its flattening folded)
+    // keeps its own triangles, its whole outline at full resolution.
+    std::vector<int> level(seams.stretches.size(), 0);
+    std::vector<char> own(patches.size(), 0);
+    constexpr int kFull = 30, kRefineRounds = 4;
+    for (int round = 0;; ++round) {
+        const Samples samples(seams, options.edge_mm, level);
+        std::vector<Outline> outlines;
+        std::vector<std::uint32_t> crossing;
+        std::vector<std::size_t> crossing_pieces;
+        for (std::size_t i = 0; i < patches.size(); ++i) {
+            outlines.push_back(piece_outline(patches[i], flats[i], samples));
+            if (own[i]) continue;
+            const std::vector<std::uint32_t> c = crossing_stretches(outlines.back());
+            if (!c.empty()) crossing_pieces.push_back(i);
+            crossing.insert(crossing.end(), c.begin(), c.end());
+        }
+        if (!crossing.empty()) {
+            std::sort(crossing.begin(), crossing.end());  // each raised once a round
+            crossing.erase(std::unique(crossing.begin(), crossing.end()), crossing.end());
+            bool raised = false;
+            for (std::uint32_t c : crossing)
+                if (level[c] < kFull) level[c] = round < kRefineRounds ? level[c] + 1 : kFull, raised = true;
+            if (!raised)  // at full resolution already: those pieces keep their own triangles
+                for (std::size_t i : crossing_pieces) {
+                    own[i] = 1;
+                    for (std::uint32_t c : outlines[i].stretch) level[c] = kFull;
+                }
+            continue;
+        }
+        SewnShell shell;
+        shell.positions = samples.positions;
+        for (std::size_t i = 0; i < patches.size(); ++i) {
+            if (own[i]) coarse_own_triangles(patches[i], flats[i], samples, options.edge_mm, shell);
+            else mesh_piece(patches[i], flats[i], outlines[i], options.edge_mm, shell);
+        }
+        validate_sewn_shell(shell);
+        return shell;
+    }
+}
+
+std::array<Vec2, 3> usable_rest(const std::array<Vec3, 3>& design, const std::array<Vec2, 3>& flat) {
+    const Vec3 e1 = design[1] - design[0], e2 = design[2] - design[0];
+    const double area3 = 0.5 * norm(cross(e1, e2));
+    const double area2 = 0.5 * cross(flat[1] - flat[0], flat[2] - flat[0]);
+    if (area2 > kMinRestAreaRatio * area3) return flat;
+    const double l1 = norm(e1);
+    if (!(l1 > 0)) return flat;
+    return {Vec2{0, 0}, Vec2{l1, 0}, Vec2{dot(e1, e2) / l1, 2 * area3 / l1}};
+}
+
+}  // namespace easytoy
