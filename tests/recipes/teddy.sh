@@ -35,3 +35,22 @@ JSON
 cp "$out/teddy.etoy" "$out/teddy2.etoy"
 "$cli" run "$out/reopen.json" --out "$out"
 "$cli" check "$out/again.stl" | grep -q '"valid":true'
+# The stuffed preview of the saved teddy (issue 20): every object is sewn on its own simulation
+# mesh (a few thousand triangles, not the design's 30,000) and converges; its report is written.
+cat > "$out/stuff.json" <<JSON
+{"easytoy_recipe": 1, "steps": [{"op": "open", "path": "teddy.etoy"}, {"op": "preview"},
+  {"op": "export", "path": "stuffed.json", "preview": true}]}
+JSON
+"$cli" run "$out/stuff.json" --out "$out" > "$out/stuff.txt" 2>&1
+cat "$out/stuff.txt"
+python3 - "$out/stuff.txt" "$out/stuffed.json" <<'PY'
+import json, re, sys
+lines = [l for l in open(sys.argv[1]) if "(preview)" in l]
+assert len(lines) == 4, lines                       # body, muzzle and the two ears
+for l in lines:
+    assert ": converged after" in l, l
+    tri = int(re.search(r"on (\d+) triangles", l).group(1))
+    assert 100 < tri < 6000, l
+r = json.load(open(sys.argv[2]))
+assert 0.3 < r["volume_ratio"] < 1.2, r              # stuffed, not collapsed nor blown up
+PY
