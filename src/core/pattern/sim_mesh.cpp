@@ -280,7 +280,8 @@ void mesh_piece(const Patch& p, const FlatPatch& flat, const Outline& o, double 
     if (cdt.number_of_vertices() != cg.size())
         throw InvalidInput(piece_label(p) + ": two points of its resampled outline coincide");
     for (std::size_t i = 0; i < handles.size(); ++i) cdt.insert_constraint(handles[i], handles[(i + 1) % handles.size()]);
-    // Lattice points at least half an edge inside the outline.
+    // Lattice points at least half an edge inside the outline (the outline's are all below).
+    const std::uint32_t first_inner = static_cast<std::uint32_t>(shell.positions.size());
     Vec2 lo = outline[0], hi = outline[0];
     for (Vec2 q : outline) lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)}, hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
     const FlatLocator locate(p, flat.uv);
@@ -297,6 +298,26 @@ void mesh_piece(const Patch& p, const FlatPatch& flat, const Outline& o, double 
             v->info() = static_cast<std::uint32_t>(shell.positions.size());
             shell.positions.push_back(locate.point(q));
         }
+    // No inner edge between two outline points: the neighbour across the seam may have the same
+    // chord (a sharp tip, an ear's, with no lattice point near), and four triangles on one edge
+    // are no closed surface. Each such chord is split at its midpoint, which is inside.
+    auto outline_point = [&](CDT::Vertex_handle v) { return v->info() < first_inner; };
+    for (int round = 0; round < 8; ++round) {
+        std::vector<Vec2> splits;
+        for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
+            if (cdt.is_constrained(*e)) continue;
+            const CDT::Vertex_handle a = e->first->vertex(CDT::cw(e->second)), b = e->first->vertex(CDT::ccw(e->second));
+            if (!outline_point(a) || !outline_point(b)) continue;
+            const Vec2 m{0.5 * (a->point().x() + b->point().x()), 0.5 * (a->point().y() + b->point().y())};
+            if (polygon_contains(outline, m)) splits.push_back(m);
+        }
+        if (splits.empty()) break;
+        for (Vec2 m : splits) {
+            const CDT::Vertex_handle v = cdt.insert({m.x, m.y});
+            v->info() = static_cast<std::uint32_t>(shell.positions.size());
+            shell.positions.push_back(locate.point(m));
+        }
+    }
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
         std::array<Vec2, 3> rest;
         std::array<std::uint32_t, 3> tri{};
