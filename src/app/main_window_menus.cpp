@@ -68,6 +68,8 @@ void MainWindow::build_menus() {
     view->addActions({action("reference_open"), action("reference_show"), action("reference_width"),
                       action("reference_remove")});
     view->addSeparator();
+    view->addActions({action("parts_view"), action("patterns_view"), action("paint_layers")});
+    view->addSeparator();
     for (QToolBar* tb : findChildren<QToolBar*>()) view->addAction(tb->toggleViewAction());
     connect(make_action("reset_layout", tr("Reset layout"), "", {}, tr("Put the toolbars back where they started")),
             &QAction::triggered, this, &MainWindow::reset_layout);

@@ -12,6 +12,7 @@
 
 #include "app/editor.h"
 #include "app/main_window.h"
+#include "app/color_chip.h"
 #include "app/paint_layers_panel.h"
 #include "app/paint_state.h"
 #include "app/tools/paint_pick_tools.h"
@@ -21,25 +22,6 @@
 namespace easytoy {
 
 namespace {
-
-// A rounded chip of `color` with the icons' ink border (`border` px, inset by 1.5 × that), and
-// an optional caption in black or white, whichever reads on the colour.
-QPixmap color_chip(QColor color, QSize size, double border, double radius, const QString& caption = {}) {
-    QPixmap pixmap(size);
-    pixmap.fill(Qt::transparent);
-    QPainter p(&pixmap);
-    p.setRenderHint(QPainter::Antialiasing);
-    p.setPen(QPen(QColor(0x33, 0x41, 0x5c), border));
-    p.setBrush(color);
-    const double inset = 1.5 * border;
-    const QRectF box(inset, inset, size.width() - 2 * inset, size.height() - 2 * inset);
-    p.drawRoundedRect(box, radius, radius);
-    if (!caption.isEmpty()) {
-        p.setPen(color.lightnessF() > 0.55 ? QColor(30, 30, 30) : QColor(255, 255, 255));
-        p.drawText(box, Qt::AlignCenter, caption);
-    }
-    return pixmap;
-}
 
 QIcon swatch_icon(QColor color) { return QIcon(color_chip(color, QSize(64, 64), 4, 12)); }
 

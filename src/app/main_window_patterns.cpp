@@ -8,6 +8,7 @@
 #include "app/editor.h"
 #include "app/main_window.h"
 #include "app/paint_layers_panel.h"
+#include "app/parts_panel.h"
 #include "app/pattern_panel.h"
 #include "app/tools/seam_tool.h"
 #include "app/viewport.h"
@@ -47,6 +48,19 @@ void MainWindow::build_pattern_actions() {
         tabifyDockWidget(layers_panel_, patterns_panel_);
         patterns_panel_->raise();
     }
+    // The parts list, a third tab there (issue 21: names, colours, show/hide in one place).
+    auto* parts = new PartsPanel(*editor_, this);
+    addDockWidget(Qt::RightDockWidgetArea, parts);
+    tabifyDockWidget(patterns_panel_, parts);
+    patterns_panel_->raise();
+    QAction* parts_action = parts->toggleViewAction();
+    parts_action->setObjectName("parts_view");
+    parts_action->setText(tr("Parts"));
+    parts_action->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
+    parts_action->setToolTip(tr("Parts (Ctrl+Shift+L)"));
+    parts_action->setStatusTip(tr("Show the list of parts: select, rename, recolour, show or hide them"));
+    addAction(parts_action);
+    actions_.insert("parts_view", parts_action);
     QAction* dock = patterns_panel_->toggleViewAction();
     dock->setObjectName("patterns_view");
     dock->setText(tr("Patterns view"));

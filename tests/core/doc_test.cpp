@@ -302,3 +302,36 @@ TEST(Document, TheReferenceImageIsSetResizedAndRemovedWithUndo) {
     run({{"op", "background"}, {"remove", true}});
     refused({{"op", "background"}, {"remove", true}}, "there is no reference image to remove");
 }
+
+// The part op (the Parts dock): a rename keeps the part where it is in the list, with its seams
+// and paint; show/hide is one undo step; bad names are refused and change nothing.
+TEST(Document, PartsAreRenamedAndHiddenInPlaceWithUndo) {
+    Document doc;
+    for (const char* id : {"a", "b", "c"})
+        step(doc, {{"op", "primitive"}, {"id", id}, {"shape", "sphere"}, {"size", {20, 20, 20}}, {"edge_mm", 3}});
+    step(doc, {{"op", "seam"}, {"outline", "b"}});
+    const auto before = snapshot(doc);
+    step(doc, {{"op", "part"}, {"object", "b"}, {"name", "head"}});
+    ASSERT_EQ(doc.objects().size(), 3u);
+    EXPECT_EQ(doc.objects()[1].id, "head");  // in place, not moved to the end
+    EXPECT_EQ(doc.objects()[1].seams.size(), 1u);
+    EXPECT_EQ(doc.find_object("b"), nullptr);
+    step(doc, {{"op", "part"}, {"object", "head"}, {"visible", false}});
+    EXPECT_FALSE(doc.object("head").visible);
+    doc.undo();
+    EXPECT_TRUE(doc.object("head").visible);
+    doc.undo();
+    EXPECT_EQ(snapshot(doc), before);
+    doc.redo();
+    EXPECT_EQ(doc.objects()[1].id, "head");
+    // Refusals: a taken name, an empty one, a line break, neither field, an unknown part.
+    StepContext ctx;
+    const auto& reg = CommandRegistry::builtin();
+    const auto now = snapshot(doc);
+    EXPECT_THROW(reg.make({{"op", "part"}, {"object", "head"}, {"name", "a"}}, doc, ctx), InvalidInput);
+    EXPECT_THROW(reg.make({{"op", "part"}, {"object", "head"}, {"name", ""}}, doc, ctx), InvalidInput);
+    EXPECT_THROW(reg.make({{"op", "part"}, {"object", "head"}, {"name", "ear\nleft"}}, doc, ctx), InvalidInput);
+    EXPECT_THROW(reg.make({{"op", "part"}, {"object", "head"}}, doc, ctx), InvalidInput);
+    EXPECT_THROW(reg.make({{"op", "part"}, {"object", "nope"}, {"visible", true}}, doc, ctx), InvalidInput);
+    EXPECT_EQ(snapshot(doc), now);
+}
