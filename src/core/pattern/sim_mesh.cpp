@@ -371,6 +371,7 @@ void coarse_own_triangles(const Patch& p, const FlatPatch& flat, const Samples& 
     std::map<std::array<double, 3>, std::uint32_t> outline_at;
     for (std::uint32_t v : p.boundary_loops[0]) outline_at[{p.positions[v].x, p.positions[v].y, p.positions[v].z}] = v;
     const MeshPicker picker(design);
+    const std::size_t first_new = shell.positions.size();
     for (VertexId v : sm.vertices()) {
         const Vec3 q = work.position(v);
         if (auto it = outline_at.find({q.x, q.y, q.z}); it != outline_at.end()) {
@@ -385,12 +386,26 @@ void coarse_own_triangles(const Patch& p, const FlatPatch& flat, const Samples& 
         id[v.idx()] = static_cast<std::uint32_t>(shell.positions.size());
         shell.positions.push_back(q);
     }
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    std::vector<std::array<Vec2, 3>> rest;
+    std::vector<std::uint64_t> directed;
     for (FaceId f : sm.faces()) {
         const auto c = work.corners(f);
-        shell.triangles.push_back({id[c[0].idx()], id[c[1].idx()], id[c[2].idx()]});
-        shell.rest.push_back(usable_rest({work.position(c[0]), work.position(c[1]), work.position(c[2])},
-                                         {uv[c[0].idx()], uv[c[1].idx()], uv[c[2].idx()]}));
+        triangles.push_back({id[c[0].idx()], id[c[1].idx()], id[c[2].idx()]});
+        rest.push_back(usable_rest({work.position(c[0]), work.position(c[1]), work.position(c[2])},
+                                   {uv[c[0].idx()], uv[c[1].idx()], uv[c[2].idx()]}));
+        for (int k = 0; k < 3; ++k) directed.push_back((std::uint64_t{triangles.back()[k]} << 32) | triangles.back()[(k + 1) % 3]);
     }
+    // A dart's two sides lie on each other in 3D, and the re-meshing can tie a vertex to both
+    // (the corpus cat): an edge run twice the same way. Then the piece keeps its own triangles.
+    std::sort(directed.begin(), directed.end());
+    if (std::adjacent_find(directed.begin(), directed.end()) != directed.end()) {
+        shell.positions.resize(first_new);
+        own_triangles(p, flat, samples, shell);
+        return;
+    }
+    shell.triangles.insert(shell.triangles.end(), triangles.begin(), triangles.end());
+    shell.rest.insert(shell.rest.end(), rest.begin(), rest.end());
 }
 
 }  // namespace
