@@ -1,7 +1,8 @@
 // Stuffed preview of the sample toy (issue 20): examples/teddy.json replayed without its exports
 // (modelling, paint, seams and patterns), then build_preview — the simulation mesh made
 // from the pieces (pattern/sim_mesh), every object sewn and stuffed — for felt, fleece and minky
-// at the default firmness. Target: at most 2 s wall time each. Counters: the simulation mesh's
+// at the default firmness. Target: at most 2 s wall time each; the rough first result (about 400
+// triangles an object) within 0.5 s. Counters: the simulation mesh's
 // triangles over all objects, the most Newton iterations of any object, and how many objects
 // converged of how many.
 #include <benchmark/benchmark.h>
@@ -41,11 +42,11 @@ const PatternSet& teddy_patterns() {
     return set;
 }
 
-void run(benchmark::State& state, const char* fabric) {
+void run(benchmark::State& state, const char* fabric, double per_object = kPreviewTriangles) {
     const PatternSet& set = teddy_patterns();
     StuffedPreview p;
     for (auto _ : state) {
-        p = build_preview(set, fabric, 0.8);
+        p = build_preview(set, fabric, 0.8, {}, per_object);
         benchmark::DoNotOptimize(p.objects);
     }
     double triangles = 0, converged = 0, iterations = 0;
@@ -63,6 +64,9 @@ void run(benchmark::State& state, const char* fabric) {
 void BM_PreviewTeddyFelt(benchmark::State& state) { run(state, "felt"); }
 void BM_PreviewTeddyFleece(benchmark::State& state) { run(state, "fleece"); }
 void BM_PreviewTeddyMinky(benchmark::State& state) { run(state, "minky"); }
+// The window's first, rough result (issue 20: "a first coarse result is shown within 0.5 s").
+void BM_PreviewTeddyRoughFelt(benchmark::State& state) { run(state, "felt", kRoughPreviewTriangles); }
+BENCHMARK(BM_PreviewTeddyRoughFelt)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_PreviewTeddyFelt)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_PreviewTeddyFleece)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_PreviewTeddyMinky)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();

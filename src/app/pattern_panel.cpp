@@ -435,13 +435,25 @@ void PatternPanel::start_stuffing() {
     const double firmness = firmness_->value() / 100.0;
     stuff_->setText(tr("Cancel"));
     status_->setText(tr("Stuffing…"));
-    stuff_job_ = std::async(std::launch::async, [set, fabric, firmness, cancel, percent] {
-        return std::make_shared<StuffedPreview>(build_preview(*set, fabric, firmness, [cancel, percent](double f) {
-            // Shown as the most reached so far: a solve's own estimate can dip when the line
-            // search backs off, and a bar that goes back reads as lost work.
-            *percent = std::max(percent->load(), int(f * 100));
-            return !*cancel;
-        }));
+    rough_ = std::make_shared<RoughPreview>();
+    auto rough = rough_;
+    // A rough toy first (about 400 triangles an object, shown while the rest is solved), then the
+    // preview's own resolution; the progress is 0-10 % for the first, 10-100 % for the second.
+    stuff_job_ = std::async(std::launch::async, [set, fabric, firmness, cancel, percent, rough] {
+        auto stage = [cancel, percent](double from, double to) {
+            return [cancel, percent, from, to](double f) {
+                // Shown as the most reached so far: a solve's own estimate can dip when the line
+                // search backs off, and a bar that goes back reads as lost work.
+                *percent = std::max(percent->load(), int(100 * (from + (to - from) * f)));
+                return !*cancel;
+            };
+        };
+        auto first = std::make_shared<StuffedPreview>(build_preview(*set, fabric, firmness, stage(0, 0.1), kRoughPreviewTriangles));
+        {
+            const std::lock_guard<std::mutex> lock(rough->mutex);
+            rough->preview = std::move(first);
+        }
+        return std::make_shared<StuffedPreview>(build_preview(*set, fabric, firmness, stage(0.1, 1)));
     });
     stuff_timer_->start();
 }
@@ -449,13 +461,23 @@ void PatternPanel::start_stuffing() {
 void PatternPanel::poll_stuffing() {
     if (!stuff_job_.valid()) return;
     if (stuff_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
-        status_->setText(tr("Stuffing… %1 %").arg(stuff_percent_->load()));
+        std::shared_ptr<StuffedPreview> first;
+        if (rough_) {
+            const std::lock_guard<std::mutex> lock(rough_->mutex);
+            if (rough_->preview && !rough_->shown) first = rough_->preview, rough_->shown = true;
+        }
+        if (first && !restuff_) present(std::move(first));
+        if (rough_ && rough_->shown && !restuff_)
+            status_->setText(tr("A rough stuffed toy is shown; refining… %1 %").arg(stuff_percent_->load()));
+        else
+            status_->setText(tr("Stuffing… %1 %").arg(stuff_percent_->load()));
         return;
     }
     stuff_timer_->stop();
     stuff_->setText(tr("Stuff it"));
+    std::shared_ptr<StuffedPreview> done;
     try {
-        stuffed_ = stuff_job_.get();
+        done = stuff_job_.get();
     } catch (const OperationCancelled&) {
         if (!restuff_) status_->setText(tr("Stuffing cancelled"));
         return;
@@ -463,6 +485,11 @@ void PatternPanel::poll_stuffing() {
         status_->setText(QString::fromStdString(e.what()));
         return;
     }
+    present(std::move(done));
+}
+
+void PatternPanel::present(std::shared_ptr<StuffedPreview> preview) {
+    stuffed_ = std::move(preview);
     // The stuffed shapes as meshes in each object's frame, coloured by the distance per face.
     stuffed_meshes_.clear();
     stuffed_colors_.clear();

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <future>
+#include <mutex>
 #include <map>
 #include <memory>
 #include <optional>
@@ -112,6 +113,8 @@ private:
     //! Stuffed preview: sews and stuffs the current pieces on a worker thread (again: cancel).
     void stuff();
     void poll_stuffing();
+    //! Shows a finished preview (the rough first one, or the full one): meshes, colours, summary.
+    void present(std::shared_ptr<StuffedPreview> preview);
     void show_stuffed(bool on);
     //! The Suggest seams row (pattern_panel_suggest.cpp).
     void build_suggest_row(QBoxLayout* layout);
@@ -150,6 +153,13 @@ private:
     QPushButton* stuff_ = nullptr;
     QCheckBox* show_stuffed_ = nullptr;
     std::future<std::shared_ptr<StuffedPreview>> stuff_job_;
+    //! The rough first preview, handed over by the worker while it solves the full one.
+    struct RoughPreview {
+        std::mutex mutex;
+        std::shared_ptr<StuffedPreview> preview;
+        bool shown = false;
+    };
+    std::shared_ptr<RoughPreview> rough_;
     std::shared_ptr<std::atomic<bool>> stuff_cancel_;
     std::shared_ptr<std::atomic<int>> stuff_percent_;
     QTimer* stuff_timer_ = nullptr;

@@ -44,7 +44,7 @@ SewnShell sewn_shell(const ObjectPattern& op) {
 }
 
 StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabric, double firmness,
-                             const std::function<bool(double)>& progress) {
+                             const std::function<bool(double)>& progress, double triangles) {
     if (!(firmness >= 0 && firmness <= 1)) throw InvalidInput("field \"firmness\" must be from 0 (slack) to 1 (firm)");
     StuffedPreview out;
     out.fabric = fabric;
@@ -58,14 +58,14 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
         ObjectPreview pv;
         pv.object = op.object;
         pv.transform = op.transform;
-        // The preview's own mesh, from the pieces at about 2,500 triangles; a piece whose outline
+        // The preview's own mesh, from the pieces at about `triangles`; a piece whose outline
         // cannot be resampled (it crosses itself) leaves the object on the pattern's triangles.
         double area = 0;
         for (const Patch& pa : op.cut.patches)
             for (const auto& t : pa.triangles)
                 area += 0.5 * norm(cross(pa.positions[t[1]] - pa.positions[t[0]], pa.positions[t[2]] - pa.positions[t[0]]));
         try {
-            pv.shell = sim_mesh(op.cut.patches, op.flats, {sim_edge_for(area)});
+            pv.shell = sim_mesh(op.cut.patches, op.flats, {sim_edge_for(area, triangles)});
         } catch (const InvalidInput& e) {
             pv.shell = sewn_shell(op);
             pv.mesh_note = std::string("simulated on the pattern's own triangles (slower): ") + e.what();

@@ -34,10 +34,16 @@ struct StuffedPreview {
     std::vector<ObjectPreview> objects;
 };
 
-//! Sews and stuffs every object of the pattern set. `progress` 0..1 may cancel.
+//! The simulation mesh's size: about this many triangles an object (pattern/sim_mesh).
+inline constexpr double kPreviewTriangles = 2500;
+//! A first, rough preview the window shows while the full one is solved.
+inline constexpr double kRoughPreviewTriangles = 400;
+
+//! Sews and stuffs every object of the pattern set, each on a simulation mesh of about
+//! `triangles` triangles. `progress` 0..1 may cancel.
 //! \throw InvalidInput for an unknown fabric or a firmness outside 0..1
 StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabric, double firmness,
-                             const std::function<bool(double)>& progress = {});
+                             const std::function<bool(double)>& progress = {}, double triangles = kPreviewTriangles);
 
 //! Where a point lies on a toy whose bounds are [lo, hi] (world, y up, z towards the viewer), in
 //! words: "top front", "bottom left", "middle" (each axis thirds; the viewer's left and right).
