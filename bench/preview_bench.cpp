@@ -6,16 +6,12 @@
 // triangles over all objects, the most Newton iterations of any object, and how many objects
 // converged of how many.
 #include <benchmark/benchmark.h>
-#include <nlohmann/json.hpp>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/doc/document.h"
 #include "core/doc/pattern_build.h"
 #include "core/doc/preview_build.h"
-#include "core/doc/recipe.h"
+#include "teddy_support.h"
 
 using namespace easytoy;
 
@@ -23,20 +19,8 @@ namespace {
 
 const PatternSet& teddy_patterns() {
     static const PatternSet set = [] {
-        const auto src = std::filesystem::path(__FILE__).parent_path().parent_path();
-        std::ifstream in(src / "examples" / "teddy.json");
-        std::stringstream text;
-        text << in.rdbuf();
-        nlohmann::json recipe = parse_recipe(text.str(), "teddy.json");
-        nlohmann::json steps = nlohmann::json::array();
-        for (const auto& s : recipe["steps"])
-            if (s["op"] != "export" && s["op"] != "save") steps.push_back(s);
-        recipe["steps"] = steps;
         Document doc;
-        RecipeOptions o;
-        o.input_dir = src / "examples";
-        o.out_dir = std::filesystem::temp_directory_path();
-        run_recipe(doc, recipe, o);
+        bench::replay_teddy(doc, bench::TeddySteps::AllButExports);
         return build_patterns(doc);
     }();
     return set;

@@ -5,14 +5,11 @@
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/doc/document.h"
-#include "core/doc/recipe.h"
 #include "core/model/primitive.h"
 #include "core/pattern/suggest_seams.h"
+#include "teddy_support.h"
 
 using namespace easytoy;
 
@@ -41,23 +38,9 @@ BENCHMARK(BM_SuggestSeamsSphere20k)->Unit(benchmark::kMillisecond)->Iterations(1
 
 void BM_SuggestSeamsTeddyBody(benchmark::State& state) {
     static const Mesh body = [] {
-        const auto src = std::filesystem::path(__FILE__).parent_path().parent_path();
-        std::ifstream in(src / "examples" / "teddy.json");
-        std::stringstream text;
-        text << in.rdbuf();
-        nlohmann::json recipe = parse_recipe(text.str(), "teddy.json");
         // The modelling and painting steps only: up to the first export.
-        nlohmann::json steps = nlohmann::json::array();
-        for (const auto& s : recipe["steps"]) {
-            if (s["op"] == "export") break;
-            steps.push_back(s);
-        }
-        recipe["steps"] = steps;
         Document doc;
-        RecipeOptions o;
-        o.input_dir = src / "examples";
-        o.out_dir = std::filesystem::temp_directory_path();
-        run_recipe(doc, recipe, o);
+        bench::replay_teddy(doc, bench::TeddySteps::UpToFirstExport);
         return *doc.object("body").mesh;
     }();
     run(state, body);

@@ -60,12 +60,8 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
         pv.transform = op.transform;
         // The preview's own mesh, from the pieces at about `triangles`; a piece whose outline
         // cannot be resampled (it crosses itself) leaves the object on the pattern's triangles.
-        double area = 0;
-        for (const Patch& pa : op.cut.patches)
-            for (const auto& t : pa.triangles)
-                area += 0.5 * norm(cross(pa.positions[t[1]] - pa.positions[t[0]], pa.positions[t[2]] - pa.positions[t[0]]));
         try {
-            pv.shell = sim_mesh(op.cut.patches, op.flats, {sim_edge_for(area, triangles)});
+            pv.shell = sim_mesh(op.cut.patches, op.flats, {sim_edge_for(fabric_area_mm2(op.cut.patches), triangles)});
         } catch (const InvalidInput& e) {
             pv.shell = sewn_shell(op);
             pv.mesh_note = std::string("simulated on the pattern's own triangles (slower): ") + e.what();

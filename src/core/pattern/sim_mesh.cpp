@@ -410,6 +410,14 @@ void coarse_own_triangles(const Patch& p, const FlatPatch& flat, const Samples& 
 
 }  // namespace
 
+double fabric_area_mm2(const std::vector<Patch>& patches) {
+    double area = 0;
+    for (const Patch& p : patches)
+        for (const auto& t : p.triangles)
+            area += 0.5 * norm(cross(p.positions[t[1]] - p.positions[t[0]], p.positions[t[2]] - p.positions[t[0]]));
+    return area;
+}
+
 double sim_edge_for(double area_mm2, double triangles, double min_edge_mm) {
     if (!(area_mm2 > 0) || !(triangles > 0)) return min_edge_mm;
     return std::max(min_edge_mm, std::sqrt(4 * area_mm2 / (std::sqrt(3.0) * triangles)));
@@ -427,10 +435,7 @@ SewnShell sim_mesh(const std::vector<Patch>& patches, const std::vector<FlatPatc
         if (p.source_vertex.size() != p.positions.size() || flats[static_cast<std::size_t>(&p - patches.data())].uv.size() != p.positions.size())
             throw InvalidInput("sim_mesh: " + piece_label(p) + " has mismatched vertex lists");
     }
-    double area = 0;
-    for (const Patch& p : patches)
-        for (const auto& t : p.triangles)
-            area += 0.5 * norm(cross(p.positions[t[1]] - p.positions[t[0]], p.positions[t[2]] - p.positions[t[0]]));
+    const double area = fabric_area_mm2(patches);
     if (area / (0.43 * options.edge_mm * options.edge_mm) > kMaxTriangles)
         throw InvalidInput("sim_mesh: an edge of " + format_mm(options.edge_mm) + " would make more than " +
                            std::to_string(static_cast<long long>(kMaxTriangles)) + " triangles on " +

@@ -50,6 +50,9 @@ SewnShell sim_mesh(const std::vector<Patch>& patches, const std::vector<FlatPatc
 //! so the fabric there is as designed rather than no shape at all.
 std::array<Vec2, 3> usable_rest(const std::array<Vec3, 3>& design, const std::array<Vec2, 3>& flat);
 
+//! The 3D area of the patches, mm² (what sim_edge_for divides into triangles).
+double fabric_area_mm2(const std::vector<Patch>& patches);
+
 //! The preview's edge length for a surface of `area_mm2`: about `triangles` equilateral
 //! triangles, never finer than `min_edge_mm`.
 double sim_edge_for(double area_mm2, double triangles = 2500, double min_edge_mm = 1.5);
