@@ -45,13 +45,13 @@ endforeach()
 # (bunny, 1 of 3 clean runs); with today's seam cut they gave the same bytes in every run since
 # (the five of them replayed twice, the bunny's darted patterns also under valgrind, 0 errors,
 # and with MALLOC_PERTURB_ 85 and 170).
-# Session 11 (2026-12-23): the bunny's darts differ again, in 2 of 10 runs of its recipe (the
-# auto_darts step picks other darts: a seam pair of 434 mm in one run, 730 mm in another), also
-# with that session's cut changes switched off, so the cause is older and still unknown (no
-# thread, no clock in the pattern path). The bunny is left out of this test until it is found
-# (open in issue 26, "Replays are deterministic"); every other toy is replayed twice.
+# Session 11 saw the bunny's darts differ again (2 of 10 runs). Session 12 found why: CGAL's
+# corefinement rounds each crossing point from an interval whose low bits follow the order it found
+# the crossing in (memory addresses), so the merged body's curve vertices moved by an ulp from run
+# to run, and the flattening and the dart search amplified it. src/core/ops/corefine_nodes.h now
+# recomputes every crossing from its sorted corners; the bunny's body gave the same bits in 120 of
+# 120 runs, so it is replayed here again with the others.
 file(GLOB EASYTOY_REPLAY_RECIPES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/corpus/*.json)
-list(FILTER EASYTOY_REPLAY_RECIPES EXCLUDE REGEX "/bunny\\.json$")
 foreach(recipe ${PROJECT_SOURCE_DIR}/examples/teddy.json ${EASYTOY_REPLAY_RECIPES})
   get_filename_component(name ${recipe} NAME_WE)
   add_test(NAME determinism.${name}

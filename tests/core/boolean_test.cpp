@@ -4,7 +4,10 @@
 
 #include <CGAL/boost/graph/Euler_operations.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <memory>
 #include <random>
 
 #include "boolean_test_support.h"
@@ -12,6 +15,7 @@
 #include "core/model/inflate.h"
 #include "core/model/primitive.h"
 #include "core/ops/boolean.h"
+#include "core/ops/corefine_nodes.h"
 #include "core/util/errors.h"
 
 using namespace easytoy;
@@ -427,4 +431,77 @@ TEST(MergeStress, ThousandRandomPlacements) {
     EXPECT_GT(refused, 100);   // the touching kinds are refused
     EXPECT_GT(volume_checked, 150);
     EXPECT_GT(doc_checked, 600);
+}
+
+// corefine_nodes.h: a crossing's point depends on the geometry only, not on which end of the edge
+// or which corner of the face the corefinement happened to list first (that order follows memory
+// addresses, and the merged bunny's patterns differed in 1 run of 4 because of it).
+TEST(CorefineNodes, EdgeFacePointIsTheCrossingWhateverTheOrder) {
+    // x = 1, y = 2 crossing the plane z = 1: exactly (1, 2, 1).
+    const Vec3 p{1, 2, -3}, q{1, 2, 5};
+    const std::array<Vec3, 3> t{Vec3{0, 0, 1}, Vec3{4, 0, 1}, Vec3{0, 4, 1}};
+    const auto x = canonical_edge_face_point(p, q, t[0], t[1], t[2]);
+    ASSERT_TRUE(x.has_value());
+    EXPECT_EQ(*x, (Vec3{1, 2, 1}));
+    // A skew crossing: every order of the ends and of the corners gives the same bits, on the
+    // segment and on the plane.
+    const Vec3 a{0.1, 0.3, 0.7}, b{10.3, -1.7, 2.9}, c{-3.3, 8.1, 1.1};
+    const Vec3 s{2.7, 1.9, -4.3}, e{1.1, 2.3, 9.7};
+    const auto ref = canonical_edge_face_point(s, e, a, b, c);
+    ASSERT_TRUE(ref.has_value());
+    const Vec3 n = normalized(cross(b - a, c - a));
+    EXPECT_NEAR(dot(n, *ref - a), 0.0, 1e-12);
+    EXPECT_NEAR(norm(cross(*ref - s, e - s)), 0.0, 1e-11);
+    std::array<Vec3, 3> corners{a, b, c};
+    std::sort(corners.begin(), corners.end(), [](Vec3 u, Vec3 v) { return u.x < v.x; });
+    do {
+        for (bool flip : {false, true}) {
+            const auto y = flip ? canonical_edge_face_point(e, s, corners[0], corners[1], corners[2])
+                                : canonical_edge_face_point(s, e, corners[0], corners[1], corners[2]);
+            ASSERT_TRUE(y.has_value());
+            EXPECT_EQ(*y, *ref);
+        }
+    } while (std::next_permutation(corners.begin(), corners.end(), [](Vec3 u, Vec3 v) { return u.x < v.x; }));
+    // Parallel to the plane: no crossing to recompute.
+    EXPECT_FALSE(canonical_edge_face_point({0, 0, 2}, {1, 1, 2}, t[0], t[1], t[2]).has_value());
+}
+
+TEST(CorefineNodes, EdgeEdgePointIsTheCrossingWhateverTheOrder) {
+    // The diagonals of a square meet at its centre.
+    const auto x = canonical_edge_edge_point({0, 0, 0}, {2, 2, 0}, {0, 2, 0}, {2, 0, 0});
+    ASSERT_TRUE(x.has_value());
+    EXPECT_EQ(*x, (Vec3{1, 1, 0}));
+    const Vec3 p1{0.3, 0.1, 0.2}, q1{7.9, 3.3, 1.7}, p2{5.1, -2.2, 0.4}, q2{1.3, 4.9, 1.3};
+    const auto ref = canonical_edge_edge_point(p1, q1, p2, q2);
+    ASSERT_TRUE(ref.has_value());
+    for (int k = 0; k < 8; ++k) {
+        Vec3 a = p1, b = q1, c = p2, d = q2;
+        if (k & 1) std::swap(a, b);
+        if (k & 2) std::swap(c, d);
+        const auto y = (k & 4) ? canonical_edge_edge_point(c, d, a, b) : canonical_edge_edge_point(a, b, c, d);
+        ASSERT_TRUE(y.has_value());
+        EXPECT_EQ(*y, *ref);
+    }
+    EXPECT_FALSE(canonical_edge_edge_point({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}).has_value());
+}
+
+// The same merge, again and again with the heap in another state each time (the corefinement's
+// order follows addresses): the same bytes every time.
+TEST(CorefineNodes, MergeGivesTheSameBytesWhateverTheHeap) {
+    const Mesh a = sphere(40, {}, 2.0), b = sphere(30, {7, 25, 3}, 1.5);
+    std::vector<Vec3> first;
+    std::vector<std::unique_ptr<char[]>> ballast;
+    std::mt19937 rng(7);
+    for (int run = 0; run < 6; ++run) {
+        for (int k = 0; k < 50; ++k) ballast.emplace_back(new char[std::uniform_int_distribution<int>(1, 5000)(rng)]);
+        const Mesh ca = a, cb = b;
+        const MergeResult r = merge(ca, cb, {.blend = false});
+        std::vector<Vec3> pos;
+        for (VertexId v : r.mesh.surface().vertices()) pos.push_back(r.mesh.position(v));
+        if (run == 0)
+            first = pos;
+        else
+            ASSERT_TRUE(pos == first) << "run " << run << " moved a vertex";
+        if (run % 2) ballast.erase(ballast.begin(), ballast.begin() + static_cast<long>(ballast.size() / 2));
+    }
 }

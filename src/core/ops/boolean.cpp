@@ -9,11 +9,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <optional>
 
 #include "core/mesh/canonical_order.h"
 #include "core/mesh/polling_points.h"
 #include "core/mesh/validate.h"
 #include "core/ops/band.h"
+#include "core/ops/corefine_nodes.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
@@ -86,6 +89,34 @@ struct ProgressVisitor : Base {
         step(0.85, 0.99);
     }
     void end_building_output() const { poll(1.0); }
+};
+
+// Records the corefinement's crossings for CorefineNodes (corefine_nodes.h: positions that do not
+// depend on the order CGAL found them in). CGAL may copy the visitor, so the record is shared.
+template <typename Base>
+struct NodesVisitor : ProgressVisitor<Base> {
+    std::shared_ptr<CorefineNodes> nodes = std::make_shared<CorefineNodes>();
+
+    // `type` is the simplex of tm2 that edge h_1 of tm1 crosses (h_2 on it); a crossing at an end
+    // of h_1 (coplanar) or at a vertex of tm2 is an input vertex, exact already.
+    void intersection_point_detected(std::size_t node, int type, HalfedgeId h_1, HalfedgeId h_2, const SurfaceMesh& tm1,
+                                     const SurfaceMesh& tm2, bool target_coplanar, bool source_coplanar) {
+        Base::intersection_point_detected(node, type, h_1, h_2, tm1, tm2, target_coplanar, source_coplanar);
+        if (target_coplanar || source_coplanar) return nodes->set_point(node, std::nullopt);
+        const auto at = [](const SurfaceMesh& tm, VertexId v) { return to_vec3(tm.point(v)); };
+        const Vec3 p = at(tm1, tm1.source(h_1)), q = at(tm1, tm1.target(h_1));
+        if (type == PMP::Corefinement::ON_FACE)
+            nodes->set_point(node, canonical_edge_face_point(p, q, at(tm2, tm2.source(h_2)), at(tm2, tm2.target(h_2)),
+                                                              at(tm2, tm2.target(tm2.next(h_2)))));
+        else if (type == PMP::Corefinement::ON_EDGE)
+            nodes->set_point(node, canonical_edge_edge_point(p, q, at(tm2, tm2.source(h_2)), at(tm2, tm2.target(h_2))));
+        else
+            nodes->set_point(node, std::nullopt);
+    }
+    void new_vertex_added(std::size_t node, VertexId v, const SurfaceMesh& tm) {
+        Base::new_vertex_added(node, v, tm);
+        nodes->vertex_added(node, to_vec3(tm.point(v)));
+    }
 };
 
 void poll_progress(const ProgressCallback& progress, double f) {
@@ -243,7 +274,7 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
     SurfaceMesh ca = a.surface(), cb = b.surface();
     auto curve = ca.add_property_map<EdgeId, bool>("e:_curve", false).first;
     bool manifold = false;
-    ProgressVisitor<PMP::Corefinement::Default_visitor<SurfaceMesh>> visitor;
+    NodesVisitor<PMP::Corefinement::Default_visitor<SurfaceMesh>> visitor;
     visitor.progress = &options.progress;
     visitor.output_faces = a.num_faces() + b.num_faces();
     visitor.from = 0.15;
@@ -265,6 +296,7 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
     poll_progress(options.progress, 0.77);
     Mesh& u = result.mesh;
     u.surface() = std::move(ca);
+    visitor.nodes->snap(u);
     auto ucurve = u.surface().property_map<EdgeId, bool>("e:_curve").first;
     std::vector<VertexId> on_curve = curve_vertices(u, ucurve, result.curve_edges);
     // The corefinement numbers the union's elements in an order that depends on memory addresses
@@ -316,14 +348,16 @@ Mesh intersect(const Mesh& a, const Mesh& b) {
     SurfaceMesh ca = a.surface(), cb = b.surface();
     Mesh out;
     bool manifold = false;
+    NodesVisitor<PMP::Corefinement::Default_visitor<SurfaceMesh>> visitor;
     try {
         manifold = PMP::corefine_and_compute_intersection(ca, cb, out.surface(),
-                                                          CGAL::parameters::throw_on_self_intersection(true));
+                                                          CGAL::parameters::throw_on_self_intersection(true).visitor(visitor));
     } catch (const PMP::Corefinement::Self_intersection_exception&) {
         throw TopologyError("a solid intersects itself where they meet");
     }
     if (!manifold) throw TopologyError("the intersection is not a 2-manifold: the solids only touch");
     out.compact();
+    visitor.nodes->snap(out);
     return out;
 }
 
@@ -339,7 +373,7 @@ SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter, const ProgressC
     out[PMP::Corefinement::INTERSECTION] = &inside;
     out[PMP::Corefinement::TM1_MINUS_TM2] = &outside;
     std::array<bool, 4> ok{};
-    ProgressVisitor<OriginVisitor> visitor;
+    NodesVisitor<OriginVisitor> visitor;
     visitor.progress = &progress;
     visitor.output_faces = solid.num_faces() + cutter.num_faces();
     try {
@@ -357,13 +391,15 @@ SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter, const ProgressC
     SolidSplit split;
     // Each side renumbered (canonical_order.h: the corefinement's order depends on addresses),
     // its cap faces (those that came from the cutter) marked "f:cap".
-    auto finish = [](SurfaceMesh& sm, Mesh& into) {
+    // The crossings at their recomputed points (corefine_nodes.h).
+    auto finish = [&visitor](SurfaceMesh& sm, Mesh& into) {
         sm.collect_garbage();
         auto tags = sm.property_map<FaceId, int>(kOrigin).first;
         std::vector<std::uint32_t> caps;
         for (FaceId f : sm.faces())
             if (tags[f] == 1) caps.push_back(static_cast<std::uint32_t>(f.idx()));
         into.surface() = std::move(sm);
+        visitor.nodes->snap(into);
         const Renumbering renumber = canonical_order(into);
         auto cap = into.surface().add_property_map<FaceId, bool>("f:cap", false).first;
         for (std::uint32_t f : caps) cap[FaceId(renumber.face[f])] = true;
