@@ -59,6 +59,15 @@ foreach(recipe ${PROJECT_SOURCE_DIR}/examples/teddy.json ${EASYTOY_REPLAY_RECIPE
   set_tests_properties(determinism.${name} PROPERTIES LABELS determinism TIMEOUT ${recipe_timeout})
 endforeach()
 
+# The corpus toys whose patterns pass ../shared/tools/patcheck.py (issue 19's rules) keep passing.
+# Session 12: the fish joined the owl when seam edges got ratios that vary along their seam
+# (flatten_patches.h). The others and what they miss: docs/performance.md, "Pattern corpus".
+foreach(toy fish owl)
+  add_test(NAME corpus.${toy}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/patcheck_toy.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} ${toy})
+  set_tests_properties(corpus.${toy} PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})
+endforeach()
+
 # Source checks: no class or struct name defined twice (an ODR violation that compiles).
 add_test(NAME lint.odr COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-odr ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(lint.odr PROPERTIES LABELS lint TIMEOUT 60)

@@ -31,6 +31,15 @@ namespace {
 using SpMat = Eigen::SparseMatrix<double>;
 using Trip = Eigen::Triplet<double>;
 
+// spread_peaks: a piece whose worst edge is more than kPeakStrain off is relaxed again with the
+// triangles over kPeakFrom weighted up (at most kPeakWeight times a round), kPeakRounds times at
+// most, kPeakIterations each.
+constexpr double kPeakStrain = 0.4;
+constexpr double kPeakFrom = 0.2;
+constexpr int kPeakRounds = 4;
+constexpr int kPeakIterations = 60;
+constexpr double kPeakWeight = 4;
+
 std::string patch_name(const Patch& p) { return "patch " + std::to_string(p.index); }
 
 std::uint64_t key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
@@ -377,12 +386,13 @@ struct Flattener {
     // shortened so that no triangle flips (from a fold-free uv). With the rotations fixed, the
     // energy is a convex quadratic minimised by the full step, so a shorter step along it still
     // lowers it: the iteration still descends, only slower where a triangle is about to fold.
-    int arap(std::vector<Vec2>& uv, double f0, double f1, bool fold_free = false) const {
+    int arap(std::vector<Vec2>& uv, double f0, double f1, bool fold_free = false, int max_iterations = -1) const {
         Eigen::MatrixXd rhs(n, 2);
         const Vec2 pinned = uv[pin];
         double last = std::numeric_limits<double>::infinity();
         int it = 0;
-        for (; it < opt.max_iterations; ++it) {
+        const int cap = max_iterations >= 0 ? std::min(max_iterations, opt.max_iterations) : opt.max_iterations;
+        for (; it < cap; ++it) {
             rhs.setZero();
             double energy = 0;
             for (std::size_t f = 0; f < p.triangles.size(); ++f) {
@@ -437,6 +447,63 @@ struct Flattener {
             report(f0 + (f1 - f0) * (it + 1) / std::max(1, opt.max_iterations));
         }
         return it;
+    }
+
+    // Per triangle: the largest |l2D − l3D| / l3D of its edges (strain.h's edge strain).
+    std::vector<double> peak_strain(const std::vector<Vec2>& uv) const {
+        std::vector<double> out(p.triangles.size(), 0.0);
+        for (std::size_t f = 0; f < p.triangles.size(); ++f) {
+            const auto& t = p.triangles[f];
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t i = t[k], j = t[(k + 1) % 3];
+                const double l3 = norm(p.positions[j] - p.positions[i]);
+                if (l3 > 0) out[f] = std::max(out[f], std::abs(norm(uv[j] - uv[i]) - l3) / l3);
+            }
+        }
+        return out;
+    }
+
+    // Peaks: ARAP minimises the strain summed over the piece, so a few triangles where the
+    // surface is hardest to lay flat (the inner corner of a fish's tail, a merged limb's armpit)
+    // can end up squashed to half their size while the piece as a whole is at 3 %: an edge more
+    // than 50 % off cannot be sewn as drawn (pattern_check). Those triangles' weights are raised
+    // with the square of their strain (at most kPeakWeight times a round) and the piece relaxed
+    // again from where it is, fold-free: iteratively reweighted ARAP, a step from the least total
+    // strain towards the least worst. A round is kept only if it lowers the worst edge without
+    // raising the mean by more than 2 % of itself or making the outline cross itself more; a
+    // few rounds at most, each one more factorisation and a short relaxation. A piece with no
+    // edge over kPeakStrain is left as it is.
+    int spread_peaks(std::vector<Vec2>& uv) {
+        FlatPatch best;
+        best.uv = uv;
+        measure_strain(p, best);
+        if (!(best.max_edge_strain > kPeakStrain)) return 0;
+        const std::size_t crossings = check_layout(p, uv).boundary_crossings;
+        const std::vector<RestTriangle> original = rest;
+        std::vector<Vec2> trial = uv;
+        int iterations = 0;
+        for (int round = 0; round < kPeakRounds && best.max_edge_strain > kPeakStrain; ++round) {
+            const std::vector<double> s = peak_strain(trial);
+            for (std::size_t f = 0; f < s.size(); ++f) {
+                if (!(s[f] > kPeakFrom)) continue;
+                const double q = s[f] / kPeakFrom;
+                for (double& w : rest[f].w) w *= std::min(1 + q * q, kPeakWeight);
+            }
+            factorise_arap();
+            // Progress: each round its own share of 0.995–0.998, so it only runs forwards.
+            const double f0 = 0.995 + 0.003 * round / kPeakRounds;
+            iterations += arap(trial, f0, f0 + 0.003 / kPeakRounds, true, kPeakIterations);
+            FlatPatch t;
+            t.uv = trial;
+            measure_strain(p, t);
+            if (t.max_edge_strain < best.max_edge_strain && t.mean_edge_strain <= 1.02 * best.mean_edge_strain &&
+                check_layout(p, trial).boundary_crossings <= crossings) {
+                best = std::move(t);
+                uv = trial;
+            }
+        }
+        rest = original;
+        return iterations;
     }
 
     std::vector<std::uint32_t> flipped(const std::vector<Vec2>& uv) const {
@@ -564,6 +631,10 @@ struct Flattener {
             double ratio = 1.0;
             if (seam >= 0 && static_cast<std::size_t>(seam) < opt.seam_ratio.size() && opt.seam_ratio[seam] > 0)
                 ratio = opt.seam_ratio[seam];
+            if (const auto e = std::lower_bound(opt.edge_ratio.begin(), opt.edge_ratio.end(),
+                                                std::pair<std::uint64_t, double>{key(i, j), -1.0});
+                e != opt.edge_ratio.end() && e->first == key(i, j) && e->second > 0)
+                ratio = e->second;
             springs.push_back({i, j});
             spring_len.push_back(ratio * norm(p.positions[j] - p.positions[i]));
         }
@@ -611,6 +682,7 @@ struct Flattener {
         if (opt.remove_overlaps)
             out.overlap_iterations = remove_overlaps(p, loop, uv, {springs, spring_len, opt.keep_seam_lengths ? spring_w : 0.0},
                                                      {.margin_mm = opt.overlap_margin_mm}, progress, 0.99, 0.995).iterations;
+        out.iterations += spread_peaks(uv);
         out.uv = std::move(uv);
         measure_strain(p, out);
         out.boundary_overlaps = check_layout(p, out.uv).boundary_crossings > 0;

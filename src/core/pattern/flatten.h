@@ -29,6 +29,8 @@
 //    throws OperationCancelled and returns nothing (there is no partial result; the input is
 //    const anyway).
 #pragma once
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/ops/progress.h"
@@ -52,6 +54,10 @@ struct FlattenOptions {
     //! Per seam index (Patch::boundary_seam): the target 2D/3D length ratio of its boundary edges;
     //! missing or <= 0: 1 (the 3D length). Open borders (-1) keep their 3D length.
     std::vector<double> seam_ratio;
+    //! Per boundary edge, sorted by key: (i << 32 | j) for the edge from patch vertex i to j as
+    //! the boundary runs, and its target 2D/3D ratio; overrides seam_ratio where given (> 0).
+    //! flatten_patches aims each edge at a ratio that varies along its seam.
+    std::vector<std::pair<std::uint64_t, double>> edge_ratio;
     //! flatten_patches: the two sides of a seam must agree within this fraction.
     double seam_tolerance = 0.003;
     //! A start layout (one point per vertex, fold-free) instead of LSCM: for re-flattening.

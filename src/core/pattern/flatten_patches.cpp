@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 namespace easytoy {
 
@@ -19,26 +23,107 @@ namespace {
 // area. 0.3 keeps every side reachable and the pieces near their 3D area.
 constexpr double kMaxSeamStretch = 0.3;
 
-// Per seam index: the 3D and 2D lengths of a patch's boundary edges on that seam.
-struct SeamLengths {
-    std::vector<double> l3, l2;
-    void add(int seam, double a3, double a2) {
-        if (static_cast<std::size_t>(seam) >= l3.size()) l3.resize(seam + 1, 0.0), l2.resize(seam + 1, 0.0);
-        l3[seam] += a3;
-        l2[seam] += a2;
-    }
+// A seam edge's ratio is the mean of its seam's ratios within this arc length of it (see
+// local_ratios): a dome's outline wants to be longer flat than in 3D, but not by the same
+// amount everywhere. At a concave bend (an armpit, a fish tail's inner corner) it wants less, and
+// one ratio for the whole seam forced the extra length in there, where the outline then folded
+// and crossed itself.
+constexpr double kRatioWindowMm = 10.0;
+
+// One boundary edge of a patch on a seam: its patch vertices (as the boundary runs), the edge of
+// the cut mesh it lies on (the same key on both sides of the seam) and its 3D length.
+struct SideEdge {
+    std::uint32_t a = 0, b = 0;
+    std::uint64_t shared = 0;
+    int seam = -1;
+    double l3 = 0;
 };
 
-SeamLengths seam_lengths(const Patch& p, const std::vector<Vec2>& uv) {
-    SeamLengths out;
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
+
+// Per patch, per boundary loop, its edges in loop order.
+std::vector<std::vector<SideEdge>> side_edges(const Patch& p) {
+    std::vector<std::vector<SideEdge>> out;
     for (std::size_t l = 0; l < p.boundary_loops.size() && l < p.boundary_seam.size(); ++l) {
         const auto& loop = p.boundary_loops[l];
+        auto& edges = out.emplace_back();
         for (std::size_t k = 0; k < loop.size() && k < p.boundary_seam[l].size(); ++k) {
-            const int s = p.boundary_seam[l][k];
-            const std::uint32_t a = loop[k], b = loop[(k + 1) % loop.size()];
-            if (s >= 0) out.add(s, norm(p.positions[a] - p.positions[b]), norm(uv[a] - uv[b]));
+            SideEdge e;
+            e.a = loop[k], e.b = loop[(k + 1) % loop.size()];
+            const std::uint32_t sa = p.source_vertex.at(e.a), sb = p.source_vertex.at(e.b);
+            e.shared = edge_key(std::min(sa, sb), std::max(sa, sb));
+            e.seam = p.boundary_seam[l][k];
+            e.l3 = norm(p.positions[e.a] - p.positions[e.b]);
+            edges.push_back(e);
         }
     }
+    return out;
+}
+
+// Each seam edge's ratio: the 2D/3D ratio both sides reached without springs, averaged over the
+// stretch of its seam within kRatioWindowMm of it along the boundary (a triangular window),
+// within 1 ± kMaxSeamStretch. Both sides of an edge get the same ratio (it is computed once, on
+// the first side met), so they keep the same length edge by edge.
+std::map<std::uint64_t, double> local_ratios(const std::vector<std::vector<std::vector<SideEdge>>>& sides,
+                                             const std::map<std::uint64_t, std::tuple<double, double, int>>& raw) {
+    std::map<std::uint64_t, double> ratio;
+    constexpr double W = kRatioWindowMm;
+    for (const auto& patch : sides)
+        for (const auto& loop : patch) {
+            const std::size_t n = loop.size();
+            for (std::size_t k = 0; k < n; ++k) {
+                const SideEdge& e = loop[k];
+                if (e.seam < 0 || ratio.count(e.shared)) continue;
+                double w3 = 0, w2 = 0;
+                auto add = [&](const SideEdge& f, double d) {
+                    const auto& [l3, l2, count] = raw.at(f.shared);
+                    const double w = std::max(0.0, 1 - d / W);
+                    w3 += w * l3, w2 += w * l2;
+                };
+                add(e, 0);
+                for (int dir : {1, -1}) {
+                    double d = 0.5 * e.l3;
+                    for (std::size_t step = 1; step < n; ++step) {
+                        const SideEdge& f = loop[(k + n + static_cast<std::size_t>(dir) * step) % n];
+                        if (f.seam != e.seam || d >= W) break;
+                        add(f, d + 0.5 * f.l3);
+                        d += f.l3;
+                    }
+                }
+                ratio[e.shared] = std::clamp(w3 > 0 ? w2 / w3 : 1.0, 1 - kMaxSeamStretch, 1 + kMaxSeamStretch);
+            }
+        }
+    return ratio;
+}
+
+// Per seam index, the 2D length of a patch's sides over their target length.
+std::vector<double> reached(const std::vector<std::vector<SideEdge>>& loops, const std::vector<Vec2>& uv,
+                            const std::map<std::uint64_t, double>& ratio, const std::vector<double>& scale) {
+    std::vector<double> l2, target;
+    for (const auto& loop : loops)
+        for (const SideEdge& e : loop) {
+            if (e.seam < 0) continue;
+            const auto s = static_cast<std::size_t>(e.seam);
+            if (s >= l2.size()) l2.resize(s + 1, 0.0), target.resize(s + 1, 0.0);
+            l2[s] += norm(uv[e.a] - uv[e.b]);
+            target[s] += ratio.at(e.shared) * (s < scale.size() ? scale[s] : 1.0) * e.l3;
+        }
+    for (std::size_t s = 0; s < l2.size(); ++s) l2[s] = target[s] > 0 ? l2[s] / target[s] : 0.0;
+    return l2;
+}
+
+// The springs' targets of one patch: every seam edge at its ratio, times its seam's scale.
+std::vector<std::pair<std::uint64_t, double>> edge_targets(const std::vector<std::vector<SideEdge>>& loops,
+                                                           const std::map<std::uint64_t, double>& ratio,
+                                                           const std::vector<double>& scale) {
+    std::vector<std::pair<std::uint64_t, double>> out;
+    for (const auto& loop : loops)
+        for (const SideEdge& e : loop)
+            if (e.seam >= 0) {
+                const auto s = static_cast<std::size_t>(e.seam);
+                out.push_back({edge_key(e.a, e.b), ratio.at(e.shared) * (s < scale.size() ? scale[s] : 1.0)});
+            }
+    std::sort(out.begin(), out.end());
     return out;
 }
 
@@ -52,70 +137,96 @@ std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const 
             return !(progress && *progress) || (*progress)((static_cast<double>(k) + f) / steps);
         });
     };
-    // Pass 1: ARAP without the springs, to learn how much each seam side wants to stretch.
+    // Pass 1: ARAP without the springs, to learn how much each seam edge wants to stretch.
     FlattenOptions plain = options;
     plain.keep_seam_lengths = false;
     std::vector<FlatPatch> out;
-    std::vector<SeamLengths> sides;
+    std::vector<std::vector<std::vector<SideEdge>>> sides;
+    std::map<std::uint64_t, std::tuple<double, double, int>> raw;  // shared edge -> both sides' l3, l2; sides
     for (std::size_t i = 0; i < patches.size(); ++i) {
         const ProgressCallback cb = stage(i);
         out.push_back(flatten(patches[i], plain, &cb));
-        sides.push_back(seam_lengths(patches[i], out[i].uv));
+        sides.push_back(side_edges(patches[i]));
+        for (const auto& loop : sides[i])
+            for (const SideEdge& e : loop)
+                if (e.seam >= 0) {
+                    auto& [l3, l2, count] = raw[e.shared];
+                    l3 += e.l3;
+                    l2 += norm(out[i].uv[e.a] - out[i].uv[e.b]);
+                    ++count;
+                }
     }
-    // Each seam's common ratio: the length-weighted mean of its sides' 2D/3D ratios.
-    SeamLengths all;
-    for (const SeamLengths& s : sides)
-        for (std::size_t k = 0; k < s.l3.size(); ++k)
-            if (s.l3[k] > 0) all.add(static_cast<int>(k), s.l3[k], s.l2[k]);
+    std::map<std::uint64_t, double> ratio = local_ratios(sides, raw);
+    // A seam whose sides do not share their edges (patches made elsewhere than seam_cut, with
+    // their own vertices along it) cannot be tied edge by edge: all its edges get the seam's
+    // mean ratio instead, so that its sides still come out the same length.
+    {
+        std::map<int, std::pair<double, double>> whole;  // seam -> l3, l2 over every side
+        std::map<int, bool> unmatched;
+        for (const auto& patch : sides)
+            for (const auto& loop : patch)
+                for (const SideEdge& e : loop) {
+                    if (e.seam < 0) continue;
+                    const auto& [l3, l2, count] = raw.at(e.shared);
+                    whole[e.seam].first += e.l3;
+                    whole[e.seam].second += l2 * e.l3 / l3;
+                    if (count != 2) unmatched[e.seam] = true;
+                }
+        for (const auto& patch : sides)
+            for (const auto& loop : patch)
+                for (const SideEdge& e : loop)
+                    if (e.seam >= 0 && unmatched[e.seam])
+                        ratio[e.shared] = std::clamp(whole[e.seam].second / whole[e.seam].first, 1 - kMaxSeamStretch,
+                                                     1 + kMaxSeamStretch);
+    }
     FlattenOptions tied = options;
     tied.keep_seam_lengths = true;
-    tied.seam_ratio.assign(all.l3.size(), 1.0);
-    for (std::size_t k = 0; k < all.l3.size(); ++k)
-        if (all.l3[k] > 0)
-            tied.seam_ratio[k] = std::clamp(all.l2[k] / all.l3[k], 1 - kMaxSeamStretch, 1 + kMaxSeamStretch);
-    // Pass 2, from pass 1's layout, for the patches with a side off its seam's ratio by more than
-    // a fifth of the tolerance (identical gores are not).
+    // Pass 2, from pass 1's layout, for the patches with a side off its target by more than a
+    // fifth of the tolerance (identical gores are not).
+    std::vector<double> none;
     for (std::size_t i = 0; i < patches.size(); ++i) {
         const ProgressCallback cb = stage(patches.size() + i);
         bool off = false;
-        for (std::size_t k = 0; k < sides[i].l3.size(); ++k)
-            if (sides[i].l3[k] > 0 &&
-                std::abs(sides[i].l2[k] / sides[i].l3[k] / tied.seam_ratio[k] - 1) > 0.2 * options.seam_tolerance)
-                off = true;
+        for (const double r : reached(sides[i], out[i].uv, ratio, none))
+            if (r > 0 && std::abs(r - 1) > 0.2 * options.seam_tolerance) off = true;
         if (!off) {
             if (!cb(1.0)) throw OperationCancelled();
             continue;
         }
         FlattenOptions o = tied;
         o.initial_uv = out[i].uv;
+        o.edge_ratio = edge_targets(sides[i], ratio, none);
         out[i] = flatten(patches[i], o, &cb);
     }
-    // Pass 3: a side that could not reach its seam's ratio (its outline would fold there, at a
-    // neck or a concave bend, so the fold-free relaxation held it back: the merged body's back
-    // reached +1.6 % where +4.7 % was asked) sets the ratio for its seam: the sides that did
-    // reach it are relaxed again to the shortest side's ratio, which they can reach by shrinking.
-    for (std::size_t i = 0; i < patches.size(); ++i) sides[i] = seam_lengths(patches[i], out[i].uv);
-    std::vector<double> lo(tied.seam_ratio.size(), std::numeric_limits<double>::infinity()), hi(lo.size(), 0.0);
-    for (const SeamLengths& s : sides)
-        for (std::size_t k = 0; k < s.l3.size() && k < lo.size(); ++k)
-            if (s.l3[k] > 0) lo[k] = std::min(lo[k], s.l2[k] / s.l3[k]), hi[k] = std::max(hi[k], s.l2[k] / s.l3[k]);
-    FlattenOptions fitted = tied;
+    // Pass 3: a side that could not reach its target (its outline would fold there, at a neck or
+    // a concave bend, so the fold-free relaxation held it back) sets the scale for its seam: the
+    // sides that did reach it are relaxed again to the shortest side's, which they can reach by
+    // shrinking.
+    std::vector<std::vector<double>> got(patches.size());
+    for (std::size_t i = 0; i < patches.size(); ++i) got[i] = reached(sides[i], out[i].uv, ratio, none);
+    std::vector<double> lo, hi;
+    for (const auto& g : got)
+        for (std::size_t s = 0; s < g.size(); ++s) {
+            if (!(g[s] > 0)) continue;
+            if (s >= lo.size()) lo.resize(s + 1, std::numeric_limits<double>::infinity()), hi.resize(s + 1, 0.0);
+            lo[s] = std::min(lo[s], g[s]), hi[s] = std::max(hi[s], g[s]);
+        }
+    std::vector<double> scale(lo.size(), 1.0);
     bool any = false;
-    for (std::size_t k = 0; k < lo.size(); ++k)
-        if (hi[k] > lo[k] * (1 + 0.5 * options.seam_tolerance)) fitted.seam_ratio[k] = lo[k], any = true;
+    for (std::size_t s = 0; s < lo.size(); ++s)
+        if (hi[s] > lo[s] * (1 + 0.5 * options.seam_tolerance)) scale[s] = lo[s], any = true;
     for (std::size_t i = 0; i < patches.size(); ++i) {
         const ProgressCallback cb = stage(2 * patches.size() + i);
         bool off = false;
-        for (std::size_t k = 0; any && k < sides[i].l3.size(); ++k)
-            if (sides[i].l3[k] > 0 && fitted.seam_ratio[k] != tied.seam_ratio[k] &&
-                sides[i].l2[k] / sides[i].l3[k] > fitted.seam_ratio[k] * (1 + 0.2 * options.seam_tolerance))
-                off = true;
+        for (std::size_t s = 0; any && s < got[i].size(); ++s)
+            if (got[i][s] > 0 && scale[s] != 1.0 && got[i][s] > scale[s] * (1 + 0.2 * options.seam_tolerance)) off = true;
         if (!off) {
             if (!cb(1.0)) throw OperationCancelled();
             continue;
         }
-        FlattenOptions o = fitted;
+        FlattenOptions o = tied;
         o.initial_uv = out[i].uv;
+        o.edge_ratio = edge_targets(sides[i], ratio, scale);
         out[i] = flatten(patches[i], o, &cb);
     }
     return out;

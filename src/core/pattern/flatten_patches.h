@@ -15,19 +15,26 @@
 namespace easytoy {
 
 //! Flattens every patch of a cut surface so that the two sides of every seam come out the same
-//! length: a pass of plain ARAP tells how much each seam side wants to stretch (on a sphere, the
+//! length: a pass of plain ARAP tells how much each seam edge wants to stretch (on a sphere, the
 //! sides of a gore come out some % longer than in 3D: a flat piece of a curved surface cannot
-//! keep both its interior and its outline at their 3D lengths); each seam then gets the
-//! length-weighted mean ratio of its sides, and the patches whose sides are off it are relaxed
-//! again with the springs aimed at that ratio, from their first layout. The ratio is kept within
-//! 1 ± 30 % (kMaxSeamStretch): a dome's outline, ARAP alone, comes out up to ~40 % long, and a
+//! keep both its interior and its outline at their 3D lengths); each seam edge then gets the
+//! ratio both its sides reached, averaged along its seam over 10 mm either side (the same ratio
+//! for both sides, so they keep the same length edge by edge, and so notch by notch), and the
+//! patches whose sides are off it are relaxed again with the springs aimed at those ratios, from
+//! their first layout. Why along the seam and not one ratio a seam: a dome's outline wants to be
+//! longer flat, but less so at a concave bend (an armpit, the inner corner of a fish's tail);
+//! one ratio forced the extra length in there, where the outline folded and crossed itself, and
+//! it strained the fabric along the whole seam (the fish's mean strain went 3.8 -> 2.0 %, the
+//! teddy's body 10.0 -> 5.7 %). A seam whose sides do not share their edges (patches not made by
+//! seam_cut) gets one ratio, the mean of its sides'. Ratios stay within 1 ± 30 % (kMaxSeamStretch):
+//! a dome's outline, ARAP alone, comes out up to ~40 % long, and a
 //! side that cannot follow (a darted neighbour) would then be held back; holding seams at their
 //! 3D length instead (tried: within 5 %) halved a hemisphere piece's area, doubled its strain
 //! (10.9 -> 24 %) and stuffed two of them into 0.31 of the ball's volume. A piece that far from
-//! flat needs darts (auto_darts). A third pass: where a side could not reach its
-//! seam's ratio (its outline would fold, at a neck), the seam takes that side's ratio and its
-//! other sides are relaxed again to it. Progress runs over the three passes; the springs'
-//! weight, iterations and start come from `options`. Same errors as flatten.
+//! flat needs darts (auto_darts). A third pass: where a side could not reach its targets (its
+//! outline would fold, at a neck), its seam's targets are scaled down to what that side reached
+//! and its other sides are relaxed again to them. Progress runs over the three passes; the
+//! springs' weight, iterations and start come from `options`. Same errors as flatten.
 std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options = {},
                                        const ProgressCallback* progress = nullptr);
 
