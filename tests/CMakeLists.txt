@@ -60,9 +60,10 @@ foreach(recipe ${PROJECT_SOURCE_DIR}/examples/teddy.json ${EASYTOY_REPLAY_RECIPE
 endforeach()
 
 # The corpus toys whose patterns pass ../shared/tools/patcheck.py (issue 19's rules) keep passing.
-# Session 12: the fish joined the owl when seam edges got ratios that vary along their seam
-# (flatten_patches.h). The others and what they miss: docs/performance.md, "Pattern corpus".
-foreach(toy fish owl)
+# Session 12: the fish and the imported bear joined the owl when seam edges got ratios that vary
+# along their seam (flatten_patches.h). The others and what they miss: docs/performance.md,
+# "Pattern corpus".
+foreach(toy bear_mesh fish owl)
   add_test(NAME corpus.${toy}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/patcheck_toy.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} ${toy})
   set_tests_properties(corpus.${toy} PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})

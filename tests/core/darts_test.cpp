@@ -17,6 +17,7 @@
 #include "core/doc/recipe.h"
 #include "core/pattern/layout_check.h"
 #include "core/pattern/piece.h"
+#include "core/pattern/sim_mesh.h"
 #include "pattern_test_support.h"
 
 using namespace easytoy;
@@ -212,7 +213,7 @@ TEST(Darts, PatternsAutoDartsLowersTheWorstStrainInOneUndoStep) {
     EXPECT_TRUE(doc.pattern_settings().auto_darts);
     const SceneObject& o = doc.objects()[0];
     ASSERT_GE(o.seams.size(), 2u);
-    ASSERT_LE(o.seams.size(), 1u + 2 * 3);
+    ASSERT_LE(o.seams.size(), 1u + 2 * 3);  // at most 3 darts a piece
     EXPECT_TRUE(same_seam(o.seams[0], outline));
     for (std::size_t k = 1; k < o.seams.size(); ++k) {
         SCOPED_TRACE(k);
@@ -239,6 +240,16 @@ TEST(Darts, PatternsAutoDartsLowersTheWorstStrainInOneUndoStep) {
     for (int h = 0; h < 2; ++h) {
         EXPECT_LE(half_after[h], half_before[h] + 1e-4) << "half " << h;
         std::printf("60 mm sphere, auto_darts: half %d %.2f %% -> %.2f %%\n", h, 100 * half_before[h], 100 * half_after[h]);
+    }
+    // The sphere is symmetric about z = 0, the plane of its outline: the two halves are mirror
+    // images, so each dart comes with its image on the other half and the halves stay twins (the
+    // same strain, the same area).
+    EXPECT_EQ((o.seams.size() - 1) % 2, 0u) << "darts come in mirrored pairs";
+    EXPECT_NEAR(half_after[0], half_after[1], 0.002);
+    {
+        const ObjectPattern& op = after.objects[0];
+        const double a0 = fabric_area_mm2({op.cut.patches[0]}), a1 = fabric_area_mm2({op.cut.patches[1]});
+        EXPECT_NEAR(a0, a1, 0.005 * a0);
     }
     // One report per piece over the target, naming it.
     const auto reports = std::count_if(warnings.begin(), warnings.end(),

@@ -96,20 +96,51 @@ std::map<std::uint64_t, double> local_ratios(const std::vector<std::vector<std::
     return ratio;
 }
 
-// Per seam index, the 2D length of a patch's sides over their target length.
-std::vector<double> reached(const std::vector<std::vector<SideEdge>>& loops, const std::vector<Vec2>& uv,
-                            const std::map<std::uint64_t, double>& ratio, const std::vector<double>& scale) {
-    std::vector<double> l2, target;
-    for (const auto& loop : loops)
-        for (const SideEdge& e : loop) {
-            if (e.seam < 0) continue;
-            const auto s = static_cast<std::size_t>(e.seam);
-            if (s >= l2.size()) l2.resize(s + 1, 0.0), target.resize(s + 1, 0.0);
-            l2[s] += norm(uv[e.a] - uv[e.b]);
-            target[s] += ratio.at(e.shared) * (s < scale.size() ? scale[s] : 1.0) * e.l3;
+// One side of a seam on a patch: a run of its boundary edges along one seam, as the loop goes.
+// A dart's two sides are both in its patch and follow each other round its tip (where the loop
+// turns back along the same cut edge), so a run also ends there: summed together, a dart whose
+// one side came out 3 % long and the other 3 % short looked right, and was never relaxed again.
+struct Side {
+    int seam = -1;
+    double reached = 0;  //!< its 2D length over its target length
+};
+
+std::vector<Side> reached(const std::vector<std::vector<SideEdge>>& loops, const std::vector<Vec2>& uv,
+                          const std::map<std::uint64_t, double>& ratio, const std::vector<double>& scale) {
+    std::vector<Side> out;
+    for (const auto& loop : loops) {
+        const std::size_t n = loop.size();
+        // Start where a run begins, so that no run wraps round the loop's first edge.
+        std::size_t start = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const SideEdge& prev = loop[(k + n - 1) % n];
+            if (loop[k].seam != prev.seam || loop[k].shared == prev.shared) {
+                start = k;
+                break;
+            }
         }
-    for (std::size_t s = 0; s < l2.size(); ++s) l2[s] = target[s] > 0 ? l2[s] / target[s] : 0.0;
-    return l2;
+        double l2 = 0, target = 0;
+        int seam = -1;
+        auto close = [&] {
+            if (seam >= 0 && target > 0) out.push_back({seam, l2 / target});
+            l2 = target = 0;
+        };
+        for (std::size_t step = 0; step < n; ++step) {
+            const std::size_t k = (start + step) % n;
+            const SideEdge& e = loop[k];
+            const SideEdge& prev = loop[(k + n - 1) % n];
+            if (step == 0 || e.seam != seam || e.shared == prev.shared) {
+                close();
+                seam = e.seam;
+            }
+            if (e.seam < 0) continue;
+            const auto si = static_cast<std::size_t>(e.seam);
+            l2 += norm(uv[e.a] - uv[e.b]);
+            target += ratio.at(e.shared) * (si < scale.size() ? scale[si] : 1.0) * e.l3;
+        }
+        close();
+    }
+    return out;
 }
 
 // The springs' targets of one patch: every seam edge at its ratio, times its seam's scale.
@@ -187,8 +218,8 @@ std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const 
     for (std::size_t i = 0; i < patches.size(); ++i) {
         const ProgressCallback cb = stage(patches.size() + i);
         bool off = false;
-        for (const double r : reached(sides[i], out[i].uv, ratio, none))
-            if (r > 0 && std::abs(r - 1) > 0.2 * options.seam_tolerance) off = true;
+        for (const Side& side : reached(sides[i], out[i].uv, ratio, none))
+            if (std::abs(side.reached - 1) > 0.2 * options.seam_tolerance) off = true;
         if (!off) {
             if (!cb(1.0)) throw OperationCancelled();
             continue;
@@ -202,14 +233,14 @@ std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const 
     // a concave bend, so the fold-free relaxation held it back) sets the scale for its seam: the
     // sides that did reach it are relaxed again to the shortest side's, which they can reach by
     // shrinking.
-    std::vector<std::vector<double>> got(patches.size());
+    std::vector<std::vector<Side>> got(patches.size());
     for (std::size_t i = 0; i < patches.size(); ++i) got[i] = reached(sides[i], out[i].uv, ratio, none);
     std::vector<double> lo, hi;
     for (const auto& g : got)
-        for (std::size_t s = 0; s < g.size(); ++s) {
-            if (!(g[s] > 0)) continue;
+        for (const Side& side : g) {
+            const auto s = static_cast<std::size_t>(side.seam);
             if (s >= lo.size()) lo.resize(s + 1, std::numeric_limits<double>::infinity()), hi.resize(s + 1, 0.0);
-            lo[s] = std::min(lo[s], g[s]), hi[s] = std::max(hi[s], g[s]);
+            lo[s] = std::min(lo[s], side.reached), hi[s] = std::max(hi[s], side.reached);
         }
     std::vector<double> scale(lo.size(), 1.0);
     bool any = false;
@@ -218,8 +249,10 @@ std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const 
     for (std::size_t i = 0; i < patches.size(); ++i) {
         const ProgressCallback cb = stage(2 * patches.size() + i);
         bool off = false;
-        for (std::size_t s = 0; any && s < got[i].size(); ++s)
-            if (got[i][s] > 0 && scale[s] != 1.0 && got[i][s] > scale[s] * (1 + 0.2 * options.seam_tolerance)) off = true;
+        for (const Side& side : got[i]) {
+            const auto s = static_cast<std::size_t>(side.seam);
+            if (any && scale[s] != 1.0 && side.reached > scale[s] * (1 + 0.2 * options.seam_tolerance)) off = true;
+        }
         if (!off) {
             if (!cb(1.0)) throw OperationCancelled();
             continue;

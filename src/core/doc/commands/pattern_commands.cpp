@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,8 +18,10 @@
 #include "core/doc/commands/object_commands.h"
 #include "core/doc/pattern_build.h"
 #include "core/doc/pattern_cache.h"
+#include "core/mesh/mirror_plane.h"
 #include "core/mesh/pick.h"
 #include "core/pattern/pattern_check.h"
+#include "core/pattern/sim_mesh.h"
 #include "core/pattern/suggest_cut.h"
 #include "core/doc/surface_json.h"
 #include "core/util/errors.h"
@@ -44,24 +47,18 @@ private:
 
 std::string in_quotes(const std::string& s) { return "\"" + s + "\""; }
 
-// The dart Suggest cut proposes for piece `piece` of `o` (built as `op`), as an open seam named
-// `id`: anchored on the object's own mesh by closest point, its border end joined onto the
-// nearest anchor of the seam it starts from, so that the dart and that seam share a vertex when
-// the surface is cut (a T-junction, not a slit a hair away from the border).
-// \throw InvalidInput when the piece has no dart to suggest or it is shorter than 0.1 mm
-Seam dart_seam(const SceneObject& o, const ObjectPattern& op, std::size_t piece, std::string id, const Camera& view,
-               double* length = nullptr) {
-    const SuggestedCut cut = suggest_cut(op.cut.patches[piece], op.flats[piece]);
-    if (cut.path.size() < 2)
-        throw InvalidInput("suggest_cut: piece " + std::to_string(piece + 1) + " of " + in_quotes(o.id) +
-                           " has no dart to suggest");
-    if (length) *length = cut.length;
-    const MeshPicker picker(*o.mesh);
+// An open seam named `id` through `points` (object-local, border end first): anchored on the
+// object's own mesh by closest point, its border end joined onto the nearest anchor of the seams
+// it starts from, so that the dart and that seam share a vertex when the surface is cut (a
+// T-junction, not a slit a hair away from the border).
+// \throw InvalidInput when it is shorter than 0.1 mm
+Seam anchored_dart(const SceneObject& o, const MeshPicker& picker, const std::vector<Vec3>& points, std::string id,
+                   const Camera& view) {
     Seam dart;
     dart.id = std::move(id);
     dart.view = view;
-    for (const CutPoint& c : cut.path) {
-        const SurfaceHit h = picker.closest_point(c.position);
+    for (const Vec3& q : points) {
+        const SurfaceHit h = picker.closest_point(q);
         const auto cn = o.mesh->corners(h.face);
         const Vec3 p0 = o.mesh->position(cn[0]), p1 = o.mesh->position(cn[1]), p2 = o.mesh->position(cn[2]);
         SurfaceAnchor s{static_cast<std::uint32_t>(h.face.idx()), h.barycentric, h.point, normalized(cross(p1 - p0, p2 - p0))};
@@ -81,10 +78,39 @@ Seam dart_seam(const SceneObject& o, const ObjectPattern& op, std::size_t piece,
         else
             dart.path.insert(dart.path.begin(), *best);
     }
-    if (dart.path.size() < 2)
-        throw InvalidInput("suggest_cut: the dart of piece " + std::to_string(piece + 1) + " of " + in_quotes(o.id) +
-                           " is shorter than 0.1 mm");
+    if (dart.path.size() < 2) throw InvalidInput("suggest_cut: the dart " + dart.id + " is shorter than 0.1 mm");
     return dart;
+}
+
+// The dart Suggest cut proposes for piece `piece` of `o` (built as `op`), as anchored_dart.
+// \throw InvalidInput when the piece has no dart to suggest or it is shorter than 0.1 mm
+Seam dart_seam(const SceneObject& o, const ObjectPattern& op, std::size_t piece, std::string id, const Camera& view,
+               double* length = nullptr) {
+    const SuggestedCut cut = suggest_cut(op.cut.patches[piece], op.flats[piece]);
+    if (cut.path.size() < 2)
+        throw InvalidInput("suggest_cut: piece " + std::to_string(piece + 1) + " of " + in_quotes(o.id) +
+                           " has no dart to suggest");
+    if (length) *length = cut.length;
+    std::vector<Vec3> points;
+    for (const CutPoint& c : cut.path) points.push_back(c.position);
+    return anchored_dart(o, MeshPicker(*o.mesh), points, std::move(id), view);
+}
+
+// `dart` mirrored across `plane` (an open seam named `id`, anchored as anchored_dart). On the
+// same piece (`same_piece`: one the plane halves), nullopt when the image comes within
+// kMirrorGapMm of the dart anywhere: a dart along the plane is its own mirror, and one whose tip
+// reaches the plane (a hemisphere's, to its pole) would meet its image there and cut the piece in
+// two. On the twin piece the two may share their border end (a seam on the plane).
+std::optional<Seam> mirrored_dart(const SceneObject& o, const Seam& dart, const MirrorPlane& plane, bool same_piece,
+                                  std::string id, const Camera& view) {
+    constexpr double kMirrorGapMm = 3.0;
+    std::vector<Vec3> points;
+    for (const SurfaceAnchor& a : dart.path) points.push_back(plane.mirror(a.point));
+    if (same_piece)
+        for (const Vec3& q : points)
+            for (const SurfaceAnchor& a : dart.path)
+                if (norm(q - a.point) < kMirrorGapMm) return std::nullopt;
+    return anchored_dart(o, MeshPicker(*o.mesh), points, std::move(id), view);
 }
 
 // A point well inside patch `i` (the centroid of the sampled triangle farthest from its
@@ -120,6 +146,8 @@ std::size_t patch_at(const ObjectPattern& op, const Vec3& q) {
 }
 
 constexpr int kMaxAutoDartsPerPiece = 3;
+// auto_darts mirrors a piece's darts onto its mirror image only if their areas agree this well.
+constexpr double kTwinAreaTolerance = 0.02;
 
 // The problems the stage checks find in a built pattern set, at most kMaxProblemsPerObject an
 // object (then how many more), pieces named as printed.
@@ -187,15 +215,62 @@ SceneObject add_auto_darts(const SceneObject& o, const Document& doc, const std:
     }
     std::vector<std::string> kept(n), why_stopped(n);
     std::vector<int> darts(n, 0);
+    // A mirror-symmetric toy keeps mirrored pieces twins: every dart comes with its mirror image,
+    // on the same piece (one that the plane halves) or on the piece's twin, whose own search is
+    // then skipped (twin_of: the piece whose darts it got).
+    // Of the planes the toy is symmetric about (a sphere has three), the one that pairs the most
+    // pieces into twins of the same size (a front and a back half), else the most symmetric.
+    const auto& patches = set.objects[0].cut.patches;
+    std::vector<double> area(n);
+    std::vector<std::size_t> piece_at(n);
     for (std::size_t i = 0; i < n; ++i) {
+        piece_at[i] = patch_at(set.objects[0], inner[i]);
+        area[i] = fabric_area_mm2({patches[piece_at[i]]});
+    }
+    // The piece (index into inner) the mirror image of piece i lies on, n if none.
+    auto image_of = [&](const MirrorPlane& plane, std::size_t i) {
+        const std::size_t at = patch_at(set.objects[0], plane.mirror(inner[i]));
+        for (std::size_t j = 0; j < n; ++j)
+            if (piece_at[j] == at) return j;
+        return n;
+    };
+    auto twins = [&](std::size_t i, std::size_t j) {
+        return j < n && j != i && std::abs(area[i] - area[j]) <= kTwinAreaTolerance * std::max(area[i], area[j]);
+    };
+    std::optional<MirrorPlane> mirror;
+    int most = -1;
+    for (const MirrorPlane& plane : find_mirror_planes(*o.mesh)) {
+        int pairs = 0;
+        for (std::size_t i = 0; i < n; ++i) pairs += twins(i, image_of(plane, i));
+        if (pairs > most) most = pairs, mirror = plane;
+    }
+    std::vector<std::size_t> twin_of(n, n);  // n: none
+    for (std::size_t i = 0; i < n; ++i) {
+        if (twin_of[i] < n) {
+            why_stopped[i] = "its darts mirror those of " + o.id + " " + std::to_string(twin_of[i] + 1);
+            continue;
+        }
         std::size_t at = patch_at(set.objects[0], inner[i]);
+        // The piece the mirror image of this one is: itself, or its twin (n: none). A twin is
+        // one only if it is the same size: the cat's halves are not, its curled tail is on one of
+        // them (then each gets its own darts, as without a mirror).
+        std::size_t twin = mirror ? image_of(*mirror, i) : n;
+        if (twin != i && !twins(i, twin)) twin = n;
+        if (twin < n && twin != i) twin_of[twin] = i;  // it gets this piece's darts, mirrored, or none
         // Now, after the darts of the pieces before (they share seams, so their flattening moves).
         double strain = set.objects[0].flats[at].mean_edge_strain;
         for (int k = 0; k < kMaxAutoDartsPerPiece && strain > settings.max_strain; ++k) {
             ctx.poll((i + k / double(kMaxAutoDartsPerPiece)) / double(n));
             SceneObject candidate = cur;
+            int added = 1;
             try {
                 candidate.seams.push_back(dart_seam(cur, set.objects[0], at, doc.free_seam_label(cur, pending), view));
+                if (twin < n)
+                    if (std::optional<Seam> m = mirrored_dart(cur, candidate.seams.back(), *mirror, twin == i,
+                                                              doc.free_seam_label(candidate, pending), view)) {
+                        candidate.seams.push_back(std::move(*m));
+                        ++added;
+                    }
             } catch (const InvalidInput&) {
                 why_stopped[i] = "no further dart to suggest";
                 break;
@@ -224,8 +299,18 @@ SceneObject add_auto_darts(const SceneObject& o, const Document& doc, const std:
                                             : "the next dart would not lower the strain";
                 break;
             }
-            kept[i] += (kept[i].empty() ? "" : ", ") + candidate.seams.back().id;
-            ++darts[i];
+            const std::size_t first = candidate.seams.size() - static_cast<std::size_t>(added);
+            if (added == 2 && twin != i) {
+                // The mirror image went onto the twin piece.
+                kept[i] += (kept[i].empty() ? "" : ", ") + candidate.seams[first].id;
+                kept[twin] += (kept[twin].empty() ? "" : ", ") + candidate.seams[first + 1].id;
+                ++darts[i];
+                ++darts[twin];
+            } else {
+                for (std::size_t d = first; d < candidate.seams.size(); ++d)
+                    kept[i] += (kept[i].empty() ? "" : ", ") + candidate.seams[d].id;
+                darts[i] += added;
+            }
             strain = s;
             cur = std::move(candidate);
             set = std::move(next);
