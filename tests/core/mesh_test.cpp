@@ -7,10 +7,10 @@
 #include <numbers>
 #include <set>
 
-#include "core/mesh/mirror_plane.h"
 #include "core/mesh/near_faces.h"
 #include "core/mesh/normals.h"
 #include "core/mesh/pick.h"
+#include "core/mesh/symmetry_plane.h"
 #include "core/mesh/validate.h"
 #include "core/model/primitive.h"
 #include "core/util/errors.h"
@@ -279,23 +279,23 @@ TEST(NearFaces, CoversEveryFaceWithinTheRadius) {
     EXPECT_TRUE(faces_near_points(sphere, {}, radius).empty());
 }
 
-// mirror_plane.h: the planes a mesh is symmetric about, found from its own vertices.
-TEST(MirrorPlane, FindsThePlanesOfSymmetricShapesAndNotOthers) {
+// symmetry_plane.h: the planes a mesh is symmetric about, found from its own vertices.
+TEST(SymmetryPlane, FindsThePlanesOfSymmetricShapesAndNotOthers) {
     // A sphere centred at x = 10 is symmetric about x = 10, y = 0 and z = 0.
     const Mesh ball = make_primitive(PrimitiveShape::Sphere, {10, 0, 0}, {40, 40, 40}, {.edge_mm = 2});
-    const std::vector<MirrorPlane> planes = find_mirror_planes(ball);
+    const std::vector<SymmetryPlane> planes = find_symmetry_planes(ball);
     ASSERT_EQ(planes.size(), 3u);
-    for (const MirrorPlane& p : planes) {
+    for (const SymmetryPlane& p : planes) {
         EXPECT_NEAR(p.offset, p.axis == 0 ? 10.0 : 0.0, 0.5) << "axis " << p.axis;
         EXPECT_GE(p.fraction, 0.95);
     }
     // A cone stands along y with its apex up: symmetric about x = 0 and z = 0, never about a
     // plane across y.
     const Mesh cone = make_primitive(PrimitiveShape::Cone, {0, 0, 0}, {40, 60, 40}, {.edge_mm = 2});
-    for (const MirrorPlane& p : find_mirror_planes(cone)) EXPECT_NE(p.axis, 1) << "offset " << p.offset;
-    EXPECT_EQ(find_mirror_planes(cone).size(), 2u);
+    for (const SymmetryPlane& p : find_symmetry_planes(cone)) EXPECT_NE(p.axis, 1) << "offset " << p.offset;
+    EXPECT_EQ(find_symmetry_planes(cone).size(), 2u);
     // The mirror image of a point.
-    const MirrorPlane x10{0, 10, 1};
+    const SymmetryPlane x10{0, 10, 1};
     EXPECT_EQ(x10.mirror({13, 2, 3}), (Vec3{7, 2, 3}));
-    EXPECT_FALSE(find_mirror_plane(Mesh{}).has_value());
+    EXPECT_FALSE(find_symmetry_plane(Mesh{}).has_value());
 }

@@ -18,8 +18,8 @@
 #include "core/doc/commands/object_commands.h"
 #include "core/doc/pattern_build.h"
 #include "core/doc/pattern_cache.h"
-#include "core/mesh/mirror_plane.h"
 #include "core/mesh/pick.h"
+#include "core/mesh/symmetry_plane.h"
 #include "core/pattern/pattern_check.h"
 #include "core/pattern/sim_mesh.h"
 #include "core/pattern/suggest_cut.h"
@@ -101,7 +101,7 @@ Seam dart_seam(const SceneObject& o, const ObjectPattern& op, std::size_t piece,
 // kMirrorGapMm of the dart anywhere: a dart along the plane is its own mirror, and one whose tip
 // reaches the plane (a hemisphere's, to its pole) would meet its image there and cut the piece in
 // two. On the twin piece the two may share their border end (a seam on the plane).
-std::optional<Seam> mirrored_dart(const SceneObject& o, const Seam& dart, const MirrorPlane& plane, bool same_piece,
+std::optional<Seam> mirrored_dart(const SceneObject& o, const Seam& dart, const SymmetryPlane& plane, bool same_piece,
                                   std::string id, const Camera& view) {
     constexpr double kMirrorGapMm = 3.0;
     std::vector<Vec3> points;
@@ -228,7 +228,7 @@ SceneObject add_auto_darts(const SceneObject& o, const Document& doc, const std:
         area[i] = fabric_area_mm2({patches[piece_at[i]]});
     }
     // The piece (index into inner) the mirror image of piece i lies on, n if none.
-    auto image_of = [&](const MirrorPlane& plane, std::size_t i) {
+    auto image_of = [&](const SymmetryPlane& plane, std::size_t i) {
         const std::size_t at = patch_at(set.objects[0], plane.mirror(inner[i]));
         for (std::size_t j = 0; j < n; ++j)
             if (piece_at[j] == at) return j;
@@ -237,9 +237,9 @@ SceneObject add_auto_darts(const SceneObject& o, const Document& doc, const std:
     auto twins = [&](std::size_t i, std::size_t j) {
         return j < n && j != i && std::abs(area[i] - area[j]) <= kTwinAreaTolerance * std::max(area[i], area[j]);
     };
-    std::optional<MirrorPlane> mirror;
+    std::optional<SymmetryPlane> mirror;
     int most = -1;
-    for (const MirrorPlane& plane : find_mirror_planes(*o.mesh)) {
+    for (const SymmetryPlane& plane : find_symmetry_planes(*o.mesh)) {
         int pairs = 0;
         for (std::size_t i = 0; i < n; ++i) pairs += twins(i, image_of(plane, i));
         if (pairs > most) most = pairs, mirror = plane;

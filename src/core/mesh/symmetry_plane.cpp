@@ -1,4 +1,4 @@
-#include "core/mesh/mirror_plane.h"
+#include "core/mesh/symmetry_plane.h"
 
 #include <algorithm>
 #include <vector>
@@ -7,7 +7,7 @@
 
 namespace easytoy {
 
-std::vector<MirrorPlane> find_mirror_planes(const Mesh& mesh, double tolerance_mm, double fraction) {
+std::vector<SymmetryPlane> find_symmetry_planes(const Mesh& mesh, double tolerance_mm, double fraction) {
     const SurfaceMesh& sm = mesh.surface();
     if (sm.number_of_faces() == 0) return {};
     std::vector<Vec3> points;
@@ -20,7 +20,7 @@ std::vector<MirrorPlane> find_mirror_planes(const Mesh& mesh, double tolerance_m
     }
     const std::size_t step = std::max<std::size_t>(1, points.size() / 500);
     const MeshPicker picker(mesh);
-    std::vector<MirrorPlane> found;
+    std::vector<SymmetryPlane> found;
     auto bounds = mesh.bounds();
     for (int axis = 0; axis < 3; ++axis) {
         std::vector<double> c;
@@ -33,7 +33,7 @@ std::vector<MirrorPlane> find_mirror_planes(const Mesh& mesh, double tolerance_m
         if (lo < 0 && hi > 0) offsets.push_back(0.0);  // symmetrize's plane through the origin
         double best_on_axis = -1;
         for (const double offset : offsets) {
-            MirrorPlane plane{axis, offset, 0};
+            SymmetryPlane plane{axis, offset, 0};
             std::size_t on = 0, tried = 0;
             for (std::size_t i = 0; i < points.size(); i += step, ++tried) {
                 const Vec3 m = plane.mirror(points[i]);
@@ -48,12 +48,12 @@ std::vector<MirrorPlane> find_mirror_planes(const Mesh& mesh, double tolerance_m
             }
         }
     }
-    std::stable_sort(found.begin(), found.end(), [](const MirrorPlane& a, const MirrorPlane& b) { return a.fraction > b.fraction; });
+    std::stable_sort(found.begin(), found.end(), [](const SymmetryPlane& a, const SymmetryPlane& b) { return a.fraction > b.fraction; });
     return found;
 }
 
-std::optional<MirrorPlane> find_mirror_plane(const Mesh& mesh, double tolerance_mm, double fraction) {
-    const std::vector<MirrorPlane> found = find_mirror_planes(mesh, tolerance_mm, fraction);
+std::optional<SymmetryPlane> find_symmetry_plane(const Mesh& mesh, double tolerance_mm, double fraction) {
+    const std::vector<SymmetryPlane> found = find_symmetry_planes(mesh, tolerance_mm, fraction);
     if (found.empty()) return std::nullopt;
     return found.front();
 }

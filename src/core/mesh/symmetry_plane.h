@@ -1,4 +1,4 @@
-// src/core/mesh/mirror_plane.h — the plane a mesh is mirror-symmetric about, if it is one of its
+// src/core/mesh/symmetry_plane.h — the plane a mesh is mirror-symmetric about, if it is one of its
 // local axis planes: what symmetrize leaves (and a toy built symmetric), so that the pattern
 // steps can keep mirrored pieces twins (auto_darts adds each dart with its mirror image).
 //
@@ -18,7 +18,7 @@
 
 namespace easytoy {
 
-struct MirrorPlane {
+struct SymmetryPlane {
     int axis = 0;        //!< 0, 1, 2: the plane is x, y or z = offset (object-local)
     double offset = 0;   //!< mm
     double fraction = 0; //!< of the sampled vertices whose mirror image is on the surface
@@ -32,9 +32,9 @@ struct MirrorPlane {
 //! Every local axis plane the mesh is symmetric about (see the contract; the best offset on each
 //! axis), most symmetric first: a sphere has three. `tolerance_mm` <= 0: half the mesh's mean
 //! edge length.
-std::vector<MirrorPlane> find_mirror_planes(const Mesh& mesh, double tolerance_mm = 0, double fraction = 0.8);
+std::vector<SymmetryPlane> find_symmetry_planes(const Mesh& mesh, double tolerance_mm = 0, double fraction = 0.8);
 
-//! The first of find_mirror_planes, if any.
-std::optional<MirrorPlane> find_mirror_plane(const Mesh& mesh, double tolerance_mm = 0, double fraction = 0.8);
+//! The first of find_symmetry_planes, if any.
+std::optional<SymmetryPlane> find_symmetry_plane(const Mesh& mesh, double tolerance_mm = 0, double fraction = 0.8);
 
 }  // namespace easytoy
