@@ -19,12 +19,11 @@
 #include "core/pattern/pattern_svg.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/text.h"
 
 namespace easytoy {
 
 namespace {
-
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 // The barycentric weights of q in the original face `of` (which the cut face holding q lies in).
 Vec3 weights_in(const Mesh& mesh, std::uint32_t of, Vec3 q) {
@@ -127,10 +126,10 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
         try {
             op.cut = cut_along_seams(*o->mesh, o->seams);
         } catch (const Error& e) {
-            throw TopologyError("object " + quoted(o->id) + ": " + e.what());
+            throw TopologyError("object " + in_quotes(o->id) + ": " + e.what());
         }
         for (const DiskCheck& t : op.cut.topology)
-            if (!t.is_disk) throw TopologyError("object " + quoted(o->id) + ": " + t.message);
+            if (!t.is_disk) throw TopologyError("object " + in_quotes(o->id) + ": " + t.message);
         const std::size_t n = op.cut.patches.size();
         const double faces = double(o->mesh->num_faces());
         const ProgressCallback within = [&](double f) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
+#include <numbers>
 
 #include "core/util/errors.h"
 
@@ -114,7 +115,7 @@ bool remesh_patch(Mesh& mesh, const std::vector<FaceId>& faces, double edge, uns
                    c = to_vec3(sub.point(sub.target(sub.next(h))));
         return normalized(cross(b - a, c - a));
     };
-    const double crease_cos = std::cos(keep_creases_deg * 3.14159265358979323846 / 180);
+    const double crease_cos = std::cos(keep_creases_deg * std::numbers::pi / 180);
     for (EdgeId e : sub.edges()) {
         bool keep = sub.is_border(e);
         if (!keep && keep_creases_deg > 0) {

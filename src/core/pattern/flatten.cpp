@@ -17,6 +17,7 @@
 #include <limits>
 #include <queue>
 #include <string>
+#include <numbers>
 
 #include "core/pattern/flatten_overlap.h"
 #include "core/pattern/layout_check.h"
@@ -573,7 +574,7 @@ struct Flattener {
         std::vector<double> arc(loop.size() + 1, 0.0);
         for (std::size_t k = 0; k < loop.size(); ++k)
             arc[k + 1] = arc[k] + norm(p.positions[loop[(k + 1) % loop.size()]] - p.positions[loop[k]]);
-        const double radius = arc.back() / (2 * 3.14159265358979323846);
+        const double radius = arc.back() / (2 * std::numbers::pi);
         std::vector<Vec2> uv(n);
         for (std::size_t k = 0; k < loop.size(); ++k) {
             const double a = arc[k] / radius;

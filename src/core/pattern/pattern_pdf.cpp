@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <numbers>
 
 #include "core/pattern/pattern_cairo.h"
 #include "core/util/atomic_file.h"
@@ -171,7 +172,7 @@ std::string pattern_pdf(const std::vector<PatternPiece>& pieces, const Layout& l
                     cairo_move_to(cr, x, y - 4);
                     cairo_line_to(cr, x, y + 4);
                     cairo_new_sub_path(cr);
-                    cairo_arc(cr, x, y, 2, 0, 2 * 3.14159265358979);
+                    cairo_arc(cr, x, y, 2, 0, 2 * std::numbers::pi);
                 };
                 // Crosses on every glue line at the middle of each tile row (column) it crosses.
                 for (int k = 1; k < cols; ++k)

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <queue>
 #include <tuple>
+#include <numbers>
 
 #include "core/ops/mesh_arrays.h"
 #include "core/util/errors.h"
@@ -730,7 +731,7 @@ struct Cutter {
     // surface moves by at most the cap's height, and the labels and the input faces stay.
     // Returns the number of flips made.
     int flip_caps(double cap_deg) {
-        const double cap_cos = std::cos(cap_deg * 3.14159265358979323846 / 180);
+        const double cap_cos = std::cos(cap_deg * std::numbers::pi / 180);
         auto cos_at = [&](std::uint32_t f, int k) {  // cosine of the angle of face f at corner k
             const Vec3 p = pos[tri[f][k]], u = pos[tri[f][(k + 1) % 3]] - p, w = pos[tri[f][(k + 2) % 3]] - p;
             const double d = norm(u) * norm(w);

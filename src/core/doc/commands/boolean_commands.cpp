@@ -12,6 +12,7 @@
 #include "core/ops/cut.h"
 #include "core/util/errors.h"
 #include "core/util/limits.h"
+#include "core/util/text.h"
 
 namespace easytoy {
 
@@ -80,8 +81,6 @@ MirrorPlane mirror_plane_from_view(const Camera& camera, Vec2 a, Vec2 b, Vec2 ke
 
 namespace {
 
-std::string quoted(const std::string& id) { return "\"" + id + "\""; }
-
 // An edited object no longer follows the curve it was inflated from.
 SceneObject baked(const SceneObject& o, Mesh mesh) {
     SceneObject n = o;
@@ -104,7 +103,7 @@ std::unique_ptr<Command> make_merge_command(const StepArgs& a, const Document& d
     if (!last)
         throw InvalidInput("the stroke's second end is not on any object — end it on the other part to merge");
     if (first->id == last->id)
-        throw InvalidInput("both ends of the stroke are on " + quoted(first->id) +
+        throw InvalidInput("both ends of the stroke are on " + in_quotes(first->id) +
                            " — end it on the other part, near where they meet");
     const SceneObject& keep = doc.object(first->id);
     const SceneObject& other = doc.object(last->id);
@@ -120,7 +119,7 @@ std::unique_ptr<Command> make_merge_command(const StepArgs& a, const Document& d
     if (a.has("blend_radius_mm") && !(options.blend_radius_mm >= kMinBlendRadiusMm && options.blend_radius_mm <= kMaxPartSizeMm))
         throw InvalidInput("field \"blend_radius_mm\" must be from " + format_mm(kMinBlendRadiusMm) + " to " +
                            format_mm(kMaxPartSizeMm));
-    options.names = {quoted(keep.id), quoted(other.id)};
+    options.names = {in_quotes(keep.id), in_quotes(other.id)};
     options.progress = [&ctx](double f) { return !ctx.progress || ctx.progress(0.9 * f); };
     MergeResult r = merge(*keep.mesh, b, options);
     ctx.poll(0.9);
@@ -160,7 +159,7 @@ std::unique_ptr<Command> make_cut_command(const StepArgs& a, const Document& doc
     }
     const Affine to_view = view_plane_frame(doc.camera()).inverse().compose(o.transform);
     CutOptions options;
-    options.name = quoted(o.id);
+    options.name = in_quotes(o.id);
     options.progress = [&ctx](double f) { return !ctx.progress || ctx.progress(0.9 * f); };
     CutResult r = cut(*o.mesh, to_view, stroke, options);
     ctx.poll(0.9);
@@ -217,7 +216,7 @@ std::unique_ptr<Command> make_symmetrize_command(const StepArgs& a, const Docume
     }
     const SceneObject& o = doc.object(id);
     SymmetrizeOptions options;
-    options.name = quoted(o.id);
+    options.name = in_quotes(o.id);
     options.smooth_seam = a.boolean_or("smooth_seam", true);
     options.progress = [&ctx](double f) { return !ctx.progress || ctx.progress(0.8 * f); };
     ctx.poll(0);

@@ -16,12 +16,11 @@
 #include "core/doc/commands/object_commands.h"
 #include "core/paint/anchor.h"
 #include "core/util/errors.h"
+#include "core/util/text.h"
 
 namespace easytoy {
 
 namespace {
-
-std::string quoted(const std::string& id) { return "\"" + id + "\""; }
 
 Color step_color(const StepArgs& a, const Document& doc) {
     if (a.has("color") && a.json()["color"].is_string() && a.string("color") == "picked") {
@@ -48,7 +47,7 @@ std::string new_layer_id(const StepArgs& a, const SceneObject& o) {
     if (a.has("id")) {
         const std::string id = a.string("id");
         if (id.empty()) throw InvalidInput("field \"id\" is empty");
-        if (taken(id)) throw InvalidInput("object " + quoted(o.id) + " already has a paint layer named " + quoted(id));
+        if (taken(id)) throw InvalidInput("object " + in_quotes(o.id) + " already has a paint layer named " + in_quotes(id));
         return id;
     }
     for (int i = 1;; ++i)
@@ -70,12 +69,12 @@ double width_of(const StepArgs& a) {
 
 std::unique_ptr<Command> add_layer(const StepArgs& a, const SceneObject& o, PaintLayer layer, const std::string& what,
                                    const StepContext& ctx) {
-    if (!o.mesh || o.mesh->empty()) throw InvalidInput("object " + quoted(o.id) + " has no surface to paint");
+    if (!o.mesh || o.mesh->empty()) throw InvalidInput("object " + in_quotes(o.id) + " has no surface to paint");
     ctx.poll(0.3);
     try {
         rebuild_path(layer, *o.mesh, o.transform, paint_spacing_mm(layer));
     } catch (const InvalidInput& e) {
-        throw InvalidInput(std::string(e.what()) + " (object " + quoted(o.id) + ")");
+        throw InvalidInput(std::string(e.what()) + " (object " + in_quotes(o.id) + ")");
     }
     ctx.poll(0.9);
     SceneObject after = o;
@@ -140,7 +139,7 @@ std::unique_ptr<Command> make_paint_layer(const StepArgs& a, const Document& doc
     if (it == o.paint.end()) {
         std::string names;
         for (const PaintLayer& l : o.paint) names += (names.empty() ? "" : ", ") + l.id;
-        throw InvalidInput("object " + quoted(o.id) + " has no paint layer named " + quoted(id) +
+        throw InvalidInput("object " + in_quotes(o.id) + " has no paint layer named " + in_quotes(id) +
                            (names.empty() ? " (it has no paint)" : " (it has: " + names + ")"));
     }
     const std::size_t index = static_cast<std::size_t>(it - o.paint.begin());
@@ -164,7 +163,7 @@ std::unique_ptr<Command> make_paint_layer(const StepArgs& a, const Document& doc
             ++edits;
         }
         if (a.has("width")) {
-            if (l.kind == PaintKind::Fill) throw InvalidInput("layer " + quoted(id) + " is a fill: it has no width");
+            if (l.kind == PaintKind::Fill) throw InvalidInput("layer " + in_quotes(id) + " is a fill: it has no width");
             l.width_mm = width_of(a);
             label = "Width of " + id;
             ++edits;
@@ -184,7 +183,7 @@ std::unique_ptr<Command> make_paint_layer(const StepArgs& a, const Document& doc
         if (point_edit) {
             if (edits) throw InvalidInput("a control-point edit goes alone in its step");
             if (l.kind != PaintKind::Curve || l.curve.empty())
-                throw InvalidInput("layer " + quoted(id) + " is not a paint curve: it has no control points");
+                throw InvalidInput("layer " + in_quotes(id) + " is not a paint curve: it has no control points");
             const std::string what = a.one_of({"move_point", "insert_at", "remove_point"});
             if (what == "move_point") {
                 const int i = static_cast<int>(a.integer_or("move_point", 0, 1'000'000));
@@ -213,7 +212,7 @@ std::unique_ptr<Command> make_paint_layer(const StepArgs& a, const Document& doc
             try {
                 rebuild_path(l, *o.mesh, o.transform, paint_spacing_mm(l));
             } catch (const InvalidInput& e) {
-                throw InvalidInput(std::string(e.what()) + " (layer " + quoted(id) + " of object " + quoted(o.id) + ")");
+                throw InvalidInput(std::string(e.what()) + " (layer " + in_quotes(id) + " of object " + in_quotes(o.id) + ")");
             }
         }
     }

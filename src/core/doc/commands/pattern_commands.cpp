@@ -25,6 +25,7 @@
 #include "core/pattern/suggest_cut.h"
 #include "core/doc/surface_json.h"
 #include "core/util/errors.h"
+#include "core/util/text.h"
 
 namespace easytoy {
 
@@ -44,8 +45,6 @@ private:
     PatternSettings before_, after_;
     nlohmann::json step_;
 };
-
-std::string in_quotes(const std::string& s) { return "\"" + s + "\""; }
 
 // An open seam named `id` through `points` (object-local, border end first): anchored on the
 // object's own mesh by closest point, its border end joined onto the nearest anchor of the seams

@@ -11,12 +11,11 @@
 #include "core/doc/commands/object_commands.h"
 #include "core/pattern/seam_project.h"
 #include "core/util/errors.h"
+#include "core/util/text.h"
 
 namespace easytoy {
 
 namespace {
-
-std::string quoted(const std::string& id) { return "\"" + id + "\""; }
 
 constexpr double kSeamSpacingMm = 1.0;
 // A seam end this close (view-plane mm at zoom 1, about 6 px on a 900 px high view) snaps.
@@ -28,7 +27,7 @@ std::string new_seam_id(const StepArgs& a, const SceneObject& o, const Document&
         const std::string id = a.string("id");
         if (id.empty()) throw InvalidInput("field \"id\" is empty");
         if (std::any_of(o.seams.begin(), o.seams.end(), [&](const Seam& s) { return s.id == id; }))
-            throw InvalidInput("object " + quoted(o.id) + " already has a seam named " + quoted(id));
+            throw InvalidInput("object " + in_quotes(o.id) + " already has a seam named " + in_quotes(id));
         return id;
     }
     return doc.free_seam_label(o);
@@ -97,7 +96,7 @@ std::unique_ptr<Command> make_seam(const StepArgs& a, const Document& doc, const
             attach_snapped_ends(s.path, snap);
             if (!s.closed) join_ends_to_seams(s.path, snap, o->seams, s.view, o->transform, kSnapMm / s.view.zoom);
         } catch (const InvalidInput& e) {
-            throw InvalidInput(std::string("field \"points\": ") + e.what() + " (object " + quoted(o->id) + ")");
+            throw InvalidInput(std::string("field \"points\": ") + e.what() + " (object " + in_quotes(o->id) + ")");
         }
     }
     ctx.poll(0.9);
@@ -117,7 +116,7 @@ std::unique_ptr<Command> make_seam_edit(const StepArgs& a, const Document& doc, 
     if (it == o.seams.end()) {
         std::string names;
         for (const Seam& s : o.seams) names += (names.empty() ? "" : ", ") + s.id;
-        throw InvalidInput("object " + quoted(o.id) + " has no seam named " + quoted(id) +
+        throw InvalidInput("object " + in_quotes(o.id) + " has no seam named " + in_quotes(id) +
                            (names.empty() ? " (it has no seams)" : " (it has: " + names + ")"));
     }
     if (!a.boolean_or("remove", false)) throw InvalidInput("seam_edit needs \"remove\": true");
