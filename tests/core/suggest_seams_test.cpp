@@ -110,6 +110,56 @@ TEST(SuggestSeams, ElongatedEllipsoidReachesTheTarget) {
     EXPECT_LE(c.worst, 0.03) << r.message;
 }
 
+// A toy symmetric about one plane only (x = 0: a bent, tapered egg, like a symmetrized body)
+// gets mirrored seams, so every piece is its own mirror image or has a twin: the piece whose
+// centroid is its centroid mirrored, of the same area. Mirror symmetry maps pieces onto pieces
+// of equal area; the sphere's triangulation is not mirror-exact, so the seams' images fall on
+// other edges (hence 1 %, where symmetrize's exact mirror gives twins within 0.5 %). Without the
+// mirroring this toy's pieces are 6 mm and 9 % of their area off their images.
+TEST(SuggestSeams, SymmetricObjectGetsTwinPieces) {
+    Mesh egg = make_primitive(PrimitiveShape::Sphere, {0, 0, 0}, {50, 40, 110}, {.edge_mm = 2.5});
+    for (VertexId v : egg.surface().vertices()) {
+        const Vec3 p = egg.position(v);
+        // Bent forwards along its length and wider at the bottom: no symmetry but x = 0.
+        egg.set_position(v, {p.x * (1 - 0.004 * p.z), p.y + 0.006 * p.z * p.z, p.z});
+    }
+    // Splits only, to a low target: 8 pieces, most of them off the plane (with darts, or at 3 %,
+    // the greedy search happens to stay symmetric on this shape even without the mirroring).
+    SuggestSeamsOptions options;
+    options.darts = false;
+    options.max_strain = 0.012;
+    const SuggestSeamsResult r = suggest_seams(egg, {}, options);
+    std::cout << "bent egg, " << egg.num_faces() << " faces: " << r.message << ", " << r.darts << " darts\n";
+    const Check c = recut(egg, {}, r);
+    ASSERT_GE(c.cut.patches.size(), 2u);
+    struct Piece {
+        Vec3 centroid;
+        double area;
+    };
+    std::vector<Piece> pieces;
+    for (const Patch& p : c.cut.patches) {
+        Vec3 sum{0, 0, 0};
+        double area = 0;
+        for (const auto& t : p.triangles) {
+            const Vec3 a = p.positions[t[0]], b = p.positions[t[1]], q = p.positions[t[2]];
+            const double w = 0.5 * norm(cross(b - a, q - a));
+            sum = sum + (w / 3) * (a + b + q), area += w;
+        }
+        pieces.push_back({(1 / area) * sum, area});
+    }
+    int twins = 0;
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        const Vec3 image{-pieces[i].centroid.x, pieces[i].centroid.y, pieces[i].centroid.z};
+        std::size_t j = 0;
+        for (std::size_t k = 1; k < pieces.size(); ++k)
+            if (norm(pieces[k].centroid - image) < norm(pieces[j].centroid - image)) j = k;
+        EXPECT_LT(norm(pieces[j].centroid - image), 1.0) << "piece " << i + 1 << " has no mirror image";
+        EXPECT_NEAR(pieces[j].area, pieces[i].area, 0.01 * pieces[i].area) << "pieces " << i + 1 << " and " << j + 1;
+        twins += j != i;
+    }
+    EXPECT_GE(twins, 2) << "no piece off the plane: the test shape is too simple";
+}
+
 TEST(SuggestSeams, CylinderComesOutAsSideAndTwoCaps) {
     const double radius = 30, height = 100;
     const Mesh cyl = make_primitive(PrimitiveShape::Cylinder, {0, 0, 0}, {2 * radius, height, 2 * radius}, {.edge_mm = 3});

@@ -23,6 +23,7 @@ struct Remembered {
     const Mesh* raw = nullptr;
     std::vector<Seam> seams;
     double max_strain = 0;
+    bool darts = true;
     SuggestSeamsResult result;
 };
 
@@ -32,17 +33,18 @@ std::deque<Remembered> memo;  // newest first, a few entries (each holds seams, 
 }  // namespace
 
 SuggestSeamsResult suggest_seams_for(const SceneObject& object, double max_strain,
-                                     const std::function<bool(double)>& progress) {
+                                     const std::function<bool(double)>& progress, bool darts) {
     if (!object.mesh) throw InvalidInput("object \"" + object.id + "\" has no mesh to suggest seams on");
     {
         std::lock_guard lock(memo_mutex);
         for (const Remembered& r : memo)
-            if (r.raw == object.mesh.get() && !r.mesh.expired() && r.max_strain == max_strain &&
+            if (r.raw == object.mesh.get() && !r.mesh.expired() && r.max_strain == max_strain && r.darts == darts &&
                 same_seams(r.seams, object.seams))
                 return r.result;
     }
     SuggestSeamsOptions options;
     options.max_strain = max_strain;
+    options.darts = darts;
     const ProgressCallback cb = progress;
     SuggestSeamsResult result;
     try {
@@ -55,7 +57,7 @@ SuggestSeamsResult suggest_seams_for(const SceneObject& object, double max_strai
         throw TopologyError(std::string(e.what()) + " (object \"" + object.id + "\")");
     }
     std::lock_guard lock(memo_mutex);
-    memo.push_front({object.mesh, object.mesh.get(), object.seams, max_strain, result});
+    memo.push_front({object.mesh, object.mesh.get(), object.seams, max_strain, darts, result});
     if (memo.size() > 4) memo.pop_back();
     return result;
 }

@@ -9,12 +9,15 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <queue>
 #include <set>
 #include <unordered_map>
 
 #include "core/mesh/normals.h"
+#include "core/mesh/pick.h"
+#include "core/mesh/symmetry_plane.h"
 #include "core/ops/mesh_arrays.h"
 #include "core/pattern/crease_seams.h"
 #include "core/pattern/flatten.h"
@@ -30,6 +33,10 @@ namespace easytoy {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Step 4 may send pieces back to step 3 this many times (each is one flatten_patches of them all).
+constexpr int kMaxVerifications = 8;
+// A piece with an edge more than this far off its 3D length (pattern_check's limit) goes back too.
+constexpr double kMaxEdgeStrain = 0.5;
 
 // Centroid and principal axes of a patch's surface (area-weighted triangle centroids), axes by
 // increasing spread: axis[0] the one it is thinnest along, axis[2] the one it is longest along.
@@ -59,6 +66,32 @@ Frame principal_frame(const Patch& p) {
     f.centroid = {c.x(), c.y(), c.z()};
     for (int k = 0; k < 3; ++k) f.axis[k] = {es.eigenvectors()(0, k), es.eigenvectors()(1, k), es.eigenvectors()(2, k)};
     return f;
+}
+
+// The frame of a piece the mirror plane maps onto itself, made exactly symmetric: the centroid on
+// the plane, and an axis within 20° of the plane's normal made the normal, one within 20° of the
+// plane put in it. A section by such a plane is its own mirror image, so cutting along it keeps
+// the piece symmetric (plain principal axes are off by the mesh's noise and would not).
+Frame symmetric_frame(Frame f, const SymmetryPlane& plane) {
+    const double near = std::cos(20 * std::numbers::pi / 180), far = std::sin(20 * std::numbers::pi / 180);
+    f.centroid[plane.axis] = plane.offset;
+    for (Vec3& a : f.axis) {
+        const double c = a[plane.axis];
+        if (std::abs(c) > near) {
+            a = Vec3{0, 0, 0};
+            a[plane.axis] = c > 0 ? 1 : -1;
+        } else if (std::abs(c) < far) {
+            a[plane.axis] = 0;
+            a = normalized(a);
+        }
+    }
+    return f;
+}
+
+// A direction mirrored across the plane.
+Vec3 mirror_direction(Vec3 d, const SymmetryPlane& plane) {
+    d[plane.axis] = -d[plane.axis];
+    return d;
 }
 
 // Cuts still needed to make a patch a disk: 2g + b − 1 with b borders, 1 for a closed sphere.
@@ -114,6 +147,8 @@ public:
         std::size_t n = 0;
         for (EdgeId e : sm.edges()) sum += norm(mesh.position(sm.vertex(e, 0)) - mesh.position(sm.vertex(e, 1))), ++n;
         edge_ = n > 0 ? sum / static_cast<double>(n) : 1.0;
+        if (options.symmetric) plane_ = find_symmetry_plane(mesh);
+        if (plane_) picker_ = std::make_unique<MeshPicker>(mesh);
     }
 
     SuggestSeamsResult run();
@@ -131,12 +166,30 @@ private:
         return anchor_on_face(mesh_, normals_, FaceId(cut.original_face[p.source_face[triangle]]), point);
     }
     std::optional<SurfaceAnchor> attach(std::vector<Seam>& seams, int seam, const SurfaceAnchor& at) const;
+    //! A candidate of `base` plus the seam through `pts` on patch `p`.
     std::optional<Candidate> from_points(const SeamCut& cut, const Patch& p, const std::vector<SectionPoint>& pts,
-                                         bool closed, std::array<int, 2> end_seam) const;
+                                         bool closed, std::array<int, 2> end_seam, const std::vector<Seam>& base) const;
     std::optional<Candidate> shortest_path_between_borders(const SeamCut& cut, const Patch& p) const;
-    std::optional<Candidate> disk_candidate(const SeamCut& cut, const Patch& p, const DiskCheck& t) const;
-    std::optional<Candidate> dart_candidate(const SeamCut& cut, const Patch& p, const FlatPatch& flat) const;
-    std::optional<Candidate> split_candidate(const SeamCut& cut, const Patch& p, int axis) const;
+    std::optional<Candidate> disk_candidate(const SeamCut& cut, std::size_t piece, const DiskCheck& t) const;
+    std::optional<Candidate> dart_candidate(const SeamCut& cut, std::size_t piece, const FlatPatch& flat) const;
+    //! The longest border-to-border arc of the section across `axis` through the piece's centroid,
+    //! or (`flat` given) through the centroid of its strain (where it strains most).
+    std::optional<Candidate> split_candidate(const SeamCut& cut, std::size_t piece, int axis,
+                                             const FlatPatch* flat = nullptr) const;
+    // Symmetry: on a mirror-symmetric object (SuggestSeamsOptions::symmetric) every proposal comes
+    // with its mirror image, so mirrored pieces stay twins.
+    //! The piece the plane maps piece `i` onto (i itself when it halves it); -1 with no plane, or
+    //! when the images of its samples land on no single piece.
+    int mirror_piece(const SeamCut& cut, std::size_t i) const;
+    //! A frame for cutting piece `i`: principal_frame, made symmetric when the piece is its own mirror.
+    Frame cutting_frame(const SeamCut& cut, std::size_t i) const;
+    //! `c` plus the mirror image of the section arc or loop `arc` (by the plane through `origin`
+    //! normal to `normal`) of piece `i`; `c` itself when the arc is its own image or its image
+    //! cannot be anchored.
+    Candidate with_mirrored_section(const SeamCut& cut, Candidate c, const SectionCurve& arc, Vec3 origin, Vec3 normal,
+                                    std::size_t i) const;
+    //! `c` (whose last seam is a dart on piece `i`) plus the dart's mirror image.
+    Candidate with_mirrored_dart(const SeamCut& cut, Candidate c, std::size_t i) const;
     //! Mean edge strain of a patch by plain ARAP (flatten_patches' first pass), cached.
     const std::pair<double, FlatPatch>& measure(const Patch& p, const ProgressCallback& cb);
     //! The candidate cut in, and the worst strain of the pieces its new seam borders (kInf if it
@@ -152,6 +205,8 @@ private:
     std::vector<Vec3> normals_;
     double edge_ = 1;
     std::unordered_map<std::uint64_t, std::pair<double, FlatPatch>> cache_;
+    std::optional<SymmetryPlane> plane_;
+    std::unique_ptr<MeshPicker> picker_;  // over mesh_, with plane_
 };
 
 // The anchor where a new seam ending at `at` (on seam `seam`) joins it: a proposal gets `at`
@@ -180,9 +235,10 @@ std::optional<SurfaceAnchor> Suggester::attach(std::vector<Seam>& seams, int sea
 }
 
 std::optional<Candidate> Suggester::from_points(const SeamCut& cut, const Patch& p, const std::vector<SectionPoint>& pts,
-                                                bool closed, std::array<int, 2> end_seam) const {
+                                                bool closed, std::array<int, 2> end_seam,
+                                                const std::vector<Seam>& base) const {
     Candidate c;
-    c.seams = seams_;
+    c.seams = base;
     Seam s;
     s.closed = closed;
     for (const SectionPoint& q : pts) s.path.push_back(anchor(cut, p, q.triangle, q.position));
@@ -255,44 +311,162 @@ std::optional<Candidate> Suggester::shortest_path_between_borders(const SeamCut&
     };
     auto first = static_cast<std::uint32_t>(goal), last = first;
     for (last = first; from[last] != last;) last = from[last];
-    return from_points(cut, p, pts, false, {seam_at(first), seam_at(last)});
+    return from_points(cut, p, pts, false, {seam_at(first), seam_at(last)}, seams_);
 }
 
-std::optional<Candidate> Suggester::disk_candidate(const SeamCut& cut, const Patch& p, const DiskCheck& t) const {
-    const Frame f = principal_frame(p);
+std::optional<Candidate> Suggester::disk_candidate(const SeamCut& cut, std::size_t piece, const DiskCheck& t) const {
+    const Patch& p = cut.patches[piece];
+    const Frame f = cutting_frame(cut, piece);
     if (t.boundary_loops == 0) {
         // Front/back: across the thinnest axis first, the longest loop.
-        for (int axis = 0; axis < 3; ++axis) {
+        for (std::size_t axis = 0; axis < 3; ++axis) {
             const SectionCurve* best = nullptr;
             const auto curves = plane_section(p, f.centroid, f.axis[axis]);
             for (const SectionCurve& c : curves)
                 if (c.closed && c.points.size() >= 3 && (!best || c.length > best->length)) best = &c;
-            if (best) return from_points(cut, p, best->points, true, {-1, -1});
+            if (!best) continue;
+            auto c = from_points(cut, p, best->points, true, {-1, -1}, seams_);
+            if (c) return with_mirrored_section(cut, std::move(*c), *best, f.centroid, f.axis[axis], piece);
+            return c;
         }
         return std::nullopt;
     }
     // Several borders: the shortest planar arc joining two of them.
     std::optional<SectionCurve> best;
-    for (int axis = 0; axis < 3; ++axis)
+    std::size_t best_axis = 0;
+    for (std::size_t axis = 0; axis < 3; ++axis)
         for (const SectionCurve& c : plane_section(p, f.centroid, f.axis[axis]))
             if (!c.closed && c.end_loop[0] >= 0 && c.end_loop[1] >= 0 && c.end_loop[0] != c.end_loop[1] &&
                 (!best || c.length < best->length))
-                best = c;
-    if (best) return from_points(cut, p, best->points, false, best->end_seam);
+                best = c, best_axis = axis;
+    if (best) {
+        auto c = from_points(cut, p, best->points, false, best->end_seam, seams_);
+        if (c) return with_mirrored_section(cut, std::move(*c), *best, f.centroid, f.axis[best_axis], piece);
+        return c;
+    }
     return shortest_path_between_borders(cut, p);
 }
 
-std::optional<Candidate> Suggester::split_candidate(const SeamCut& cut, const Patch& p, int axis) const {
-    const Frame f = principal_frame(p);
+std::optional<Candidate> Suggester::split_candidate(const SeamCut& cut, std::size_t piece, int axis,
+                                                    const FlatPatch* flat) const {
+    const Patch& p = cut.patches[piece];
+    Frame f = cutting_frame(cut, piece);
+    if (flat) {
+        if (flat->face_strain.size() != p.triangles.size()) return std::nullopt;
+        Vec3 sum{0, 0, 0};
+        double weight = 0;
+        for (std::size_t t = 0; t < p.triangles.size(); ++t) {
+            const auto& tri = p.triangles[t];
+            const Vec3 a = p.positions[tri[0]], b = p.positions[tri[1]], c = p.positions[tri[2]];
+            const double w = 0.5 * norm(cross(b - a, c - a)) * flat->face_strain[t];
+            sum = sum + (w / 3) * (a + b + c), weight += w;
+        }
+        if (!(weight > 0)) return std::nullopt;
+        const Vec3 at = (1 / weight) * sum;
+        if (norm(at - f.centroid) < 2 * edge_) return std::nullopt;  // the plain split already
+        // On a piece that is its own mirror the plane stays its own image.
+        f.centroid = mirror_piece(cut, piece) == static_cast<int>(piece) ? Vec3{at[0], at[1], at[2]} : at;
+        if (mirror_piece(cut, piece) == static_cast<int>(piece)) f.centroid[plane_->axis] = plane_->offset;
+    }
+    const Vec3 normal = f.axis[static_cast<std::size_t>(axis)];
     const SectionCurve* best = nullptr;
-    const auto curves = plane_section(p, f.centroid, f.axis[static_cast<std::size_t>(axis)]);
+    const auto curves = plane_section(p, f.centroid, normal);
     for (const SectionCurve& c : curves)
         if (!c.closed && c.end_seam[0] >= 0 && c.end_seam[1] >= 0 && (!best || c.length > best->length)) best = &c;
     if (!best) return std::nullopt;
-    return from_points(cut, p, best->points, false, best->end_seam);
+    auto c = from_points(cut, p, best->points, false, best->end_seam, seams_);
+    if (c) return with_mirrored_section(cut, std::move(*c), *best, f.centroid, normal, piece);
+    return c;
 }
 
-std::optional<Candidate> Suggester::dart_candidate(const SeamCut& cut, const Patch& p, const FlatPatch& flat) const {
+int Suggester::mirror_piece(const SeamCut& cut, std::size_t i) const {
+    if (!plane_ || !picker_) return -1;
+    std::uint32_t faces = 0;
+    for (std::uint32_t f : cut.original_face) faces = std::max(faces, f + 1);
+    std::vector<int> patch_of(faces, -1);
+    for (const Patch& q : cut.patches)
+        for (std::uint32_t f : q.source_face) patch_of[cut.original_face[f]] = q.index;
+    const Patch& p = cut.patches[i];
+    std::unordered_map<int, int> votes;
+    constexpr int kSamples = 24;
+    const std::size_t step = std::max<std::size_t>(1, p.triangles.size() / kSamples);
+    int samples = 0;
+    for (std::size_t t = 0; t < p.triangles.size(); t += step, ++samples) {
+        const auto& tri = p.triangles[t];
+        const Vec3 c = (1.0 / 3) * (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]);
+        const SurfaceHit h = picker_->closest_point(plane_->mirror(c));
+        if (norm(h.point - plane_->mirror(c)) < 2 * edge_ && h.face.idx() < faces) ++votes[patch_of[h.face.idx()]];
+    }
+    for (const auto& [patch, n] : votes)
+        if (patch >= 0 && 4 * n >= 3 * samples) return patch;
+    return -1;
+}
+
+Frame Suggester::cutting_frame(const SeamCut& cut, std::size_t i) const {
+    const Frame f = principal_frame(cut.patches[i]);
+    return mirror_piece(cut, i) == static_cast<int>(i) ? symmetric_frame(f, *plane_) : f;
+}
+
+Candidate Suggester::with_mirrored_section(const SeamCut& cut, Candidate c, const SectionCurve& arc, Vec3 origin,
+                                           Vec3 normal, std::size_t i) const {
+    const int m = mirror_piece(cut, i);
+    if (m < 0 || arc.points.empty()) return c;
+    auto distance_to = [](const SectionCurve& curve, Vec3 q) {
+        double d = kInf;
+        for (const SectionPoint& s : curve.points) d = std::min(d, norm(s.position - q));
+        return d;
+    };
+    const Vec3 mid = plane_->mirror(arc.points[arc.points.size() / 2].position);
+    if (m == static_cast<int>(i) && distance_to(arc, mid) < 2 * edge_) return c;  // its own image
+    const Patch& q = cut.patches[static_cast<std::size_t>(m)];
+    const SectionCurve* image = nullptr;
+    double image_d = kInf;
+    const auto curves = plane_section(q, plane_->mirror(origin), mirror_direction(normal, *plane_));
+    for (const SectionCurve& s : curves) {
+        if (s.closed != arc.closed || (!s.closed && (s.end_seam[0] < 0 || s.end_seam[1] < 0))) continue;
+        if (const double d = distance_to(s, mid); d < image_d) image_d = d, image = &s;
+    }
+    if (!image || image_d > 2 * edge_) return c;
+    auto both = from_points(cut, q, image->points, image->closed, image->end_seam, c.seams);
+    if (!both) return c;
+    both->dart = c.dart;
+    return std::move(*both);
+}
+
+Candidate Suggester::with_mirrored_dart(const SeamCut& cut, Candidate c, std::size_t i) const {
+    constexpr double kMirrorGapMm = 3.0;  // as auto_darts: a dart closer to its image is its own mirror
+    const int m = mirror_piece(cut, i);
+    if (m < 0 || c.seams.empty()) return c;
+    const Seam& dart = c.seams.back();
+    std::vector<Vec3> points;
+    for (const SurfaceAnchor& a : dart.path) points.push_back(plane_->mirror(a.point));
+    if (m == static_cast<int>(i))
+        for (const Vec3& q : points)
+            for (const SurfaceAnchor& a : dart.path)
+                if (norm(q - a.point) < kMirrorGapMm) return c;
+    Seam image;
+    for (const Vec3& q : points) {
+        const SurfaceHit h = picker_->closest_point(q);
+        image.path.push_back(anchor_on_face(mesh_, normals_, h.face, h.point));
+    }
+    // Its border end joins the seam of the mirror piece's border nearest to it.
+    const Patch& p = cut.patches[static_cast<std::size_t>(m)];
+    int seam = -1;
+    double best = kInf;
+    for (std::size_t l = 0; l < p.boundary_loops.size(); ++l)
+        for (std::size_t k = 0; k < p.boundary_loops[l].size(); ++k)
+            if (const double d = norm(p.positions[p.boundary_loops[l][k]] - points.front()); d < best)
+                best = d, seam = p.boundary_seam[l][k];
+    Candidate both = c;
+    const auto a = attach(both.seams, seam, image.path.front());
+    if (!a || image.path.size() < 2) return c;
+    image.path.front() = *a;
+    both.seams.push_back(std::move(image));
+    return both;
+}
+
+std::optional<Candidate> Suggester::dart_candidate(const SeamCut& cut, std::size_t piece, const FlatPatch& flat) const {
+    const Patch& p = cut.patches[piece];
     SuggestedCut dart;
     try {
         dart = suggest_cut(p, flat);
@@ -317,7 +491,7 @@ std::optional<Candidate> Suggester::dart_candidate(const SeamCut& cut, const Pat
     if (!a) return std::nullopt;
     s.path.front() = *a;
     c.seams.push_back(std::move(s));
-    return c;
+    return with_mirrored_dart(cut, std::move(c), piece);
 }
 
 const std::pair<double, FlatPatch>& Suggester::measure(const Patch& p, const ProgressCallback& cb) {
@@ -346,12 +520,14 @@ double Suggester::evaluate(const Candidate& c, SeamCut& cut_out, double lo, doub
     } catch (const Error&) {
         return kInf;
     }
-    const int seam = static_cast<int>(c.seams.size()) - 1;
+    // The pieces its new seams (one, or a seam and its mirror image) border.
+    const int first_new = static_cast<int>(seams_.size());
     std::vector<std::size_t> touched;
     for (std::size_t i = 0; i < cut_out.patches.size(); ++i) {
         const Patch& p = cut_out.patches[i];
         bool on = false;
-        for (const auto& ls : p.boundary_seam) on = on || std::find(ls.begin(), ls.end(), seam) != ls.end();
+        for (const auto& ls : p.boundary_seam)
+            on = on || std::any_of(ls.begin(), ls.end(), [first_new](int s) { return s >= first_new; });
         if (!on) continue;
         if (!cut_out.topology[i].is_disk) return kInf;
         touched.push_back(i);
@@ -410,7 +586,7 @@ SuggestSeamsResult Suggester::run() {
         const DiskCheck& t = cut.topology[bad];
         const int genus = std::max(0, (2 - t.boundary_loops - t.euler) / 2);
         std::optional<Candidate> c;
-        if (genus == 0 || t.boundary_loops == 0) c = disk_candidate(cut, cut.patches[bad], t);
+        if (genus == 0 || t.boundary_loops == 0) c = disk_candidate(cut, bad, t);
         int before = 0, after = 0;
         SeamCut next;
         if (c) {
@@ -477,9 +653,15 @@ SuggestSeamsResult Suggester::run() {
                 } else if (s > target && s > strain[i] && !full) {
                     verified[fingerprint(cut.patches[i])] = s;
                     again = true;
+                } else if (failure.empty() && flats[i].max_edge_strain > kMaxEdgeStrain && !full &&
+                           !stuck.count(fingerprint(cut.patches[i])) && strain[i] <= target) {
+                    // An edge stretched past what can be cut and sewn (pattern_check's limit)
+                    // makes the piece count as over the target: cut it once more.
+                    verified[fingerprint(cut.patches[i])] = target * (1 + 1e-6);
+                    again = true;
                 }
             }
-            if (again && ++verifications < 3) continue;
+            if (again && ++verifications < kMaxVerifications) continue;
             result.pieces = static_cast<int>(cut.patches.size());
             result.worst_strain = *std::max_element(result.piece_strain.begin(), result.piece_strain.end());
             result.reached = result.worst_strain <= target && failure.empty();
@@ -491,6 +673,10 @@ SuggestSeamsResult Suggester::run() {
                                   " piece(s) far more than plain ARAP does (a flattening problem, not the seams)";
             else if (!result.reached && full)
                 result.message += ": stopped at " + std::to_string(options_.max_pieces) + " pieces";
+            else if (!result.reached && again)
+                result.message += ": tying the seam sides together still raises " +
+                                  std::string(verifications > 1 ? "pieces" : "a piece") + " over it after " +
+                                  std::to_string(verifications) + " rounds of seams";
             else if (!result.reached)
                 result.message += ": no seam lowered the strain of the pieces still over it";
             break;
@@ -501,9 +687,13 @@ SuggestSeamsResult Suggester::run() {
         std::vector<std::optional<Candidate>> candidates;
         if (options_.darts) {
             const auto& flat = measure(piece, window(done, done));
-            if (std::isfinite(flat.first)) candidates.push_back(dart_candidate(cut, piece, flat.second));
+            if (std::isfinite(flat.first)) candidates.push_back(dart_candidate(cut, worst, flat.second));
         }
-        for (int axis : {2, 1, 0}) candidates.push_back(split_candidate(cut, piece, axis));
+        for (int axis : {2, 1, 0}) candidates.push_back(split_candidate(cut, worst, axis));
+        // Splits through where it strains most: a bent piece (an arm and the side it grows from)
+        // strains at its bend, not at its centroid.
+        if (const auto& flat = measure(piece, window(done, done)); std::isfinite(flat.first))
+            for (int axis : {2, 1}) candidates.push_back(split_candidate(cut, worst, axis, &flat.second));
         // The dart when it alone is enough (a dart that only helps would be one more seam to sew
         // for a piece still over the target), else the better split if it helps.
         double split_score = kInf, dart_score = kInf;
@@ -532,8 +722,7 @@ SuggestSeamsResult Suggester::run() {
             continue;
         }
         seams_ = std::move(candidates[best]->seams);
-        is_dart_.resize(seams_.size() - n_user_, 0);
-        is_dart_.back() = candidates[best]->dart;
+        is_dart_.resize(seams_.size() - n_user_, candidates[best]->dart);  // the seam, and its image
         done = hi;
         report(done);
     }

@@ -30,6 +30,14 @@
 //     to the same length, raising the strain a little); a piece found over the target there goes
 //     back into step 3.
 //
+// Symmetry: a toy symmetric about a plane should get mirrored twin pieces (one pattern, "cut 2").
+// When the object is (find_symmetry_plane), each seam added in steps 2 and 3 comes with its mirror
+// image on the piece the plane maps the cut piece onto (found by mirroring samples of it), and
+// both are judged together. A piece the plane halves is cut through the centroid moved onto the
+// plane and along axes snapped to the plane (within 20°), so its section is its own image and it
+// stays symmetric; a dart on it gets its image unless that comes within 3 mm (a dart along the
+// plane). An image that cannot be anchored leaves the seam alone.
+//
 // Seams come out as Seam values like those the seam tool makes (surface-anchored paths,
 // object-local; no drawn points), an anchor at every mesh edge the section crosses (so seam_cut
 // follows the section exactly), ids "A", "B", … not used by `existing`. A seam that ends on
@@ -54,6 +62,9 @@ struct SuggestSeamsOptions {
     bool creases = true;        //!< step 1
     double crease_angle_deg = 40;
     bool darts = true;          //!< darts as candidates in step 3
+    //! On an object symmetric about one of its local axis planes (mesh/symmetry_plane.h: what
+    //! symmetrize leaves), every proposal comes with its mirror image: see "Symmetry" above.
+    bool symmetric = true;
 };
 
 struct SuggestSeamsResult {

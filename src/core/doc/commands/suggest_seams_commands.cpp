@@ -14,13 +14,14 @@ namespace easytoy {
 namespace {
 
 std::unique_ptr<Command> make_suggest_seams(const StepArgs& a, const Document& doc, const StepContext& ctx) {
-    a.allow_only({"object", "max_strain"});
+    a.allow_only({"object", "max_strain", "darts"});
     const SceneObject& o = doc.object(a.string("object"));
     const double target = a.has("max_strain") ? a.number("max_strain") : doc.pattern_settings().max_strain;
     if (!(target > 0 && target < 1))
         throw InvalidInput("field \"max_strain\" must be a fraction between 0 and 1 (0.03 is 3 %), not " +
                            std::to_string(target));
-    const SuggestSeamsResult r = suggest_seams_for(o, target, ctx.progress);
+    const bool darts = a.boolean_or("darts", true);
+    const SuggestSeamsResult r = suggest_seams_for(o, target, ctx.progress, darts);
     if (r.seams.empty())
         throw InvalidInput("object \"" + o.id + "\" needs no more seams: " + r.message);
     if (!r.reached) ctx.warn("suggest_seams on \"" + o.id + "\": " + r.message);
