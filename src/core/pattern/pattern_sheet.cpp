@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/pattern/label_fit.h"
 #include "core/pattern/piece_shape.h"
 
 namespace easytoy {
@@ -12,7 +13,8 @@ namespace easytoy {
 namespace {
 
 constexpr double kNotchMm = 4;
-constexpr double kAdvancePerCap = 0.71;  // mean character width over cap height (sans)
+constexpr double kMinLabelScale = 0.3;   // the name at 1.8 mm, the count at 1.2 mm at the least
+constexpr double kMinGrainMm = 15;       // a grain line shorter than this shows no direction
 
 SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
     SheetPiece s;
@@ -42,25 +44,52 @@ SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
         const Vec2 d = pl.apply_linear(l.direction);
         s.texts.push_back({pl.apply(l.position), readable(std::atan2(d.y, d.x)), 3.5, l.label});
     }
-    // The name and count at the centroid, smaller on a small piece so that they stay inside it
-    // (a text's width is about 0.71 of its cap height a character) and never run over the next.
-    const Vec2 c = pl.apply(polygon_centroid(p.outline));
-    double x0 = 1e300, x1 = -1e300;
-    for (Vec2 q : s.sewing) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x);
-    auto fitted = [&](double size, const std::string& text) {
-        const double room = 0.8 * std::max(x1 - x0, 0.0);
-        return std::clamp(room / (kAdvancePerCap * std::max<std::size_t>(text.size(), 1)), 1.0, size);
+    // The name over the count, as large as fits inside the piece clear of the notch and seam
+    // labels (pattern/label_fit), down to kMinLabelScale of full size on a small or crowded piece.
+    std::vector<LabelBox> avoid;
+    for (const SheetText& t : s.texts) avoid.push_back(text_box(t.at, t.angle, t.size_mm, t.text.size()));
+    constexpr double kName = 6, kCount = 4;
+    const double width = kTextAdvancePerCap *
+                         std::max(kName * static_cast<double>(std::max<std::size_t>(p.name.size(), 1)),
+                                  kCount * static_cast<double>(p.count_text.size()));
+    const double height = 1.25 * kName + 0.5 * kName + 1.25 * kCount;  // name, gap, count
+    // The grain line through the piece's middle, shortened to the longer of its parts beside the
+    // name when it would cross it and that part is long enough to show a direction; else the
+    // name makes way for the whole line.
+    Vec2 from = pl.apply(p.grain.from), to = pl.apply(p.grain.to);
+    LabelFit fit = fit_label(s.sewing, avoid, {}, width, height, kMinLabelScale);
+    auto box_half = [&](const LabelFit& f) {
+        return f.vertical ? Vec2{0.5 * height * f.scale + 1.5, 0.5 * width * f.scale + 1.5}
+                          : Vec2{0.5 * width * f.scale + 1.5, 0.5 * height * f.scale + 1.5};
     };
-    const double name_size = fitted(6, p.name), count_size = fitted(4, p.count_text);
-    s.texts.push_back({c + Vec2{0, 0.7 * name_size}, 0, name_size, p.name});
-    s.texts.push_back({c + Vec2{0, -0.6 * name_size - count_size}, 0, count_size, p.count_text});
-    const Vec2 from = pl.apply(p.grain.from), to = pl.apply(p.grain.to);
+    {
+        const Vec2 half = box_half(fit);
+        const auto [t0, t1] = segment_in_box(from, to, {fit.center - half, fit.center + half});
+        const double len = norm(to - from);
+        if (t0 <= t1) {
+            if (std::max(t0, 1 - t1) * len >= kMinGrainMm) {
+                if (t0 >= 1 - t1) to = from + t0 * (to - from);
+                else from = from + t1 * (to - from);
+            } else {
+                fit = fit_label(s.sewing, avoid, {{from, to}}, width, height, kMinLabelScale);
+            }
+        }
+    }
+    const double k = fit.scale, angle = fit.vertical ? std::numbers::pi / 2 : 0.0;
+    const Vec2 up = fit.vertical ? Vec2{-1, 0} : Vec2{0, 1};
+    s.texts.push_back({fit.center + (0.5 * height - kName) * k * up, angle, kName * k, p.name});
+    s.texts.push_back({fit.center + (0.5 * height - 1.75 * kName - kCount) * k * up, angle, kCount * k, p.count_text});
+    avoid.push_back({fit.center - box_half(fit), fit.center + box_half(fit)});
     const Vec2 dir = norm(to - from) > 0 ? (1.0 / norm(to - from)) * (to - from) : Vec2{0, 1};
     const Vec2 side{-dir.y, dir.x};
     const double head = std::min(6.0, 0.3 * norm(to - from));
     s.grain = {{from, to}, {to, to - head * dir + 0.5 * head * side}, {to, to - head * dir - 0.5 * head * side}};
-    // Written near the tail, clear of the name and count at the centroid.
-    s.texts.push_back({from + 0.15 * (to - from) + 2.5 * side, readable(std::atan2(dir.y, dir.x)), 3, "grain"});
+    // Its word beside the shaft, near the tail if that is clear of the other marks.
+    std::vector<Vec2> spots;
+    for (double t : {0.15, 0.3, 0.5, 0.7, 0.85})
+        for (double sd : {2.5, -5.5}) spots.push_back(from + t * (to - from) + sd * side);
+    const double grain_angle = readable(std::atan2(dir.y, dir.x));
+    s.texts.push_back({free_spot(s.sewing, avoid, spots, grain_angle, 3, 5), grain_angle, 3, "grain"});
     return s;
 }
 
