@@ -61,9 +61,10 @@ endforeach()
 
 # The corpus toys whose patterns pass ../shared/tools/patcheck.py (issue 19's rules) keep passing.
 # Session 12: the fish and the imported bear joined the owl when seam edges got ratios that vary
-# along their seam (flatten_patches.h). The others and what they miss: docs/performance.md,
+# along their seam (flatten_patches.h). Session 13: spot.obj, when suggest_seams cut again a piece
+# that flattened with an edge over 50 % (it was at 65 %). The others and what they miss: docs/performance.md,
 # "Pattern corpus".
-foreach(toy bear_mesh fish owl)
+foreach(toy bear_mesh fish owl spot)
   add_test(NAME corpus.${toy}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/patcheck_toy.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} ${toy})
   set_tests_properties(corpus.${toy} PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})

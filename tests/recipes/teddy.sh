@@ -28,6 +28,19 @@ assert r["valid"] and r["closed"] and r["outward"], r
 assert r["components"] == 4, r          # one merged body (head, arms, legs), muzzle, 2 ears (GLB merges them)
 assert r["volume_mm3"] > 100000, r
 PY
+# Its pattern meets its own target (issue 19): every piece at most 3 % mean strain, no sliver,
+# no edge more than 50 % off, the sides of every sewing pair within 0.5 % (../shared's patcheck).
+python3 "$src/../shared/tools/patcheck.py" "$out/teddy_pattern.json" --strain 0.03
+# The body's suggested seams are mirrored: its pieces come in twins printed once, "cut 2".
+python3 - "$out/teddy_pattern.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+body = [p for p in r["pieces"] if p.get("object") == "body"]
+assert len(body) >= 4, [p["name"] for p in body]
+areas = sorted(p["area_mm2"] for p in body)
+unpaired = [a for a in areas if not any(b is not a and abs(b / a - 1) < 0.005 for b in areas)]
+assert not unpaired, ("body pieces without a twin", unpaired)
+PY
 # The project reopens and exports the same objects.
 cat > "$out/reopen.json" <<JSON
 {"easytoy_recipe": 1, "steps": [{"op": "open", "path": "teddy.etoy"}, {"op": "export", "path": "again.stl"}]}
