@@ -35,6 +35,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Step 4 may send pieces back to step 3 this many times (each is one flatten_patches of them all).
 constexpr int kMaxVerifications = 8;
+// Anchors of a proposal closer than this (in mean edge lengths) are one (drop_close_anchors).
+constexpr double kMinAnchorGap = 0.1;
+// A seam ending this close to an anchor of the proposal it ends on joins it there (in mean edge
+// lengths): the mirror images of two arcs ending on the plane's seam meet it at one point instead
+// of two a fraction of a millimetre apart (which left stretches of 0.2 mm between pieces).
+constexpr double kJoinGap = 0.15;
 // A piece with an edge more than this far off its 3D length (pattern_check's limit) goes back too.
 constexpr double kMaxEdgeStrain = 0.5;
 
@@ -92,6 +98,19 @@ Frame symmetric_frame(Frame f, const SymmetryPlane& plane) {
 Vec3 mirror_direction(Vec3 d, const SymmetryPlane& plane) {
     d[plane.axis] = -d[plane.axis];
     return d;
+}
+
+// Anchors closer than `gap` to the one kept before them add nothing but a stretch of seam too
+// short to sew (a mirrored dart had one of 0.6 µm, its two sides "8 % apart"): dropped, keeping
+// the first and the last (a dart's border end and its tip).
+void drop_close_anchors(Seam& s, double gap) {
+    if (s.path.size() < 3) return;
+    std::vector<SurfaceAnchor> kept{s.path.front()};
+    for (std::size_t i = 1; i + 1 < s.path.size(); ++i)
+        if (norm(s.path[i].point - kept.back().point) >= gap) kept.push_back(s.path[i]);
+    if (kept.size() > 1 && norm(s.path.back().point - kept.back().point) < gap) kept.pop_back();
+    kept.push_back(s.path.back());
+    s.path = std::move(kept);
 }
 
 // Cuts still needed to make a patch a disk: 2g + b − 1 with b borders, 1 for a closed sphere.
@@ -181,6 +200,8 @@ private:
     //! The piece the plane maps piece `i` onto (i itself when it halves it); -1 with no plane, or
     //! when the images of its samples land on no single piece.
     int mirror_piece(const SeamCut& cut, std::size_t i) const;
+    //! Whether the plane maps a section curve onto itself (its middle's image lies on it).
+    bool own_image(const SectionCurve& curve) const;
     //! A frame for cutting piece `i`: principal_frame, made symmetric when the piece is its own mirror.
     Frame cutting_frame(const SeamCut& cut, std::size_t i) const;
     //! `c` plus the mirror image of the section arc or loop `arc` (by the plane through `origin`
@@ -219,7 +240,7 @@ std::optional<SurfaceAnchor> Suggester::attach(std::vector<Seam>& seams, int sea
     std::size_t nearest = 0;
     for (std::size_t i = 1; i < n; ++i)
         if (norm(s.path[i].point - at.point) < norm(s.path[nearest].point - at.point)) nearest = i;
-    if (static_cast<std::size_t>(seam) < n_user_ || norm(s.path[nearest].point - at.point) < 0.05 * edge_)
+    if (static_cast<std::size_t>(seam) < n_user_ || norm(s.path[nearest].point - at.point) < kJoinGap * edge_)
         return s.path[nearest];
     std::size_t best = 0;
     double best_d = kInf;
@@ -318,30 +339,57 @@ std::optional<Candidate> Suggester::disk_candidate(const SeamCut& cut, std::size
     const Patch& p = cut.patches[piece];
     const Frame f = cutting_frame(cut, piece);
     if (t.boundary_loops == 0) {
-        // Front/back: across the thinnest axis first, the longest loop.
+        // Front/back: across the thinnest axis first, the longest loop. On a piece that is its
+        // own mirror image that loop must be its own image too, else (a round piece, whose
+        // principal axes are any) the loop on the plane itself.
+        const bool self_mirror = plane_ && mirror_piece(cut, piece) == static_cast<int>(piece);
+        auto longest_loop = [&p](Vec3 origin, Vec3 normal) {
+            std::optional<SectionCurve> best;
+            for (SectionCurve& c : plane_section(p, origin, normal))
+                if (c.closed && c.points.size() >= 3 && (!best || c.length > best->length)) best = std::move(c);
+            return best;
+        };
         for (std::size_t axis = 0; axis < 3; ++axis) {
-            const SectionCurve* best = nullptr;
-            const auto curves = plane_section(p, f.centroid, f.axis[axis]);
-            for (const SectionCurve& c : curves)
-                if (c.closed && c.points.size() >= 3 && (!best || c.length > best->length)) best = &c;
+            Vec3 normal = f.axis[axis];
+            auto best = longest_loop(f.centroid, normal);
             if (!best) continue;
+            if (self_mirror && !own_image(*best)) {
+                normal = Vec3{0, 0, 0};
+                normal[plane_->axis] = 1;
+                if (auto on_plane = longest_loop(f.centroid, normal)) best = std::move(on_plane);
+                else normal = f.axis[axis];
+            }
             auto c = from_points(cut, p, best->points, true, {-1, -1}, seams_);
-            if (c) return with_mirrored_section(cut, std::move(*c), *best, f.centroid, f.axis[axis], piece);
+            if (c) return with_mirrored_section(cut, std::move(*c), *best, f.centroid, normal, piece);
             return c;
         }
         return std::nullopt;
     }
-    // Several borders: the shortest planar arc joining two of them.
+    // Several borders: the shortest planar arc joining two of them; on a piece that is its own
+    // mirror image, the shortest that is its own image too if there is one (a cylinder's
+    // generator on the plane: one seam, where any other would come with its image and cut the
+    // side in two).
     std::optional<SectionCurve> best;
-    std::size_t best_axis = 0;
-    for (std::size_t axis = 0; axis < 3; ++axis)
-        for (const SectionCurve& c : plane_section(p, f.centroid, f.axis[axis]))
-            if (!c.closed && c.end_loop[0] >= 0 && c.end_loop[1] >= 0 && c.end_loop[0] != c.end_loop[1] &&
-                (!best || c.length < best->length))
-                best = c, best_axis = axis;
+    Vec3 best_normal;
+    bool best_self = false;
+    const bool self_mirror = plane_ && mirror_piece(cut, piece) == static_cast<int>(piece);
+    std::vector<Vec3> normals(f.axis.begin(), f.axis.end());
+    if (self_mirror) {
+        // The plane itself (a round piece's principal axes are any in its round cross-section).
+        Vec3 n{0, 0, 0};
+        n[plane_->axis] = 1;
+        normals.push_back(n);
+    }
+    for (const Vec3& normal : normals)
+        for (const SectionCurve& c : plane_section(p, f.centroid, normal)) {
+            if (c.closed || c.end_loop[0] < 0 || c.end_loop[1] < 0 || c.end_loop[0] == c.end_loop[1]) continue;
+            const bool self = self_mirror && own_image(c);
+            if (!best || (self && !best_self) || (self == best_self && c.length < best->length))
+                best = c, best_normal = normal, best_self = self;
+        }
     if (best) {
         auto c = from_points(cut, p, best->points, false, best->end_seam, seams_);
-        if (c) return with_mirrored_section(cut, std::move(*c), *best, f.centroid, f.axis[best_axis], piece);
+        if (c) return with_mirrored_section(cut, std::move(*c), *best, f.centroid, best_normal, piece);
         return c;
     }
     return shortest_path_between_borders(cut, p);
@@ -402,6 +450,14 @@ int Suggester::mirror_piece(const SeamCut& cut, std::size_t i) const {
     return -1;
 }
 
+bool Suggester::own_image(const SectionCurve& curve) const {
+    if (!plane_ || curve.points.empty()) return false;
+    const Vec3 mid = plane_->mirror(curve.points[curve.points.size() / 2].position);
+    double d = kInf;
+    for (const SectionPoint& q : curve.points) d = std::min(d, norm(q.position - mid));
+    return d < 2 * edge_;
+}
+
 Frame Suggester::cutting_frame(const SeamCut& cut, std::size_t i) const {
     const Frame f = principal_frame(cut.patches[i]);
     return mirror_piece(cut, i) == static_cast<int>(i) ? symmetric_frame(f, *plane_) : f;
@@ -416,8 +472,8 @@ Candidate Suggester::with_mirrored_section(const SeamCut& cut, Candidate c, cons
         for (const SectionPoint& s : curve.points) d = std::min(d, norm(s.position - q));
         return d;
     };
+    if (m == static_cast<int>(i) && own_image(arc)) return c;
     const Vec3 mid = plane_->mirror(arc.points[arc.points.size() / 2].position);
-    if (m == static_cast<int>(i) && distance_to(arc, mid) < 2 * edge_) return c;  // its own image
     const Patch& q = cut.patches[static_cast<std::size_t>(m)];
     const SectionCurve* image = nullptr;
     double image_d = kInf;
@@ -461,6 +517,8 @@ Candidate Suggester::with_mirrored_dart(const SeamCut& cut, Candidate c, std::si
     const auto a = attach(both.seams, seam, image.path.front());
     if (!a || image.path.size() < 2) return c;
     image.path.front() = *a;
+    drop_close_anchors(image, kMinAnchorGap * edge_);
+    if (image.path.size() < 2 || image.path.front() == image.path.back()) return c;
     both.seams.push_back(std::move(image));
     return both;
 }
@@ -490,6 +548,8 @@ std::optional<Candidate> Suggester::dart_candidate(const SeamCut& cut, std::size
     const auto a = attach(c.seams, seam, s.path.front());
     if (!a) return std::nullopt;
     s.path.front() = *a;
+    drop_close_anchors(s, kMinAnchorGap * edge_);
+    if (s.path.size() < 2 || s.path.front() == s.path.back()) return std::nullopt;
     c.seams.push_back(std::move(s));
     return with_mirrored_dart(cut, std::move(c), piece);
 }
