@@ -410,7 +410,9 @@ struct Flattener {
                     d += r.w[k] * u.y * r.x[k][1];
                 }
                 // The rotation closest to the covariance [[a, b], [c, d]].
-                const double h = std::hypot(a + d, c - b);
+                // (sqrt, not std::hypot: these are mm², far from overflow, and hypot's care costs
+                // a sixth of a whole flattening.)
+                const double h = std::sqrt((a + d) * (a + d) + (c - b) * (c - b));
                 const double cs = h > 0 ? (a + d) / h : 1.0, sn = h > 0 ? (c - b) / h : 0.0;
                 for (int k = 0; k < 3; ++k) {
                     const double rx = cs * r.x[k][0] - sn * r.x[k][1], ry = sn * r.x[k][0] + cs * r.x[k][1];
@@ -683,7 +685,7 @@ struct Flattener {
         if (opt.remove_overlaps)
             out.overlap_iterations = remove_overlaps(p, loop, uv, {springs, spring_len, opt.keep_seam_lengths ? spring_w : 0.0},
                                                      {.margin_mm = opt.overlap_margin_mm}, progress, 0.99, 0.995).iterations;
-        out.iterations += spread_peaks(uv);
+        if (opt.spread_peaks) out.iterations += spread_peaks(uv);
         out.uv = std::move(uv);
         measure_strain(p, out);
         out.boundary_overlaps = check_layout(p, out.uv).boundary_crossings > 0;

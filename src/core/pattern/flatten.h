@@ -65,6 +65,10 @@ struct FlattenOptions {
     //! The overlap penalty (flatten_overlap.h) after ARAP when the outline crosses itself.
     bool remove_overlaps = true;
     double overlap_margin_mm = 0.5;
+    //! Strain peaks spread by reweighted ARAP after the rest (flatten.cpp, spread_peaks). Off,
+    //! with remove_overlaps off too, for a layout only measured or refined further (suggest_seams'
+    //! candidates, flatten_patches' first pass): a third to half of the cost of a piece.
+    bool spread_peaks = true;
 };
 
 //! Flattens `patch`; see the contract above. Throws TopologyError, InvalidInput, SolverError,

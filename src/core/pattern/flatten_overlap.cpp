@@ -340,7 +340,7 @@ OverlapResult remove_overlaps(const Patch& p, std::span<const std::uint32_t> loo
                 a += r.w[k] * u.x * r.x[k][0], bb += r.w[k] * u.x * r.x[k][1];
                 cc += r.w[k] * u.y * r.x[k][0], d += r.w[k] * u.y * r.x[k][1];
             }
-            const double h = std::hypot(a + d, cc - bb);
+            const double h = std::sqrt((a + d) * (a + d) + (cc - bb) * (cc - bb));  // as flatten.cpp
             const double cs = h > 0 ? (a + d) / h : 1.0, sn = h > 0 ? (cc - bb) / h : 0.0;
             for (int k = 0; k < 3; ++k) {
                 const double rx = cs * r.x[k][0] - sn * r.x[k][1], ry = sn * r.x[k][0] + cs * r.x[k][1];

@@ -171,6 +171,11 @@ std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const 
     // Pass 1: ARAP without the springs, to learn how much each seam edge wants to stretch.
     FlattenOptions plain = options;
     plain.keep_seam_lengths = false;
+    // Overlaps and strain peaks are seen to once a patch's layout is final (below): most patches
+    // are relaxed again in pass 2.
+    plain.remove_overlaps = false;
+    plain.spread_peaks = false;
+    std::vector<char> final(patches.size(), 0);
     std::vector<FlatPatch> out;
     std::vector<std::vector<std::vector<SideEdge>>> sides;
     std::map<std::uint64_t, std::tuple<double, double, int>> raw;  // shared edge -> both sides' l3, l2; sides
@@ -228,6 +233,7 @@ std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const 
         o.initial_uv = out[i].uv;
         o.edge_ratio = edge_targets(sides[i], ratio, none);
         out[i] = flatten(patches[i], o, &cb);
+        final[i] = 1;
     }
     // Pass 3: a side that could not reach its target (its outline would fold there, at a neck or
     // a concave bend, so the fold-free relaxation held it back) sets the scale for its seam: the
@@ -261,7 +267,20 @@ std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const 
         o.initial_uv = out[i].uv;
         o.edge_ratio = edge_targets(sides[i], ratio, scale);
         out[i] = flatten(patches[i], o, &cb);
+        final[i] = 1;
     }
+    // The patches pass 1 left as they were: their overlaps and peaks, from pass 1's layout.
+    if (options.remove_overlaps || options.spread_peaks)
+        for (std::size_t i = 0; i < patches.size(); ++i) {
+            if (final[i]) continue;
+            const ProgressCallback cb = stage(2 * patches.size() + i);
+            FlattenOptions o = options;
+            o.keep_seam_lengths = false;
+            o.initial_uv = out[i].uv;
+            const int before = out[i].iterations;
+            out[i] = flatten(patches[i], o, &cb);
+            out[i].iterations += before;
+        }
     return out;
 }
 

@@ -33,7 +33,10 @@ namespace easytoy {
 //! (10.9 -> 24 %) and stuffed two of them into 0.31 of the ball's volume. A piece that far from
 //! flat needs darts (auto_darts). A third pass: where a side could not reach its targets (its
 //! outline would fold, at a neck), its seam's targets are scaled down to what that side reached
-//! and its other sides are relaxed again to them. Progress runs over the three passes; the
+//! and its other sides are relaxed again to them. The first pass skips the overlap penalty and
+//! the spreading of strain peaks (options.remove_overlaps, spread_peaks): most patches are
+//! relaxed again, and those that are not get them from their first layout at the end (the
+//! teddy's patterns: 3.5 -> 2.5 s). Progress runs over the three passes; the
 //! springs' weight, iterations and start come from `options`. Same errors as flatten.
 std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options = {},
                                        const ProgressCallback* progress = nullptr);

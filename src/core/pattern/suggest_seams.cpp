@@ -559,6 +559,8 @@ const std::pair<double, FlatPatch>& Suggester::measure(const Patch& p, const Pro
     if (auto it = cache_.find(key); it != cache_.end()) return it->second;
     FlattenOptions plain;
     plain.keep_seam_lengths = false;
+    plain.remove_overlaps = false;  // only measured: the mean strain barely moves with these
+    plain.spread_peaks = false;
     std::pair<double, FlatPatch> entry{kInf, {}};
     try {
         entry.second = flatten(p, plain, &cb);
