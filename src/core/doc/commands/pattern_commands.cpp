@@ -137,6 +137,11 @@ SceneObject add_auto_darts(const SceneObject& o, const Document& doc, const std:
     return cur;
 }
 
+// A piece whose mean strain is over this is too far from flat for darts to help much (a
+// hemisphere is at about 10 %, and its darts bring it to 3 %; the elephant's front piece, with
+// the trunk inside it, was at 96 % and its darts made it worse).
+constexpr double kDartsCanHelp = 0.15;
+
 // The patterns step: the settings and, with auto_darts, the darts it added, as one undo step.
 class PatternsCommand : public Command {
 public:
@@ -224,7 +229,27 @@ std::unique_ptr<Command> make_patterns(const StepArgs& a, const Document& doc, c
         char buf[64];
         std::snprintf(buf, sizeof buf, "mean strain %.1f %% exceeds the %.1f %% target", 100 * strain,
                       100 * after.max_strain);
-        ctx.warn(p.name + ": " + buf + ": add darts or seams (Suggest cut in the Patterns dock)");
+        if (strain <= kDartsCanHelp) {
+            ctx.warn(p.name + ": " + buf + ": add darts or seams (Suggest cut in the Patterns dock)");
+            continue;
+        }
+        // Far from flat (a deep pocket, a limb inside the piece): darts only nibble at that. Where
+        // it strains most is where a seam is missing.
+        const Patch& patch_3d = set->objects[object].cut.patches[patch];
+        const FlatPatch& flat = set->objects[object].flats[patch];
+        std::size_t peak = 0;
+        for (std::size_t t = 1; t < flat.face_strain.size(); ++t)
+            if (flat.face_strain[t] > flat.face_strain[peak]) peak = t;
+        std::string where;
+        if (peak < patch_3d.triangles.size()) {
+            const auto& tri = patch_3d.triangles[peak];
+            const Vec3 c = (1.0 / 3) * (patch_3d.positions[tri[0]] + patch_3d.positions[tri[1]] + patch_3d.positions[tri[2]]);
+            char at[96];
+            std::snprintf(at, sizeof at, ", first where it strains most, around x=%.1f, y=%.1f, z=%.1f mm", c.x, c.y, c.z);
+            where = at;
+        }
+        ctx.warn(p.name + ": " + buf + ": too far from flat for darts; it needs seams (Suggest seams in the Patterns "
+                 "dock, or the Seam tool)" + where);
     }
     // And what would make a piece hard to cut or sew: each stage's check (pattern_check.h).
     for (const std::string& problem : pattern_problems(*set)) ctx.warn(problem);
