@@ -14,10 +14,6 @@ namespace {
 constexpr int kGrid = 24;
 constexpr double kStep = 0.85;             // each try is 15 % smaller
 
-bool overlap(const LabelBox& a, const LabelBox& b) {
-    return a.lo.x < b.hi.x && b.lo.x < a.hi.x && a.lo.y < b.hi.y && b.lo.y < a.hi.y;
-}
-
 bool segment_meets_box(Vec2 p, Vec2 q, const LabelBox& b) {
     const auto [t0, t1] = segment_in_box(p, q, b);
     return t0 <= t1;
@@ -55,6 +51,10 @@ struct Room {
 };
 
 }  // namespace
+
+bool overlap(const LabelBox& a, const LabelBox& b) {
+    return a.lo.x < b.hi.x && b.lo.x < a.hi.x && a.lo.y < b.hi.y && b.lo.y < a.hi.y;
+}
 
 std::pair<double, double> segment_in_box(Vec2 p, Vec2 q, const LabelBox& b) {
     // Liang–Barsky: clip the segment against the box's four sides.

@@ -47,6 +47,9 @@ std::pair<double, double> segment_in_box(Vec2 p, Vec2 q, const LabelBox& b);
 Vec2 free_spot(const std::vector<Vec2>& outline, const std::vector<LabelBox>& avoid, const std::vector<Vec2>& spots,
                double angle, double size_mm, std::size_t chars);
 
+//! Whether two boxes overlap (touching edges do not).
+bool overlap(const LabelBox& a, const LabelBox& b);
+
 //! The box a text of `chars` characters at cap height `size_mm` covers around the middle of its
 //! baseline `at`, written horizontally or (`angle` != 0) its bounding box when turned.
 LabelBox text_box(Vec2 at, double angle, double size_mm, std::size_t chars);

@@ -34,15 +34,35 @@ SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
     double tick = kNotchMm;
     for (double w : p.edge_allowance_mm)
         if (w > 0) tick = std::min(tick, 0.8 * w);
+    // Seam letters, then notch labels, each placed only where it clears those placed before (a
+    // darted muzzle has five darts' letters and notches within 20 mm): one that does not is tried
+    // at 70 %, then left out, except a seam's first letter on the piece, which is always written
+    // (the notch ticks stay, a label or two fewer is still a pattern; one over another is not).
+    std::vector<LabelBox> placed;
+    std::vector<std::string> letters;
+    auto place = [&](SheetText t, bool must) {
+        for (double k : {1.0, 0.7}) {
+            const LabelBox b = text_box(t.at, t.angle, t.size_mm * k, t.text.size());
+            const bool clear = std::none_of(placed.begin(), placed.end(), [&](const LabelBox& q) { return overlap(q, b); });
+            if (clear || (must && k < 1)) {
+                t.size_mm *= k;
+                placed.push_back(b);
+                s.texts.push_back(std::move(t));
+                return;
+            }
+        }
+    };
+    for (const SeamLabel& l : p.seam_labels) {
+        const Vec2 d = pl.apply_linear(l.direction);
+        const bool first = std::find(letters.begin(), letters.end(), l.label) == letters.end();
+        if (first) letters.push_back(l.label);
+        place({pl.apply(l.position), readable(std::atan2(d.y, d.x)), 3.5, l.label}, first);
+    }
     for (const Notch& n : p.notches) {
         const double len = tick;
         const Vec2 a = pl.apply(n.position), d = pl.apply_linear(n.normal);
         s.notches.push_back({a, a + len * d});
-        s.texts.push_back({a - 3.5 * d, readable(std::atan2(d.x, -d.y)), 2.5, n.label});
-    }
-    for (const SeamLabel& l : p.seam_labels) {
-        const Vec2 d = pl.apply_linear(l.direction);
-        s.texts.push_back({pl.apply(l.position), readable(std::atan2(d.y, d.x)), 3.5, l.label});
+        place({a - 3.5 * d, readable(std::atan2(d.x, -d.y)), 2.5, n.label}, false);
     }
     // The name over the count, as large as fits inside the piece clear of the notch and seam
     // labels (pattern/label_fit), down to kMinLabelScale of full size on a small or crowded piece.
