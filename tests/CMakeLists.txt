@@ -63,9 +63,10 @@ endforeach()
 # Session 12: the fish and the imported bear joined the owl when seam edges got ratios that vary
 # along their seam (flatten_patches.h). Session 13: spot.obj, when suggest_seams cut again a piece
 # that flattened with an edge over 50 % (it was at 65 %), and the bird, when mirrored seams ending
-# on one seam met it at one point (it had a 0.6 µm stretch "8 % apart"). The others and what they miss: docs/performance.md,
+# on one seam met it at one point (it had a 0.6 µm stretch "8 % apart"); the star, now with
+# auto_darts (1.7 %). The others and what they miss: docs/performance.md,
 # "Pattern corpus".
-foreach(toy bear_mesh bird fish owl spot)
+foreach(toy bear_mesh bird fish owl spot star)
   add_test(NAME corpus.${toy}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/patcheck_toy.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} ${toy})
   set_tests_properties(corpus.${toy} PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})

@@ -540,7 +540,9 @@ def owl():
 @toy
 def star():
     """Five-pointed star, 190 mm: outline sketched, the top point pulled longer by a control-point
-    drag (the part follows), inflated flat; a face painted. Outline seam: a front and a back piece."""
+    drag (the part follows), inflated flat; a face painted. Outline seam: a front and a back piece,
+    with auto_darts (the outline alone gives 3.7 %, over the target, and the warning says to add
+    darts)."""
     yellow = "#f5c842"
     s = [view("front"),
          sketch("c_star", star_outline(0, 0, 86, 46)),
@@ -552,7 +554,7 @@ def star():
          fill("star", "cheek_r", ellipse(20, -2, 5, 3.5, 10), PINK),
          curve("star", "smile", [[-8, -4], [0, -10], [8, -4]], BLACK, 1.5),
          {"op": "seam", "outline": "star"}]
-    return s + finish("star")
+    return s + finish("star", auto_darts=True)
 
 
 @toy

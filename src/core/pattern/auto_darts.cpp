@@ -193,6 +193,23 @@ private:
         }
     }
 
+    // The object cut and flattened with `candidate` (a dart, and its mirror image when `added` is
+    // 2). A dart and its image on the same piece that do not cut cleanly together (the snowman's
+    // front: they made a tube) are tried again without the image: the piece is its own twin, so
+    // nothing else stops matching. \throw as build
+    Build build_with_fallback(std::vector<Seam>& candidate, int& added, bool same_piece) const {
+        try {
+            return build(mesh_, candidate);
+        } catch (const OperationCancelled&) {
+            throw;
+        } catch (const std::exception&) {
+            if (added != 2 || !same_piece) throw;
+        }
+        candidate.pop_back();
+        added = 1;
+        return build(mesh_, candidate);
+    }
+
     void dart_piece(std::size_t i) {
         AutoDartsPiece& piece = result_.pieces[i];
         if (twin_of_[i] < n_) {
@@ -226,7 +243,7 @@ private:
             }
             Build next;
             try {
-                next = build(mesh_, candidate);
+                next = build_with_fallback(candidate, added, twin == i);
             } catch (const OperationCancelled&) {
                 throw;
             } catch (const std::exception&) {  // the dart made a piece that cannot be laid flat
