@@ -27,6 +27,10 @@ struct SymmetryPlane {
         p[axis] = 2 * offset - p[axis];
         return p;
     }
+    Vec3 mirror_direction(Vec3 d) const {
+        d[axis] = -d[axis];
+        return d;
+    }
 };
 
 //! Every local axis plane the mesh is symmetric about (see the contract; the best offset on each

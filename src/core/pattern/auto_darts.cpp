@@ -16,7 +16,6 @@ namespace easytoy {
 
 namespace {
 
-constexpr double kMirrorGapMm = 3.0;   // a dart's image closer than this is the dart itself
 constexpr double kMinPointGapMm = 0.1; // closer points add nothing but slivers
 
 // One build of the object: its cut and the flat pieces, as the patterns step makes them.
@@ -127,12 +126,9 @@ Seam suggested(const Mesh& mesh, const MeshPicker& picker, const std::vector<Sea
 
 std::optional<Seam> mirrored(const Mesh& mesh, const MeshPicker& picker, const std::vector<Seam>& seams,
                              const Seam& dart, const SymmetryPlane& plane, bool same_piece) {
+    if (same_piece && near_own_image(dart, plane)) return std::nullopt;
     std::vector<Vec3> points;
     for (const SurfaceAnchor& a : dart.path) points.push_back(plane.mirror(a.point));
-    if (same_piece)
-        for (const Vec3& q : points)
-            for (const SurfaceAnchor& a : dart.path)
-                if (norm(q - a.point) < kMirrorGapMm) return std::nullopt;
     return anchored(mesh, picker, seams, points);
 }
 
@@ -314,6 +310,14 @@ AutoDartsResult auto_darts(const Mesh& mesh, const std::vector<Seam>& seams, con
         throw InvalidInput("auto_darts: max_darts_per_piece must not be negative");
     DartSearch search(mesh, seams, options, progress);
     return search.run();
+}
+
+bool near_own_image(const Seam& dart, const SymmetryPlane& plane) {
+    constexpr double kGapMm = 3.0;
+    for (const SurfaceAnchor& q : dart.path)
+        for (const SurfaceAnchor& a : dart.path)
+            if (norm(plane.mirror(q.point) - a.point) < kGapMm) return true;
+    return false;
 }
 
 Seam dart_on_surface(const Mesh& mesh, const MeshPicker& picker, const std::vector<Seam>& seams,

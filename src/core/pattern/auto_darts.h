@@ -74,6 +74,12 @@ Seam dart_on_surface(const Mesh& mesh, const MeshPicker& picker, const std::vect
 Seam suggested_dart(const Mesh& mesh, const std::vector<Seam>& seams, const Patch& patch, const FlatPatch& flat,
                     double* length = nullptr);
 
+//! Whether the mirror image of `dart` across `plane` comes within 3 mm of the dart anywhere: a
+//! dart along the plane is its own mirror, and one whose tip reaches it would meet its image
+//! there and cut its piece in two. (auto_darts and suggest_seams mirror a dart on the piece the
+//! plane halves only when it does not.)
+bool near_own_image(const Seam& dart, const SymmetryPlane& plane);
+
 //! `dart` mirrored across `plane`, as dart_on_surface. On the same piece (`same_piece`: one the
 //! plane halves), nullopt when the image comes within 3 mm of the dart anywhere: a dart along the
 //! plane is its own mirror, and one whose tip reaches it would meet its image and cut the piece in

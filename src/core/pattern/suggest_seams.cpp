@@ -19,6 +19,7 @@
 #include "core/mesh/pick.h"
 #include "core/mesh/symmetry_plane.h"
 #include "core/ops/mesh_arrays.h"
+#include "core/pattern/auto_darts.h"
 #include "core/pattern/crease_seams.h"
 #include "core/pattern/flatten.h"
 #include "core/pattern/flatten_patches.h"
@@ -92,12 +93,6 @@ Frame symmetric_frame(Frame f, const SymmetryPlane& plane) {
         }
     }
     return f;
-}
-
-// A direction mirrored across the plane.
-Vec3 mirror_direction(Vec3 d, const SymmetryPlane& plane) {
-    d[plane.axis] = -d[plane.axis];
-    return d;
 }
 
 // Anchors closer than `gap` to the one kept before them add nothing but a stretch of seam too
@@ -477,7 +472,7 @@ Candidate Suggester::with_mirrored_section(const SeamCut& cut, Candidate c, cons
     const Patch& q = cut.patches[static_cast<std::size_t>(m)];
     const SectionCurve* image = nullptr;
     double image_d = kInf;
-    const auto curves = plane_section(q, plane_->mirror(origin), mirror_direction(normal, *plane_));
+    const auto curves = plane_section(q, plane_->mirror(origin), plane_->mirror_direction(normal));
     for (const SectionCurve& s : curves) {
         if (s.closed != arc.closed || (!s.closed && (s.end_seam[0] < 0 || s.end_seam[1] < 0))) continue;
         if (const double d = distance_to(s, mid); d < image_d) image_d = d, image = &s;
@@ -490,16 +485,12 @@ Candidate Suggester::with_mirrored_section(const SeamCut& cut, Candidate c, cons
 }
 
 Candidate Suggester::with_mirrored_dart(const SeamCut& cut, Candidate c, std::size_t i) const {
-    constexpr double kMirrorGapMm = 3.0;  // as auto_darts: a dart closer to its image is its own mirror
     const int m = mirror_piece(cut, i);
     if (m < 0 || c.seams.empty()) return c;
     const Seam& dart = c.seams.back();
+    if (m == static_cast<int>(i) && near_own_image(dart, *plane_)) return c;
     std::vector<Vec3> points;
     for (const SurfaceAnchor& a : dart.path) points.push_back(plane_->mirror(a.point));
-    if (m == static_cast<int>(i))
-        for (const Vec3& q : points)
-            for (const SurfaceAnchor& a : dart.path)
-                if (norm(q - a.point) < kMirrorGapMm) return c;
     Seam image;
     for (const Vec3& q : points) {
         const SurfaceHit h = picker_->closest_point(q);
