@@ -5,8 +5,10 @@
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 
 #include "core/doc/document.h"
+#include "core/doc/recipe.h"
 #include "core/model/primitive.h"
 #include "core/pattern/suggest_seams.h"
 #include "teddy_support.h"
@@ -27,6 +29,7 @@ void run(benchmark::State& state, const Mesh& mesh) {
     state.counters["darts"] = r.darts;
     state.counters["worst_strain_pct"] = 100 * r.worst_strain;
     state.counters["reached"] = r.reached;
+    state.counters["searched_faces"] = static_cast<double>(r.searched_faces);
 }
 
 void BM_SuggestSeamsSphere20k(benchmark::State& state) {
@@ -46,6 +49,36 @@ void BM_SuggestSeamsTeddyBody(benchmark::State& state) {
     run(state, body);
 }
 BENCHMARK(BM_SuggestSeamsTeddyBody)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+// Issue 19's speed target: `suggest_seams` plus `patterns` within 2 s for a 20k-triangle toy,
+// as a user runs them (the two recipe steps on a Document). The toys: the corpus's imported bear
+// (20,188 triangles) and spot.obj (5,856). One iteration: both steps remember their last result.
+void run_steps(benchmark::State& state, const nlohmann::json& import) {
+    const auto src = std::filesystem::path(__FILE__).parent_path().parent_path();
+    RecipeOptions o;
+    o.input_dir = src / "tests" / "corpus";
+    o.out_dir = std::filesystem::temp_directory_path();
+    Document doc;
+    run_recipe(doc, {{"easytoy_recipe", 1}, {"steps", {import}}}, o);
+    const std::string id = import["id"];
+    const nlohmann::json steps = {{"easytoy_recipe", 1},
+                                  {"steps",
+                                   {{{"op", "suggest_seams"}, {"object", id}, {"max_strain", 0.03}},
+                                    {{"op", "patterns"}, {"seam_allowance_mm", 6}, {"max_strain", 0.03}}}}};
+    for (auto _ : state) run_recipe(doc, steps, o);
+    state.counters["faces"] = static_cast<double>(doc.object(id).mesh->num_faces());
+    state.counters["seams"] = static_cast<double>(doc.object(id).seams.size());
+}
+
+void BM_SuggestSeamsAndPatternsBearMesh(benchmark::State& state) {
+    run_steps(state, {{"op", "import"}, {"id", "bear"}, {"path", "data/bear_bis.off"}, {"scale_to_mm", 200}});
+}
+BENCHMARK(BM_SuggestSeamsAndPatternsBearMesh)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+void BM_SuggestSeamsAndPatternsSpot(benchmark::State& state) {
+    run_steps(state, {{"op", "import"}, {"id", "spot"}, {"path", "data/spot.obj"}, {"scale_to_mm", 150}});
+}
+BENCHMARK(BM_SuggestSeamsAndPatternsSpot)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

@@ -214,6 +214,49 @@ TEST(SuggestSeams, KeepsExistingSeamsAndJoinsThem) {
     }
 }
 
+TEST(SuggestSeams, CoarseSearchGivesSeamsOnTheMeshItself) {
+    // A 20k-face sphere (edge 1.9 mm) is searched on a 3,000-face copy (search_faces) and the
+    // seams carried back. The same bounds as above hold (3 % needs 3 to 8 lune-like pieces, here
+    // 4 to 8 with the user's equator), and what comes back is a seam of this mesh: every anchor on
+    // one of its faces, where its barycentric weights put it, and every open proposal ending on
+    // the equator at one of the equator's own anchors or on another proposal.
+    const Mesh fine = make_primitive(PrimitiveShape::Sphere, {0, 0, 0}, {2 * test::R, 2 * test::R, 2 * test::R},
+                                     {.edge_mm = 1.9});
+    ASSERT_GT(fine.num_faces(), 2 * SuggestSeamsOptions{}.search_faces);
+    MeshPicker picker(fine);
+    const std::vector<Seam> existing{test::equator(picker, 48)};
+    const SuggestSeamsResult r = suggest_seams(fine, existing, {.creases = false});
+    std::cout << "20k sphere with an equator, coarse search: " << r.message << ", " << r.darts << " darts, found on "
+              << r.searched_faces << " faces\n";
+    EXPECT_TRUE(r.reached) << r.message;
+    EXPECT_LT(r.searched_faces, fine.num_faces() / 2);  // the copy's seams were used, not a search on the mesh
+    expect_named(r, existing);
+    for (const Seam& s : r.seams)
+        for (const SurfaceAnchor& a : s.path) {
+            ASSERT_LT(a.face, fine.num_faces());
+            const auto c = fine.corners(FaceId(a.face));
+            const Vec3 at = a.barycentric.x * fine.position(c[0]) + a.barycentric.y * fine.position(c[1]) +
+                            a.barycentric.z * fine.position(c[2]);
+            EXPECT_LT(norm(at - a.point), 1e-6) << "seam " << s.id;
+            EXPECT_NEAR(norm(a.point), test::R, 0.1) << "seam " << s.id;  // on the sphere (chord error ~0.01 mm)
+        }
+    const Check c = recut(fine, existing, r);
+    EXPECT_LE(c.worst, 0.03);
+    EXPECT_GE(c.cut.patches.size(), 4u);
+    EXPECT_LE(c.cut.patches.size(), 8u);
+    for (const Seam& s : r.seams) {
+        if (s.closed) continue;
+        for (const SurfaceAnchor& end : {s.path.front(), s.path.back()}) {
+            bool on = false;
+            for (const SurfaceAnchor& a : existing[0].path) on = on || a == end;
+            for (const Seam& t : r.seams)
+                if (&t != &s)
+                    for (const SurfaceAnchor& a : t.path) on = on || a == end;
+            EXPECT_TRUE(on || r.darts > 0) << "seam " << s.id << " ends off every other seam";
+        }
+    }
+}
+
 TEST(SuggestSeams, CancelThrowsOperationCancelled) {
     const Mesh& sphere = test::sphere();
     int calls = 0;

@@ -144,6 +144,12 @@ def curve(obj, lid, pts, color, width=2.0):
     return {"op": "paint_curve", "object": obj, "id": lid, "points": pts, "color": color, "width": width}
 
 
+def suggest(obj):
+    """suggest_seams on top of the seams drawn so far (they are kept): how a user gets a toy whose
+    outline alone strains too much down to the target."""
+    return [{"op": "suggest_seams", "object": obj, "max_strain": MAX_STRAIN}]
+
+
 def finish(name, auto_darts=False):
     p = {"op": "patterns", "seam_allowance_mm": 6, "paper": "A4", "max_strain": MAX_STRAIN}
     if auto_darts:
@@ -164,7 +170,7 @@ def toy(fn):
 def bear():
     """Teddy bear, 200 mm: body and head inflated in the front view, legs sketched in the right view,
     nine parts merged, made symmetric, an arm raised (articulate), the tummy refined and smoothed,
-    face painted; outline seam and patterns with auto_darts."""
+    face painted; outline seam, suggest_seams on top of it, and patterns with auto_darts."""
     brown, light = "#9b6b43", "#e3c39d"
     s = [view("front"),
          sketch("c_body", egg(0, 0, 48, 58, 0.12)), inflate("bear", "c_body", 0.8, brown, 3),
@@ -201,14 +207,15 @@ def bear():
          fill("bear", "nose", ellipse(0, 86, 6, 4, 12), BLACK),
          curve("bear", "mouth", [[-7, 75], [-3, 72.5], [0, 74], [3, 72.5], [7, 75]], BLACK, 1.2),
          {"op": "seam", "outline": "bear"}]
-    return s + finish("bear", auto_darts=True)
+    return s + suggest("bear") + finish("bear", auto_darts=True)
 
 
 @toy
 def bunny():
     """Bunny, 230 mm: body, head and long ears inflated, feet, arms and tail primitives; nine parts
     merged (the tail from the back view), symmetric, the right ear bent down with articulate,
-    painted; outline seam and patterns with auto_darts (the issue's failing case)."""
+    painted; outline seam (the issue's failing case), suggest_seams on top of it, patterns with
+    auto_darts."""
     fur, pink = "#ece6dc", PINK
     s = [view("front"),
          sketch("c_body", egg(0, 0, 45, 55, 0.15)), inflate("bunny", "c_body", 0.85, fur, 3),
@@ -241,7 +248,7 @@ def bunny():
          fill("bunny", "inner_ear", ellipse(-19, 145, 6, 28, 14, 10), pink),
          fill("bunny", "belly", ellipse(0, -10, 24, 30), WHITE),
          {"op": "seam", "outline": "bunny"}]
-    return s + finish("bunny", auto_darts=True)
+    return s + suggest("bunny") + finish("bunny", auto_darts=True)
 
 
 @toy
@@ -249,7 +256,7 @@ def cat():
     """Sitting cat, 200 mm: body and head inflated, cone ears, merged and made symmetric, the bottom
     cut flat, a muzzle pushed out (disk), a curled tail inflated beside it and merged; eyes, nose,
     whiskers and stripes painted. Seams drawn by hand down the middle from the front and the back
-    (a left and a right half), patterns with auto_darts."""
+    (a left and a right half), suggest_seams on top of them, patterns with auto_darts."""
     orange, dark = "#e8a25a", "#b86b2a"
     tail = tube([(32, -36), (58, -40), (78, -30), (88, -8), (84, 14), (72, 26)], [16, 15, 14, 13, 12, 11])
     s = [view("front"),
@@ -283,13 +290,14 @@ def cat():
          {"op": "seam", "points": [[0, 140], [0, 60], [0, -60]]},
          view("back"),
          {"op": "seam", "points": [[0, 140], [0, 60], [0, -60]]}]
-    return s + finish("cat", auto_darts=True)
+    return s + suggest("cat") + finish("cat", auto_darts=True)
 
 
 @toy
 def snowman():
     """Snowman, 150 mm: two spheres (100 and 70 mm, centres 70 mm apart: the issue's case) merged, the
-    bottom cut flat, the neck smoothed locally, face, buttons and a scarf painted; outline seam."""
+    bottom cut flat, the neck smoothed locally, face, buttons and a scarf painted; outline seam, then
+    suggest_seams on top of it."""
     s = [view("front"),
          prim("snowman", "sphere", [100, 100, 100], [0, 0, 0], "#fbfbf8", 2.5),
          prim("head", "sphere", [70, 70, 70], [0, 70, 0], "#fbfbf8", 2.0),
@@ -306,7 +314,7 @@ def snowman():
          fill("snowman", "button_3", ellipse(0, -10, 4, 4, 10), BLACK),
          fill("snowman", "scarf", [[-34, 47], [34, 47], [32, 36], [-32, 36]], "#c8323c"),
          {"op": "seam", "outline": "snowman"}]
-    return s + finish("snowman")
+    return s + suggest("snowman") + finish("snowman")
 
 
 @toy
@@ -379,7 +387,7 @@ def dinosaur():
     the back view: five parts), made exactly symmetric from the top view, the tail raised with
     articulate, a bump pulled on the back (disk); eye, smile and spots painted. Seams drawn by hand
     along the spine in the top view and along the belly in the bottom view (a left and a right half),
-    patterns with auto_darts."""
+    suggest_seams on top of them, patterns with auto_darts."""
     green, spot = "#6bb45a", "#3f7f34"
     body = [[-150, 12], [-110, 22], [-60, 42], [-20, 58], [20, 60], [48, 74], [60, 98], [76, 112], [100, 112],
             [114, 102], [108, 92], [86, 88], [72, 78], [62, 52], [44, 18], [10, 6], [-30, 4], [-80, 6], [-120, 6]]
@@ -409,7 +417,7 @@ def dinosaur():
         s.append(fill("dino", "spot_%d" % i, ellipse(x, y, 6, 5, 12), spot))
     s += [view("top"), {"op": "seam", "points": [[-170, 0], [140, 0]]},
           view("bottom"), {"op": "seam", "points": [[-170, 0], [140, 0]]}]
-    return s + finish("dinosaur", auto_darts=True)
+    return s + suggest("dino") + finish("dinosaur", auto_darts=True)
 
 
 @toy
@@ -453,7 +461,7 @@ def elephant():
     """Elephant with a trunk, 185 mm tall: head and big ears inflated in the front view, body and a
     trunk sketched in the right view, four cylinder legs; nine parts merged (from the right, front and
     back views), made symmetric, the trunk tip curled with articulate; eyes, inner ears and toenails
-    painted. Outline seam from the front, patterns with auto_darts."""
+    painted. Outline seam from the front, suggest_seams on top of it, patterns with auto_darts."""
     grey, pink, nail = "#9aa3ad", "#f0b8c0", "#f1ead8"
     trunk = tube([(-20, 64), (-40, 42), (-50, 16), (-52, -6), (-60, -22), (-74, -22)], [28, 26, 22, 18, 15, 13])
     s = [view("front"),
@@ -491,7 +499,7 @@ def elephant():
     for i, x in enumerate([-38, -32, -26, 26, 32, 38]):
         s.append(fill("elephant", "nail_%d" % i, ellipse(x, -60, 2.5, 3, 8), nail))
     s += [{"op": "seam", "outline": "elephant"}]
-    return s + finish("elephant", auto_darts=True)
+    return s + suggest("elephant") + finish("elephant", auto_darts=True)
 
 
 @toy
@@ -562,7 +570,7 @@ def ring():
     """Ring (a doughnut, genus 1), 150 mm: an outline and a hole inflated together; pink icing and
     sprinkles painted. Seams: the outline from the front (the outer rim), a closed seam drawn around
     the hole (two annuli), then a stroke across the top of the ring in the front view and another in
-    the back view, so each annulus is cut open into a disk."""
+    the back view, so each annulus is cut open into a disk; suggest_seams on top of them."""
     dough, icing = "#d9a066", "#f29ac0"
     wavy = []
     for k in range(24):
@@ -585,7 +593,7 @@ def ring():
           {"op": "seam", "points": [[0, 86], [0, 16]]},
           view("back"),
           {"op": "seam", "points": [[0, 86], [0, 16]]}]
-    return s + finish("ring")
+    return s + suggest("ring") + finish("ring")
 
 
 @toy

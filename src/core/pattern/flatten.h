@@ -69,6 +69,7 @@ struct FlattenOptions {
     //! with remove_overlaps off too, for a layout only measured or refined further (suggest_seams'
     //! candidates, flatten_patches' first pass): a third to half of the cost of a piece.
     bool spread_peaks = true;
+    friend bool operator==(const FlattenOptions&, const FlattenOptions&) = default;
 };
 
 //! Flattens `patch`; see the contract above. Throws TopologyError, InvalidInput, SolverError,

@@ -3,11 +3,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <tuple>
 #include <utility>
 #include <vector>
+
+#include "core/util/errors.h"
 
 namespace easytoy {
 
@@ -158,10 +162,9 @@ std::vector<std::pair<std::uint64_t, double>> edge_targets(const std::vector<std
     return out;
 }
 
-}  // namespace
 
-std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options,
-                                       const ProgressCallback* progress) {
+std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const FlattenOptions& options,
+                                   const ProgressCallback* progress) {
     const double steps = 3.0 * static_cast<double>(std::max<std::size_t>(1, patches.size()));
     auto stage = [&](std::size_t k) {
         return ProgressCallback([progress, k, steps](double f) {
@@ -282,6 +285,35 @@ std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const 
             out[i].iterations += before;
         }
     return out;
+}
+
+// The last results (see the header): the inputs kept whole and compared exactly, not hashed.
+struct Remembered {
+    std::vector<Patch> patches;
+    FlattenOptions options;
+    std::vector<FlatPatch> flats;
+};
+constexpr std::size_t kRemembered = 2;
+std::mutex remembered_mutex;
+std::deque<Remembered> remembered;  // newest first
+
+}  // namespace
+
+std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options,
+                                       const ProgressCallback* progress) {
+    {
+        std::lock_guard lock(remembered_mutex);
+        for (const Remembered& r : remembered)
+            if (r.options == options && r.patches == patches) {
+                if (progress && *progress && !(*progress)(1.0)) throw OperationCancelled();
+                return r.flats;
+            }
+    }
+    std::vector<FlatPatch> flats = flatten_all(patches, options, progress);
+    std::lock_guard lock(remembered_mutex);
+    remembered.push_front({patches, options, flats});
+    if (remembered.size() > kRemembered) remembered.pop_back();
+    return flats;
 }
 
 }  // namespace easytoy

@@ -38,6 +38,9 @@ namespace easytoy {
 //! relaxed again, and those that are not get them from their first layout at the end (the
 //! teddy's patterns: 3.5 -> 2.5 s). Progress runs over the three passes; the
 //! springs' weight, iterations and start come from `options`. Same errors as flatten.
+//! The last two results are remembered (thread-safe; the input is compared whole, O(n)): the
+//! result depends on nothing else, and the patterns step after suggest_seams, or a second export,
+//! flattens the very patches that were just flattened (the teddy body: 1.9 s saved).
 std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options = {},
                                        const ProgressCallback* progress = nullptr);
 

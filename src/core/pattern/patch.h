@@ -29,6 +29,7 @@ struct Patch {
     //! For every boundary edge loops[l][i] -> loops[l][(i+1) % n], the seam it lies on
     //! (index into the seam list), or -1 for an open border of the surface.
     std::vector<std::vector<int>> boundary_seam;
+    friend bool operator==(const Patch&, const Patch&) = default;
 };
 
 //! A patch laid flat: the sewing pattern piece's triangles (pattern/flatten).

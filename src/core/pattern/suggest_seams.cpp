@@ -18,6 +18,7 @@
 #include "core/mesh/normals.h"
 #include "core/mesh/pick.h"
 #include "core/mesh/symmetry_plane.h"
+#include "core/ops/band.h"
 #include "core/ops/mesh_arrays.h"
 #include "core/pattern/auto_darts.h"
 #include "core/pattern/crease_seams.h"
@@ -108,6 +109,24 @@ void drop_close_anchors(Seam& s, double gap) {
     s.path = std::move(kept);
 }
 
+// Whether every anchor of `a` lies within `gap` of the polyline of `b`: a mirror image that runs
+// along its original (a section lying in the mirror plane, on a piece the plane does not halve)
+// would cut a sliver between the two, or nothing at all.
+bool runs_along(const Seam& a, const Seam& b, double gap) {
+    if (b.path.empty()) return false;
+    const std::size_t n = b.path.size(), segments = b.closed ? n : n - 1;
+    for (const SurfaceAnchor& q : a.path) {
+        double d = norm(q.point - b.path.front().point);
+        for (std::size_t i = 0; i < segments && d >= gap; ++i) {
+            const Vec3 o = b.path[i].point, e = b.path[(i + 1) % n].point - o;
+            const double t = std::clamp(dot(q.point - o, e) / std::max(dot(e, e), 1e-300), 0.0, 1.0);
+            d = std::min(d, norm(o + t * e - q.point));
+        }
+        if (d >= gap) return false;
+    }
+    return true;
+}
+
 // Cuts still needed to make a patch a disk: 2g + b − 1 with b borders, 1 for a closed sphere.
 int cuts_needed(const DiskCheck& t) {
     const int genus = std::max(0, (2 - t.boundary_loops - t.euler) / 2);
@@ -152,20 +171,23 @@ struct Candidate {
 
 class Suggester {
 public:
-    Suggester(const Mesh& mesh, const std::vector<Seam>& existing, const SuggestSeamsOptions& options,
-              const ProgressCallback* progress)
-        : mesh_(mesh), options_(options), progress_(progress), n_user_(existing.size()), seams_(existing) {
+    //! `creases`: the crease seams to try in step 1 (none: skipped); `plane`: the object's mirror
+    //! plane (none: no mirroring).
+    Suggester(const Mesh& mesh, const std::vector<Seam>& existing, std::vector<Seam> creases,
+              std::optional<SymmetryPlane> plane, const SuggestSeamsOptions& options, const ProgressCallback* progress)
+        : mesh_(mesh), options_(options), progress_(progress), n_user_(existing.size()), seams_(existing),
+          creases_(std::move(creases)), plane_(plane) {
         normals_ = vertex_normals(mesh);
-        const SurfaceMesh& sm = mesh.surface();
-        double sum = 0;
-        std::size_t n = 0;
-        for (EdgeId e : sm.edges()) sum += norm(mesh.position(sm.vertex(e, 0)) - mesh.position(sm.vertex(e, 1))), ++n;
-        edge_ = n > 0 ? sum / static_cast<double>(n) : 1.0;
-        if (options.symmetric) plane_ = find_symmetry_plane(mesh);
+        edge_ = mean_edge_length(mesh);
         if (plane_) picker_ = std::make_unique<MeshPicker>(mesh);
     }
 
     SuggestSeamsResult run();
+    //! The existing seams are a coarse search's carried back: step 4 first.
+    Suggester& continue_from_coarse() {
+        verify_first_ = true;
+        return *this;
+    }
 
 private:
     void report(double f) const {
@@ -217,6 +239,8 @@ private:
     const ProgressCallback* progress_;
     std::size_t n_user_;
     std::vector<Seam> seams_;
+    std::vector<Seam> creases_;
+    bool verify_first_ = false;  // set by continue_from_coarse()
     std::vector<char> is_dart_;  // per proposal
     std::vector<Vec3> normals_;
     double edge_ = 1;
@@ -479,7 +503,7 @@ Candidate Suggester::with_mirrored_section(const SeamCut& cut, Candidate c, cons
     }
     if (!image || image_d > 2 * edge_) return c;
     auto both = from_points(cut, q, image->points, image->closed, image->end_seam, c.seams);
-    if (!both) return c;
+    if (!both || runs_along(both->seams.back(), c.seams.back(), 2 * edge_)) return c;
     both->dart = c.dart;
     return std::move(*both);
 }
@@ -509,7 +533,8 @@ Candidate Suggester::with_mirrored_dart(const SeamCut& cut, Candidate c, std::si
     if (!a || image.path.size() < 2) return c;
     image.path.front() = *a;
     drop_close_anchors(image, kMinAnchorGap * edge_);
-    if (image.path.size() < 2 || image.path.front() == image.path.back()) return c;
+    if (image.path.size() < 2 || image.path.front() == image.path.back() || runs_along(image, dart, 2 * edge_))
+        return c;
     both.seams.push_back(std::move(image));
     return both;
 }
@@ -604,9 +629,9 @@ SuggestSeamsResult Suggester::run() {
     const double target = options_.max_strain;
     report(0);
     // 1. Creases (kept only if the mesh can be cut along them).
-    if (options_.creases) {
+    if (!creases_.empty()) {
         std::vector<Seam> with = seams_;
-        for (Seam& s : crease_seams(mesh_, options_.crease_angle_deg)) with.push_back(std::move(s));
+        for (Seam& s : creases_) with.push_back(std::move(s));
         if (with.size() > seams_.size()) {
             try {
                 (void)cut_along_seams(mesh_, with);
@@ -662,16 +687,28 @@ SuggestSeamsResult Suggester::run() {
     // 3. Strain: cut the worst piece until all are under the target.
     std::set<std::uint64_t> stuck;
     std::unordered_map<std::uint64_t, double> verified;  // flatten_patches' strain, where higher
+    // Pieces flatten_patches last found under the target (and not overstretched anywhere): not
+    // measured again by plain ARAP, which could only say they are fine. A neighbour's new seam can
+    // still push one over (its seams' ratios change): step 4 then finds it, and it is measured.
+    // Seams carried back from a coarse search start with every piece unknown: step 4 first.
+    std::set<std::uint64_t> passed;
+    bool all_unknown = verify_first_;
     SuggestSeamsResult result;
     int verifications = 0;
     double done = 0.1;
     for (int step = 0;; ++step) {
         std::vector<double> strain(cut.patches.size());
+        std::vector<char> unmeasured(cut.patches.size(), 0);
         for (std::size_t i = 0; i < cut.patches.size(); ++i) {
             const std::uint64_t key = fingerprint(cut.patches[i]);
+            if (all_unknown || passed.count(key)) {
+                unmeasured[i] = 1;
+                continue;
+            }
             strain[i] = measure(cut.patches[i], window(done, done)).first;
             if (auto it = verified.find(key); it != verified.end()) strain[i] = std::max(strain[i], it->second);
         }
+        all_unknown = false;
         std::size_t worst = cut.patches.size();
         for (std::size_t i = 0; i < cut.patches.size(); ++i)
             if (strain[i] > target && !stuck.count(fingerprint(cut.patches[i])) &&
@@ -692,25 +729,35 @@ SuggestSeamsResult Suggester::run() {
             } catch (const Error& e) {
                 failure = e.what();
             }
+            const bool any_unmeasured = std::any_of(unmeasured.begin(), unmeasured.end(), [](char u) { return u; });
+            if (any_unmeasured && !failure.empty()) {  // reported with plain ARAP's figures: measure them
+                passed.clear();
+                continue;
+            }
             bool again = false;
             int blown = 0;
             result.piece_strain.clear();
             for (std::size_t i = 0; i < cut.patches.size(); ++i) {
+                const std::uint64_t key = fingerprint(cut.patches[i]);
                 const double s = failure.empty() ? flats[i].mean_edge_strain : strain[i];
+                const double plain = unmeasured[i] ? s : strain[i];  // not measured: taken as the same
+                const bool over_edge = failure.empty() && flats[i].max_edge_strain > kMaxEdgeStrain;
                 result.piece_strain.push_back(s);
+                if (failure.empty() && s <= target && !over_edge) passed.insert(key);
+                else passed.erase(key);
                 // Tying the seam sides raises the strain a little; far more than that is the
                 // flattening failing on the piece (plain ARAP laid it out fine), which more seams
-                // would not cure: reported, not chased.
-                if (s > 4 * target && s > 4 * strain[i]) {
+                // would not cure: reported, not chased. A piece no seam helped (stuck) is not
+                // flattened again for nothing.
+                if (s > 4 * target && s > 4 * plain) {
                     ++blown;
-                } else if (s > target && s > strain[i] && !full) {
-                    verified[fingerprint(cut.patches[i])] = s;
+                } else if (s > target && (unmeasured[i] || s > strain[i]) && !full && !stuck.count(key)) {
+                    verified[key] = s;
                     again = true;
-                } else if (failure.empty() && flats[i].max_edge_strain > kMaxEdgeStrain && !full &&
-                           !stuck.count(fingerprint(cut.patches[i])) && strain[i] <= target) {
+                } else if (over_edge && !full && !stuck.count(key) && plain <= target) {
                     // An edge stretched past what can be cut and sewn (pattern_check's limit)
                     // makes the piece count as over the target: cut it once more.
-                    verified[fingerprint(cut.patches[i])] = target * (1 + 1e-6);
+                    verified[key] = target * (1 + 1e-6);
                     again = true;
                 }
             }
@@ -796,6 +843,192 @@ SuggestSeamsResult Suggester::run() {
     return result;
 }
 
+// The seams moved onto `to` (the closest point of each anchor; normals from `to_normals`). The
+// coarse search's seams come back onto the mesh this way, within the re-meshing's error.
+std::vector<Seam> carried(std::vector<Seam> seams, const Mesh& to, const std::vector<Vec3>& to_normals,
+                          const MeshPicker& picker) {
+    for (Seam& s : seams)
+        for (SurfaceAnchor& a : s.path) a = anchor_on_face(to, to_normals, picker.closest_point(a.point).face, a.point);
+    return seams;
+}
+
+// A proposal of the coarse search ending on an existing seam ends at an anchor of that seam's
+// coarse copy: it gets the seam's own anchor back, so that it ends exactly on the seam.
+void snap_ends_to(std::vector<Seam>& proposals, const std::vector<Seam>& existing_coarse,
+                  const std::vector<Seam>& existing) {
+    for (Seam& p : proposals) {
+        if (p.closed || p.path.empty()) continue;
+        for (SurfaceAnchor* end : {&p.path.front(), &p.path.back()})
+            for (std::size_t i = 0; i < existing.size(); ++i)
+                for (std::size_t k = 0; k < existing_coarse[i].path.size(); ++k)
+                    if (existing_coarse[i].path[k].point == end->point) *end = existing[i].path[k];
+    }
+}
+
+// Seam ends that the coarse cut joined to a seam passing within a fraction of a coarse edge of
+// them (seam_cut takes a vertex or an edge that close: a dart's tip 0.07 mm from a seam closed a
+// piece off there) are put on that seam here, where the finer mesh would leave the gap open and
+// the pieces joined: the end moves to its nearest point on the other seam's polyline, which gets
+// that anchor too (or the end takes the seam's own anchor when one is as close). The first `fixed`
+// seams (the user's) are not changed: an end joins them at their nearer anchor.
+void join_near_ends(std::vector<Seam>& seams, std::size_t fixed, double gap, const Mesh& mesh,
+                    const std::vector<Vec3>& normals, const MeshPicker& picker) {
+    for (std::size_t k = fixed; k < seams.size(); ++k) {
+        if (seams[k].closed || seams[k].path.size() < 2) continue;
+        for (int which = 0; which < 2; ++which) {
+            const SurfaceAnchor end = which ? seams[k].path.back() : seams[k].path.front();
+            std::size_t best_seam = seams.size(), best_segment = 0;
+            double best_d = gap, best_t = 0;
+            bool on_anchor = false;
+            for (std::size_t j = 0; j < seams.size() && !on_anchor; ++j) {
+                if (j == k) continue;
+                const auto& path = seams[j].path;
+                const std::size_t n = path.size(), segments = seams[j].closed ? n : n - 1;
+                on_anchor = std::find(path.begin(), path.end(), end) != path.end();
+                for (std::size_t i = 0; i < segments && !on_anchor; ++i) {
+                    const Vec3 o = path[i].point, e = path[(i + 1) % n].point - o;
+                    const double t = std::clamp(dot(end.point - o, e) / std::max(dot(e, e), 1e-300), 0.0, 1.0);
+                    if (const double d = norm(o + t * e - end.point); d < best_d)
+                        best_d = d, best_seam = j, best_segment = i, best_t = t;
+                }
+            }
+            if (on_anchor || best_seam == seams.size()) continue;
+            auto& path = seams[best_seam].path;
+            const std::size_t n = path.size();
+            const SurfaceAnchor& a = path[best_segment];
+            const SurfaceAnchor& b = path[(best_segment + 1) % n];
+            SurfaceAnchor joint;
+            if (best_seam < fixed) {
+                joint = best_t < 0.5 ? a : b;
+            } else if (best_t * norm(b.point - a.point) < 0.1 * gap) {
+                joint = a;
+            } else if ((1 - best_t) * norm(b.point - a.point) < 0.1 * gap) {
+                joint = b;
+            } else {
+                const Vec3 q = a.point + best_t * (b.point - a.point);
+                joint = anchor_on_face(mesh, normals, picker.closest_point(q).face, q);
+                path.insert(path.begin() + static_cast<std::ptrdiff_t>(best_segment + 1), joint);
+            }
+            (which ? seams[k].path.back() : seams[k].path.front()) = joint;
+        }
+    }
+}
+
+// Anchors of the proposals (seams `fixed` on) closer than `gap` to the one kept before them are
+// dropped, as drop_close_anchors does, except where a seam ends (a junction), which is kept and
+// its too-close neighbour dropped instead. Two crossings of a coarse edge a hair apart (the
+// section passing by a coarse vertex) came back 0.09 mm apart on the mesh, with a dart ending on
+// one of them: the seam cut there left a stretch of 0.014 mm between pieces, "3.3 % apart".
+void thin_anchors(std::vector<Seam>& seams, std::size_t fixed, double gap) {
+    std::vector<SurfaceAnchor> ends;
+    for (const Seam& s : seams)
+        if (!s.closed && !s.path.empty()) ends.push_back(s.path.front()), ends.push_back(s.path.back());
+    auto junction = [&ends](const SurfaceAnchor& a) { return std::find(ends.begin(), ends.end(), a) != ends.end(); };
+    for (std::size_t k = fixed; k < seams.size(); ++k) {
+        Seam& s = seams[k];
+        if (s.path.size() < 3) continue;
+        std::vector<SurfaceAnchor> kept{s.path.front()};
+        for (std::size_t i = 1; i < s.path.size(); ++i) {
+            const SurfaceAnchor& a = s.path[i];
+            const bool last = i + 1 == s.path.size(), held = last || junction(a);
+            if (norm(a.point - kept.back().point) >= gap) {
+                kept.push_back(a);
+            } else if (held && kept.size() > 1 && !junction(kept.back())) {
+                kept.back() = a;
+            } else if (held) {
+                kept.push_back(a);  // two junctions (or an end) that close: both stay
+            }
+        }
+        if (s.closed && kept.size() > 3 && norm(kept.back().point - kept.front().point) < gap && !junction(kept.back()))
+            kept.pop_back();
+        if (kept.size() >= (s.closed ? 3u : 2u)) s.path = std::move(kept);
+    }
+}
+
+// Whether `seams` cut `mesh` into `pieces` disks with no sliver merged away: what the coarse
+// search's seams carried back must do, the pieces it found and measured. A merged toy's coarse
+// copy can differ there: seams that run a hair apart cut slivers that seam_cut merges on one mesh
+// and not the other (the bird: 8 pieces on the copy, 17 on the mesh).
+bool cuts_the_same(const Mesh& mesh, const std::vector<Seam>& seams, int pieces) {
+    try {
+        const SeamCut cut = cut_along_seams(mesh, seams);
+        return static_cast<int>(cut.patches.size()) == pieces && cut.slivers_merged == 0 &&
+               std::all_of(cut.topology.begin(), cut.topology.end(), [](const DiskCheck& t) { return t.is_disk; });
+    } catch (const Error&) {
+        return false;
+    }
+}
+
+// The copy the coarse search runs on: the mesh re-meshed isotropically (ops/band remesh_patch)
+// at the edge length that gives about `search_faces` equilateral triangles over its area, its
+// creases kept. Isotropic, not simplified (ops/simplify): QEM's long thin triangles where the
+// surface is flat are what seam_cut welds and flattening strains on (the cat's search ran for
+// minutes in seam_cut's weld). Empty if re-meshing fails. O(n), ~0.13 s for the teddy's body.
+Mesh coarse_copy(const Mesh& mesh, const SuggestSeamsOptions& options) {
+    double area = 0;
+    for (FaceId f : mesh.surface().faces()) {
+        const auto c = mesh.corners(f);
+        area += 0.5 * norm(cross(mesh.position(c[1]) - mesh.position(c[0]), mesh.position(c[2]) - mesh.position(c[0])));
+    }
+    const double edge = std::sqrt(4 * area / (std::sqrt(3.0) * static_cast<double>(options.search_faces)));
+    Mesh coarse = mesh;
+    std::vector<FaceId> faces(coarse.surface().faces().begin(), coarse.surface().faces().end());
+    try {
+        if (!remesh_patch(coarse, faces, edge, 3, nullptr, options.crease_angle_deg)) return {};
+    } catch (const Error&) {
+        return {};
+    }
+    coarse.compact();
+    return coarse;
+}
+
+// Phase: the whole search on a coarse copy of the mesh (coarse_copy), its
+// seams carried back onto the mesh and the search continued there from them (usually only its
+// step 4: the pieces flattened at full resolution). nullopt when the search on the copy misses
+// the target, its seams do not cut the mesh into the same pieces (cuts_the_same), or the
+// re-meshing fails: then the search runs on the mesh itself, as if there were no copy.
+std::optional<SuggestSeamsResult> coarse_search(const Mesh& mesh, const std::vector<Seam>& existing,
+                                                const std::vector<Seam>& creases, std::optional<SymmetryPlane> plane,
+                                                const SuggestSeamsOptions& options, const ProgressCallback* progress) {
+    Mesh coarse = coarse_copy(mesh, options);
+    if (coarse.empty()) return std::nullopt;
+    const std::vector<Vec3> coarse_normals = vertex_normals(coarse), normals = vertex_normals(mesh);
+    const MeshPicker coarse_picker(coarse), picker(mesh);
+    const std::vector<Seam> existing_c = carried(existing, coarse, coarse_normals, coarse_picker);
+    auto window = [progress](double lo, double hi) -> ProgressCallback {
+        return [progress, lo, hi](double f) { return !(progress && *progress) || (*progress)(lo + (hi - lo) * f); };
+    };
+    SuggestSeamsResult first;
+    try {
+        const ProgressCallback cb = window(0, 0.6);
+        first = Suggester(coarse, existing_c, carried(creases, coarse, coarse_normals, coarse_picker), plane, options,
+                          &cb)
+                    .run();
+    } catch (const OperationCancelled&) {
+        throw;
+    } catch (const Error&) {
+        return std::nullopt;  // the coarse copy failed where the mesh may not
+    }
+    std::vector<Seam> proposals = carried(first.seams, mesh, normals, picker);
+    snap_ends_to(proposals, existing_c, existing);
+    std::vector<Seam> all = existing;
+    all.insert(all.end(), proposals.begin(), proposals.end());
+    join_near_ends(all, existing.size(), 0.06 * mean_edge_length(coarse), mesh, normals, picker);
+    thin_anchors(all, existing.size(), kMinAnchorGap * mean_edge_length(mesh));
+    proposals.assign(all.begin() + static_cast<std::ptrdiff_t>(existing.size()), all.end());
+    if (!first.reached || !cuts_the_same(mesh, all, first.pieces)) return std::nullopt;
+    SuggestSeamsOptions more = options;
+    more.creases = false;
+    const ProgressCallback cb = window(0.6, 1);
+    SuggestSeamsResult result = Suggester(mesh, all, {}, plane, more, &cb).continue_from_coarse().run();
+    result.darts += first.darts;
+    result.searched_faces = coarse.num_faces();
+    proposals.insert(proposals.end(), std::make_move_iterator(result.seams.begin()),
+                     std::make_move_iterator(result.seams.end()));
+    result.seams = std::move(proposals);
+    return result;
+}
+
 }  // namespace
 
 SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& existing, const SuggestSeamsOptions& options,
@@ -811,8 +1044,13 @@ SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& exis
     } catch (const TopologyError& e) {
         throw TopologyError(std::string("suggest_seams needs a closed surface: ") + e.what());
     }
-    Suggester s(mesh, existing, options, progress);
-    return s.run();
+    const std::optional<SymmetryPlane> plane = options.symmetric ? find_symmetry_plane(mesh) : std::nullopt;
+    const std::vector<Seam> creases = options.creases ? crease_seams(mesh, options.crease_angle_deg) : std::vector<Seam>{};
+    if (options.search_faces > 0 && mesh.num_faces() > 2 * options.search_faces)
+        if (auto r = coarse_search(mesh, existing, creases, plane, options, progress)) return std::move(*r);
+    SuggestSeamsResult r = Suggester(mesh, existing, creases, plane, options, progress).run();
+    r.searched_faces = mesh.num_faces();
+    return r;
 }
 
 }  // namespace easytoy

@@ -44,9 +44,18 @@
 // another proposed seam has that point inserted into the other seam's path too (equal anchors:
 // one vertex, so the pieces separate exactly); one that ends on an existing seam ends at that
 // seam's nearest anchor. Existing seams are kept as they are.
+// Resolution: the strain of a piece depends on its shape, not on how finely it is meshed, so
+// steps 1–3 run on a copy of the mesh re-meshed isotropically to about `search_faces` faces
+// (3,000: the teddy's body at 28,800 faces gives 8 pieces there in a quarter of the time). Their seams are carried
+// back onto the mesh (each anchor to its closest point; one ending on an existing seam ends on its
+// anchor), and the search goes on from them on the mesh itself: step 4 there, and step 3 again
+// for a piece found over the target. When the copy's search misses the target, or its seams do
+// not cut the mesh into the same pieces (seams a hair apart cut slivers on one mesh and not on the
+// other: a merged bird's 8 pieces became 17), the whole search runs on the mesh itself instead.
 // Cost: per added seam, 3 cuts of the whole mesh and 3 flattenings of one piece, plus one
 // flatten_patches at the end: a few seconds for a 20k-face sphere (see bench/).
 #pragma once
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -65,6 +74,9 @@ struct SuggestSeamsOptions {
     //! On an object symmetric about one of its local axis planes (mesh/symmetry_plane.h: what
     //! symmetrize leaves), every proposal comes with its mirror image: see "Symmetry" above.
     bool symmetric = true;
+    //! Search on a copy re-meshed to about this many faces (ops/band), when the mesh has more
+    //! than twice as many: see "Resolution" above. 0: always on the mesh itself.
+    std::size_t search_faces = 3000;
 };
 
 struct SuggestSeamsResult {
@@ -74,6 +86,8 @@ struct SuggestSeamsResult {
     int darts = 0;                     //!< how many proposals are darts (open seams ending inside)
     double worst_strain = 0;           //!< max of piece_strain
     bool reached = false;              //!< every piece at or under max_strain
+    std::size_t searched_faces = 0;    //!< faces of the mesh the seams were found on: the coarse
+                                       //!< copy (see "Resolution"), or the mesh itself
     std::string message;               //!< what was reached, e.g. "6 pieces, worst mean strain 2.4 %
                                        //!< (target 3 %)", or why it stopped short
 };
