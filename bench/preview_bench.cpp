@@ -26,11 +26,12 @@ const PatternSet& teddy_patterns() {
     return set;
 }
 
-void run(benchmark::State& state, const char* fabric, double per_object = kPreviewTriangles) {
+void run(benchmark::State& state, const char* fabric, double per_object = kPreviewTriangles,
+         LinearSolver solver = SimulateOptions{}.solver) {
     const PatternSet& set = teddy_patterns();
     StuffedPreview p;
     for (auto _ : state) {
-        p = build_preview(set, fabric, 0.8, {}, per_object);
+        p = build_preview(set, fabric, 0.8, {}, per_object, solver);
         benchmark::DoNotOptimize(p.objects);
     }
     double triangles = 0, converged = 0, iterations = 0;
@@ -54,6 +55,21 @@ BENCHMARK(BM_PreviewTeddyRoughFelt)->Unit(benchmark::kMillisecond)->Iterations(1
 BENCHMARK(BM_PreviewTeddyFelt)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_PreviewTeddyFleece)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_PreviewTeddyMinky)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+// The solver comparison of issue 20: the same previews with each linear solver of the Newton steps.
+void BM_PreviewTeddySolver(benchmark::State& state) {
+    static const char* fabrics[] = {"felt", "fleece", "minky"};
+    const auto solver = static_cast<LinearSolver>(state.range(0));
+    state.SetLabel(std::string(fabrics[state.range(1)]) +
+                   (solver == LinearSolver::CholmodSupernodal ? " CHOLMOD supernodal" : " SimplicialLDLT"));
+    run(state, fabrics[state.range(1)], kPreviewTriangles, solver);
+}
+BENCHMARK(BM_PreviewTeddySolver)
+    ->ArgsProduct({{static_cast<int>(LinearSolver::SimplicialLDLT), static_cast<int>(LinearSolver::CholmodSupernodal)},
+                   {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -29,11 +29,15 @@ const SewnShell& spot_toy() {
     return s;
 }
 
-void run(benchmark::State& state, FabricPreset preset, std::size_t direct_vertices = SimulateOptions{}.direct_solver_vertices) {
+void run(benchmark::State& state, FabricPreset preset, std::size_t direct_vertices = SimulateOptions{}.direct_solver_vertices,
+         LinearSolver solver = SimulateOptions{}.solver) {
     const SewnShell& shell = spot_toy();
     SimulationResult r;
     for (auto _ : state) {
-        r = simulate(shell, {.fabric = fabric_preset(preset), .pressure = stuffing_pressure(1), .direct_solver_vertices = direct_vertices});
+        r = simulate(shell, {.fabric = fabric_preset(preset),
+                             .pressure = stuffing_pressure(1),
+                             .direct_solver_vertices = direct_vertices,
+                             .solver = solver});
         benchmark::DoNotOptimize(r);
     }
     state.counters["triangles"] = static_cast<double>(shell.triangles.size());
@@ -53,10 +57,15 @@ void BM_SimulateToy10kFelt(benchmark::State& state) { run(state, FabricPreset::F
 void BM_SimulateToy10kFleece(benchmark::State& state) { run(state, FabricPreset::Fleece); }
 // The same with inexact Newton steps (IC-preconditioned CG), for comparison.
 void BM_SimulateToy10kFeltPCG(benchmark::State& state) { run(state, FabricPreset::Felt, 0); }
+// And with SuiteSparse CHOLMOD's supernodal factorisation (issue 20's solver comparison).
+void BM_SimulateToy10kFeltCholmod(benchmark::State& state) {
+    run(state, FabricPreset::Felt, SimulateOptions{}.direct_solver_vertices, LinearSolver::CholmodSupernodal);
+}
 
 }  // namespace
 
 BENCHMARK(BM_SimulateToy10kFelt)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SimulateToy10kFleece)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SimulateToy10kFeltPCG)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SimulateToy10kFeltCholmod)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();

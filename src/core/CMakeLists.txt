@@ -15,3 +15,8 @@ target_precompile_headers(easytoy_core PRIVATE "<core/mesh/mesh.h>")
 target_link_libraries(easytoy_core PRIVATE PkgConfig::STB)
 # Pattern pieces: Clipper (libpolyclipping-dev) offsets the seam allowance; cairo writes PDF/PNG.
 target_link_libraries(easytoy_core PRIVATE PkgConfig::POLYCLIPPING PkgConfig::CAIRO)
+# The preview's Newton steps may use SuiteSparse CHOLMOD (libsuitesparse-dev): pattern/simulate.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+target_include_directories(easytoy_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(easytoy_core PRIVATE ${CHOLMOD_LIBRARY})

@@ -283,6 +283,10 @@ TEST(SuggestCut, HemisphereDartRelievesStrain) {
     const FlatPatch flat = flatten(cap, plain);
     const SuggestedCut cut = suggest_cut(cap, flat);
     ASSERT_GE(cut.path.size(), 2u);
+    // Straightened: the vertex walk from the rim to the pole crosses all 24 rings (25 vertices at
+    // least); kept within half a mean edge e ≈ (πR/2)/48 of it, a 90° meridian arc needs segments
+    // of about 2·sqrt(2e/R) ≈ 0.51 rad, so 4, or a few more if the walk wanders.
+    EXPECT_LE(cut.path.size(), 10u);
     // Starts on the rim (z = 0) and goes up.
     EXPECT_NEAR(cut.path.front().position.z, 0.0, 1e-9);
     EXPECT_GT(cut.path.back().position.z, cut.path.front().position.z);

@@ -79,6 +79,25 @@ TEST(Simulate, IterativeStepsKeepTheSphere) {
     for (const Vec3& p : r.positions) EXPECT_NEAR(norm(p), R, 0.03 * R);
 }
 
+// CHOLMOD's supernodal factorisation (the solver comparison of issue 20) reaches the same
+// equilibria: the felt sphere keeps its radius, and fleece grows to λR with λ − 1 = cλ² as below.
+TEST(Simulate, CholmodStepsKeepTheSphere) {
+    const double R = 50;
+    const SewnShell shell = sphere_shell(R, 6);
+    const SimulationResult felt = simulate(shell, {.pressure = stuffing_pressure(1), .solver = LinearSolver::CholmodSupernodal});
+    EXPECT_TRUE(felt.converged) << "residual " << felt.residual << " after " << felt.iterations;
+    for (const Vec3& p : felt.positions) EXPECT_NEAR(norm(p), R, 0.03 * R);
+    const SimulationResult fleece = simulate(shell, {.fabric = fabric_preset(FabricPreset::Fleece),
+                                                     .pressure = stuffing_pressure(1),
+                                                     .solver = LinearSolver::CholmodSupernodal});
+    EXPECT_TRUE(fleece.converged);
+    const double p = stuffing_pressure(1), k = fabric_preset(FabricPreset::Fleece).stretch_stiffness;
+    const double c = p * R / (2 * k), lambda = (1 - std::sqrt(1 - 4 * c)) / (2 * c);
+    double mean = 0;
+    for (const Vec3& q : fleece.positions) mean += norm(q);
+    EXPECT_NEAR(mean / static_cast<double>(fleece.positions.size()) / R, lambda, 0.01);
+}
+
 // Fleece stretches: the same sphere grows by pR/(2k) ≈ 12.5 % strain, capped by the 30 % limit.
 TEST(Simulate, FleeceSphereGrowsByItsStrain) {
     const double R = 50;

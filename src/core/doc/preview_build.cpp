@@ -44,7 +44,7 @@ SewnShell sewn_shell(const ObjectPattern& op) {
 }
 
 StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabric, double firmness,
-                             const std::function<bool(double)>& progress, double triangles) {
+                             const std::function<bool(double)>& progress, double triangles, LinearSolver solver) {
     if (!(firmness >= 0 && firmness <= 1)) throw InvalidInput("field \"firmness\" must be from 0 (slack) to 1 (firm)");
     StuffedPreview out;
     out.fabric = fabric;
@@ -52,6 +52,7 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
     SimulateOptions options;
     options.fabric = fabric_preset(parse_fabric_preset(fabric));
     options.pressure = stuffing_pressure(firmness);
+    options.solver = solver;
     const std::size_t n = patterns.objects.size();
     for (std::size_t i = 0; i < n; ++i) {
         const ObjectPattern& op = patterns.objects[i];

@@ -40,10 +40,12 @@ inline constexpr double kPreviewTriangles = 2500;
 inline constexpr double kRoughPreviewTriangles = 400;
 
 //! Sews and stuffs every object of the pattern set, each on a simulation mesh of about
-//! `triangles` triangles. `progress` 0..1 may cancel.
+//! `triangles` triangles. `progress` 0..1 may cancel. `solver`: the Newton steps' linear solver
+//! (the default is the fastest measured, docs/performance.md).
 //! \throw InvalidInput for an unknown fabric or a firmness outside 0..1
 StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabric, double firmness,
-                             const std::function<bool(double)>& progress = {}, double triangles = kPreviewTriangles);
+                             const std::function<bool(double)>& progress = {}, double triangles = kPreviewTriangles,
+                             LinearSolver solver = SimulateOptions{}.solver);
 
 //! Where a point lies on a toy whose bounds are [lo, hi] (world, y up, z towards the viewer), in
 //! words: "top front", "bottom left", "middle" (each axis thirds; the viewer's left and right).

@@ -1,6 +1,7 @@
 // src/core/pattern/simulate.cpp — damped Newton solve of the stuffed shell (see simulate.h).
 #include "core/pattern/simulate.h"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
@@ -25,6 +26,33 @@ std::string where(Vec3 p) {
     s << "(" << p.x << ", " << p.y << ", " << p.z << ")";
     return s.str();
 }
+
+// The Newton step's sparse direct solve: one symbolic analysis, a numeric factorisation each
+// iteration. factorize() is false when the matrix is not positive definite (more damping).
+class DirectSolver {
+public:
+    explicit DirectSolver(LinearSolver kind) : kind_(kind) { cholmod_.cholmod().print = 0; }
+    void analyze(const Eigen::SparseMatrix<double>& h) {
+        if (kind_ == LinearSolver::CholmodSupernodal) cholmod_.analyzePattern(h);
+        else ldlt_.analyzePattern(h);
+    }
+    bool factorize(const Eigen::SparseMatrix<double>& h) {
+        if (kind_ == LinearSolver::CholmodSupernodal) {
+            cholmod_.factorize(h);
+            return cholmod_.info() == Eigen::Success;
+        }
+        ldlt_.factorize(h);
+        return ldlt_.info() == Eigen::Success && (ldlt_.vectorD().array() > 0).all();
+    }
+    Eigen::VectorXd solve(const Eigen::VectorXd& b) const {
+        return kind_ == LinearSolver::CholmodSupernodal ? Eigen::VectorXd(cholmod_.solve(b)) : Eigen::VectorXd(ldlt_.solve(b));
+    }
+
+private:
+    LinearSolver kind_;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholmod_;
+};
 
 bool finite(Vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
@@ -129,9 +157,9 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
     // conjugate gradients preconditioned with an incomplete Cholesky factor, to a relative
     // accuracy that tightens as the residual falls (Eisenstat–Walker).
     const bool direct = n <= options.direct_solver_vertices;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+    DirectSolver solver(options.solver);
     Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
-    if (direct) solver.analyzePattern(H);
+    if (direct) solver.analyze(H);
     else cg.analyzePattern(H);
     energy.hessian(x, 0, H);
     double diag_scale = 0;
@@ -167,9 +195,9 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
             t0 = Clock::now();
             ++prof.factorizations;
             if (direct) {
-                solver.factorize(H);
+                const bool ok = solver.factorize(H);
                 prof.factor_s += since(t0);
-                if (solver.info() != Eigen::Success || (solver.vectorD().array() <= 0).any()) {
+                if (!ok) {
                     mu = std::max(10 * mu, mu_min);
                     continue;
                 }

@@ -9,7 +9,8 @@
 //
 // Method: Newton's method on the total potential energy with Levenberg–Marquardt damping and an
 // Armijo backtracking line search, the linear systems solved by Eigen's SimplicialLDLT (pattern
-// analysed once, refactorised each iteration). Why Newton rather than projective dynamics or
+// analysed once, refactorised each iteration; SimulateOptions::solver picks CHOLMOD's supernodal
+// LLᵀ instead, slower on the preview's meshes of a few thousand triangles: docs/performance.md). Why Newton rather than projective dynamics or
 // XPBD: the acceptance test is a force residual of 1e-4 of the pressure force on fabrics whose
 // stiffness is 10⁴× the pressure (felt); a second-order method converges quadratically near the
 // solution (a sphere: 5 iterations), while both alternatives converge linearly at a rate that
@@ -36,6 +37,12 @@ struct SewnShell {
     std::vector<std::array<Vec2, 3>> rest;                //!< per triangle, flat corners (mm)
 };
 
+//! The sparse direct solver of the Newton steps (issue 20 compares them: docs/performance.md).
+enum class LinearSolver {
+    SimplicialLDLT,     //!< Eigen's, natural AMD ordering
+    CholmodSupernodal,  //!< SuiteSparse CHOLMOD's supernodal LLᵀ (AMD/METIS ordering, BLAS kernels)
+};
+
 struct SimulateOptions {
     Fabric fabric = fabric_preset(FabricPreset::Felt);
     double pressure = kFirmPressure;  //!< N/mm² (stuffing_pressure(firmness))
@@ -47,6 +54,7 @@ struct SimulateOptions {
     //! iterations but no fill-in (measured on the 10k-triangle benchmark toy: LDLT 5.4 s,
     //! PCG 17.5 s, on a loaded machine).
     std::size_t direct_solver_vertices = 20000;
+    LinearSolver solver = LinearSolver::SimplicialLDLT;
 };
 
 //! How far the simulated toy is from the design.

@@ -12,6 +12,47 @@
 
 namespace easytoy {
 
+namespace {
+
+// The vertices of `walk` that keep it within half a mean edge of the patch (Douglas–Peucker on the
+// 3D positions, both ends kept): steepest descent steps from vertex to vertex, so the raw path
+// zig-zags across the edges it follows, and a dart sewn along that zig-zag is a jagged seam whose
+// flat sides cross (the corpus snowman). The seam cut then runs straight between the kept ones.
+// Half an edge, not one: a whole edge straightened darts so far that the bear, the bird and the
+// imported bear ended at 3.2-4.3 % instead of under 3 %.
+std::vector<std::uint32_t> straightened(const std::vector<std::uint32_t>& walk, const Patch& patch) {
+    if (walk.size() < 3) return walk;
+    double sum = 0;
+    for (const auto& t : patch.triangles)
+        for (int k = 0; k < 3; ++k) sum += norm(patch.positions[t[k]] - patch.positions[t[(k + 1) % 3]]);
+    const double tolerance = 0.5 * sum / (3.0 * static_cast<double>(std::max<std::size_t>(1, patch.triangles.size())));
+    std::vector<char> keep(walk.size(), 0);
+    keep.front() = keep.back() = 1;
+    std::vector<std::pair<std::size_t, std::size_t>> spans{{0, walk.size() - 1}};
+    while (!spans.empty()) {
+        const auto [a, b] = spans.back();
+        spans.pop_back();
+        const Vec3 p = patch.positions[walk[a]], e = patch.positions[walk[b]] - p;
+        std::size_t far = a;
+        double far_d = tolerance;
+        for (std::size_t i = a + 1; i < b; ++i) {
+            const Vec3 q = patch.positions[walk[i]];
+            const double t = std::clamp(dot(q - p, e) / std::max(dot(e, e), 1e-300), 0.0, 1.0);
+            if (const double d = norm(p + t * e - q); d > far_d) far_d = d, far = i;
+        }
+        if (far == a) continue;
+        keep[far] = 1;
+        spans.push_back({a, far});
+        spans.push_back({far, b});
+    }
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i < walk.size(); ++i)
+        if (keep[i]) out.push_back(walk[i]);
+    return out;
+}
+
+}  // namespace
+
 SuggestedCut suggest_cut(const Patch& patch, const FlatPatch& flat) {
     const std::size_t n = patch.positions.size();
     std::vector<double> energy = vertex_strain_energy(patch, flat);  // checks the sizes
@@ -91,6 +132,7 @@ SuggestedCut suggest_cut(const Patch& patch, const FlatPatch& flat) {
         visited[best] = 1;
         walk.push_back(static_cast<std::uint32_t>(best));
     }
+    walk = straightened(walk, patch);
     // One incident triangle per vertex, for the face + barycentric form.
     std::vector<std::uint32_t> face_of(n, 0);
     std::vector<std::array<double, 3>> weight(n);

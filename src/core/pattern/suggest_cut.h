@@ -7,7 +7,10 @@
 // towards the outline, the highest interior vertex). From the tip the path
 // follows the steepest descent of the energy (the neighbour with the largest energy drop per mm);
 // where the energy has a dip short of the boundary it continues along the shortest way out.
-// The result runs from the boundary to the tip, on the patch's vertices, object-local.
+// The result runs from the boundary to the tip, on the patch's vertices, object-local, keeping
+// only the vertices that hold it within half a mean edge of that vertex walk (Douglas–Peucker): the
+// walk zig-zags from vertex to vertex, and a dart sewn along it would be jagged; a seam cut runs
+// straight between the points kept.
 // Throws InvalidInput if the flat layout does not fit the patch, or if the patch has no interior
 // vertex (nothing to cut into).
 #pragma once
