@@ -70,6 +70,22 @@ void expect_named(const SuggestSeamsResult& r, const std::vector<Seam>& existing
     }
 }
 
+// An open proposal ends on a seam: on the user's `seam`, at one of its own anchors, or on another
+// proposal (a dart's tip is free: only checked when there are no darts).
+void expect_ends_on_seams(const SuggestSeamsResult& r, const Seam& seam) {
+    for (const Seam& s : r.seams) {
+        if (s.closed) continue;
+        for (const SurfaceAnchor& end : {s.path.front(), s.path.back()}) {
+            bool on = false;
+            for (const SurfaceAnchor& a : seam.path) on = on || a == end;
+            for (const Seam& t : r.seams)
+                if (&t != &s)
+                    for (const SurfaceAnchor& a : t.path) on = on || a == end;
+            EXPECT_TRUE(on || r.darts > 0) << "seam " << s.id << " ends off every other seam";
+        }
+    }
+}
+
 TEST(SuggestSeams, SphereReachesThreePercentWithAFewGores) {
     const Mesh sphere = make_primitive(PrimitiveShape::Sphere, {0, 0, 0}, {100, 100, 100}, {.edge_mm = 3});
     std::vector<double> seen;
@@ -200,18 +216,7 @@ TEST(SuggestSeams, KeepsExistingSeamsAndJoinsThem) {
     EXPECT_LE(c.worst, 0.03);
     EXPECT_GE(c.cut.patches.size(), 4u);  // each hemisphere cut at least once
     EXPECT_LE(c.cut.patches.size(), 8u);
-    for (const Seam& s : r.seams) {
-        if (s.closed) continue;
-        // An open proposal ends on a seam: on the equator, at one of its anchors, or on another proposal.
-        for (const SurfaceAnchor& end : {s.path.front(), s.path.back()}) {
-            bool on = false;
-            for (const SurfaceAnchor& a : existing[0].path) on = on || a == end;
-            for (const Seam& t : r.seams)
-                if (&t != &s)
-                    for (const SurfaceAnchor& a : t.path) on = on || a == end;
-            EXPECT_TRUE(on || r.darts > 0) << "seam " << s.id << " ends off every other seam";
-        }
-    }
+    expect_ends_on_seams(r, existing[0]);
 }
 
 TEST(SuggestSeams, CoarseSearchGivesSeamsOnTheMeshItself) {
@@ -244,17 +249,7 @@ TEST(SuggestSeams, CoarseSearchGivesSeamsOnTheMeshItself) {
     EXPECT_LE(c.worst, 0.03);
     EXPECT_GE(c.cut.patches.size(), 4u);
     EXPECT_LE(c.cut.patches.size(), 8u);
-    for (const Seam& s : r.seams) {
-        if (s.closed) continue;
-        for (const SurfaceAnchor& end : {s.path.front(), s.path.back()}) {
-            bool on = false;
-            for (const SurfaceAnchor& a : existing[0].path) on = on || a == end;
-            for (const Seam& t : r.seams)
-                if (&t != &s)
-                    for (const SurfaceAnchor& a : t.path) on = on || a == end;
-            EXPECT_TRUE(on || r.darts > 0) << "seam " << s.id << " ends off every other seam";
-        }
-    }
+    expect_ends_on_seams(r, existing[0]);
 }
 
 TEST(SuggestSeams, CancelThrowsOperationCancelled) {
