@@ -26,6 +26,7 @@
 #include "core/pattern/flatten_patches.h"
 #include "core/pattern/plane_section.h"
 #include "core/pattern/seam_anchor.h"
+#include "core/pattern/seam_carry.h"
 #include "core/pattern/seam_cut.h"
 #include "core/pattern/suggest_cut.h"
 #include "core/util/errors.h"
@@ -843,108 +844,6 @@ SuggestSeamsResult Suggester::run() {
     return result;
 }
 
-// The seams moved onto `to` (the closest point of each anchor; normals from `to_normals`). The
-// coarse search's seams come back onto the mesh this way, within the re-meshing's error.
-std::vector<Seam> carried(std::vector<Seam> seams, const Mesh& to, const std::vector<Vec3>& to_normals,
-                          const MeshPicker& picker) {
-    for (Seam& s : seams)
-        for (SurfaceAnchor& a : s.path) a = anchor_on_face(to, to_normals, picker.closest_point(a.point).face, a.point);
-    return seams;
-}
-
-// A proposal of the coarse search ending on an existing seam ends at an anchor of that seam's
-// coarse copy: it gets the seam's own anchor back, so that it ends exactly on the seam.
-void snap_ends_to(std::vector<Seam>& proposals, const std::vector<Seam>& existing_coarse,
-                  const std::vector<Seam>& existing) {
-    for (Seam& p : proposals) {
-        if (p.closed || p.path.empty()) continue;
-        for (SurfaceAnchor* end : {&p.path.front(), &p.path.back()})
-            for (std::size_t i = 0; i < existing.size(); ++i)
-                for (std::size_t k = 0; k < existing_coarse[i].path.size(); ++k)
-                    if (existing_coarse[i].path[k].point == end->point) *end = existing[i].path[k];
-    }
-}
-
-// Seam ends that the coarse cut joined to a seam passing within a fraction of a coarse edge of
-// them (seam_cut takes a vertex or an edge that close: a dart's tip 0.07 mm from a seam closed a
-// piece off there) are put on that seam here, where the finer mesh would leave the gap open and
-// the pieces joined: the end moves to its nearest point on the other seam's polyline, which gets
-// that anchor too (or the end takes the seam's own anchor when one is as close). The first `fixed`
-// seams (the user's) are not changed: an end joins them at their nearer anchor.
-void join_near_ends(std::vector<Seam>& seams, std::size_t fixed, double gap, const Mesh& mesh,
-                    const std::vector<Vec3>& normals, const MeshPicker& picker) {
-    for (std::size_t k = fixed; k < seams.size(); ++k) {
-        if (seams[k].closed || seams[k].path.size() < 2) continue;
-        for (int which = 0; which < 2; ++which) {
-            const SurfaceAnchor end = which ? seams[k].path.back() : seams[k].path.front();
-            std::size_t best_seam = seams.size(), best_segment = 0;
-            double best_d = gap, best_t = 0;
-            bool on_anchor = false;
-            for (std::size_t j = 0; j < seams.size() && !on_anchor; ++j) {
-                if (j == k) continue;
-                const auto& path = seams[j].path;
-                const std::size_t n = path.size(), segments = seams[j].closed ? n : n - 1;
-                on_anchor = std::find(path.begin(), path.end(), end) != path.end();
-                for (std::size_t i = 0; i < segments && !on_anchor; ++i) {
-                    const Vec3 o = path[i].point, e = path[(i + 1) % n].point - o;
-                    const double t = std::clamp(dot(end.point - o, e) / std::max(dot(e, e), 1e-300), 0.0, 1.0);
-                    if (const double d = norm(o + t * e - end.point); d < best_d)
-                        best_d = d, best_seam = j, best_segment = i, best_t = t;
-                }
-            }
-            if (on_anchor || best_seam == seams.size()) continue;
-            auto& path = seams[best_seam].path;
-            const std::size_t n = path.size();
-            const SurfaceAnchor& a = path[best_segment];
-            const SurfaceAnchor& b = path[(best_segment + 1) % n];
-            SurfaceAnchor joint;
-            if (best_seam < fixed) {
-                joint = best_t < 0.5 ? a : b;
-            } else if (best_t * norm(b.point - a.point) < 0.1 * gap) {
-                joint = a;
-            } else if ((1 - best_t) * norm(b.point - a.point) < 0.1 * gap) {
-                joint = b;
-            } else {
-                const Vec3 q = a.point + best_t * (b.point - a.point);
-                joint = anchor_on_face(mesh, normals, picker.closest_point(q).face, q);
-                path.insert(path.begin() + static_cast<std::ptrdiff_t>(best_segment + 1), joint);
-            }
-            (which ? seams[k].path.back() : seams[k].path.front()) = joint;
-        }
-    }
-}
-
-// Anchors of the proposals (seams `fixed` on) closer than `gap` to the one kept before them are
-// dropped, as drop_close_anchors does, except where a seam ends (a junction), which is kept and
-// its too-close neighbour dropped instead. Two crossings of a coarse edge a hair apart (the
-// section passing by a coarse vertex) came back 0.09 mm apart on the mesh, with a dart ending on
-// one of them: the seam cut there left a stretch of 0.014 mm between pieces, "3.3 % apart".
-void thin_anchors(std::vector<Seam>& seams, std::size_t fixed, double gap) {
-    std::vector<SurfaceAnchor> ends;
-    for (const Seam& s : seams)
-        if (!s.closed && !s.path.empty()) ends.push_back(s.path.front()), ends.push_back(s.path.back());
-    auto junction = [&ends](const SurfaceAnchor& a) { return std::find(ends.begin(), ends.end(), a) != ends.end(); };
-    for (std::size_t k = fixed; k < seams.size(); ++k) {
-        Seam& s = seams[k];
-        if (s.path.size() < 3) continue;
-        std::vector<SurfaceAnchor> kept{s.path.front()};
-        for (std::size_t i = 1; i < s.path.size(); ++i) {
-            const SurfaceAnchor& a = s.path[i];
-            const bool last = i + 1 == s.path.size(), held = last || junction(a);
-            if (norm(a.point - kept.back().point) >= gap) {
-                kept.push_back(a);
-            } else if (held && kept.size() > 1 && !junction(kept.back())) {
-                kept.back() = a;
-            } else if (held) {
-                kept.push_back(a);  // two junctions (or an end) that close: both stay
-            }
-        }
-        if (s.closed && kept.size() > 3 && norm(kept.back().point - kept.front().point) < gap && !junction(kept.back()))
-            kept.pop_back();
-        if (kept.size() >= (s.closed ? 3u : 2u)) s.path = std::move(kept);
-    }
-}
-
 // Whether `seams` cut `mesh` into `pieces` disks with no sliver merged away: what the coarse
 // search's seams carried back must do, the pieces it found and measured. A merged toy's coarse
 // copy can differ there: seams that run a hair apart cut slivers that seam_cut merges on one mesh
@@ -959,29 +858,6 @@ bool cuts_the_same(const Mesh& mesh, const std::vector<Seam>& seams, int pieces)
     }
 }
 
-// The copy the coarse search runs on: the mesh re-meshed isotropically (ops/band remesh_patch)
-// at the edge length that gives about `search_faces` equilateral triangles over its area, its
-// creases kept. Isotropic, not simplified (ops/simplify): QEM's long thin triangles where the
-// surface is flat are what seam_cut welds and flattening strains on (the cat's search ran for
-// minutes in seam_cut's weld). Empty if re-meshing fails. O(n), ~0.13 s for the teddy's body.
-Mesh coarse_copy(const Mesh& mesh, const SuggestSeamsOptions& options) {
-    double area = 0;
-    for (FaceId f : mesh.surface().faces()) {
-        const auto c = mesh.corners(f);
-        area += 0.5 * norm(cross(mesh.position(c[1]) - mesh.position(c[0]), mesh.position(c[2]) - mesh.position(c[0])));
-    }
-    const double edge = std::sqrt(4 * area / (std::sqrt(3.0) * static_cast<double>(options.search_faces)));
-    Mesh coarse = mesh;
-    std::vector<FaceId> faces(coarse.surface().faces().begin(), coarse.surface().faces().end());
-    try {
-        if (!remesh_patch(coarse, faces, edge, 3, nullptr, options.crease_angle_deg)) return {};
-    } catch (const Error&) {
-        return {};
-    }
-    coarse.compact();
-    return coarse;
-}
-
 // Phase: the whole search on a coarse copy of the mesh (coarse_copy), its
 // seams carried back onto the mesh and the search continued there from them (usually only its
 // step 4: the pieces flattened at full resolution). nullopt when the search on the copy misses
@@ -990,10 +866,10 @@ Mesh coarse_copy(const Mesh& mesh, const SuggestSeamsOptions& options) {
 std::optional<SuggestSeamsResult> coarse_search(const Mesh& mesh, const std::vector<Seam>& existing,
                                                 const std::vector<Seam>& creases, std::optional<SymmetryPlane> plane,
                                                 const SuggestSeamsOptions& options, const ProgressCallback* progress) {
-    Mesh coarse = coarse_copy(mesh, options);
+    const Mesh coarse = coarse_copy(mesh, options.search_faces, options.crease_angle_deg);
     if (coarse.empty()) return std::nullopt;
-    const std::vector<Vec3> coarse_normals = vertex_normals(coarse), normals = vertex_normals(mesh);
-    const MeshPicker coarse_picker(coarse), picker(mesh);
+    const std::vector<Vec3> coarse_normals = vertex_normals(coarse);
+    const MeshPicker coarse_picker(coarse);
     const std::vector<Seam> existing_c = carried(existing, coarse, coarse_normals, coarse_picker);
     auto window = [progress](double lo, double hi) -> ProgressCallback {
         return [progress, lo, hi](double f) { return !(progress && *progress) || (*progress)(lo + (hi - lo) * f); };
@@ -1009,13 +885,9 @@ std::optional<SuggestSeamsResult> coarse_search(const Mesh& mesh, const std::vec
     } catch (const Error&) {
         return std::nullopt;  // the coarse copy failed where the mesh may not
     }
-    std::vector<Seam> proposals = carried(first.seams, mesh, normals, picker);
-    snap_ends_to(proposals, existing_c, existing);
+    std::vector<Seam> proposals = carry_back(first.seams, coarse, existing_c, existing, mesh);
     std::vector<Seam> all = existing;
     all.insert(all.end(), proposals.begin(), proposals.end());
-    join_near_ends(all, existing.size(), 0.06 * mean_edge_length(coarse), mesh, normals, picker);
-    thin_anchors(all, existing.size(), kMinAnchorGap * mean_edge_length(mesh));
-    proposals.assign(all.begin() + static_cast<std::ptrdiff_t>(existing.size()), all.end());
     if (!first.reached || !cuts_the_same(mesh, all, first.pieces)) return std::nullopt;
     SuggestSeamsOptions more = options;
     more.creases = false;

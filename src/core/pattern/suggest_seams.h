@@ -47,7 +47,7 @@
 // Resolution: the strain of a piece depends on its shape, not on how finely it is meshed, so
 // steps 1–3 run on a copy of the mesh re-meshed isotropically to about `search_faces` faces
 // (3,000: the teddy's body at 28,800 faces gives 8 pieces there in a quarter of the time). Their seams are carried
-// back onto the mesh (each anchor to its closest point; one ending on an existing seam ends on its
+// back onto the mesh (pattern/seam_carry) (each anchor to its closest point; one ending on an existing seam ends on its
 // anchor), and the search goes on from them on the mesh itself: step 4 there, and step 3 again
 // for a piece found over the target. When the copy's search misses the target, or its seams do
 // not cut the mesh into the same pieces (seams a hair apart cut slivers on one mesh and not on the
