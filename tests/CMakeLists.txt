@@ -66,7 +66,7 @@ endforeach()
 # on one seam met it at one point (it had a 0.6 µm stretch "8 % apart"); the star, now with
 # auto_darts (1.7 %). The others and what they miss: docs/performance.md,
 # "Pattern corpus".
-foreach(toy bear_mesh bird bunny dinosaur fish owl ring snowman spot star)
+foreach(toy bear bear_mesh bird bunny dinosaur fish octopus owl ring snowman spot star)
   add_test(NAME corpus.${toy}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/patcheck_toy.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} ${toy})
   set_tests_properties(corpus.${toy} PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})

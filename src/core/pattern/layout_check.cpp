@@ -45,7 +45,10 @@ LayoutCheck check_layout(const Patch& patch, const std::vector<Vec2>& uv) {
             if (a == c || a == d || b == c || b == d) continue;
             const double o1 = orient(uv[a], uv[b], uv[c]), o2 = orient(uv[a], uv[b], uv[d]);
             const double o3 = orient(uv[c], uv[d], uv[a]), o4 = orient(uv[c], uv[d], uv[b]);
-            if (((o1 > 0) != (o2 > 0)) && ((o3 > 0) != (o4 > 0))) ++out.boundary_crossings;
+            if (((o1 > 0) != (o2 > 0)) && ((o3 > 0) != (o4 > 0)) && out.boundary_crossings++ == 0) {
+                const auto& x = patch.positions;
+                out.first_crossing = 0.25 * (x[a] + x[b] + x[c] + x[d]);
+            }
         }
     }
     return out;

@@ -13,6 +13,8 @@ namespace easytoy {
 struct LayoutCheck {
     std::size_t flipped_triangles = 0;
     std::size_t boundary_crossings = 0;
+    //! On the model (the patch's 3D positions): the middle of the first crossing's two segments.
+    Vec3 first_crossing;
 };
 //! The outline is found from the triangles (edges used once). Sweep over x: O(n log n) for an
 //! outline that does not fold much. Throws InvalidInput if uv does not fit the patch.

@@ -118,8 +118,8 @@ StageCheck check_flats(const std::vector<Patch>& patches, const std::vector<Flat
         if (worst > limits.max_edge_strain)
             r.problems.push_back(piece_name(object, i) + ": an edge " + location(worst_at) + " is " + percent(worst) +
                                  " off its length on the model (at most " + percent(limits.max_edge_strain) + ")");
-        if (flipped == 0 && check_layout(p, uv).boundary_crossings > 0)
-            r.problems.push_back(piece_name(object, i) + ": its outline crosses itself");
+        if (const LayoutCheck layout = check_layout(p, uv); flipped == 0 && layout.boundary_crossings > 0)
+            r.problems.push_back(piece_name(object, i) + ": its outline crosses itself " + location(layout.first_crossing));
     }
     return r;
 }

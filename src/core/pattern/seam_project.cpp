@@ -152,6 +152,46 @@ void attach_snapped_ends(std::vector<SurfaceAnchor>& path, const SeamEndSnap& sn
     if (snap.end) path.back() = *snap.end;
 }
 
+namespace {
+
+// A flat region seen edge-on (a base cut flat, seen from the front) has dot(n, w) = 0 up to
+// rounding at all its vertices, and those signs alone zig-zag the silhouette across it from
+// triangle to triangle. Each such region (vertices with |s| under kEdgeOn, joined by edges) gets
+// s from its depth instead, tiny and signed about the region's own middle in depth: the
+// silhouette crosses it straight through its middle (a foot's base, front half and back half).
+void break_edge_on_ties(const MeshArrays& m, Vec3 w, std::vector<double>& s) {
+    constexpr double kEdgeOn = 1e-9, kTieBreak = 1e-12;
+    const std::size_t n = s.size();
+    std::vector<std::uint32_t> parent(n);
+    for (std::uint32_t v = 0; v < n; ++v) parent[v] = v;
+    auto find = [&](std::uint32_t v) {
+        while (parent[v] != v) v = parent[v] = parent[parent[v]];
+        return v;
+    };
+    auto edge_on = [&](std::uint32_t v) { return std::abs(s[v]) < kEdgeOn; };
+    bool any = false;
+    for (const auto& t : m.tri)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+            if (edge_on(a) && edge_on(b)) parent[find(a)] = find(b), any = true;
+        }
+    if (!any) return;
+    std::vector<double> lo(n, INFINITY), hi(n, -INFINITY);
+    for (std::uint32_t v = 0; v < n; ++v)
+        if (edge_on(v)) {
+            const std::uint32_t r = find(v);
+            const double d = dot(m.pos[v], w);
+            lo[r] = std::min(lo[r], d), hi[r] = std::max(hi[r], d);
+        }
+    for (std::uint32_t v = 0; v < n; ++v)
+        if (edge_on(v)) {
+            const std::uint32_t r = find(v);
+            s[v] = kTieBreak * (dot(m.pos[v], w) - 0.5 * (lo[r] + hi[r]));
+        }
+}
+
+}  // namespace
+
 std::vector<SurfaceAnchor> outline_seam(const Mesh& mesh, const Affine& to_world, const Camera& view) {
     const SurfaceMesh& sm = mesh.surface();
     const MeshArrays m = to_arrays(mesh);
@@ -167,6 +207,7 @@ std::vector<SurfaceAnchor> outline_seam(const Mesh& mesh, const Affine& to_world
     const Vec3 w = normalized(to_world.inverse().apply_linear(view.w_axis()));
     std::vector<double> s(m.pos.size());
     for (std::size_t v = 0; v < s.size(); ++v) s[v] = dot(vn[v], w);
+    break_edge_on_ties(m, w, s);
     // A zero counts as front-facing, so each triangle has 0 or 2 crossed edges.
     auto front = [&](std::uint32_t v) { return s[v] >= 0; };
     auto src = [&](std::uint32_t h) { return m.tri[h / 3][h % 3]; };

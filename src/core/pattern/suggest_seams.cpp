@@ -234,6 +234,9 @@ private:
     //! The candidate cut in, and the worst strain of the pieces its new seam borders (kInf if it
     //! cannot be cut or makes a piece that is not a disk).
     double evaluate(const Candidate& c, SeamCut& cut_out, double lo, double hi);
+    //! Whether the overlap penalty (flatten_overlap.h) lays `p` out with an outline that does not
+    //! cross itself (plain ARAP's layout did cross).
+    bool resolves_overlap(const Patch& p, double at) const;
 
     const Mesh& mesh_;
     SuggestSeamsOptions options_;
@@ -590,6 +593,20 @@ const std::pair<double, FlatPatch>& Suggester::measure(const Patch& p, const Pro
     return cache_.emplace(key, std::move(entry)).first->second;
 }
 
+bool Suggester::resolves_overlap(const Patch& p, double at) const {
+    FlattenOptions o;
+    o.keep_seam_lengths = false;
+    o.spread_peaks = false;
+    try {
+        const ProgressCallback cb = window(at, at);
+        return !flatten(p, o, &cb).boundary_overlaps;
+    } catch (const OperationCancelled&) {
+        throw;
+    } catch (const Error&) {
+        return false;
+    }
+}
+
 double Suggester::evaluate(const Candidate& c, SeamCut& cut_out, double lo, double hi) {
     report(lo);
     try {
@@ -615,7 +632,12 @@ double Suggester::evaluate(const Candidate& c, SeamCut& cut_out, double lo, doub
     for (std::size_t k = 0; k < touched.size(); ++k) {
         const double a = lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(touched.size());
         const double b = lo + (hi - lo) * static_cast<double>(k + 1) / static_cast<double>(touched.size());
-        worst = std::max(worst, measure(cut_out.patches[touched[k]], window(a, b)).first);
+        const auto& m = measure(cut_out.patches[touched[k]], window(a, b));
+        // A dart whose two sides overlap when laid flat runs through a saddle (a neck, the inside
+        // of a bend), where the surface has more than a full turn of angle: it needs fabric
+        // added, not taken out, and its piece's outline would cross itself (it cannot be cut).
+        if (c.dart && m.second.boundary_overlaps && !resolves_overlap(cut_out.patches[touched[k]], b)) return kInf;
+        worst = std::max(worst, m.first);
     }
     return worst;
 }
