@@ -3,11 +3,18 @@
 # checks its pattern report with ../shared/tools/patcheck.py --strain 0.03 (issue 19's rules: no
 # slivers, no edge more than 50 % off, every piece at most 3 % mean strain, sewing pairs within
 # 0.5 %). tests/CMakeLists.txt lists the toys that pass; one that starts passing is added there.
-# Usage: patcheck_toy.sh CLI SOURCE_DIR NAME
+# With --clean-outlines, also the rule patcheck cannot see: no piece's outline crosses itself
+# (check_flats warns "its outline crosses itself" in the log).
+# Usage: patcheck_toy.sh CLI SOURCE_DIR NAME [--clean-outlines]
 set -euo pipefail
-cli=$1; src=$2; name=$3
+cli=$1; src=$2; name=$3; clean=${4:-}
 out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
 patcheck="$src/../shared/tools/patcheck.py"
 [ -f "$patcheck" ] || { echo "patcheck.py not found at $patcheck"; exit 1; }
 "$cli" run "$src/tests/corpus/$name.json" --out "$out" > "$out/log" 2>&1 || { cat "$out/log"; exit 1; }
 python3 "$patcheck" "$out/$name.json" --strain 0.03
+if [ "$clean" = "--clean-outlines" ] && grep -q "outline crosses itself" "$out/log"; then
+  echo "FAIL: a piece's outline crosses itself (it cannot be cut out):"
+  grep "outline crosses itself" "$out/log"
+  exit 1
+fi

@@ -38,6 +38,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Step 4 may send pieces back to step 3 this many times (each is one flatten_patches of them all).
 constexpr int kMaxVerifications = 8;
+// Darts step 4 may take out again (drop_crossing_dart), at most.
+constexpr int kMaxUndoneDarts = 8;
 // Anchors of a proposal closer than this (in mean edge lengths) are one (drop_close_anchors).
 constexpr double kMinAnchorGap = 0.1;
 // A seam ending this close to an anchor of the proposal it ends on joins it there (in mean edge
@@ -237,6 +239,12 @@ private:
     //! Whether the overlap penalty (flatten_overlap.h) lays `p` out with an outline that does not
     //! cross itself (plain ARAP's layout did cross).
     bool resolves_overlap(const Patch& p, double at) const;
+    //! Step 4's check of the darts: on the first piece whose outline, laid out by flatten_patches
+    //! (seam sides tied), crosses itself, the newest dart that borders it is taken out again with
+    //! its mirror image, and the piece that is left gets no dart again (a split may still help):
+    //! a dart whose sides overlap cannot be sewn. Plain ARAP, which judged the dart, may have laid it out fine.
+    //! False (nothing changed) when no such dart can be taken out without changing the pieces.
+    bool drop_crossing_dart(SeamCut& cut, const std::vector<FlatPatch>& flats);
 
     const Mesh& mesh_;
     SuggestSeamsOptions options_;
@@ -246,6 +254,10 @@ private:
     std::vector<Seam> creases_;
     bool verify_first_ = false;  // set by continue_from_coarse()
     std::vector<char> is_dart_;  // per proposal
+    std::vector<int> group_;     // per proposal: the step that added it (a dart and its image share one)
+    int next_group_ = 0;
+    int undone_darts_ = 0;       // darts drop_crossing_dart took out
+    std::set<std::uint64_t> no_darts_;  // pieces (fingerprints) drop_crossing_dart left
     std::vector<Vec3> normals_;
     double edge_ = 1;
     std::unordered_map<std::uint64_t, std::pair<double, FlatPatch>> cache_;
@@ -607,6 +619,49 @@ bool Suggester::resolves_overlap(const Patch& p, double at) const {
     }
 }
 
+bool Suggester::drop_crossing_dart(SeamCut& cut, const std::vector<FlatPatch>& flats) {
+    const int first = static_cast<int>(n_user_);
+    for (std::size_t i = 0; i < cut.patches.size(); ++i) {
+        if (!flats[i].boundary_overlaps) continue;
+        int newest = -1;
+        for (const auto& loop : cut.patches[i].boundary_seam)
+            for (int seam : loop)
+                if (seam >= first && is_dart_[static_cast<std::size_t>(seam - first)])
+                    newest = std::max(newest, group_[static_cast<std::size_t>(seam - first)]);
+        if (newest < 0) continue;
+        std::vector<Seam> kept(seams_.begin(), seams_.begin() + first);
+        std::vector<char> kept_dart;
+        std::vector<int> kept_group;
+        for (std::size_t k = n_user_; k < seams_.size(); ++k)
+            if (group_[k - n_user_] != newest) {
+                kept.push_back(seams_[k]);
+                kept_dart.push_back(is_dart_[k - n_user_]);
+                kept_group.push_back(group_[k - n_user_]);
+            }
+        SeamCut without;
+        try {
+            without = cut_along_seams(mesh_, kept);
+        } catch (const OperationCancelled&) {
+            throw;
+        } catch (const Error&) {
+            continue;  // another seam ends on it
+        }
+        if (without.patches.size() != cut.patches.size() ||
+            !std::all_of(without.topology.begin(), without.topology.end(), [](const DiskCheck& t) { return t.is_disk; }))
+            continue;  // it held pieces apart
+        std::set<std::uint64_t> before;
+        for (const Patch& p : cut.patches) before.insert(fingerprint(p));
+        for (const Patch& p : without.patches)
+            if (!before.count(fingerprint(p))) no_darts_.insert(fingerprint(p));
+        seams_ = std::move(kept);
+        is_dart_ = std::move(kept_dart);
+        group_ = std::move(kept_group);
+        cut = std::move(without);
+        return true;
+    }
+    return false;
+}
+
 double Suggester::evaluate(const Candidate& c, SeamCut& cut_out, double lo, double hi) {
     report(lo);
     try {
@@ -704,6 +759,7 @@ SuggestSeamsResult Suggester::run() {
                                 "Seam tool, then suggest again)");
         seams_ = std::move(c->seams);
         is_dart_.resize(seams_.size() - n_user_, 0);
+        group_.resize(seams_.size() - n_user_, next_group_++);
         cut = std::move(next);
         report(0.1);
     }
@@ -757,6 +813,10 @@ SuggestSeamsResult Suggester::run() {
                 passed.clear();
                 continue;
             }
+            if (failure.empty() && undone_darts_ < kMaxUndoneDarts && drop_crossing_dart(cut, flats)) {
+                ++undone_darts_;
+                continue;
+            }
             bool again = false;
             int blown = 0;
             result.piece_strain.clear();
@@ -794,6 +854,10 @@ SuggestSeamsResult Suggester::run() {
             else if (blown > 0)
                 result.message += "; flatten_patches strains " + std::to_string(blown) +
                                   " piece(s) far more than plain ARAP does (a flattening problem, not the seams)";
+            else if (undone_darts_ > 0 && !result.reached)
+                result.message += ": " + std::to_string(undone_darts_) +
+                                  " dart(s) taken out again, their sides overlapped once laid flat (a saddle needs "
+                                  "a seam there, not a dart)";
             else if (!result.reached && full)
                 result.message += ": stopped at " + std::to_string(options_.max_pieces) + " pieces";
             else if (!result.reached && again)
@@ -808,7 +872,7 @@ SuggestSeamsResult Suggester::run() {
         const Patch& piece = cut.patches[worst];
         const double hi = done + 0.8 * (1 - done) * 0.25;
         std::vector<std::optional<Candidate>> candidates;
-        if (options_.darts) {
+        if (options_.darts && !no_darts_.count(fingerprint(piece))) {
             const auto& flat = measure(piece, window(done, done));
             if (std::isfinite(flat.first)) candidates.push_back(dart_candidate(cut, worst, flat.second));
         }
@@ -846,6 +910,7 @@ SuggestSeamsResult Suggester::run() {
         }
         seams_ = std::move(candidates[best]->seams);
         is_dart_.resize(seams_.size() - n_user_, candidates[best]->dart);  // the seam, and its image
+        group_.resize(seams_.size() - n_user_, next_group_++);
         done = hi;
         report(done);
     }

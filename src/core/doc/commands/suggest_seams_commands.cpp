@@ -23,7 +23,8 @@ std::unique_ptr<Command> make_suggest_seams(const StepArgs& a, const Document& d
     const bool darts = a.boolean_or("darts", true);
     const SuggestSeamsResult r = suggest_seams_for(o, target, ctx.progress, darts);
     if (r.seams.empty())
-        throw InvalidInput("object \"" + o.id + "\" needs no more seams: " + r.message);
+        throw InvalidInput("object \"" + o.id + "\" " + (r.reached ? "needs no more seams: " : "gets no seam that helps: ") +
+                           r.message);
     if (!r.reached) ctx.warn("suggest_seams on \"" + o.id + "\": " + r.message);
     SceneObject after = o;
     for (Seam s : r.seams) {
