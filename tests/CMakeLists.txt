@@ -67,8 +67,8 @@ endforeach()
 # auto_darts (1.7 %). The others and what they miss: docs/performance.md,
 # "Pattern corpus".
 # The toys whose outlines are all clean too (no piece crosses itself) are checked for that.
-set(EASYTOY_CLEAN_OUTLINES bear_mesh dinosaur fish octopus owl ring snowman star)
-foreach(toy bear bear_mesh bird bunny dinosaur fish octopus owl ring snowman star)
+set(EASYTOY_CLEAN_OUTLINES bird dinosaur fish octopus ring snowman star)
+foreach(toy bear bear_mesh bird bunny dinosaur elephant fish octopus owl ring snowman star)
   set(clean "")
   if(toy IN_LIST EASYTOY_CLEAN_OUTLINES)
     set(clean "--clean-outlines")

@@ -32,12 +32,7 @@ inline double mesh_area(const Mesh& m) {
     return a;
 }
 
-inline double patch_area(const Patch& p) {
-    double a = 0;
-    for (const auto& t : p.triangles)
-        a += 0.5 * norm(cross(p.positions[t[1]] - p.positions[t[0]], p.positions[t[2]] - p.positions[t[0]]));
-    return a;
-}
+using easytoy::patch_area;  // pattern/seam_cut.h
 
 inline double loop_length(const Patch& p, const std::vector<std::uint32_t>& loop) {
     double l = 0;

@@ -25,6 +25,9 @@
 
 #include "core/mesh/validate.h"
 #include "core/model/primitive.h"
+#include "core/ops/boolean.h"
+#include "core/pattern/pattern_check.h"
+#include "core/pattern/seam_project.h"
 #include "core/pattern/flatten_patches.h"
 #include "core/pattern/seam_cut.h"
 #include "core/pattern/suggest_seams.h"
@@ -174,6 +177,40 @@ TEST(SuggestSeams, SymmetricObjectGetsTwinPieces) {
         twins += j != i;
     }
     EXPECT_GE(twins, 2) << "no piece off the plane: the test shape is too simple";
+}
+
+// A ball with a hooked tail held out towards the viewer (a tube 14 mm thick rising 45 mm from
+// the ball, then bending sideways for 60 mm), cut front from back along the ball's outline: the
+// whole tail is on the front piece. A closed finger on a piece cannot lie flat (a tube has to be
+// opened along its length), and laid out whole it collapses. Opened along its own length and cut
+// from the ball, a tube is developable (strain ≈ 0 but at its round ends) and the rest is a
+// sphere's: the 3 % target is reached like the ball's (≥ 3 pieces, and a few for the tail), with
+// no degenerate flat triangle and no sliver.
+TEST(SuggestSeams, AHookedTailOnOnePieceIsOpenedAlongItsLength) {
+    const double edge = 3.5;
+    const Mesh ball = make_primitive(PrimitiveShape::Sphere, {0, 0, 0}, {80, 80, 80}, {.edge_mm = edge});
+    const Mesh rise = make_primitive(PrimitiveShape::Sphere, {22, 0, 45}, {14, 14, 72}, {.edge_mm = edge});
+    const Mesh bend = make_primitive(PrimitiveShape::Sphere, {48, 0, 75}, {66, 14, 14}, {.edge_mm = edge});
+    const Mesh toy = merge(merge(ball, rise).mesh, bend).mesh;
+    ASSERT_TRUE(validate(toy).ok);
+    Seam outline;
+    outline.id = "A";
+    outline.closed = true;
+    outline.outline = true;
+    outline.path = outline_seam(toy, {}, Camera{});
+    for (const SurfaceAnchor& a : outline.path) ASSERT_LT(a.point.z, 12) << "the outline runs along the tail";
+    SuggestSeamsOptions splits;  // no darts: a dart could only nibble at the tail's collapse
+    splits.darts = false;
+    const SuggestSeamsResult r = suggest_seams(toy, {outline}, splits);
+    std::cout << "ball with a hooked tail, " << toy.num_faces() << " faces: " << r.message << ", " << r.darts << " darts\n";
+    EXPECT_TRUE(r.reached) << r.message;
+    EXPECT_LE(r.pieces, 16) << r.message;
+    const Check c = recut(toy, {outline}, r);
+    EXPECT_LE(c.worst, 0.03) << r.message;
+    const StageCheck patches = check_patches(c.cut.patches);
+    EXPECT_TRUE(patches.ok()) << patches.message();
+    const StageCheck flats = check_flats(c.cut.patches, c.flats);
+    EXPECT_TRUE(flats.ok()) << flats.message();
 }
 
 TEST(SuggestSeams, CylinderComesOutAsSideAndTwoCaps) {

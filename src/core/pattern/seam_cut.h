@@ -84,6 +84,9 @@ struct SeamCut {
 //!        (anchors on different parts, or too far apart for the plane to join them), naming it
 SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams);
 
+//! The 3D area of a patch, mm² (what the sliver rule measures).
+double patch_area(const Patch& p);
+
 //! Topology of one patch from its own triangle list and boundary loops (pieces are refused by
 //! pattern/flatten when !is_disk, with `message`). O(patch size).
 DiskCheck disk_check(const Patch& patch);

@@ -24,6 +24,7 @@
 #include "core/pattern/crease_seams.h"
 #include "core/pattern/flatten.h"
 #include "core/pattern/flatten_patches.h"
+#include "core/pattern/pattern_check.h"
 #include "core/pattern/plane_section.h"
 #include "core/pattern/seam_anchor.h"
 #include "core/pattern/seam_carry.h"
@@ -56,13 +57,16 @@ struct Frame {
     std::array<Vec3, 3> axis;
 };
 
-Frame principal_frame(const Patch& p) {
+// The principal axes of the piece's surface (each triangle weighted by its area, times
+// `weight[t]` when given), smallest spread first.
+Frame principal_frame(const Patch& p, const std::vector<double>* weight = nullptr) {
     double area = 0;
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-    for (const auto& t : p.triangles) {
+    for (std::size_t i = 0; i < p.triangles.size(); ++i) {
+        const auto& t = p.triangles[i];
         const Vec3 a = p.positions[t[0]], b = p.positions[t[1]], q = p.positions[t[2]];
-        const double w = 0.5 * norm(cross(b - a, q - a));
+        const double w = 0.5 * norm(cross(b - a, q - a)) * (weight ? (*weight)[i] : 1.0);
         const Vec3 g = (1.0 / 3) * (a + b + q);
         const Eigen::Vector3d e(g.x, g.y, g.z);
         area += w;
@@ -182,6 +186,7 @@ public:
           creases_(std::move(creases)), plane_(plane) {
         normals_ = vertex_normals(mesh);
         edge_ = mean_edge_length(mesh);
+        for (FaceId f : mesh.surface().faces()) area_ += face_area(mesh, f);
         if (plane_) picker_ = std::make_unique<MeshPicker>(mesh);
     }
 
@@ -212,9 +217,11 @@ private:
     std::optional<Candidate> disk_candidate(const SeamCut& cut, std::size_t piece, const DiskCheck& t) const;
     std::optional<Candidate> dart_candidate(const SeamCut& cut, std::size_t piece, const FlatPatch& flat) const;
     //! The longest border-to-border arc of the section across `axis` through the piece's centroid,
-    //! or (`flat` given) through the centroid of its strain (where it strains most).
+    //! or (`flat` given) through the centroid of its strain (where it strains most). `local`: the
+    //! axes are those of the strain too (the principal axes of the strained region: a curled tail
+    //! that collapsed flat is opened along its own length, not cut across the piece's).
     std::optional<Candidate> split_candidate(const SeamCut& cut, std::size_t piece, int axis,
-                                             const FlatPatch* flat = nullptr) const;
+                                             const FlatPatch* flat = nullptr, bool local = false) const;
     // Symmetry: on a mirror-symmetric object (SuggestSeamsOptions::symmetric) every proposal comes
     // with its mirror image, so mirrored pieces stay twins.
     //! The piece the plane maps piece `i` onto (i itself when it halves it); -1 with no plane, or
@@ -260,6 +267,7 @@ private:
     std::set<std::uint64_t> no_darts_;  // pieces (fingerprints) drop_crossing_dart left
     std::vector<Vec3> normals_;
     double edge_ = 1;
+    double area_ = 0;  // of the whole surface, mm²
     std::unordered_map<std::uint64_t, std::pair<double, FlatPatch>> cache_;
     std::optional<SymmetryPlane> plane_;
     std::unique_ptr<MeshPicker> picker_;  // over mesh_, with plane_
@@ -431,11 +439,15 @@ std::optional<Candidate> Suggester::disk_candidate(const SeamCut& cut, std::size
 }
 
 std::optional<Candidate> Suggester::split_candidate(const SeamCut& cut, std::size_t piece, int axis,
-                                                    const FlatPatch* flat) const {
+                                                    const FlatPatch* flat, bool local) const {
     const Patch& p = cut.patches[piece];
     Frame f = cutting_frame(cut, piece);
     if (flat) {
         if (flat->face_strain.size() != p.triangles.size()) return std::nullopt;
+        if (local) {
+            f.axis = principal_frame(p, &flat->face_strain).axis;
+            if (mirror_piece(cut, piece) == static_cast<int>(piece)) f = symmetric_frame(f, *plane_);
+        }
         Vec3 sum{0, 0, 0};
         double weight = 0;
         for (std::size_t t = 0; t < p.triangles.size(); ++t) {
@@ -681,6 +693,10 @@ double Suggester::evaluate(const Candidate& c, SeamCut& cut_out, double lo, doub
             on = on || std::any_of(ls.begin(), ls.end(), [first_new](int s) { return s >= first_new; });
         if (!on) continue;
         if (!cut_out.topology[i].is_disk) return kInf;
+        // No sliver (pattern_check's rule: under 100 mm² or 1 % of the object is too small to
+        // cut and sew): a seam that makes one is not proposed.
+        const PatternLimits limits;
+        if (patch_area(p) < std::max(limits.min_piece_mm2, limits.min_piece_fraction * area_)) return kInf;
         touched.push_back(i);
     }
     double worst = touched.empty() ? kInf : 0;
@@ -854,10 +870,6 @@ SuggestSeamsResult Suggester::run() {
             else if (blown > 0)
                 result.message += "; flatten_patches strains " + std::to_string(blown) +
                                   " piece(s) far more than plain ARAP does (a flattening problem, not the seams)";
-            else if (undone_darts_ > 0 && !result.reached)
-                result.message += ": " + std::to_string(undone_darts_) +
-                                  " dart(s) taken out again, their sides overlapped once laid flat (a saddle needs "
-                                  "a seam there, not a dart)";
             else if (!result.reached && full)
                 result.message += ": stopped at " + std::to_string(options_.max_pieces) + " pieces";
             else if (!result.reached && again)
@@ -866,6 +878,10 @@ SuggestSeamsResult Suggester::run() {
                                   std::to_string(verifications) + " rounds of seams";
             else if (!result.reached)
                 result.message += ": no seam lowered the strain of the pieces still over it";
+            if (undone_darts_ > 0 && !result.reached)
+                result.message += "; " + std::to_string(undone_darts_) +
+                                  " dart(s) taken out again, their sides overlapped once laid flat (a saddle needs a "
+                                  "seam there, not a dart)";
             break;
         }
         // Candidates for the worst piece: a dart, the splits across each of its axes.
@@ -881,6 +897,10 @@ SuggestSeamsResult Suggester::run() {
         // strains at its bend, not at its centroid.
         if (const auto& flat = measure(piece, window(done, done)); std::isfinite(flat.first))
             for (int axis : {2, 1}) candidates.push_back(split_candidate(cut, worst, axis, &flat.second));
+        // And along the strained region's own axes, when it is a part of the piece of its own
+        // shape (a tail, a limb).
+        if (const auto& flat = measure(piece, window(done, done)); std::isfinite(flat.first))
+            for (int axis : {0, 2}) candidates.push_back(split_candidate(cut, worst, axis, &flat.second, true));
         // The dart when it alone is enough (a dart that only helps would be one more seam to sew
         // for a piece still over the target), else the better split if it helps.
         double split_score = kInf, dart_score = kInf;
