@@ -3,6 +3,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cstdio>
 #include <map>
 
@@ -53,24 +57,60 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
     options.fabric = fabric_preset(parse_fabric_preset(fabric));
     options.pressure = stuffing_pressure(firmness);
     options.solver = solver;
+    // The objects are sewn and stuffed independently, on as many cores as there are (two here):
+    // the sample teddy's body on one while its muzzle and ears go on the other. Each object's
+    // result is the same as alone (nothing is shared), so a replay is too. Progress is the mean
+    // of the objects' own fractions, reported under a lock and never going back; the first error stops the others
+    // (their progress then returns false) and is the one thrown.
     const std::size_t n = patterns.objects.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        const ObjectPattern& op = patterns.objects[i];
-        ObjectPreview pv;
-        pv.object = op.object;
-        pv.transform = op.transform;
-        // The preview's own mesh, from the pieces at about `triangles`; a piece whose outline
-        // cannot be resampled (it crosses itself) leaves the object on the pattern's triangles.
-        try {
-            pv.shell = sim_mesh(op.cut.patches, op.flats, {sim_edge_for(fabric_area_mm2(op.cut.patches), triangles)});
-        } catch (const InvalidInput& e) {
-            pv.shell = sewn_shell(op);
-            pv.mesh_note = std::string("simulated on the pattern's own triangles (slower): ") + e.what();
+    std::vector<ObjectPreview> previews(n);
+    std::vector<double> fraction(n, 0.0);
+    std::mutex lock;
+    std::exception_ptr error;
+    bool stopped = false;
+    double reported = 0;
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t i; (i = next++) < n;) {
+            try {
+                const ObjectPattern& op = patterns.objects[i];
+                ObjectPreview& pv = previews[i];
+                pv.object = op.object;
+                pv.transform = op.transform;
+                // The preview's own mesh, from the pieces at about `triangles`; a piece whose
+                // outline cannot be resampled (it crosses itself) leaves the object on the
+                // pattern's triangles.
+                try {
+                    pv.shell = sim_mesh(op.cut.patches, op.flats, {sim_edge_for(fabric_area_mm2(op.cut.patches), triangles)});
+                } catch (const InvalidInput& e) {
+                    pv.shell = sewn_shell(op);
+                    pv.mesh_note = std::string("simulated on the pattern's own triangles (slower): ") + e.what();
+                }
+                const ProgressCallback part = [&, i](double f) {
+                    const std::lock_guard<std::mutex> guard(lock);
+                    if (stopped) return false;
+                    fraction[i] = f;
+                    double sum = 0;
+                    for (double d : fraction) sum += d;
+                    reported = std::max(reported, sum / double(n));  // a solve's own estimate may dip
+                    return !progress || progress(reported);
+                };
+                pv.result = simulate(pv.shell, options, part);
+            } catch (...) {
+                const std::lock_guard<std::mutex> guard(lock);
+                if (!error) error = std::current_exception();
+                stopped = true;
+                return;
+            }
         }
-        const ProgressCallback part = [&](double f) { return !progress || progress((double(i) + f) / double(n)); };
-        pv.result = simulate(pv.shell, options, part);
-        out.objects.push_back(std::move(pv));
-    }
+    };
+    const std::size_t threads = std::min<std::size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<std::thread> pool;
+    for (std::size_t k = 1; k < threads; ++k) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    if (error) std::rethrow_exception(error);
+    out.objects = std::move(previews);
     return out;
 }
 

@@ -40,8 +40,11 @@ inline constexpr double kPreviewTriangles = 2500;
 inline constexpr double kRoughPreviewTriangles = 400;
 
 //! Sews and stuffs every object of the pattern set, each on a simulation mesh of about
-//! `triangles` triangles. `progress` 0..1 may cancel. `solver`: the Newton steps' linear solver
-//! (the default is the fastest measured, docs/performance.md).
+//! `triangles` triangles. The objects are solved on all cores at once (one thread each, up to
+//! std::thread::hardware_concurrency), each exactly as it would be alone. `progress` 0..1, called
+//! from any of those threads but never two at a time, never goes back; false cancels every
+//! object (OperationCancelled). `solver`: the Newton steps' linear solver (the default is the
+//! fastest measured, docs/performance.md).
 //! \throw InvalidInput for an unknown fabric or a firmness outside 0..1
 StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabric, double firmness,
                              const std::function<bool(double)>& progress = {}, double triangles = kPreviewTriangles,
