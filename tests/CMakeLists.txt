@@ -78,6 +78,32 @@ foreach(toy bear bear_mesh bird bunny dinosaur elephant fish octopus owl ring sn
   set_tests_properties(corpus.${toy} PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})
 endforeach()
 
+# Random designs (issue 22, item 2): scripts/design-soak builds 50 toys from seed 1 the way users
+# build them (parts inflated or primitives, merged, mirrored, deformed, painted, seams drawn or
+# suggested, patterns with and without auto_darts, undo/redo, save and reopen) and checks every
+# pattern report: no crash, no refused patterns/suggest_seams on a valid toy, no sliver, no flipped
+# flat triangle, every sewing pair within 0.5 %. A design that fails is written to soak-found/ in
+# the build folder (design-<seed>.json), to be copied to tests/soak/found by hand;
+# tests/soak/found/KNOWN.md lists the open defects, which do not fail the test (a crash always
+# does). soak.found replays every tests/soak/found/*.json.
+# Each design gets 60 s and 2 GB of address space (none under ASan, which reserves terabytes).
+math(EXPR soak_design_timeout "60 * ${EASYTOY_TIMEOUT_SCALE}")
+if(EASYTOY_SANITIZE)
+  set(soak_mem 0)
+else()
+  set(soak_mem 2048)
+endif()
+easytoy_timeout(soak_timeout 400)
+add_test(NAME soak.designs
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/design-soak $<TARGET_FILE:easytoy-cli> ${CMAKE_CURRENT_BINARY_DIR}/soak-designs
+                 --designs 50 --seed 1 --keep-found ${CMAKE_CURRENT_BINARY_DIR}/soak-found
+                 --known ${PROJECT_SOURCE_DIR}/tests/soak/found/KNOWN.md
+                 --timeout ${soak_design_timeout} --mem-limit-mb ${soak_mem})
+add_test(NAME soak.found
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak/replay_found.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR}
+                 --timeout ${soak_design_timeout} --mem-limit-mb ${soak_mem})
+set_tests_properties(soak.designs soak.found PROPERTIES LABELS soak TIMEOUT ${soak_timeout})
+
 # Source checks: no class or struct name defined twice (an ODR violation that compiles).
 add_test(NAME lint.odr COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-odr ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(lint.odr PROPERTIES LABELS lint TIMEOUT 60)

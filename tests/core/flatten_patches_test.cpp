@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <map>
 
+#include "seam_test_support.h"
 #include "core/mesh/io.h"
 #include "core/pattern/flatten_patches.h"
 #include "core/pattern/layout_check.h"
@@ -56,11 +57,7 @@ TEST(FlattenPatches, SpotsTwoSidesSewTogetherEdgeByEdge) {
     spot.transform(Affine::scaling(Vec3{1, 1, 1} * (150.0 / std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}))));
     Camera view;
     view.preset = ViewPreset::Right;
-    Seam s;
-    s.id = "A";
-    s.closed = true;
-    s.outline = true;
-    s.path = outline_seam(spot, {}, view);
+    const Seam s = test::outline_along(outline_seam(spot, {}, view), "A");
     const SeamCut cut = cut_along_seams(spot, {s});
     ASSERT_EQ(cut.patches.size(), 2u);
     const std::vector<FlatPatch> flats = flatten_patches(cut.patches);

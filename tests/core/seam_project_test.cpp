@@ -128,11 +128,7 @@ TEST(SeamOutline, SphereSeenFromTheFrontSplitsAlongTheGreatCircleZ0) {
     for (std::size_t i = 0; i < path.size(); ++i) area += cross(Vec2{path[i].point.x, path[i].point.y},
                                                                Vec2{path[(i + 1) % path.size()].point.x, path[(i + 1) % path.size()].point.y});
     EXPECT_GT(area, 0);
-    Seam s;
-    s.id = "O";
-    s.closed = true;
-    s.outline = true;
-    s.path = path;
+    const Seam s = outline_along(path);
     const SeamCut cut = cut_along_seams(sphere(), {s});
     expect_valid_cut(sphere(), cut);
     ASSERT_EQ(cut.patches.size(), 2u);
@@ -176,11 +172,7 @@ TEST(SeamOutline, AFlatBaseSeenEdgeOnIsCrossedStraightThroughItsMiddle) {
     const double expected = 2 * kPi * R * (1 - std::acos(0.6) / kPi) + 1.6 * R;
     EXPECT_NEAR(length, expected, 0.02 * expected);
     // Cut along it, the halves are mirror images (the object is symmetric about z = 0).
-    Seam o;
-    o.id = "O";
-    o.closed = true;
-    o.outline = true;
-    o.path = path;
+    const Seam o = outline_along(path);
     const SeamCut halves = cut_along_seams(cut_flat, {o});
     expect_valid_cut(cut_flat, halves);
     ASSERT_EQ(halves.patches.size(), 2u);
@@ -197,11 +189,7 @@ TEST(SeamOutline, SpotFromEverySideSplitsIntoTwoDisks) {
     for (ViewPreset preset : {ViewPreset::Front, ViewPreset::Right, ViewPreset::Top}) {
         Camera view;
         view.preset = preset;
-        Seam s;
-        s.id = "O";
-        s.closed = true;
-        s.outline = true;
-        s.path = outline_seam(spot, {}, view);
+        const Seam s = outline_along(outline_seam(spot, {}, view));
         const SeamCut cut = cut_along_seams(spot, {s});
         expect_valid_cut(spot, cut);
         ASSERT_EQ(cut.patches.size(), 2u) << to_string(preset);
@@ -243,11 +231,7 @@ TEST(SeamOutline, TorusFromTheTopTakesTheOuterOfItsTwoLoops) {
         length += norm(path[(i + 1) % path.size()].point - path[i].point);
     }
     EXPECT_NEAR(length, 2 * kPi * 85, 0.01 * 2 * kPi * 85);
-    Seam s;
-    s.id = "O";
-    s.closed = true;
-    s.outline = true;
-    s.path = path;
+    const Seam s = outline_along(path);
     const SeamCut cut = cut_along_seams(t, {s});
     expect_valid_cut(t, cut);
     ASSERT_EQ(cut.patches.size(), 1u);

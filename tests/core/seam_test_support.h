@@ -47,6 +47,16 @@ inline double boundary_length(const Patch& p) {
     return l;
 }
 
+// The outline seam along `path` (outline_seam's silhouette loop).
+inline Seam outline_along(std::vector<SurfaceAnchor> path, const std::string& id = "O") {
+    Seam s;
+    s.id = id;
+    s.closed = true;
+    s.outline = true;
+    s.path = std::move(path);
+    return s;
+}
+
 // The anchor where the ray from `origin` along `dir` first meets the mesh, with the given normal
 // (the analytic surface's). On a ray through the sphere's centre, the point lies exactly on every
 // plane through the centre that contains the ray.

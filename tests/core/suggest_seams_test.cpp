@@ -193,11 +193,7 @@ TEST(SuggestSeams, AHookedTailOnOnePieceIsOpenedAlongItsLength) {
     const Mesh bend = make_primitive(PrimitiveShape::Sphere, {48, 0, 75}, {66, 14, 14}, {.edge_mm = edge});
     const Mesh toy = merge(merge(ball, rise).mesh, bend).mesh;
     ASSERT_TRUE(validate(toy).ok);
-    Seam outline;
-    outline.id = "A";
-    outline.closed = true;
-    outline.outline = true;
-    outline.path = outline_seam(toy, {}, Camera{});
+    const Seam outline = test::outline_along(outline_seam(toy, {}, Camera{}), "A");
     for (const SurfaceAnchor& a : outline.path) ASSERT_LT(a.point.z, 12) << "the outline runs along the tail";
     SuggestSeamsOptions splits;  // no darts: a dart could only nibble at the tail's collapse
     splits.darts = false;

@@ -260,6 +260,11 @@ private:
     std::vector<Seam> seams_;
     std::vector<Seam> creases_;
     bool verify_first_ = false;  // set by continue_from_coarse()
+    //! The flags of the proposals seams_ gained since the last call: one step's, `dart` or not.
+    void added(bool dart) {
+        is_dart_.resize(seams_.size() - n_user_, dart);
+        group_.resize(seams_.size() - n_user_, next_group_++);
+    }
     std::vector<char> is_dart_;  // per proposal
     std::vector<int> group_;     // per proposal: the step that added it (a dart and its image share one)
     int next_group_ = 0;
@@ -748,6 +753,9 @@ SuggestSeamsResult Suggester::run() {
         } catch (const TopologyError&) {
         }
     }
+    // The creases kept are proposals too (not darts, each a step of its own): every proposal has
+    // its flags from here on, which drop_crossing_dart reads by seam index.
+    if (is_dart_.size() + n_user_ < seams_.size()) added(false);
     report(0.05);
     // 2. Every piece a disk.
     for (int guard = 0;; ++guard) {
@@ -774,8 +782,7 @@ SuggestSeamsResult Suggester::run() {
             throw TopologyError("suggest_seams: " + t.message + " (no planar seam opens it; draw that seam with the "
                                 "Seam tool, then suggest again)");
         seams_ = std::move(c->seams);
-        is_dart_.resize(seams_.size() - n_user_, 0);
-        group_.resize(seams_.size() - n_user_, next_group_++);
+        added(false);
         cut = std::move(next);
         report(0.1);
     }
@@ -929,8 +936,7 @@ SuggestSeamsResult Suggester::run() {
             continue;
         }
         seams_ = std::move(candidates[best]->seams);
-        is_dart_.resize(seams_.size() - n_user_, candidates[best]->dart);  // the seam, and its image
-        group_.resize(seams_.size() - n_user_, next_group_++);
+        added(candidates[best]->dart);  // the seam, and its image
         done = hi;
         report(done);
     }
