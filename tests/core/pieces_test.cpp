@@ -218,6 +218,20 @@ TEST(Count, MirroredPairIsCutTwoOneMirrored) {
         EXPECT_FALSE(pieces[0].mirrored_pair);
     }
     {
+        // A shape that is its own mirror image (a kite, symmetric about the y axis): its mirror
+        // image is a plain copy, cut either side up, so nothing is "mirrored".
+        const std::vector<Vec2> kite = {{0, 0}, {40, 50}, {0, 120}, {-40, 50}};
+        Built a = plain(0, kite), b = plain(1, transform(kite, true, 25, {200, 0}), 10),
+              c = plain(2, transform(kite, false, 70, {-200, 0}), 20);
+        const auto pieces = build_pieces({a.patch, b.patch, c.patch}, {a.flat, b.flat, c.flat});
+        EXPECT_EQ(pieces[0].count_text, "cut 3");
+        EXPECT_FALSE(pieces[0].mirrored_pair);
+        Built d = plain(0, kite), e = plain(1, transform(kite, true, 25, {200, 0}), 10);
+        const auto two = build_pieces({d.patch, e.patch}, {d.flat, e.flat});
+        EXPECT_EQ(two[0].count_text, "cut 2");
+        EXPECT_FALSE(two[0].mirrored_pair);
+    }
+    {
         // A slightly different shape (one vertex 3 mm off) is not a duplicate.
         auto other = transform(shape, true, 0, {300, 0});
         other[2].y += 3;

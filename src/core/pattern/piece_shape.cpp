@@ -213,6 +213,9 @@ void mark_duplicates(std::vector<PatternPiece>& pieces) {
             }
             ++p.count;
         }
+        // A piece that is its own mirror image (a gore, a lens) is cut the same either side up:
+        // its mirrored copies are plain copies ("cut 8", not "cut 8, 1 mirrored").
+        if (mirrored > 0 && congruent(p.outline, p.outline, true, tol)) mirrored = 0;
         p.mirrored_pair = p.count == 2 && mirrored == 1;
         if (p.mirrored_pair) p.count_text = "cut 2, one mirrored";
         else if (mirrored > 0) p.count_text = "cut " + std::to_string(p.count) + ", " + std::to_string(mirrored) + " mirrored";
