@@ -145,6 +145,10 @@ struct Pattern {
 };
 
 struct Flattener {
+    //! The patch, the options and the progress are the inputs; everything else is built by run().
+    Flattener(const Patch& patch, const FlattenOptions& options, const ProgressCallback* progress_cb)
+        : p(patch), opt(options), progress(progress_cb) {}
+
     const Patch& p;
     const FlattenOptions& opt;
     const ProgressCallback* progress;
@@ -697,7 +701,7 @@ struct Flattener {
 }  // namespace
 
 FlatPatch flatten(const Patch& patch, const FlattenOptions& options, const ProgressCallback* progress) {
-    Flattener f{patch, options, progress, {}, {}, {}, {}, 0, 0, 0, {}, {}, {}, 0};
+    Flattener f(patch, options, progress);
     return f.run();
 }
 
