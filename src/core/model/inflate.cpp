@@ -13,6 +13,7 @@
 #include <list>
 #include <unordered_map>
 
+#include "core/curve/stroke_loops.h"
 #include "core/mesh/validate.h"
 #include "core/model/round_section.h"
 #include "core/util/errors.h"
@@ -30,12 +31,6 @@ using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds>;
 using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
-
-double signed_area(const std::vector<Vec2>& p) {
-    double a = 0;
-    for (std::size_t i = 0, n = p.size(); i < n; ++i) a += cross(p[i], p[(i + 1) % n]);
-    return 0.5 * a;
-}
 
 double perimeter(const std::vector<Vec2>& p) {
     double l = 0;

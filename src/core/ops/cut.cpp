@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/curve/stroke_loops.h"
 #include "core/mesh/validate.h"
 #include "core/ops/band.h"
 #include "core/ops/boolean.h"
@@ -65,12 +66,6 @@ double perimeter_coordinate(const Rect& r, Vec2 p) {
     if (p.x == r.x1) return w + (r.y1 - p.y);
     if (p.y == r.y0) return w + h + (r.x1 - p.x);
     return 2 * w + h + (p.y - r.y0);
-}
-
-double signed_area(const std::vector<Vec2>& poly) {
-    double a = 0;
-    for (std::size_t i = 0; i < poly.size(); ++i) a += cross(poly[i], poly[(i + 1) % poly.size()]);
-    return 0.5 * a;
 }
 
 // Drops vertices where the polygon goes straight on (or back), so no ear is degenerate.
