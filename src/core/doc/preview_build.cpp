@@ -47,6 +47,26 @@ SewnShell sewn_shell(const ObjectPattern& op) {
     return shell;
 }
 
+namespace {
+
+// One object's pieces sewn for the simulation: the preview's own mesh at about `triangles`; a
+// piece whose outline cannot be resampled (it crosses itself) leaves the object on the pattern's
+// triangles.
+ObjectPreview sewn_object(const ObjectPattern& op, double triangles) {
+    ObjectPreview pv;
+    pv.object = op.object;
+    pv.transform = op.transform;
+    try {
+        pv.shell = sim_mesh(op.cut.patches, op.flats, {sim_edge_for(fabric_area_mm2(op.cut.patches), triangles)});
+    } catch (const InvalidInput& e) {
+        pv.shell = sewn_shell(op);
+        pv.mesh_note = std::string("simulated on the pattern's own triangles (slower): ") + e.what();
+    }
+    return pv;
+}
+
+}  // namespace
+
 StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabric, double firmness,
                              const std::function<bool(double)>& progress, double triangles, LinearSolver solver) {
     if (!(firmness >= 0 && firmness <= 1)) throw InvalidInput("field \"firmness\" must be from 0 (slack) to 1 (firm)");
@@ -60,8 +80,8 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
     // The objects are sewn and stuffed independently, on as many cores as there are (two here):
     // the sample teddy's body on one while its muzzle and ears go on the other. Each object's
     // result is the same as alone (nothing is shared), so a replay is too. Progress is the mean
-    // of the objects' own fractions, reported under a lock and never going back; the first error stops the others
-    // (their progress then returns false) and is the one thrown.
+    // of the objects' own fractions, reported under a lock and never going back; the first
+    // error stops the others (their progress then returns false) and is the one thrown.
     const std::size_t n = patterns.objects.size();
     std::vector<ObjectPreview> previews(n);
     std::vector<double> fraction(n, 0.0);
@@ -73,19 +93,8 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
     auto work = [&] {
         for (std::size_t i; (i = next++) < n;) {
             try {
-                const ObjectPattern& op = patterns.objects[i];
                 ObjectPreview& pv = previews[i];
-                pv.object = op.object;
-                pv.transform = op.transform;
-                // The preview's own mesh, from the pieces at about `triangles`; a piece whose
-                // outline cannot be resampled (it crosses itself) leaves the object on the
-                // pattern's triangles.
-                try {
-                    pv.shell = sim_mesh(op.cut.patches, op.flats, {sim_edge_for(fabric_area_mm2(op.cut.patches), triangles)});
-                } catch (const InvalidInput& e) {
-                    pv.shell = sewn_shell(op);
-                    pv.mesh_note = std::string("simulated on the pattern's own triangles (slower): ") + e.what();
-                }
+                pv = sewn_object(patterns.objects[i], triangles);
                 const ProgressCallback part = [&, i](double f) {
                     const std::lock_guard<std::mutex> guard(lock);
                     if (stopped) return false;

@@ -249,8 +249,8 @@ private:
     //! Step 4's check of the darts: on the first piece whose outline, laid out by flatten_patches
     //! (seam sides tied), crosses itself, the newest dart that borders it is taken out again with
     //! its mirror image, and the piece that is left gets no dart again (a split may still help):
-    //! a dart whose sides overlap cannot be sewn. Plain ARAP, which judged the dart, may have laid it out fine.
-    //! False (nothing changed) when no such dart can be taken out without changing the pieces.
+    //! a dart whose sides overlap cannot be sewn. Plain ARAP, which judged the dart, may have
+    //! laid it out fine. False (nothing changed) when no dart can go without changing the pieces.
     bool drop_crossing_dart(SeamCut& cut, const std::vector<FlatPatch>& flats);
 
     const Mesh& mesh_;
