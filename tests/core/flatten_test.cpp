@@ -14,6 +14,7 @@
 #include "core/pattern/flatten.h"
 #include "core/pattern/flatten_patches.h"
 #include "core/pattern/layout_check.h"
+#include "core/pattern/pattern_check.h"
 #include "core/pattern/strain.h"
 #include "core/pattern/suggest_cut.h"
 #include "pattern_test_support.h"
@@ -157,6 +158,45 @@ TEST(Flatten, RepairsAFoldedLayout) {
     const FlatPatch f = flatten(p, o);
     EXPECT_GT(f.flips_repaired, 0);
     expect_clean(p, f);
+}
+
+// A layout with a triangle squashed onto one of its edges (not turned over, so the fold repair
+// does not see it: the teddy's body had three such, by its seams) comes out with every triangle
+// open again: pattern_check finds no degenerate flat triangle, and nothing folded.
+TEST(Flatten, OpensATriangleSquashedOntoItsEdge) {
+    const Patch p = test::planar_sheet(60, 60, 12);
+    FlattenOptions o;
+    o.max_iterations = 0;  // only the final clean-up acts on the given layout
+    o.initial_uv.resize(p.positions.size());
+    for (int i = 0; i <= 12; ++i)
+        for (int j = 0; j <= 12; ++j) o.initial_uv[i * 13 + j] = {5.0 * j, 5.0 * i};
+    // An interior vertex moved to a hair's breadth from the middle of the edge opposite it in one
+    // of its triangles, on the side that keeps that triangle counter-clockwise.
+    const std::uint32_t v = 6 * 13 + 6;
+    const auto tri = std::find_if(p.triangles.begin(), p.triangles.end(), [&](const auto& t) { return t[0] == v; });
+    ASSERT_NE(tri, p.triangles.end());
+    const Vec2 a = o.initial_uv[(*tri)[1]], b = o.initial_uv[(*tri)[2]];
+    const Vec2 e = (1.0 / norm(b - a)) * (b - a);
+    o.initial_uv[v] = 0.5 * (a + b) + 1e-7 * Vec2{-e.y, e.x};
+    ASSERT_EQ(check_layout(p, o.initial_uv).flipped_triangles, 0u);
+    FlatPatch before;
+    before.uv = o.initial_uv;
+    const StageCheck squashed = check_flats({p}, {before});
+    ASSERT_FALSE(squashed.ok());
+    EXPECT_NE(squashed.message().find("1 degenerate flat triangle"), std::string::npos) << squashed.message();
+
+    const FlatPatch f = flatten(p, o);
+    expect_clean(p, f);
+    // (Its edges to the other side stay stretched: that is the given layout's, not a sliver's.)
+    const std::string after = check_flats({p}, {f}).message();
+    EXPECT_EQ(after.find("degenerate"), std::string::npos) << after;
+    EXPECT_EQ(after.find("flipped"), std::string::npos) << after;
+    // Only that corner moved, and only off the edge it lay on: a local fix.
+    for (std::uint32_t w = 0; w < p.positions.size(); ++w) {
+        if (w == v) continue;
+        EXPECT_EQ(f.uv[w], o.initial_uv[w]) << w;
+    }
+    EXPECT_NEAR(dot(f.uv[v] - o.initial_uv[v], e), 0.0, 1e-9);
 }
 
 TEST(Flatten, PlanarPatchIsIsometric) {

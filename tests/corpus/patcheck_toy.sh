@@ -2,7 +2,8 @@
 # A toy of the pattern corpus that sews today keeps sewing: replays tests/corpus/NAME.json and
 # checks its pattern report with ../shared/tools/patcheck.py --strain 0.03 (issue 19's rules: no
 # slivers, no edge more than 50 % off, every piece at most 3 % mean strain, sewing pairs within
-# 0.5 %). tests/CMakeLists.txt lists the toys that pass; one that starts passing is added there.
+# 0.5 %), and no degenerate flat triangle (check_flats' warning in the log). tests/CMakeLists.txt
+# lists the toys that pass; one that starts passing is added there.
 # With --clean-outlines, also the rule patcheck cannot see: no piece's outline crosses itself
 # (check_flats warns "its outline crosses itself" in the log).
 # Usage: patcheck_toy.sh CLI SOURCE_DIR NAME [--clean-outlines]
@@ -13,6 +14,12 @@ patcheck="$src/../shared/tools/patcheck.py"
 [ -f "$patcheck" ] || { echo "patcheck.py not found at $patcheck"; exit 1; }
 "$cli" run "$src/tests/corpus/$name.json" --out "$out" > "$out/log" 2>&1 || { cat "$out/log"; exit 1; }
 python3 "$patcheck" "$out/$name.json" --strain 0.03
+# Every passing toy: no flat triangle squashed flat (check_flats warns "degenerate flat triangle").
+if grep -q "degenerate flat triangle" "$out/log"; then
+  echo "FAIL: a flat triangle is degenerate:"
+  grep "degenerate flat triangle" "$out/log"
+  exit 1
+fi
 if [ "$clean" = "--clean-outlines" ] && grep -q "outline crosses itself" "$out/log"; then
   echo "FAIL: a piece's outline crosses itself (it cannot be cut out):"
   grep "outline crosses itself" "$out/log"

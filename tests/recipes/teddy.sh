@@ -4,7 +4,11 @@
 set -euo pipefail
 cli=$1; src=$2
 out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
-"$cli" run "$src/examples/teddy.json" --out "$out" --timings > "$out/log.txt"
+"$cli" run "$src/examples/teddy.json" --out "$out" --timings > "$out/log.txt" 2> "$out/warnings.txt"
+cat "$out/warnings.txt"
+# Its pattern pieces can be cut out (issue 19): no flat triangle flipped or squashed flat, no
+# outline crossing itself.
+if grep -E "degenerate flat triangle|flipped flat triangle|outline crosses itself" "$out/warnings.txt"; then exit 1; fi
 grep -q '"op":"export"' "$out/log.txt"
 grep -q "wrote $out/teddy.glb" "$out/log.txt"
 test -s "$out/teddy.glb"

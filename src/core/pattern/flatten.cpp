@@ -41,6 +41,11 @@ constexpr int kPeakRounds = 4;
 constexpr int kPeakIterations = 60;
 constexpr double kPeakWeight = 4;
 
+// A flat triangle under this share of its 3D area is opened again at the end (open_slivers);
+// pattern_check calls one under 1e-3 degenerate. Each is opened to kOpenShare of its 3D area.
+constexpr double kMinFlatShare = 0.01;
+constexpr double kOpenShare = 0.25;
+
 std::string patch_name(const Patch& p) { return "patch " + std::to_string(p.index); }
 
 std::uint64_t key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
@@ -573,6 +578,58 @@ struct Flattener {
         return flipped(uv).empty();
     }
 
+    // Flat triangles squashed to (nearly) a segment: a small triangle by a seam, pulled flat by
+    // its spring or straightened by the repair, while the fold-free steps kept it from turning
+    // over (the teddy's body had triangles at 1e-11 of their 3D area). Each gets its corner
+    // opposite its longest flat edge moved off that edge, to the side that turns it the right
+    // way, until it has kOpenShare of its 3D area; halved until no triangle round that corner
+    // folds or falls under kMinFlatShare. A local move of a fraction of a millimetre: the rest
+    // of the layout does not see it. Returns how many were opened.
+    int open_slivers(std::vector<Vec2>& uv) const {
+        auto flat2 = [&](const std::array<std::uint32_t, 3>& t) { return cross(uv[t[1]] - uv[t[0]], uv[t[2]] - uv[t[0]]); };
+        auto space2 = [&](const std::array<std::uint32_t, 3>& t) {
+            return norm(cross(p.positions[t[1]] - p.positions[t[0]], p.positions[t[2]] - p.positions[t[0]]));
+        };
+        std::vector<std::vector<std::uint32_t>> around;  // triangles round each vertex, built on demand
+        int opened = 0;
+        for (std::size_t f = 0; f < p.triangles.size(); ++f) {
+            const auto& t = p.triangles[f];
+            const double want = space2(t);
+            if (!(want > 0) || flat2(t) >= kMinFlatShare * want) continue;
+            if (around.empty()) {
+                around.resize(n);
+                for (std::uint32_t g = 0; g < p.triangles.size(); ++g)
+                    for (std::uint32_t v : p.triangles[g]) around[v].push_back(g);
+            }
+            // Corner k is opposite the longest flat edge (from t[k+1] to t[k+2]).
+            int k = 0;
+            double longest = -1;
+            for (int c = 0; c < 3; ++c)
+                if (const double l = norm(uv[t[(c + 2) % 3]] - uv[t[(c + 1) % 3]]); l > longest) longest = l, k = c;
+            if (!(longest > 0)) continue;
+            const Vec2 a = uv[t[(k + 1) % 3]], b = uv[t[(k + 2) % 3]];
+            const Vec2 e = (1.0 / longest) * (b - a);
+            const Vec2 left{-e.y, e.x};  // t[k] left of a → b turns (t[k], a, b) counter-clockwise
+            const std::uint32_t v = t[k];
+            const double h = kOpenShare * want / longest - dot(uv[v] - a, left);  // height to add
+            const Vec2 from = uv[v];
+            for (double step = 1; step > 1.0 / 64; step *= 0.5) {
+                uv[v] = from + (step * h) * left;
+                bool ok = true;
+                for (std::uint32_t g : around[v]) {
+                    const double s = space2(p.triangles[g]), q = flat2(p.triangles[g]);
+                    if (!(q > 0) || (g != f && q < kMinFlatShare * s)) ok = false;
+                }
+                if (ok && flat2(t) >= kMinFlatShare * want) {
+                    ++opened;
+                    break;
+                }
+                uv[v] = from;
+            }
+        }
+        return opened;
+    }
+
     // Tutte embedding: the boundary on a circle of the 3D perimeter, every interior vertex at the
     // average of its neighbours. Fold-free by Tutte's theorem, so a safe restart.
     std::vector<Vec2> tutte() const {
@@ -690,6 +747,7 @@ struct Flattener {
             out.overlap_iterations = remove_overlaps(p, loop, uv, {springs, spring_len, opt.keep_seam_lengths ? spring_w : 0.0},
                                                      {.margin_mm = opt.overlap_margin_mm}, progress, 0.99, 0.995).iterations;
         if (opt.spread_peaks) out.iterations += spread_peaks(uv);
+        open_slivers(uv);
         out.uv = std::move(uv);
         measure_strain(p, out);
         out.boundary_overlaps = check_layout(p, out.uv).boundary_crossings > 0;
