@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QSlider>
 #include <QFileDialog>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QKeyEvent>
@@ -286,7 +287,7 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     texture_ = new QCheckBox(tr("Print the paint on the pieces"), body);
     texture_->setObjectName("pattern_print_texture");
     texture_->setToolTip(tr("Print the painted texture inside each piece (PDF, SVG, PNG exports)"));
-    texture_->setChecked(editor_.doc().pattern_settings().print_texture);
+    texture_->setChecked(prints_paint());
     auto* export_button = new QPushButton(tr("Export…"), body);
     export_button->setObjectName("pattern_export");
     export_button->setToolTip(tr("Write the pattern: PDF at 1:1 tiled on paper, SVG, DXF, PNG or the JSON report"));
@@ -348,18 +349,19 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     connect(heat_, &QCheckBox::toggled, this, &PatternPanel::show_strain_on_model);
     connect(export_button, &QPushButton::clicked, this, &PatternPanel::export_to_file);
     // Through the patterns op, so that the choice is undoable and saved with the project.
+    // Ticked by itself once the toy is painted (PrintPaint::WhenPainted), until it is set by hand.
     connect(texture_, &QCheckBox::toggled, this, [this](bool on) {
-        if (on == editor_.doc().pattern_settings().print_texture) return;
+        if (on == prints_paint()) return;
         if (!editor_.run_step({{"op", "patterns"}, {"print_texture", on}})) {
             const QSignalBlocker block(texture_);
-            texture_->setChecked(editor_.doc().pattern_settings().print_texture);
+            texture_->setChecked(prints_paint());
         }
     });
     connect(view_, &PatternView::piece_clicked, this, &PatternPanel::highlight);
     connect(&editor_, &Editor::changed, this, [this](const ChangeEvent& e) {
-        if (texture_->isChecked() != editor_.doc().pattern_settings().print_texture) {  // undo, open
+        if (texture_->isChecked() != prints_paint()) {  // undo, open, the first paint
             const QSignalBlocker block(texture_);
-            texture_->setChecked(editor_.doc().pattern_settings().print_texture);
+            texture_->setChecked(prints_paint());
         }
         if (e.kind != ChangeKind::CameraChanged && e.kind != ChangeKind::BackgroundChanged && e.kind != ChangeKind::History) {
             schedule();
@@ -571,6 +573,12 @@ void PatternPanel::show_stuffed(bool on) {
     }
 }
 
+bool PatternPanel::prints_paint() const {
+    const auto& objects = editor_.doc().objects();
+    const bool painted = std::any_of(objects.begin(), objects.end(), [](const SceneObject& o) { return o.visible && !o.paint.empty(); });
+    return editor_.doc().pattern_settings().prints_paint(painted);
+}
+
 void PatternPanel::schedule() {
     pending_ = true;
     if (cancel_) *cancel_ = true;  // an older build is out of date
@@ -685,10 +693,32 @@ void PatternPanel::export_to_file() {
         editor_.report_error(tr("There are no pattern pieces to export yet: draw seams first"));
         return;
     }
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export pattern"), "pattern.pdf",
-        tr("PDF, 1:1 on paper (*.pdf);;SVG in millimetres (*.svg);;DXF R12 (*.dxf);;PNG preview (*.png);;Pattern report (*.json)"));
-    if (path.isEmpty()) return;
+    // Qt's own dialog (not the desktop's), so that it can say under the file list what will be
+    // written before anything is: pages, paper, scale, with or without the paint.
+    QFileDialog dialog(this, tr("Export pattern"), "pattern.pdf",
+                       tr("PDF, 1:1 on paper (*.pdf);;SVG in millimetres (*.svg);;DXF R12 (*.dxf);;PNG preview (*.png);;"
+                          "Pattern report (*.json)"));
+    dialog.setObjectName("pattern_export_dialog");
+    dialog.setOption(QFileDialog::DontUseNativeDialog);
+    dialog.setAcceptMode(QFileDialog::AcceptSave);
+    dialog.setDefaultSuffix("pdf");
+    auto* summary = new QLabel(&dialog);
+    summary->setObjectName("pattern_export_summary");
+    summary->setWordWrap(true);
+    if (auto* grid = qobject_cast<QGridLayout*>(dialog.layout())) grid->addWidget(summary, grid->rowCount(), 0, 1, -1);
+    else dialog.layout()->addWidget(summary);
+    const std::shared_ptr<const PatternSet> set = set_;
+    const PatternSettings settings = editor_.doc().pattern_settings();
+    auto describe = [&, summary](const QString& filter) {
+        // The extension of the chosen filter, "(*.pdf)" -> ".pdf".
+        const int star = filter.indexOf("*."), close = filter.indexOf(')', star);
+        const QString ext = star >= 0 && close > star ? filter.mid(star + 1, close - star - 1) : QString(".pdf");
+        summary->setText(QString::fromStdString(describe_pattern_file(*set, settings, ext.toStdString())));
+    };
+    connect(&dialog, &QFileDialog::filterSelected, summary, describe);
+    describe(dialog.selectedNameFilter());
+    if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return;
+    const QString path = dialog.selectedFiles().front();
     try {
         write_pattern_file(*set_, editor_.doc().pattern_settings(), path.toStdString());
         status_->setText(tr("Wrote %1").arg(path));

@@ -139,7 +139,9 @@ private:
     PatternView* view_ = nullptr;
     QLabel* status_ = nullptr;
     QCheckBox* heat_ = nullptr;
-    QCheckBox* texture_ = nullptr;  //!< PatternSettings::print_texture
+    QCheckBox* texture_ = nullptr;  //!< PatternSettings::print_texture, as prints_paint() says
+    //! Whether the patterns print the paint of the visible painted objects (when_painted: if any).
+    bool prints_paint() const;
     QTimer* debounce_ = nullptr;
     QTimer* poll_timer_ = nullptr;
     std::shared_ptr<const PatternSet> set_;

@@ -20,3 +20,10 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 target_include_directories(easytoy_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(easytoy_core PRIVATE ${CHOLMOD_LIBRARY})
+# The PDF nests the pattern pieces on pages with libnest2d (libnest2d-dev: header-only, on
+# Clipper and NLopt). Its headers do not compile as C++20, so its one door, nest_backend.cpp, is
+# built as C++17 and without the (C++20) precompiled header.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/pattern/nest_backend.cpp PROPERTIES
+  SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS "-std=c++17")
+find_library(NLOPT_CXX_LIBRARY nlopt_cxx REQUIRED)
+target_link_libraries(easytoy_core PRIVATE ${NLOPT_CXX_LIBRARY})

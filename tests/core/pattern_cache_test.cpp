@@ -23,6 +23,7 @@
 #include "core/doc/pattern_build.h"
 #include "core/doc/pattern_cache.h"
 #include "core/doc/recipe.h"
+#include "core/doc/surface_json.h"
 #include "core/pattern/pattern_png.h"
 #include "core/pattern/pattern_sheet.h"
 #include "core/pattern/piece_shape.h"
@@ -158,7 +159,7 @@ TEST(PatternTexture, PngShowsThePaintInsideThePieces) {
     Document doc;
     painted_ball(doc);
     step(doc, {{"op", "patterns"}, {"print_texture", true}});
-    EXPECT_TRUE(doc.pattern_settings().print_texture);
+    EXPECT_EQ(doc.pattern_settings().print_texture, PrintPaint::Always);
     const auto set = cached_patterns(doc);
     ASSERT_EQ(set->pieces.size(), 2u);
     // Different paint: not twins any more, both printed.
@@ -204,6 +205,60 @@ TEST(PatternTexture, PngShowsThePaintInsideThePieces) {
     EXPECT_FALSE(bluish(im2.at(c.x + 9, c.y + 1.5, s2[0].height_mm, ppm)));
 }
 
+// Issue 21: a first toy's painted eyes were left off its printed pieces unless a box was ticked.
+// By default ("when_painted") a painted object's pieces carry its paint and an unpainted one's do
+// not; set by hand, the choice holds either way and is saved.
+TEST(PatternTexture, APaintedToyPrintsItsPaintUnlessToldNot) {
+    Document doc;
+    step(doc, {{"op", "view"}, {"preset", "front"}});
+    step(doc, {{"op", "primitive"}, {"id", "plain"}, {"shape", "sphere"}, {"size", {60, 60, 60}}, {"edge_mm", 2.5}});
+    step(doc, {{"op", "seam"}, {"outline", "plain"}});
+    EXPECT_EQ(doc.pattern_settings().print_texture, PrintPaint::WhenPainted);
+    for (const PatternPiece& p : cached_patterns(doc)->pieces) EXPECT_TRUE(p.texture.empty()) << p.name;
+    step(doc, {{"op", "delete"}, {"object", "plain"}});
+    painted_ball(doc);
+    const auto painted = cached_patterns(doc);
+    ASSERT_EQ(painted->pieces.size(), 2u);
+    for (const PatternPiece& p : painted->pieces) EXPECT_FALSE(p.texture.empty()) << p.name;
+    step(doc, {{"op", "patterns"}, {"print_texture", false}});
+    EXPECT_EQ(doc.pattern_settings().print_texture, PrintPaint::Never);
+    for (const PatternPiece& p : cached_patterns(doc)->pieces) EXPECT_TRUE(p.texture.empty()) << p.name;
+    step(doc, {{"op", "patterns"}, {"print_texture", "when_painted"}});
+    EXPECT_EQ(doc.pattern_settings().print_texture, PrintPaint::WhenPainted);
+    EXPECT_EQ(pattern_settings_to_json(doc.pattern_settings())["print_texture"], "when_painted");
+    EXPECT_EQ(pattern_settings_from_json(pattern_settings_to_json(doc.pattern_settings())), doc.pattern_settings());
+    for (const PatternPiece& p : cached_patterns(doc)->pieces) EXPECT_FALSE(p.texture.empty()) << p.name;
+}
+
+// The export dialog's sentence (issue 21: "says what will be printed before writing"): the PDF's
+// page count is the one of the PDF then written (its /Type /Page objects counted), on the paper
+// of the settings, and it says whether the paint is printed.
+TEST(PatternExport, TheSummarySaysThePagesThePaperAndThePaint) {
+    Document doc;
+    painted_ball(doc);
+    step(doc, {{"op", "patterns"}, {"paper", "Letter"}});
+    const auto set = cached_patterns(doc);
+    const auto out = std::filesystem::temp_directory_path() / ("easytoy_sum_" + std::to_string(::getpid()) + ".pdf");
+    write_pattern_file(*set, doc.pattern_settings(), out);
+    const std::string pdf = read(out);
+    std::filesystem::remove(out);
+    std::size_t pages = 0;
+    for (std::size_t at = pdf.find("/Type /Page"); at != std::string::npos; at = pdf.find("/Type /Page", at + 1))
+        if (pdf.compare(at, 12, "/Type /Pages") != 0) ++pages;
+    ASSERT_GT(pages, 0u);
+    const std::string said = describe_pattern_file(*set, doc.pattern_settings(), ".PDF");
+    const std::string expect = std::to_string(pages) + (pages == 1 ? " page of Letter at 1:1" : " pages of Letter at 1:1");
+    EXPECT_EQ(said.rfind(expect, 0), 0u) << said;
+    EXPECT_NE(said.find("2 pieces to cut"), std::string::npos) << said;
+    EXPECT_NE(said.find("with the paint"), std::string::npos) << said;
+    step(doc, {{"op", "patterns"}, {"print_texture", false}});
+    const std::string plain = describe_pattern_file(*cached_patterns(doc), doc.pattern_settings(), ".svg");
+    EXPECT_NE(plain.find("without the paint"), std::string::npos) << plain;
+    // Unpainted front and back are twins: one printed, cut twice.
+    EXPECT_NE(plain.find("(1 printed"), std::string::npos) << plain;
+    EXPECT_NE(describe_pattern_file(*set, doc.pattern_settings(), ".doc").find("Not a pattern format"), std::string::npos);
+}
+
 TEST(PatternTexture, SvgHasThePaintAndTheSettingRoundTrips) {
     Document doc;
     painted_ball(doc);
@@ -227,5 +282,5 @@ TEST(PatternTexture, SvgHasThePaintAndTheSettingRoundTrips) {
     } catch (const InvalidInput& e) {
         EXPECT_NE(std::string(e.what()).find("print_texture"), std::string::npos) << e.what();
     }
-    EXPECT_TRUE(doc.pattern_settings().print_texture);
+    EXPECT_EQ(doc.pattern_settings().print_texture, PrintPaint::Always);
 }

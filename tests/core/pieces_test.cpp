@@ -464,6 +464,7 @@ TEST(Export, PdfPageSizeAndTestSquare) {
     for (const Paper paper : {Paper::A4, Paper::Letter}) {
         PdfOptions o;
         o.paper = paper;
+        o.nest = false;  // the layout's sheet, tiled (the nested pages: nest_test.cpp)
         const std::string path = temp_path("pattern.pdf");
         write_pattern_pdf(path, pieces, layout, o);
         const std::string info = run("pdfinfo " + path);
@@ -504,6 +505,7 @@ TEST(Export, PdfPrintsFiveHundredMillimetresExactly) {
     o.paper = Paper::Custom;
     o.width_mm = 600;
     o.height_mm = 300;
+    o.nest = false;  // the layout's sheet, with the test square's band above it
     const Layout layout = layout_pieces(pieces, {.fabric_width_mm = 580});
     ASSERT_EQ(pdf_page_count(make_sheets(pieces, layout), o), 1);
     const std::string path = temp_path("long.pdf");

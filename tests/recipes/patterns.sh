@@ -38,7 +38,10 @@ out = sys.argv[1]
 r = json.load(open(out + "/ball.json"))
 pieces, seams = r["pieces"], r["seams"]
 assert len(pieces) == 2, pieces
-assert any(p["count_text"].startswith("cut 2") for p in pieces), pieces   # front and back are twins (discs: congruent)
+# The paint is printed on the pieces (print_texture's default, "when_painted"): the painted front
+# and the plain back differ, so both are printed, "cut 1" each (unpainted they are twins, "cut 2":
+# PatternTexture tests in tests/core/pattern_cache_test.cpp).
+assert all(p["count_text"] == "cut 1" for p in pieces), pieces
 R = 30.0
 for p in pieces:
     # A hemisphere flattened keeps most of its area 2πR²; its outline, the seam, is held within

@@ -159,9 +159,10 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
         const Affine inv = o->transform.inverse();
         op.options.up = normalized(inv.apply_linear({0, 1, 0}));
         // Printed textures take part in telling twins apart, so duplicates are marked after them.
-        op.options.detect_duplicates = !settings.print_texture;
+        const bool print_paint = settings.prints_paint(!o->paint.empty());
+        op.options.detect_duplicates = !print_paint;
         op.pieces = build_pieces(op.cut.patches, op.flats, op.options);
-        if (settings.print_texture) {
+        if (print_paint) {
             add_textures(*o, field.get(), op.cut, op.pieces, op.flats);
             mark_duplicates(op.pieces);
             op.options.detect_duplicates = true;
@@ -212,6 +213,28 @@ nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& 
             {"seams", seams},
             {"pairs", pairs},
             {"layout", {{"fabric_width_mm", set.layout.width_mm}, {"length_mm", set.layout.length_mm}}}};
+}
+
+std::string describe_pattern_file(const PatternSet& set, const PatternSettings& settings, const std::string& extension) {
+    std::string ext = extension;
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    auto plural = [](std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
+    const std::size_t printed = std::size_t(
+        std::count_if(set.pieces.begin(), set.pieces.end(), [](const PatternPiece& p) { return p.duplicate_of < 0; }));
+    const bool paint = std::any_of(set.pieces.begin(), set.pieces.end(), [](const PatternPiece& p) { return !p.texture.empty(); });
+    std::string pieces = plural(set.pieces.size(), "piece", "pieces") + " to cut";
+    if (printed != set.pieces.size()) pieces += " (" + std::to_string(printed) + " printed, the rest are copies)";
+    const std::string with_paint = paint ? ", with the paint" : ", without the paint";
+    if (ext == ".pdf") {
+        const PdfOptions o = pdf_options(settings);
+        return plural(std::size_t(pdf_page_count(pdf_sheets(set.pieces, set.layout, o), o)), "page", "pages") + " of " + paper_name(settings.paper) +
+               " at 1:1 (print at actual size, 100 %; check the 50 mm square on page 1), " + pieces + with_paint + ".";
+    }
+    if (ext == ".svg") return "An SVG drawing in millimetres at 1:1, " + pieces + with_paint + ".";
+    if (ext == ".dxf") return "A DXF R12 drawing in millimetres at 1:1 for a cutter: cutting and sewing lines, " + pieces + ".";
+    if (ext == ".png") return "A PNG picture of the layout at 4 pixels a millimetre (not for printing to scale), " + pieces + with_paint + ".";
+    if (ext == ".json") return "The pattern report: each piece's area and strain, the seams and which pieces sew together.";
+    return "Not a pattern format: use .pdf, .svg, .dxf, .png or .json.";
 }
 
 void write_pattern_file(const PatternSet& set, const PatternSettings& settings, const std::filesystem::path& path) {

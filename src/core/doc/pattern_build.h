@@ -49,6 +49,13 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
 //! \throw InvalidInput for another extension, IoError when writing fails
 void write_pattern_file(const PatternSet& set, const PatternSettings& settings, const std::filesystem::path& path);
 
+//! What write_pattern_file would write for this extension (".pdf", ".svg", ".dxf", ".png",
+//! ".json"), in a sentence for the export dialog, before anything is written: for a PDF, its
+//! pages and paper, that it prints at 1:1, and whether the paint is printed ("3 A4 pages at 1:1
+//! (print at actual size, 100 %), 5 pieces to cut (4 printed), with the paint."). Cost: a
+//! page count, no drawing. An unknown extension gets what write_pattern_file would refuse.
+std::string describe_pattern_file(const PatternSet& set, const PatternSettings& settings, const std::string& extension);
+
 //! The report of docs/recipes.md: pieces (area mm², mean and max edge strain), seams (the lengths
 //! of their two sides in mm), settings.
 nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& settings);

@@ -121,7 +121,8 @@ nlohmann::json pattern_settings_to_json(const PatternSettings& s) {
             {"auto_darts", s.auto_darts},
             {"fabric_width_mm", s.fabric_width_mm},
             {"one_piece_per_page", s.one_piece_per_page},
-            {"print_texture", s.print_texture}};
+            {"print_texture", s.print_texture == PrintPaint::WhenPainted ? nlohmann::json("when_painted")
+                                                                         : nlohmann::json(s.print_texture == PrintPaint::Always)}};
 }
 
 PatternSettings pattern_settings_from_json(const nlohmann::json& j) {
@@ -146,7 +147,12 @@ PatternSettings pattern_settings_from_json(const nlohmann::json& j) {
     if (j.contains("paper")) s.paper = parse_paper(get_field<std::string>(j, "paper"));
     if (j.contains("auto_darts")) s.auto_darts = get_field<bool>(j, "auto_darts");
     if (j.contains("one_piece_per_page")) s.one_piece_per_page = get_field<bool>(j, "one_piece_per_page");
-    if (j.contains("print_texture")) s.print_texture = get_field<bool>(j, "print_texture");
+    if (j.contains("print_texture")) {
+        const nlohmann::json& v = j["print_texture"];
+        if (v.is_boolean()) s.print_texture = v.get<bool>() ? PrintPaint::Always : PrintPaint::Never;
+        else if (v == "when_painted") s.print_texture = PrintPaint::WhenPainted;
+        else throw InvalidInput("field \"print_texture\" must be true, false or \"when_painted\", not " + v.dump());
+    }
     for (const char* field : {"seam_allowance_by_seam", "seam_allowance_by_piece"}) {
         if (!j.contains(field)) continue;
         auto m = get_field<std::map<std::string, double>>(j, field);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/pattern/nest.h"
 #include "core/pattern/pattern_cairo.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
@@ -18,7 +19,7 @@ namespace easytoy {
 namespace {
 
 constexpr double kPtPerMm = 72.0 / 25.4;
-constexpr double kBandMm = 70;     // above the first sheet, for the test square
+constexpr double kBandMm = 70;     // above the first sheet, for the test square (or a box of this side, nested)
 constexpr double kSquareMm = 50;
 constexpr double kTrimMarginMm = 5;  // kept right of the rightmost cutting line
 
@@ -44,8 +45,16 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int len
     return CAIRO_STATUS_SUCCESS;
 }
 
-double content_height(const std::vector<Sheet>& sheets, std::size_t i, const PdfOptions& o) {
-    return sheets[i].height_mm + (i == 0 && o.test_square ? kBandMm : 0);
+double content_height(const std::vector<Sheet>& sheets, std::size_t i, bool band) {
+    return sheets[i].height_mm + (i == 0 && band ? kBandMm : 0);
+}
+
+// The test square (filled, 50 mm) with its label, in a kBandMm box whose top-left corner is at
+// (x, y) in the page's y-down millimetres.
+void draw_test_square(cairo_t* cr, double x, double y) {
+    cairo_rectangle(cr, x + 10, y + 10, kSquareMm, kSquareMm);
+    cairo_fill(cr);
+    draw_text(cr, x + 10 + kSquareMm / 2, y + 10 + kSquareMm + 5, 0, 3, "50 mm test square");
 }
 
 }  // namespace
@@ -80,22 +89,56 @@ void trim_to_pieces(std::vector<Sheet>& sheets) {
     }
 }
 
-int pdf_page_count(const std::vector<Sheet>& sheets_in, const PdfOptions& o) {
+namespace {
+int page_count(const std::vector<Sheet>& sheets_in, const PdfOptions& o, bool band) {
     std::vector<Sheet> sheets = sheets_in;
     trim_to_pieces(sheets);
     const Tiling t = tiling(o);
     int n = 0;
     for (std::size_t i = 0; i < sheets.size(); ++i)
-        n += tiles(sheets[i].width_mm, t.tile_w, t.step_x) * tiles(content_height(sheets, i, o), t.tile_h, t.step_y);
+        n += tiles(sheets[i].width_mm, t.tile_w, t.step_x) * tiles(content_height(sheets, i, band), t.tile_h, t.step_y);
     return std::max(n, 1);
+}
+}  // namespace
+
+int pdf_page_count(const std::vector<Sheet>& sheets, const PdfOptions& o) { return page_count(sheets, o, o.test_square); }
+
+int pdf_page_count(const PdfSheets& s, const PdfOptions& o) {
+    return page_count(s.sheets, o, o.test_square && s.square_box.x < 0);
+}
+
+PdfSheets pdf_sheets(const std::vector<PatternPiece>& pieces, const Layout& layout, const PdfOptions& o) {
+    if (o.one_piece_per_page) return {piece_sheets(pieces)};
+    if (!o.nest) return {make_sheets(pieces, layout)};
+    const Tiling t = tiling(o);
+    NestOptions no;
+    no.page_w_mm = t.tile_w;
+    no.page_h_mm = t.tile_h;
+    no.first_page_box_mm = o.test_square ? kBandMm : 0;
+    Nesting nested;
+    try {
+        nested = nest_on_pages(pieces, no);
+    } catch (const SolverError&) {
+        // The nester failed (or its result did not pass check_nest): the layout's sheets, tiled,
+        // print the same pieces on more paper. An export never fails for want of nesting.
+        return {make_sheets(pieces, layout)};
+    }
+    PdfSheets out;
+    if (!nested.layout.placements.empty()) {
+        out.sheets = make_sheets(pieces, nested.layout);
+        out.square_box = nested.box_at;
+    }
+    for (Sheet& s : piece_sheets(pieces, 10, &nested.too_large)) out.sheets.push_back(std::move(s));
+    return out;
 }
 
 std::string pattern_pdf(const std::vector<PatternPiece>& pieces, const Layout& layout, const PdfOptions& o) {
-    std::vector<Sheet> sheets = o.one_piece_per_page ? piece_sheets(pieces) : make_sheets(pieces, layout);
+    const PdfSheets nested = pdf_sheets(pieces, layout, o);
+    std::vector<Sheet> sheets = nested.sheets;
     trim_to_pieces(sheets);
     const Vec2 paper = paper_size_mm(o);
     const Tiling t = tiling(o);
-    const int total = pdf_page_count(sheets, o);
+    const int total = pdf_page_count(nested, o);
     std::string bytes;
     cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(append, &bytes, paper.x * kPtPerMm, paper.y * kPtPerMm);
     // A fixed creation date (cairo writes the clock's otherwise), so the same design always gives
@@ -107,7 +150,7 @@ std::string pattern_pdf(const std::vector<PatternPiece>& pieces, const Layout& l
     for (std::size_t si = 0; si < std::max<std::size_t>(sheets.size(), 1); ++si) {
         const Sheet empty{};
         const Sheet& sheet = sheets.empty() ? empty : sheets[si];
-        const double band = si == 0 && o.test_square ? kBandMm : 0;
+        const double band = si == 0 && o.test_square && nested.square_box.x < 0 ? kBandMm : 0;
         const double height = sheet.height_mm + band;
         const int cols = tiles(sheet.width_mm, t.tile_w, t.step_x), rows = tiles(height, t.tile_h, t.step_y);
         for (int r = 0; r < rows; ++r)
@@ -134,6 +177,9 @@ std::string pattern_pdf(const std::vector<PatternPiece>& pieces, const Layout& l
                     cairo_fill(cr);
                     draw_text(cr, 10 + kSquareMm + 20, 10 + kSquareMm / 2, 0, 4, "50 mm");
                     draw_text(cr, 10 + kSquareMm + 20, 10 + kSquareMm / 2 + 7, 0, 2.5, "test square");
+                } else if (si == 0 && o.test_square && nested.square_box.x >= 0) {
+                    // Nested with the pieces: its box's top-left corner, y down.
+                    draw_test_square(cr, nested.square_box.x, sheet.height_mm - (nested.square_box.y + kBandMm));
                 }
                 // Only the pieces this tile shows (cheaper pages on a long roll).
                 Sheet visible{sheet.width_mm, sheet.height_mm, {}};

@@ -1,12 +1,18 @@
 // src/core/pattern/pattern_settings.h — how a document's sewing patterns are made and printed.
 // Set by the `patterns` op (docs/recipes.md) and saved in the project file.
 #pragma once
+#include <cstdint>
 #include <map>
 #include <string>
 
 #include "core/pattern/pattern_pdf.h"  // Paper
 
 namespace easytoy {
+
+//! Whether an object's paint is printed inside its pieces (the `print_texture` field: true, false
+//! or "when_painted"). By default when the object is painted: a first toy's painted eyes were left
+//! off its printed pieces unless a box was ticked (issue 21).
+enum class PrintPaint : std::uint8_t { WhenPainted, Always, Never };
 
 struct PatternSettings {
     double seam_allowance_mm = 6;   //!< default width outside every sewing line
@@ -17,7 +23,11 @@ struct PatternSettings {
     bool auto_darts = false;        //!< add darts until every piece is under max_strain
     double fabric_width_mm = 1500;  //!< layout width of the fabric
     bool one_piece_per_page = false;
-    bool print_texture = false;     //!< the object's paint printed inside each piece
+    PrintPaint print_texture = PrintPaint::WhenPainted;  //!< the object's paint printed inside each piece
+    //! Whether an object that is `painted` (or not) gets its paint printed inside its pieces.
+    bool prints_paint(bool painted) const {
+        return print_texture == PrintPaint::Always || (print_texture == PrintPaint::WhenPainted && painted);
+    }
     friend bool operator==(const PatternSettings&, const PatternSettings&) = default;
 };
 

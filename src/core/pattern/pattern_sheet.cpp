@@ -126,11 +126,12 @@ std::vector<Sheet> make_sheets(const std::vector<PatternPiece>& pieces, const La
     return sheets;
 }
 
-std::vector<Sheet> piece_sheets(const std::vector<PatternPiece>& pieces, double margin_mm) {
+std::vector<Sheet> piece_sheets(const std::vector<PatternPiece>& pieces, double margin_mm, const std::vector<int>* only) {
     std::vector<Sheet> sheets;
     for (std::size_t i = 0; i < pieces.size(); ++i) {
         const PatternPiece& p = pieces[i];
         if (p.duplicate_of >= 0) continue;
+        if (only && std::find(only->begin(), only->end(), int(i)) == only->end()) continue;
         const auto [lo, hi] = bounds(p.allowance.empty() ? p.outline : p.allowance);
         Placement pl{static_cast<int>(i), 0, 0, Vec2{margin_mm - lo.x, margin_mm - lo.y}};
         Sheet s{hi.x - lo.x + 2 * margin_mm, hi.y - lo.y + 2 * margin_mm, {draw_piece(p, pl)}};

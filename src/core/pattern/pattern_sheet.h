@@ -46,7 +46,9 @@ struct Sheet {
 };
 
 std::vector<Sheet> make_sheets(const std::vector<PatternPiece>& pieces, const Layout& layout);
-std::vector<Sheet> piece_sheets(const std::vector<PatternPiece>& pieces, double margin_mm = 10);
+//! `only`: just these pieces (indices into `pieces`), else every printed one.
+std::vector<Sheet> piece_sheets(const std::vector<PatternPiece>& pieces, double margin_mm = 10,
+                                const std::vector<int>* only = nullptr);
 
 //! Colour mixed with white: t = 0 white, 1 the colour (the fills use 0.35).
 Color lighten(Color c, double t);
