@@ -22,6 +22,7 @@
 
 class QAction;
 class QActionGroup;
+class QDockWidget;
 class QDoubleSpinBox;
 class QLabel;
 class QMenu;
@@ -83,6 +84,11 @@ private:
     // main_window_actions.cpp
     QAction* make_action(const QString& name, const QString& text, const QString& icon,
                          const QList<QKeySequence>& shortcuts, const QString& what);
+    //! The View action of a dock: shows it and brings its tab to the front, and hides it only when
+    //! it is the tab shown (QDockWidget's toggleViewAction closed a dock whose tab was behind
+    //! another one, so Ctrl+Shift+L made the Parts tab vanish). Checked while the dock is seen.
+    QAction* make_dock_action(QDockWidget* dock, const QString& name, const QString& text, const QString& icon,
+                              const QKeySequence& shortcut, const QString& what);
     void build_actions();
     void build_tool_actions();
     void build_view_actions();

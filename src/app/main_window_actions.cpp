@@ -4,6 +4,7 @@
 #include <QAction>
 #include <QGuiApplication>
 #include <QActionGroup>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QIcon>
 #include <QInputDialog>
@@ -43,6 +44,27 @@ QAction* MainWindow::make_action(const QString& name, const QString& text, const
     a->setStatusTip(what);
     addAction(a);  // shortcuts work even when the action's toolbar is hidden
     actions_.insert(name, a);
+    return a;
+}
+
+QAction* MainWindow::make_dock_action(QDockWidget* dock, const QString& name, const QString& text, const QString& icon,
+                                      const QKeySequence& shortcut, const QString& what) {
+    QAction* a = make_action(name, text, icon, {shortcut}, what);
+    a->setCheckable(true);
+    // A dock whose tab is behind another one is not hidden, only covered (isVisible() is true):
+    // what is seen of it says whether it is shown.
+    auto seen = [dock] { return !dock->isHidden() && !dock->visibleRegion().isEmpty(); };
+    connect(dock, &QDockWidget::visibilityChanged, a, [a](bool on) { a->setChecked(on); });
+    connect(a, &QAction::triggered, dock, [dock, a, seen] {
+        const bool hide = seen();
+        if (hide) {
+            dock->close();
+        } else {
+            dock->show();
+            dock->raise();  // a tabbed dock's tab comes to the front
+        }
+        a->setChecked(!hide);
+    });
     return a;
 }
 

@@ -93,15 +93,8 @@ void MainWindow::build_paint_actions() {
 
     layers_panel_ = new PaintLayersPanel(*editor_, *paint_state_, this);
     addDockWidget(Qt::RightDockWidgetArea, layers_panel_);
-    QAction* layers = layers_panel_->toggleViewAction();
-    layers->setObjectName("paint_layers");
-    layers->setText(tr("Paint layers"));
-    layers->setIcon(QIcon(":/icons/paint_layers.svg"));
-    layers->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
-    layers->setToolTip(tr("Paint layers (Ctrl+L)"));
-    layers->setStatusTip(tr("Show or hide the list of paint layers: reorder, hide, delete"));
-    addAction(layers);
-    actions_.insert("paint_layers", layers);
+    make_dock_action(layers_panel_, "paint_layers", tr("Paint layers"), "paint_layers", QKeySequence(Qt::CTRL | Qt::Key_L),
+                     tr("Show or hide the list of paint layers: reorder, hide, delete"));
     connect(layers_panel_, &PaintLayersPanel::edit_curve_requested, this, [this] {
         action("tool_paint_curve")->setChecked(true);
         activate_tool(paint_curve_tool_);

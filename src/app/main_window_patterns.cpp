@@ -53,23 +53,10 @@ void MainWindow::build_pattern_actions() {
     addDockWidget(Qt::RightDockWidgetArea, parts);
     tabifyDockWidget(patterns_panel_, parts);
     patterns_panel_->raise();
-    QAction* parts_action = parts->toggleViewAction();
-    parts_action->setObjectName("parts_view");
-    parts_action->setText(tr("Parts"));
-    parts_action->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
-    parts_action->setToolTip(tr("Parts (Ctrl+Shift+L)"));
-    parts_action->setStatusTip(tr("Show the list of parts: select, rename, recolour, show or hide them"));
-    addAction(parts_action);
-    actions_.insert("parts_view", parts_action);
-    QAction* dock = patterns_panel_->toggleViewAction();
-    dock->setObjectName("patterns_view");
-    dock->setText(tr("Patterns view"));
-    dock->setIcon(QIcon(":/icons/patterns.svg"));
-    dock->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
-    dock->setToolTip(tr("Patterns view (Ctrl+P)"));
-    dock->setStatusTip(tr("Show the flat pattern pieces the seams make, beside the model"));
-    addAction(dock);
-    actions_.insert("patterns_view", dock);
+    make_dock_action(parts, "parts_view", tr("Parts"), "", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L),
+                     tr("Show the list of parts: select, rename, recolour, show or hide them"));
+    make_dock_action(patterns_panel_, "patterns_view", tr("Patterns view"), "patterns", QKeySequence(Qt::CTRL | Qt::Key_P),
+                     tr("Show the flat pattern pieces the seams make, beside the model"));
     connect(patterns_panel_, &QDockWidget::visibilityChanged, this, [this](bool on) {
         if (on) patterns_panel_->rebuild();
     });

@@ -713,7 +713,11 @@ void PatternPanel::export_to_file() {
         // The extension of the chosen filter, "(*.pdf)" -> ".pdf".
         const int star = filter.indexOf("*."), close = filter.indexOf(')', star);
         const QString ext = star >= 0 && close > star ? filter.mid(star + 1, close - star - 1) : QString(".pdf");
-        summary->setText(QString::fromStdString(describe_pattern_file(*set, settings, ext.toStdString())));
+        try {
+            summary->setText(QString::fromStdString(describe_pattern_file(*set, settings, ext.toStdString())));
+        } catch (const Error& e) {  // said, not thrown out of the dialog: writing will say it again
+            summary->setText(QString::fromStdString(e.what()));
+        }
     };
     connect(&dialog, &QFileDialog::filterSelected, summary, describe);
     describe(dialog.selectedNameFilter());

@@ -420,7 +420,11 @@ bool SketchTool::inflate_selection() {
     });
     // Readable names for a toy's first parts (they were "part", "part_3"…, and the messages used
     // them): the first part sketched is the body, the second the head, then part 3, part 4…
-    const std::size_t parts = doc.objects().size();
+    // A merged part counts as the parts it was made of (the curves it was drawn from): with the
+    // head merged into the body, the next part (an ear) was named "head" again.
+    std::size_t parts = 0;
+    for (const SceneObject& o : doc.objects())
+        parts += std::max<std::size_t>(1, o.drawn_from.size() + (o.source_curve.empty() ? 0 : 1));
     const std::string id = parts == 0 ? doc.unique_id("body")
                            : parts == 1 ? doc.unique_id("head")
                                         : doc.unique_id("part_" + std::to_string(parts + 1));
