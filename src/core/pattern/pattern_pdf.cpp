@@ -129,6 +129,11 @@ PdfSheets pdf_sheets(const std::vector<PatternPiece>& pieces, const Layout& layo
         out.square_box = nested.box_at;
     }
     for (Sheet& s : piece_sheets(pieces, 10, &nested.too_large)) out.sheets.push_back(std::move(s));
+    // Pieces larger than a page are tiled each on its own, which for a toy of a few large pieces
+    // takes more paper than tiling the layout's one sheet (the star: 6 pages against 3): the
+    // fewer pages win, the nested ones at equal count (each piece whole on a page).
+    PdfSheets tiled{make_sheets(pieces, layout)};
+    if (pdf_page_count(tiled, o) < pdf_page_count(out, o)) return tiled;
     return out;
 }
 

@@ -37,7 +37,8 @@ struct PdfOptions {
     bool one_piece_per_page = false;
     bool test_square = true;
     //! Nest the pieces by their outlines onto the pages (nest.h), each whole on one page; a piece
-    //! larger than a page gets a sheet of its own, tiled. False: the layout's sheets, tiled.
+    //! larger than a page gets a sheet of its own, tiled. Used when it takes no more pages than
+    //! the layout's sheets tiled (false: always those).
     bool nest = true;
 };
 
