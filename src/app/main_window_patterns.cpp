@@ -73,9 +73,8 @@ void MainWindow::build_pattern_actions() {
                         {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E)},
                         tr("Write the pattern pieces: PDF at 1:1 tiled on paper, SVG, DXF, PNG or the JSON report")),
             &QAction::triggered, this, [this] {
-                if (!patterns_panel_->patterns()) patterns_panel_->rebuild();
                 patterns_panel_->show();
-                patterns_panel_->export_to_file();
+                patterns_panel_->export_to_file();  // waits for the pieces if they are being made
             });
 }
 

@@ -631,6 +631,10 @@ void PatternPanel::poll() {
         view_->set_patterns(set_);
         highlight(view_->selected());
         show_strain_on_model();
+        if (export_waiting_ && !pending_) {
+            export_waiting_ = false;
+            QTimer::singleShot(0, this, &PatternPanel::export_to_file);
+        }
     } catch (const OperationCancelled&) {
         // A newer change is waiting: its build starts from the debounce timer.
     } catch (const std::exception& e) {
@@ -638,6 +642,10 @@ void PatternPanel::poll() {
         view_->set_patterns(nullptr);
         status_->setText(QString::fromStdString(e.what()));
         show_strain_on_model();
+        if (export_waiting_ && !pending_) {  // nothing to export: said where the user looks
+            export_waiting_ = false;
+            editor_.report_error(tr("The pattern cannot be exported: %1").arg(QString::fromStdString(e.what())));
+        }
     }
     if (pending_) debounce_->start();
 }
@@ -689,8 +697,18 @@ void PatternPanel::highlight(int piece) {
 }
 
 void PatternPanel::export_to_file() {
-    if (!set_) {
-        editor_.report_error(tr("There are no pattern pieces to export yet: draw seams first"));
+    if (busy() || !set_) {
+        const auto& objects = editor_.doc().objects();
+        const bool any_seams =
+            std::any_of(objects.begin(), objects.end(), [](const SceneObject& o) { return o.visible && !o.seams.empty(); });
+        if (!any_seams) {
+            editor_.report_error(tr("There are no pattern pieces to export yet: draw seams first (Seam tool N, or "
+                                    "Outline seam Shift+N)"));
+            return;
+        }
+        export_waiting_ = true;
+        if (!job_.valid()) rebuild();
+        status_->setText(tr("Making the pieces… the export opens when they are ready"));
         return;
     }
     // Qt's own dialog (not the desktop's), so that it can say under the file list what will be

@@ -149,6 +149,9 @@ private:
     std::shared_ptr<std::atomic<bool>> cancel_;
     std::string job_error_;
     bool pending_ = false;
+    //! Export was asked for while the pieces were being made or out of date: the dialog opens
+    //! when they are ready (it used to say "no pieces yet", or write the pieces before the edit).
+    bool export_waiting_ = false;
     // The stuffed-toy preview (issue 11).
     QComboBox* fabric_ = nullptr;
     QSlider* firmness_ = nullptr;

@@ -2,6 +2,8 @@
 // stays put), a right drag pans, a double click fits again; the seam letters the exports print
 // are drawn on the pieces.
 #include <QApplication>
+#include <QDialog>
+#include <QTimer>
 #include <QLabel>
 #include <QWheelEvent>
 #include <QCheckBox>
@@ -92,6 +94,35 @@ private slots:
     // Issue 21: strain colours with no legend. Ticking Strain colours the model and the pieces and
     // shows a colour bar with its % scale in both; unticking removes it. The dock keeps its width
     // while its text changes.
+    // Issue 21: Export pattern pressed right after the seam, while the pieces are still being
+    // made, used to say "no pattern pieces to export yet" (and after an edit, wrote the pieces from
+    // before it). Now the dialog opens once they are ready, and says what it will write.
+    void export_waits_for_the_pieces() {
+        MainWindow w;
+        QVERIFY(gui_test::show_window(w, 1400, 900));
+        w.action("add_sphere")->trigger();
+        w.editor().select("sphere");
+        w.action("seam_outline")->trigger();
+        auto* dock = w.findChild<PatternPanel*>("patterns_dock");
+        QVERIFY(dock);
+        QString summary;
+        bool opened = false;
+        QTimer watcher;
+        connect(&watcher, &QTimer::timeout, [&] {
+            auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+            if (!dialog) return;
+            opened = true;
+            if (auto* label = dialog->findChild<QLabel*>("pattern_export_summary")) summary = label->text();
+            dialog->reject();
+        });
+        watcher.start(50);
+        w.action("pattern_export")->trigger();  // at once: the pieces are not made yet
+        QTRY_VERIFY_WITH_TIMEOUT(opened, 20000);
+        QVERIFY2(summary.contains("of A4 at 1:1") && summary.contains("2 pieces to cut"), qPrintable(summary));
+        // No error was shown instead.
+        QVERIFY2(!w.statusBar()->currentMessage().contains("no pattern pieces"), qPrintable(w.statusBar()->currentMessage()));
+    }
+
     void strain_colours_have_a_legend() {
         MainWindow w;
         QVERIFY(gui_test::show_window(w, 1400, 900));
