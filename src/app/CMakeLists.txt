@@ -6,7 +6,7 @@ file(GLOB EASYTOY_APP_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.h)
 list(REMOVE_ITEM EASYTOY_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 
-add_library(easytoy_app_lib STATIC ${EASYTOY_APP_SOURCES} icons/icons.qrc)
+add_library(easytoy_app_lib STATIC ${EASYTOY_APP_SOURCES} icons/icons.qrc guide/guide.qrc)
 set_target_properties(easytoy_app_lib PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(easytoy_app_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(easytoy_app_lib

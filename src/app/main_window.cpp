@@ -32,7 +32,10 @@
 #include "core/mesh/io.h"
 #include "core/util/errors.h"
 
-void easytoy_init_resources() { Q_INIT_RESOURCE(icons); }
+void easytoy_init_resources() {
+    Q_INIT_RESOURCE(icons);
+    Q_INIT_RESOURCE(guide);  // the pictures of the guide's first toy
+}
 
 void easytoy_set_surface_format() {
     QSurfaceFormat f;

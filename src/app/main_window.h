@@ -176,7 +176,7 @@ private:
 
 }  // namespace easytoy
 
-//! Registers the icons of the static app library (Q_INIT_RESOURCE must run outside a namespace).
+//! Registers the icons and the guide's pictures of the static app library (Q_INIT_RESOURCE must run outside a namespace).
 void easytoy_init_resources();
 //! OpenGL 3.3 core, depth buffer, 4× multisampling: call before the QApplication exists.
 void easytoy_set_surface_format();

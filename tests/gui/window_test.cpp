@@ -12,6 +12,9 @@
 #include <QTextBrowser>
 #include <QTimer>
 #include <QApplication>
+#include <QImage>
+#include <QTextBlock>
+#include <QTextDocument>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QToolBar>
@@ -224,6 +227,16 @@ private slots:
                       text->verticalScrollBar()->maximum() > 0 &&
                       text->toPlainText().contains("Your first toy, step by step") &&
                       text->toPlainText().contains("Outline seam") && buttons->isVisible();
+            // Each of the six steps has its picture from the program, and it loads.
+            int pictures = 0;
+            for (QTextBlock b = text->document()->begin(); b.isValid(); b = b.next())
+                for (auto it = b.begin(); !it.atEnd(); ++it) {
+                    const QTextCharFormat f = it.fragment().charFormat();
+                    if (!f.isImageFormat()) continue;
+                    const QString name = f.toImageFormat().name();
+                    if (name.startsWith(":/guide/") && !QImage(name).isNull()) ++pictures;
+                }
+            checked = checked && pictures == 6;
             if (buttons) buttons->button(QDialogButtonBox::Close)->click();
             else dialog->reject();
         });
