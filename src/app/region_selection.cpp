@@ -1,7 +1,9 @@
 #include "app/region_selection.h"
 
+#include <QImage>
 #include <QPainter>
-#include <QPainterPath>
+
+#include <algorithm>
 
 #include "app/editor.h"
 #include "app/viewport.h"
@@ -74,22 +76,37 @@ void RegionSelection::paint(QPainter& p, const Viewport& viewport) const {
     if (!o || !o->mesh) return;
     const Camera& now = editor_.doc().camera();
     auto px = [&](Vec3 world) { return viewport.to_pixel(now.to_view(world)); };
-    // One path of all the faces, filled once: no seams between neighbouring triangles.
-    QPainterPath path;
-    path.setFillRule(Qt::WindingFill);
-    const Mesh& m = *o->mesh;
-    for (std::uint32_t f : region_.faces) {
-        if (f >= m.surface().num_faces()) continue;
-        const auto c = m.corners(FaceId(f));
-        QPolygonF tri;
-        for (VertexId v : c) tri << px(o->transform.apply(m.position(v)));
-        path.addPolygon(tri);
-        path.closeSubpath();
+    // The faces are filled opaque, one by one and without antialiasing, into a mask the size of
+    // the view, which is then laid over it once, translucent: no seams between neighbouring
+    // triangles and no darker overlaps. (One QPainterPath of all the faces, filled once, cost
+    // the OpenGL paint engine a triangulation with every crossing of its edges, in each frame:
+    // 2 s for the 26k faces of the teddy lassoed through, 15 s for 103k, a minute for 413k;
+    // the monkey test found it. The mask takes tens of milliseconds.)
+    const qreal dpr = p.device() ? p.device()->devicePixelRatioF() : 1.0;
+    QImage mask(QSize(viewport.width(), viewport.height()) * dpr, QImage::Format_ARGB32_Premultiplied);
+    mask.setDevicePixelRatio(dpr);
+    mask.fill(Qt::transparent);
+    {
+        QPainter fill(&mask);
+        fill.setPen(Qt::NoPen);
+        fill.setBrush(QColor(40, 110, 235));  // blue: it must show on any fabric colour
+        const QRectF view(0, 0, viewport.width(), viewport.height());
+        const Mesh& m = *o->mesh;
+        for (std::uint32_t f : region_.faces) {
+            if (f >= m.surface().num_faces()) continue;
+            const auto c = m.corners(FaceId(f));
+            QPointF tri[3];
+            for (int k = 0; k < 3; ++k) tri[k] = px(o->transform.apply(m.position(c[std::size_t(k)])));
+            const double x0 = std::min({tri[0].x(), tri[1].x(), tri[2].x()}), x1 = std::max({tri[0].x(), tri[1].x(), tri[2].x()});
+            const double y0 = std::min({tri[0].y(), tri[1].y(), tri[2].y()}), y1 = std::max({tri[0].y(), tri[1].y(), tri[2].y()});
+            if (x1 < view.left() - 1 || x0 > view.right() + 1 || y1 < view.top() - 1 || y0 > view.bottom() + 1) continue;
+            fill.drawPolygon(tri, 3);
+        }
     }
     p.save();
-    p.setPen(Qt::NoPen);
-    p.setBrush(QColor(40, 110, 235, 120));  // blue: it must show on any fabric colour
-    p.drawPath(path);
+    p.setOpacity(120.0 / 255);
+    p.drawImage(QPointF(0, 0), mask);
+    p.setOpacity(1);
     // The lasso as drawn, in its own view's plane.
     QPolygonF lasso;
     for (Vec2 uv : stroke_) lasso << px(view_.to_world(uv));

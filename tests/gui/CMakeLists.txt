@@ -29,6 +29,17 @@ foreach(src ${EASYTOY_GUI_TESTS})
   endif()
 endforeach()
 
+# The monkey test (issue 22, item 3) replays examples/teddy.json and names the functions of the
+# stacks it prints on a hang or a crash (ENABLE_EXPORTS: -rdynamic). Its own limit: the teddy is
+# made first (~17 s), and what runs on the workers is waited for at the end. ./test --bench plays
+# it for 10 minutes outside ctest.
+if(TARGET test_gui_monkey)
+  target_compile_definitions(test_gui_monkey PRIVATE EASYTOY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(test_gui_monkey PROPERTIES ENABLE_EXPORTS ON)
+  easytoy_timeout(monkey_timeout 300)
+  set_tests_properties(gui.monkey PROPERTIES TIMEOUT ${monkey_timeout})
+endif()
+
 # Kill -9 in the middle of work, restart, recover (drives the real executable with xdotool).
 add_test(NAME gui.recovery COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recovery.sh
   $<TARGET_FILE:easytoy> $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR})
