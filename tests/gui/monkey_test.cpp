@@ -13,8 +13,22 @@
 //   EASYTOY_MONKEY_HANG_MS=MS      the watchdog's limit (5,000; 25,000 under AddressSanitizer)
 //   EASYTOY_MONKEY_SKIP=a,b        never touch these actions or widgets (object names), to look
 //                                  past a defect already found while it is being fixed
-//   EASYTOY_MONKEY_SNAPSHOT_AT=N   before action N, write the design to EASYTOY_MONKEY_SNAPSHOT
-//   EASYTOY_MONKEY_SNAPSHOT=F.etoy (a project to open in the window and retrace a failure from)
+//   EASYTOY_MONKEY_SNAPSHOT=F.etoy write the design to F (a project to retrace a failure from):
+//                                  before action EASYTOY_MONKEY_SNAPSHOT_AT=N, or, without N, after
+//                                  the first action that kept the GUI thread busy for 2.5 s
+//                                  (EASYTOY_MONKEY_SNAPSHOT_MS; with EASYTOY_MONKEY_HANG_MS raised,
+//                                  the run survives the slow action and keeps what made it slow)
+//
+// Each action is one of: an enabled action of a toolbar (its button clicked, or triggered) or of
+// a menu; a click, double click, wheel turn or stroke (line, loop, arc, scribble; any button, with
+// Shift, Ctrl or Alt) on the 3D view, mostly on the parts; a gesture (a tool and the stroke it
+// asks for: sketch a loop and press Enter, a merge stroke from one part into another, a cut
+// across a part, a seam, paint, the three deformations, symmetrize, a lasso and an op on it, a
+// part selected and moved or operated on); a key (tool letters, Enter, Esc, Up/Down, Delete,
+// Ctrl+Z, Ctrl+Shift+Z, the other Ctrl shortcuts) to the focus widget; a button, check box, combo
+// box, slider, spin box, list row or the pattern view of a dock, a toolbar's widgets, a dock tab.
+// A watcher closes every dialog: file dialogs are rejected, the colour and number dialogs now and
+// then accepted, message boxes get Esc, a progress dialog is sometimes cancelled.
 //
 // A crash, a hang or a failed check prints the seed and the last 20 actions (a hang also the GUI
 // thread's stack). The actions are drawn from the seed alone, but what each one meets (which
@@ -36,6 +50,8 @@
 #include <QComboBox>
 #include <QDialog>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QSpinBox>
 #include <QFile>
 #include <QFileInfo>
 #include <QFileDialog>
@@ -155,6 +171,7 @@ ActionRing g_ring;
 std::atomic<qint64> g_heartbeat{0};  //!< now_ms() of the GUI thread's last timer tick
 std::atomic<bool> g_watch{false};    //!< the watchdog checks the heartbeat only while true
 std::atomic<bool> g_dumped{false};
+qint64 g_longest_gap = 0;  //!< the longest gap between two heartbeats since the monkey reset it
 pthread_t g_gui_thread;
 char g_replay[256] = "";  //!< "replay: EASYTOY_MONKEY_SEED=... EASYTOY_MONKEY_SECONDS=..."
 
@@ -326,8 +343,8 @@ QString make_teddy(const QString& dir) {
 
 class Monkey {
 public:
-    Monkey(MainWindow& w, std::uint64_t seed)
-        : w_(w), rng_(seed), dialog_rng_(seed ^ 0x9e3779b97f4a7c15ULL), start_ms_(now_ms()) {
+    Monkey(MainWindow& w, std::uint64_t seed, qint64 hang_ms)
+        : w_(w), rng_(seed), dialog_rng_(seed ^ 0x9e3779b97f4a7c15ULL), start_ms_(now_ms()), hang_ms_(hang_ms) {
         max_faces_ = std::size_t(env_int("EASYTOY_MONKEY_MAX_TRIANGLES", 600000));
         verbose_ = env_int("EASYTOY_MONKEY_VERBOSE", 0) != 0;
         snapshot_at_ = int(env_int("EASYTOY_MONKEY_SNAPSHOT_AT", 0));
@@ -355,14 +372,33 @@ public:
             QTest::qWait(50);
             return;
         }
-        if (snapshot_at_ > 0 && actions_ + 1 >= snapshot_at_ && !snapshot_.isEmpty()) {
-            const std::vector<std::uint8_t> bytes = project_to_bytes(w_.editor().doc());
-            QFile out(snapshot_);
-            const bool ok = out.open(QIODevice::WriteOnly) &&
-                            out.write(reinterpret_cast<const char*>(bytes.data()), qint64(bytes.size())) == qint64(bytes.size());
-            write_line(QString("    snapshot before action %1: %2 %3").arg(actions_ + 1).arg(snapshot_, ok ? "written" : "NOT written").toStdString());
+        if (snapshot_at_ > 0 && actions_ + 1 >= snapshot_at_) {
+            write_snapshot(QString("before action %1").arg(actions_ + 1));
             snapshot_at_ = 0;
         }
+        g_longest_gap = 0;
+        play();
+        const bool slow = g_longest_gap > env_int("EASYTOY_MONKEY_SNAPSHOT_MS", 2500);
+        if (slow && !slow_snapshot_done_ && qEnvironmentVariableIsEmpty("EASYTOY_MONKEY_SNAPSHOT_AT")) {
+            slow_snapshot_done_ = true;
+            write_snapshot(QString("after action %1, which kept the GUI thread busy for %2 ms").arg(actions_).arg(g_longest_gap));
+        }
+    }
+
+private:
+    void write_snapshot(const QString& when) {
+        if (snapshot_.isEmpty()) return;
+        const std::vector<std::uint8_t> bytes = project_to_bytes(w_.editor().doc());
+        QFile out(snapshot_);
+        const bool ok = out.open(QIODevice::WriteOnly) &&
+                        out.write(reinterpret_cast<const char*>(bytes.data()), qint64(bytes.size())) == qint64(bytes.size());
+        const std::string line = QString("snapshot %1: %2 %3").arg(when, snapshot_, ok ? "written" : "NOT written").toStdString();
+        write_line("    " + line);
+        std::printf("monkey: %s\n", line.c_str());
+        std::fflush(stdout);
+    }
+
+    void play() {
         const int r = uniform(0, 99);
         if (r < 20) toolbar_action();
         else if (r < 28) menu_action();
@@ -379,6 +415,8 @@ public:
         // thickness burst landing, the patterns rebuilding).
         QTest::qWait(chance(0.06) ? uniform(200, 900) : uniform(0, 40));
     }
+
+public:
 
     void stop_watching_modals_after_end() { ending_ = true; }
     const std::map<std::string, int>& counts() const { return counts_; }
@@ -943,7 +981,15 @@ private:
                 log("dock", QString("%1 on %2 (%3)").arg(QKeySequence(k).toString(), name, spin->text()));
                 QTest::keyClick(spin, k);
             } else {
-                const QString typed = QString::number(uniform(0, 1200));
+                // Mostly a number a user would type (the lower fifth of the range: a 2-200 mm
+                // part, a 0.5-10 mm line), else anything up to past the maximum. Uniform over
+                // the range, the parts were near a metre after the first few typings and every
+                // edit after them was about giant parts.
+                double lo = 0, hi = 1000;
+                if (auto* d = qobject_cast<QDoubleSpinBox*>(spin)) lo = d->minimum(), hi = d->maximum();
+                else if (auto* i = qobject_cast<QSpinBox*>(spin)) lo = i->minimum(), hi = i->maximum();
+                const double v = chance(0.7) ? uniform_real(lo, lo + 0.2 * (hi - lo)) : uniform_real(0, 1.2 * hi);
+                const QString typed = QString::number(v, 'f', v < 10 ? 1 : 0);
                 log("dock", QString("type %1 Enter in %2 (%3)").arg(typed, name, spin->text()));
                 spin->selectAll();
                 QTest::keyClicks(spin, typed);
@@ -1090,6 +1136,8 @@ private:
     std::mt19937_64 rng_;
     std::mt19937_64 dialog_rng_;  //!< the watcher's draws: they depend on timing, the actions' not
     qint64 start_ms_;
+    qint64 hang_ms_;
+    bool slow_snapshot_done_ = false;
     std::size_t max_faces_ = 600000;
     bool verbose_ = false;
     std::ofstream log_;
@@ -1174,13 +1222,17 @@ private slots:
         g_gui_thread = pthread_self();
         install_signal_handlers();
         QTimer heartbeat;
-        QObject::connect(&heartbeat, &QTimer::timeout, [] { g_heartbeat = now_ms(); });
+        QObject::connect(&heartbeat, &QTimer::timeout, [] {
+            const qint64 now = now_ms();
+            g_longest_gap = std::max(g_longest_gap, now - g_heartbeat.load());
+            g_heartbeat = now;
+        });
         heartbeat.start(100);
         g_heartbeat = now_ms();
         Watchdog watchdog(hang_ms);
         g_watch = true;
 
-        Monkey monkey(w, seed);
+        Monkey monkey(w, seed, hang_ms);
         const qint64 end = now_ms() + seconds * 1000;
         while (now_ms() < end) {
             try {
