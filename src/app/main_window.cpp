@@ -25,6 +25,7 @@
 #include "app/editor.h"
 #include "app/tools/tool.h"
 #include "app/viewport.h"
+#include "core/doc/part_names.h"
 #include "core/doc/project_file.h"
 #include "core/doc/recovery.h"
 #include "core/doc/scene_export.h"
@@ -258,7 +259,7 @@ void MainWindow::import_mesh() {
 bool MainWindow::import_mesh_path(const QString& path) {
     QString stem = QFileInfo(path).completeBaseName().left(100);
     if (stem.isEmpty()) stem = "mesh";
-    const std::string id = editor_->doc().unique_id(stem.toStdString());
+    const std::string id = readable_unique_name(editor_->doc(), stem.toStdString());
     if (!editor_->run_step({{"op", "import"}, {"id", id}, {"path", utf8_path(path)}})) return false;
     editor_->select(id);
     viewport_->fit_all();

@@ -14,6 +14,7 @@
 #include <QToolBar>
 
 #include <algorithm>
+#include <cctype>
 
 #include "app/editor.h"
 #include "app/main_window.h"
@@ -26,6 +27,7 @@
 #include "app/tools/sketch_tool.h"
 #include "app/view_math.h"
 #include "app/viewport.h"
+#include "core/doc/part_names.h"
 #include "core/doc/step_args.h"
 
 namespace easytoy {
@@ -381,7 +383,9 @@ void MainWindow::add_primitive(PrimitiveShape shape) {
 
 void MainWindow::add_primitive_at(PrimitiveShape shape, Vec3 centre) {
     const std::string name = to_string(shape);
-    const std::string id = editor_->doc().unique_id(name);
+    std::string stem = name;  // "Sphere", "Cube": a readable name for the Parts dock
+    if (!stem.empty()) stem[0] = char(std::toupper(static_cast<unsigned char>(stem[0])));
+    const std::string id = readable_unique_name(editor_->doc(), stem);
     const double s = size_spin_->value();
     if (editor_->run_step({{"op", "primitive"},
                            {"id", id},
@@ -417,7 +421,7 @@ void MainWindow::copy_selected() {
         const double u = c.to_view(o->transform.apply(p)).x;
         lo_u = std::min(lo_u, u), hi_u = std::max(hi_u, u);
     }
-    const std::string source = o->id, id = editor_->doc().unique_id(o->id);
+    const std::string source = o->id, id = copy_name(editor_->doc(), o->id);
     if (editor_->run_step({{"op", "copy"}, {"object", source}, {"id", id}, {"translate", to_json((hi_u - lo_u) * 1.1 * c.u_axis())}}))
         editor_->select(id);
 }

@@ -9,6 +9,7 @@
 
 #include "core/doc/command_registry.h"
 #include "core/doc/document.h"
+#include "core/doc/part_names.h"
 #include "core/doc/project_file.h"
 #include "core/doc/recipe.h"
 #include "core/mesh/validate.h"
@@ -334,4 +335,41 @@ TEST(Document, PartsAreRenamedAndHiddenInPlaceWithUndo) {
     EXPECT_THROW(reg.make({{"op", "part"}, {"object", "head"}}, doc, ctx), InvalidInput);
     EXPECT_THROW(reg.make({{"op", "part"}, {"object", "nope"}, {"visible", true}}, doc, ctx), InvalidInput);
     EXPECT_EQ(snapshot(doc), now);
+}
+
+// Default names a person reads (issue 21): Body, Head, Part 3…, numbered with a space; a merged
+// part counts as the parts it was made of; a copy goes on with its series.
+TEST(PartNames, NewPartsAreBodyHeadThenNumbered) {
+    Document doc;
+    EXPECT_EQ(sketched_part_name(doc), "Body");
+    auto ball = [&](const std::string& id, double x) {
+        step(doc, {{"op", "primitive"}, {"id", id}, {"shape", "sphere"}, {"center", {x, 0, 0}}, {"size", {20, 20, 20}}, {"edge_mm", 4}});
+    };
+    // Sketched and inflated as in the window (the default names are the ids of the parts).
+    step(doc, {{"op", "sketch"}, {"id", "a"}, {"closed", true}, {"points", {{-40, -20}, {0, -20}, {0, 20}, {-40, 20}}}});
+    step(doc, {{"op", "inflate"}, {"id", sketched_part_name(doc)}, {"curve", "a"}, {"edge_mm", 3}});
+    EXPECT_EQ(doc.objects().back().id, "Body");
+    EXPECT_EQ(sketched_part_name(doc), "Head");
+    step(doc, {{"op", "sketch"}, {"id", "b"}, {"closed", true}, {"points", {{-10, -15}, {30, -15}, {30, 15}, {-10, 15}}}});
+    step(doc, {{"op", "inflate"}, {"id", sketched_part_name(doc)}, {"curve", "b"}, {"edge_mm", 3}});
+    EXPECT_EQ(doc.objects().back().id, "Head");
+    EXPECT_EQ(sketched_part_name(doc), "Part 3");
+    // The head merged into the body: still two parts' worth, so the ear is Part 3, not Head.
+    step(doc, {{"op", "merge"}, {"stroke", {{-30, 0}, {20, 0}}}});
+    ASSERT_EQ(doc.objects().size(), 1u);
+    EXPECT_EQ(doc.objects().front().id, "Body");
+    EXPECT_EQ(sketched_part_name(doc), "Part 3");
+    ball("Part 3", 40);
+    EXPECT_EQ(sketched_part_name(doc), "Part 4");
+    // A name the user took moves the default on.
+    step(doc, {{"op", "part"}, {"object", "Part 3"}, {"name", "Part 4"}});
+    EXPECT_EQ(sketched_part_name(doc), "Part 5");
+    EXPECT_EQ(readable_unique_name(doc, "Sphere"), "Sphere");
+    EXPECT_EQ(readable_unique_name(doc, "Body"), "Body 2");
+    EXPECT_EQ(copy_name(doc, "Body"), "Body 2");
+    EXPECT_EQ(copy_name(doc, "Part 4"), "Part 5");
+    ball("Ear", 80);
+    ball("Ear 2", 120);
+    EXPECT_EQ(copy_name(doc, "Ear 2"), "Ear 3");
+    EXPECT_EQ(copy_name(doc, "Ear"), "Ear 3");
 }

@@ -279,7 +279,7 @@ void FirstToyTest::empty_window_to_printed_pattern() {
     QVERIFY2(said().contains("Enter inflates"), qPrintable(said()));
     QVERIFY(key(Qt::Key_Return));
     QCOMPARE(doc.objects().size(), std::size_t{1});
-    QCOMPARE(doc.objects().front().id, std::string("body"));
+    QCOMPARE(doc.objects().front().id, std::string("Body"));
     QVERIFY(v.start_hint().isEmpty());
 
     // 2. The head: the Sketch tool is still on; a stroke above the body, Enter.
@@ -287,7 +287,7 @@ void FirstToyTest::empty_window_to_printed_pattern() {
     drag(loop(head_c, head_r, head_r));
     QVERIFY(key(Qt::Key_Return));
     QCOMPARE(doc.objects().size(), std::size_t{2});
-    QCOMPARE(doc.objects()[1].id, std::string("head"));
+    QCOMPARE(doc.objects()[1].id, std::string("Head"));
 
     // 3. Merge: M, a stroke from the body into the head.
     count_.begin("merge head into body", 2);
@@ -295,8 +295,8 @@ void FirstToyTest::empty_window_to_printed_pattern() {
     QVERIFY(w.action("tool_merge")->isChecked());
     drag(line(c, c - QPointF(0, 0.14 * s)));
     QCOMPARE(doc.objects().size(), std::size_t{1});
-    QCOMPARE(doc.objects().front().id, std::string("body"));
-    QVERIFY2(said().contains("Merged “head” into “body”"), qPrintable(said()));
+    QCOMPARE(doc.objects().front().id, std::string("Body"));
+    QVERIFY2(said().contains("Merged “Head” into “Body”"), qPrintable(said()));
 
     // 4. Two ears: S, two strokes with Enter after each; then a look at the Parts tab.
     count_.begin("two ears, inflated", 6);
@@ -312,7 +312,7 @@ void FirstToyTest::empty_window_to_printed_pattern() {
     QVERIFY(parts);
     QTRY_VERIFY(parts->isVisible());
     // The third and fourth parts made: the ears are not taken for a second head.
-    QCOMPARE(part_names(), (QStringList{"body", "part_3", "part_4"}));
+    QCOMPARE(part_names(), (QStringList{"Body", "Part 3", "Part 4"}));
     save_shot(window_image(), "parts-dock.png");
 
     // 5. Merge both ears: M, a stroke from the head into each ear.
@@ -323,7 +323,7 @@ void FirstToyTest::empty_window_to_printed_pattern() {
         drag(line(from, e));
     }
     QCOMPARE(doc.objects().size(), std::size_t{1});
-    QCOMPARE(part_names(), QStringList{"body"});
+    QCOMPARE(part_names(), QStringList{"Body"});
 
     // 6. Two eyes: the black swatch, the Fill tool (Shift+F), a small loop for each eye.
     count_.begin("two eyes", 4);
@@ -353,7 +353,7 @@ void FirstToyTest::empty_window_to_printed_pattern() {
     QVERIFY(list && list->isVisible() && list->count() == 1);
     QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(list->item(0)).center());
     count_.add();
-    QCOMPARE(w.editor().selected(), std::string("body"));
+    QCOMPARE(w.editor().selected(), std::string("Body"));
     QVERIFY(key(Qt::Key_N, Qt::ShiftModifier));
     QCOMPARE(doc.objects().front().seams.size(), std::size_t{1});
     QVERIFY(doc.objects().front().seams.front().closed);

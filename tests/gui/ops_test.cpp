@@ -69,25 +69,25 @@ private slots:
     void whole_object_ops_undo() {
         MainWindow w;
         w.action("add_sphere")->trigger();
-        const std::size_t f0 = faces(w, "sphere");
+        const std::size_t f0 = faces(w, "Sphere");
         w.action("refine")->trigger();
-        QCOMPARE(faces(w, "sphere"), 4 * f0);
-        QCOMPARE(w.action("undo")->text(), QString("Undo Refine sphere"));
+        QCOMPARE(faces(w, "Sphere"), 4 * f0);
+        QCOMPARE(w.action("undo")->text(), QString("Undo Refine Sphere"));
         w.action("smooth")->trigger();
-        QCOMPARE(faces(w, "sphere"), 4 * f0);
+        QCOMPARE(faces(w, "Sphere"), 4 * f0);
         w.action("simplify")->trigger();
-        QVERIFY(faces(w, "sphere") <= 2 * f0 + 1);
+        QVERIFY(faces(w, "Sphere") <= 2 * f0 + 1);
         w.action("undo")->trigger();
         w.action("undo")->trigger();
         w.action("undo")->trigger();
-        QCOMPARE(faces(w, "sphere"), f0);
+        QCOMPARE(faces(w, "Sphere"), f0);
     }
 
     void lasso_selects_a_region_that_the_ops_use() {
         MainWindow w;
         QVERIFY(gui_test::show_window(w, 1200, 900));
         w.action("add_sphere")->trigger();
-        const std::size_t f0 = faces(w, "sphere");
+        const std::size_t f0 = faces(w, "Sphere");
         Viewport& v = w.viewport();
         w.action("tool_region")->trigger();
         QVERIFY(w.action("tool_region")->isChecked());
@@ -102,19 +102,19 @@ private slots:
         const std::size_t selected = region->face_count();
         w.action("refine")->trigger();
         // 1:4 inside, 1:2 around: more faces, far fewer than refining everything.
-        QVERIFY(faces(w, "sphere") >= f0 + 3 * selected);
-        QVERIFY(faces(w, "sphere") < 2 * f0);
+        QVERIFY(faces(w, "Sphere") >= f0 + 3 * selected);
+        QVERIFY(faces(w, "Sphere") < 2 * f0);
         // The region follows the refined mesh: its faces were split too.
         QVERIFY(region->active());
         QVERIFY(region->face_count() >= 3 * selected);
         w.action("smooth")->trigger();
-        QCOMPARE(w.action("undo")->text(), QString("Undo Smooth sphere"));
+        QCOMPARE(w.action("undo")->text(), QString("Undo Smooth Sphere"));
         QTest::keyClick(&v, Qt::Key_Escape);
         QVERIFY(!region->active());
         // Without a region the whole object is refined again.
-        const std::size_t f1 = faces(w, "sphere");
+        const std::size_t f1 = faces(w, "Sphere");
         w.action("refine")->trigger();
-        QCOMPARE(faces(w, "sphere"), 4 * f1);
+        QCOMPARE(faces(w, "Sphere"), 4 * f1);
         // A lasso beside the object selects nothing and says so (no region, no change).
         drag(&v, circle((centre + QPointF(400, 0)).toPoint(), r));
         QVERIFY(!region->active());
@@ -127,7 +127,7 @@ private slots:
         MainWindow w;
         QVERIFY(gui_test::show_window(w, 1200, 900));
         w.action("add_sphere")->trigger();
-        const std::size_t f0 = faces(w, "sphere");
+        const std::size_t f0 = faces(w, "Sphere");
         Viewport& v = w.viewport();
         Document& doc = w.editor().doc();
         w.action("tool_region")->trigger();
@@ -156,10 +156,10 @@ private slots:
         // The ops used the lasso: refine split the region's faces, not the whole sphere's.
         w.action("undo")->trigger();
         w.action("undo")->trigger();
-        QVERIFY(faces(w, "sphere") >= f0 + 3 * selected);
-        QVERIFY(faces(w, "sphere") < 2 * f0);
+        QVERIFY(faces(w, "Sphere") >= f0 + 3 * selected);
+        QVERIFY(faces(w, "Sphere") < 2 * f0);
         w.action("undo")->trigger();
-        QCOMPARE(faces(w, "sphere"), f0);
+        QCOMPARE(faces(w, "Sphere"), f0);
 
         // Turned 30° since the lasso: the region is still the lassoed faces, the view stays turned.
         v.orbit(QPointF(-75, 0));
@@ -167,8 +167,8 @@ private slots:
         QVERIFY(!same_orientation(turned, region->view()));
         w.action("refine")->trigger();
         QVERIFY(doc.camera() == turned);
-        QVERIFY(faces(w, "sphere") >= f0 + 3 * selected);
-        QVERIFY(faces(w, "sphere") < 2 * f0);
+        QVERIFY(faces(w, "Sphere") >= f0 + 3 * selected);
+        QVERIFY(faces(w, "Sphere") < 2 * f0);
     }
 
 private:

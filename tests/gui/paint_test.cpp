@@ -82,7 +82,7 @@ private slots:
         // A horizontal stroke 30 mm long across the 40 mm sphere's front, 5 mm wide.
         for (int i = 0; i < 4; ++i) QTest::keyClick(&v, Qt::Key_Up);  // 3 mm × 1.25⁴ ≈ 7.3 mm
         drag(&v, line(v.to_pixel({-15, 0}), v.to_pixel({15, 0})));
-        const SceneObject& o = w.editor().doc().object("sphere");
+        const SceneObject& o = w.editor().doc().object("Sphere");
         QCOMPARE(o.paint.size(), std::size_t{1});
         QCOMPARE(o.paint[0].kind, PaintKind::Curve);
         QVERIFY(o.paint[0].color == parse_color("#d94f4f"));
@@ -101,13 +101,13 @@ private slots:
         w.action("paint_black")->trigger();
         w.action("tool_eyedropper")->trigger();
         QTest::mouseClick(&v, Qt::LeftButton, {}, v.to_pixel({0, 0}).toPoint());
-        QVERIFY(w.editor().doc().object("sphere").paint.size() == 1);
+        QVERIFY(w.editor().doc().object("Sphere").paint.size() == 1);
         // The eraser removes the layer under the click; undo brings it back.
         w.action("tool_eraser")->trigger();
         QTest::mouseClick(&v, Qt::LeftButton, {}, v.to_pixel({0, 0}).toPoint());
-        QCOMPARE(w.editor().doc().object("sphere").paint.size(), std::size_t{0});
+        QCOMPARE(w.editor().doc().object("Sphere").paint.size(), std::size_t{0});
         w.action("undo")->trigger();
-        QCOMPARE(w.editor().doc().object("sphere").paint.size(), std::size_t{1});
+        QCOMPARE(w.editor().doc().object("Sphere").paint.size(), std::size_t{1});
     }
 
     // Issue 26: Up/Down and the width box re-bake the curve just drawn at once, the stripe the
@@ -209,26 +209,26 @@ private slots:
         drag(&v, loop);
         w.action("tool_paint_stroke")->trigger();
         drag(&v, line(v.to_pixel({-15, -12}), v.to_pixel({15, -12})));
-        const SceneObject& o = w.editor().doc().object("sphere");
+        const SceneObject& o = w.editor().doc().object("Sphere");
         QCOMPARE(o.paint.size(), std::size_t{2});
         QCOMPARE(o.paint[0].kind, PaintKind::Fill);
         QCOMPARE(o.paint[1].kind, PaintKind::Stroke);
         // Hide the fill through the panel's check box, as a user would.
-        w.editor().select("sphere");
+        w.editor().select("Sphere");
         auto* list = w.findChild<QListWidget*>("paint_layers_list");
         QVERIFY(list);
         QCOMPARE(list->count(), 2);
         list->item(1)->setCheckState(Qt::Unchecked);  // top first: row 1 is the fill
-        QVERIFY(!w.editor().doc().object("sphere").paint[0].visible);
+        QVERIFY(!w.editor().doc().object("Sphere").paint[0].visible);
     }
 
     void seams_make_pieces_in_the_patterns_dock() {
         MainWindow w;
         QVERIFY(gui_test::show_window(w, 1400, 900));
         w.action("add_sphere")->trigger();
-        w.editor().select("sphere");
+        w.editor().select("Sphere");
         w.action("seam_outline")->trigger();
-        QCOMPARE(w.editor().doc().object("sphere").seams.size(), std::size_t{1});
+        QCOMPARE(w.editor().doc().object("Sphere").seams.size(), std::size_t{1});
         auto* dock = w.findChild<PatternPanel*>("patterns_dock");
         QVERIFY(dock);
         // The dock is one of the right-hand tabs: its action toggles it (shown from the start).
@@ -244,13 +244,13 @@ private slots:
         Viewport& v = w.viewport();
         w.action("tool_seam")->trigger();
         drag(&v, line(v.to_pixel({-25, 0}), v.to_pixel({0, 0})));
-        QCOMPARE(w.editor().doc().object("sphere").seams.size(), std::size_t{2});
+        QCOMPARE(w.editor().doc().object("Sphere").seams.size(), std::size_t{2});
         QTRY_VERIFY_WITH_TIMEOUT(!dock->busy(), 20000);
         QVERIFY(dock->patterns() != nullptr);
         QCOMPARE(dock->patterns()->objects.front().cut.patches.size(), std::size_t{2});
         // Right-click on the new seam removes it.
         QTest::mouseClick(&v, Qt::RightButton, {}, v.to_pixel({-10, 0}).toPoint());
-        QCOMPARE(w.editor().doc().object("sphere").seams.size(), std::size_t{1});
+        QCOMPARE(w.editor().doc().object("Sphere").seams.size(), std::size_t{1});
     }
 
     // Suggest cut in the Patterns dock: no piece selected, it proposes a dart into the worst
@@ -259,7 +259,7 @@ private slots:
         MainWindow w;
         QVERIFY(gui_test::show_window(w, 1400, 900));
         w.action("add_sphere")->trigger();
-        w.editor().select("sphere");
+        w.editor().select("Sphere");
         w.action("seam_outline")->trigger();
         auto* dock = w.findChild<PatternPanel*>("patterns_dock");
         QVERIFY(dock);
@@ -276,16 +276,16 @@ private slots:
         QVERIFY(accept->isEnabled());
         reject->click();
         QVERIFY(w.viewport().proposal().empty());
-        QCOMPARE(w.editor().doc().object("sphere").seams.size(), std::size_t{1});
+        QCOMPARE(w.editor().doc().object("Sphere").seams.size(), std::size_t{1});
         suggest->click();
         accept->click();
-        QCOMPARE(w.editor().doc().object("sphere").seams.size(), std::size_t{2});
-        QVERIFY(!w.editor().doc().object("sphere").seams[1].closed);
+        QCOMPARE(w.editor().doc().object("Sphere").seams.size(), std::size_t{2});
+        QVERIFY(!w.editor().doc().object("Sphere").seams[1].closed);
         QVERIFY(w.viewport().proposal().empty());
         QTRY_VERIFY_WITH_TIMEOUT(dock->patterns() != nullptr && !dock->busy(), 20000);
         QCOMPARE(dock->patterns()->objects.front().cut.patches.size(), std::size_t{2});  // a dart splits nothing
         w.action("undo")->trigger();
-        QCOMPARE(w.editor().doc().object("sphere").seams.size(), std::size_t{1});
+        QCOMPARE(w.editor().doc().object("Sphere").seams.size(), std::size_t{1});
     }
 
 private:

@@ -48,10 +48,10 @@ private slots:
         MainWindow w;
         QVERIFY(gui_test::show_window(w, 1400, 900));
         w.action("add_sphere")->trigger();
-        w.editor().select("sphere");
+        w.editor().select("Sphere");
         w.action("seam_outline")->trigger();
         // Issue 21: the outline seam says what it did.
-        QVERIFY2(w.statusBar()->currentMessage().contains("“sphere” is sewn along its outline"),
+        QVERIFY2(w.statusBar()->currentMessage().contains("“Sphere” is sewn along its outline"),
                  qPrintable(w.statusBar()->currentMessage()));
         auto* dock = w.findChild<PatternPanel*>("patterns_dock");
         QVERIFY(dock);
@@ -64,7 +64,7 @@ private slots:
         bool letter = false;
         for (const Sheet& s : make_sheets(dock->patterns()->pieces, dock->patterns()->layout))
             for (const SheetPiece& p : s.pieces)
-                for (const SheetText& t : p.texts) letter = letter || t.text == w.editor().doc().object("sphere").seams[0].id;
+                for (const SheetText& t : p.texts) letter = letter || t.text == w.editor().doc().object("Sphere").seams[0].id;
         QVERIFY(letter);
         const double fitted = covered(view);
         QVERIFY(fitted > 0.02);
@@ -101,7 +101,7 @@ private slots:
         MainWindow w;
         QVERIFY(gui_test::show_window(w, 1400, 900));
         w.action("add_sphere")->trigger();
-        w.editor().select("sphere");
+        w.editor().select("Sphere");
         w.action("seam_outline")->trigger();
         auto* dock = w.findChild<PatternPanel*>("patterns_dock");
         QVERIFY(dock);
@@ -127,7 +127,7 @@ private slots:
         MainWindow w;
         QVERIFY(gui_test::show_window(w, 1400, 900));
         w.action("add_sphere")->trigger();
-        w.editor().select("sphere");
+        w.editor().select("Sphere");
         auto* dock = w.findChild<PatternPanel*>("patterns_dock");
         QVERIFY(dock);
         if (!dock->isVisible()) w.action("patterns_view")->trigger();

@@ -65,7 +65,7 @@ import json, sys
 r = json.loads(sys.argv[1])
 ids = sorted(o["id"] for o in r["objects"])
 assert r["ok"], "recovered meshes are valid"
-assert ids == ["sphere", "spot"], ids
+assert ids == ["Sphere", "spot"], ids
 spot = next(o for o in r["objects"] if o["id"] == "spot")
 assert spot["faces"] == 5856, spot
 PY

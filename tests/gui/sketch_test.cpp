@@ -103,7 +103,7 @@ private slots:
         QTest::keyClick(&v, Qt::Key_Return);
         QCOMPARE(doc.objects().size(), std::size_t{1});
         const std::string id = doc.objects().front().id;
-        QCOMPARE(id, std::string("body"));  // issue 21: a readable name, not "part"
+        QCOMPARE(id, std::string("Body"));  // issue 21: a readable name, not "part"
         QVERIFY(doc.objects().front().source_curve == curve.id);
         QVERIFY(window_->editor().selected() == id);
         // Issue 21: the hint says Enter confirms; a second Enter does that (it was the error

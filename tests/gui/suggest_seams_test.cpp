@@ -25,7 +25,7 @@ private slots:
         MainWindow w;
         QVERIFY(gui_test::show_window(w, 1400, 900));
         w.action("add_sphere")->trigger();
-        w.editor().select("sphere");
+        w.editor().select("Sphere");
         auto* dock = w.findChild<PatternPanel*>("patterns_dock");
         QVERIFY(dock);
         auto* status = dock->findChild<QLabel*>("pattern_status");
@@ -40,21 +40,21 @@ private slots:
         QVERIFY(proposed >= 1);
         QVERIFY(dock->suggestion()->reached);
         // Shown, not added.
-        QVERIFY(w.editor().doc().object("sphere").seams.empty());
+        QVERIFY(w.editor().doc().object("Sphere").seams.empty());
         QVERIFY(accept->isEnabled());
         QTest::mouseClick(accept, Qt::LeftButton);
-        QCOMPARE(w.editor().doc().object("sphere").seams.size(), proposed);
+        QCOMPARE(w.editor().doc().object("Sphere").seams.size(), proposed);
         QVERIFY(dock->suggestion() == nullptr);
         QVERIFY(!accept->isEnabled());
         // One step: one undo takes them all back.
         QVERIFY(w.editor().undo());
-        QVERIFY(w.editor().doc().object("sphere").seams.empty());
+        QVERIFY(w.editor().doc().object("Sphere").seams.empty());
         // Again, and reject: the document stays as it is.
         w.action("seam_suggest")->trigger();
         QTRY_VERIFY2_WITH_TIMEOUT(dock->suggestion() != nullptr && !dock->suggesting(), qPrintable(status->text()), 90000);
         QTest::mouseClick(reject, Qt::LeftButton);
         QVERIFY(dock->suggestion() == nullptr);
-        QVERIFY(w.editor().doc().object("sphere").seams.empty());
+        QVERIFY(w.editor().doc().object("Sphere").seams.empty());
     }
 
 private:

@@ -81,8 +81,8 @@ private slots:
         Document& doc = w.editor().doc();
         w.action("add_sphere")->trigger();
         QCOMPARE(doc.objects().size(), std::size_t{1});
-        QVERIFY(doc.objects()[0].id == "sphere");
-        QVERIFY(w.editor().selected() == "sphere");
+        QVERIFY(doc.objects()[0].id == "Sphere");
+        QVERIFY(w.editor().selected() == "Sphere");
         QCOMPARE(w.action("undo")->text(), QString("Undo Add sphere"));
         w.action("add_cone")->trigger();
         QCOMPARE(doc.objects().size(), std::size_t{2});
@@ -95,12 +95,12 @@ private slots:
         w.action("redo")->trigger();
         QCOMPARE(doc.objects().size(), std::size_t{1});
         // A swatch picks the paint colour; Base colour gives it to the selected object (paint_base).
-        w.editor().select("sphere");
+        w.editor().select("Sphere");
         w.action("paint_red")->trigger();
         QVERIFY(!(doc.objects()[0].base_color == parse_color("#d94f4f")));
         w.action("paint_base")->trigger();
         QVERIFY(doc.objects()[0].base_color == parse_color("#d94f4f"));
-        QCOMPARE(w.action("undo")->text(), QString("Undo Paint sphere"));
+        QCOMPARE(w.action("undo")->text(), QString("Undo Paint Sphere"));
         w.action("undo")->trigger();
         QVERIFY(!(doc.objects()[0].base_color == parse_color("#d94f4f")));
         // An operation that fails leaves the scene alone (nothing selected: nothing to delete).

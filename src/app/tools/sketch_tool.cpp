@@ -9,6 +9,7 @@
 #include "app/viewport.h"
 #include "core/curve/stroke_loops.h"
 #include "core/doc/commands/curve_commands.h"
+#include "core/doc/part_names.h"
 #include "core/doc/step_args.h"
 
 namespace easytoy {
@@ -418,16 +419,7 @@ bool SketchTool::inflate_selection() {
     std::stable_sort(ids.begin(), ids.end(), [&](const std::string& a, const std::string& b) {
         return enclosed_area(doc.curve(a).curve) > enclosed_area(doc.curve(b).curve);
     });
-    // Readable names for a toy's first parts (they were "part", "part_3"…, and the messages used
-    // them): the first part sketched is the body, the second the head, then part 3, part 4…
-    // A merged part counts as the parts it was made of (the curves it was drawn from): with the
-    // head merged into the body, the next part (an ear) was named "head" again.
-    std::size_t parts = 0;
-    for (const SceneObject& o : doc.objects())
-        parts += std::max<std::size_t>(1, o.drawn_from.size() + (o.source_curve.empty() ? 0 : 1));
-    const std::string id = parts == 0 ? doc.unique_id("body")
-                           : parts == 1 ? doc.unique_id("head")
-                                        : doc.unique_id("part_" + std::to_string(parts + 1));
+    const std::string id = sketched_part_name(doc);  // Body, Head, Part 3…
     nlohmann::json step = {{"op", "inflate"}, {"id", id}, {"thickness", 1.0}};
     if (ids.size() == 1) step["curve"] = ids.front();
     else step["curves"] = ids;
