@@ -81,6 +81,12 @@ bool is_inflated(const Document& doc, const std::string& curve_id) {
     });
 }
 
+bool is_baked(const Document& doc, const std::string& curve_id) {
+    return std::any_of(doc.objects().begin(), doc.objects().end(), [&](const SceneObject& o) {
+        return std::find(o.drawn_from.begin(), o.drawn_from.end(), curve_id) != o.drawn_from.end();
+    });
+}
+
 void draw_free_curves(QPainter& p, const Viewport& viewport, const Document& doc) {
     CurveLook look;
     look.width_px = 1.5;

@@ -46,5 +46,8 @@ void draw_free_curves(QPainter& p, const Viewport& viewport, const Document& doc
 
 //! True when the curve is the outline or a hole of some object.
 bool is_inflated(const Document& doc, const std::string& curve_id);
+//! Whether the curve is one a part was drawn from before an edit baked it (a merge, a cut…): the
+//! part no longer follows it, so the Sketch tool neither shows nor edits it.
+bool is_baked(const Document& doc, const std::string& curve_id);
 
 }  // namespace easytoy

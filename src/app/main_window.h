@@ -76,6 +76,7 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
@@ -94,6 +95,8 @@ private:
     void build_view_actions();
     void build_object_actions();
     void build_toolbars();
+    //! The toolbars' icons sized to the window's height (resizeEvent).
+    void fit_toolbar_icons();
     QToolBar* make_toolbar(const QString& name, const QString& title, Qt::ToolBarArea area);
     void activate_tool(Tool* tool);
     //! The tool's status notes go to the status bar, and the hint label keeps up with its stage.

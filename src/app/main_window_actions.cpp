@@ -9,6 +9,7 @@
 #include <QIcon>
 #include <QInputDialog>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QSlider>
 #include <QStatusBar>
 #include <QToolBar>
@@ -281,9 +282,22 @@ QToolBar* MainWindow::make_toolbar(const QString& name, const QString& title, Qt
     tb->setObjectName(name);
     tb->setMovable(true);
     tb->setFloatable(true);
-    tb->setIconSize(QSize(28, 28));
+    tb->setIconSize(QSize(28, 28));  // fit_toolbar_icons makes them smaller in a low window
     addToolBar(area, tb);
     return tb;
+}
+
+void MainWindow::fit_toolbar_icons() {
+    // 28 px icons, 24 in a window under 850 px tall (a 1280×800 laptop), where the left columns
+    // of 28 px buttons ran past the window's height and hid their last tools behind an arrow.
+    const int icon = height() < 850 ? 24 : 28;
+    for (const char* name : {"primitives_toolbar", "seams_toolbar", "modeling_toolbar"})
+        if (auto* tb = findChild<QToolBar*>(name); tb && tb->iconSize().height() != icon) tb->setIconSize(QSize(icon, icon));
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+    QMainWindow::resizeEvent(event);
+    fit_toolbar_icons();
 }
 
 void MainWindow::build_toolbars() {
@@ -309,6 +323,12 @@ void MainWindow::build_toolbars() {
     prim->addSeparator();
     for (const char* n : {"copy", "delete", "rotate_ccw", "rotate_cw", "grow", "shrink"}) prim->addAction(action(n));
 
+    // The seams and patterns, the last step of a toy, under the parts (the modeling column ran
+    // past a 1280×800 screen with them: its last three hid behind an overflow arrow).
+    QToolBar* seams = make_toolbar("seams_toolbar", tr("Seams and patterns"), Qt::LeftToolBarArea);
+    for (const char* n : {"tool_seam", "seam_outline", "seam_suggest", "seams_show", "patterns_view", "pattern_export"})
+        seams->addAction(action(n));
+
     // The modeling tools outgrow one column under the primitives: they get a column of their own.
     addToolBarBreak(Qt::LeftToolBarArea);
     QToolBar* model = make_toolbar("modeling_toolbar", tr("Modeling"), Qt::LeftToolBarArea);
@@ -320,9 +340,6 @@ void MainWindow::build_toolbars() {
     for (const char* n : {"tool_deform_disk", "tool_deform_articulate", "tool_deform_box"}) model->addAction(action(n));
     model->addSeparator();
     for (const char* n : {"tool_merge", "tool_cut", "tool_symmetrize", "symmetrize_lr"}) model->addAction(action(n));
-    model->addSeparator();
-    for (const char* n : {"tool_seam", "seam_outline", "seam_suggest", "seams_show", "patterns_view", "pattern_export"})
-        model->addAction(action(n));
 
     build_paint_toolbar();
 }

@@ -420,6 +420,8 @@ void FirstToyTest::empty_window_to_printed_pattern() {
         QVERIFY2(p.exitCode() == 0 && m.hasMatch(), qPrintable(out + p.readAllStandardError()));
         pages = m.captured(1).toInt();
         QVERIFY(pages >= 1);
+        // Issue 21: "for the small bear that is 2 A4 pages, not 6" (the pieces nested on A4).
+        QVERIFY2(pages <= 2, qPrintable(QString("the bear's PDF has %1 pages").arg(pages)));
     }
 
     for (const ActionCount::Step& step : count_.steps)

@@ -52,6 +52,8 @@ private slots:
             {"modeling_toolbar", Qt::LeftToolBarArea,
              {"tool_sketch", "edit_curve", "tool_region", "simplify", "smooth", "refine", "tool_deform_disk", "tool_merge",
               "tool_cut", "tool_symmetrize"}},
+            {"seams_toolbar", Qt::LeftToolBarArea,
+             {"tool_seam", "seam_outline", "seam_suggest", "seams_show", "patterns_view", "pattern_export"}},
             {"painting_toolbar", Qt::BottomToolBarArea,
              {"tool_paint_curve", "tool_paint_stroke", "tool_fill", "tool_eyedropper", "tool_eraser", "paint_brown",
               "paint_red", "paint_base", "paint_custom", "paint_layers"}},
@@ -195,6 +197,25 @@ private slots:
         QVERIFY(paint && paint->isVisible());
         QVERIFY(w.rect().contains(QRect(paint->mapTo(&w, QPoint(0, 0)), paint->size())));
         QVERIFY(w.statusBar()->isVisible() && w.statusBar()->geometry().bottom() <= w.rect().bottom());
+    }
+
+    // Issue 21, "the window fits": on a 1280×800 screen no tool hides behind a toolbar's overflow
+    // arrow (the modeling column's seam and pattern buttons did).
+    void every_tool_button_shows_at_1280_by_800() {
+        QSettings().clear();  // the default layout, not one an earlier test saved
+        MainWindow w;
+        QVERIFY(gui_test::show_window(w, 1280, 760));  // 800 less a title bar
+        QTest::qWait(100);  // the toolbars' layout settles
+        for (QToolBar* tb : w.findChildren<QToolBar*>()) {
+            if (!tb->isVisible()) continue;
+            for (QAction* a : tb->actions()) {
+                if (a->isSeparator() || !a->isVisible()) continue;
+                QWidget* button = tb->widgetForAction(a);
+                QVERIFY2(button && button->isVisible(),
+                         qPrintable(tb->objectName() + ": " + (a->objectName().isEmpty() ? a->text() : a->objectName())));
+                QVERIFY2(tb->rect().contains(button->geometry()), qPrintable(a->objectName()));
+            }
+        }
     }
 
     // Issue 21: nothing said where to start. The empty view says it, until there is a part or a

@@ -132,7 +132,7 @@ SketchTool::Hit SketchTool::hit_test(QPointF px) const {
     Hit best;
     double best_point = kPointRadiusPx, best_curve = kCurveRadiusPx;
     for (const SceneCurve& c : doc.curves()) {
-        if (!editable_here(c, now)) continue;
+        if (!editable_here(c, now) || is_baked(doc, c.id)) continue;
         // The active curve wins ties: its points are the ones drawn filled.
         const double bias = !selection_.empty() && selection_.back() == c.id ? 0.5 : 0.0;
         for (int i = 0; i < c.curve.control_point_count(); ++i) {
@@ -145,7 +145,7 @@ SketchTool::Hit SketchTool::hit_test(QPointF px) const {
     }
     if (best.point >= 0) return best;
     for (const SceneCurve& c : doc.curves()) {
-        if (!editable_here(c, now)) continue;
+        if (!editable_here(c, now) || is_baked(doc, c.id)) continue;
         const ClosestPoint cp = c.curve.closest_point(pixel_to_curve(viewport_, now, c, px));
         if (cp.distance / mm_px <= best_curve) {
             best_curve = cp.distance / mm_px;
@@ -160,7 +160,7 @@ std::string SketchTool::closed_curve_around(QPointF px) const {
     std::string best;
     double best_area = std::numeric_limits<double>::infinity();
     for (const SceneCurve& c : doc.curves()) {
-        if (!c.curve.is_closed() || !editable_here(c, doc.camera())) continue;
+        if (!c.curve.is_closed() || !editable_here(c, doc.camera()) || is_baked(doc, c.id)) continue;
         const std::vector<Vec2> polygon = c.curve.polyline(std::max(1e-3, viewport_.mm_per_pixel()));
         if (!inside(polygon, pixel_to_curve(viewport_, doc.camera(), c, px))) continue;
         // The innermost curve: a click inside a hole picks the hole, not the outline around it.

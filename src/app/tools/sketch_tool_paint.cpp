@@ -27,7 +27,7 @@ void SketchTool::paint_overlay(QPainter& p) {
     // Unselected curves first, so the selection is drawn on top where curves cross.
     for (int pass = 0; pass < 2; ++pass) {
         for (const SceneCurve& c : doc.curves()) {
-            if (selected(c.id) != (pass == 1)) continue;
+            if (selected(c.id) != (pass == 1) || is_baked(doc, c.id)) continue;  // inside a merged part now
             CurveLook look;
             look.control_points = true;
             look.color = pass == 1 ? kActive : kInk;
