@@ -72,5 +72,31 @@ TEST(AutoDarts, ATargetAlreadyMetAddsNothingAndBadOptionsAreRefused) {
     EXPECT_THROW((void)auto_darts(ball, {}), Error);
 }
 
+// A dart cut back from its free end (auto_darts does it when the dart's sides cross once laid
+// flat): it keeps its anchors up to there, so an anchor it shares with another seam stays
+// shared, and it is the fraction asked for of its length, measured along its path; the new end
+// lies on the sphere.
+TEST(AutoDarts, ADartCutBackKeepsItsAnchorsAndTheFractionOfItsLength) {
+    const Mesh& ball = test::sphere();
+    const MeshPicker picker(ball);
+    const AutoDartsResult r = auto_darts(ball, {test::equator(picker)});
+    ASSERT_GE(r.seams.size(), 2u);
+    const Seam& dart = r.seams.back();
+    auto length = [](const Seam& s) {
+        double l = 0;
+        for (std::size_t k = 1; k < s.path.size(); ++k) l += norm(s.path[k].point - s.path[k - 1].point);
+        return l;
+    };
+    for (double keep : {0.7, 0.45}) {
+        const Seam cut = cut_back_dart(ball, picker, dart, keep);
+        EXPECT_NEAR(length(cut), keep * length(dart), 0.01 * length(dart)) << keep;
+        ASSERT_GE(cut.path.size(), 2u);
+        for (std::size_t k = 0; k + 1 < cut.path.size(); ++k) EXPECT_EQ(cut.path[k], dart.path[k]) << k;
+        EXPECT_NEAR(norm(cut.path.back().point), test::R, 0.01 * test::R);
+        EXPECT_EQ(cut.closed, false);
+    }
+    EXPECT_THROW(cut_back_dart(ball, picker, dart, 0.0), InvalidInput);
+}
+
 }  // namespace
 }  // namespace easytoy

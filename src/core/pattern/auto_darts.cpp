@@ -7,6 +7,7 @@
 
 #include "core/mesh/pick.h"
 #include "core/pattern/flatten_patches.h"
+#include "core/pattern/layout_check.h"
 #include "core/pattern/seam_cut.h"
 #include "core/pattern/sim_mesh.h"
 #include "core/pattern/suggest_cut.h"
@@ -250,6 +251,12 @@ private:
                 piece.why_stopped = "the next dart would split the piece";
                 break;
             }
+            // A dart whose sides cross once laid flat cannot be cut out and sewn (the bear's
+            // darts P and Q): its tip is cut back, else it is not taken.
+            if (newly_crossing(next, i, twin) && !cut_back(candidate, added, twin, i, next)) {
+                piece.why_stopped = "the next dart's sides would cross once laid flat, even shortened";
+                break;
+            }
             const std::size_t next_at = patch_at(next, inner_[i]);
             const double s = next.flats[next_at].mean_edge_strain;
             // Judged by every piece the dart moves, not the darted one alone: the pieces sewn to
@@ -273,6 +280,48 @@ private:
             set_ = std::move(next);
             at = next_at;
         }
+    }
+
+    // Whether piece i's (or its twin's) outline crosses itself in `b` where it did not before.
+    bool laid_out_crossing(const Build& b, std::size_t piece) const {
+        const std::size_t at = patch_at(b, inner_[piece]);
+        return check_layout(b.cut.patches[at], b.flats[at].uv).boundary_crossings > 0;
+    }
+    bool newly_crossing(const Build& b, std::size_t i, std::size_t twin) const {
+        for (std::size_t j : {i, twin})
+            if (j < n_ && laid_out_crossing(b, j) && !laid_out_crossing(set_, j)) return true;
+        return false;
+    }
+
+    // Phase of dart_piece: the last dart of `candidate` (with its image when `added` is 2) made
+    // an outline cross; the dart cut back to 70 %, then 45 % of its length, the shortest that
+    // lays flat without crossing taking its place in `candidate`, `added` and `next`. False when
+    // none does.
+    bool cut_back(std::vector<Seam>& candidate, int& added, std::size_t twin, std::size_t i, Build& next) const {
+        const Seam dart = candidate[candidate.size() - static_cast<std::size_t>(added)];
+        for (double keep : {0.7, 0.45}) {
+            try {
+                std::vector<Seam> shorter = seams_;
+                int n = 1;
+                shorter.push_back(cut_back_dart(mesh_, picker_, dart, keep));
+                if (added == 2)
+                    if (std::optional<Seam> m = mirrored(mesh_, picker_, seams_, shorter.back(), *mirror_, twin == i)) {
+                        shorter.push_back(std::move(*m));
+                        ++n;
+                    }
+                Build b = build_with_fallback(shorter, n, twin == i);
+                if (b.cut.patches.size() != n_ || newly_crossing(b, i, twin)) continue;
+                candidate = std::move(shorter);
+                added = n;
+                next = std::move(b);
+                return true;
+            } catch (const OperationCancelled&) {
+                throw;
+            } catch (const std::exception&) {
+                continue;  // this length does not cut cleanly: try the next
+            }
+        }
+        return false;
     }
 
     // What was reached, from the final build: a later piece's darts move the pieces it shares
@@ -323,6 +372,34 @@ bool near_own_image(const Seam& dart, const SymmetryPlane& plane) {
 Seam dart_on_surface(const Mesh& mesh, const MeshPicker& picker, const std::vector<Seam>& seams,
                      const std::vector<Vec3>& points) {
     return anchored(mesh, picker, seams, points);
+}
+
+Seam cut_back_dart(const Mesh& mesh, const MeshPicker& picker, const Seam& dart, double keep) {
+    double total = 0;
+    for (std::size_t k = 1; k < dart.path.size(); ++k) total += norm(dart.path[k].point - dart.path[k - 1].point);
+    Seam out = dart;
+    out.path.clear();
+    out.points.clear();
+    if (!dart.path.empty()) out.path.push_back(dart.path.front());
+    double walked = 0;
+    for (std::size_t k = 1; k < dart.path.size(); ++k) {
+        const Vec3 a = dart.path[k - 1].point, b = dart.path[k].point;
+        const double l = norm(b - a);
+        if (walked + l >= keep * total) {
+            const Vec3 q = a + (l > 0 ? (keep * total - walked) / l : 0.0) * (b - a);
+            if (norm(q - out.path.back().point) < kMinPointGapMm) break;
+            const SurfaceHit h = picker.closest_point(q);
+            const auto cn = mesh.corners(h.face);
+            const Vec3 p0 = mesh.position(cn[0]), p1 = mesh.position(cn[1]), p2 = mesh.position(cn[2]);
+            out.path.push_back(SurfaceAnchor{static_cast<std::uint32_t>(h.face.idx()), h.barycentric, h.point,
+                                             normalized(cross(p1 - p0, p2 - p0))});
+            break;
+        }
+        out.path.push_back(dart.path[k]);  // the anchors kept as they were: shared ones stay shared
+        walked += l;
+    }
+    if (out.path.size() < 2) throw InvalidInput("the dart cut back is shorter than 0.1 mm");
+    return out;
 }
 
 Seam suggested_dart(const Mesh& mesh, const std::vector<Seam>& seams, const Patch& patch, const FlatPatch& flat,

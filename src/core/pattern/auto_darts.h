@@ -10,7 +10,9 @@
 // common seams are flattened together) went down; up to max_darts_per_piece a piece. It stops
 // early at the target, when there is no dart to suggest, or when the next one would not lower the
 // strain, would strain the pieces sewn to it more than it relieves, would split the piece or
-// would not cut cleanly (each piece's `why_stopped`).
+// would not cut cleanly (each piece's `why_stopped`). A dart after which its piece's (or the
+// twin's) flat outline crosses itself cannot be cut out: it is cut back from its tip to 70 %,
+// then 45 % of its length (cut_back_dart), and left out if it still crosses.
 // Symmetry: on a mesh symmetric about one of its local axis planes (mesh/symmetry_plane.h), the
 // plane that pairs the most pieces into twins of the same area (within twin_area_tolerance) is
 // used: every dart comes with its mirror image, on the twin piece (whose own search is then
@@ -66,6 +68,12 @@ AutoDartsResult auto_darts(const Mesh& mesh, const std::vector<Seam>& seams, con
 //! away). Id empty. \throw InvalidInput when it is shorter than 0.1 mm.
 Seam dart_on_surface(const Mesh& mesh, const MeshPicker& picker, const std::vector<Seam>& seams,
                      const std::vector<Vec3>& points);
+
+//! `dart` (its border end first, its free end last) cut back to `keep` (0..1) of its length from
+//! the border end: its anchors up to there kept as they are (an anchor it shares with a seam it
+//! crosses stays shared), and a new free end anchored on `mesh` by closest point. Id kept.
+//! \throw InvalidInput when what is left is shorter than 0.1 mm.
+Seam cut_back_dart(const Mesh& mesh, const MeshPicker& picker, const Seam& dart, double keep);
 
 //! The dart pattern/suggest_cut proposes for `patch` (of the cut of `mesh` along `seams`, laid flat
 //! as `flat`), as dart_on_surface; its length in mm in `length`.

@@ -54,4 +54,11 @@ LayoutCheck check_layout(const Patch& patch, const std::vector<Vec2>& uv) {
     return out;
 }
 
+int crossing_pieces(const std::vector<Patch>& patches, const std::vector<FlatPatch>& flats) {
+    int n = 0;
+    for (std::size_t i = 0; i < patches.size() && i < flats.size(); ++i)
+        n += check_layout(patches[i], flats[i].uv).boundary_crossings > 0;
+    return n;
+}
+
 }  // namespace easytoy

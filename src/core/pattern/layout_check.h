@@ -19,5 +19,8 @@ struct LayoutCheck {
 //! The outline is found from the triangles (edges used once). Sweep over x: O(n log n) for an
 //! outline that does not fold much. Throws InvalidInput if uv does not fit the patch.
 LayoutCheck check_layout(const Patch& patch, const std::vector<Vec2>& uv);
+//! How many of `patches`, laid out as `flats` (index for index), have an outline that crosses
+//! itself (check_layout). Patches without a layout count as not crossing.
+int crossing_pieces(const std::vector<Patch>& patches, const std::vector<FlatPatch>& flats);
 
 }  // namespace easytoy

@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +29,7 @@
 #include "core/pattern/plane_section.h"
 #include "core/pattern/seam_anchor.h"
 #include "core/pattern/seam_carry.h"
+#include "core/pattern/layout_check.h"
 #include "core/pattern/seam_cut.h"
 #include "core/pattern/suggest_cut.h"
 #include "core/util/errors.h"
@@ -41,6 +43,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxVerifications = 8;
 // Darts step 4 may take out again (drop_crossing_dart), at most.
 constexpr int kMaxUndoneDarts = 8;
+// Pieces step 4 may send back to step 3 because their outline crosses itself, at most: one more
+// seam opens a piece laid out in a spiral (the owl's front), but sent back every time, the
+// pieces that still crossed were cut again and again (the elephant reached 26 pieces, a sliver
+// among them, and 8 of the 15 corpus toys failed).
+constexpr int kMaxCrossingRecuts = 2;
+// Darts of this search one piece may border before it is split instead (a mirrored pair counts
+// two), as auto_darts' max_darts_per_piece: the bunny's feet got a dozen darts each, one after
+// another as each verification round found the piece a little over the target again.
+constexpr int kMaxDartsPerPiece = 3;
 // Anchors of a proposal closer than this (in mean edge lengths) are one (drop_close_anchors).
 constexpr double kMinAnchorGap = 0.1;
 // A seam ending this close to an anchor of the proposal it ends on joins it there (in mean edge
@@ -191,6 +202,16 @@ public:
     }
 
     SuggestSeamsResult run();
+    //! Step 4 sends up to kMaxCrossingRecuts pieces whose outline crosses itself back to step 3
+    //! to be cut again (off by default: suggest_seams tries it when the plain search crosses).
+    Suggester& recut_crossing(bool on) {
+        max_crossing_recuts_ = on ? kMaxCrossingRecuts : 0;
+        return *this;
+    }
+    //! After run(): the pieces of the result as step 4 cut and laid them out (empty when
+    //! flatten_patches failed there), to rank a second search against.
+    SeamCut& final_cut() { return final_cut_; }
+    std::vector<FlatPatch>& final_flats() { return final_flats_; }
     //! The existing seams are a coarse search's carried back: step 4 first.
     Suggester& continue_from_coarse() {
         verify_first_ = true;
@@ -252,6 +273,16 @@ private:
     //! a dart whose sides overlap cannot be sewn. Plain ARAP, which judged the dart, may have
     //! laid it out fine. False (nothing changed) when no dart can go without changing the pieces.
     bool drop_crossing_dart(SeamCut& cut, const std::vector<FlatPatch>& flats);
+    //! How many of this search's darts border patch `p`.
+    int darts_on(const Patch& p) const {
+        std::set<int> darts;
+        for (const auto& loop : p.boundary_seam)
+            for (int seam : loop)
+                if (seam >= static_cast<int>(n_user_) && static_cast<std::size_t>(seam) - n_user_ < is_dart_.size() &&
+                    is_dart_[static_cast<std::size_t>(seam) - n_user_])
+                    darts.insert(seam);
+        return static_cast<int>(darts.size());
+    }
 
     const Mesh& mesh_;
     SuggestSeamsOptions options_;
@@ -265,10 +296,14 @@ private:
         is_dart_.resize(seams_.size() - n_user_, dart);
         group_.resize(seams_.size() - n_user_, next_group_++);
     }
+    SeamCut final_cut_;
+    std::vector<FlatPatch> final_flats_;
     std::vector<char> is_dart_;  // per proposal
     std::vector<int> group_;     // per proposal: the step that added it (a dart and its image share one)
     int next_group_ = 0;
     int undone_darts_ = 0;       // darts drop_crossing_dart took out
+    int crossing_recuts_ = 0;    // pieces sent back to step 3 because their outline crossed
+    int max_crossing_recuts_ = 0;  // set by recut_crossing()
     std::set<std::uint64_t> no_darts_;  // pieces (fingerprints) drop_crossing_dart left
     std::vector<Vec3> normals_;
     double edge_ = 1;
@@ -848,8 +883,12 @@ SuggestSeamsResult Suggester::run() {
                 const double s = failure.empty() ? flats[i].mean_edge_strain : strain[i];
                 const double plain = unmeasured[i] ? s : strain[i];  // not measured: taken as the same
                 const bool over_edge = failure.empty() && flats[i].max_edge_strain > kMaxEdgeStrain;
+                // An outline that crosses itself (a long piece laid out in a spiral, the imported
+                // bear's) cannot be cut out: cut it once more too (a dart on it was taken out above).
+                const bool crossing =
+                    failure.empty() && check_layout(cut.patches[i], flats[i].uv).boundary_crossings > 0;
                 result.piece_strain.push_back(s);
-                if (failure.empty() && s <= target && !over_edge) passed.insert(key);
+                if (failure.empty() && s <= target && !over_edge && !crossing) passed.insert(key);
                 else passed.erase(key);
                 // Tying the seam sides raises the strain a little; far more than that is the
                 // flattening failing on the piece (plain ARAP laid it out fine), which more seams
@@ -860,9 +899,11 @@ SuggestSeamsResult Suggester::run() {
                 } else if (s > target && (unmeasured[i] || s > strain[i]) && !full && !stuck.count(key)) {
                     verified[key] = s;
                     again = true;
-                } else if (over_edge && !full && !stuck.count(key) && plain <= target) {
-                    // An edge stretched past what can be cut and sewn (pattern_check's limit)
-                    // makes the piece count as over the target: cut it once more.
+                } else if ((over_edge || (crossing && crossing_recuts_ < max_crossing_recuts_)) && !full &&
+                           !stuck.count(key) && plain <= target) {
+                    if (!over_edge) ++crossing_recuts_;
+                    // An edge stretched past what can be cut and sewn (pattern_check's limit), or
+                    // a crossing outline, makes the piece count as over the target: cut it again.
                     verified[key] = target * (1 + 1e-6);
                     again = true;
                 }
@@ -889,13 +930,17 @@ SuggestSeamsResult Suggester::run() {
                 result.message += "; " + std::to_string(undone_darts_) +
                                   " dart(s) taken out again, their sides overlapped once laid flat (a saddle needs a "
                                   "seam there, not a dart)";
+            if (failure.empty()) {
+                final_cut_ = std::move(cut);
+                final_flats_ = std::move(flats);
+            }
             break;
         }
         // Candidates for the worst piece: a dart, the splits across each of its axes.
         const Patch& piece = cut.patches[worst];
         const double hi = done + 0.8 * (1 - done) * 0.25;
         std::vector<std::optional<Candidate>> candidates;
-        if (options_.darts && !no_darts_.count(fingerprint(piece))) {
+        if (options_.darts && !no_darts_.count(fingerprint(piece)) && darts_on(piece) < kMaxDartsPerPiece) {
             const auto& flat = measure(piece, window(done, done));
             if (std::isfinite(flat.first)) candidates.push_back(dart_candidate(cut, worst, flat.second));
         }
@@ -978,7 +1023,9 @@ bool cuts_the_same(const Mesh& mesh, const std::vector<Seam>& seams, int pieces)
 // re-meshing fails: then the search runs on the mesh itself, as if there were no copy.
 std::optional<SuggestSeamsResult> coarse_search(const Mesh& mesh, const std::vector<Seam>& existing,
                                                 const std::vector<Seam>& creases, std::optional<SymmetryPlane> plane,
-                                                const SuggestSeamsOptions& options, const ProgressCallback* progress) {
+                                                const SuggestSeamsOptions& options, const ProgressCallback* progress,
+                                                bool recut_crossing, SeamCut& final_cut,
+                                                std::vector<FlatPatch>& final_flats) {
     const Mesh coarse = coarse_copy(mesh, options.search_faces, options.crease_angle_deg);
     if (coarse.empty()) return std::nullopt;
     const std::vector<Vec3> coarse_normals = vertex_normals(coarse);
@@ -992,6 +1039,7 @@ std::optional<SuggestSeamsResult> coarse_search(const Mesh& mesh, const std::vec
         const ProgressCallback cb = window(0, 0.6);
         first = Suggester(coarse, existing_c, carried(creases, coarse, coarse_normals, coarse_picker), plane, options,
                           &cb)
+                    .recut_crossing(recut_crossing)
                     .run();
     } catch (const OperationCancelled&) {
         throw;
@@ -1005,13 +1053,49 @@ std::optional<SuggestSeamsResult> coarse_search(const Mesh& mesh, const std::vec
     SuggestSeamsOptions more = options;
     more.creases = false;
     const ProgressCallback cb = window(0.6, 1);
-    SuggestSeamsResult result = Suggester(mesh, all, {}, plane, more, &cb).continue_from_coarse().run();
+    Suggester fine(mesh, all, {}, plane, more, &cb);
+    SuggestSeamsResult result = fine.continue_from_coarse().recut_crossing(recut_crossing).run();
+    final_cut = std::move(fine.final_cut());
+    final_flats = std::move(fine.final_flats());
     result.darts += first.darts;
     result.searched_faces = coarse.num_faces();
     proposals.insert(proposals.end(), std::make_move_iterator(result.seams.begin()),
                      std::make_move_iterator(result.seams.end()));
     result.seams = std::move(proposals);
     return result;
+}
+
+// One search and the pieces it ended with, ranked by the rules of a pattern that sews
+// (issue 19): pieces that cross themselves or have an edge over 50 % off first, then a missed
+// strain target, then more pieces.
+struct Attempt {
+    SuggestSeamsResult r;
+    SeamCut cut;
+    std::vector<FlatPatch> flats;
+    std::tuple<int, int, int> score() const {
+        int broken = crossing_pieces(cut.patches, flats);
+        for (const FlatPatch& f : flats) broken += f.max_edge_strain > kMaxEdgeStrain;
+        return {broken, r.reached ? 0 : 1, r.pieces};
+    }
+};
+
+// Phase: the search, on a coarse copy first when the mesh is large (coarse_search), else on the
+// mesh itself.
+Attempt search_once(const Mesh& mesh, const std::vector<Seam>& existing, const std::vector<Seam>& creases,
+                    std::optional<SymmetryPlane> plane, const SuggestSeamsOptions& options,
+                    const ProgressCallback* progress, bool recut_crossing) {
+    Attempt a;
+    if (options.search_faces > 0 && mesh.num_faces() > 2 * options.search_faces)
+        if (auto r = coarse_search(mesh, existing, creases, plane, options, progress, recut_crossing, a.cut, a.flats)) {
+            a.r = std::move(*r);
+            return a;
+        }
+    Suggester search(mesh, existing, creases, plane, options, progress);
+    a.r = search.recut_crossing(recut_crossing).run();
+    a.r.searched_faces = mesh.num_faces();
+    a.cut = std::move(search.final_cut());
+    a.flats = std::move(search.final_flats());
+    return a;
 }
 
 }  // namespace
@@ -1031,11 +1115,16 @@ SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& exis
     }
     const std::optional<SymmetryPlane> plane = options.symmetric ? find_symmetry_plane(mesh) : std::nullopt;
     const std::vector<Seam> creases = options.creases ? crease_seams(mesh, options.crease_angle_deg) : std::vector<Seam>{};
-    if (options.search_faces > 0 && mesh.num_faces() > 2 * options.search_faces)
-        if (auto r = coarse_search(mesh, existing, creases, plane, options, progress)) return std::move(*r);
-    SuggestSeamsResult r = Suggester(mesh, existing, creases, plane, options, progress).run();
-    r.searched_faces = mesh.num_faces();
-    return r;
+    Attempt best = search_once(mesh, existing, creases, plane, options, progress, false);
+    if (crossing_pieces(best.cut.patches, best.flats) > 0) {
+        // Pieces that cannot be cut out: the search again, cutting such pieces once more (it
+        // opens the owl's front, laid out in a spiral), kept only if it breaks fewer rules (on
+        // the imported bear the pieces it cut had edges 55 % off their length).
+        const ProgressCallback late = [progress](double f) { return !(progress && *progress) || (*progress)(0.9 + 0.1 * f); };
+        Attempt again = search_once(mesh, existing, creases, plane, options, &late, true);
+        if (again.score() < best.score()) best = std::move(again);
+    }
+    return std::move(best.r);
 }
 
 }  // namespace easytoy

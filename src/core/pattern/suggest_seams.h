@@ -26,9 +26,16 @@
 //     their width is divided by √2), and they come out as smooth, straight-looking seams.
 //     A piece whose candidates all fail (cannot be cut or do not lower its strain) is left as it
 //     is and reported.
+//     A piece bordering 3 of the search's darts gets splits only (the bunny's feet had a dozen).
 //  4. The final pieces are flattened by flatten_patches (which ties the two sides of every seam
 //     to the same length, raising the strain a little); a piece found over the target there goes
 //     back into step 3.
+//  5. Pieces that cannot be cut out. A piece whose flat outline crosses itself (layout_check)
+//     loses the newest dart on it (step 4). If some piece still crosses at the end, the search is
+//     run a second time, sending up to 2 crossing pieces back into step 3 to be cut again (a long
+//     piece laid out in a spiral, the owl's front); the second result is kept only if it has fewer
+//     crossing pieces and pieces with an edge over 50 % off, or as many and reaches the target or
+//     has fewer pieces (the imported bear's re-cut pieces had edges 55 % off).
 //
 // Symmetry: a toy symmetric about a plane should get mirrored twin pieces (one pattern, "cut 2").
 // When the object is (find_symmetry_plane), each seam added in steps 2 and 3 comes with its mirror
@@ -53,7 +60,8 @@
 // not cut the mesh into the same pieces (seams a hair apart cut slivers on one mesh and not on the
 // other: a merged bird's 8 pieces became 17), the whole search runs on the mesh itself instead.
 // Cost: per added seam, 3 cuts of the whole mesh and 3 flattenings of one piece, plus one
-// flatten_patches at the end: a few seconds for a 20k-face sphere (see bench/).
+// flatten_patches at the end: a few seconds for a 20k-face sphere (see bench/); twice that when
+// a piece crosses itself (step 5).
 #pragma once
 #include <cstddef>
 #include <string>
