@@ -102,3 +102,56 @@ TEST(Primitive, RefusesBadSizes) {
     EXPECT_THROW(make_primitive(PrimitiveShape::Sphere, {}, {1e6, 1e6, 1e6}, {.edge_mm = 0.01}), InvalidInput);
     EXPECT_THROW(parse_primitive_shape("torus"), InvalidInput);
 }
+
+// The window's cube (40 mm, the default edge of 1 mm): a closed box of exactly 40³ mm³ whose
+// vertices all lie on its six sides, with no vertex where thousands of edges fan in (splitting two
+// triangles a side down to 1 mm made such fans, which made the remeshing ten times slower).
+TEST(Primitive, DefaultCubeIsTheBoxWithEvenTriangles) {
+    Mesh m = make_primitive(PrimitiveShape::Cube, {5, 0, -5}, {40, 40, 40});
+    expect_valid(m);
+    const MeshReport r = validate(m);
+    EXPECT_NEAR(r.volume, 64000.0, 1e-6);
+    EXPECT_NEAR(r.area, 6 * 1600.0, 1e-6);
+    for (VertexId v : m.surface().vertices()) {
+        const Vec3 p = m.position(v) - Vec3{5, 0, -5};
+        const double outer = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+        EXPECT_NEAR(outer, 20.0, 1e-9);
+    }
+    std::size_t most = 0;
+    for (VertexId v : m.surface().vertices()) most = std::max<std::size_t>(most, m.surface().degree(v));
+    EXPECT_LE(most, 12u);
+    EXPECT_LE(edge_cv(m), 0.2);
+    // About the sides' area over an equilateral triangle of 1 mm (0.433 mm²): 22k.
+    EXPECT_GT(m.num_faces(), 11'000u);
+    EXPECT_LT(m.num_faces(), 44'000u);
+}
+
+// The remeshing polls the progress callback all along (the window's progress dialog and Cancel
+// rely on it), the polls do not change the shape, and a "stop" cancels.
+TEST(Primitive, PollsProgressAndCancels) {
+    int calls = 0;
+    double lowest = 1, highest = 0;
+    PrimitiveOptions o;
+    o.progress = [&](double f) {
+        ++calls;
+        lowest = std::min(lowest, f), highest = std::max(highest, f);
+        return true;
+    };
+    const Mesh polled = make_primitive(PrimitiveShape::Cube, {}, {40, 40, 40}, o);
+    EXPECT_GT(calls, 20);  // not just between the phases
+    EXPECT_GE(lowest, 0.0);
+    EXPECT_LE(highest, 1.0);
+    const Mesh plain = make_primitive(PrimitiveShape::Cube, {}, {40, 40, 40});
+    ASSERT_EQ(polled.num_vertices(), plain.num_vertices());
+    ASSERT_EQ(polled.num_faces(), plain.num_faces());
+    for (VertexId v : plain.surface().vertices()) ASSERT_EQ(polled.position(v), plain.position(v));
+
+    for (int stop_at : {1, 5, calls / 2, calls - 1}) {
+        int seen = 0;
+        o.progress = [&](double) { return ++seen < stop_at; };
+        EXPECT_THROW(make_primitive(PrimitiveShape::Cube, {}, {40, 40, 40}, o), OperationCancelled) << stop_at;
+        EXPECT_EQ(seen, stop_at);
+    }
+    o.progress = [](double) { return false; };
+    EXPECT_THROW(make_primitive(PrimitiveShape::Sphere, {}, {40, 40, 40}, o), OperationCancelled);
+}

@@ -3,7 +3,9 @@
 // about a second at 500k faces) can still be cancelled: CGAL reads vertex positions through the
 // map all along the computation, and every 64k reads the map calls the callback, throwing
 // OperationCancelled when it says stop. The exception unwinds out of CGAL; use it only on
-// algorithms that work on the mesh read-only or on a copy.
+// algorithms that work on the mesh read-only or on a copy. It can be written too (put), for an
+// algorithm that moves the points of a scratch mesh (a primitive's remeshing), which a cancel may
+// leave half done.
 #pragma once
 #include <boost/property_map/property_map.hpp>
 
@@ -19,7 +21,7 @@ struct PollingPointMap {
     using key_type = VertexId;
     using value_type = Point3;
     using reference = const Point3&;
-    using category = boost::readable_property_map_tag;
+    using category = boost::read_write_property_map_tag;
 
     PollingPointMap(const SurfaceMesh& sm, const ProgressCallback* progress, double fraction = 0)
         : points(sm.points()), progress(progress), fraction(fraction), reads(std::make_shared<std::size_t>(0)) {}
@@ -34,6 +36,7 @@ struct PollingPointMap {
             throw OperationCancelled();
         return m.points[v];
     }
+    friend void put(const PollingPointMap& m, key_type v, const value_type& p) { m.points[v] = p; }
 };
 
 }  // namespace easytoy

@@ -4,10 +4,12 @@
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
 
+#include "core/mesh/polling_points.h"
 #include "core/util/errors.h"
 #include "core/util/limits.h"
 
@@ -35,6 +37,11 @@ std::string to_string(PrimitiveShape shape) {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// The cube's starting grid, in target edges: coarse enough for the remeshing to find its own
+// triangles (finer grids keep more faces and remesh slower), fine enough to need no long fans.
+constexpr double kBoxGridCells = 3;
+// What the progress callback is told while the remeshing and the self-intersection test run.
+constexpr double kRemeshShare = 0.1, kCheckShare = 0.8;
 
 // Unit icosphere subdivided `levels` times (radius 1, centred at the origin).
 TriangleSoup icosphere(int levels) {
@@ -114,16 +121,55 @@ TriangleSoup prism(int n, double a, double b, double y0, double y1, bool apex) {
     return s;
 }
 
-TriangleSoup box(Vec3 h) {
+// The box's six sides, each a grid of about `cell` × `cell` squares split along one diagonal, with
+// the vertices of the box's edges shared by the two sides meeting there. Starting the remeshing
+// from this instead of two triangles a side matters: splitting a side's two triangles down to the
+// target edge fans thousands of edges into the eight corners, and every collapse next to a corner
+// then walks that fan (3.6 s instead of 0.37 s for a 40 mm cube of 1 mm edges, 28k faces).
+TriangleSoup box_grid(Vec3 h, double cell) {
+    std::array<int, 3> n{};
+    for (int a = 0; a < 3; ++a) n[a] = std::max(1, static_cast<int>(std::lround(2 * h[a] / cell)));
     TriangleSoup s;
-    for (int i = 0; i < 8; ++i) s.vertices.push_back({i & 1 ? h.x : -h.x, i & 2 ? h.y : -h.y, i & 4 ? h.z : -h.z});
-    s.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-                   {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+    std::map<std::array<int, 3>, std::uint32_t> ids;  // grid coordinates of the surface points
+    auto vertex = [&](const std::array<int, 3>& c) {
+        const auto [it, added] = ids.emplace(c, static_cast<std::uint32_t>(s.vertices.size()));
+        if (added) {
+            Vec3 p;
+            for (int a = 0; a < 3; ++a) p[a] = c[a] == n[a] ? h[a] : -h[a] + 2 * h[a] * c[a] / n[a];
+            s.vertices.push_back(p);
+        }
+        return it->second;
+    };
+    for (int a = 0; a < 3; ++a)
+        for (int top = 0; top < 2; ++top) {
+            // (u, v, a) is right-handed, so (u, v) turns counter-clockwise seen from +a.
+            const int u = (a + 1) % 3, v = (a + 2) % 3;
+            for (int i = 0; i < n[u]; ++i)
+                for (int j = 0; j < n[v]; ++j) {
+                    auto corner = [&](int di, int dj) {
+                        std::array<int, 3> c{};
+                        c[a] = top ? n[a] : 0;
+                        c[u] = i + di;
+                        c[v] = j + dj;
+                        return vertex(c);
+                    };
+                    const std::uint32_t p00 = corner(0, 0), p10 = corner(1, 0), p11 = corner(1, 1), p01 = corner(0, 1);
+                    if (top) {
+                        s.triangles.push_back({p00, p10, p11});
+                        s.triangles.push_back({p00, p11, p01});
+                    } else {
+                        s.triangles.push_back({p00, p11, p10});
+                        s.triangles.push_back({p00, p01, p11});
+                    }
+                }
+        }
     return s;
 }
 
 // Isotropic remeshing to `edge`, keeping sharp creases (> 60°) and the flagged vertices fixed.
-void remesh(Mesh& mesh, double edge, const std::vector<VertexId>& fixed) {
+// CGAL reads the positions through a PollingPointMap, so `progress` is polled all along (the mesh
+// is the primitive's own scratch mesh: a cancel may leave it half remeshed, it is thrown away).
+void remesh(Mesh& mesh, double edge, const std::vector<VertexId>& fixed, const ProgressCallback* progress) {
     SurfaceMesh& sm = mesh.surface();
     auto crease = sm.add_property_map<EdgeId, bool>("e:_crease", false).first;
     auto pinned = sm.add_property_map<VertexId, bool>("v:_pinned", false).first;
@@ -137,19 +183,15 @@ void remesh(Mesh& mesh, double edge, const std::vector<VertexId>& fixed) {
                              CGAL::parameters::number_of_iterations(6)
                                  .edge_is_constrained_map(crease)
                                  .vertex_is_constrained_map(pinned)
-                                 .protect_constraints(true));
+                                 .protect_constraints(true)
+                                 .vertex_point_map(PollingPointMap(sm, progress, kRemeshShare)));
     sm.remove_property_map(crease);
     sm.remove_property_map(pinned);
     sm.collect_garbage();
 }
 
-}  // namespace
-
-namespace {
-Mesh build_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, double edge, double largest);
-}
-
-Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const PrimitiveOptions& options) {
+// The target edge after checking the inputs (InvalidInput says which is wrong).
+double checked_edge(Vec3 center, Vec3 size, const PrimitiveOptions& options) {
     for (int i = 0; i < 3; ++i)
         if (!(size[i] > 0) || !std::isfinite(size[i]))
             throw InvalidInput("a primitive's size must be three positive numbers (mm)");
@@ -166,21 +208,43 @@ Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const Primitiv
     if (!std::isfinite(edge) || options.edge_mm < 0) throw InvalidInput("edge_mm must be a positive number");
     if (options.edge_mm > 0 && options.edge_mm < kMinEdgeMm)
         throw InvalidInput("edge_mm must be at least " + format_mm(kMinEdgeMm));
-    // Surface area bound (the box around the shape) over the area of one equilateral triangle.
+    return edge;
+}
+
+// About how many triangles of edge `edge` the shape needs: the area of the box around it over the
+// area of one equilateral triangle.
+double face_estimate(Vec3 size, double edge) {
     const double area = 2 * (size.x * size.y + size.y * size.z + size.x * size.z);
-    const double estimate = area / (0.433 * edge * edge);
+    return area / (0.433 * edge * edge);
+}
+
+Mesh build_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, double edge, const ProgressCallback* progress);
+
+}  // namespace
+
+Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const PrimitiveOptions& options) {
+    const double edge = checked_edge(center, size, options);
+    const double estimate = face_estimate(size, edge);
     if (estimate > static_cast<double>(options.max_faces))
         throw InvalidInput("the primitive would need about " + std::to_string(static_cast<long long>(estimate)) +
                            " triangles (limit " + std::to_string(options.max_faces) + "): use a larger edge_mm");
+    const ProgressCallback* progress = options.progress ? &options.progress : nullptr;
+    auto poll = [&](double fraction) {
+        if (progress && !(*progress)(fraction)) throw OperationCancelled();
+    };
 
     // Putting the vertices of a coarse remesh back on a strongly curved (or squashed) surface can
     // fold triangles through each other, near a cone's apex for instance: then a finer mesh is
     // made, at most three times.
     double try_edge = edge;
     for (int attempt = 0; attempt < 4; ++attempt, try_edge *= 0.6) {
-        if (attempt > 0 && area / (0.433 * try_edge * try_edge) > static_cast<double>(options.max_faces)) break;
-        Mesh mesh = build_primitive(shape, center, size, try_edge, largest);
-        if (!PMP::does_self_intersect(mesh.surface())) return mesh;
+        if (attempt > 0 && face_estimate(size, try_edge) > static_cast<double>(options.max_faces)) break;
+        poll(0);
+        Mesh mesh = build_primitive(shape, center, size, try_edge, progress);
+        poll(kCheckShare);
+        const bool crossed = PMP::does_self_intersect(
+            mesh.surface(), CGAL::parameters::vertex_point_map(PollingPointMap(mesh.surface(), progress, kCheckShare)));
+        if (!crossed) return mesh;
     }
     throw TopologyError("could not make a primitive of this shape without self-intersections: "
                         "use a smaller edge_mm or a less flattened size");
@@ -188,7 +252,8 @@ Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const Primitiv
 
 namespace {
 
-Mesh build_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, double edge, double largest) {
+Mesh build_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, double edge, const ProgressCallback* progress) {
+    const double largest = std::max({size.x, size.y, size.z});
     const Vec3 h = 0.5 * size;
     Mesh mesh;
     std::vector<VertexId> fixed;
@@ -199,7 +264,7 @@ Mesh build_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, double edge, 
             mesh = Mesh::from_soup(s);
             break;
         }
-        case PrimitiveShape::Cube: mesh = Mesh::from_soup(box(h)); break;
+        case PrimitiveShape::Cube: mesh = Mesh::from_soup(box_grid(h, kBoxGridCells * edge)); break;
         case PrimitiveShape::Cylinder:
         case PrimitiveShape::Cone: {
             const int n = std::max(12, static_cast<int>(std::lround(ellipse_perimeter(h.x, h.z) / edge)));
@@ -211,7 +276,7 @@ Mesh build_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, double edge, 
             break;
         }
     }
-    remesh(mesh, edge, fixed);
+    remesh(mesh, edge, fixed, progress);
 
     // Put every vertex back on the analytic surface (remeshing works on the coarse facets).
     for (VertexId v : mesh.surface().vertices()) {

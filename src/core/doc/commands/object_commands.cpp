@@ -166,7 +166,7 @@ std::string check_new_id(const StepArgs& a, const Document& doc) {
 
 namespace {
 
-std::unique_ptr<Command> make_primitive_command(const StepArgs& a, const Document& doc, const StepContext&) {
+std::unique_ptr<Command> make_primitive_command(const StepArgs& a, const Document& doc, const StepContext& ctx) {
     a.allow_only({"id", "shape", "center", "size", "edge_mm", "color"});
     SceneObject o;
     o.id = check_new_id(a, doc);
@@ -174,6 +174,7 @@ std::unique_ptr<Command> make_primitive_command(const StepArgs& a, const Documen
     PrimitiveOptions options;
     options.edge_mm = a.number_or("edge_mm", 0.0);
     if (a.has("edge_mm") && !(options.edge_mm > 0)) throw InvalidInput("field \"edge_mm\" must be positive");
+    options.progress = ctx.progress;
     o.mesh = std::make_shared<const Mesh>(make_primitive(shape, a.vec3_or("center", {}), a.vec3("size"), options));
     if (a.has("color")) o.base_color = a.color("color");
     return std::make_unique<AddObjectCommand>(std::move(o), a.json(), "Add " + to_string(shape));
