@@ -13,6 +13,7 @@
 #include "core/ops/refine.h"
 #include "core/ops/simplify.h"
 #include "core/paint/atlas.h"
+#include "core/paint/segment_index.h"
 #include "core/paint/textured_mesh.h"
 #include "core/util/errors.h"
 #include "paint_test_support.h"
@@ -536,4 +537,110 @@ TEST(PaintField, FillClosedThroughTheAirDoesNotLeak) {
     Color c;
     for (std::uint32_t f = 0; f < m.num_faces(); ++f) blue += field.uniform(f, c) && c == kBlue;
     EXPECT_LT(blue, m.num_faces() / 4);
+}
+
+// The nearest segment from the index is the one a scan in id order finds: the same distance and
+// parameter, and the lowest id among equally near ones (duplicated segments and shared end points
+// make exact ties; zero-length segments are points).
+TEST(SegmentIndex, FindsWhatAScanOfAllSegmentsFinds) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-50, 50);
+    auto point = [&] { return Vec3{u(rng), u(rng), 0.2 * u(rng)}; };
+    std::vector<SegmentIndex::Segment> segments;
+    Vec3 last = point();
+    for (std::uint32_t i = 0; i < 600; ++i) {
+        Vec3 next = i % 50 == 7 ? last : last + 0.05 * Vec3{u(rng), u(rng), u(rng)};  // a polyline, with points
+        if (i % 97 == 3) last = point(), next = point();                              // and a jump
+        segments.push_back({i, last, next});
+        if (i % 31 == 0) segments.push_back({i + 10'000, last, next});  // the same segment again
+        last = next;
+    }
+    const SegmentIndex index(segments);
+    EXPECT_EQ(index.size(), segments.size());
+    for (int q = 0; q < 3000; ++q) {
+        // Near the path, on it (an end point, equally near two segments) and far from it.
+        const SegmentIndex::Segment& s = segments[static_cast<std::size_t>(q) % segments.size()];
+        const Vec3 p = q % 3 == 0 ? s.a : q % 3 == 1 ? s.a + 0.3 * Vec3{u(rng), u(rng), u(rng)} : 4.0 * point();
+        SegmentIndex::Nearest scan;
+        for (const SegmentIndex::Segment& c : segments) {
+            double t = 0;
+            const double d = point_segment_distance(p, c.a, c.b, &t);
+            if (d < scan.distance || (d == scan.distance && c.id < scan.id)) scan = {c.id, d, t};
+        }
+        const SegmentIndex::Nearest found = index.nearest(p);
+        ASSERT_EQ(found.id, scan.id) << q;
+        ASSERT_EQ(found.distance, scan.distance) << q;
+        ASSERT_EQ(found.t, scan.t) << q;
+    }
+    EXPECT_EQ(SegmentIndex().nearest({1, 2, 3}).distance, 1e300);
+}
+
+// The index only makes the texels cheaper: a toy's paint (six cap fills and curves on a sphere)
+// bakes to the same bytes with every partial face indexed as with none (the scan of before).
+TEST(PaintAtlas, IndexedSegmentsBakeTheSameTexels) {
+    const Mesh& m = sphere50();
+    std::vector<PaintLayer> layers = toy_paint(m, 50, 6);
+    for (PaintLayer& l : sphere_paint(m)) layers.push_back(std::move(l));
+    const PaintField scanned(m, kBase, layers, 0.25, 0xffffffffu), indexed(m, kBase, layers, 0.25, 0);
+    const TextureAtlas a(scanned), b(indexed);
+    ASSERT_GT(a.fragment_count(), 500u);
+    EXPECT_EQ(a.width(), b.width());
+    EXPECT_EQ(a.height(), b.height());
+    EXPECT_TRUE(a.rgba() == b.rgba());
+    for (std::uint32_t f = 0; f < m.num_faces(); ++f) ASSERT_EQ(a.uv_texels(f), b.uv_texels(f)) << f;
+}
+
+// A fill on faces of 0.08 m² (the monkey test's 580 mm cylinder after Simplify): the path's ~480
+// segments all lie on the two faces of the top cap. Every texel of the cap a millimetre or more
+// inside the drawn circle (seen from the top, where it was drawn and the cap is flat) is the fill
+// colour, every one a millimetre or more outside it the base colour; and the field gives the same
+// colours as scanning all the segments.
+TEST(PaintAtlas, FillOnHugeFacesIsRightInsideAndOutside) {
+    Mesh m = make_primitive(PrimitiveShape::Cylinder, {}, {580, 580, 580});
+    SimplifyOptions so;
+    so.target_faces = 200;
+    simplify(m, {}, so);
+    m.compact();
+    const Camera top = camera(ViewPreset::Top);
+    const Vec2 centre{30, -20};
+    const double radius = 64;
+    const PaintLayer fill = fill_layer(m, top, circle(centre, radius), kBlue, "fill");
+    ASSERT_GT(fill.path.size(), 400u);
+    std::set<std::uint32_t> crossed;
+    for (const SurfaceAnchor& a : fill.path) crossed.insert(a.face);
+    const PaintField field(m, kBase, {fill}, 0.25);
+    for (std::uint32_t f : crossed) ASSERT_GT(field.faces().area(f), 50'000.0);  // mm²
+
+    const TextureAtlas atlas(field);
+    int inside = 0, outside = 0;
+    for (int y = 0; y < atlas.used_height(); ++y)
+        for (int x = 0; x < atlas.width(); ++x) {
+            const auto src = atlas.texel_source(x, y);
+            if (!src || !crossed.count(src->face)) continue;
+            const Vec3 p = field.faces().point(src->face, src->barycentric);
+            ASSERT_NEAR(p.y, 290, 1e-3);  // on the cap (Simplify keeps it flat to rounding)
+            const double d = norm(top.to_view(p) - centre);
+            const std::uint8_t* t = &atlas.rgba()[(static_cast<std::size_t>(y) * static_cast<std::size_t>(atlas.width()) + static_cast<std::size_t>(x)) * 4];
+            const Color c{t[0], t[1], t[2]};
+            if (d < radius - 1) {
+                ++inside;
+                ASSERT_EQ(c, kBlue) << x << " " << y;
+            } else if (d > radius + 1) {
+                ++outside;
+                ASSERT_EQ(c, kBase) << x << " " << y;
+            }
+        }
+    EXPECT_GT(inside, 100'000);  // 16 texels a mm², π 63² mm² inside
+    EXPECT_GT(outside, 100'000);
+
+    const PaintField scanned(m, kBase, {fill}, 0.25, 0xffffffffu);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (std::uint32_t f : crossed)
+        for (int k = 0; k < 20'000; ++k) {
+            double a = u(rng), b = u(rng);
+            if (a + b > 1) a = 1 - a, b = 1 - b;
+            const Vec3 w{1 - a - b, a, b};
+            ASSERT_EQ(field.color_at(f, w), scanned.color_at(f, w)) << f << " " << k;
+        }
 }

@@ -5,15 +5,6 @@
 
 namespace easytoy {
 
-double point_segment_distance(Vec3 p, Vec3 a, Vec3 b, double* t) {
-    const Vec3 d = b - a;
-    const double dd = dot(d, d);
-    double s = dd > 0 ? dot(p - a, d) / dd : 0;
-    s = std::clamp(s, 0.0, 1.0);
-    if (t) *t = s;
-    return norm(p - (a + s * d));
-}
-
 Vec3 FaceTable::point(std::uint32_t f, Vec3 w) const {
     const auto& c = corner_[f];
     return w.x * c[0] + w.y * c[1] + w.z * c[2];

@@ -5,6 +5,7 @@
 // Faces are indexed by FaceId::idx() (the anchors' `face`); on a compact mesh that is 0..F-1.
 // The table copies the geometry, so the mesh may change afterwards.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -55,8 +56,16 @@ private:
     mutable std::uint32_t current_stamp_ = 0;
 };
 
-//! Distance from p to segment [a, b] and the parameter of the closest point.
-double point_segment_distance(Vec3 p, Vec3 a, Vec3 b, double* t = nullptr);
+//! Distance from p to segment [a, b] and the parameter of the closest point. Inline: the paint
+//! field calls it for every texel and segment near it.
+inline double point_segment_distance(Vec3 p, Vec3 a, Vec3 b, double* t = nullptr) {
+    const Vec3 d = b - a;
+    const double dd = dot(d, d);
+    double s = dd > 0 ? dot(p - a, d) / dd : 0;
+    s = std::clamp(s, 0.0, 1.0);
+    if (t) *t = s;
+    return norm(p - (a + s * d));
+}
 
 }  // namespace easytoy
 

@@ -18,8 +18,9 @@ bool path_is_closed(const PaintLayer& layer) {
     return layer.kind == PaintKind::Fill || (layer.kind == PaintKind::Curve && !layer.curve.empty() && layer.curve.is_closed());
 }
 
-PaintField::PaintField(const Mesh& mesh, Color base, const std::vector<PaintLayer>& layers, double texel_mm)
-    : table_(mesh), base_(base), texel_(texel_mm) {
+PaintField::PaintField(const Mesh& mesh, Color base, const std::vector<PaintLayer>& layers, double texel_mm,
+                       std::uint32_t indexed_segments)
+    : table_(mesh), base_(base), texel_(texel_mm), indexed_segments_(indexed_segments) {
     if (!(texel_mm > 0) || !std::isfinite(texel_mm)) throw InvalidInput("paint: the texel size must be a positive number of mm");
     per_face_.resize(table_.size());
     layers_.resize(layers.size());
@@ -44,7 +45,30 @@ std::vector<std::uint32_t> PaintField::faces_near(std::span<const SurfaceAnchor>
     return out;
 }
 
+void PaintField::index_segments(LayerData& d, Entry& e) const {
+    if (e.cover == Cover::Full || e.count <= indexed_segments_) return;
+    std::vector<SegmentIndex::Segment> segments;
+    segments.reserve(e.count);
+    for (std::uint32_t k = e.first; k < e.first + e.count; ++k) {
+        const std::uint32_t s = d.face_segments[k];
+        segments.push_back({s, d.segments[s].a, d.segments[s].b});
+    }
+    e.index = static_cast<std::uint32_t>(d.indexes.size());
+    d.indexes.emplace_back(std::move(segments));
+}
+
 double PaintField::signed_distance(const LayerData& d, const Entry& e, Vec3 p, Vec3 n) const {
+    if (e.index != kNoIndex) {
+        // The same nearest segment as the scans below (face_segments run in ascending segment
+        // order, and both keep the first of equally near ones).
+        const SegmentIndex::Nearest near = d.indexes[e.index].nearest(p);
+        if (d.kind != PaintKind::Fill) return d.half_width - near.distance;
+        if (!(near.distance < 1e300)) return -1e300;
+        const Segment& s = d.segments[near.id];
+        const Vec3 left = cross(s.normal, s.b - s.a);
+        const Vec3 q = s.a + near.t * (s.b - s.a);
+        return (dot(p - q, left) >= 0 ? 1 : -1) * near.distance;
+    }
     if (d.kind == PaintKind::Fill) {
         double best = 1e300, sign = -1;
         for (std::uint32_t k = e.first; k < e.first + e.count; ++k) {
@@ -214,8 +238,11 @@ void PaintField::build_layer(std::size_t i, const PaintLayer& layer) {
         v.insert(it, e);
         d.touched.push_back(f);
     };
-    for (std::size_t k = 0; k < entries.size(); ++k)
-        if (entries[k].count != 0xffffffffu) insert(entry_face[k], entries[k]);
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+        if (entries[k].count == 0xffffffffu) continue;
+        index_segments(d, entries[k]);
+        insert(entry_face[k], entries[k]);
+    }
     for (std::uint32_t f : inside) insert(f, Entry{static_cast<std::uint32_t>(i), Cover::Full, 0, 0});
     std::sort(d.touched.begin(), d.touched.end());
     layers_[i] = std::move(d);

@@ -22,17 +22,25 @@
 #include "core/mesh/mesh.h"
 #include "core/paint/face_table.h"
 #include "core/paint/paint_layer.h"
+#include "core/paint/segment_index.h"
 
 namespace easytoy {
 
 class PaintField {
 public:
+    //! A face's partial layer with more segments than this searches them with a SegmentIndex.
+    static constexpr std::uint32_t kIndexedSegments = 16;
+
     //! O(F) for the face table plus, per layer, O(path · faces near it) (+ O(inside) for fills).
+    //! `indexed_segments` only changes the cost, never a colour (the tests compare 0, every
+    //! partial face indexed, with no face indexed).
     //! \throw InvalidInput if texel_mm is not positive or a layer has a non-positive width
-    PaintField(const Mesh& mesh, Color base, const std::vector<PaintLayer>& layers, double texel_mm);
+    PaintField(const Mesh& mesh, Color base, const std::vector<PaintLayer>& layers, double texel_mm,
+               std::uint32_t indexed_segments = kIndexedSegments);
 
     //! Colour at a point of a face (barycentric weights in Mesh::corners order). O(layers on it ·
-    //! segments near it).
+    //! segments near it), or O(layers on it · log segments) where a face holds more than
+    //! kIndexedSegments segments of a layer (segment_index.h: the same colour as measuring them all).
     Color color_at(std::uint32_t face, Vec3 barycentric) const;
     //! True if one colour covers the whole face (then `color` is set).
     bool uniform(std::uint32_t face, Color& color) const;
@@ -56,10 +64,12 @@ private:
         Vec3 a, b, normal;
     };
     enum class Cover : std::uint8_t { Partial, Full };
+    static constexpr std::uint32_t kNoIndex = 0xffffffffu;
     struct Entry {
         std::uint32_t layer;
         Cover cover;
         std::uint32_t first, count;  // into LayerData::face_segments
+        std::uint32_t index = kNoIndex;  // into LayerData::indexes: a partial face with many segments
     };
     struct LayerData {
         PaintKind kind = PaintKind::Stroke;
@@ -68,10 +78,15 @@ private:
         std::vector<Segment> segments;
         std::vector<std::uint32_t> touched;
         std::vector<std::uint32_t> face_segments;  // segment indices, grouped per touched face
+        std::vector<SegmentIndex> indexes;         // the nearest of a face's segments, when many
     };
 
     void build_layer(std::size_t i, const PaintLayer& layer);
     void remove_entries(std::size_t i);
+    //! Gives a partial entry with many segments a SegmentIndex, so that its texels need not
+    //! measure the distance to every one (a huge face crossed by a long path).
+    void index_segments(LayerData& d, Entry& e) const;
+    //! n: the entry's face's normal (a curve's segments facing away from it were left out).
     double signed_distance(const LayerData& d, const Entry& e, Vec3 p, Vec3 n) const;
     //! Fill: +1 when p is inside the whole loop, −1 outside (seeds of the flood).
     int fill_side(const LayerData& d, Vec3 p) const;
@@ -79,6 +94,7 @@ private:
     FaceTable table_;
     Color base_;
     double texel_;
+    std::uint32_t indexed_segments_;
     std::vector<LayerData> layers_;
     std::vector<std::vector<Entry>> per_face_;  // ascending layer
 };
