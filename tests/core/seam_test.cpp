@@ -4,7 +4,9 @@
 // 2πR²(1 − cos α); a cylinder's side is 2πR·H; a torus cut once round its tube is a tube.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include "seam_test_support.h"
@@ -401,4 +403,57 @@ TEST(SeamCut, CapsLeftByAUnionAreFlippedAway) {
     const std::vector<FlatPatch> flats = flatten_patches(cut.patches);
     EXPECT_TRUE(check_flats(cut.patches, flats).ok()) << check_flats(cut.patches, flats).message();
     EXPECT_TRUE(check_pairs(cut.patches, flats).ok()) << check_pairs(cut.patches, flats).message();
+}
+
+// A cone tip one triangle from a seam (a cone ear's point that a section passed beside) is put
+// on the seam: flat, a tip inside a piece must open to 360° and crushes the triangles round it.
+// A vertex of the sphere a fraction of an edge from the great circle z = 0 is made the tip of a
+// cone; the seam is that great circle, whose walk crosses the tip's ring. Expected:
+// the tip is on the seam, where it was, and the two halves flatten with no edge more than 50 %
+// off (pattern_check's limit).
+TEST(SeamCut, ConeTipBesideASeamIsPutOnIt) {
+    TriangleSoup soup = sphere().to_soup();
+    double edge = 0;
+    for (const auto& t : soup.triangles) edge += norm(soup.vertices[t[1]] - soup.vertices[t[0]]);
+    edge /= static_cast<double>(soup.triangles.size());
+    // The vertex above 60° of latitude nearest the plane, but not on it (a crossing within 5 % of
+    // an edge would move it onto the seam).
+    std::uint32_t tip = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::uint32_t v = 0; v < soup.vertices.size(); ++v) {
+        const Vec3 p = soup.vertices[v];
+        if (p.y > R * std::sin(kPi / 3) && std::abs(p.z) > 0.2 * edge && std::abs(p.z) < best) best = std::abs(p.z), tip = v;
+    }
+    ASSERT_LT(best, edge);
+    // A cone ear: every vertex within 0.25 rad of the tip's direction pushed out along its radius
+    // by 40 mm × (1 − angle / 0.25), so the tip is the apex of a cone of slant ≈ 42 mm on a base
+    // of radius 12.5 mm (its triangles' angles at the tip sum to 157°, under the 180° of a tip).
+    // Without putting it on the seam, one half flattens with an edge 63 % off.
+    const Vec3 dir = normalized(soup.vertices[tip]);
+    for (Vec3& p : soup.vertices) {
+        const double angle = std::acos(std::clamp(dot(normalized(p), dir), -1.0, 1.0));
+        if (angle < 0.25) p = p + 40 * (1 - angle / 0.25) * normalized(p);
+    }
+    const Vec3 spike = soup.vertices[tip];
+    const Mesh spiked = Mesh::from_soup(soup);
+    const MeshPicker picker(spiked);
+    Seam circle;
+    circle.id = "C";
+    circle.closed = true;
+    for (int k = 0; k < 12; ++k) {
+        const double a = 2 * kPi * k / 12;
+        const Vec3 d{std::cos(a), std::sin(a), 0};
+        circle.path.push_back(ray_anchor(picker, 2 * R * d, -d, d));
+    }
+    const SeamCut cut = cut_along_seams(spiked, {circle});
+    expect_valid_cut(spiked, cut);
+    ASSERT_EQ(cut.patches.size(), 2u);
+    const auto& chain = cut.seam_vertices[0];
+    EXPECT_TRUE(std::any_of(chain.begin(), chain.end(), [&](std::uint32_t w) {
+        return norm(cut.mesh.position(VertexId(w)) - spike) < 1e-9;
+    })) << "the tip is not on the seam";
+    const std::vector<FlatPatch> flats = flatten_patches(cut.patches);
+    const StageCheck check = check_flats(cut.patches, flats);
+    EXPECT_TRUE(check.ok()) << check.message();
+    for (const FlatPatch& f : flats) EXPECT_LT(f.max_edge_strain, 0.5);
 }

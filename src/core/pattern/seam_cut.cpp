@@ -24,6 +24,9 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr double kWeldFraction = 0.2;
 // A triangle with an angle over this is a cap, whose long edge is flipped when it is on no seam.
 constexpr double kCapDegrees = 160;
+// A vertex whose triangles' angles sum to this much less than 360° is a cone tip (a cone ear's
+// point: the cat's have 84°); one beside a seam is put on it (route_through_tips).
+constexpr double kTipDeficitDegrees = 180;
 
 // Halfedge h = 3f + k runs from tri[f][k] to tri[f][(k + 1) % 3] (the mesh_arrays layout).
 inline std::uint32_t nxt(std::uint32_t h) { return h % 3 == 2 ? h - 2 : h + 1; }
@@ -784,6 +787,74 @@ struct Cutter {
         }
         return flips;
     }
+
+    // A cone tip (an angle sum under 360° − kTipDeficitDegrees) one triangle away from a seam is
+    // put on the seam: the seam edge a → b opposite it becomes a → tip → b, the tip's triangle
+    // going to the other side. No vertex moves, and both sides of the seam follow the new chain.
+    // Flat, a tip inside a piece must open to 360°, which crushes the triangles round it: the
+    // cat's cone ears, whose tips the front/back section passed 0.2 mm from, had an edge 81 % off.
+    // On the seam, the tip is a corner of both pieces. Of the seam edges opposite the tip, the one
+    // whose triangle's angle at the tip is nearest half the angle sum is taken, so that neither
+    // piece gets a spike. Returns the number of tips put on seams.
+    int route_through_tips(std::vector<std::vector<std::uint32_t>>& chains, const std::vector<char>& closed) {
+        std::vector<double> angle_sum(pos.size(), 0.0);
+        auto angle_at = [&](std::uint32_t f, int k) {
+            const Vec3 p = pos[tri[f][k]], u = pos[tri[f][(k + 1) % 3]] - p, w = pos[tri[f][(k + 2) % 3]] - p;
+            const double d = norm(u) * norm(w);
+            return d > 0 ? std::acos(std::clamp(dot(u, w) / d, -1.0, 1.0)) : 0.0;
+        };
+        for (std::uint32_t f = 0; f < tri.size(); ++f)
+            for (int k = 0; k < 3; ++k) angle_sum[tri[f][k]] += angle_at(f, k);
+        const double tip_sum = (360 - kTipDeficitDegrees) * std::numbers::pi / 180;
+        std::vector<std::uint32_t> tips;
+        for (std::uint32_t v = 0; v < pos.size(); ++v)
+            if (angle_sum[v] < tip_sum) tips.push_back(v);
+        int routed = 0;
+        // Again while tips move onto seams: one put on a seam can bring another beside it (the
+        // bird's beak, two tips 0.2 mm apart either side of its middle seam).
+        for (int pass = 0, before = -1; pass < 4 && routed != before; ++pass) {
+        before = routed;
+        const std::vector<char> rank = vertex_rank();
+        for (std::uint32_t t = 0; t < pos.size(); ++t) {
+            if (rank[t] != 0 || out[t] == kNone || !(angle_sum[t] < tip_sum)) continue;
+            std::uint32_t best = kNone;  // the halfedge a -> b opposite t, in t's face
+            double best_gap = std::numeric_limits<double>::infinity();
+            bool twin_tip = false;  // another tip within an edge's length
+            for (std::uint32_t w : tips) twin_tip = twin_tip || (w != t && norm(pos[w] - pos[t]) < edge);
+            std::uint32_t h = out[t];
+            for (std::size_t n = 0; n < tri.size(); ++n) {
+                const std::uint32_t ab = nxt(h);  // h: t -> a, nxt(h): a -> b
+                if (label[ab] >= 0) {
+                    const double gap = std::abs(angle_at(h / 3, static_cast<int>(h % 3)) - 0.5 * angle_sum[t]);
+                    if (gap < best_gap) best_gap = gap, best = ab;
+                }
+                h = opp[prv(h)];
+                if (h == out[t]) break;
+            }
+            // Two tips side by side (the bird's beak, mirrored onto itself by symmetrize: one tip
+            // either side of its middle seam) are left as they are: putting one on the seam crushed
+            // the other against it (an edge 93 % off).
+            if (best == kNone || twin_tip) continue;
+            const int seam = label[best];
+            const std::uint32_t a = src(best), b = dst(best), ta = prv(best), bt = nxt(best);
+            // The chain runs a, b or b, a: put t between them.
+            auto& chain = chains[static_cast<std::size_t>(seam)];
+            const std::size_t m = chain.size();
+            std::size_t at = kNone;
+            for (std::size_t i = 0; i < m && at == kNone; ++i) {
+                const std::size_t j = i + 1 < m ? i + 1 : (closed[static_cast<std::size_t>(seam)] ? 0 : kNone);
+                if (j == kNone) break;
+                if ((chain[i] == a && chain[j] == b) || (chain[i] == b && chain[j] == a)) at = i + 1;
+            }
+            if (at == kNone) continue;  // the chain skips this edge (a weld left it): leave it
+            chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(at), t);
+            label[best] = label[opp[best]] = -1;
+            label[ta] = label[opp[ta]] = label[bt] = label[opp[bt]] = seam;
+            ++routed;
+        }
+        }
+        return routed;
+    }
 };
 
 Vec3 checked_barycentric(const SurfaceAnchor& a, const std::vector<Seam>& seams, std::size_t s, std::size_t i) {
@@ -1135,14 +1206,14 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
         if (seam.closed && chain.size() > 1 && chain.back() == chain.front()) chain.pop_back();
     }
 
-    // No edge much shorter than the mesh's own (see weld_short_edges).
-    {
-        std::vector<char> closed(seams.size());
-        for (std::size_t s = 0; s < seams.size(); ++s) closed[s] = seams[s].closed;
-        c.weld_short_edges(kWeldFraction * mean_edge, result.seam_vertices, closed);
-    }
+    // No edge much shorter than the mesh's own (see weld_short_edges), no caps, no cone tip
+    // beside a seam.
+    std::vector<char> closed(seams.size());
+    for (std::size_t s = 0; s < seams.size(); ++s) closed[s] = seams[s].closed;
+    c.weld_short_edges(kWeldFraction * mean_edge, result.seam_vertices, closed);
     c.relax_short_edges(kWeldFraction * mean_edge);
     c.flip_caps(kCapDegrees);
+    c.route_through_tips(result.seam_vertices, closed);
 
     result = assemble(c, result.seam_vertices, face_id);
     merge_slivers(c, result, face_id);

@@ -71,7 +71,9 @@ struct SeamCut {
 //! must leave (it would turn a face over) has its free end (off the seams) moved to the centre of
 //! its neighbours, in its tangent plane. Last, every cap (an angle over 160°: the exact union leaves
 //! them where parts meet) has its long edge flipped when no seam runs along it (the merged teddy:
-//! max edge strain 971 % → 81 %). The surface moves by these fractions of an edge, along itself:
+//! max edge strain 971 % → 81 %). Then a cone tip (angles summing to under 180°, a
+//! cone ear's point) one triangle from a seam is put on it: the seam edge opposite it becomes two
+//! edges through the tip (no vertex moves; the cat's ears: an edge 81 % off flat before). The surface moves by these fractions of an edge, along itself:
 //! areas change by 1e-5 to 2e-4 relative.
 //! Cost: O(n) to copy the mesh and build the patches, plus O(faces crossed × valence) for the
 //! seams: the walk is local, never all-pairs (≈0.2 s CPU for 137k faces and 6 seams, nearly all
