@@ -48,6 +48,8 @@ LayoutCheck check_layout(const Patch& patch, const std::vector<Vec2>& uv) {
             if (((o1 > 0) != (o2 > 0)) && ((o3 > 0) != (o4 > 0)) && out.boundary_crossings++ == 0) {
                 const auto& x = patch.positions;
                 out.first_crossing = 0.25 * (x[a] + x[b] + x[c] + x[d]);
+                out.first_crossing_sides[0] = 0.5 * (x[a] + x[b]);
+                out.first_crossing_sides[1] = 0.5 * (x[c] + x[d]);
             }
         }
     }

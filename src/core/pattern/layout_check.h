@@ -15,6 +15,9 @@ struct LayoutCheck {
     std::size_t boundary_crossings = 0;
     //! On the model (the patch's 3D positions): the middle of the first crossing's two segments.
     Vec3 first_crossing;
+    //! On the model: the middles of the first crossing's two segments, each on its own stretch
+    //! of the outline (far apart on a piece laid out in a curl, which a cut between them opens).
+    Vec3 first_crossing_sides[2];
 };
 //! The outline is found from the triangles (edges used once). Sweep over x: O(n log n) for an
 //! outline that does not fold much. Throws InvalidInput if uv does not fit the patch.

@@ -4,12 +4,14 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <tuple>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <queue>
@@ -243,6 +245,9 @@ private:
     //! that collapsed flat is opened along its own length, not cut across the piece's).
     std::optional<Candidate> split_candidate(const SeamCut& cut, std::size_t piece, int axis,
                                              const FlatPatch* flat = nullptr, bool local = false) const;
+    //! The longest border-to-border arc of the section of piece `piece` by the plane through
+    //! `origin` normal to `normal` (and its mirror image).
+    std::optional<Candidate> section_candidate(const SeamCut& cut, std::size_t piece, Vec3 origin, Vec3 normal) const;
     // Symmetry: on a mirror-symmetric object (SuggestSeamsOptions::symmetric) every proposal comes
     // with its mirror image, so mirrored pieces stay twins.
     //! The piece the plane maps piece `i` onto (i itself when it halves it); -1 with no plane, or
@@ -305,6 +310,10 @@ private:
     int crossing_recuts_ = 0;    // pieces sent back to step 3 because their outline crossed
     int max_crossing_recuts_ = 0;  // set by recut_crossing()
     std::set<std::uint64_t> no_darts_;  // pieces (fingerprints) drop_crossing_dart left
+    //! Pieces (fingerprints) sent back because their outline crosses itself: the two places on
+    //! the model that land on each other flat (LayoutCheck::first_crossing_sides).
+    std::map<std::uint64_t, std::array<Vec3, 2>> crossing_sides_;
+    bool refuse_overlaps_ = false;  // evaluate(): a split whose piece's outline crosses itself is no use
     std::vector<Vec3> normals_;
     double edge_ = 1;
     double area_ = 0;  // of the whole surface, mm²
@@ -503,14 +512,19 @@ std::optional<Candidate> Suggester::split_candidate(const SeamCut& cut, std::siz
         f.centroid = mirror_piece(cut, piece) == static_cast<int>(piece) ? Vec3{at[0], at[1], at[2]} : at;
         if (mirror_piece(cut, piece) == static_cast<int>(piece)) f.centroid[plane_->axis] = plane_->offset;
     }
-    const Vec3 normal = f.axis[static_cast<std::size_t>(axis)];
+    return section_candidate(cut, piece, f.centroid, f.axis[static_cast<std::size_t>(axis)]);
+}
+
+std::optional<Candidate> Suggester::section_candidate(const SeamCut& cut, std::size_t piece, Vec3 origin,
+                                                      Vec3 normal) const {
+    const Patch& p = cut.patches[piece];
     const SectionCurve* best = nullptr;
-    const auto curves = plane_section(p, f.centroid, normal);
+    const auto curves = plane_section(p, origin, normal);
     for (const SectionCurve& c : curves)
         if (!c.closed && c.end_seam[0] >= 0 && c.end_seam[1] >= 0 && (!best || c.length > best->length)) best = &c;
     if (!best) return std::nullopt;
     auto c = from_points(cut, p, best->points, false, best->end_seam, seams_);
-    if (c) return with_mirrored_section(cut, std::move(*c), *best, f.centroid, normal, piece);
+    if (c) return with_mirrored_section(cut, std::move(*c), *best, origin, normal, piece);
     return c;
 }
 
@@ -747,7 +761,8 @@ double Suggester::evaluate(const Candidate& c, SeamCut& cut_out, double lo, doub
         // A dart whose two sides overlap when laid flat runs through a saddle (a neck, the inside
         // of a bend), where the surface has more than a full turn of angle: it needs fabric
         // added, not taken out, and its piece's outline would cross itself (it cannot be cut).
-        if (c.dart && m.second.boundary_overlaps && !resolves_overlap(cut_out.patches[touched[k]], b)) return kInf;
+        if ((c.dart || refuse_overlaps_) && m.second.boundary_overlaps && !resolves_overlap(cut_out.patches[touched[k]], b))
+            return kInf;
         worst = std::max(worst, m.first);
     }
     return worst;
@@ -885,8 +900,8 @@ SuggestSeamsResult Suggester::run() {
                 const bool over_edge = failure.empty() && flats[i].max_edge_strain > kMaxEdgeStrain;
                 // An outline that crosses itself (a long piece laid out in a spiral, the imported
                 // bear's) cannot be cut out: cut it once more too (a dart on it was taken out above).
-                const bool crossing =
-                    failure.empty() && check_layout(cut.patches[i], flats[i].uv).boundary_crossings > 0;
+                const LayoutCheck layout = failure.empty() ? check_layout(cut.patches[i], flats[i].uv) : LayoutCheck{};
+                const bool crossing = layout.boundary_crossings > 0;
                 result.piece_strain.push_back(s);
                 if (failure.empty() && s <= target && !over_edge && !crossing) passed.insert(key);
                 else passed.erase(key);
@@ -901,7 +916,10 @@ SuggestSeamsResult Suggester::run() {
                     again = true;
                 } else if ((over_edge || (crossing && crossing_recuts_ < max_crossing_recuts_)) && !full &&
                            !stuck.count(key) && plain <= target) {
-                    if (!over_edge) ++crossing_recuts_;
+                    if (!over_edge) {
+                        ++crossing_recuts_;
+                        crossing_sides_[key] = {layout.first_crossing_sides[0], layout.first_crossing_sides[1]};
+                    }
                     // An edge stretched past what can be cut and sewn (pattern_check's limit), or
                     // a crossing outline, makes the piece count as over the target: cut it again.
                     verified[key] = target * (1 + 1e-6);
@@ -953,6 +971,16 @@ SuggestSeamsResult Suggester::run() {
         // shape (a tail, a limb).
         if (const auto& flat = measure(piece, window(done, done)); std::isfinite(flat.first))
             for (int axis : {0, 2}) candidates.push_back(split_candidate(cut, worst, axis, &flat.second, true));
+        // A piece sent back because it is laid out in a curl that overlaps itself: also the cut
+        // half-way between the two places that land on each other, across the line joining them
+        // (where the curl turns); and no split whose pieces still overlap is taken.
+        const auto sides = crossing_sides_.find(fingerprint(piece));
+        refuse_overlaps_ = sides != crossing_sides_.end();
+        if (refuse_overlaps_) {
+            const auto [from, to] = sides->second;
+            if (norm(to - from) > 2 * edge_)
+                candidates.push_back(section_candidate(cut, worst, 0.5 * (from + to), normalized(to - from)));
+        }
         // The dart when it alone is enough (a dart that only helps would be one more seam to sew
         // for a piece still over the target), else the better split if it helps.
         double split_score = kInf, dart_score = kInf;
