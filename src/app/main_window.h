@@ -2,9 +2,16 @@
 // four dockable toolbars (navigation top, primitives and modeling left, painting bottom), menus,
 // and the status bar with the active tool's hint.
 //
-// The class is split over three files: main_window.cpp (files, drops, errors, title),
-// main_window_actions.cpp (actions, tools and toolbars), main_window_menus.cpp (menus, recent
-// files, help).
+// The class is split over seven files, each building one part of the window:
+//   main_window.cpp           construction, files (new, open, save, import, export), drops,
+//                             reference images, errors, the title and the undo/redo actions
+//   main_window_actions.cpp   the tools, the view and object actions, and the toolbars
+//   main_window_ops.cpp       the region lasso and the smoothness actions (Simplify, Smooth, Refine)
+//   main_window_paint.cpp     the palette, the painting toolbar and the paint layers dock
+//   main_window_patterns.cpp  seams, the Patterns and Parts docks, Suggest seams, pattern export
+//   main_window_recovery.cpp  autosave and crash recovery
+//   main_window_menus.cpp     the menus, recent files and the help guide
+// The private members below are grouped by the file that defines them.
 #pragma once
 #include <QByteArray>
 #include <QHash>
@@ -47,6 +54,7 @@ class PlaceTool;
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
+    // main_window.cpp
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
@@ -68,6 +76,8 @@ public:
     void save_layout() const;
     //! Puts the toolbars back where they are on a first start.
     void reset_layout();
+
+    // main_window_recovery.cpp
     //! At start: if an earlier EasyToy ended without closing (crash, kill), offers to recover its
     //! design. True when a design was recovered.
     bool offer_recovery();
@@ -75,6 +85,7 @@ public:
     static QString recovery_dir();
 
 protected:
+    // main_window.cpp, but resizeEvent (main_window_actions.cpp: it fits the toolbars' icons)
     void closeEvent(QCloseEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -82,7 +93,8 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
-    // main_window_actions.cpp
+    // main_window_actions.cpp: making actions, docks' View actions and toolbars; the tools, the
+    // view (zoom, presets, render modes, reference image) and the object actions.
     QAction* make_action(const QString& name, const QString& text, const QString& icon,
                          const QList<QKeySequence>& shortcuts, const QString& what);
     //! The View action of a dock: shows it and brings its tab to the front, and hides it only when
