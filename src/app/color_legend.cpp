@@ -14,10 +14,11 @@ QColor heat_color(double value, double target) {
     return t < 0.5 ? QColor::fromRgbF(float(2 * t), 0.75f, 0.2f) : QColor::fromRgbF(1.f, float(0.75 * (2 - 2 * t)), 0.2f);
 }
 
+QString percent_text(double fraction) { return QString::number(100 * fraction, 'g', 3) + " %"; }
+
 ColorLegend strain_legend(double target) {
-    auto pct = [](double v) { return QString::number(100 * v, 'g', 3) + " %"; };
-    return {QCoreApplication::translate("ColorLegend", "Fabric stretch"), pct(0), pct(target),
-            QCoreApplication::translate("ColorLegend", "%1 or more").arg(pct(2 * target))};
+    return {QCoreApplication::translate("ColorLegend", "Fabric stretch"), percent_text(0), percent_text(target),
+            QCoreApplication::translate("ColorLegend", "%1 or more").arg(percent_text(2 * target))};
 }
 
 void draw_color_legend(QPainter& p, const QRect& area, const ColorLegend& legend, bool right) {

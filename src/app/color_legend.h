@@ -20,6 +20,9 @@ struct ColorLegend {
     bool empty() const { return title.isEmpty(); }
 };
 
+//! A fraction as the window prints it: 0.03 -> "3 %", 0.015 -> "1.5 %" (three digits at most).
+QString percent_text(double fraction);
+
 //! The legend of the strain colours, heat_color(strain, target): 0 %, target, 2 × target or more.
 ColorLegend strain_legend(double target);
 

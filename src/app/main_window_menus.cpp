@@ -14,6 +14,8 @@
 
 #include <algorithm>
 
+#include "app/color_legend.h"
+#include "app/editor.h"
 #include "app/main_window.h"
 
 namespace easytoy {
@@ -217,7 +219,7 @@ void MainWindow::show_help() {
         "<tr><td>Outline seam <i>Shift+N</i></td><td>sew the selected part along its outline as seen now "
         "(front and back pieces)</td></tr>"
         "<tr><td>Suggest seams <i>Ctrl+Shift+N</i></td><td>propose seams for the selected part so every piece "
-        "stretches less than the strain target (3 %), with few pieces; shown in magenta until you Accept all or "
+        "stretches less than the strain target (%1), with few pieces; shown in magenta until you Accept all or "
         "Reject them in the Patterns view</td></tr>"
         "<tr><td>Patterns view <i>Ctrl+P</i></td><td>the flat pieces beside the model (click one to see its "
         "patch; Strain colours them)</td></tr>"
@@ -226,7 +228,8 @@ void MainWindow::show_help() {
         "<b>Edit</b><p>Undo Ctrl+Z, Redo Ctrl+Shift+Z or Ctrl+Y: every edit can be undone.</p>"
         "<b>Files</b><p>Ctrl+N new, Ctrl+O open, Ctrl+S save (.etoy), Ctrl+I import mesh, Ctrl+E export "
         "(GLB, OBJ, STL, PLY). Drop a project, mesh or image on the window to open or import it.</p>"
-        "<p>F12 shows the debug overlay (frame time, triangles).</p>"));
+        "<p>F12 shows the debug overlay (frame time, triangles).</p>")
+                     .arg(percent_text(editor_->doc().pattern_settings().max_strain)));
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &box);
     connect(buttons, &QDialogButtonBox::rejected, &box, &QDialog::reject);
     auto* layout = new QVBoxLayout(&box);

@@ -33,10 +33,6 @@ namespace easytoy {
 
 namespace {
 
-// The strain the colours are scaled to: yellow at it, red at twice it (PatternSettings::max_strain's
-// default, the target the warnings use).
-const double kStrainTarget = PatternSettings{}.max_strain;
-
 QPolygonF placed(const std::vector<Vec2>& pts, const Placement& pl) {
     QPolygonF poly;
     for (Vec2 p : pts) {
@@ -65,6 +61,11 @@ void PatternView::set_patterns(std::shared_ptr<const PatternSet> set) {
 
 void PatternView::set_heat_map(bool on) {
     heat_ = on;
+    update();
+}
+
+void PatternView::set_strain_target(double target) {
+    strain_target_ = target;
     update();
 }
 
@@ -172,7 +173,7 @@ void PatternView::paintEvent(QPaintEvent*) {
             const ObjectPattern& op = set_->objects[std::size_t(oi)];
             const Patch& pa = op.cut.patches[std::size_t(patch)];
             const FlatPatch& fl = op.flats[std::size_t(patch)];
-            const double target = kStrainTarget;
+            const double target = strain_target_;
             p.setPen(Qt::NoPen);
             for (std::size_t k = 0; k < pa.triangles.size(); ++k) {
                 QPolygonF tri;
@@ -233,7 +234,7 @@ void PatternView::paintEvent(QPaintEvent*) {
                tr("fabric %1 mm wide, %2 mm used").arg(set_->layout.width_mm, 0, 'f', 0).arg(set_->layout.length_mm, 0, 'f', 0));
     if (heat_) {
         p.setFont(font());
-        draw_color_legend(p, rect(), strain_legend(kStrainTarget), false);
+        draw_color_legend(p, rect(), strain_legend(strain_target_), false);
     }
 }
 
@@ -280,8 +281,6 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     status_->setMinimumWidth(0);
     heat_ = new QCheckBox(tr("Strain"), body);
     heat_->setObjectName("pattern_strain");
-    heat_->setToolTip(tr("Colour the pieces and the model by how much the fabric stretches (green: under 1.5 %, red: "
-                         "6 % or more)"));
     // Said in full (a box labelled only "Paint" left the eyes out of the printed pattern unseen),
     // on a row of its own so that the dock keeps its width.
     texture_ = new QCheckBox(tr("Print the paint on the pieces"), body);
@@ -359,6 +358,7 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     });
     connect(view_, &PatternView::piece_clicked, this, &PatternPanel::highlight);
     connect(&editor_, &Editor::changed, this, [this](const ChangeEvent& e) {
+        sync_strain_target_texts();
         if (texture_->isChecked() != prints_paint()) {  // undo, open, the first paint
             const QSignalBlocker block(texture_);
             texture_->setChecked(prints_paint());
@@ -372,6 +372,7 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
             else if (show_stuffed_) show_stuffed_->setEnabled(false);
         }
     });
+    sync_strain_target_texts();
     status_->setText(tr("No seams yet"));
 }
 
@@ -651,6 +652,8 @@ void PatternPanel::poll() {
 }
 
 void PatternPanel::show_strain_on_model() {
+    const double target = editor_.doc().pattern_settings().max_strain;
+    view_->set_strain_target(target);
     std::map<std::string, std::vector<Color>> colors;
     if (set_ && heat_->isChecked()) {
         for (const ObjectPattern& op : set_->objects) {
@@ -670,13 +673,23 @@ void PatternPanel::show_strain_on_model() {
             }
             std::vector<Color>& c = colors[op.object];
             for (FaceId f : o->mesh->surface().faces()) {
-                const QColor q = heat_color(strain[f.idx()], kStrainTarget);
+                const QColor q = heat_color(strain[f.idx()], target);
                 c.push_back(Color{std::uint8_t(q.red()), std::uint8_t(q.green()), std::uint8_t(q.blue())});
             }
         }
     }
     const bool shown = !colors.empty();
-    viewport_.set_face_colors(std::move(colors), shown ? strain_legend(kStrainTarget) : ColorLegend{});
+    viewport_.set_face_colors(std::move(colors), shown ? strain_legend(target) : ColorLegend{});
+}
+
+void PatternPanel::sync_strain_target_texts() {
+    const double target = editor_.doc().pattern_settings().max_strain;
+    heat_->setToolTip(tr("Colour the pieces and the model by how much the fabric stretches (green: under %1, red: "
+                         "%2 or more)")
+                          .arg(percent_text(target / 2), percent_text(2 * target)));
+    suggest_->setToolTip(tr("Propose seams for the selected part so that every piece stretches less than the strain "
+                            "target (%1 now), with few pieces (runs in the background; click again to cancel)")
+                             .arg(percent_text(target)));
 }
 
 void PatternPanel::highlight(int piece) {

@@ -39,6 +39,8 @@ public:
     explicit PatternView(QWidget* parent = nullptr);
     void set_patterns(std::shared_ptr<const PatternSet> set);
     void set_heat_map(bool on);
+    //! The strain the heat colours are scaled to (PatternSettings::max_strain of the pieces shown).
+    void set_strain_target(double target);
     int selected() const { return selected_; }
     void select(int piece);
 
@@ -68,6 +70,7 @@ private:
     std::shared_ptr<const PatternSet> set_;
     std::vector<Sheet> sheets_;  //!< the pieces as the exports draw them (their texts: names, seam letters)
     bool heat_ = false;
+    double strain_target_ = PatternSettings{}.max_strain;
     int selected_ = -1;
     double zoom_ = 1;
     QPointF pan_;
@@ -108,8 +111,11 @@ private:
     void schedule();
     void poll();
     void highlight(int piece);
-    //! Shows (or clears) the strain heat map on the sewn objects in the 3D view.
+    //! Shows (or clears) the strain heat map on the sewn objects in the 3D view, and scales the
+    //! dock's colours the same: yellow at the document's strain target, red at twice it.
     void show_strain_on_model();
+    //! The document's strain target (PatternSettings::max_strain), in the tooltips that name it.
+    void sync_strain_target_texts();
     //! Stuffed preview: sews and stuffs the current pieces on a worker thread (again: cancel).
     void stuff();
     void poll_stuffing();
@@ -180,7 +186,7 @@ private:
     std::shared_ptr<std::atomic<bool>> suggest_cancel_;
     std::shared_ptr<std::atomic<int>> suggest_percent_;
     std::string suggest_object_;
-    double suggest_target_ = 0.03;
+    double suggest_target_ = PatternSettings{}.max_strain;
     std::optional<SuggestSeamsResult> suggestion_;
     QTimer* restuff_timer_ = nullptr;
     bool restuff_ = false;

@@ -21,9 +21,7 @@ void PatternPanel::build_suggest_row(QBoxLayout* layout) {
     auto* row = new QHBoxLayout;
     suggest_ = new QPushButton(tr("Suggest seams"), this);
     suggest_->setObjectName("suggest_seams");
-    suggest_->setToolTip(tr("Propose seams for the selected part so that every piece stretches less than the strain "
-                            "target (3 % unless set otherwise), with few pieces (runs in the background; click "
-                            "again to cancel)"));
+    // Its tooltip names the strain target: sync_strain_target_texts().
     accept_ = new QPushButton(tr("Accept all"), this);
     accept_->setObjectName("suggest_accept");
     accept_->setToolTip(tr("Add the proposed seams (one step: Undo takes them all back); each can then be removed "
