@@ -21,6 +21,7 @@
 
 #include <algorithm>
 
+#include "app/background_job.h"
 #include "app/cursor_message.h"
 #include "app/editor.h"
 #include "app/tools/tool.h"
@@ -154,7 +155,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
 
 MainWindow::~MainWindow() {
     // The autosave worker uses the recovery writer: let it finish first.
-    if (autosave_job_.valid()) autosave_job_.wait();
+    autosave_job_.reset();
 }
 
 void MainWindow::save_layout() const {

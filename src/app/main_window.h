@@ -20,7 +20,6 @@
 #include <QMainWindow>
 #include <QString>
 
-#include <future>
 #include <memory>
 #include <string>
 
@@ -39,6 +38,8 @@ class QToolBar;
 
 namespace easytoy {
 
+template <class T>
+class BackgroundJob;
 class CursorMessage;
 class RecoveryWriter;
 class Editor;
@@ -185,7 +186,7 @@ private:
     std::unique_ptr<RecoveryWriter> recovery_;  //!< null when the recovery folder is unusable
     QTimer* autosave_timer_ = nullptr;
     qint64 last_autosave_ms_ = -1;  //!< QDateTime::currentMSecsSinceEpoch() of the last write
-    std::future<void> autosave_job_;  //!< the write in progress on a worker thread
+    std::unique_ptr<BackgroundJob<QString>> autosave_job_;  //!< the recovery write, on a worker thread
     bool autosave_again_ = false;     //!< an edit came while a write was in progress
 };
 

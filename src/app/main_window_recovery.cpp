@@ -10,6 +10,7 @@
 #include <QStatusBar>
 #include <QTimer>
 
+#include "app/background_job.h"
 #include "app/editor.h"
 #include "app/main_window.h"
 #include "core/doc/project_file.h"
@@ -39,6 +40,8 @@ void MainWindow::start_autosave() {
     autosave_timer_ = new QTimer(this);
     autosave_timer_->setSingleShot(true);
     connect(autosave_timer_, &QTimer::timeout, this, &MainWindow::write_autosave);
+    autosave_job_ = std::make_unique<BackgroundJob<QString>>(this, 50);
+    autosave_job_->on_done = [this](const QString& error) { autosave_finished(error); };
     connect(editor_, &Editor::changed, this, [this](const ChangeEvent& e) {
         if (e.kind == ChangeKind::History || e.kind == ChangeKind::Reset) schedule_autosave();
     });
@@ -62,21 +65,22 @@ void MainWindow::schedule_autosave() {
 
 void MainWindow::write_autosave() {
     if (!recovery_ || !editor_->doc().modified()) return;
-    if (autosave_job_.valid() && autosave_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+    if (autosave_job_->running()) {
         autosave_again_ = true;  // written when the current write is done
         return;
     }
     // The snapshot shares the meshes (they are never edited in place), so taking it is cheap and
     // the compression and fsync of a big design happen on a worker thread: no pause in the window.
-    autosave_job_ = std::async(std::launch::async, [this, snapshot = snapshot_of(editor_->doc()),
-                                                    generation = recovery_->generation(), path = path_.toStdString()] {
+    // The error, if any, comes back as the job's value (a write is not cancelled).
+    autosave_job_->start([this, snapshot = snapshot_of(editor_->doc()), generation = recovery_->generation(),
+                          path = path_.toStdString()](const ProgressCallback&) {
         QString error;
         try {
             recovery_->write(snapshot, path, generation);
         } catch (const Error& e) {
             error = QString::fromStdString(e.what());
         }
-        QMetaObject::invokeMethod(this, [this, error] { autosave_finished(error); }, Qt::QueuedConnection);
+        return error;
     });
 }
 

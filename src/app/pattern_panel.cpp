@@ -22,6 +22,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "app/background_job.h"
 #include "app/color_legend.h"
 #include "app/editor.h"
 #include "app/viewport.h"
@@ -266,6 +267,25 @@ void PatternView::mousePressEvent(QMouseEvent* event) {
 PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     : QDockWidget(tr("Patterns"), parent), editor_(editor), viewport_(viewport) {
     setObjectName("patterns_dock");
+    // The workers first: the rows below may ask whether one is running. Each is polled from here
+    // (every 40 ms for the pieces, which the view waits for; 100 ms for the rest).
+    build_ = std::make_unique<BackgroundJob<std::shared_ptr<PatternSet>>>(this, 40);
+    // A newer change waiting (cancelled or not, this build is out of date): its build starts from
+    // the debounce timer.
+    build_->on_finished = [this] {
+        if (pending_) debounce_->start();
+    };
+    build_->on_done = [this](std::shared_ptr<PatternSet> set) { show_pieces(std::move(set)); };
+    build_->on_failed = [this](const std::exception& e) { show_build_error(QString::fromStdString(e.what())); };
+    stuffing_ = std::make_unique<BackgroundJob<std::shared_ptr<StuffedPreview>>>(this, 100);
+    stuffing_->on_progress = [this] { show_stuffing_progress(); };
+    stuffing_->on_finished = [this] { stuff_->setText(tr("Stuff it")); };
+    stuffing_->on_done = [this](std::shared_ptr<StuffedPreview> done) { present(std::move(done)); };
+    stuffing_->on_cancelled = [this] {
+        if (!restuff_) status_->setText(tr("Stuffing cancelled"));
+    };
+    stuffing_->on_failed = [this](const std::exception& e) { status_->setText(QString::fromStdString(e.what())); };
+    suggesting_ = std::make_unique<BackgroundJob<SuggestSeamsResult>>(this, 100);
     auto* body = new QWidget(this);
     auto* v = new QVBoxLayout(body);
     v->setContentsMargins(4, 4, 4, 4);
@@ -323,9 +343,6 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     v->addLayout(stuffing);
     build_suggest_row(v);
     build_cut_row(v, body);
-    stuff_timer_ = new QTimer(this);
-    stuff_timer_->setInterval(100);
-    connect(stuff_timer_, &QTimer::timeout, this, &PatternPanel::poll_stuffing);
     connect(stuff_, &QPushButton::clicked, this, &PatternPanel::stuff);
     connect(show_stuffed_, &QCheckBox::toggled, this, &PatternPanel::show_stuffed);
     // A shown preview follows the edits: 0.5 s after the last one it is stuffed again.
@@ -341,9 +358,6 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     debounce_->setSingleShot(true);
     debounce_->setInterval(400);
     connect(debounce_, &QTimer::timeout, this, &PatternPanel::rebuild);
-    poll_timer_ = new QTimer(this);
-    poll_timer_->setInterval(40);
-    connect(poll_timer_, &QTimer::timeout, this, &PatternPanel::poll);
     connect(heat_, &QCheckBox::toggled, view_, &PatternView::set_heat_map);
     connect(heat_, &QCheckBox::toggled, this, &PatternPanel::show_strain_on_model);
     connect(export_button, &QPushButton::clicked, this, &PatternPanel::export_to_file);
@@ -377,17 +391,19 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
 }
 
 PatternPanel::~PatternPanel() {
-    if (cancel_) *cancel_ = true;
-    if (stuff_cancel_) *stuff_cancel_ = true;
-    if (suggest_cancel_) *suggest_cancel_ = true;
-    if (job_.valid()) job_.wait();
-    if (suggest_job_.valid()) suggest_job_.wait();
-    if (stuff_job_.valid()) stuff_job_.wait();
+    // All three told to stop before the first is waited for (the jobs' destructors wait).
+    build_->cancel();
+    stuffing_->cancel();
+    suggesting_->cancel();
 }
 
+bool PatternPanel::busy() const { return build_->running() || pending_; }
+bool PatternPanel::suggesting() const { return suggesting_->running(); }
+bool PatternPanel::stuffing() const { return stuffing_->running() || restuff_; }
+
 void PatternPanel::stuff() {
-    if (stuff_job_.valid()) {  // running: this click cancels
-        *stuff_cancel_ = true;
+    if (stuffing_->running()) {  // running: this click cancels
+        stuffing_->cancel();
         restuff_ = false;
         restuff_timer_->stop();
         return;
@@ -398,7 +414,7 @@ void PatternPanel::stuff() {
 void PatternPanel::request_restuff() {
     if (!stuffed_ || !show_stuffed_->isChecked()) return;
     restuff_ = true;
-    if (stuff_job_.valid()) *stuff_cancel_ = true;  // out of date already
+    stuffing_->cancel();  // out of date already
     if (!stuffed_stale_) {
         stuffed_stale_ = true;
         // Hidden at once, the design shown, until the new one arrives: an out-of-date stuffed toy
@@ -412,7 +428,7 @@ void PatternPanel::request_restuff() {
 void PatternPanel::restuff_when_ready() {
     if (!restuff_) return;
     // The pieces first (their build is debounced too), and the cancelled run must have returned.
-    if (busy() || stuff_job_.valid()) {
+    if (busy() || stuffing_->running()) {
         restuff_timer_->start();
         return;
     }
@@ -429,10 +445,6 @@ void PatternPanel::start_stuffing() {
         editor_.report_error(tr("There are no pattern pieces to stuff yet: draw seams first"));
         return;
     }
-    stuff_cancel_ = std::make_shared<std::atomic<bool>>(false);
-    stuff_percent_ = std::make_shared<std::atomic<int>>(0);
-    auto cancel = stuff_cancel_;
-    auto percent = stuff_percent_;
     auto set = set_;
     const std::string fabric = fabric_->currentText().toStdString();
     const double firmness = firmness_->value() / 100.0;
@@ -442,13 +454,14 @@ void PatternPanel::start_stuffing() {
     auto rough = rough_;
     // A rough toy first (about 400 triangles an object, shown while the rest is solved), then the
     // preview's own resolution; the progress is 0-10 % for the first, 10-100 % for the second.
-    stuff_job_ = std::async(std::launch::async, [set, fabric, firmness, cancel, percent, rough] {
-        auto stage = [cancel, percent](double from, double to) {
-            return [cancel, percent, from, to](double f) {
+    stuffing_->start([set, fabric, firmness, rough](const ProgressCallback& progress) {
+        double best = 0;
+        auto stage = [&progress, &best](double from, double to) {
+            return [&progress, &best, from, to](double f) {
                 // Shown as the most reached so far: a solve's own estimate can dip when the line
                 // search backs off, and a bar that goes back reads as lost work.
-                *percent = std::max(percent->load(), int(100 * (from + (to - from) * f)));
-                return !*cancel;
+                best = std::max(best, from + (to - from) * f);
+                return progress(best);
             };
         };
         auto first = std::make_shared<StuffedPreview>(build_preview(*set, fabric, firmness, stage(0, 0.1), kRoughPreviewTriangles));
@@ -458,37 +471,19 @@ void PatternPanel::start_stuffing() {
         }
         return std::make_shared<StuffedPreview>(build_preview(*set, fabric, firmness, stage(0.1, 1)));
     });
-    stuff_timer_->start();
 }
 
-void PatternPanel::poll_stuffing() {
-    if (!stuff_job_.valid()) return;
-    if (stuff_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
-        std::shared_ptr<StuffedPreview> first;
-        if (rough_) {
-            const std::lock_guard<std::mutex> lock(rough_->mutex);
-            if (rough_->preview && !rough_->shown) first = rough_->preview, rough_->shown = true;
-        }
-        if (first && !restuff_) present(std::move(first));
-        if (rough_ && rough_->shown && !restuff_)
-            status_->setText(tr("A rough stuffed toy is shown; refining… %1 %").arg(stuff_percent_->load()));
-        else
-            status_->setText(tr("Stuffing… %1 %").arg(stuff_percent_->load()));
-        return;
+void PatternPanel::show_stuffing_progress() {
+    std::shared_ptr<StuffedPreview> first;
+    if (rough_) {
+        const std::lock_guard<std::mutex> lock(rough_->mutex);
+        if (rough_->preview && !rough_->shown) first = rough_->preview, rough_->shown = true;
     }
-    stuff_timer_->stop();
-    stuff_->setText(tr("Stuff it"));
-    std::shared_ptr<StuffedPreview> done;
-    try {
-        done = stuff_job_.get();
-    } catch (const OperationCancelled&) {
-        if (!restuff_) status_->setText(tr("Stuffing cancelled"));
-        return;
-    } catch (const std::exception& e) {
-        status_->setText(QString::fromStdString(e.what()));
-        return;
-    }
-    present(std::move(done));
+    if (first && !restuff_) present(std::move(first));
+    if (rough_ && rough_->shown && !restuff_)
+        status_->setText(tr("A rough stuffed toy is shown; refining… %1 %").arg(stuffing_->percent()));
+    else
+        status_->setText(tr("Stuffing… %1 %").arg(stuffing_->percent()));
 }
 
 void PatternPanel::present(std::shared_ptr<StuffedPreview> preview) {
@@ -582,13 +577,13 @@ bool PatternPanel::prints_paint() const {
 
 void PatternPanel::schedule() {
     pending_ = true;
-    if (cancel_) *cancel_ = true;  // an older build is out of date
+    build_->cancel();  // an older build is out of date
     debounce_->start();
 }
 
 void PatternPanel::rebuild() {
     pending_ = true;
-    if (job_.valid()) {
+    if (build_->running()) {
         // Wait for the cancelled one to return before starting again.
         debounce_->start();
         return;
@@ -604,51 +599,43 @@ void PatternPanel::rebuild() {
         show_strain_on_model();
         return;
     }
-    cancel_ = std::make_shared<std::atomic<bool>>(false);
-    auto cancel = cancel_;
     std::vector<SceneObject> objects = editor_.doc().objects();  // meshes shared, not copied
     PatternSettings settings = editor_.doc().pattern_settings();
     status_->setText(tr("Making the pieces…"));
-    job_ = std::async(std::launch::async, [objects = std::move(objects), settings, cancel] {
-        return std::make_shared<PatternSet>(build_patterns(objects, settings, [cancel](double) { return !*cancel; }));
+    build_->start([objects = std::move(objects), settings](const ProgressCallback& progress) {
+        return std::make_shared<PatternSet>(build_patterns(objects, settings, progress));
     });
-    poll_timer_->start();
 }
 
-void PatternPanel::poll() {
-    if (!job_.valid() || job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
-    poll_timer_->stop();
-    try {
-        set_ = job_.get();
-        double worst = 0;
-        int printed = 0;
-        for (const PatternPiece& p : set_->pieces) printed += p.duplicate_of < 0;
-        for (const ObjectPattern& op : set_->objects)
-            for (const FlatPatch& f : op.flats) worst = std::max(worst, f.mean_edge_strain);
-        status_->setText(tr("%1 pieces (%2 to print), worst mean strain %3 %")
-                             .arg(set_->pieces.size())
-                             .arg(printed)
-                             .arg(worst * 100, 0, 'f', 2));
-        view_->set_patterns(set_);
-        highlight(view_->selected());
-        show_strain_on_model();
-        if (export_waiting_ && !pending_) {
-            export_waiting_ = false;
-            QTimer::singleShot(0, this, &PatternPanel::export_to_file);
-        }
-    } catch (const OperationCancelled&) {
-        // A newer change is waiting: its build starts from the debounce timer.
-    } catch (const std::exception& e) {
-        set_.reset();
-        view_->set_patterns(nullptr);
-        status_->setText(QString::fromStdString(e.what()));
-        show_strain_on_model();
-        if (export_waiting_ && !pending_) {  // nothing to export: said where the user looks
-            export_waiting_ = false;
-            editor_.report_error(tr("The pattern cannot be exported: %1").arg(QString::fromStdString(e.what())));
-        }
+void PatternPanel::show_pieces(std::shared_ptr<const PatternSet> set) {
+    set_ = std::move(set);
+    double worst = 0;
+    int printed = 0;
+    for (const PatternPiece& p : set_->pieces) printed += p.duplicate_of < 0;
+    for (const ObjectPattern& op : set_->objects)
+        for (const FlatPatch& f : op.flats) worst = std::max(worst, f.mean_edge_strain);
+    status_->setText(tr("%1 pieces (%2 to print), worst mean strain %3 %")
+                         .arg(set_->pieces.size())
+                         .arg(printed)
+                         .arg(worst * 100, 0, 'f', 2));
+    view_->set_patterns(set_);
+    highlight(view_->selected());
+    show_strain_on_model();
+    if (export_waiting_ && !pending_) {
+        export_waiting_ = false;
+        QTimer::singleShot(0, this, &PatternPanel::export_to_file);
     }
-    if (pending_) debounce_->start();
+}
+
+void PatternPanel::show_build_error(const QString& error) {
+    set_.reset();
+    view_->set_patterns(nullptr);
+    status_->setText(error);
+    show_strain_on_model();
+    if (export_waiting_ && !pending_) {  // nothing to export: said where the user looks
+        export_waiting_ = false;
+        editor_.report_error(tr("The pattern cannot be exported: %1").arg(error));
+    }
 }
 
 void PatternPanel::show_strain_on_model() {
@@ -720,7 +707,7 @@ void PatternPanel::export_to_file() {
             return;
         }
         export_waiting_ = true;
-        if (!job_.valid()) rebuild();
+        if (!build_->running()) rebuild();
         status_->setText(tr("Making the pieces… the export opens when they are ready"));
         return;
     }

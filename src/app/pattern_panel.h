@@ -3,12 +3,12 @@
 // or the model (the window never waits; a newer change cancels an older build). Click a piece to
 // see its patch outlined on the model; "Strain" colours the pieces by how much the fabric must
 // stretch; Export writes PDF (1:1, tiled), SVG, DXF, PNG or the JSON report.
+// Its three workers (the pieces, the stuffed preview, Suggest seams) are BackgroundJobs
+// (app/background_job.h): progress, cancel and the result handed back on the GUI thread.
 #pragma once
 #include <QDockWidget>
 #include <QWidget>
 
-#include <atomic>
-#include <future>
 #include <mutex>
 #include <map>
 #include <memory>
@@ -32,6 +32,8 @@ namespace easytoy {
 
 class Editor;
 class Viewport;
+template <class T>
+class BackgroundJob;
 
 class PatternView : public QWidget {
     Q_OBJECT
@@ -86,7 +88,7 @@ public:
     //! The last complete build (null before the first or when the seams cannot make pieces).
     std::shared_ptr<const PatternSet> patterns() const { return set_; }
     //! True while a build runs or waits to start.
-    bool busy() const { return job_.valid() || pending_; }
+    bool busy() const;
     //! Starts a build now (the window calls it when the dock is shown).
     void rebuild();
     void export_to_file();
@@ -98,18 +100,20 @@ public:
     void reject_suggestion();
     //! The proposal shown, if any (for the tests).
     const SuggestSeamsResult* suggestion() const { return suggestion_ ? &*suggestion_ : nullptr; }
-    bool suggesting() const { return suggest_job_.valid(); }
+    bool suggesting() const;
     //! The last stuffed preview (null before the first); stale after an edit until re-stuffed.
     std::shared_ptr<const StuffedPreview> stuffed() const { return stuffed_; }
     bool stuffed_stale() const { return stuffed_stale_; }
     //! The stuffed toy is drawn in place of the design (never while it is stale).
     bool showing_stuffed() const { return showing_stuffed_; }
     //! True while a stuffing runs or an automatic re-stuffing waits to start.
-    bool stuffing() const { return stuff_job_.valid() || restuff_; }
+    bool stuffing() const;
 
 private:
     void schedule();
-    void poll();
+    //! The build's result, on the GUI thread: the pieces, or what keeps the seams from making them.
+    void show_pieces(std::shared_ptr<const PatternSet> set);
+    void show_build_error(const QString& error);
     void highlight(int piece);
     //! Shows (or clears) the strain heat map on the sewn objects in the 3D view, and scales the
     //! dock's colours the same: yellow at the document's strain target, red at twice it.
@@ -118,14 +122,16 @@ private:
     void sync_strain_target_texts();
     //! Stuffed preview: sews and stuffs the current pieces on a worker thread (again: cancel).
     void stuff();
-    void poll_stuffing();
+    //! While the stuffing runs: its percentage, and the rough first toy once the worker has it.
+    void show_stuffing_progress();
     //! Shows a finished preview (the rough first one, or the full one): meshes, colours, summary.
     void present(std::shared_ptr<StuffedPreview> preview);
     void show_stuffed(bool on);
     //! The Suggest seams row (pattern_panel_suggest.cpp).
     void build_suggest_row(QBoxLayout* layout);
     void build_cut_row(QBoxLayout* layout, QWidget* body);  // pattern_panel_cut.cpp
-    void poll_suggestion();
+    //! The finished proposal, on the GUI thread: shown on the model, or why there is none.
+    void show_proposal(SuggestSeamsResult result);
     void show_suggestion(bool on);
     void start_stuffing();
     //! After an edit or a fabric/firmness change with the preview shown: grey the shown toy
@@ -149,11 +155,8 @@ private:
     //! Whether the patterns print the paint of the visible painted objects (when_painted: if any).
     bool prints_paint() const;
     QTimer* debounce_ = nullptr;
-    QTimer* poll_timer_ = nullptr;
     std::shared_ptr<const PatternSet> set_;
-    std::future<std::shared_ptr<PatternSet>> job_;
-    std::shared_ptr<std::atomic<bool>> cancel_;
-    std::string job_error_;
+    std::unique_ptr<BackgroundJob<std::shared_ptr<PatternSet>>> build_;  //!< the pieces
     bool pending_ = false;
     //! Export was asked for while the pieces were being made or out of date: the dialog opens
     //! when they are ready (it used to say "no pieces yet", or write the pieces before the edit).
@@ -163,7 +166,7 @@ private:
     QSlider* firmness_ = nullptr;
     QPushButton* stuff_ = nullptr;
     QCheckBox* show_stuffed_ = nullptr;
-    std::future<std::shared_ptr<StuffedPreview>> stuff_job_;
+    std::unique_ptr<BackgroundJob<std::shared_ptr<StuffedPreview>>> stuffing_;
     //! The rough first preview, handed over by the worker while it solves the full one.
     struct RoughPreview {
         std::mutex mutex;
@@ -171,9 +174,6 @@ private:
         bool shown = false;
     };
     std::shared_ptr<RoughPreview> rough_;
-    std::shared_ptr<std::atomic<bool>> stuff_cancel_;
-    std::shared_ptr<std::atomic<int>> stuff_percent_;
-    QTimer* stuff_timer_ = nullptr;
     std::shared_ptr<const StuffedPreview> stuffed_;
     std::map<std::string, MeshPtr> stuffed_meshes_;
     std::map<std::string, std::vector<Color>> stuffed_colors_;
@@ -181,10 +181,7 @@ private:
     QPushButton* suggest_ = nullptr;
     QPushButton* accept_ = nullptr;
     QPushButton* reject_ = nullptr;
-    QTimer* suggest_timer_ = nullptr;
-    std::future<SuggestSeamsResult> suggest_job_;
-    std::shared_ptr<std::atomic<bool>> suggest_cancel_;
-    std::shared_ptr<std::atomic<int>> suggest_percent_;
+    std::unique_ptr<BackgroundJob<SuggestSeamsResult>> suggesting_;
     std::string suggest_object_;
     double suggest_target_ = PatternSettings{}.max_strain;
     std::optional<SuggestSeamsResult> suggestion_;

@@ -6,10 +6,8 @@
 #include <QBoxLayout>
 #include <QLabel>
 #include <QPushButton>
-#include <QTimer>
 
-#include <chrono>
-
+#include "app/background_job.h"
 #include "app/editor.h"
 #include "app/pattern_panel.h"
 #include "app/viewport.h"
@@ -35,9 +33,11 @@ void PatternPanel::build_suggest_row(QBoxLayout* layout) {
     row->addWidget(accept_);
     row->addWidget(reject_);
     layout->addLayout(row);
-    suggest_timer_ = new QTimer(this);
-    suggest_timer_->setInterval(100);
-    connect(suggest_timer_, &QTimer::timeout, this, &PatternPanel::poll_suggestion);
+    suggesting_->on_progress = [this] { status_->setText(tr("Suggesting seams… %1 %").arg(suggesting_->percent())); };
+    suggesting_->on_finished = [this] { suggest_->setText(tr("Suggest seams")); };
+    suggesting_->on_done = [this](SuggestSeamsResult result) { show_proposal(std::move(result)); };
+    suggesting_->on_cancelled = [this] { status_->setText(tr("Suggest seams cancelled")); };
+    suggesting_->on_failed = [this](const std::exception& e) { status_->setText(QString::fromStdString(e.what())); };
     connect(suggest_, &QPushButton::clicked, this, &PatternPanel::suggest_seams);
     connect(accept_, &QPushButton::clicked, this, &PatternPanel::accept_suggestion);
     connect(reject_, &QPushButton::clicked, this, &PatternPanel::reject_suggestion);
@@ -50,8 +50,8 @@ void PatternPanel::build_suggest_row(QBoxLayout* layout) {
 }
 
 void PatternPanel::suggest_seams() {
-    if (suggest_job_.valid()) {  // running: this click cancels
-        *suggest_cancel_ = true;
+    if (suggesting_->running()) {  // running: this click cancels
+        suggesting_->cancel();
         return;
     }
     const SceneObject* o = editor_.require_selection();
@@ -59,40 +59,17 @@ void PatternPanel::suggest_seams() {
     reject_suggestion();
     suggest_object_ = o->id;
     suggest_target_ = editor_.doc().pattern_settings().max_strain;
-    suggest_cancel_ = std::make_shared<std::atomic<bool>>(false);
-    suggest_percent_ = std::make_shared<std::atomic<int>>(0);
-    auto cancel = suggest_cancel_;
-    auto percent = suggest_percent_;
     const double target = suggest_target_;
     suggest_->setText(tr("Cancel"));
     status_->setText(tr("Suggesting seams for %1…").arg(QString::fromStdString(o->id)));
     // The object by value: its mesh is shared (never edited in place), so the worker reads it safely.
-    suggest_job_ = std::async(std::launch::async, [object = *o, target, cancel, percent] {
-        return suggest_seams_for(object, target, [cancel, percent](double f) {
-            *percent = int(f * 100);
-            return !*cancel;
-        });
+    suggesting_->start([object = *o, target](const ProgressCallback& progress) {
+        return suggest_seams_for(object, target, progress);
     });
-    suggest_timer_->start();
 }
 
-void PatternPanel::poll_suggestion() {
-    if (!suggest_job_.valid()) return;
-    if (suggest_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
-        status_->setText(tr("Suggesting seams… %1 %").arg(suggest_percent_->load()));
-        return;
-    }
-    suggest_timer_->stop();
-    suggest_->setText(tr("Suggest seams"));
-    try {
-        suggestion_ = suggest_job_.get();
-    } catch (const OperationCancelled&) {
-        status_->setText(tr("Suggest seams cancelled"));
-        return;
-    } catch (const std::exception& e) {
-        status_->setText(QString::fromStdString(e.what()));
-        return;
-    }
+void PatternPanel::show_proposal(SuggestSeamsResult result) {
+    suggestion_ = std::move(result);
     const SceneObject* o = editor_.doc().find_object(suggest_object_);
     if (!o || suggestion_->seams.empty()) {
         status_->setText(o ? tr("%1 needs no more seams: %2")
