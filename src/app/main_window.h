@@ -5,8 +5,9 @@
 // The class is split over seven files, each building one part of the window:
 //   main_window.cpp           construction, files (new, open, save, import, export), drops,
 //                             reference images, errors, the title and the undo/redo actions
-//   main_window_actions.cpp   the tools, the view and object actions, and the toolbars
-//   main_window_ops.cpp       the region lasso and the smoothness actions (Simplify, Smooth, Refine)
+//   main_window_actions.cpp   every tool (registered with the ToolManager, tools/tool_manager.h),
+//                             the view and object actions, and the toolbars
+//   main_window_ops.cpp       Clear region and the smoothness actions (Simplify, Smooth, Refine)
 //   main_window_paint.cpp     the palette, the painting toolbar and the paint layers dock
 //   main_window_patterns.cpp  seams, the Patterns and Parts docks, Suggest seams, pattern export
 //   main_window_recovery.cpp  autosave and crash recovery
@@ -46,6 +47,7 @@ class Editor;
 class RegionSelection;
 class SketchTool;
 class Tool;
+class ToolManager;
 class Viewport;
 class PaintState;
 class PaintLayersPanel;
@@ -94,7 +96,7 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
-    // main_window_actions.cpp: making actions, docks' View actions and toolbars; the tools, the
+    // main_window_actions.cpp: making actions, docks' View actions and toolbars; every tool, the
     // view (zoom, presets, render modes, reference image) and the object actions.
     QAction* make_action(const QString& name, const QString& text, const QString& icon,
                          const QList<QKeySequence>& shortcuts, const QString& what);
@@ -104,16 +106,16 @@ private:
     QAction* make_dock_action(QDockWidget* dock, const QString& name, const QString& text, const QString& icon,
                               const QKeySequence& shortcut, const QString& what);
     void build_actions();
-    void build_tool_actions();
+    //! Every tool, registered once with tools_: the one list of tools, their actions and shortcuts.
+    void build_tools();
+    //! Edit curve and Symmetrize left to right, beside the Sketch and Symmetrize tools.
+    void build_modeling_actions();
     void build_view_actions();
     void build_object_actions();
     void build_toolbars();
     //! The toolbars' icons sized to the window's height (resizeEvent).
     void fit_toolbar_icons();
     QToolBar* make_toolbar(const QString& name, const QString& title, Qt::ToolBarArea area);
-    void activate_tool(Tool* tool);
-    //! The tool's status notes go to the status bar, and the hint label keeps up with its stage.
-    void watch_tool_status(Tool* tool);
     void add_primitive(PrimitiveShape shape);
     void add_primitive_at(PrimitiveShape shape, Vec3 centre);
     void edit_selected_curve();
@@ -122,14 +124,14 @@ private:
     void delete_selected();
     void paint_selected(Color color);
     void sync_background_actions();
-    // main_window_ops.cpp: the region lasso and the smoothness actions.
+    // main_window_ops.cpp: Clear region and the smoothness actions.
     void build_ops_actions();
     void run_smoothness_op(const std::string& op);
-    // main_window_paint.cpp: palette, paint tools, layers panel.
+    // main_window_paint.cpp: palette, painting toolbar, layers panel.
     void build_paint_actions();
     void build_paint_toolbar();
     void sync_paint_widgets();
-    // main_window_patterns.cpp: seams and the patterns view.
+    // main_window_patterns.cpp: outline seam, the Patterns and Parts docks, Suggest seams, export.
     void build_pattern_actions();
 
     // main_window_menus.cpp
@@ -164,13 +166,11 @@ private:
     CursorMessage* message_ = nullptr;
     QLabel* hint_label_ = nullptr;
     QHash<QString, QAction*> actions_;
-    QActionGroup* tool_group_ = nullptr;
     QActionGroup* render_group_ = nullptr;
-    Tool* select_tool_ = nullptr;
+    ToolManager* tools_ = nullptr;  //!< every tool and its action (build_tools)
     PlaceTool* place_tool_ = nullptr;
     SketchTool* sketch_tool_ = nullptr;
     RegionSelection* region_ = nullptr;
-    Tool* region_tool_ = nullptr;
     QDoubleSpinBox* size_spin_ = nullptr;
     PaintState* paint_state_ = nullptr;
     PaintLayersPanel* layers_panel_ = nullptr;

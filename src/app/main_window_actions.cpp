@@ -1,6 +1,6 @@
 // The actions, tools and four toolbars of the window. Every action has an icon, a tooltip naming
 // it with its shortcut, and does something now: operations of later issues add their actions
-// here when they land.
+// here when they land. Every tool is registered here, in build_tools(), with the ToolManager.
 #include <QAction>
 #include <QGuiApplication>
 #include <QActionGroup>
@@ -19,13 +19,20 @@
 
 #include "app/editor.h"
 #include "app/main_window.h"
-#include "app/tools/deform_tools.h"
+#include "app/paint_state.h"
+#include "app/region_selection.h"
 #include "app/tools/boolean_tool.h"
+#include "app/tools/deform_tools.h"
 #include "app/tools/navigate_tool.h"
+#include "app/tools/paint_pick_tools.h"
+#include "app/tools/paint_tool.h"
 #include "app/tools/place_tool.h"
 #include "app/tools/reference_tool.h"
+#include "app/tools/region_tool.h"
+#include "app/tools/seam_tool.h"
 #include "app/tools/select_tool.h"
 #include "app/tools/sketch_tool.h"
+#include "app/tools/tool_manager.h"
 #include "app/view_math.h"
 #include "app/viewport.h"
 #include "core/doc/part_names.h"
@@ -72,7 +79,13 @@ QAction* MainWindow::make_dock_action(QDockWidget* dock, const QString& name, co
 }
 
 void MainWindow::build_actions() {
-    build_tool_actions();
+    // What the tools and the actions share: the lassoed region and the paint colour and width.
+    region_ = new RegionSelection(*editor_, this);
+    viewport_->set_region(region_);
+    connect(region_, &RegionSelection::changed, viewport_, qOverload<>(&Viewport::update));
+    paint_state_ = new PaintState(this);
+    build_tools();
+    build_modeling_actions();
     build_view_actions();
     build_object_actions();
     build_ops_actions();
@@ -80,44 +93,67 @@ void MainWindow::build_actions() {
     build_pattern_actions();
 }
 
-void MainWindow::build_tool_actions() {
-    tool_group_ = new QActionGroup(this);
-    tool_group_->setExclusive(true);
-    auto add_tool = [this](const QString& name, const QString& text, const QString& icon, QKeySequence key,
-                           Tool* tool) {
-        QAction* a = make_action(name, text, icon, {key}, tool->hint());
-        a->setCheckable(true);
-        tool_group_->addAction(a);
-        connect(a, &QAction::triggered, this, [this, tool] { activate_tool(tool); });
-        watch_tool_status(tool);
-        return a;
-    };
+void MainWindow::build_tools() {
+    tools_ = new ToolManager(
+        *viewport_,
+        [this](const QString& name, const QString& text, const QString& icon, const QList<QKeySequence>& shortcuts,
+               const QString& what) { return make_action(name, text, icon, shortcuts, what); },
+        this);
+    connect(tools_, &ToolManager::activated, this, [this](Tool* tool) { hint_label_->setText(tool->hint()); });
+    // The note shows for a while; the hint under it (shown again when the note times out)
+    // follows the tool's stage, so it never asks again for what was already done.
+    connect(tools_, &ToolManager::status, this, [this](Tool* tool, const QString& note) {
+        statusBar()->showMessage(note, 8000);
+        if (viewport_->tool() == tool) hint_label_->setText(tool->hint());
+    });
+    // Shift+Add primitive arms it for one click: no action of its own (ToolManager::activate).
     place_tool_ = new PlaceTool(*editor_, *viewport_, this);
     auto* select = new SelectTool(*editor_, *viewport_, this);
-    select_tool_ = select;
-    add_tool("tool_select", tr("Select/Move"), "select", Qt::Key_V, select);
-    add_tool("tool_orbit", tr("Orbit"), "orbit", Qt::Key_O,
-             new NavigateTool(NavigateTool::Mode::Orbit, *editor_, *viewport_, this));
-    add_tool("tool_pan", tr("Pan"), "pan", Qt::Key_H, new NavigateTool(NavigateTool::Mode::Pan, *editor_, *viewport_, this));
-    add_tool("tool_reference", tr("Move reference image"), "reference_move", QKeySequence(Qt::SHIFT | Qt::Key_B),
-             new ReferenceTool(*editor_, *viewport_, this));
-    sketch_tool_ = new SketchTool(*editor_, *viewport_, this);
-    add_tool("tool_sketch", tr("Sketch curve"), "sketch", Qt::Key_S, sketch_tool_);
+    Editor& e = *editor_;
+    Viewport& v = *viewport_;
+    // Every tool with its action: objectName (the menus, the toolbars and the tests find it by
+    // that), text, icon and shortcut; the action's status tip is the tool's hint. The toolbars
+    // (build_toolbars, build_paint_toolbar) place the actions by name.
+    const struct {
+        const char* name;
+        QString text;
+        const char* icon;
+        QKeySequence key;
+        Tool* tool;
+    } tools[] = {
+        {"tool_select", tr("Select/Move"), "select", Qt::Key_V, select},
+        {"tool_orbit", tr("Orbit"), "orbit", Qt::Key_O, new NavigateTool(NavigateTool::Mode::Orbit, e, v, this)},
+        {"tool_pan", tr("Pan"), "pan", Qt::Key_H, new NavigateTool(NavigateTool::Mode::Pan, e, v, this)},
+        {"tool_reference", tr("Move reference image"), "reference_move", QKeySequence(Qt::SHIFT | Qt::Key_B),
+         new ReferenceTool(e, v, this)},
+        {"tool_sketch", tr("Sketch curve"), "sketch", Qt::Key_S, sketch_tool_ = new SketchTool(e, v, this)},
+        {"tool_deform_disk", tr("Local disk deform"), "deform_disk", Qt::Key_D, new DiskDeformTool(e, v, this)},
+        {"tool_deform_articulate", tr("Articulate"), "deform_articulate", Qt::Key_J, new ArticulateTool(e, v, this)},
+        {"tool_deform_box", tr("Bounding-box deform"), "deform_box", Qt::Key_G, new BoxDeformTool(e, v, this)},
+        {"tool_merge", tr("Merge"), "merge", Qt::Key_M, new BooleanTool(BooleanTool::Mode::Merge, e, v, this)},
+        {"tool_cut", tr("Cut"), "cut", Qt::Key_X, new BooleanTool(BooleanTool::Mode::Cut, e, v, this)},
+        {"tool_symmetrize", tr("Symmetrize"), "symmetrize", Qt::Key_Y,
+         new BooleanTool(BooleanTool::Mode::Symmetrize, e, v, this)},
+        {"tool_region", tr("Lasso region"), "lasso", Qt::Key_L, new RegionTool(e, v, *region_, this)},
+        {"tool_paint_curve", tr("Paint curve"), "paint_curve", Qt::Key_P,
+         paint_curve_tool_ = new PaintTool(PaintTool::Mode::Curve, *paint_state_, e, v, this)},
+        {"tool_paint_stroke", tr("Freehand stroke"), "paint_stroke", QKeySequence(Qt::SHIFT | Qt::Key_P),
+         new PaintTool(PaintTool::Mode::Stroke, *paint_state_, e, v, this)},
+        {"tool_fill", tr("Fill region"), "paint_fill", QKeySequence(Qt::SHIFT | Qt::Key_F),
+         new PaintTool(PaintTool::Mode::Fill, *paint_state_, e, v, this)},
+        {"tool_eyedropper", tr("Eyedropper"), "eyedropper", Qt::Key_I, new EyedropperTool(*paint_state_, e, v, this)},
+        {"tool_eraser", tr("Eraser"), "eraser", QKeySequence(Qt::SHIFT | Qt::Key_E), new EraserTool(e, v, this)},
+        {"tool_seam", tr("Seam"), "seam", Qt::Key_N, new SeamTool(e, v, this)},
+    };
+    for (const auto& t : tools) tools_->add(t.name, t.text, t.icon, t.key, t.tool);
+    tools_->activate(select);
+}
+
+void MainWindow::build_modeling_actions() {
     connect(make_action("edit_curve", tr("Edit curve"), "edit_curve", {Qt::Key_E},
                         tr("Get the curve of the selected inflated part back in the Sketch tool, in the view it was "
                            "drawn in")),
             &QAction::triggered, this, &MainWindow::edit_selected_curve);
-    add_tool("tool_deform_disk", tr("Local disk deform"), "deform_disk", Qt::Key_D,
-             new DiskDeformTool(*editor_, *viewport_, this));
-    add_tool("tool_deform_articulate", tr("Articulate"), "deform_articulate", Qt::Key_J,
-             new ArticulateTool(*editor_, *viewport_, this));
-    add_tool("tool_deform_box", tr("Bounding-box deform"), "deform_box", Qt::Key_G,
-             new BoxDeformTool(*editor_, *viewport_, this));
-    add_tool("tool_merge", tr("Merge"), "merge", Qt::Key_M,
-             new BooleanTool(BooleanTool::Mode::Merge, *editor_, *viewport_, this));
-    add_tool("tool_cut", tr("Cut"), "cut", Qt::Key_X, new BooleanTool(BooleanTool::Mode::Cut, *editor_, *viewport_, this));
-    add_tool("tool_symmetrize", tr("Symmetrize"), "symmetrize", Qt::Key_Y,
-             new BooleanTool(BooleanTool::Mode::Symmetrize, *editor_, *viewport_, this));
     connect(make_action("symmetrize_lr", tr("Symmetrize left to right"), "symmetrize_lr",
                         {QKeySequence(Qt::SHIFT | Qt::Key_Y)},
                         tr("Mirror the left half of the selected part onto its right half, about its centre plane in "
@@ -126,8 +162,6 @@ void MainWindow::build_tool_actions() {
                 if (const SceneObject* o = editor_->require_selection())
                     editor_->run_step({{"op", "symmetrize"}, {"object", o->id}, {"keep", "left"}});
             });
-    action("tool_select")->setChecked(true);
-    activate_tool(select);
 }
 
 void MainWindow::build_view_actions() {
@@ -344,20 +378,6 @@ void MainWindow::build_toolbars() {
     build_paint_toolbar();
 }
 
-void MainWindow::activate_tool(Tool* tool) {
-    viewport_->set_tool(tool);
-    hint_label_->setText(tool->hint());
-}
-
-void MainWindow::watch_tool_status(Tool* tool) {
-    // The note shows for a while; the hint under it (shown again when the note times out)
-    // follows the tool's stage, so it never asks again for what was already done.
-    connect(tool, &Tool::status, this, [this, tool](const QString& note) {
-        statusBar()->showMessage(note, 8000);
-        if (viewport_->tool() == tool) hint_label_->setText(tool->hint());
-    });
-}
-
 void MainWindow::edit_selected_curve() {
     const SceneObject* o = editor_->require_selection();
     if (!o) return;
@@ -371,8 +391,7 @@ void MainWindow::edit_selected_curve() {
     std::vector<std::string> ids = o->hole_curves;
     ids.push_back(o->source_curve);
     const std::string object = o->id;
-    action("tool_sketch")->setChecked(true);
-    activate_tool(sketch_tool_);
+    tools_->activate(sketch_tool_);
     // The curve's own view: its control points are edited on the plane they were drawn on.
     editor_->doc().set_camera(c->view);
     sketch_tool_->select_curves(std::move(ids));
@@ -389,10 +408,7 @@ void MainWindow::add_primitive(PrimitiveShape shape) {
         place_tool_->arm(QString::fromStdString(to_string(shape)),
                          [this, shape](Vec3 centre) { add_primitive_at(shape, centre); },
                          [this] { action("tool_select")->trigger(); });
-        tool_group_->setExclusive(false);
-        for (QAction* a : tool_group_->actions()) a->setChecked(false);
-        tool_group_->setExclusive(true);
-        activate_tool(place_tool_);
+        tools_->activate(place_tool_);  // no tool button stays checked
         return;
     }
     add_primitive_at(shape, editor_->doc().camera().target);

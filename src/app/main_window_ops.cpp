@@ -1,33 +1,21 @@
-// The smoothness actions of the modeling toolbar: the region lasso, Clear region, Simplify,
-// Smooth and Refine. Each action builds the recipe step of docs/recipes.md (with the region's
+// The smoothness actions of the modeling toolbar: Clear region, Simplify, Smooth and Refine (the
+// region lasso tool itself is registered with the others, main_window_actions.cpp). Each action builds the recipe step of docs/recipes.md (with the region's
 // lasso when one is active, else for the whole selected object) and runs it through the Editor,
 // so it is one undoable command. Long operations show a progress dialog with Cancel after half a
 // second; cancelling leaves the object as it was.
 #include <QAction>
-#include <QActionGroup>
 #include <QStatusBar>
 
 #include "app/editor.h"
 #include "app/main_window.h"
 #include "app/region_selection.h"
-#include "app/tools/region_tool.h"
+#include "app/tools/tool.h"
 #include "app/viewport.h"
 #include "core/doc/step_args.h"
 
 namespace easytoy {
 
 void MainWindow::build_ops_actions() {
-    region_ = new RegionSelection(*editor_, this);
-    viewport_->set_region(region_);
-    connect(region_, &RegionSelection::changed, viewport_, qOverload<>(&Viewport::update));
-
-    region_tool_ = new RegionTool(*editor_, *viewport_, *region_, this);
-    QAction* lasso = make_action("tool_region", tr("Lasso region"), "lasso", {Qt::Key_L}, region_tool_->hint());
-    lasso->setCheckable(true);
-    tool_group_->addAction(lasso);
-    connect(lasso, &QAction::triggered, this, [this] { activate_tool(region_tool_); });
-    watch_tool_status(region_tool_);
-
     QAction* clear = make_action("region_clear", tr("Clear region"), "lasso_clear", {QKeySequence(Qt::SHIFT | Qt::Key_L)},
                                  tr("Forget the lassoed region: the tools act on the whole selected object again"));
     connect(clear, &QAction::triggered, this, [this] {

@@ -1,8 +1,7 @@
 // The painting toolbar (bottom): the palette that sets the current colour, the line width, the
-// base colour of the selected object, the paint tools (curve, stroke, fill, eyedropper, eraser)
-// and the paint layers panel.
+// base colour of the selected object, the paint tools (curve, stroke, fill, eyedropper, eraser:
+// registered with the other tools, main_window_actions.cpp) and the paint layers panel.
 #include <QAction>
-#include <QActionGroup>
 #include <QColorDialog>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -15,8 +14,7 @@
 #include "app/color_chip.h"
 #include "app/paint_layers_panel.h"
 #include "app/paint_state.h"
-#include "app/tools/paint_pick_tools.h"
-#include "app/tools/paint_tool.h"
+#include "app/tools/tool_manager.h"
 #include "app/viewport.h"
 
 namespace easytoy {
@@ -44,7 +42,6 @@ Color from_qcolor(const QColor& c) { return Color{std::uint8_t(c.red()), std::ui
 }  // namespace
 
 void MainWindow::build_paint_actions() {
-    paint_state_ = new PaintState(this);
     for (const Swatch& s : kSwatches) {
         QAction* a = make_action(QString("paint_") + s.name, tr("Colour: %1").arg(tr(s.text)), "", {},
                                  tr("Paint with %1 (and Base colour gives the selected object this fabric)")
@@ -73,31 +70,12 @@ void MainWindow::build_paint_actions() {
                 if (c.isValid()) paint_selected(from_qcolor(c));
             });
 
-    auto add_tool = [this](const QString& name, const QString& text, const QString& icon, QKeySequence key, Tool* tool) {
-        QAction* a = make_action(name, text, icon, {key}, tool->hint());
-        a->setCheckable(true);
-        tool_group_->addAction(a);
-        connect(a, &QAction::triggered, this, [this, tool] { activate_tool(tool); });
-        watch_tool_status(tool);
-        return a;
-    };
-    paint_curve_tool_ = new PaintTool(PaintTool::Mode::Curve, *paint_state_, *editor_, *viewport_, this);
-    add_tool("tool_paint_curve", tr("Paint curve"), "paint_curve", Qt::Key_P, paint_curve_tool_);
-    add_tool("tool_paint_stroke", tr("Freehand stroke"), "paint_stroke", QKeySequence(Qt::SHIFT | Qt::Key_P),
-             new PaintTool(PaintTool::Mode::Stroke, *paint_state_, *editor_, *viewport_, this));
-    add_tool("tool_fill", tr("Fill region"), "paint_fill", QKeySequence(Qt::SHIFT | Qt::Key_F),
-             new PaintTool(PaintTool::Mode::Fill, *paint_state_, *editor_, *viewport_, this));
-    add_tool("tool_eyedropper", tr("Eyedropper"), "eyedropper", Qt::Key_I,
-             new EyedropperTool(*paint_state_, *editor_, *viewport_, this));
-    add_tool("tool_eraser", tr("Eraser"), "eraser", QKeySequence(Qt::SHIFT | Qt::Key_E), new EraserTool(*editor_, *viewport_, this));
-
     layers_panel_ = new PaintLayersPanel(*editor_, *paint_state_, this);
     addDockWidget(Qt::RightDockWidgetArea, layers_panel_);
     make_dock_action(layers_panel_, "paint_layers", tr("Paint layers"), "paint_layers", QKeySequence(Qt::CTRL | Qt::Key_L),
                      tr("Show or hide the list of paint layers: reorder, hide, delete"));
     connect(layers_panel_, &PaintLayersPanel::edit_curve_requested, this, [this] {
-        action("tool_paint_curve")->setChecked(true);
-        activate_tool(paint_curve_tool_);
+        tools_->activate(paint_curve_tool_);
         viewport_->update();
     });
     connect(paint_state_, &PaintState::changed, this, &MainWindow::sync_paint_widgets);

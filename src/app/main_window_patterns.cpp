@@ -1,7 +1,7 @@
-// The sewing actions of the modeling toolbar: the Seam tool, the outline seam (front/back split),
-// the Patterns dock with the flat pieces, and exporting the pattern.
+// The sewing actions of the seams toolbar: the outline seam (front/back split), the Patterns dock
+// with the flat pieces, Suggest seams and exporting the pattern (the Seam tool is registered with
+// the other tools, main_window_actions.cpp).
 #include <QAction>
-#include <QActionGroup>
 #include <QStatusBar>
 #include <QToolBar>
 
@@ -10,19 +10,11 @@
 #include "app/paint_layers_panel.h"
 #include "app/parts_panel.h"
 #include "app/pattern_panel.h"
-#include "app/tools/seam_tool.h"
 #include "app/viewport.h"
 
 namespace easytoy {
 
 void MainWindow::build_pattern_actions() {
-    auto* seam = new SeamTool(*editor_, *viewport_, this);
-    QAction* a = make_action("tool_seam", tr("Seam"), "seam", {Qt::Key_N}, seam->hint());
-    a->setCheckable(true);
-    tool_group_->addAction(a);
-    connect(a, &QAction::triggered, this, [this, seam] { activate_tool(seam); });
-    watch_tool_status(seam);
-
     connect(make_action("seam_outline", tr("Outline seam"), "seam_outline", {QKeySequence(Qt::SHIFT | Qt::Key_N)},
                         tr("Sew the selected part along its outline as seen now: the classic front and back pieces")),
             &QAction::triggered, this, [this] {
