@@ -26,6 +26,7 @@
 #include "app/color_legend.h"
 #include "app/editor.h"
 #include "app/viewport.h"
+#include "core/doc/pattern_overlay.h"
 #include "core/pattern/pattern_settings.h"
 #include "core/ops/progress.h"
 #include "core/util/errors.h"
@@ -528,29 +529,8 @@ void PatternPanel::present(std::shared_ptr<StuffedPreview> preview) {
 void PatternPanel::show_worst_marker() {
     // A ring around the largest deviation of each object, on the stuffed toy, facing out.
     std::vector<std::vector<Vec3>> rings;
-    for (const ObjectPreview& pv : stuffed_->objects) {
-        const auto& pos = pv.result.positions;
-        const std::uint32_t w = pv.result.deviation.worst_vertex;
-        if (w >= pos.size()) continue;
-        Vec3 nrm{}, lo = pos[0], hi = pos[0];
-        for (const Vec3& q : pos)
-            lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)}, hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
-        for (const auto& t : pv.shell.triangles)
-            if (t[0] == w || t[1] == w || t[2] == w) nrm = nrm + cross(pos[t[1]] - pos[t[0]], pos[t[2]] - pos[t[0]]);
-        if (norm(nrm) <= 0) continue;
-        nrm = (1 / norm(nrm)) * nrm;
-        const Vec3 a = std::abs(nrm.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-        Vec3 u = cross(nrm, a);
-        u = (1 / norm(u)) * u;
-        const Vec3 v = cross(nrm, u);
-        const double r = 0.05 * norm(hi - lo);
-        std::vector<Vec3> ring;
-        for (int k = 0; k < 32; ++k) {
-            const double t = 2 * std::numbers::pi * k / 32;
-            ring.push_back(pv.transform.apply(pos[w] + r * std::cos(t) * u + r * std::sin(t) * v));
-        }
-        rings.push_back(std::move(ring));
-    }
+    for (const ObjectPreview& pv : stuffed_->objects)
+        if (std::vector<Vec3> ring = deviation_ring(pv); !ring.empty()) rings.push_back(std::move(ring));
     viewport_.set_highlight(std::move(rings), true);  // dashed where the place is on the far side
 }
 
@@ -647,20 +627,9 @@ void PatternPanel::show_strain_on_model() {
             const SceneObject* o = editor_.doc().find_object(op.object);
             if (!o || !o->mesh) continue;
             // Per face of the object's mesh: the largest strain of the flat triangles cut from it.
-            std::vector<double> strain(o->mesh->surface().number_of_faces() + o->mesh->surface().number_of_removed_faces(), 0);
-            for (std::size_t p = 0; p < op.cut.patches.size(); ++p) {
-                const Patch& pa = op.cut.patches[p];
-                const FlatPatch& fl = op.flats[p];
-                for (std::size_t t = 0; t < pa.source_face.size() && t < fl.face_strain.size(); ++t) {
-                    const std::uint32_t cut_face = pa.source_face[t];
-                    if (cut_face >= op.cut.original_face.size()) continue;
-                    const std::uint32_t f = op.cut.original_face[cut_face];
-                    if (f < strain.size()) strain[f] = std::max(strain[f], fl.face_strain[t]);
-                }
-            }
             std::vector<Color>& c = colors[op.object];
-            for (FaceId f : o->mesh->surface().faces()) {
-                const QColor q = heat_color(strain[f.idx()], target);
+            for (double strain : strain_per_face(op, *o->mesh)) {
+                const QColor q = heat_color(strain, target);
                 c.push_back(Color{std::uint8_t(q.red()), std::uint8_t(q.green()), std::uint8_t(q.blue())});
             }
         }

@@ -115,8 +115,9 @@ private:
     void show_pieces(std::shared_ptr<const PatternSet> set);
     void show_build_error(const QString& error);
     void highlight(int piece);
-    //! Shows (or clears) the strain heat map on the sewn objects in the 3D view, and scales the
-    //! dock's colours the same: yellow at the document's strain target, red at twice it.
+    //! Shows (or clears) the strain heat map on the sewn objects in the 3D view (the strain per
+    //! face: doc/pattern_overlay.h), and scales the dock's colours the same: yellow at the
+    //! document's strain target, red at twice it.
     void show_strain_on_model();
     //! The document's strain target (PatternSettings::max_strain), in the tooltips that name it.
     void sync_strain_target_texts();
@@ -138,7 +139,8 @@ private:
     //! (stale) and stuff the new pieces again once the edits pause (the running one cancelled).
     void request_restuff();
     void restuff_when_ready();
-    //! The largest-deviation place on the model: a ring around it (viewport highlight).
+    //! The largest-deviation place on the model: a ring around it (viewport highlight; the ring
+    //! is doc/pattern_overlay.h's deviation_ring).
     void show_worst_marker();
     //! Suggest cut (issue 9): the dart pattern/suggest_cut proposes for the selected piece (or the
     //! worst one), shown on the model until Accept (the suggest_cut op, undoable) or Reject.
