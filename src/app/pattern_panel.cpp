@@ -268,25 +268,7 @@ void PatternView::mousePressEvent(QMouseEvent* event) {
 PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     : QDockWidget(tr("Patterns"), parent), editor_(editor), viewport_(viewport) {
     setObjectName("patterns_dock");
-    // The workers first: the rows below may ask whether one is running. Each is polled from here
-    // (every 40 ms for the pieces, which the view waits for; 100 ms for the rest).
-    build_ = std::make_unique<BackgroundJob<std::shared_ptr<PatternSet>>>(this, 40);
-    // A newer change waiting (cancelled or not, this build is out of date): its build starts from
-    // the debounce timer.
-    build_->on_finished = [this] {
-        if (pending_) debounce_->start();
-    };
-    build_->on_done = [this](std::shared_ptr<PatternSet> set) { show_pieces(std::move(set)); };
-    build_->on_failed = [this](const std::exception& e) { show_build_error(QString::fromStdString(e.what())); };
-    stuffing_ = std::make_unique<BackgroundJob<std::shared_ptr<StuffedPreview>>>(this, 100);
-    stuffing_->on_progress = [this] { show_stuffing_progress(); };
-    stuffing_->on_finished = [this] { stuff_->setText(tr("Stuff it")); };
-    stuffing_->on_done = [this](std::shared_ptr<StuffedPreview> done) { present(std::move(done)); };
-    stuffing_->on_cancelled = [this] {
-        if (!restuff_) status_->setText(tr("Stuffing cancelled"));
-    };
-    stuffing_->on_failed = [this](const std::exception& e) { status_->setText(QString::fromStdString(e.what())); };
-    suggesting_ = std::make_unique<BackgroundJob<SuggestSeamsResult>>(this, 100);
+    make_workers();  // first: the rows below may ask whether one is running
     auto* body = new QWidget(this);
     auto* v = new QVBoxLayout(body);
     v->setContentsMargins(4, 4, 4, 4);
@@ -389,6 +371,28 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     });
     sync_strain_target_texts();
     status_->setText(tr("No seams yet"));
+}
+
+void PatternPanel::make_workers() {
+    // Each is polled from here: every 40 ms for the pieces, which the view waits for, 100 ms for
+    // the rest. Suggest seams' handlers are set with its row (build_suggest_row).
+    build_ = std::make_unique<BackgroundJob<std::shared_ptr<PatternSet>>>(this, 40);
+    // A newer change waiting (cancelled or not, this build is out of date): its build starts from
+    // the debounce timer.
+    build_->on_finished = [this] {
+        if (pending_) debounce_->start();
+    };
+    build_->on_done = [this](std::shared_ptr<PatternSet> set) { show_pieces(std::move(set)); };
+    build_->on_failed = [this](const std::exception& e) { show_build_error(QString::fromStdString(e.what())); };
+    stuffing_ = std::make_unique<BackgroundJob<std::shared_ptr<StuffedPreview>>>(this, 100);
+    stuffing_->on_progress = [this] { show_stuffing_progress(); };
+    stuffing_->on_finished = [this] { stuff_->setText(tr("Stuff it")); };
+    stuffing_->on_done = [this](std::shared_ptr<StuffedPreview> done) { present(std::move(done)); };
+    stuffing_->on_cancelled = [this] {
+        if (!restuff_) status_->setText(tr("Stuffing cancelled"));
+    };
+    stuffing_->on_failed = [this](const std::exception& e) { status_->setText(QString::fromStdString(e.what())); };
+    suggesting_ = std::make_unique<BackgroundJob<SuggestSeamsResult>>(this, 100);
 }
 
 PatternPanel::~PatternPanel() {

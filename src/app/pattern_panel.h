@@ -110,6 +110,8 @@ public:
     bool stuffing() const;
 
 private:
+    //! The three BackgroundJobs and their handlers (the constructor's first step).
+    void make_workers();
     void schedule();
     //! The build's result, on the GUI thread: the pieces, or what keeps the seams from making them.
     void show_pieces(std::shared_ptr<const PatternSet> set);
