@@ -73,8 +73,11 @@ if /usr/bin/python3 -c "import ezdxf" 2> /dev/null; then
 import ezdxf, sys
 d = ezdxf.readfile(sys.argv[1])
 polys = [e for e in d.modelspace() if e.dxftype() in ("POLYLINE", "LWPOLYLINE") and e.is_closed]
-assert len(polys) >= 2, len(polys)   # the sewing and cutting lines (the mirrored twin is "cut 2")
-print("dxf ok:", len(polys), "closed polylines,", len(d.layers), "layers")
+assert len(polys) >= 1, len(polys)   # the cutting line (the mirrored twin is "cut 2")
+# The sewing line is open where the ball is left open for turning (issue 24): an open polyline.
+runs = [e for e in d.modelspace() if e.dxftype() in ("POLYLINE", "LWPOLYLINE") and not e.is_closed]
+assert len(runs) >= 1, len(runs)
+print("dxf ok:", len(polys), "closed polylines,", len(runs), "open,", len(d.layers), "layers")
 PY
 fi
 # The project keeps paint and seams: it reopens and makes the same patterns.

@@ -25,6 +25,7 @@ const CommandRegistry& CommandRegistry::builtin() {
         register_seam_commands(r);
         register_pattern_commands(r);
         register_suggest_seams_commands(r);
+        register_opening_commands(r);
         return r;
     }();
     return registry;

@@ -69,5 +69,6 @@ void register_paint_commands(CommandRegistry& registry);  // paint_curve, paint_
 void register_seam_commands(CommandRegistry& registry);   // seam, seam_edit
 void register_pattern_commands(CommandRegistry& registry);  // patterns
 void register_suggest_seams_commands(CommandRegistry& registry);  // suggest_seams
+void register_opening_commands(CommandRegistry& registry);  // opening (pattern/opening.h)
 
 }  // namespace easytoy

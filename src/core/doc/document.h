@@ -17,6 +17,7 @@
 #include "core/doc/undo_stack.h"
 #include "core/mesh/mesh.h"
 #include "core/paint/paint_layer.h"
+#include "core/pattern/opening.h"
 #include "core/pattern/pattern_settings.h"
 #include "core/pattern/seam.h"
 #include "core/view/camera.h"
@@ -43,6 +44,9 @@ struct SceneObject {
     std::vector<PaintLayer> paint;
     //! Sewing lines on the surface, anchored on `mesh` (object-local).
     std::vector<Seam> seams;
+    //! Where the sewn object is left open to turn and stuff it (the `opening` op,
+    //! pattern/opening.h); an empty seam id: the default rule.
+    SeamOpening opening;
 
     //! The mesh with the transform applied (a copy).
     Mesh world_mesh() const;

@@ -158,15 +158,15 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
         // the inverse is not needed for a direction, the inverse's linear part is).
         const Affine inv = o->transform.inverse();
         op.options.up = normalized(inv.apply_linear({0, 1, 0}));
-        // Printed textures take part in telling twins apart, so duplicates are marked after them.
+        // Printed textures and the opening take part in telling twins apart, so duplicates are
+        // marked after them.
         const bool print_paint = settings.prints_paint(!o->paint.empty());
-        op.options.detect_duplicates = !print_paint;
+        op.options.detect_duplicates = false;
         op.pieces = build_pieces(op.cut.patches, op.flats, op.options);
-        if (print_paint) {
-            add_textures(*o, field.get(), op.cut, op.pieces, op.flats);
-            mark_duplicates(op.pieces);
-            op.options.detect_duplicates = true;
-        }
+        if (print_paint) add_textures(*o, field.get(), op.cut, op.pieces, op.flats);
+        op.opening = place_opening(o->id, op.cut, o->seams, op.flats, op.pieces, o->opening, o->transform);
+        mark_duplicates(op.pieces);
+        op.options.detect_duplicates = true;
         const int object_index = int(set.objects.size());
         const int offset = int(set.pieces.size());
         for (std::size_t p = 0; p < op.pieces.size(); ++p) {
@@ -188,7 +188,22 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
 nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& settings) {
     nlohmann::json objects = nlohmann::json::array();
     nlohmann::json pieces = nlohmann::json::array(), seams = nlohmann::json::array(), pairs = nlohmann::json::array();
+    nlohmann::json openings = nlohmann::json::array();
     for (const ObjectPattern& op : set.objects) {
+        if (op.opening.seam >= 0) {
+            nlohmann::json names = nlohmann::json::array();
+            for (int p : op.opening.patches) names.push_back(op.pieces[static_cast<std::size_t>(p)].name);
+            const Vec3 c = op.transform.apply(op.opening.center);
+            openings.push_back({{"object", op.object},
+                                {"seam", op.opening.seam_id},
+                                {"at", op.opening.at},
+                                {"length_mm", op.opening.length_mm},
+                                {"seam_length_mm", op.opening.seam_length_mm},
+                                {"default", op.opening.is_default},
+                                {"pieces", names},
+                                {"center_mm", {c.x, c.y, c.z}},
+                                {"warnings", op.opening.warnings}});
+        }
         nlohmann::json r = pattern_report(op.cut.patches, op.flats, op.pieces, op.options);
         if (r.contains("pieces"))
             for (auto& p : r["pieces"]) {
@@ -212,6 +227,7 @@ nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& 
             {"pieces", pieces},
             {"seams", seams},
             {"pairs", pairs},
+            {"opening", openings},
             {"layout", {{"fabric_width_mm", set.layout.width_mm}, {"length_mm", set.layout.length_mm}}}};
 }
 

@@ -12,6 +12,7 @@
 #include "core/doc/document.h"
 #include "core/pattern/flatten.h"
 #include "core/pattern/layout.h"
+#include "core/pattern/opening_place.h"
 #include "core/pattern/piece.h"
 #include "core/pattern/seam_cut.h"
 
@@ -24,6 +25,8 @@ struct ObjectPattern {
     std::vector<FlatPatch> flats;      //!< per patch
     std::vector<PatternPiece> pieces;  //!< per patch (local indices)
     PieceOptions options;
+    //! Where it is left open for turning (pattern/opening.h); seam -1: none (not closed).
+    PlacedOpening opening;
 };
 
 struct PatternSet {

@@ -45,7 +45,7 @@ bool pattern_cache_matches(const PatternCache& cache, const std::vector<SceneObj
         if (k >= cache.objects.size()) return false;
         const PatternCache::Object& c = cache.objects[k++];
         if (c.id != o.id || c.mesh != o.mesh || !(c.transform == o.transform) || !(c.base_color == o.base_color) ||
-            !same_list(c.paint, o.paint, same_paint) || !same_list(c.seams, o.seams, same_seam))
+            !same_list(c.paint, o.paint, same_paint) || !same_list(c.seams, o.seams, same_seam) || !(c.opening == o.opening))
             return false;
     }
     return k == cache.objects.size();
@@ -58,7 +58,7 @@ std::shared_ptr<const PatternSet> cached_patterns(const Document& doc, const Pat
     entry->set = std::make_shared<const PatternSet>(build_patterns(doc.objects(), settings, progress));
     entry->settings = shaping(settings);
     for (const SceneObject& o : doc.objects())
-        if (sewn(o)) entry->objects.push_back({o.id, o.mesh, o.transform, o.base_color, o.paint, o.seams});
+        if (sewn(o)) entry->objects.push_back({o.id, o.mesh, o.transform, o.base_color, o.paint, o.seams, o.opening});
     doc.set_pattern_cache(entry);
     return entry->set;
 }

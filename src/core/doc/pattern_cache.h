@@ -7,7 +7,7 @@
 // everything build_patterns reads: per object with seams that is visible — its id, its mesh (the
 // shared pointer: meshes are never edited in place, so the same pointer is the same mesh), its
 // transform (the grain line follows the world's up), base colour, paint layers (kind, colour,
-// width, visibility, surface path) and seams (id, closed, surface path) — and the pattern
+// width, visibility, surface path), seams (id, closed, surface path) and its opening — and the pattern
 // settings that shape the pieces (seam allowances, fabric width, print_texture; paper, one piece
 // per page and the strain target only matter when writing, so they are not compared). The entry
 // is used only when all of that compares equal, so any edit, undo or redo that changes an input
@@ -32,6 +32,7 @@ struct PatternCache {
         Color base_color;
         std::vector<PaintLayer> paint;
         std::vector<Seam> seams;
+        SeamOpening opening;
     };
     std::vector<Object> objects;
     PatternSettings settings;  //!< with the fields that do not shape pieces reset to defaults

@@ -280,6 +280,8 @@ std::vector<std::uint8_t> project_to_bytes(const ProjectSnapshot& doc) {
             jo["edge_mm"] = o.edge_mm;
         }
         if (!o.drawn_from.empty()) jo["drawn_from"] = o.drawn_from;
+        if (!o.opening.seam.empty())
+            jo["opening"] = {{"seam", o.opening.seam}, {"at", o.opening.at}, {"length_mm", o.opening.length_mm}};
         objects.push_back(std::move(jo));
     }
     j["objects"] = std::move(objects);
@@ -377,6 +379,13 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
             o.thickness = jo.value("thickness", 1.0);
             o.edge_mm = jo.value("edge_mm", 0.0);
             o.visible = jo.value("visible", true);
+            if (jo.contains("opening")) {
+                const auto& jp = jo["opening"];
+                if (!jp.is_object() || !jp.contains("seam") || !jp["seam"].is_string() || !jp.value("at", nlohmann::json()).is_number() ||
+                    !jp.value("length_mm", nlohmann::json()).is_number())
+                    throw IoError(name + ": object \"" + o.id + "\": its opening needs seam, at and length_mm");
+                o.opening = {jp["seam"].get<std::string>(), jp["at"].get<double>(), jp["length_mm"].get<double>()};
+            }
             if (jo.contains("paint"))
                 for (const auto& jl : jo["paint"]) o.paint.push_back(paint_layer_from_json(jl));
             if (jo.contains("seams"))

@@ -30,6 +30,13 @@ void draw_sheet(cairo_t* cr, const Sheet& sheet) {
         }
         cairo_close_path(cr);
     };
+    auto open_path = [&](const std::vector<Vec2>& pts) {
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            const Vec2 q = to(pts[i]);
+            if (i == 0) cairo_move_to(cr, q.x, q.y);
+            else cairo_line_to(cr, q.x, q.y);
+        }
+    };
     cairo_save(cr);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
@@ -64,10 +71,16 @@ void draw_sheet(cairo_t* cr, const Sheet& sheet) {
         path(p.cutting);
         cairo_set_line_width(cr, 0.6);
         cairo_stroke(cr);
-        path(p.sewing);
+        // The sewing line, with a gap where the toy is left open (SheetPiece::sewing_runs).
+        if (p.sewing_runs.empty()) {
+            path(p.sewing);
+        } else {
+            cairo_new_path(cr);
+            for (const auto& run : p.sewing_runs) open_path(run);
+        }
         cairo_set_line_width(cr, 0.3);
         cairo_stroke(cr);
-        for (const auto& segments : {p.notches, p.grain})
+        for (const auto& segments : {p.notches, p.grain, p.opening_marks})
             for (const auto& [a, b] : segments) {
                 const Vec2 qa = to(a), qb = to(b);
                 cairo_move_to(cr, qa.x, qa.y);

@@ -97,13 +97,13 @@ std::string pattern_dxf(const std::vector<Sheet>& sheets) {
         const Vec2 shift{left, 0};
         for (const SheetPiece& p : sheet.pieces) {
             const std::string name = dxf_layer_name(p.piece, p.name);
-            auto polyline = [&](const std::vector<Vec2>& pts, int color) {
+            auto polyline = [&](const std::vector<Vec2>& pts, int color, bool closed = true) {
                 w.pair(0, "POLYLINE");
                 w.pair(8, name);
                 w.pair(62, color);
                 w.pair(66, 1);
                 w.point({0, 0});
-                w.pair(70, 1);  // closed
+                w.pair(70, closed ? 1 : 0);  // closed
                 for (Vec2 q : pts) {
                     w.pair(0, "VERTEX");
                     w.pair(8, name);
@@ -119,8 +119,11 @@ std::string pattern_dxf(const std::vector<Sheet>& sheets) {
                 w.point(b + shift, 11);
             };
             polyline(p.cutting, 1);
-            polyline(p.sewing, 7);
+            // The sewing line, with a gap where the toy is left open (SheetPiece::sewing_runs).
+            if (p.sewing_runs.empty()) polyline(p.sewing, 7);
+            for (const auto& run : p.sewing_runs) polyline(run, 7, false);
             for (const auto& [a, b] : p.notches) line(a, b);
+            for (const auto& [a, b] : p.opening_marks) line(a, b);
             for (const auto& [a, b] : p.grain) line(a, b);
             for (const SheetText& t : p.texts) {
                 if (t.text.empty()) continue;

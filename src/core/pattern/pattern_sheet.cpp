@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/pattern/label_fit.h"
@@ -15,6 +16,51 @@ namespace {
 constexpr double kNotchMm = 4;
 constexpr double kMinLabelScale = 0.3;   // the name at 1.8 mm, the count at 1.2 mm at the least
 constexpr double kMinGrainMm = 15;       // a grain line shorter than this shows no direction
+constexpr double kOpeningBarInMm = 3;    // an opening's end bar reaches this far inside the sewing line
+
+// Where q lies along the closed outline: edge k plus the fraction along it (k + t).
+double outline_param(const std::vector<Vec2>& outline, Vec2 q) {
+    const std::size_t n = outline.size();
+    double best = std::numeric_limits<double>::infinity(), at = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const Vec2 a = outline[k], d = outline[(k + 1) % n] - a;
+        const double dd = dot(d, d);
+        const double t = dd > 0 ? std::clamp(dot(q - a, d) / dd, 0.0, 1.0) : 0.0;
+        const double dist = norm(q - (a + t * d));
+        if (dist < best) best = dist, at = double(k) + t;
+    }
+    return at;
+}
+
+// The closed outline from parameter x forwards (CCW) to y, as an open polyline.
+std::vector<Vec2> outline_run(const std::vector<Vec2>& outline, double x, double y) {
+    const std::size_t n = outline.size();
+    const double N = double(n);
+    if (y <= x) y += N;
+    auto point = [&](double u) {
+        u = std::fmod(u, N);
+        const std::size_t k = std::min(n - 1, static_cast<std::size_t>(u));
+        const Vec2 a = outline[k], b = outline[(k + 1) % n];
+        return a + (u - double(k)) * (b - a);
+    };
+    std::vector<Vec2> run{point(x)};
+    for (double v = std::floor(x) + 1; v < y; v += 1) run.push_back(outline[static_cast<std::size_t>(v) % n]);
+    run.push_back(point(y));
+    return run;
+}
+
+// The sewing line without the openings (PatternPiece::opening, each along the outline in its
+// order): the runs between them, in piece coordinates.
+std::vector<std::vector<Vec2>> sewing_without(const std::vector<Vec2>& outline, const std::vector<std::vector<Vec2>>& openings) {
+    std::vector<std::pair<double, double>> gaps;  // (start, end) parameters
+    for (const auto& o : openings)
+        if (o.size() >= 2) gaps.emplace_back(outline_param(outline, o.front()), outline_param(outline, o.back()));
+    std::sort(gaps.begin(), gaps.end());
+    std::vector<std::vector<Vec2>> runs;
+    for (std::size_t i = 0; i < gaps.size(); ++i)
+        runs.push_back(outline_run(outline, gaps[i].second, gaps[(i + 1) % gaps.size()].first));
+    return runs;
+}
 
 SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
     SheetPiece s;
@@ -57,6 +103,43 @@ SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
         const bool first = std::find(letters.begin(), letters.end(), l.label) == letters.end();
         if (first) letters.push_back(l.label);
         place({pl.apply(l.position), readable(std::atan2(d.y, d.x)), 3.5, l.label}, first);
+    }
+    // The opening: the sewing line drawn without it, a bar across the seam at each end, and
+    // its words along it, inside.
+    if (!p.opening.empty()) {
+        for (const auto& run : sewing_without(p.outline, p.opening)) {
+            s.sewing_runs.emplace_back();
+            for (Vec2 q : run) s.sewing_runs.back().push_back(pl.apply(q));
+        }
+        for (const auto& line : p.opening) {
+            if (line.size() < 2) continue;
+            for (const auto& [end, next] : {std::pair{line.front(), line[1]}, std::pair{line.back(), line[line.size() - 2]}}) {
+                const Vec2 d = pl.apply_linear(next - end);
+                const Vec2 t = norm(d) > 0 ? (1.0 / norm(d)) * d : Vec2{1, 0};
+                // CCW outline: the outward normal of the walking direction; either way the bar
+                // crosses the line from kOpeningBarInMm inside to the notch length outside.
+                Vec2 out{t.y, -t.x};
+                const Vec2 at = pl.apply(end);
+                const Vec2 mid = pl.apply(0.5 * (line.front() + line.back()));
+                if (dot(out, mid - at) > 0 && norm(mid - at) > 1e-9) out = -1.0 * out;
+                s.opening_marks.push_back({at - kOpeningBarInMm * out, at + tick * out});
+            }
+            // The words at the middle of the gap, a few mm inside.
+            double total = 0;
+            for (std::size_t i = 0; i + 1 < line.size(); ++i) total += norm(line[i + 1] - line[i]);
+            double walked = 0;
+            for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+                const double len = norm(line[i + 1] - line[i]);
+                if (walked + len >= 0.5 * total && len > 0) {
+                    const Vec2 q = line[i] + ((0.5 * total - walked) / len) * (line[i + 1] - line[i]);
+                    const Vec2 d = pl.apply_linear((1.0 / len) * (line[i + 1] - line[i]));
+                    const Vec2 inward{-d.y, d.x};  // CCW: the inside is on the left
+                    place({pl.apply(q) + 5.0 * inward, readable(std::atan2(d.y, d.x)), 3.0, "leave open"}, true);
+                    break;
+                }
+                walked += len;
+            }
+        }
     }
     for (const Notch& n : p.notches) {
         const double len = tick;

@@ -32,6 +32,11 @@ struct SheetPiece {
     Color color;                 //!< the fabric colour
     std::vector<Vec2> sewing;    //!< closed
     std::vector<Vec2> cutting;   //!< closed
+    //! With an opening (PatternPiece::opening): the sewing line without it, as open polylines,
+    //! which the writers stroke instead of `sewing`; empty: stroke `sewing` closed.
+    std::vector<std::vector<Vec2>> sewing_runs;
+    //! The opening's end marks: a bar across the sewing line at each end (drawn like notches).
+    std::vector<std::pair<Vec2, Vec2>> opening_marks;
     std::vector<std::pair<Vec2, Vec2>> notches;
     std::vector<std::pair<Vec2, Vec2>> grain;  //!< shaft first, then the head's two strokes
     std::vector<SheetText> texts;

@@ -69,7 +69,20 @@ std::string pattern_svg(const std::vector<Sheet>& sheets) {
                 o << "</g>\n";
             }
             o << "<path class=\"cutting\" d=\"" << path(p.cutting) << "\"/>\n";
-            o << "<path class=\"sewing\" d=\"" << path(p.sewing) << "\"/>\n";
+            // The sewing line, with a gap where the toy is left open (SheetPiece::sewing_runs).
+            std::string sewing;
+            if (p.sewing_runs.empty()) {
+                sewing = path(p.sewing);
+            } else {
+                for (const auto& run : p.sewing_runs) {
+                    std::string d = path(run);
+                    d.resize(d.size() - 2);  // open: without the " Z"
+                    sewing += (sewing.empty() ? "" : " ") + d;
+                }
+            }
+            o << "<path class=\"sewing\" d=\"" << sewing << "\"/>\n";
+            for (const auto& [a, b] : p.opening_marks)
+                o << "<line class=\"notch opening\" x1=\"" << X(a) << "\" y1=\"" << Y(a) << "\" x2=\"" << X(b) << "\" y2=\"" << Y(b) << "\"/>\n";
             for (const auto& [a, b] : p.notches)
                 o << "<line class=\"notch\" x1=\"" << X(a) << "\" y1=\"" << Y(a) << "\" x2=\"" << X(b) << "\" y2=\"" << Y(b) << "\"/>\n";
             o << "<path class=\"grain\" d=\"";

@@ -90,6 +90,10 @@ struct PatternPiece {
     //! off): per flat triangle its corners, in the outline's coordinates, and their paint colours.
     std::vector<std::array<Vec2, 3>> texture;
     std::vector<std::array<Color, 3>> texture_colors;
+    //! The stretches of the sewing line left open for turning and stuffing (pattern/opening.h):
+    //! each a polyline along the outline, in the outline's coordinates, from one end to the
+    //! other; empty when this piece has none.
+    std::vector<std::vector<Vec2>> opening;
 
     //! A point of the flat patch (FlatPatch::uv) in the piece's coordinates: mirrored if
     //! `flipped`, then turned by `turn_rad`.

@@ -202,7 +202,9 @@ void mark_duplicates(std::vector<PatternPiece>& pieces) {
         int mirrored = 0;
         for (std::size_t j = i + 1; j < pieces.size(); ++j) {
             PatternPiece& q = pieces[j];
-            if (q.duplicate_of >= 0 || !(q.color == p.color) || !same_texture(p, q)) continue;
+            // A piece with an opening (pattern/opening_place.h) is printed apart from its twin without.
+            if (q.duplicate_of >= 0 || !(q.color == p.color) || !same_texture(p, q) || p.opening.empty() != q.opening.empty())
+                continue;
             if (congruent(p.outline, q.outline, false, tol)) {
                 q.duplicate_of = static_cast<int>(i);
             } else if (congruent(p.outline, q.outline, true, tol)) {

@@ -11,7 +11,8 @@
 //     (no reliable axis, e.g. a disc), every whole degree is tried.
 //   - mark_duplicates: sets duplicate_of/count/mirrored_pair/count_text as piece.h describes;
 //     pieces with a printed texture (PatternPiece::texture) are duplicates only when their
-//     textures also cover the same area with each colour (within 2 % of the piece's area).
+//     textures also cover the same area with each colour (within 2 % of the piece's area), and a
+//     piece with an opening (PatternPiece::opening) is never the twin of one without.
 #pragma once
 #include <vector>
 

@@ -253,6 +253,9 @@ std::unique_ptr<Command> make_patterns(const StepArgs& a, const Document& doc, c
     }
     // And what would make a piece hard to cut or sew: each stage's check (pattern_check.h).
     for (const std::string& problem : pattern_problems(*set)) ctx.warn(problem);
+    // And an opening too short to turn the toy through (pattern/opening_place.h).
+    for (const ObjectPattern& op : set->objects)
+        for (const std::string& w : op.opening.warnings) ctx.warn(w);
     return std::make_unique<PatternsCommand>(doc.pattern_settings(), after, a.json(), std::move(objects_before),
                                              std::move(objects_after));
 }

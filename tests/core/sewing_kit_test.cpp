@@ -1,0 +1,226 @@
+// tests/core/sewing_kit_test.cpp — issue 24, from pattern to a sewing kit: the opening left for
+// turning and stuffing (pattern/opening_place.h, the `opening` op).
+//
+// The ball: a sphere of radius 30 cut along its outline seen from the front (seam "A", a loop
+// at z = 0 of length 2π·30 ≈ 188.5 mm on the model), into a front and a back hemisphere. Flat, a
+// hemisphere's rim is longer (its pieces strain): the opening is measured as sewn, on the pieces,
+// where the seam's length is the report's flat length of its pairs. The default opening is then
+// min(60, 25 % of the seam), and as the seam
+// lies in the plane z = 0 (neither front nor back), the least visible stretch is at its bottom:
+// centred at y ≈ −30, x ≈ 0. Both hemispheres have it on their sewing line.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+#include <unistd.h>
+
+#include "core/doc/command_registry.h"
+#include "core/doc/document.h"
+#include "core/doc/pattern_build.h"
+#include "core/doc/pattern_cache.h"
+#include "core/doc/project_file.h"
+#include "core/doc/recipe.h"
+#include "core/pattern/pattern_sheet.h"
+#include "core/util/errors.h"
+
+using namespace easytoy;
+using nlohmann::json;
+
+namespace {
+
+std::vector<std::string> step(Document& doc, const json& s) {
+    if (s.at("op") == "view") {
+        run_recipe(doc, {{"easytoy_recipe", 1}, {"steps", {s}}}, {});
+        return {};
+    }
+    std::vector<std::string> warnings;
+    StepContext ctx;
+    ctx.warnings = &warnings;
+    doc.execute(CommandRegistry::builtin().make(s, doc, ctx));
+    return warnings;
+}
+
+void ball(Document& doc, double diameter = 60) {
+    step(doc, {{"op", "view"}, {"preset", "front"}});
+    step(doc, {{"op", "primitive"}, {"id", "ball"}, {"shape", "sphere"}, {"size", {diameter, diameter, diameter}}, {"edge_mm", 2.5}});
+    step(doc, {{"op", "seam"}, {"outline", "ball"}});
+}
+
+double polyline_length(const std::vector<Vec2>& line) {
+    double l = 0;
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) l += norm(line[i + 1] - line[i]);
+    return l;
+}
+
+double distance_to(const std::vector<Vec2>& line, Vec2 q) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+        const Vec2 a = line[i], d = line[i + 1] - a;
+        const double t = std::clamp(dot(q - a, d) / std::max(dot(d, d), 1e-300), 0.0, 1.0);
+        best = std::min(best, norm(q - (a + t * d)));
+    }
+    return best;
+}
+
+std::string refusal(Document& doc, const json& s) {
+    try {
+        step(doc, s);
+    } catch (const InvalidInput& e) {
+        return e.what();
+    }
+    return "(accepted)";
+}
+
+}  // namespace
+
+TEST(Opening, DefaultIsAQuarterOfTheSeamAtTheBallsBottomOnBothPieces) {
+    Document doc;
+    ball(doc);
+    const auto set = cached_patterns(doc);
+    ASSERT_EQ(set->objects.size(), 1u);
+    const ObjectPattern& op = set->objects[0];
+    ASSERT_EQ(op.pieces.size(), 2u);
+    const PlacedOpening& o = op.opening;
+    ASSERT_EQ(o.seam, 0);
+    EXPECT_TRUE(o.is_default);
+    // The seam's sewn length: its one pair's flat lengths (the two hemispheres' rims).
+    const json r = pattern_set_report(*set, doc.pattern_settings());
+    ASSERT_EQ(r.at("pairs").size(), 1u);
+    const double flat = 0.5 * (r["pairs"][0]["lengths_mm"][0].get<double>() + r["pairs"][0]["lengths_mm"][1].get<double>());
+    EXPECT_GT(r["pairs"][0]["length_3d_mm"].get<double>(), 185.0);
+    EXPECT_LT(r["pairs"][0]["length_3d_mm"].get<double>(), 2 * std::numbers::pi * 30 + 0.1);
+    EXPECT_NEAR(o.seam_length_mm, flat, 1e-6 * flat);
+    EXPECT_NEAR(o.length_mm, std::min(60.0, 0.25 * flat), 1e-9);
+    const Vec3 c = op.transform.apply(o.center);
+    EXPECT_LT(c.y, -29.0) << "at the bottom";
+    EXPECT_NEAR(c.x, 0.0, 3.0);
+    EXPECT_TRUE(o.warnings.empty()) << "47 mm on a 60 mm ball";
+    // On both hemispheres, as long on the flat pieces as on the model (the seam keeps its length).
+    ASSERT_EQ(o.patches.size(), 2u);
+    for (const PatternPiece& p : op.pieces) {
+        ASSERT_EQ(p.opening.size(), 1u) << p.name;
+        EXPECT_NEAR(polyline_length(p.opening[0]), o.length_mm, 0.01 * o.length_mm) << p.name;
+        // Along the sewing line (the closed outline).
+        std::vector<Vec2> closed = p.outline;
+        closed.push_back(p.outline.front());
+        for (Vec2 q : p.opening[0]) EXPECT_LT(distance_to(closed, q), 1e-6) << p.name;
+        // No notch strictly inside the opening, and still notches elsewhere on the seam.
+        int inside = 0;
+        for (const Notch& n : p.notches)
+            if (distance_to(p.opening[0], n.position) < 0.05 && norm(n.position - p.opening[0].front()) > 0.5 &&
+                norm(n.position - p.opening[0].back()) > 0.5)
+                ++inside;
+        EXPECT_EQ(inside, 0) << p.name;
+        EXPECT_GE(p.notches.size(), 2u) << p.name;
+    }
+    // The report names it.
+    ASSERT_EQ(r.at("opening").size(), 1u);
+    EXPECT_EQ(r["opening"][0]["object"], "ball");
+    EXPECT_EQ(r["opening"][0]["seam"], "A");
+    EXPECT_EQ(r["opening"][0]["default"], true);
+    EXPECT_EQ(r["opening"][0]["pieces"].size(), 2u);
+}
+
+TEST(Opening, DrawnAsAGapWithEndBarsOnTheSheet) {
+    Document doc;
+    ball(doc);
+    const auto set = cached_patterns(doc);
+    const std::vector<Sheet> sheets = make_sheets(set->pieces, set->layout);
+    int drawn = 0;
+    for (const Sheet& s : sheets)
+        for (const SheetPiece& p : s.pieces) {
+            const PatternPiece& piece = set->pieces[static_cast<std::size_t>(p.piece)];
+            ASSERT_EQ(p.sewing_runs.size(), 1u) << p.name;
+            // The sewing line less the opening: the perimeter minus the gap.
+            double perimeter = 0;
+            for (std::size_t i = 0; i < p.sewing.size(); ++i) perimeter += norm(p.sewing[(i + 1) % p.sewing.size()] - p.sewing[i]);
+            EXPECT_NEAR(polyline_length(p.sewing_runs[0]), perimeter - polyline_length(piece.opening[0]), 0.01) << p.name;
+            // A bar across the line at each end of the gap: it passes through the end.
+            ASSERT_EQ(p.opening_marks.size(), 2u) << p.name;
+            for (const auto& [a, b] : p.opening_marks) {
+                const double to_start = std::min(distance_to({a, b}, p.sewing_runs[0].front()), distance_to({a, b}, p.sewing_runs[0].back()));
+                EXPECT_LT(to_start, 1e-6) << p.name;
+                EXPECT_GT(norm(b - a), 5.0) << "3 mm in, 4 mm out";
+            }
+            EXPECT_TRUE(std::any_of(p.texts.begin(), p.texts.end(), [](const SheetText& t) { return t.text == "leave open"; }));
+            ++drawn;
+        }
+    // Both hemispheres have the opening: printed as two pieces, or as one "cut 2" that has it.
+    const auto printed = std::count_if(set->pieces.begin(), set->pieces.end(), [](const PatternPiece& p) { return p.duplicate_of < 0; });
+    EXPECT_EQ(drawn, int(printed));
+    EXPECT_GE(drawn, 1);
+}
+
+TEST(Opening, TheOpMovesAndResizesItUndoablySavedAndCached) {
+    Document doc;
+    ball(doc);
+    step(doc, {{"op", "opening"}, {"object", "ball"}, {"seam", "A"}, {"at", 0.5}, {"length_mm", 40}});
+    EXPECT_EQ(doc.object("ball").opening, (SeamOpening{"A", 0.5, 40}));
+    auto set = cached_patterns(doc);
+    EXPECT_FALSE(set->objects[0].opening.is_default);
+    EXPECT_DOUBLE_EQ(set->objects[0].opening.length_mm, 40);
+    for (const PatternPiece& p : set->objects[0].pieces) {
+        ASSERT_EQ(p.opening.size(), 1u);
+        EXPECT_NEAR(polyline_length(p.opening[0]), 40, 0.4);
+    }
+    // Saved in the project and read back.
+    const auto path = std::filesystem::temp_directory_path() / ("h24_opening_" + std::to_string(::getpid()) + ".etoy");
+    save_project(doc, path);
+    Document back;
+    load_project(back, path);
+    std::filesystem::remove(path);
+    EXPECT_EQ(back.object("ball").opening, (SeamOpening{"A", 0.5, 40}));
+    // Undo: the default again (and the cache rebuilt for it).
+    ASSERT_TRUE(doc.undo());
+    EXPECT_TRUE(doc.object("ball").opening.seam.empty());
+    set = cached_patterns(doc);
+    EXPECT_TRUE(set->objects[0].opening.is_default);
+    ASSERT_TRUE(doc.redo());
+    EXPECT_DOUBLE_EQ(cached_patterns(doc)->objects[0].opening.length_mm, 40);
+}
+
+TEST(Opening, ShortOnAWideToyWarnsThatTurningIsHard) {
+    Document doc;
+    ball(doc, 100);  // 100 mm wide
+    const auto w20 = step(doc, {{"op", "opening"}, {"object", "ball"}, {"seam", "A"}, {"at", 0.3}, {"length_mm", 20}});
+    ASSERT_EQ(w20.size(), 1u);
+    EXPECT_NE(w20[0].find("hard"), std::string::npos) << w20[0];
+    EXPECT_NE(w20[0].find("30.0 mm"), std::string::npos) << w20[0];
+    EXPECT_TRUE(step(doc, {{"op", "opening"}, {"object", "ball"}, {"seam", "A"}, {"at", 0.3}, {"length_mm", 35}}).empty());
+    Document small;
+    ball(small, 60);  // 60 mm wide: a short opening is fine
+    EXPECT_TRUE(step(small, {{"op", "opening"}, {"object", "ball"}, {"seam", "A"}, {"at", 0.3}, {"length_mm", 20}}).empty());
+}
+
+TEST(Opening, BadInputIsRefusedNamingTheField) {
+    Document doc;
+    ball(doc);
+    auto op = [](json extra) {
+        json s = {{"op", "opening"}, {"object", "ball"}, {"seam", "A"}, {"at", 0.5}, {"length_mm", 40}};
+        for (auto& [k, v] : extra.items()) s[k] = v;
+        return s;
+    };
+    auto has = [](const std::string& msg, const std::string& what) {
+        return msg.find(what) != std::string::npos ? ::testing::AssertionSuccess() : ::testing::AssertionFailure() << msg;
+    };
+    EXPECT_TRUE(has(refusal(doc, op({{"object", "nothing"}})), "nothing"));
+    EXPECT_TRUE(has(refusal(doc, op({{"seam", "Q"}})), "\"seam\""));
+    EXPECT_TRUE(has(refusal(doc, op({{"at", -0.1}})), "\"at\""));
+    EXPECT_TRUE(has(refusal(doc, op({{"at", 1.5}})), "\"at\""));
+    EXPECT_TRUE(has(refusal(doc, op({{"at", 1e308}})), "\"at\""));
+    EXPECT_TRUE(has(refusal(doc, op({{"at", std::nan("")}})), "\"at\""));
+    EXPECT_TRUE(has(refusal(doc, op({{"at", "middle"}})), "\"at\""));
+    EXPECT_TRUE(has(refusal(doc, op({{"length_mm", 0}})), "\"length_mm\""));
+    EXPECT_TRUE(has(refusal(doc, op({{"length_mm", -5}})), "\"length_mm\""));
+    EXPECT_TRUE(has(refusal(doc, op({{"length_mm", 1e308}})), "\"length_mm\""));
+    EXPECT_TRUE(has(refusal(doc, op({{"length_mm", std::nan("")}})), "\"length_mm\""));
+    EXPECT_TRUE(has(refusal(doc, op({{"length_mm", 300}})), "longer than the seam"));
+    EXPECT_TRUE(has(refusal(doc, op({{"colour", 1}})), "colour"));
+    EXPECT_TRUE(doc.object("ball").opening.seam.empty()) << "nothing changed";
+    EXPECT_EQ(doc.history().undo_count(), 2u) << "the primitive and the seam";
+}
