@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/doc/sewing_order.h"
 #include "core/doc/surface_json.h"
 #include "core/ops/progress.h"
 #include "core/pattern/flatten_patches.h"
@@ -228,6 +229,7 @@ nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& 
             {"seams", seams},
             {"pairs", pairs},
             {"opening", openings},
+            {"assembly", sewing_order_json(sewing_order(set))},
             {"layout", {{"fabric_width_mm", set.layout.width_mm}, {"length_mm", set.layout.length_mm}}}};
 }
 

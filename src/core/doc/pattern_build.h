@@ -60,7 +60,8 @@ void write_pattern_file(const PatternSet& set, const PatternSettings& settings, 
 std::string describe_pattern_file(const PatternSet& set, const PatternSettings& settings, const std::string& extension);
 
 //! The report of docs/recipes.md: pieces (area mm², mean and max edge strain), seams (the lengths
-//! of their two sides in mm), settings.
+//! of their two sides in mm), settings, `opening` (pattern/opening_place.h) and `assembly`, the
+//! sewing order (doc/sewing_order.h).
 nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& settings);
 
 }  // namespace easytoy
