@@ -1,5 +1,6 @@
 // tests/core/sewing_kit_test.cpp — issue 24, from pattern to a sewing kit: the opening left for
-// turning and stuffing (pattern/opening_place.h, the `opening` op).
+// turning and stuffing (pattern/opening_place.h, the `opening` op) and the materials
+// (doc/materials.h).
 //
 // The ball: a sphere of radius 30 cut along its outline seen from the front (seam "A", a loop
 // at z = 0 of length 2π·30 ≈ 188.5 mm on the model), into a front and a back hemisphere. Flat, a
@@ -20,6 +21,7 @@
 #include <unistd.h>
 
 #include "core/doc/command_registry.h"
+#include "core/doc/materials.h"
 #include "core/doc/document.h"
 #include "core/doc/pattern_build.h"
 #include "core/doc/pattern_cache.h"
@@ -223,4 +225,43 @@ TEST(Opening, BadInputIsRefusedNamingTheField) {
     EXPECT_TRUE(has(refusal(doc, op({{"colour", 1}})), "colour"));
     EXPECT_TRUE(doc.object("ball").opening.seam.empty()) << "nothing changed";
     EXPECT_EQ(doc.history().undo_count(), 2u) << "the primitive and the seam";
+}
+
+// Materials (doc/materials.h) on a ball of radius 30: its volume is 4/3·π·30³ = 113,097 mm³ (the
+// mesh, inscribed, a little less), its two pieces are nearly round and convex, so each one's
+// cutting line (a round-joined offset by the 6 mm allowance) encloses A + P·w + π·w², and the sewn
+// length is the one seam's, the mean of its two flat sides in the report.
+TEST(Materials, StuffingIsVolumeTimesDensityThreadIsSeamTimesFactor) {
+    Document doc;
+    step(doc, {{"op", "view"}, {"preset", "front"}});
+    step(doc, {{"op", "primitive"}, {"id", "ball"}, {"shape", "sphere"}, {"size", {60, 60, 60}}, {"edge_mm", 1.5}});
+    step(doc, {{"op", "seam"}, {"outline", "ball"}});
+    const auto set = cached_patterns(doc);
+    const json r = pattern_set_report(*set, doc.pattern_settings());
+    const json& m = r.at("materials");
+    const double volume = 4.0 / 3.0 * std::numbers::pi * 30 * 30 * 30;
+    EXPECT_NEAR(m["stuffing"]["grams"].get<double>(), volume / 1000 * kFibreFillGPerCm3, 0.01 * volume / 1000 * kFibreFillGPerCm3);
+    EXPECT_DOUBLE_EQ(m["stuffing"]["density_g_per_cm3"].get<double>(), kFibreFillGPerCm3);
+    const double seam = 0.5 * (r["pairs"][0]["lengths_mm"][0].get<double>() + r["pairs"][0]["lengths_mm"][1].get<double>());
+    EXPECT_NEAR(m["thread"]["sewn_length_mm"].get<double>(), seam, 1e-6 * seam);
+    EXPECT_NEAR(m["thread"]["length_m"].get<double>(), seam * kThreadFactor / 1000, 1e-9);
+    // One colour (the default white), both hemispheres.
+    ASSERT_EQ(m["fabric"].size(), 1u);
+    const json& f = m["fabric"][0];
+    EXPECT_EQ(f["pieces"], 2);
+    double sewn = 0, cut = 0;
+    const double w = doc.pattern_settings().seam_allowance_mm;
+    for (const json& p : r["pieces"]) {
+        sewn += p["area_mm2"].get<double>();
+        cut += p["area_mm2"].get<double>() + p["perimeter_mm"].get<double>() * w + std::numbers::pi * w * w;
+    }
+    EXPECT_NEAR(f["sewn_area_mm2"].get<double>(), sewn, 1e-6 * sewn);
+    EXPECT_NEAR(f["cut_area_mm2"].get<double>(), cut, 0.01 * cut) << "round-joined offset of a convex piece";
+    // Off a 1500 mm roll: both pieces side by side, so at least one piece's height, under two.
+    EXPECT_GT(f["roll_length_mm"].get<double>(), 60.0);
+    EXPECT_LT(f["roll_length_mm"].get<double>(), 2 * std::sqrt(cut));
+    // Sewing by hand takes longer than by machine; the model is stated.
+    EXPECT_GT(m["time"]["hand_minutes"].get<double>(), m["time"]["machine_minutes"].get<double>());
+    EXPECT_GT(m["time"]["machine_minutes"].get<double>(), 0.0);
+    EXPECT_FALSE(m["time"]["model"].get<std::string>().empty());
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/doc/materials.h"
 #include "core/doc/sewing_order.h"
 #include "core/doc/surface_json.h"
 #include "core/ops/progress.h"
@@ -222,6 +223,7 @@ nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& 
                 pairs.push_back(q);
             }
     }
+    const std::vector<SewingStep> steps = sewing_order(set);
     return {{"easytoy_pattern_report", 1},
             {"units", "mm"},
             {"settings", pattern_settings_to_json(settings)},
@@ -229,7 +231,8 @@ nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& 
             {"seams", seams},
             {"pairs", pairs},
             {"opening", openings},
-            {"assembly", sewing_order_json(sewing_order(set))},
+            {"assembly", sewing_order_json(steps)},
+            {"materials", kit_materials_json(kit_materials(set, settings, steps))},
             {"layout", {{"fabric_width_mm", set.layout.width_mm}, {"length_mm", set.layout.length_mm}}}};
 }
 

@@ -61,7 +61,8 @@ std::string describe_pattern_file(const PatternSet& set, const PatternSettings& 
 
 //! The report of docs/recipes.md: pieces (area mm², mean and max edge strain), seams (the lengths
 //! of their two sides in mm), settings, `opening` (pattern/opening_place.h) and `assembly`, the
-//! sewing order (doc/sewing_order.h).
+//! sewing order (doc/sewing_order.h), and `materials`: fabric, thread, stuffing and time
+//! (doc/materials.h).
 nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& settings);
 
 }  // namespace easytoy
