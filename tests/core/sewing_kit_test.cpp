@@ -23,10 +23,12 @@
 #include "core/doc/command_registry.h"
 #include "core/doc/materials.h"
 #include "core/doc/document.h"
+#include "core/doc/kit_pdf.h"
 #include "core/doc/pattern_build.h"
 #include "core/doc/pattern_cache.h"
 #include "core/doc/project_file.h"
 #include "core/doc/recipe.h"
+#include "core/pattern/pattern_pdf.h"
 #include "core/pattern/pattern_sheet.h"
 #include "core/util/errors.h"
 
@@ -264,4 +266,41 @@ TEST(Materials, StuffingIsVolumeTimesDensityThreadIsSeamTimesFactor) {
     EXPECT_GT(m["time"]["hand_minutes"].get<double>(), m["time"]["machine_minutes"].get<double>());
     EXPECT_GT(m["time"]["machine_minutes"].get<double>(), 0.0);
     EXPECT_FALSE(m["time"]["model"].get<std::string>().empty());
+}
+
+// The kit PDF (doc/kit_pdf.h): the instruction pages, then exactly the pattern PDF's pages. Pages
+// are counted in the PDF's own page tree ("/Type /Page" objects, not "/Pages").
+static int pdf_pages(const std::string& pdf) {
+    int n = 0;
+    for (std::size_t at = pdf.find("/Type /Page"); at != std::string::npos; at = pdf.find("/Type /Page", at + 1))
+        if (pdf.compare(at, 12, "/Type /Pages") != 0) ++n;
+    return n;
+}
+
+TEST(KitPdf, InstructionsThenThePatternPages) {
+    Document doc;
+    ball(doc);
+    const auto set = cached_patterns(doc);
+    const std::string kit = kit_pdf(*set, doc.pattern_settings());
+    ASSERT_EQ(kit.compare(0, 5, "%PDF-"), 0);
+    PdfOptions o;
+    o.paper = doc.pattern_settings().paper;
+    const std::string pattern = pattern_pdf(set->pieces, set->layout, o);
+    const int instructions = kit_instruction_pages(*set, doc.pattern_settings());
+    EXPECT_GE(instructions, 1);
+    EXPECT_EQ(pdf_pages(kit), instructions + pdf_pages(pattern));
+    EXPECT_EQ(kit, kit_pdf(*set, doc.pattern_settings())) << "the same design gives the same bytes";
+    // The recipe's export: "kit" only for a PDF.
+    const auto dir = std::filesystem::temp_directory_path() / ("h24_kit_" + std::to_string(::getpid()));
+    RecipeOptions ro;
+    ro.out_dir = dir;
+    run_recipe(doc, {{"easytoy_recipe", 1}, {"steps", {{{"op", "export"}, {"path", "ball_kit.pdf"}, {"kit", true}}}}}, ro);
+    EXPECT_TRUE(std::filesystem::exists(dir / "ball_kit.pdf"));
+    try {
+        run_recipe(doc, {{"easytoy_recipe", 1}, {"steps", {{{"op", "export"}, {"path", "ball.svg"}, {"kit", true}}}}}, ro);
+        ADD_FAILURE() << "a kit SVG was accepted";
+    } catch (const InvalidInput& e) {
+        EXPECT_NE(std::string(e.what()).find("\"kit\""), std::string::npos) << e.what();
+    }
+    std::filesystem::remove_all(dir);
 }

@@ -10,6 +10,7 @@
 #include "core/doc/command_registry.h"
 #include "core/doc/document.h"
 #include "core/doc/pattern_build.h"
+#include "core/doc/kit_pdf.h"
 #include "core/doc/pattern_cache.h"
 #include "core/doc/pick_color.h"
 #include "core/doc/preview_build.h"
@@ -78,7 +79,7 @@ void do_view(Document& doc, const StepArgs& a, const RecipeOptions&, StepReport&
 }
 
 void do_export(Document& doc, const StepArgs& a, const RecipeOptions& o, StepReport& report) {
-    a.allow_only({"path", "object", "preview"});
+    a.allow_only({"path", "object", "preview", "kit"});
     const std::string rel = a.string("path");
     const auto path = resolve_output_path(o.out_dir, rel);
     const std::string ext = mesh_format_of(path);
@@ -93,9 +94,12 @@ void do_export(Document& doc, const StepArgs& a, const RecipeOptions& o, StepRep
     }
     if (ext == "svg" || ext == "pdf" || ext == "dxf" || ext == "png" || ext == "json") {
         if (a.has("object")) throw InvalidInput("a pattern export covers every object with seams: drop \"object\"");
+        const bool kit = a.boolean_or("kit", false);
+        if (kit && ext != "pdf") throw InvalidInput("field \"kit\": the sewing kit is a .pdf, not ." + ext);
         const auto set = cached_patterns(doc);  // reuses the patterns step's pieces when nothing changed
         ensure_parent(path);
-        write_pattern_file(*set, doc.pattern_settings(), path);
+        if (kit) write_file_atomically(path, kit_pdf(*set, doc.pattern_settings()));
+        else write_pattern_file(*set, doc.pattern_settings(), path);
         report.wrote.push_back(rel);
         return;
     }

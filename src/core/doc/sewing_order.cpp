@@ -82,7 +82,8 @@ SewingStep seam_step(const ObjectPattern& op, const SeamWork& w) {
     // Notches are numbered along each stretch (pattern/piece.h): a seam of several stretches
     // says so rather than naming a range that repeats on each.
     const std::string span = s.from_notch.empty()       ? std::string("end to end")
-                             : s.pieces.size() > 1        ? "matching the notches of each stretch (" + s.from_notch + " to " + s.to_notch + ")"
+                             : s.pieces.size() > 1        ? "matching the notches of each stretch (" + s.from_notch +
+                                                              (s.from_notch == s.to_notch ? std::string() : " to " + s.to_notch) + ")"
                              : s.from_notch == s.to_notch ? "through notch " + s.from_notch
                                                           : "from notch " + s.from_notch + " to " + s.to_notch;
     if (w.dart) {

@@ -11,6 +11,7 @@
 
 #include "core/pattern/nest.h"
 #include "core/pattern/pattern_cairo.h"
+#include "core/pattern/pattern_pdf_pages.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
 
@@ -137,20 +138,13 @@ PdfSheets pdf_sheets(const std::vector<PatternPiece>& pieces, const Layout& layo
     return out;
 }
 
-std::string pattern_pdf(const std::vector<PatternPiece>& pieces, const Layout& layout, const PdfOptions& o) {
+void draw_pattern_pages(cairo_t* cr, const std::vector<PatternPiece>& pieces, const Layout& layout, const PdfOptions& o) {
     const PdfSheets nested = pdf_sheets(pieces, layout, o);
     std::vector<Sheet> sheets = nested.sheets;
     trim_to_pieces(sheets);
     const Vec2 paper = paper_size_mm(o);
     const Tiling t = tiling(o);
     const int total = pdf_page_count(nested, o);
-    std::string bytes;
-    cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(append, &bytes, paper.x * kPtPerMm, paper.y * kPtPerMm);
-    // A fixed creation date (cairo writes the clock's otherwise), so the same design always gives
-    // the same bytes, as the project file's entries do.
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "EasyToy");
-    cairo_t* cr = cairo_create(surface);
     int page = 0;
     for (std::size_t si = 0; si < std::max<std::size_t>(sheets.size(), 1); ++si) {
         const Sheet empty{};
@@ -235,11 +229,32 @@ std::string pattern_pdf(const std::vector<PatternPiece>& pieces, const Layout& l
                 cairo_show_page(cr);
             }
     }
+}
+
+cairo_surface_t* pdf_surface(std::string& bytes, const PdfOptions& o) {
+    const Vec2 paper = paper_size_mm(o);
+    cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(append, &bytes, paper.x * kPtPerMm, paper.y * kPtPerMm);
+    // A fixed creation date (cairo writes the clock's otherwise), so the same design always gives
+    // the same bytes, as the project file's entries do.
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "EasyToy");
+    return surface;
+}
+
+void finish_pdf(cairo_t* cr, cairo_surface_t* surface) {
     cairo_destroy(cr);
     cairo_surface_finish(surface);
     const cairo_status_t status = cairo_surface_status(surface);
     cairo_surface_destroy(surface);
     if (status != CAIRO_STATUS_SUCCESS) throw IoError(std::string("pdf: cairo failed: ") + cairo_status_to_string(status));
+}
+
+std::string pattern_pdf(const std::vector<PatternPiece>& pieces, const Layout& layout, const PdfOptions& o) {
+    std::string bytes;
+    cairo_surface_t* surface = pdf_surface(bytes, o);
+    cairo_t* cr = cairo_create(surface);
+    draw_pattern_pages(cr, pieces, layout, o);
+    finish_pdf(cr, surface);
     return bytes;
 }
 
