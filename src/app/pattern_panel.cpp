@@ -13,6 +13,8 @@
 #include <QPainterPath>
 #include <QPushButton>
 #include <QSignalBlocker>
+#include <QTabWidget>
+#include <QTextBrowser>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QWheelEvent>
@@ -26,6 +28,7 @@
 #include "app/color_legend.h"
 #include "app/editor.h"
 #include "app/viewport.h"
+#include "core/doc/kit_pdf.h"
 #include "core/doc/pattern_overlay.h"
 #include "core/pattern/pattern_settings.h"
 #include "core/ops/progress.h"
@@ -204,7 +207,22 @@ void PatternView::paintEvent(QPaintEvent*) {
         }
         p.setPen(QPen(QColor(30, 30, 30), 1, Qt::DashLine));
         p.setBrush(Qt::NoBrush);
-        p.drawPolygon(sew);
+        // The sewing line, with a gap and two bars where the toy is left open (as the exports).
+        const SheetPiece* drawn = nullptr;
+        for (const Sheet& sheet : sheets_)
+            for (const SheetPiece& sp : sheet.pieces)
+                if (sp.piece == pl.piece) drawn = &sp;
+        if (drawn && !drawn->sewing_runs.empty()) {
+            for (const auto& run : drawn->sewing_runs) {
+                QPolygonF line;
+                for (Vec2 q : run) line << t.map(QPointF(q.x, q.y));
+                p.drawPolyline(line);
+            }
+            p.setPen(QPen(QColor(30, 30, 30), 1.6));
+            for (const auto& [a, b] : drawn->opening_marks) p.drawLine(t.map(QPointF(a.x, a.y)), t.map(QPointF(b.x, b.y)));
+        } else {
+            p.drawPolygon(sew);
+        }
         p.setPen(QPen(QColor(180, 40, 40), 1.2));
         for (const Notch& n : piece.notches) {
             const Vec2 a = pl.apply(n.position), b = pl.apply(n.position + 4.0 * n.normal);
@@ -272,8 +290,15 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     auto* body = new QWidget(this);
     auto* v = new QVBoxLayout(body);
     v->setContentsMargins(4, 4, 4, 4);
-    view_ = new PatternView(body);
-    v->addWidget(view_, 1);
+    // The pieces and, in a tab beside them, the sewing kit's instructions (issue 24).
+    auto* tabs = new QTabWidget(body);
+    tabs->setObjectName("pattern_tabs");
+    view_ = new PatternView(tabs);
+    tabs->addTab(view_, tr("Pieces"));
+    instructions_ = new QTextBrowser(tabs);
+    instructions_->setObjectName("instructions");
+    tabs->addTab(instructions_, tr("Instructions"));
+    v->addWidget(tabs, 1);
     auto* row = new QHBoxLayout;
     status_ = new QLabel(body);
     status_->setObjectName("pattern_status");
@@ -578,6 +603,7 @@ void PatternPanel::rebuild() {
     if (!any_seams) {
         set_.reset();
         view_->set_patterns(nullptr);
+        instructions_->clear();
         status_->setText(tr("No seams yet: draw them with the Seam tool (N) or Outline seam (Shift+N)"));
         viewport_.set_highlight({});
         show_strain_on_model();
@@ -603,6 +629,7 @@ void PatternPanel::show_pieces(std::shared_ptr<const PatternSet> set) {
                          .arg(printed)
                          .arg(worst * 100, 0, 'f', 2));
     view_->set_patterns(set_);
+    instructions_->setHtml(QString::fromStdString(kit_instructions_html(*set_, editor_.doc().pattern_settings())));
     highlight(view_->selected());
     show_strain_on_model();
     if (export_waiting_ && !pending_) {
@@ -614,6 +641,7 @@ void PatternPanel::show_pieces(std::shared_ptr<const PatternSet> set) {
 void PatternPanel::show_build_error(const QString& error) {
     set_.reset();
     view_->set_patterns(nullptr);
+    instructions_->clear();
     status_->setText(error);
     show_strain_on_model();
     if (export_waiting_ && !pending_) {  // nothing to export: said where the user looks

@@ -27,6 +27,7 @@ class QComboBox;
 class QPushButton;
 class QSlider;
 class QTimer;
+class QTextBrowser;
 
 namespace easytoy {
 
@@ -156,6 +157,8 @@ private:
     QLabel* status_ = nullptr;
     QCheckBox* heat_ = nullptr;
     QCheckBox* texture_ = nullptr;  //!< PatternSettings::print_texture, as prints_paint() says
+    //! The Instructions tab: the kit's materials, openings and sewing order (doc/kit_pdf.h).
+    QTextBrowser* instructions_ = nullptr;
     //! Whether the patterns print the paint of the visible painted objects (when_painted: if any).
     bool prints_paint() const;
     QTimer* debounce_ = nullptr;

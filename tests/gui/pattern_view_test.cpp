@@ -8,6 +8,8 @@
 #include <QWheelEvent>
 #include <QCheckBox>
 #include <QStatusBar>
+#include <QTabWidget>
+#include <QTextBrowser>
 #include <QtTest>
 
 #include <cmath>
@@ -161,6 +163,39 @@ private slots:
         strain->setChecked(false);
         QVERIFY(w.viewport().legend().empty());
         QCOMPARE(dock->width(), width);
+    }
+    // Issue 24: the Instructions tab beside the pieces shows the kit (the sphere's one seam,
+    // its opening and the ladder-stitched close), and the opening is drawn as a gap in the view.
+    void instructions_tab_and_the_opening() {
+        MainWindow w;
+        QVERIFY(gui_test::show_window(w, 1400, 900));
+        w.action("add_sphere")->trigger();
+        w.editor().select("Sphere");
+        w.action("seam_outline")->trigger();
+        auto* dock = w.findChild<PatternPanel*>("patterns_dock");
+        QVERIFY(dock);
+        if (!dock->isVisible()) w.action("patterns_view")->trigger();
+        dock->raise();
+        QTRY_VERIFY_WITH_TIMEOUT(dock->patterns() != nullptr && !dock->busy(), 20000);
+        auto* tabs = dock->findChild<QTabWidget*>("pattern_tabs");
+        QVERIFY(tabs);
+        QCOMPARE(tabs->count(), 2);
+        QCOMPARE(tabs->tabText(1), QString("Instructions"));
+        auto* text = dock->findChild<QTextBrowser*>("instructions");
+        QVERIFY(text);
+        const QString seam = QString::fromStdString(w.editor().doc().object("Sphere").seams[0].id);
+        const QString plain = text->toPlainText();
+        QVERIFY2(plain.contains("Sew seam " + seam), qPrintable(plain));
+        QVERIFY2(plain.contains("ladder stitch"), qPrintable(plain));
+        QVERIFY2(plain.contains("Stuffing"), qPrintable(plain));
+        tabs->setCurrentIndex(1);
+        QVERIFY(text->isVisible());
+        tabs->setCurrentIndex(0);
+        // Every printed piece of the sphere has the opening: its sheet piece is drawn in runs.
+        bool gap = false;
+        for (const Sheet& s : make_sheets(dock->patterns()->pieces, dock->patterns()->layout))
+            for (const SheetPiece& p : s.pieces) gap = gap || (!p.sewing_runs.empty() && p.opening_marks.size() == 2);
+        QVERIFY(gap);
     }
 };
 

@@ -12,6 +12,7 @@
 #include "core/doc/sewing_order.h"
 #include "core/pattern/pattern_pdf.h"
 #include "core/pattern/pattern_pdf_pages.h"
+#include "core/pattern/pattern_sheet.h"
 
 namespace easytoy {
 
@@ -251,6 +252,31 @@ PdfOptions options_of(const PatternSettings& s) {
 }
 
 }  // namespace
+
+std::string kit_instructions_html(const PatternSet& set, const PatternSettings& settings) {
+    const std::vector<SewingStep> steps = sewing_order(set);
+    const KitMaterials m = kit_materials(set, settings, steps);
+    std::string h = "<h3>Materials</h3><ul>";
+    for (const FabricNeed& f : m.fabric)
+        h += "<li><span style=\"background:" + to_string(f.color) + "\">&nbsp;&nbsp;&nbsp;&nbsp;</span> Fabric " + to_string(f.color) + ": " +
+             std::to_string(f.pieces) + " pieces, " + fmt("%.0f", f.cut_area_mm2 / 100) + " cm² with the allowance, " +
+             fmt("%.0f", f.roll_length_mm) + " mm off a roll " + fmt("%.0f", m.fabric_width_mm) + " mm wide</li>";
+    h += "<li>Thread: " + fmt("%.1f", m.thread_m) + " m (" + fmt("%.0f", m.sewn_length_mm) + " mm of seams × " + fmt("%.0f", kThreadFactor) + ")</li>";
+    h += "<li>Stuffing: " + fmt("%.0f", std::ceil(m.stuffing_g)) + " g of polyester fibre fill (" + fmt("%.0f", m.volume_mm3 / 1000) +
+         " cm³ at " + fmt("%.2f", kFibreFillGPerCm3) + " g/cm³)</li>";
+    h += "<li>Time: about " + fmt("%.0f", m.machine_minutes) + " min by machine, " + fmt("%.0f", m.hand_minutes) + " min by hand</li></ul>";
+    h += "<h3>Openings</h3><ul>";
+    for (const ObjectPattern& op : set.objects) {
+        if (op.opening.seam < 0) continue;
+        h += "<li>" + xml_escape(op.object) + ": " + fmt("%.0f", op.opening.length_mm) + " mm of seam " + xml_escape(op.opening.seam_id) +
+             " left open";
+        for (const std::string& w : op.opening.warnings) h += " — " + xml_escape(w);
+        h += "</li>";
+    }
+    h += "</ul><h3>Sewing order</h3><ol>";
+    for (const SewingStep& s : steps) h += "<li>" + xml_escape(s.text) + "</li>";
+    return h + "</ol>";
+}
 
 int kit_instruction_pages(const PatternSet& set, const PatternSettings& settings) {
     // Measured on a throwaway surface (text widths need a cairo context).

@@ -21,6 +21,10 @@ namespace easytoy {
 
 std::string kit_pdf(const PatternSet& set, const PatternSettings& settings);
 
+//! The same instructions as HTML (the window's Instructions tab): headings, the materials and
+//! openings as lists, the sewing order as a numbered list of the steps' texts. Escaped for HTML.
+std::string kit_instructions_html(const PatternSet& set, const PatternSettings& settings);
+
 //! How many instruction pages kit_pdf puts before the pattern (for the export dialog's sentence).
 int kit_instruction_pages(const PatternSet& set, const PatternSettings& settings);
 
