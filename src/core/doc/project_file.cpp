@@ -385,6 +385,9 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
                     !jp.value("length_mm", nlohmann::json()).is_number())
                     throw IoError(name + ": object \"" + o.id + "\": its opening needs seam, at and length_mm");
                 o.opening = {jp["seam"].get<std::string>(), jp["at"].get<double>(), jp["length_mm"].get<double>()};
+                if (o.opening.seam.empty() || !(o.opening.at >= 0 && o.opening.at <= 1) ||
+                    !(o.opening.length_mm > 0 && std::isfinite(o.opening.length_mm)))
+                    throw IoError(name + ": object \"" + o.id + "\": its opening needs a seam, at from 0 to 1 and length_mm over 0");
             }
             if (jo.contains("paint"))
                 for (const auto& jl : jo["paint"]) o.paint.push_back(paint_layer_from_json(jl));
