@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/mesh/mesh.h"
 #include "core/mesh/pick.h"
@@ -367,16 +368,43 @@ void coarse_own_triangles(const Patch& p, const FlatPatch& flat, const Samples& 
     std::vector<std::uint32_t> id(sm.num_vertices(), kNone);
     std::vector<Vec2> uv(sm.num_vertices());
     // The outline's vertices are kept where they were, though not always as the same handles
-    // (the swap removes a vertex left without faces and adds it again): found by position.
-    std::map<std::array<double, 3>, std::uint32_t> outline_at;
-    for (std::uint32_t v : p.boundary_loops[0]) outline_at[{p.positions[v].x, p.positions[v].y, p.positions[v].z}] = v;
+    // (the swap removes a vertex left without faces and adds it again): found by position. A
+    // dart's two sides lie on each other in 3D, so one position can be two outline vertices: the
+    // one whose neighbours' centroid is nearest that of the re-meshed vertex's is on its side.
+    // (Taking either tied a vertex to both sides of the bird's dart, and the piece fell back to
+    // its own triangles, 4.6 s of preview instead of under 1.)
+    std::map<std::array<double, 3>, std::vector<std::uint32_t>> outline_at;
+    for (std::uint32_t v : p.boundary_loops[0]) outline_at[{p.positions[v].x, p.positions[v].y, p.positions[v].z}].push_back(v);
+    std::map<std::uint32_t, Vec3> side_of;  // per outline vertex sharing its position: its neighbours' centroid
+    for (const auto& [at, vs] : outline_at)
+        if (vs.size() > 1)
+            for (std::uint32_t v : vs) side_of[v] = Vec3{0, 0, 0};
+    if (!side_of.empty()) {
+        std::map<std::uint32_t, int> count;
+        for (const auto& t : p.triangles)
+            for (int k = 0; k < 3; ++k)
+                if (auto it = side_of.find(t[k]); it != side_of.end()) {
+                    it->second = it->second + p.positions[t[(k + 1) % 3]] + p.positions[t[(k + 2) % 3]];
+                    count[t[k]] += 2;
+                }
+        for (auto& [v, c] : side_of) c = (1.0 / std::max(1, count[v])) * c;
+    }
     const MeshPicker picker(design);
     const std::size_t first_new = shell.positions.size();
     for (VertexId v : sm.vertices()) {
         const Vec3 q = work.position(v);
         if (auto it = outline_at.find({q.x, q.y, q.z}); it != outline_at.end()) {
-            id[v.idx()] = samples.corner_id[p.source_vertex[it->second]];
-            uv[v.idx()] = flat.uv[it->second];
+            std::uint32_t w = it->second.front();
+            if (it->second.size() > 1) {
+                Vec3 centroid{0, 0, 0};
+                int n = 0;
+                for (VertexId u : CGAL::vertices_around_target(sm.halfedge(v), sm)) centroid = centroid + work.position(u), ++n;
+                centroid = (1.0 / std::max(1, n)) * centroid;
+                for (std::uint32_t c : it->second)
+                    if (norm(side_of[c] - centroid) < norm(side_of[w] - centroid)) w = c;
+            }
+            id[v.idx()] = samples.corner_id[p.source_vertex[w]];
+            uv[v.idx()] = flat.uv[w];
             continue;
         }
         const SurfaceHit hit = picker.closest_point(q);
@@ -406,6 +434,26 @@ void coarse_own_triangles(const Patch& p, const FlatPatch& flat, const Samples& 
     }
     shell.triangles.insert(shell.triangles.end(), triangles.begin(), triangles.end());
     shell.rest.insert(shell.rest.end(), rest.begin(), rest.end());
+}
+
+// The pieces (piece_of: per triangle) of the triangles that run along an edge in the same
+// direction as another triangle.
+std::vector<std::size_t> pieces_sewn_the_same_way(const SewnShell& shell, const std::vector<std::size_t>& piece_of) {
+    std::vector<std::pair<std::uint64_t, std::size_t>> directed;  // (edge, triangle)
+    directed.reserve(3 * shell.triangles.size());
+    for (std::size_t t = 0; t < shell.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+            directed.push_back({(std::uint64_t{shell.triangles[t][k]} << 32) | shell.triangles[t][(k + 1) % 3], t});
+    std::sort(directed.begin(), directed.end());
+    std::vector<std::size_t> pieces;
+    for (std::size_t i = 1; i < directed.size(); ++i)
+        if (directed[i].first == directed[i - 1].first) {
+            pieces.push_back(piece_of[directed[i].second]);
+            pieces.push_back(piece_of[directed[i - 1].second]);
+        }
+    std::sort(pieces.begin(), pieces.end());
+    pieces.erase(std::unique(pieces.begin(), pieces.end()), pieces.end());
+    return pieces;
 }
 
 }  // namespace
@@ -475,9 +523,24 @@ SewnShell sim_mesh(const std::vector<Patch>& patches, const std::vector<FlatPatc
         }
         SewnShell shell;
         shell.positions = samples.positions;
+        std::vector<std::size_t> piece_of;  // per triangle
         for (std::size_t i = 0; i < patches.size(); ++i) {
             if (own[i]) coarse_own_triangles(patches[i], flats[i], samples, options.edge_mm, shell);
             else mesh_piece(patches[i], flats[i], outlines[i], options.edge_mm, shell);
+            piece_of.resize(shell.triangles.size(), i);
+        }
+        // Re-meshed pieces sewn the wrong way round at a seam (two triangles running along an
+        // edge in the same direction: the bird's beak, two tips 0.2 mm apart either side of its
+        // middle seam) keep their own triangles instead, and the rest stays re-meshed; before,
+        // the whole object fell back to the pattern's 41k triangles and ran for minutes.
+        std::vector<std::size_t> wrong = pieces_sewn_the_same_way(shell, piece_of);
+        wrong.erase(std::remove_if(wrong.begin(), wrong.end(), [&](std::size_t i) { return own[i] != 0; }), wrong.end());
+        if (!wrong.empty()) {
+            for (std::size_t i : wrong) {
+                own[i] = 1;
+                for (std::uint32_t c : outlines[i].stretch) level[c] = kFull;
+            }
+            continue;
         }
         validate_sewn_shell(shell);
         return shell;
