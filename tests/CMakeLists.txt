@@ -71,8 +71,11 @@ endforeach()
 # says so, which the issue allows and patcheck's --strain 0.03 does not.
 # The toys whose outlines are all clean too (no piece crosses itself) are checked for that: the
 # owl since session 17 (its front is searched again when a piece crosses itself).
-set(EASYTOY_CLEAN_OUTLINES bird dinosaur fish octopus owl ring snowman star)
-foreach(toy bear_mesh bird bunny dinosaur elephant fish octopus owl ring snowman star)
+# Session 18: the cat joined both lists when seams were routed through cone tips beside them (its
+# ears had an edge 81 % off); the imported bear joined the clean outlines when a piece laid out
+# in a curl is cut where the curl turns.
+set(EASYTOY_CLEAN_OUTLINES bear_mesh bird cat dinosaur fish octopus owl ring snowman star)
+foreach(toy bear_mesh bird bunny cat dinosaur elephant fish octopus owl ring snowman star)
   set(clean "")
   if(toy IN_LIST EASYTOY_CLEAN_OUTLINES)
     set(clean "--clean-outlines")
