@@ -85,6 +85,14 @@ foreach(toy bear_mesh bird bunny cat dinosaur elephant fish octopus owl ring sno
   set_tests_properties(corpus.${toy} PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})
 endforeach()
 
+# The stuffed preview of a toy whose pieces once made it fall back to the pattern's own triangles
+# (issue 20, session 18: the bird's beak; minutes of preview before, 4 s after).
+foreach(toy bird)
+  add_test(NAME preview.${toy}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/preview_toy.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} ${toy})
+  set_tests_properties(preview.${toy} PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})
+endforeach()
+
 # Random designs (issue 22, item 2): scripts/design-soak builds 50 toys from seed 1 the way users
 # build them (parts inflated or primitives, merged, mirrored, deformed, painted, seams drawn or
 # suggested, patterns with and without auto_darts, undo/redo, save and reopen) and checks every
