@@ -226,7 +226,7 @@ double ShellEnergy::gradient(const Eigen::VectorXd& x, Eigen::VectorXd& g) const
     return e - pressure_ * vol / 6;
 }
 
-void ShellEnergy::hessian(const Eigen::VectorXd& x, double damping, Eigen::SparseMatrix<double>& H) const {
+void ShellEnergy::hessian(const Eigen::VectorXd& x, double damping, Eigen::SparseMatrix<double>& H, bool exact) const {
     if (H.nonZeros() != pattern_.nonZeros()) H = pattern_;
     Eigen::Map<Eigen::VectorXd> values(H.valuePtr(), H.nonZeros());
     values = base_values_;
@@ -251,7 +251,7 @@ void ShellEnergy::hessian(const Eigen::VectorXd& x, double damping, Eigen::Spars
         }};
         local.setZero();
         for (const auto& [M, lambda] : modes) {
-            if (lambda <= 0) continue;
+            if (!exact && lambda <= 0) continue;
             Eigen::Matrix<double, 9, 1> q;
             for (int a = 0; a < 3; ++a) q.segment<3>(3 * a) = M * Eigen::Vector2d(T.b[a][0], T.b[a][1]);
             local.noalias() += (T.area * lambda) * q * q.transpose();

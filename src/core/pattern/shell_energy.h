@@ -11,7 +11,8 @@
 // ½ k·compression_ratio (σ−1)² for σ < 1: tension-field behaviour (a compressed direction
 // wrinkles instead of pushing back), plus ½ k (0.5−σ)² below half the rest length. The membrane Hessian is built from the analytic eigensystem
 // of an isotropic energy of a 3×2 deformation gradient (scaling, twist, flip and the two
-// out-of-plane modes), each eigenvalue clamped at zero, so that block is positive semi-definite;
+// out-of-plane modes), each eigenvalue clamped at zero, so that block is positive semi-definite
+// (or, on request, kept as it is: the exact Hessian, which simulate uses near the solution);
 // the bending Hessian is constant and PSD; the pressure Hessian (skew 3×3 blocks) is exact and
 // indefinite, which the solver's damping handles. The sparse pattern is fixed at construction, so
 // each Hessian assembly writes straight into the matrix's value array.
@@ -36,8 +37,10 @@ public:
     double energy(const Eigen::VectorXd& x) const;
     //! Energy, and the gradient into g (size 3n).
     double gradient(const Eigen::VectorXd& x, Eigen::VectorXd& g) const;
-    //! The Hessian at x in the fixed pattern (full symmetric storage), plus damping·I.
-    void hessian(const Eigen::VectorXd& x, double damping, Eigen::SparseMatrix<double>& H) const;
+    //! The Hessian at x in the fixed pattern (full symmetric storage), plus damping·I. The
+    //! membrane eigenvalues are clamped at zero (PSD) unless `exact`: then they are kept as they
+    //! are, negative where a compressed triangle would buckle, and the matrix may be indefinite.
+    void hessian(const Eigen::VectorXd& x, double damping, Eigen::SparseMatrix<double>& H, bool exact = false) const;
     //! An empty matrix with the Hessian's pattern (analyse it once).
     const Eigen::SparseMatrix<double>& pattern() const { return pattern_; }
     //! Largest principal strain σ₁ − 1 over the triangles at x.

@@ -17,6 +17,15 @@ namespace easytoy {
 
 namespace {
 
+// The Newton matrix: far from the solution the membrane Hessian with its negative eigenvalues
+// clamped to zero (projected Newton: positive semi-definite wherever the fabric is compressed,
+// so every step goes downhill); near it, the exact Hessian, without which the convergence is
+// only linear: on the corpus cat, 58 iterations with the residual shrinking about a sixth each
+// step, against 32 (docs/performance.md). "Near": the residual (relative to the pressure force
+// on a vertex) under kExactBelow, after kExactAfterFullSteps full-length steps in a row.
+constexpr double kExactBelow = 10;
+constexpr int kExactAfterFullSteps = 2;
+
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -176,6 +185,7 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
     std::vector<Eigen::Vector3d> normals(shell.triangles.size());
     SolveStats& prof = result.stats;
     const auto start = Clock::now();
+    int full_steps = 0;  // accepted at full length in a row
     for (int it = 0; it < options.max_iterations; ++it) {
         if (result.residual < options.tolerance) {
             result.converged = true;
@@ -188,9 +198,13 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
         }
         for (std::size_t t = 0; t < shell.triangles.size(); ++t) normals[t] = normal_of(x, shell.triangles[t]);
         bool accepted = false;
+        // Near the solution the step uses the exact Hessian (see kExactBelow); when that is not
+        // positive definite, or its step is not accepted, this iteration falls back to the
+        // projected one.
+        bool exact = full_steps >= kExactAfterFullSteps && result.residual < kExactBelow;
         for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
             auto t0 = Clock::now();
-            energy.hessian(x, mu, H);
+            energy.hessian(x, mu, H, exact);
             prof.assemble_s += since(t0);
             t0 = Clock::now();
             ++prof.factorizations;
@@ -198,7 +212,8 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
                 const bool ok = solver.factorize(H);
                 prof.factor_s += since(t0);
                 if (!ok) {
-                    mu = std::max(10 * mu, mu_min);
+                    if (exact) exact = false;
+                    else mu = std::max(10 * mu, mu_min);
                     continue;
                 }
                 t0 = Clock::now();
@@ -260,8 +275,16 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
             }
             prof.line_search_s += since(t0);
             if (alpha < 1) ++prof.shortened_steps;
+            if (!accepted && exact) {
+                exact = false;
+                continue;
+            }
             if (!accepted) mu = std::max(10 * mu, mu_min);
             else if (alpha == 1) mu = std::max(mu / 4, mu_min);
+            if (accepted) {
+                full_steps = alpha == 1 ? full_steps + 1 : 0;
+                prof.exact_steps += exact;
+            }
         }
         result.iterations = it + 1;
         result.residual = max_vertex_norm(g) / force_ref;

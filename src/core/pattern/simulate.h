@@ -8,7 +8,8 @@
 // (pattern/shell_energy for the energy).
 //
 // Method: Newton's method on the total potential energy with Levenberg–Marquardt damping and an
-// Armijo backtracking line search, the linear systems solved by Eigen's SimplicialLDLT (pattern
+// Armijo backtracking line search (projected Newton far from the solution, the exact Hessian
+// near it: see simulate.cpp), the linear systems solved by Eigen's SimplicialLDLT (pattern
 // analysed once, refactorised each iteration; SimulateOptions::solver picks CHOLMOD's supernodal
 // LLᵀ instead, slower on the preview's meshes of a few thousand triangles: docs/performance.md). Why Newton rather than projective dynamics or
 // XPBD: the acceptance test is a force residual of 1e-4 of the pressure force on fabrics whose
@@ -80,6 +81,7 @@ struct SolveStats {
     int factorizations = 0;       //!< Hessian factorisations (one per damping attempt)
     int energy_evaluations = 0;   //!< energy + gradient evaluations in the line search
     int shortened_steps = 0;      //!< accepted or failed steps the line search cut below 1
+    int exact_steps = 0;          //!< accepted steps with the exact (not projected) Hessian
     double assemble_s = 0, factor_s = 0, solve_s = 0, line_search_s = 0;
     double solve_total_s = 0;     //!< the Newton loop, without validation and deviation
 };
