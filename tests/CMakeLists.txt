@@ -86,8 +86,10 @@ foreach(toy bear_mesh bird bunny cat dinosaur elephant fish octopus owl ring sno
 endforeach()
 
 # The stuffed preview of a toy whose pieces once made it fall back to the pattern's own triangles
-# (issue 20, session 18: the bird's beak; minutes of preview before, 4 s after).
-foreach(toy bird)
+# (issue 20, session 18: the bird's beak; minutes of preview before, 4 s after; session 19: the
+# bunny, whose re-meshed foot had a triangle with two corners at one place: 886 s, not converged,
+# before, 1.8 s after).
+foreach(toy bird bunny)
   add_test(NAME preview.${toy}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/preview_toy.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} ${toy})
   set_tests_properties(preview.${toy} PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})

@@ -134,6 +134,30 @@ TEST(SimMesh, UsableRestKeepsGoodFlatTrianglesAndLaysFlatTheDesignOtherwise) {
     }
 }
 
+// Where the design triangle is itself a needle or a point (two corners at one place) and the flat
+// one is no better, the rest is still one the simulation accepts: counter-clockwise, as long as
+// the design's longest edge, with a small height; validate_sewn_shell takes a shell of it.
+TEST(SimMesh, UsableRestOfADegenerateDesignTriangleIsStillAValidRest) {
+    const std::array<Vec2, 3> flat_point{Vec2{1, 1}, Vec2{1, 1}, Vec2{1, 1}};
+    for (const std::array<Vec3, 3>& design : {std::array<Vec3, 3>{Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{4, 0, 0}},
+                                              std::array<Vec3, 3>{Vec3{0, 0, 0}, Vec3{2, 0, 0}, Vec3{4, 0, 0}},
+                                              std::array<Vec3, 3>{Vec3{1, 2, 3}, Vec3{1, 2, 3}, Vec3{1, 2, 3}}}) {
+        const auto r = usable_rest(design, flat_point);
+        const double longest = std::max({norm(r[1] - r[0]), norm(r[2] - r[1]), norm(r[0] - r[2])});
+        const double design_longest = std::max({norm(design[1] - design[0]), norm(design[2] - design[1]), norm(design[0] - design[2])});
+        EXPECT_NEAR(longest, std::max(design_longest, 1e-3), 1e-9);
+        EXPECT_GT(cross(r[1] - r[0], r[2] - r[0]), 0);
+        // One such triangle in a tetrahedron's shell (the others laid flat from the design).
+        SewnShell shell;
+        shell.positions = {Vec3{0, 0, 0}, Vec3{10, 0, 0}, Vec3{0, 10, 0}, Vec3{0, 0, 10}};
+        shell.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+        for (const auto& t : shell.triangles)
+            shell.rest.push_back(usable_rest({shell.positions[t[0]], shell.positions[t[1]], shell.positions[t[2]]}, flat_point));
+        shell.rest[0] = r;
+        EXPECT_NO_THROW(validate_sewn_shell(shell));
+    }
+}
+
 // A piece whose flat outline crosses itself (a fold the flattening left) cannot be re-meshed in
 // the plane: it is re-meshed in 3D inside its own outline, the stretches round it at full
 // resolution so that its neighbour meets it point for point, its flat points read from the

@@ -35,6 +35,8 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr double kMaxTriangles = 400000;
 // A flat triangle with less than this fraction of its 3D area (or turned over) is no rest shape.
 constexpr double kMinRestAreaRatio = 1e-3;
+// A rest triangle's least height, as a fraction of its longest edge.
+constexpr double kMinRestHeight = 1e-4;
 
 std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
     return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
@@ -263,6 +265,15 @@ double segment_distance(Vec2 q, Vec2 a, Vec2 b) {
     return norm(q - (a + t * d));
 }
 
+// Whether the outline is a simple polygon (CGAL's test, which the CDT needs): no crossing, and
+// also no two samples at one point and no segment touching another, which crossing_stretches
+// does not see.
+bool simple_outline(const Outline& o) {
+    std::vector<K::Point_2> cg;
+    for (Vec2 q : o.points) cg.emplace_back(q.x, q.y);
+    return cg.size() >= 3 && CGAL::is_simple_2(cg.begin(), cg.end(), K());
+}
+
 // Phase 3: one piece. Its outline from the samples, lattice points inside, the CDT, and the
 // triangles with their 3D points and flat rest shapes appended to the shell.
 void mesh_piece(const Patch& p, const FlatPatch& flat, const Outline& o, double edge, SewnShell& shell) {
@@ -270,7 +281,7 @@ void mesh_piece(const Patch& p, const FlatPatch& flat, const Outline& o, double 
     const std::vector<std::uint32_t>& ids = o.ids;
     std::vector<K::Point_2> cg;
     for (Vec2 q : outline) cg.emplace_back(q.x, q.y);
-    if (outline.size() < 3 || !CGAL::is_simple_2(cg.begin(), cg.end(), K()))
+    if (!simple_outline(o))
         throw InvalidInput(piece_label(p) + ": its flat outline crosses itself: the preview needs a piece that can be cut out");
     CDT cdt;
     std::vector<CDT::Vertex_handle> handles;
@@ -521,6 +532,17 @@ SewnShell sim_mesh(const std::vector<Patch>& patches, const std::vector<FlatPatc
                 }
             continue;
         }
+        // An outline that crosses nowhere but is not simple either (it touches itself: design
+        // 178 of the soak, whose whole body fell back to the pattern's 21,714 triangles and ran
+        // for minutes) is not helped by finer samples: that piece keeps its own triangles.
+        bool touching = false;
+        for (std::size_t i = 0; i < patches.size(); ++i)
+            if (!own[i] && !simple_outline(outlines[i])) {
+                own[i] = 1;
+                for (std::uint32_t c : outlines[i].stretch) level[c] = kFull;
+                touching = true;
+            }
+        if (touching) continue;
         SewnShell shell;
         shell.positions = samples.positions;
         std::vector<std::size_t> piece_of;  // per triangle
@@ -548,13 +570,26 @@ SewnShell sim_mesh(const std::vector<Patch>& patches, const std::vector<FlatPatc
 }
 
 std::array<Vec2, 3> usable_rest(const std::array<Vec3, 3>& design, const std::array<Vec2, 3>& flat) {
+    // A rest shape the simulation can use: counter-clockwise, its height at least kMinRestHeight
+    // of its longest edge (validate_sewn_shell refuses far less).
+    auto usable = [](const std::array<Vec2, 3>& r) {
+        const double l2 = std::max({dot(r[1] - r[0], r[1] - r[0]), dot(r[2] - r[1], r[2] - r[1]), dot(r[0] - r[2], r[0] - r[2])});
+        return l2 > 0 && cross(r[1] - r[0], r[2] - r[0]) > kMinRestHeight * l2;
+    };
     const Vec3 e1 = design[1] - design[0], e2 = design[2] - design[0];
     const double area3 = 0.5 * norm(cross(e1, e2));
     const double area2 = 0.5 * cross(flat[1] - flat[0], flat[2] - flat[0]);
-    if (area2 > kMinRestAreaRatio * area3) return flat;
+    if (area2 > kMinRestAreaRatio * area3 && usable(flat)) return flat;
     const double l1 = norm(e1);
-    if (!(l1 > 0)) return flat;
-    return {Vec2{0, 0}, Vec2{l1, 0}, Vec2{dot(e1, e2) / l1, 2 * area3 / l1}};
+    const std::array<Vec2, 3> laid = l1 > 0 ? std::array<Vec2, 3>{Vec2{0, 0}, Vec2{l1, 0}, Vec2{dot(e1, e2) / l1, 2 * area3 / l1}}
+                                            : std::array<Vec2, 3>{Vec2{0, 0}, Vec2{0, 0}, Vec2{0, 0}};
+    if (usable(laid)) return laid;
+    // The design triangle is a needle or a point too (the re-meshing put two of its corners at
+    // one place: the corpus bunny's foot, whose whole preview fell back to the pattern's 32,844
+    // triangles and ran for 15 minutes): its longest edge, and the least height allowed. It
+    // carries next to no area, so it pushes back next to nothing.
+    const double length = std::max({norm(e1), norm(e2), norm(design[2] - design[1]), 1e-3});
+    return {Vec2{0, 0}, Vec2{length, 0}, Vec2{0.5 * length, 2 * kMinRestHeight * length}};
 }
 
 }  // namespace easytoy

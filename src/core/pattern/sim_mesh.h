@@ -47,7 +47,9 @@ SewnShell sim_mesh(const std::vector<Patch>& patches, const std::vector<FlatPatc
 
 //! A triangle's rest shape: its flat corners, or, where the flat triangle has under 1e-3 of its
 //! design area or is turned over (a fold the flattening left), the design triangle laid flat,
-//! so the fabric there is as designed rather than no shape at all.
+//! so the fabric there is as designed rather than no shape at all. Where the design triangle is
+//! a needle or a point too, a needle as long as its longest edge (at least 1 µm) with a height
+//! of 2e-4 of that: never a rest shape validate_sewn_shell refuses.
 std::array<Vec2, 3> usable_rest(const std::array<Vec3, 3>& design, const std::array<Vec2, 3>& flat);
 
 //! The 3D area of the patches, mm² (what sim_edge_for divides into triangles).
