@@ -70,6 +70,21 @@ TEST(Simulate, FeltSphereKeepsItsRadius) {
     EXPECT_LT(r.deviation.hausdorff_mm, 0.03 * R);
 }
 
+// Two neighbouring vertices at one place (what a re-meshing can leave: the corpus bird's rough
+// preview) give the two triangles on their edge no area and no normal. They cannot flip, so the
+// line search must not count them as flipped: it refused every step before, and the solve
+// stalled at its first. The rest shapes (the sphere's own triangles) pull the vertex back out.
+TEST(Simulate, TrianglesWithTwoCornersAtOnePlaceDoNotStallTheSolve) {
+    const double R = 50;
+    SewnShell shell = sphere_shell(R, 6);
+    const auto t = shell.triangles[0];
+    shell.positions[t[1]] = shell.positions[t[0]];
+    const SimulationResult r = simulate(shell, {.fabric = fabric_preset(FabricPreset::Felt), .pressure = stuffing_pressure(1)});
+    EXPECT_TRUE(r.converged) << "residual " << r.residual << " after " << r.iterations;
+    EXPECT_GT(norm(r.positions[t[1]] - r.positions[t[0]]), 1.0);
+    for (const Vec3& p : r.positions) EXPECT_NEAR(norm(p), R, 0.03 * R);
+}
+
 // The inexact (conjugate gradient) Newton steps used for large shells reach the same sphere.
 TEST(Simulate, IterativeStepsKeepTheSphere) {
     const double R = 50;

@@ -258,8 +258,11 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
                 ++prof.energy_evaluations;
                 xt = x + alpha * d;
                 bool flipped = false;
+                // (A triangle with no area yet, two corners at one place, has no side to flip
+                // to: before, it refused every step, and the corpus bird's rough preview stalled
+                // at its first.)
                 for (std::size_t t = 0; t < shell.triangles.size() && !flipped; ++t)
-                    flipped = normal_of(xt, shell.triangles[t]).dot(normals[t]) <= 0;
+                    flipped = normals[t].squaredNorm() > 0 && normal_of(xt, shell.triangles[t]).dot(normals[t]) <= 0;
                 if (flipped) continue;
                 const double et = energy.gradient(xt, gt);
                 if (!std::isfinite(et)) continue;
