@@ -7,6 +7,7 @@
 
 #include "core/pattern/layout.h"
 #include "core/pattern/nest.h"
+#include "core/pattern/nest_roll.h"
 #include "core/pattern/pattern_pdf.h"
 #include "core/pattern/pattern_sheet.h"
 #include "core/util/errors.h"
@@ -104,4 +105,47 @@ TEST(Nest, PdfPrintsNestedPiecesWholeOnFewerPages) {
     PdfOptions tiled = a3;
     tiled.nest = false;
     EXPECT_GT(pdf_page_count(pdf_sheets(pieces, fabric, tiled), tiled), 1);
+}
+
+// The roll (pattern/nest_roll.h, the materials' length to buy). Two right triangles with legs
+// 100 mm across and 150 mm along a 130 mm roll: their boxes (100 wide) cannot go side by side
+// (2 · 100 + 3 gaps > 130), so the box layout stacks them, 2 · (150 + 10) = 320 mm (layout.h:
+// 5 mm on every side of each box). Turned 180° against each other they make a 100 × 150
+// rectangle split by a 5 mm gap along the diagonal, about 106 mm wide: one triangle's height plus
+// a gap at each end, 160 mm, is the least any nesting can use, and what an interlock gives.
+TEST(NestRoll, TrianglesInterlockOnTheRollWhereTheirBoxesStack) {
+    const std::vector<PatternPiece> pieces{triangle("front", 100, 150), triangle("back", 100, 150)};
+    const Layout roll = nest_on_roll(pieces, 130, 5);
+    ASSERT_EQ(roll.placements.size(), 2u);
+    EXPECT_GE(roll.length_mm, 160 - 1e-6);
+    EXPECT_LT(roll.length_mm, 175);
+    LayoutOptions boxes;
+    boxes.fabric_width_mm = 130;
+    boxes.include_duplicates = true;
+    EXPECT_NEAR(layout_pieces(pieces, boxes).length_mm, 320, 1e-6);
+    // The grain stays along the roll: 0 or 180 degrees only; everything on the strip.
+    for (const Placement& p : roll.placements) {
+        EXPECT_TRUE(p.rotation_deg == 0 || p.rotation_deg == 180) << p.rotation_deg;
+        for (Vec2 q : pieces[std::size_t(p.piece)].allowance) {
+            const Vec2 at = p.apply(q);
+            EXPECT_GE(at.x, -1e-3);
+            EXPECT_LE(at.x, 130 + 1e-3);
+            EXPECT_GE(at.y, -1e-3);
+            EXPECT_LE(at.y, roll.length_mm + 1e-3);
+        }
+    }
+}
+
+// Two 100 × 40 rectangles on a 150 mm roll cannot go side by side at 0 or 180 degrees: stacked
+// one gap apart, with a gap at each end, they use 40 + 5 + 40 + 2 · 5 = 95 mm. A piece wider than
+// the roll (at 0 or 180 degrees) is refused, naming it.
+TEST(NestRoll, RectanglesStackAndAPieceWiderThanTheRollIsRefused) {
+    const Layout roll = nest_on_roll({rectangle("a", 100, 40), rectangle("b", 100, 40)}, 150, 5);
+    EXPECT_NEAR(roll.length_mm, 95, 1.0);
+    try {
+        nest_on_roll({rectangle("wide", 200, 40)}, 150, 5);
+        FAIL() << "accepted";
+    } catch (const InvalidInput& e) {
+        EXPECT_NE(std::string(e.what()).find("wide"), std::string::npos) << e.what();
+    }
 }

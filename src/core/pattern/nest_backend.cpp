@@ -17,6 +17,7 @@
 #include <libnest2d/libnest2d.hpp>
 #pragma GCC diagnostic pop
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -30,7 +31,7 @@ libnest2d::Coord units(double mm) { return libnest2d::Coord(std::llround(mm * kU
 }  // namespace
 
 std::vector<Placed> nest(const std::vector<std::vector<std::array<double, 2>>>& polygons, double bin_w_mm,
-                         double bin_h_mm, double gap_mm, int first) {
+                         double bin_h_mm, double gap_mm, int first, bool roll) {
     std::vector<libnest2d::Item> items;
     items.reserve(polygons.size() + 1);
     for (const auto& polygon : polygons) {
@@ -53,6 +54,26 @@ std::vector<Placed> nest(const std::vector<std::vector<std::array<double, 2>>>& 
     // Its default accuracy (0.65) took 0.65 s on the teddy's pieces; 0.3 takes 0.13 s for the
     // same 2 pages (0.3-1.0 and all four corner/centre alignments measured: 2 pages each).
     config.placer_config.accuracy = 0.3f;
+    if (roll) {
+        using Config = libnest2d::NfpPlacer::Config;
+        config.placer_config.rotations = {0.0, libnest2d::Pi};
+        config.placer_config.starting_point = Config::Alignment::BOTTOM_LEFT;
+        // The pile must fit the bin (its size: overfit), then is moved to the bottom left.
+        config.placer_config.alignment = Config::Alignment::BOTTOM_LEFT;
+        const double lo_x = -bin_w_mm / 2 * kUnits, lo_y = -bin_h_mm / 2 * kUnits;
+        const double hi_x = bin_w_mm / 2 * kUnits, hi_y = bin_h_mm / 2 * kUnits;
+        const double scale = bin_h_mm * kUnits;
+        // The lowest top first, then the leftmost; outside the bin costs more than any place in it.
+        config.placer_config.object_function = [=](const libnest2d::Item& item) {
+            const auto bb = item.boundingBox();
+            const double x0 = double(bb.minCorner().X), y0 = double(bb.minCorner().Y);
+            const double x1 = double(bb.maxCorner().X), y1 = double(bb.maxCorner().Y);
+            double score = (y1 - lo_y) / scale + 1e-3 * (x0 - lo_x) / scale;
+            const double out = std::max({0.0, lo_x - x0, x1 - hi_x, lo_y - y0, y1 - hi_y});
+            if (out > 0) score += 10 + out / scale;
+            return score;
+        };
+    }
     try {
         libnest2d::nest(items, bin, units(gap_mm), config);
     } catch (const std::exception& e) {

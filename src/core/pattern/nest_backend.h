@@ -25,8 +25,12 @@ struct Placed {
 };
 
 //! `first`: the index of a polygon placed before all the others (on bin 0), or -1; the others go
-//! largest first.
+//! largest first. `roll`: for a roll of fabric (nest_roll.h) — each polygon at 0 or 180 degrees
+//! only (the grain stays along the bin's height, the roll's length), the first in the bin's
+//! bottom left corner and each next one where its bounding box's top is lowest (then leftmost),
+//! inside the bin, so the pile grows along the roll; without it, pages — every quarter turn,
+//! the pile gathered round the bin's centre (libnest2d's default objective).
 std::vector<Placed> nest(const std::vector<std::vector<std::array<double, 2>>>& polygons, double bin_w_mm,
-                         double bin_h_mm, double gap_mm, int first = -1);
+                         double bin_h_mm, double gap_mm, int first = -1, bool roll = false);
 
 }  // namespace easytoy::nest_backend
