@@ -229,6 +229,41 @@ TEST(Opening, BadInputIsRefusedNamingTheField) {
     EXPECT_EQ(doc.history().undo_count(), 2u) << "the primitive and the seam";
 }
 
+// seam_edit and a saved opening (issue 24's rest, item 2). The ball's outline loop A splits it
+// into front and back; an open seam B down the middle of the front, its ends snapped onto A, splits
+// the front in two. An opening saved on B: removing A leaves B a slit inside one piece (a dart's
+// kind: it joins no two pieces), which cannot hold an opening, so it is dropped with a warning and
+// the default rule takes over. Removing B itself drops it too. Undo brings both back.
+TEST(Opening, SeamEditDropsAnOpeningItLeavesStale) {
+    Document doc;
+    ball(doc);
+    step(doc, {{"op", "seam"}, {"id", "B"}, {"points", {{0, 29.8}, {0, 15}, {0, 0}, {0, -15}, {0, -29.8}}}});
+    ASSERT_EQ(doc.object("ball").seams.size(), 2u);
+    step(doc, {{"op", "opening"}, {"object", "ball"}, {"seam", "B"}, {"at", 0.5}, {"length_mm", 30}});
+    ASSERT_EQ(doc.object("ball").opening.seam, "B");
+    const auto removed_a = step(doc, {{"op", "seam_edit"}, {"object", "ball"}, {"seam", "A"}, {"remove", true}});
+    EXPECT_TRUE(doc.object("ball").opening.seam.empty());
+    ASSERT_EQ(removed_a.size(), 1u);
+    EXPECT_NE(removed_a[0].find("seam B of ball no longer fits"), std::string::npos) << removed_a[0];
+    EXPECT_NE(removed_a[0].find("default rule"), std::string::npos) << removed_a[0];
+    EXPECT_NO_THROW(build_patterns(doc));  // the default: no seam joins two pieces, no opening
+    ASSERT_TRUE(doc.undo());
+    EXPECT_EQ(doc.object("ball").opening.seam, "B");
+    const auto removed_b = step(doc, {{"op", "seam_edit"}, {"object", "ball"}, {"seam", "B"}, {"remove", true}});
+    EXPECT_TRUE(doc.object("ball").opening.seam.empty());
+    ASSERT_EQ(removed_b.size(), 1u);
+    EXPECT_NE(removed_b[0].find("went with the seam"), std::string::npos) << removed_b[0];
+    const PatternSet set = build_patterns(doc);
+    EXPECT_TRUE(set.objects.at(0).opening.is_default);
+    EXPECT_EQ(set.objects[0].opening.seam_id, "A");
+    // An opening the edit leaves fitting stays: back to A and B, the opening on A, remove B.
+    ASSERT_TRUE(doc.undo());
+    ASSERT_TRUE(doc.undo());  // the opening on B
+    step(doc, {{"op", "opening"}, {"object", "ball"}, {"seam", "A"}, {"at", 0.5}, {"length_mm", 40}});
+    EXPECT_TRUE(step(doc, {{"op", "seam_edit"}, {"object", "ball"}, {"seam", "B"}, {"remove", true}}).empty());
+    EXPECT_EQ(doc.object("ball").opening, (SeamOpening{"A", 0.5, 40}));
+}
+
 // Materials (doc/materials.h) on a ball of radius 30: its volume is 4/3·π·30³ = 113,097 mm³ (the
 // mesh, inscribed, a little less), its two pieces are nearly round and convex, so each one's
 // cutting line (a round-joined offset by the 6 mm allowance) encloses A + P·w + π·w², and the sewn

@@ -1,6 +1,6 @@
 // src/core/doc/commands/seam_commands.cpp — sewing lines as commands (issue "2D sewing
 // patterns"): seam draws one on the surface (or takes an object's silhouette as the classic
-// front/back split), seam_edit removes or redraws one. Seams snap to the ends of existing seams
+// front/back split), seam_edit removes one (and a saved opening it leaves stale). Seams snap to the ends of existing seams
 // so loops close; the surface path is projected when the command is made.
 #include <nlohmann/json.hpp>
 
@@ -9,6 +9,8 @@
 #include "core/doc/command_registry.h"
 #include "core/doc/commands/boolean_commands.h"
 #include "core/doc/commands/object_commands.h"
+#include "core/doc/pattern_build.h"
+#include "core/ops/progress.h"
 #include "core/pattern/seam_project.h"
 #include "core/util/errors.h"
 #include "core/util/text.h"
@@ -108,7 +110,42 @@ std::unique_ptr<Command> make_seam(const StepArgs& a, const Document& doc, const
     return std::make_unique<ReplaceObjectsCommand>(std::move(b), std::move(c), a.json(), label);
 }
 
-std::unique_ptr<Command> make_seam_edit(const StepArgs& a, const Document& doc, const StepContext&) {
+// A saved opening (the `opening` op) that the seam edit leaves stale is dropped, with a warning,
+// so that the default rule places the object's opening again: one on the removed seam, or one
+// the object's pieces no longer hold (its seam now a dart, or shorter than the opening: what
+// place_opening refuses). A build that fails for another reason (a piece no longer a disk) is
+// left for the patterns step to report, the opening kept.
+void drop_stale_opening(SceneObject& after, const std::string& removed, const Document& doc, const StepContext& ctx) {
+    if (after.opening.seam.empty()) return;
+    const std::string was = "the opening saved on seam " + after.opening.seam + " of " + after.id;
+    if (after.opening.seam == removed) {
+        after.opening = {};
+        ctx.warn(was + " went with the seam: the default rule places the opening now");
+        return;
+    }
+    if (after.seams.empty()) return;
+    try {
+        build_patterns(std::vector<SceneObject>{after}, doc.pattern_settings(), ctx.progress);
+    } catch (const InvalidInput& e) {
+        SceneObject without = after;
+        without.opening = {};
+        try {
+            build_patterns(std::vector<SceneObject>{without}, doc.pattern_settings(), ctx.progress);
+        } catch (const OperationCancelled&) {
+            throw;
+        } catch (const Error&) {
+            return;  // not the opening's fault
+        }
+        after.opening = {};
+        ctx.warn(was + " no longer fits (" + e.what() + "): the default rule places the opening now");
+    } catch (const OperationCancelled&) {
+        throw;
+    } catch (const Error&) {
+        // A cut that is not into disks: the patterns step says where a seam is needed.
+    }
+}
+
+std::unique_ptr<Command> make_seam_edit(const StepArgs& a, const Document& doc, const StepContext& ctx) {
     a.allow_only({"object", "seam", "remove"});
     const SceneObject& o = doc.object(a.string("object"));
     const std::string id = a.string("seam");
@@ -122,6 +159,7 @@ std::unique_ptr<Command> make_seam_edit(const StepArgs& a, const Document& doc, 
     if (!a.boolean_or("remove", false)) throw InvalidInput("seam_edit needs \"remove\": true");
     SceneObject after = o;
     after.seams.erase(after.seams.begin() + (it - o.seams.begin()));
+    drop_stale_opening(after, id, doc, ctx);
     std::vector<SceneObject> b{o}, c{std::move(after)};
     return std::make_unique<ReplaceObjectsCommand>(std::move(b), std::move(c), a.json(), "Remove seam " + id);
 }
