@@ -45,6 +45,28 @@ areas = sorted(p["area_mm2"] for p in body)
 unpaired = [a for a in areas if not any(b is not a and abs(b / a - 1) < 0.005 for b in areas)]
 assert not unpaired, ("body pieces without a twin", unpaired)
 PY
+# Its face (issue 24): the eyes and inner ears are felt appliqués, each on the piece it is painted
+# on, with its placement dashed there, and the mouth an embroidery line on a muzzle piece; the
+# materials list the felt in the two colours.
+python3 - "$out/teddy_pattern.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+a = {x["name"]: x for x in r["appliques"]}
+assert sorted(a) == ["body eye_left", "body eye_right", "ear_left inner", "ear_right inner"], sorted(a)
+assert all(x["material"] == "felt" and x["allowance_mm"] == 0 for x in a.values()), a
+assert a["ear_left inner"]["piece"].startswith("ear_left "), a["ear_left inner"]
+assert a["body eye_left"]["piece"].startswith("body "), a["body eye_left"]
+# The two eyes mirror each other, so do the inner ears: the same area within 1 %.
+assert abs(a["body eye_left"]["area_mm2"] / a["body eye_right"]["area_mm2"] - 1) < 0.01, a
+assert abs(a["ear_left inner"]["area_mm2"] / a["ear_right inner"]["area_mm2"] - 1) < 0.01, a
+assert [e["layer"] for e in r["embroidery"]] == ["mouth"], r["embroidery"]
+assert r["embroidery"][0]["pieces"][0].startswith("muzzle "), r["embroidery"]
+felt = sorted(f["color"] for f in r["materials"]["appliques"])
+assert felt == ["#2b2b2b", "#e8c89a"], felt
+assert all(f["roll_layout"] == "nested" for f in r["materials"]["fabric"]), r["materials"]["fabric"]
+PY
+grep -q 'class="applique"' "$out/teddy_pattern.svg"
+grep -q 'class="embroidery"' "$out/teddy_pattern.svg"
 # The project reopens and exports the same objects.
 cat > "$out/reopen.json" <<JSON
 {"easytoy_recipe": 1, "steps": [{"op": "open", "path": "teddy.etoy"}, {"op": "export", "path": "again.stl"}]}

@@ -179,6 +179,39 @@ void draw_picture(cairo_t* cr, const PatternSet& set, const SewingStep& s, doubl
     cairo_restore(cr);
 }
 
+// The materials line of an appliqué colour.
+std::string felt_line(const FeltNeed& f) {
+    const bool felt = f.use != KitUse::AppliqueFabric;
+    return std::string(felt ? "Felt " : "Appliqué fabric ") + to_string(f.color) + ": " + std::to_string(f.pieces) + " appliqué" +
+           (f.pieces == 1 ? "" : "s") + ", " + fmt("%.1f", f.cut_area_mm2 / 100) + " cm²" +
+           (felt ? " (cut on the line, no allowance)" : " with 3 mm to turn under") + "; a piece " + fmt("%.0f", f.strip_width_mm) +
+           " × " + fmt("%.0f", f.strip_length_mm) + " mm holds them.";
+}
+
+// One line per appliqué and embroidery line: what goes where.
+std::vector<std::string> face_lines(const PatternSet& set) {
+    std::vector<std::string> out;
+    // A host printed as its twin's mirrored copy is named with the twin it is cut as.
+    auto host_name = [&](int h) {
+        const PatternPiece& p = set.pieces[std::size_t(h)];
+        if (p.duplicate_of < 0) return p.name;
+        return p.name + " (cut as the " + (p.mirrored_pair || set.pieces[std::size_t(p.duplicate_of)].mirrored_pair ? "mirrored " : "") +
+               "copy of " + set.pieces[std::size_t(p.duplicate_of)].name + ")";
+    };
+    for (const KitApplique& a : set.kit.appliques)
+        out.push_back("Appliqué " + a.piece.name + " (" + (a.use == KitUse::AppliqueFabric ? "fabric" : "felt") + " " +
+                      to_string(a.color) + ", " + fmt("%.1f", a.flat_area_mm2 / 100) + " cm²): lay it in its dashed outline on " +
+                      host_name(a.host) + " and " +
+                      (a.use == KitUse::AppliqueFabric ? "slip-stitch it on, the 3 mm turned under." : "blanket- or whip-stitch round its edge."));
+    for (const KitEmbroidery& e : set.kit.embroidery) {
+        std::string on;
+        for (int h : e.hosts) on += (on.empty() ? "" : " and ") + host_name(h);
+        out.push_back("Embroider " + e.object + " " + e.layer + " (" + fmt("%.0f", e.length_mm) + " mm in " + to_string(e.color) +
+                      " thread, " + (e.width_mm >= 2 ? "satin stitch" : "back stitch") + ") along the stitch guide on " + on + ".");
+    }
+    return out;
+}
+
 // The instruction pages; returns how many. With draw false only counts.
 int instructions(cairo_t* cr, const PatternSet& set, const PatternSettings& settings, Vec2 paper, bool draw) {
     const std::vector<SewingStep> steps = sewing_order(set);
@@ -201,8 +234,20 @@ int instructions(cairo_t* cr, const PatternSet& set, const PatternSettings& sett
         }
         w.text("Fabric " + to_string(f.color) + ": " + std::to_string(f.pieces) + " piece" + (f.pieces == 1 ? "" : "s") + ", " +
                    fmt("%.0f", f.cut_area_mm2 / 100) + " cm² with the seam allowance; " + fmt("%.0f", f.roll_length_mm) +
-                   " mm off a roll " + fmt("%.0f", m.fabric_width_mm) + " mm wide (pieces laid out by their bounding boxes).",
+                   " mm off a roll " + fmt("%.0f", m.fabric_width_mm) + " mm wide (" + (f.nested ? "pieces nested by their outlines" : "pieces laid out by their bounding boxes") + ").",
                kTextMm, 6);
+    }
+    for (const FeltNeed& f : m.felt) {
+        w.need(kLineMm * 2);
+        if (draw) {
+            cairo_set_source_rgb(cr, f.color.r / 255.0, f.color.g / 255.0, f.color.b / 255.0);
+            cairo_rectangle(cr, kMarginMm, w.y() + 1.2, 4, 4);
+            cairo_fill_preserve(cr);
+            cairo_set_source_rgb(cr, 0, 0, 0);
+            cairo_set_line_width(cr, 0.2);
+            cairo_stroke(cr);
+        }
+        w.text(felt_line(f), kTextMm, 6);
     }
     w.text("Thread: " + fmt("%.1f", m.thread_m) + " m (" + fmt("%.0f", m.sewn_length_mm) + " mm of seams × " +
            fmt("%.0f", kThreadFactor) + ").", kTextMm, 6);
@@ -223,6 +268,12 @@ int instructions(cairo_t* cr, const PatternSet& set, const PatternSettings& sett
         for (int p : op.opening.patches) pieces += (pieces.empty() ? "" : " and ") + op.pieces[std::size_t(p)].name;
         w.text(op.object + ": " + fmt("%.0f", op.opening.length_mm) + " mm of seam " + op.opening.seam_id + ", between the bars marked \"leave open\" on " + pieces + ".", kTextMm, 6);
         for (const std::string& warning : op.opening.warnings) w.text("Note: " + warning, kTextMm, 10);
+    }
+    if (!set.kit.appliques.empty() || !set.kit.embroidery.empty()) {
+        w.gap(3);
+        w.text("Appliqué and embroidery (before any seam is sewn)", 5, 0, true);
+        for (const std::string& line : face_lines(set)) w.text(line, kTextMm, 6);
+        for (const std::string& warning : set.kit.warnings) w.text("Note: " + warning, kTextMm, 10);
     }
     w.gap(3);
     w.text("Sewing order", 5, 0, true);
@@ -261,6 +312,8 @@ std::string kit_instructions_html(const PatternSet& set, const PatternSettings& 
         h += "<li><span style=\"background:" + to_string(f.color) + "\">&nbsp;&nbsp;&nbsp;&nbsp;</span> Fabric " + to_string(f.color) + ": " +
              std::to_string(f.pieces) + " pieces, " + fmt("%.0f", f.cut_area_mm2 / 100) + " cm² with the allowance, " +
              fmt("%.0f", f.roll_length_mm) + " mm off a roll " + fmt("%.0f", m.fabric_width_mm) + " mm wide</li>";
+    for (const FeltNeed& f : m.felt)
+        h += "<li><span style=\"background:" + to_string(f.color) + "\">&nbsp;&nbsp;&nbsp;&nbsp;</span> " + xml_escape(felt_line(f)) + "</li>";
     h += "<li>Thread: " + fmt("%.1f", m.thread_m) + " m (" + fmt("%.0f", m.sewn_length_mm) + " mm of seams × " + fmt("%.0f", kThreadFactor) + ")</li>";
     h += "<li>Stuffing: " + fmt("%.0f", std::ceil(m.stuffing_g)) + " g of polyester fibre fill (" + fmt("%.0f", m.volume_mm3 / 1000) +
          " cm³ at " + fmt("%.2f", kFibreFillGPerCm3) + " g/cm³)</li>";
@@ -273,7 +326,14 @@ std::string kit_instructions_html(const PatternSet& set, const PatternSettings& 
         for (const std::string& w : op.opening.warnings) h += " — " + xml_escape(w);
         h += "</li>";
     }
-    h += "</ul><h3>Sewing order</h3><ol>";
+    h += "</ul>";
+    if (!set.kit.appliques.empty() || !set.kit.embroidery.empty()) {
+        h += "<h3>Appliqué and embroidery (before any seam)</h3><ul>";
+        for (const std::string& line : face_lines(set)) h += "<li>" + xml_escape(line) + "</li>";
+        for (const std::string& warning : set.kit.warnings) h += "<li>Note: " + xml_escape(warning) + "</li>";
+        h += "</ul>";
+    }
+    h += "<h3>Sewing order</h3><ol>";
     for (const SewingStep& s : steps) h += "<li>" + xml_escape(s.text) + "</li>";
     return h + "</ol>";
 }
@@ -296,7 +356,8 @@ std::string kit_pdf(const PatternSet& set, const PatternSettings& settings) {
     cairo_t* cr = cairo_create(surface);
     instructions(cr, set, settings, paper_size_mm(o), true);
     cairo_identity_matrix(cr);
-    draw_pattern_pages(cr, set.pieces, set.layout, o);
+    const std::vector<PatternPiece> printed = printed_pieces(set);
+    draw_pattern_pages(cr, printed, printed_layout(set, printed), o);
     finish_pdf(cr, surface);
     return bytes;
 }

@@ -9,7 +9,9 @@
 #include <map>
 
 #include "core/pattern/layout.h"
+#include "core/pattern/nest_roll.h"
 #include "core/pattern/sewing_pairs.h"
+#include "core/util/errors.h"
 
 namespace easytoy {
 
@@ -17,7 +19,7 @@ namespace {
 
 std::uint32_t key(Color c) { return (std::uint32_t(c.r) << 16) | (std::uint32_t(c.g) << 8) | c.b; }
 
-// Phase 1: the fabric per colour, each colour's pieces laid out alone on the roll.
+// Phase 1: the fabric per colour, each colour's pieces nested alone on the roll.
 std::vector<FabricNeed> fabric_needs(const PatternSet& set, double width_mm) {
     std::map<std::uint32_t, std::vector<PatternPiece>> by_color;
     for (const PatternPiece& p : set.pieces) {
@@ -36,13 +38,53 @@ std::vector<FabricNeed> fabric_needs(const PatternSet& set, double width_mm) {
             f.cut_area_mm2 += std::abs(polygon_area(p.allowance.empty() ? p.outline : p.allowance));
             f.sewn_area_mm2 += p.area_mm2;
         }
-        LayoutOptions lo;
-        lo.fabric_width_mm = width_mm;
-        lo.include_duplicates = true;
-        f.roll_length_mm = layout_pieces(pieces, lo).length_mm;
+        try {
+            f.roll_length_mm = nest_on_roll(pieces, width_mm, 5).length_mm;
+        } catch (const SolverError&) {
+            LayoutOptions lo;
+            lo.fabric_width_mm = width_mm;
+            lo.include_duplicates = true;
+            f.roll_length_mm = layout_pieces(pieces, lo).length_mm;
+            f.nested = false;
+        }
         out.push_back(f);
     }
     std::stable_sort(out.begin(), out.end(), [](const FabricNeed& a, const FabricNeed& b) { return a.cut_area_mm2 > b.cut_area_mm2; });
+    return out;
+}
+
+// Phase 2: the appliqués per colour and kind, each group laid out alone across a felt sheet.
+std::vector<FeltNeed> felt_needs(const PatternSet& set) {
+    std::map<std::pair<std::uint32_t, int>, std::vector<PatternPiece>> groups;
+    for (const KitApplique& a : set.kit.appliques) groups[{key(a.color), int(a.use)}].push_back(a.piece);
+    std::vector<FeltNeed> out;
+    for (auto& [k, pieces] : groups) {
+        FeltNeed f;
+        f.color = pieces.front().color;
+        f.use = KitUse(k.second);
+        f.pieces = int(pieces.size());
+        double widest = 0;
+        for (const PatternPiece& p : pieces) {
+            f.cut_area_mm2 += std::abs(polygon_area(p.allowance));
+            const auto [lo, hi] = bounds(p.allowance);
+            widest = std::max(widest, hi.x - lo.x);
+        }
+        LayoutOptions lo;
+        lo.fabric_width_mm = std::max(kFeltWidthMm, widest + 10);
+        lo.gap_mm = 3;
+        lo.include_duplicates = true;
+        lo.allow_90 = true;
+        const Layout layout = layout_pieces(pieces, lo);
+        double used_w = 0;
+        for (const Placement& pl : layout.placements) {
+            const PatternPiece& p = pieces[std::size_t(pl.piece)];
+            for (Vec2 q : p.allowance) used_w = std::max(used_w, pl.apply(q).x + lo.gap_mm);
+        }
+        f.strip_width_mm = std::min(lo.fabric_width_mm, used_w);
+        f.strip_length_mm = layout.length_mm;
+        out.push_back(f);
+    }
+    std::stable_sort(out.begin(), out.end(), [](const FeltNeed& a, const FeltNeed& b) { return a.cut_area_mm2 > b.cut_area_mm2; });
     return out;
 }
 
@@ -79,6 +121,7 @@ KitMaterials kit_materials(const PatternSet& set, const PatternSettings& setting
     KitMaterials m;
     m.fabric_width_mm = settings.fabric_width_mm;
     m.fabric = fabric_needs(set, settings.fabric_width_mm);
+    m.felt = felt_needs(set);
     m.sewn_length_mm = sewn_length(set);
     m.thread_m = m.sewn_length_mm * kThreadFactor / 1000.0;
     for (const ObjectPattern& op : set.objects)
@@ -96,7 +139,15 @@ nlohmann::json kit_materials_json(const KitMaterials& m) {
                           {"pieces", f.pieces},
                           {"cut_area_mm2", f.cut_area_mm2},
                           {"sewn_area_mm2", f.sewn_area_mm2},
-                          {"roll_length_mm", f.roll_length_mm}});
+                          {"roll_length_mm", f.roll_length_mm},
+                          {"roll_layout", f.nested ? "nested" : "bounding boxes"}});
+    nlohmann::json felt = nlohmann::json::array();
+    for (const FeltNeed& f : m.felt)
+        felt.push_back({{"color", to_string(f.color)},
+                        {"material", f.use == KitUse::AppliqueFabric ? "fabric" : "felt"},
+                        {"pieces", f.pieces},
+                        {"cut_area_mm2", f.cut_area_mm2},
+                        {"strip_mm", {f.strip_width_mm, f.strip_length_mm}}});
     char model[512];
     std::snprintf(model, sizeof model,
                   "%.1f min to cut each piece; per dart or seam %.0f min to pin plus its length at %.0f mm/s by machine "
@@ -104,6 +155,7 @@ nlohmann::json kit_materials_json(const KitMaterials& m) {
                   "opening ladder-stitched at %.1f mm/s",
                   kCutMinutes, kPinMinutes, kMachineMmPerS, kHandMmPerS, kAttachMinutes, kStuffMinutes, kLadderMmPerS);
     return {{"fabric", fabric},
+            {"appliques", felt},
             {"fabric_width_mm", m.fabric_width_mm},
             {"thread", {{"sewn_length_mm", m.sewn_length_mm}, {"factor", kThreadFactor}, {"length_m", m.thread_m}}},
             {"stuffing",

@@ -153,8 +153,13 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
             if (auto it = settings.seam_allowance_by_piece.find(name); it != settings.seam_allowance_by_piece.end())
                 op.options.piece_allowance_mm[int(p)] = it->second;
         }
+        // The fabric's colours and printed paint: the layers sewn on instead (appliqués,
+        // embroidery: paint/kit_use.h) are left out.
+        std::vector<PaintLayer> printed;
+        for (const PaintLayer& l : o->paint)
+            if (l.kit == KitUse::Print) printed.push_back(l);
         std::unique_ptr<PaintField> field;
-        if (!o->paint.empty()) field = std::make_unique<PaintField>(*o->mesh, o->base_color, o->paint, 0.5);
+        if (!printed.empty()) field = std::make_unique<PaintField>(*o->mesh, o->base_color, printed, 0.5);
         op.options.colors = patch_colors(*o, field.get(), op.cut);
         // The world's up in the object's local frame (normals and directions: the transpose of
         // the inverse is not needed for a direction, the inverse's linear part is).
@@ -167,6 +172,9 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
         op.pieces = build_pieces(op.cut.patches, op.flats, op.options);
         if (print_paint) add_textures(*o, field.get(), op.cut, op.pieces, op.flats);
         op.opening = place_opening(o->id, op.cut, o->seams, op.flats, op.pieces, o->opening, o->transform);
+        KitPaint kit = kit_paint(*o, op.cut, op.flats, op.pieces);
+        if (const std::string bad = check_kit_paint(kit, op.pieces); !bad.empty())
+            throw SolverError("object " + in_quotes(o->id) + ": " + bad);
         mark_duplicates(op.pieces);
         op.options.detect_duplicates = true;
         const int object_index = int(set.objects.size());
@@ -177,6 +185,15 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
             set.pieces.push_back(std::move(piece));
             set.piece_source.emplace_back(object_index, int(p));
         }
+        for (KitApplique& a : kit.appliques) {
+            a.host += offset;
+            set.kit.appliques.push_back(std::move(a));
+        }
+        for (KitEmbroidery& e : kit.embroidery) {
+            for (int& h : e.hosts) h += offset;
+            set.kit.embroidery.push_back(std::move(e));
+        }
+        set.kit.warnings.insert(set.kit.warnings.end(), kit.warnings.begin(), kit.warnings.end());
         done_faces += o->mesh->num_faces();
         set.objects.push_back(std::move(op));
     }
@@ -185,6 +202,32 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
     set.layout = layout_pieces(set.pieces, lo);
     report(0);
     return set;
+}
+
+std::vector<PatternPiece> printed_pieces(const PatternSet& set) {
+    std::vector<PatternPiece> all = set.pieces;
+    for (const KitApplique& a : set.kit.appliques) all.push_back(a.piece);
+    return all;
+}
+
+Layout printed_layout(const PatternSet& set, const std::vector<PatternPiece>& printed) {
+    Layout layout = set.layout;
+    if (set.kit.appliques.empty()) return layout;
+    // The appliqués in a band of their own after the fabric's pieces (they are cut from felt).
+    const std::vector<PatternPiece> small(printed.begin() + std::ptrdiff_t(set.pieces.size()), printed.end());
+    // 10 mm round each (not 5): their names are written under them, wider than an eye.
+    LayoutOptions lo;
+    lo.fabric_width_mm = layout.width_mm;
+    lo.gap_mm = 10;
+    const Layout band = layout_pieces(small, lo);
+    const double gap = 10;
+    for (Placement pl : band.placements) {
+        pl.piece += int(set.pieces.size());
+        pl.offset = pl.offset + Vec2{0, layout.length_mm + gap};
+        layout.placements.push_back(pl);
+    }
+    layout.length_mm += gap + band.length_mm;
+    return layout;
 }
 
 nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& settings) {
@@ -223,6 +266,30 @@ nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& 
                 pairs.push_back(q);
             }
     }
+    nlohmann::json appliques = nlohmann::json::array(), embroidery = nlohmann::json::array();
+    for (const KitApplique& a : set.kit.appliques) {
+        nlohmann::json outline = nlohmann::json::array();
+        for (Vec2 q : a.piece.outline) outline.push_back({q.x, q.y});
+        appliques.push_back({{"object", a.object},
+                             {"layer", a.layer},
+                             {"name", a.piece.name},
+                             {"material", a.use == KitUse::AppliqueFabric ? "fabric" : "felt"},
+                             {"color", to_string(a.color)},
+                             {"piece", set.pieces[std::size_t(a.host)].name},
+                             {"area_mm2", a.flat_area_mm2},
+                             {"allowance_mm", a.allowance_mm},
+                             {"outline_mm", outline}});
+    }
+    for (const KitEmbroidery& e : set.kit.embroidery) {
+        nlohmann::json on = nlohmann::json::array();
+        for (int h : e.hosts) on.push_back(set.pieces[std::size_t(h)].name);
+        embroidery.push_back({{"object", e.object},
+                              {"layer", e.layer},
+                              {"color", to_string(e.color)},
+                              {"width_mm", e.width_mm},
+                              {"length_mm", e.length_mm},
+                              {"pieces", on}});
+    }
     const std::vector<SewingStep> steps = sewing_order(set);
     return {{"easytoy_pattern_report", 1},
             {"units", "mm"},
@@ -231,6 +298,9 @@ nlohmann::json pattern_set_report(const PatternSet& set, const PatternSettings& 
             {"seams", seams},
             {"pairs", pairs},
             {"opening", openings},
+            {"appliques", appliques},
+            {"embroidery", embroidery},
+            {"kit_warnings", set.kit.warnings},
             {"assembly", sewing_order_json(steps)},
             {"materials", kit_materials_json(kit_materials(set, settings, steps))},
             {"layout", {{"fabric_width_mm", set.layout.width_mm}, {"length_mm", set.layout.length_mm}}}};
@@ -245,10 +315,12 @@ std::string describe_pattern_file(const PatternSet& set, const PatternSettings& 
     const bool paint = std::any_of(set.pieces.begin(), set.pieces.end(), [](const PatternPiece& p) { return !p.texture.empty(); });
     std::string pieces = plural(set.pieces.size(), "piece", "pieces") + " to cut";
     if (printed != set.pieces.size()) pieces += " (" + std::to_string(printed) + " printed, the rest are copies)";
+    if (!set.kit.appliques.empty()) pieces += " and " + plural(set.kit.appliques.size(), "appliqué", "appliqués");
     const std::string with_paint = paint ? ", with the paint" : ", without the paint";
     if (ext == ".pdf") {
         const PdfOptions o = pdf_options(settings);
-        return plural(std::size_t(pdf_page_count(pdf_sheets(set.pieces, set.layout, o), o)), "page", "pages") + " of " + paper_name(settings.paper) +
+        const std::vector<PatternPiece> all = printed_pieces(set);
+        return plural(std::size_t(pdf_page_count(pdf_sheets(all, printed_layout(set, all), o), o)), "page", "pages") + " of " + paper_name(settings.paper) +
                " at 1:1 (print at actual size, 100 %; check the 50 mm square on page 1), " + pieces + with_paint + ".";
     }
     if (ext == ".svg") return "An SVG drawing in millimetres at 1:1, " + pieces + with_paint + ".";
@@ -265,10 +337,13 @@ void write_pattern_file(const PatternSet& set, const PatternSettings& settings, 
     if (ext == ".json") {
         bytes = pattern_set_report(set, settings).dump(2) + "\n";
     } else if (ext == ".pdf") {
-        bytes = pattern_pdf(set.pieces, set.layout, pdf_options(settings));
+        const std::vector<PatternPiece> printed = printed_pieces(set);
+        bytes = pattern_pdf(printed, printed_layout(set, printed), pdf_options(settings));
     } else {
-        const std::vector<Sheet> sheets = settings.one_piece_per_page && ext != ".dxf" ? piece_sheets(set.pieces)
-                                                                                     : make_sheets(set.pieces, set.layout);
+        const std::vector<PatternPiece> printed = printed_pieces(set);
+        const std::vector<Sheet> sheets = settings.one_piece_per_page && ext != ".dxf"
+                                              ? piece_sheets(printed)
+                                              : make_sheets(printed, printed_layout(set, printed));
         if (ext == ".svg") bytes = pattern_svg(sheets);
         else if (ext == ".dxf") bytes = pattern_dxf(sheets);
         else if (ext == ".png") bytes = pattern_png(sheets, 4);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/doc/applique_build.h"
 #include "core/doc/document.h"
 #include "core/pattern/flatten.h"
 #include "core/pattern/layout.h"
@@ -36,7 +37,16 @@ struct PatternSet {
     //! For pieces[i]: the object (index into objects) and its patch.
     std::vector<std::pair<int, int>> piece_source;
     Layout layout;
+    //! Every object's appliqués and embroidery lines (doc/applique_build.h), hosts re-indexed
+    //! into `pieces`; their guides are on the host pieces. The appliqué pieces are printed after
+    //! the toy's (printed_pieces), not laid out on its fabric.
+    KitPaint kit;
 };
+
+//! What the pattern exports print: `pieces`, then the appliqué pieces (PatternPiece::applique),
+//! and a layout of them all (the fabric's placements first, the appliqués in a band after it).
+std::vector<PatternPiece> printed_pieces(const PatternSet& set);
+Layout printed_layout(const PatternSet& set, const std::vector<PatternPiece>& printed);
 
 //! Builds the patterns of every visible object that has seams. `progress` gets 0..1 and may
 //! cancel (OperationCancelled). O(faces) per object for the cut plus the flattening.

@@ -17,10 +17,11 @@ PatternSettings shaping(PatternSettings s) {
     return s;
 }
 
-// What the paint field reads of a layer (its id and the drawn points/curve only serve editing).
+// What the paint field and the kit's appliqués read of a layer (the drawn points/curve only serve
+// editing; the id names an appliqué piece).
 bool same_paint(const PaintLayer& a, const PaintLayer& b) {
     return a.kind == b.kind && a.color == b.color && a.width_mm == b.width_mm && a.visible == b.visible &&
-           a.path == b.path;
+           a.kit == b.kit && a.id == b.id && a.path == b.path;
 }
 
 // What the seam cut and the piece names read of a seam.

@@ -72,6 +72,7 @@ nlohmann::json paint_layer_to_json(const PaintLayer& l) {
                         {"view", l.view.to_json()}};
     if (!l.curve.empty()) j["curve"] = l.curve;
     if (!l.points.empty()) j["points"] = points_json(l.points);
+    if (l.kit != KitUse::Print) j["kit"] = kit_use_name(l.kit);
     return j;
 }
 
@@ -91,6 +92,17 @@ PaintLayer paint_layer_from_json(const nlohmann::json& j) {
     if (j.contains("points")) l.points = points_from(j["points"], "points");
     if (l.kind == PaintKind::Curve && l.curve.empty())
         throw InvalidInput("paint layer \"" + l.id + "\" is a curve without a \"curve\"");
+    if (j.contains("kit")) {
+        const std::string kit = get_field<std::string>(j, "kit");
+        for (KitUse u : {KitUse::Print, KitUse::AppliqueFelt, KitUse::AppliqueFabric, KitUse::Embroidery})
+            if (kit == kit_use_name(u)) l.kit = u;
+        if (kit_use_name(l.kit) != kit)
+            throw InvalidInput("paint layer \"" + l.id + "\": kit \"" + kit + "\" is not print, felt, fabric or embroidery");
+        if (is_applique(l.kit) && l.kind != PaintKind::Fill)
+            throw InvalidInput("paint layer \"" + l.id + "\": only a fill can be an appliqué (kit \"" + kit + "\")");
+        if (l.kit == KitUse::Embroidery && l.kind == PaintKind::Fill)
+            throw InvalidInput("paint layer \"" + l.id + "\": a fill cannot be embroidered (kit \"embroidery\")");
+    }
     return l;
 }
 

@@ -13,6 +13,7 @@
 
 #include "core/curve/bspline.h"
 #include "core/mesh/surface_anchor.h"
+#include "core/paint/kit_use.h"
 #include "core/util/geometry.h"
 #include "core/view/camera.h"
 
@@ -30,6 +31,9 @@ struct PaintLayer {
     Color color{0, 0, 0};
     double width_mm = 3;  //!< line width (Curve, Stroke); unused by Fill
     bool visible = true;
+    //! What it becomes in the sewing kit (paint/kit_use.h): printed, an appliqué (fills only) or
+    //! an embroidery line (curves and strokes only); set by the paint_layer op.
+    KitUse kit = KitUse::Print;
 
     //! Curve: the editable spline on the view plane of `view` (mm). Empty for the other kinds.
     BSplineCurve curve;

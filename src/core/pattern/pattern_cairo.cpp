@@ -3,6 +3,8 @@
 
 #include <cairo.h>
 
+#include "core/pattern/guide_ink.h"
+
 namespace easytoy {
 
 void draw_text(cairo_t* cr, double x, double y, double angle, double size_mm, const std::string& text) {
@@ -87,6 +89,36 @@ void draw_sheet(cairo_t* cr, const Sheet& sheet) {
                 cairo_line_to(cr, qb.x, qb.y);
             }
         cairo_stroke(cr);
+        // Appliqué placements dashed, embroidery as a running stitch with a dot at each end, in
+        // their colour (a light one darkened to show on the fabric's fill).
+        for (const PieceGuide& g : p.guides) {
+            const Color c = guide_ink(g.color);
+            cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
+            if (g.closed) path(g.points);
+            else {
+                cairo_new_path(cr);
+                open_path(g.points);
+            }
+            const bool stitch = g.kind == PieceGuide::Kind::Stitch;
+            // Over a white line a little wider, so that a dark mark shows on a dark fabric too.
+            cairo_set_source_rgb(cr, 1, 1, 1);
+            cairo_set_line_width(cr, stitch ? 0.8 : 0.65);
+            cairo_stroke_preserve(cr);
+            cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
+            const double dashes[2] = {stitch ? 1.6 : 2.5, stitch ? 1.0 : 1.5};
+            cairo_set_dash(cr, dashes, 2, 0);
+            cairo_set_line_width(cr, stitch ? 0.5 : 0.35);
+            cairo_stroke(cr);
+            cairo_set_dash(cr, nullptr, 0, 0);
+            if (stitch && g.points.size() >= 2)
+                for (Vec2 end : {g.points.front(), g.points.back()}) {
+                    const Vec2 q = to(end);
+                    cairo_new_sub_path(cr);
+                    cairo_arc(cr, q.x, q.y, 0.6, 0, 6.283185307179586);
+                    cairo_fill(cr);
+                }
+        }
+        cairo_set_source_rgb(cr, 0, 0, 0);
         for (const SheetText& t : p.texts) {
             const Vec2 q = to(t.at);
             draw_text(cr, q.x, q.y, -t.angle, t.size_mm, t.text);

@@ -125,6 +125,8 @@ std::string pattern_dxf(const std::vector<Sheet>& sheets) {
             for (const auto& [a, b] : p.notches) line(a, b);
             for (const auto& [a, b] : p.opening_marks) line(a, b);
             for (const auto& [a, b] : p.grain) line(a, b);
+            // Appliqué placements and embroidery lines: marks to draw, not to cut (colour 5, blue).
+            for (const PieceGuide& g : p.guides) polyline(g.points, 5, g.closed);
             for (const SheetText& t : p.texts) {
                 if (t.text.empty()) continue;
                 w.pair(0, "TEXT");

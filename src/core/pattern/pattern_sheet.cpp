@@ -86,6 +86,14 @@ SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
     // (the notch ticks stay, a label or two fewer is still a pattern; one over another is not).
     std::vector<LabelBox> placed;
     std::vector<std::string> letters;
+    // The appliqué placements and stitch guides first, so that the labels keep off them.
+    for (const PieceGuide& g : p.guides) {
+        std::vector<Vec2> on;
+        for (Vec2 q : g.points) on.push_back(pl.apply(q));
+        if (on.empty()) continue;
+        const auto [lo, hi] = bounds(on);
+        placed.push_back({lo, hi});
+    }
     auto place = [&](SheetText t, bool must) {
         for (double k : {1.0, 0.7}) {
             const LabelBox b = text_box(t.at, t.angle, t.size_mm * k, t.text.size());
@@ -141,6 +149,19 @@ SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
             }
         }
     }
+    // Appliqué placements and embroidery lines (PatternPiece::guides), each with its layer's
+    // name beside it where that is clear of the other labels.
+    for (const PieceGuide& g : p.guides) {
+        PieceGuide placed_guide = g;
+        for (Vec2& q : placed_guide.points) q = pl.apply(q);
+        if (placed_guide.points.empty()) continue;
+        const auto [lo, hi] = bounds(placed_guide.points);
+        const Vec2 at = g.kind == PieceGuide::Kind::Placement
+                            ? Vec2{0.5 * (lo.x + hi.x), lo.y - 3.0}
+                            : placed_guide.points[placed_guide.points.size() / 2] + Vec2{0, -3.0};
+        place({at, 0, 2.0, g.label}, false);
+        s.guides.push_back(std::move(placed_guide));
+    }
     for (const Notch& n : p.notches) {
         const double len = tick;
         const Vec2 a = pl.apply(n.position), d = pl.apply_linear(n.normal);
@@ -151,6 +172,10 @@ SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
     // labels (pattern/label_fit), down to kMinLabelScale of full size on a small or crowded piece.
     std::vector<LabelBox> avoid;
     for (const SheetText& t : s.texts) avoid.push_back(text_box(t.at, t.angle, t.size_mm, t.text.size()));
+    for (const PieceGuide& g : s.guides) {
+        const auto [lo, hi] = bounds(g.points);
+        avoid.push_back({lo - Vec2{1, 1}, hi + Vec2{1, 1}});
+    }
     constexpr double kName = 6, kCount = 4;
     const double width = kTextAdvancePerCap *
                          std::max(kName * static_cast<double>(std::max<std::size_t>(p.name.size(), 1)),
@@ -177,6 +202,13 @@ SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
                 fit = fit_label(s.sewing, avoid, {{from, to}}, width, height, kMinLabelScale);
             }
         }
+    }
+    if (p.applique) {
+        // An appliqué is small (an eye: 6 mm): its name and count go under it on one small line,
+        // inside the 3 mm the PDF's nesting keeps between pieces.
+        const auto [lo, hi] = bounds(s.cutting);
+        s.texts.push_back({{0.5 * (lo.x + hi.x), lo.y - 2.5}, 0, 1.6, p.name + ", " + p.count_text});
+        return s;
     }
     const double k = fit.scale, angle = fit.vertical ? std::numbers::pi / 2 : 0.0;
     const Vec2 up = fit.vertical ? Vec2{-1, 0} : Vec2{0, 1};

@@ -43,6 +43,8 @@ struct SheetPiece {
     //! PatternPiece::texture placed on the sheet (empty: not printed): triangles, corner colours.
     std::vector<std::array<Vec2, 3>> texture;
     std::vector<std::array<Color, 3>> texture_colors;
+    //! PatternPiece::guides placed on the sheet: appliqué placements and embroidery lines.
+    std::vector<PieceGuide> guides;
 };
 
 struct Sheet {

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/pattern/guide_ink.h"
 #include "core/util/atomic_file.h"
 
 namespace easytoy {
@@ -85,6 +86,17 @@ std::string pattern_svg(const std::vector<Sheet>& sheets) {
                 o << "<line class=\"notch opening\" x1=\"" << X(a) << "\" y1=\"" << Y(a) << "\" x2=\"" << X(b) << "\" y2=\"" << Y(b) << "\"/>\n";
             for (const auto& [a, b] : p.notches)
                 o << "<line class=\"notch\" x1=\"" << X(a) << "\" y1=\"" << Y(a) << "\" x2=\"" << X(b) << "\" y2=\"" << Y(b) << "\"/>\n";
+            for (const PieceGuide& g : p.guides) {
+                // Appliqué placements dashed, embroidery as a running stitch (pattern_cairo's marks).
+                std::string d = path(g.points);
+                if (!g.closed) d.resize(d.size() - 2);
+                const bool stitch = g.kind == PieceGuide::Kind::Stitch;
+                // Over a white line a little wider, so that a dark mark shows on a dark fabric too.
+                o << "<path fill=\"none\" stroke=\"#ffffff\" stroke-width=\"" << (stitch ? "0.8" : "0.65") << "\" d=\"" << d << "\"/>\n";
+                o << "<path class=\"" << (stitch ? "embroidery" : "applique") << "\" fill=\"none\" stroke=\""
+                  << rgb(guide_ink(g.color)) << "\" stroke-width=\"" << (stitch ? "0.5" : "0.35")
+                  << "\" stroke-dasharray=\"" << (stitch ? "1.6 1" : "2.5 1.5") << "\" d=\"" << d << "\"/>\n";
+            }
             o << "<path class=\"grain\" d=\"";
             for (const auto& [a, b] : p.grain) o << 'M' << X(a) << ' ' << Y(a) << " L" << X(b) << ' ' << Y(b) << ' ';
             o << "\"/>\n";

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "core/pattern/patch.h"
+#include "core/pattern/piece_guide.h"
 #include "core/util/geometry.h"
 
 namespace easytoy {
@@ -94,6 +95,12 @@ struct PatternPiece {
     //! each a polyline along the outline, in the outline's coordinates, from one end to the
     //! other; empty when this piece has none.
     std::vector<std::vector<Vec2>> opening;
+    //! Appliqué placements and embroidery lines on this piece (pattern/piece_guide.h), in the
+    //! outline's coordinates; empty when the paint has none here.
+    std::vector<PieceGuide> guides;
+    //! An appliqué piece (doc/applique_build.h): cut from felt or fabric in its colour, with no
+    //! seams, notches or grain line; not one of the toy's patches (`patch` is -1).
+    bool applique = false;
 
     //! A point of the flat patch (FlatPatch::uv) in the piece's coordinates: mirrored if
     //! `flipped`, then turned by `turn_rad`.

@@ -168,6 +168,16 @@ bool congruent(const std::vector<Vec2>& a, const std::vector<Vec2>& b_in, bool r
     return false;
 }
 
+// As many appliqué placements and as many stitch guides on both (their shapes mirror each other
+// on a symmetric pair, with the layers' own names: not compared).
+static bool same_guide_kinds(const PatternPiece& a, const PatternPiece& b) {
+    auto count = [](const PatternPiece& p, PieceGuide::Kind k) {
+        return std::count_if(p.guides.begin(), p.guides.end(), [k](const PieceGuide& g) { return g.kind == k; });
+    };
+    return count(a, PieceGuide::Kind::Placement) == count(b, PieceGuide::Kind::Placement) &&
+           count(a, PieceGuide::Kind::Stitch) == count(b, PieceGuide::Kind::Stitch);
+}
+
 // Printed textures of two pieces agree when they use the same colours over the same areas (within
 // 2 % of the piece's area): a mirrored pair of a symmetric toy does, a face painted on one side
 // only does not. Pieces without texture agree.
@@ -202,8 +212,11 @@ void mark_duplicates(std::vector<PatternPiece>& pieces) {
         int mirrored = 0;
         for (std::size_t j = i + 1; j < pieces.size(); ++j) {
             PatternPiece& q = pieces[j];
-            // A piece with an opening (pattern/opening_place.h) is printed apart from its twin without.
-            if (q.duplicate_of >= 0 || !(q.color == p.color) || !same_texture(p, q) || p.opening.empty() != q.opening.empty())
+            // A piece with an opening (pattern/opening_place.h) is printed apart from its twin
+            // without; so is one with appliqué placements or stitch guides (PatternPiece::guides)
+            // its twin lacks: a front ear with its inner ear marked, the back ear without.
+            if (q.duplicate_of >= 0 || !(q.color == p.color) || !same_texture(p, q) || p.opening.empty() != q.opening.empty() ||
+                !same_guide_kinds(p, q))
                 continue;
             if (congruent(p.outline, q.outline, false, tol)) {
                 q.duplicate_of = static_cast<int>(i);

@@ -12,7 +12,8 @@
 //   - mark_duplicates: sets duplicate_of/count/mirrored_pair/count_text as piece.h describes;
 //     pieces with a printed texture (PatternPiece::texture) are duplicates only when their
 //     textures also cover the same area with each colour (within 2 % of the piece's area), and a
-//     piece with an opening (PatternPiece::opening) is never the twin of one without.
+//     piece with an opening (PatternPiece::opening) is never the twin of one without, nor one
+//     with more or fewer appliqué placements or stitch guides (PatternPiece::guides).
 #pragma once
 #include <vector>
 

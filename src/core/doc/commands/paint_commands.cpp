@@ -130,9 +130,38 @@ std::unique_ptr<Command> make_fill(const StepArgs& a, const Document& doc, const
     return naming_field("region", [&] { return add_layer(a, o, std::move(l), "Fill", ctx); });
 }
 
+// "applique": true or "felt" (no allowance), "fabric" (3 mm turned under), false (printed again).
+KitUse applique_use(const StepArgs& a, const PaintLayer& l, const SceneObject& o) {
+    const nlohmann::json& v = a.json()["applique"];
+    KitUse use = KitUse::Print;
+    if (v.is_boolean()) use = v.get<bool>() ? KitUse::AppliqueFelt : KitUse::Print;
+    else if (v.is_string() && v.get<std::string>() == "felt") use = KitUse::AppliqueFelt;
+    else if (v.is_string() && v.get<std::string>() == "fabric") use = KitUse::AppliqueFabric;
+    else throw InvalidInput("must be true, false, \"felt\" or \"fabric\"");
+    if (use == KitUse::Print) return l.kit == KitUse::Embroidery ? l.kit : KitUse::Print;
+    if (l.kind != PaintKind::Fill)
+        throw InvalidInput("layer " + in_quotes(l.id) + " is not a fill: only a filled region can be cut as an appliqué");
+    if (l.path.size() < 3)
+        throw InvalidInput("layer " + in_quotes(l.id) + " of object " + in_quotes(o.id) +
+                           " is empty (no painted region on the surface): there is nothing to cut");
+    return use;
+}
+
+KitUse embroidery_use(const StepArgs& a, const PaintLayer& l, const SceneObject& o) {
+    const nlohmann::json& v = a.json()["embroidery"];
+    if (!v.is_boolean()) throw InvalidInput("must be true or false");
+    if (!v.get<bool>()) return l.kit == KitUse::Embroidery ? KitUse::Print : l.kit;
+    if (l.kind == PaintKind::Fill)
+        throw InvalidInput("layer " + in_quotes(l.id) + " is a fill: only a paint curve or stroke can be embroidered");
+    if (l.path.size() < 2)
+        throw InvalidInput("layer " + in_quotes(l.id) + " of object " + in_quotes(o.id) +
+                           " is empty (no painted line on the surface): there is nothing to stitch");
+    return KitUse::Embroidery;
+}
+
 std::unique_ptr<Command> make_paint_layer(const StepArgs& a, const Document& doc, const StepContext& ctx) {
     a.allow_only({"object", "layer", "remove", "visible", "color", "width", "move_to", "move_point", "to",
-                  "insert_at", "remove_point"});
+                  "insert_at", "remove_point", "applique", "embroidery"});
     const SceneObject& o = doc.object(a.string("object"));
     const std::string id = a.string("layer");
     auto it = std::find_if(o.paint.begin(), o.paint.end(), [&](const PaintLayer& l) { return l.id == id; });
@@ -160,6 +189,16 @@ std::unique_ptr<Command> make_paint_layer(const StepArgs& a, const Document& doc
         if (a.has("color")) {
             l.color = step_color(a, doc);
             label = "Colour of " + id;
+            ++edits;
+        }
+        if (a.has("applique")) {
+            l.kit = naming_field("applique", [&] { return applique_use(a, l, o); });
+            label = is_applique(l.kit) ? "Appliqué " + id : "Print " + id;
+            ++edits;
+        }
+        if (a.has("embroidery")) {
+            l.kit = naming_field("embroidery", [&] { return embroidery_use(a, l, o); });
+            label = l.kit == KitUse::Embroidery ? "Embroider " + id : "Print " + id;
             ++edits;
         }
         if (a.has("width")) {
@@ -207,7 +246,7 @@ std::unique_ptr<Command> make_paint_layer(const StepArgs& a, const Document& doc
         }
         if (!edits)
             throw InvalidInput("paint_layer needs one of \"remove\", \"visible\", \"color\", \"width\", \"move_to\", "
-                               "\"move_point\", \"insert_at\", \"remove_point\"");
+                               "\"move_point\", \"insert_at\", \"remove_point\", \"applique\", \"embroidery\"");
         if (reproject) {
             try {
                 rebuild_path(l, *o.mesh, o.transform, paint_spacing_mm(l));

@@ -256,6 +256,8 @@ std::unique_ptr<Command> make_patterns(const StepArgs& a, const Document& doc, c
     // And an opening too short to turn the toy through (pattern/opening_place.h).
     for (const ObjectPattern& op : set->objects)
         for (const std::string& w : op.opening.warnings) ctx.warn(w);
+    // And an appliqué cut off at a seam, an embroidery line across one (doc/applique_build.h).
+    for (const std::string& w : set->kit.warnings) ctx.warn(w);
     return std::make_unique<PatternsCommand>(doc.pattern_settings(), after, a.json(), std::move(objects_before),
                                              std::move(objects_after));
 }
