@@ -1,5 +1,6 @@
 #include "app/paint_layers_panel.h"
 
+#include <QCheckBox>
 #include <QHBoxLayout>
 #include <QListWidget>
 #include <QPainter>
@@ -51,7 +52,22 @@ PaintLayersPanel::PaintLayersPanel(Editor& editor, PaintState& state, QWidget* p
     remove_->setToolTip(tr("Remove the layer (undo brings it back)"));
     for (QPushButton* b : {raise_, lower_, remove_}) row->addWidget(b);
     v->addLayout(row);
+    kit_ = new QCheckBox(tr("Appliqué piece (felt)"), body);
+    kit_->setObjectName("paint_layer_kit");
+    v->addWidget(kit_);
     setWidget(body);
+    connect(kit_, &QCheckBox::clicked, this, [this](bool on) {
+        const SceneObject* o = editor_.selected_object();
+        const std::string id = current_layer();
+        if (!o || id.empty()) return;
+        for (const PaintLayer& l : o->paint)
+            if (l.id == id)
+                editor_.run_step({{"op", "paint_layer"},
+                                  {"object", o->id},
+                                  {"layer", id},
+                                  {l.kind == PaintKind::Fill ? "applique" : "embroidery", on}});
+        update_kit_box();  // a refused step leaves the box as the layer is
+    });
 
     connect(raise_, &QPushButton::clicked, this, [this] { step("move_to", +1); });
     connect(lower_, &QPushButton::clicked, this, [this] { step("move_to", -1); });
@@ -87,6 +103,7 @@ PaintLayersPanel::PaintLayersPanel(Editor& editor, PaintState& state, QWidget* p
         raise_->setEnabled(any && list_->currentRow() > 0);
         lower_->setEnabled(any && list_->currentRow() + 1 < list_->count());
         remove_->setEnabled(any);
+        update_kit_box();
     });
     connect(&editor_, &Editor::selection_changed, this, &PaintLayersPanel::refresh);
     connect(&editor_, &Editor::changed, this, [this](const ChangeEvent&) { refresh(); });
@@ -124,8 +141,10 @@ void PaintLayersPanel::refresh() {
     const SceneObject* o = editor_.selected_object();
     if (o) {
         for (auto it = o->paint.rbegin(); it != o->paint.rend(); ++it) {
-            auto* item = new QListWidgetItem(color_icon(it->color),
-                                             QString("%1 (%2)").arg(QString::fromStdString(it->id), kind_text(it->kind)));
+            QString kind = kind_text(it->kind);
+            if (is_applique(it->kit)) kind += tr(", appliqué");
+            else if (it->kit == KitUse::Embroidery) kind += tr(", embroidery");
+            auto* item = new QListWidgetItem(color_icon(it->color), QString("%1 (%2)").arg(QString::fromStdString(it->id), kind));
             item->setData(Qt::UserRole, QString::fromStdString(it->id));
             item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
             item->setCheckState(it->visible ? Qt::Checked : Qt::Unchecked);
@@ -138,7 +157,24 @@ void PaintLayersPanel::refresh() {
     raise_->setEnabled(any && list_->currentRow() > 0);
     lower_->setEnabled(any && list_->currentRow() + 1 < list_->count());
     remove_->setEnabled(any);
+    update_kit_box();
     setWindowTitle(o ? tr("Paint layers: %1").arg(QString::fromStdString(o->id)) : tr("Paint layers"));
+}
+
+void PaintLayersPanel::update_kit_box() {
+    const SceneObject* o = editor_.selected_object();
+    const std::string id = current_layer();
+    const PaintLayer* layer = nullptr;
+    if (o)
+        for (const PaintLayer& l : o->paint)
+            if (l.id == id) layer = &l;
+    kit_->setEnabled(layer != nullptr);
+    const bool fill = !layer || layer->kind == PaintKind::Fill;
+    kit_->setText(fill ? tr("Appliqué piece (felt)") : tr("Embroidery line"));
+    kit_->setToolTip(fill ? tr("Cut this fill from felt in its colour and sew it on: printed as a piece of its own, "
+                               "its outline dashed on the piece it lies on")
+                          : tr("Stitch this line: printed as a stitch guide on the pieces it crosses"));
+    kit_->setChecked(layer && (fill ? is_applique(layer->kit) : layer->kit == KitUse::Embroidery));
 }
 
 }  // namespace easytoy

@@ -1,9 +1,12 @@
 // src/app/paint_layers_panel.h — the paint layers of the selected object, top first: tick to show
 // or hide, Raise/Lower to reorder, Delete to remove, double-click a paint curve to edit its
-// control points (the view turns to the one it was drawn in). Every change is a paint_layer step.
+// control points (the view turns to the one it was drawn in); the Kit box makes a fill an appliqué
+// piece (felt) or a curve or stroke an embroidery line (issue 24). Every change is a paint_layer
+// step.
 #pragma once
 #include <QDockWidget>
 
+class QCheckBox;
 class QListWidget;
 class QPushButton;
 
@@ -26,11 +29,14 @@ signals:
 private:
     std::string current_layer() const;
     void step(const char* field, int value_or_flag);
+    //! The Kit box for the current layer: its label by the layer's kind, ticked by its KitUse.
+    void update_kit_box();
 
     Editor& editor_;
     PaintState& state_;
     QListWidget* list_ = nullptr;
     QPushButton *raise_ = nullptr, *lower_ = nullptr, *remove_ = nullptr;
+    QCheckBox* kit_ = nullptr;
     bool filling_ = false;
 };
 

@@ -223,6 +223,16 @@ void PatternView::paintEvent(QPaintEvent*) {
         } else {
             p.drawPolygon(sew);
         }
+        // Appliqué placements (dashed) and embroidery lines (dotted), in their colours.
+        if (drawn)
+            for (const PieceGuide& g : drawn->guides) {
+                QPolygonF line;
+                for (Vec2 q : g.points) line << t.map(QPointF(q.x, q.y));
+                const bool stitch = g.kind == PieceGuide::Kind::Stitch;
+                p.setPen(QPen(QColor(g.color.r, g.color.g, g.color.b), stitch ? 1.6 : 1.2, stitch ? Qt::DotLine : Qt::DashLine));
+                if (g.closed) p.drawPolygon(line);
+                else p.drawPolyline(line);
+            }
         p.setPen(QPen(QColor(180, 40, 40), 1.2));
         for (const Notch& n : piece.notches) {
             const Vec2 a = pl.apply(n.position), b = pl.apply(n.position + 4.0 * n.normal);

@@ -4,6 +4,7 @@
 // eyedropper picks a colour; the Seam tool and Outline seam add seams, and the Patterns dock
 // builds the pieces on its worker thread without blocking the window.
 #include <QAction>
+#include <QCheckBox>
 #include <QApplication>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -220,6 +221,32 @@ private slots:
         QCOMPARE(list->count(), 2);
         list->item(1)->setCheckState(Qt::Unchecked);  // top first: row 1 is the fill
         QVERIFY(!w.editor().doc().object("Sphere").paint[0].visible);
+        list->item(1)->setCheckState(Qt::Checked);
+        // The Kit box (issue 24): the fill becomes a felt appliqué, the stroke an embroidery line;
+        // each click is one undoable paint_layer step.
+        auto* kit = w.findChild<QCheckBox*>("paint_layer_kit");
+        QVERIFY(kit);
+        list->setCurrentRow(1);
+        QCOMPARE(kit->text(), QString("Appliqué piece (felt)"));
+        QVERIFY(kit->isEnabled() && !kit->isChecked());
+        kit->click();
+        QCOMPARE(w.editor().doc().object("Sphere").paint[0].kit, KitUse::AppliqueFelt);
+        QVERIFY(kit->isChecked());
+        QVERIFY(list->item(1)->text().contains("appliqué"));
+        list->setCurrentRow(0);
+        QCOMPARE(kit->text(), QString("Embroidery line"));
+        QVERIFY(!kit->isChecked());
+        kit->click();
+        QCOMPARE(w.editor().doc().object("Sphere").paint[1].kit, KitUse::Embroidery);
+        if (const QByteArray dir = qgetenv("EASYTOY_SHOT_DIR"); !dir.isEmpty()) {
+            auto* dock = w.findChild<QDockWidget*>("paint_layers_dock");
+            QVERIFY(dock);
+            QVERIFY(dock->grab().toImage().save(QString::fromLocal8Bit(dir) + "/paint-layers-kit.png"));
+        }
+        QVERIFY(w.editor().undo());
+        QCOMPARE(w.editor().doc().object("Sphere").paint[1].kit, KitUse::Print);
+        QVERIFY(!kit->isChecked());
+        QCOMPARE(w.editor().doc().object("Sphere").paint[0].kit, KitUse::AppliqueFelt);
     }
 
     void seams_make_pieces_in_the_patterns_dock() {
