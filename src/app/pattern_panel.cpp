@@ -30,6 +30,7 @@
 #include "app/viewport.h"
 #include "core/doc/kit_pdf.h"
 #include "core/doc/pattern_overlay.h"
+#include "core/pattern/opening_drag.h"
 #include "core/pattern/pattern_settings.h"
 #include "core/ops/progress.h"
 #include "core/util/errors.h"
@@ -125,14 +126,38 @@ void PatternView::keyPressEvent(QKeyEvent* event) {
 
 void PatternView::mouseDoubleClickEvent(QMouseEvent*) { fit(); }
 
+QPointF PatternView::to_widget(Vec2 sheet_mm) const { return sheet_transform().map(QPointF(sheet_mm.x, sheet_mm.y)); }
+
 void PatternView::mouseMoveEvent(QMouseEvent* event) {
+    if (dragging_opening_ >= 0) {
+        drag_to_ = event->position();
+        update();
+        return;
+    }
     if (!panning_) return;
     pan_ += event->position() - drag_from_;
     drag_from_ = event->position();
     update();
 }
 
-void PatternView::mouseReleaseEvent(QMouseEvent*) { panning_ = false; }
+void PatternView::mouseReleaseEvent(QMouseEvent* event) {
+    panning_ = false;
+    if (dragging_opening_ < 0 || !set_) return;
+    const int piece = dragging_opening_;
+    dragging_opening_ = -1;
+    update();
+    // The release point in the piece's coordinates: the placement undone (p = R⁻¹(s − offset)).
+    for (const Placement& pl : set_->layout.placements) {
+        if (pl.piece != piece) continue;
+        bool ok = false;
+        const QPointF s = sheet_transform().inverted(&ok).map(event->position());
+        if (!ok) return;
+        const double a = -pl.rotation_deg * std::numbers::pi / 180;
+        const Vec2 d{s.x() - pl.offset.x, s.y() - pl.offset.y};
+        emit opening_dragged(piece, {std::cos(a) * d.x - std::sin(a) * d.y, std::sin(a) * d.x + std::cos(a) * d.y});
+        return;
+    }
+}
 
 QTransform PatternView::fitted_transform() const {
     if (!set_ || set_->layout.width_mm <= 0) return {};
@@ -259,6 +284,11 @@ void PatternView::paintEvent(QPaintEvent*) {
                 p.drawText(QPointF(-w / 2, 0), s);
                 p.restore();
             }
+    if (dragging_opening_ >= 0) {  // where the opening's centre will go (its seam's nearest point)
+        p.setPen(QPen(QColor(200, 40, 40), 2));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(drag_to_, 6, 6);
+    }
     p.setPen(QColor(90, 90, 90));
     p.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignTop | Qt::AlignRight,
                tr("fabric %1 mm wide, %2 mm used").arg(set_->layout.width_mm, 0, 'f', 0).arg(set_->layout.length_mm, 0, 'f', 0));
@@ -276,6 +306,23 @@ void PatternView::mousePressEvent(QMouseEvent* event) {
     }
     if (!set_) return;
     const QTransform t = sheet_transform();
+    // A press on an opening's gap (within 8 px) starts dragging it along its seam.
+    for (const Placement& pl : set_->layout.placements)
+        for (const auto& line : set_->pieces[std::size_t(pl.piece)].opening) {
+            const QPolygonF gap = t.map(placed(line, pl));
+            for (int i = 0; i + 1 < gap.size(); ++i) {
+                const QPointF a = gap[i], d = gap[i + 1] - a, q = event->position() - a;
+                const double dd = QPointF::dotProduct(d, d);
+                const double u = dd > 0 ? std::clamp(QPointF::dotProduct(q, d) / dd, 0.0, 1.0) : 0.0;
+                const QPointF off = q - u * d;
+                if (std::hypot(off.x(), off.y()) <= 8) {
+                    dragging_opening_ = pl.piece;
+                    drag_to_ = event->position();
+                    update();
+                    return;
+                }
+            }
+        }
     for (const Placement& pl : set_->layout.placements) {
         const QPolygonF cut = t.map(placed(set_->pieces[std::size_t(pl.piece)].allowance, pl));
         if (cut.containsPoint(event->position(), Qt::OddEvenFill)) {
@@ -389,6 +436,23 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
         }
     });
     connect(view_, &PatternView::piece_clicked, this, &PatternPanel::highlight);
+    // The opening dragged along its seam: an `opening` step at the seam's nearest vertex, its
+    // length kept (undoable; refused with the op's message where it does not fit).
+    connect(view_, &PatternView::opening_dragged, this, [this](int piece, Vec2 at) {
+        if (!set_ || piece < 0 || std::size_t(piece) >= set_->piece_source.size()) return;
+        const auto [oi, patch] = set_->piece_source[std::size_t(piece)];
+        const ObjectPattern& op = set_->objects[std::size_t(oi)];
+        const SceneObject* o = editor_.doc().find_object(op.object);
+        if (!o || op.opening.seam < 0 || std::size_t(op.opening.seam) >= o->seams.size()) return;
+        const double fraction = seam_fraction_at(op.cut, op.flats, op.pieces, op.opening.seam,
+                                                 o->seams[std::size_t(op.opening.seam)].closed, patch, at);
+        if (fraction < 0) return;
+        editor_.run_step({{"op", "opening"},
+                          {"object", op.object},
+                          {"seam", op.opening.seam_id},
+                          {"at", fraction},
+                          {"length_mm", op.opening.length_mm}});
+    });
     connect(&editor_, &Editor::changed, this, [this](const ChangeEvent& e) {
         sync_strain_target_texts();
         if (texture_->isChecked() != prints_paint()) {  // undo, open, the first paint

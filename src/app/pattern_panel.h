@@ -47,8 +47,14 @@ public:
     int selected() const { return selected_; }
     void select(int piece);
 
+    //! Sheet mm → widget px (where a point of the layout is drawn).
+    QPointF to_widget(Vec2 sheet_mm) const;
+
 signals:
     void piece_clicked(int piece);
+    //! A left drag that started on a piece's opening (its gap, within 8 px) ended at `at`, a point
+    //! in that piece's coordinates: the panel moves the opening there (pattern/opening_drag.h).
+    void opening_dragged(int piece, Vec2 at);
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -61,7 +67,8 @@ protected:
 
 public:
     //! The wheel zooms about the cursor (+/− keys about the centre), a right or middle drag, or a
-    //! left drag off the pieces, pans; a double click or Home fits the pieces again.
+    //! left drag off the pieces, pans; a double click or Home fits the pieces again. A left drag
+    //! from an opening's gap moves the opening along its seam (opening_dragged, on release).
     double zoom() const { return zoom_; }
     void zoom_by(double factor, QPointF about);
     void fit();
@@ -79,6 +86,8 @@ private:
     QPointF pan_;
     QPointF drag_from_;
     bool panning_ = false;
+    int dragging_opening_ = -1;  //!< the piece whose opening is being dragged, -1: none
+    QPointF drag_to_;            //!< where the drag is now (widget px), drawn as a marker
 };
 
 class PatternPanel : public QDockWidget {

@@ -28,6 +28,7 @@
 #include "core/doc/pattern_cache.h"
 #include "core/doc/project_file.h"
 #include "core/doc/recipe.h"
+#include "core/pattern/opening_drag.h"
 #include "core/pattern/pattern_pdf.h"
 #include "core/pattern/pattern_sheet.h"
 #include "core/util/errors.h"
@@ -262,6 +263,45 @@ TEST(Opening, SeamEditDropsAnOpeningItLeavesStale) {
     step(doc, {{"op", "opening"}, {"object", "ball"}, {"seam", "A"}, {"at", 0.5}, {"length_mm", 40}});
     EXPECT_TRUE(step(doc, {{"op", "seam_edit"}, {"object", "ball"}, {"seam", "B"}, {"remove", true}}).empty());
     EXPECT_EQ(doc.object("ball").opening, (SeamOpening{"A", 0.5, 40}));
+}
+
+// Dragging the opening (pattern/opening_drag.h): a point on a piece's border is the fraction of
+// the seam's length at its nearest seam vertex. The ball's seam A is the circle z = 0 of radius
+// 30; going round it from its first vertex, the fraction at a vertex is nearly its angle from the
+// first over 2π (the sewn length is the flat one, stretched nearly evenly round the rim), checked
+// at the vertices a quarter, half and three quarters of the way along the chain, on both pieces,
+// each asked from 1 mm off the vertex.
+TEST(Opening, APointOnAPieceIsTheFractionOfItsSeamForTheDrag) {
+    Document doc;
+    ball(doc);
+    const PatternSet set = build_patterns(doc);
+    const ObjectPattern& op = set.objects.at(0);
+    const auto& chain = op.cut.seam_vertices.at(0);
+    ASSERT_GT(chain.size(), 40u);
+    auto angle = [&](std::uint32_t v) {
+        const Vec3 p = op.cut.mesh.position(VertexId(v));
+        return std::atan2(p.y, p.x);
+    };
+    // The chain's direction round the circle.
+    const double a0 = angle(chain[0]);
+    double turn = angle(chain[1]) - a0;
+    turn = std::remainder(turn, 2 * std::numbers::pi);
+    const double sign = turn > 0 ? 1 : -1;
+    for (int patch = 0; patch < 2; ++patch) {
+        const Patch& p = op.cut.patches[std::size_t(patch)];
+        for (std::size_t k : {chain.size() / 4, chain.size() / 2, 3 * chain.size() / 4}) {
+            std::uint32_t pv = 0xffffffffu;
+            for (std::uint32_t v : p.boundary_loops.at(0))
+                if (p.source_vertex[v] == chain[k]) pv = v;
+            ASSERT_NE(pv, 0xffffffffu);
+            const Vec2 q = op.pieces[std::size_t(patch)].from_flat(op.flats[std::size_t(patch)].uv[pv]) + Vec2{0.6, 0.8};
+            double expected = sign * (angle(chain[k]) - a0) / (2 * std::numbers::pi);
+            expected -= std::floor(expected);
+            EXPECT_NEAR(seam_fraction_at(op.cut, op.flats, op.pieces, 0, true, patch, q), expected, 0.02) << k;
+        }
+    }
+    EXPECT_EQ(seam_fraction_at(op.cut, op.flats, op.pieces, 5, true, 0, {0, 0}), -1);
+    EXPECT_EQ(seam_fraction_at(op.cut, op.flats, op.pieces, 0, true, 7, {0, 0}), -1);
 }
 
 // Materials (doc/materials.h) on a ball of radius 30: its volume is 4/3·π·30³ = 113,097 mm³ (the

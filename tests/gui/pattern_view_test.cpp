@@ -1,6 +1,6 @@
 // GUI test of the Patterns dock's view: the wheel zooms about the cursor (the sheet point under it
 // stays put), a right drag pans, a double click fits again; the seam letters the exports print
-// are drawn on the pieces.
+// are drawn on the pieces; the opening is drawn as a gap and can be dragged along its seam.
 #include <QApplication>
 #include <QDialog>
 #include <QTimer>
@@ -196,6 +196,51 @@ private slots:
         for (const Sheet& s : make_sheets(dock->patterns()->pieces, dock->patterns()->layout))
             for (const SheetPiece& p : s.pieces) gap = gap || (!p.sewing_runs.empty() && p.opening_marks.size() == 2);
         QVERIFY(gap);
+    }
+    // Issue 24: a left drag from the opening's gap along the piece's sewing line moves the opening
+    // there (an `opening` step, undoable), its length kept.
+    void dragging_the_opening_along_its_seam() {
+        MainWindow w;
+        QVERIFY(gui_test::show_window(w, 1400, 900));
+        w.action("add_sphere")->trigger();
+        w.editor().select("Sphere");
+        w.action("seam_outline")->trigger();
+        auto* dock = w.findChild<PatternPanel*>("patterns_dock");
+        QVERIFY(dock);
+        if (!dock->isVisible()) w.action("patterns_view")->trigger();
+        dock->raise();
+        QTRY_VERIFY_WITH_TIMEOUT(dock->patterns() != nullptr && !dock->busy(), 20000);
+        auto* view = dock->findChild<PatternView*>("pattern_view");
+        QVERIFY(view);
+        const auto set = dock->patterns();
+        QVERIFY(w.editor().doc().object("Sphere").opening.seam.empty());  // the default
+        const double length = set->objects[0].opening.length_mm;
+        // The first placed piece with an opening: press on its gap's middle, release on the
+        // sewing line's vertex farthest from it (across the piece: the other end of the seam).
+        for (const Placement& pl : set->layout.placements) {
+            const PatternPiece& piece = set->pieces[std::size_t(pl.piece)];
+            if (piece.opening.empty()) continue;
+            const auto& gap = piece.opening[0];
+            const Vec2 mid = gap[gap.size() / 2];
+            Vec2 far = piece.outline[0];
+            for (Vec2 q : piece.outline)
+                if (norm(q - mid) > norm(far - mid)) far = q;
+            const QPoint from = view->to_widget(pl.apply(mid)).toPoint(), to = view->to_widget(pl.apply(far)).toPoint();
+            QTest::mousePress(view, Qt::LeftButton, {}, from);
+            QTest::mouseMove(view, (from + to) / 2);
+            QTest::mouseMove(view, to);
+            QTest::mouseRelease(view, Qt::LeftButton, {}, to);
+            break;
+        }
+        const SeamOpening moved = w.editor().doc().object("Sphere").opening;
+        QCOMPARE(QString::fromStdString(moved.seam), QString::fromStdString(set->objects[0].opening.seam_id));
+        QCOMPARE(moved.length_mm, length);
+        // Half way round the seam from where it was.
+        const double was = set->objects[0].opening.at;
+        const double shift = std::abs(std::remainder(moved.at - was, 1.0));
+        QVERIFY2(shift > 0.35 && shift <= 0.5, qPrintable(QString("at %1 -> %2").arg(was).arg(moved.at)));
+        QVERIFY(w.editor().undo());
+        QVERIFY(w.editor().doc().object("Sphere").opening.seam.empty());
     }
 };
 

@@ -1,5 +1,6 @@
 // src/core/pattern/opening_place.cpp — see opening_place.h for the contract.
 #include "core/pattern/opening_place.h"
+#include "core/pattern/opening_drag.h"
 
 #include <algorithm>
 #include <cmath>
@@ -383,6 +384,27 @@ PlacedOpening place_opening(const std::string& object, const SeamCut& cut, const
                                mm(kMinTurningMm) + ": turning a toy " + mm(out.width_mm) +
                                " wide right side out through it will be hard");
     return out;
+}
+
+double seam_fraction_at(const SeamCut& cut, const std::vector<FlatPatch>& flats, const std::vector<PatternPiece>& pieces,
+                        int seam, bool closed, int patch, Vec2 q) {
+    if (seam < 0 || std::size_t(seam) >= cut.seam_vertices.size() || patch < 0 || std::size_t(patch) >= cut.patches.size() ||
+        std::size_t(patch) >= flats.size() || std::size_t(patch) >= pieces.size())
+        return -1;
+    const SeamChain c = chain_of(cut, sewn_edge_lengths(cut, flats), std::size_t(seam), closed);
+    if (!(c.length > 0)) return -1;
+    std::map<std::uint32_t, std::size_t> index;  // cut-mesh vertex -> its place on the chain
+    for (std::size_t k = 0; k < c.vertices.size(); ++k) index.emplace(c.vertices[k], k);
+    const Patch& p = cut.patches[std::size_t(patch)];
+    double best = std::numeric_limits<double>::infinity(), at = -1;
+    for (const auto& loop : p.boundary_loops)
+        for (std::uint32_t v : loop) {
+            const auto it = index.find(p.source_vertex[v]);
+            if (it == index.end()) continue;
+            const double d = norm(pieces[std::size_t(patch)].from_flat(flats[std::size_t(patch)].uv[v]) - q);
+            if (d < best) best = d, at = c.arc[it->second] / c.length;
+        }
+    return at;
 }
 
 }  // namespace easytoy
