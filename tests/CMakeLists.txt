@@ -124,6 +124,9 @@ set_tests_properties(soak.designs soak.found PROPERTIES LABELS soak TIMEOUT ${so
 # Source checks: no class or struct name defined twice (an ODR violation that compiles).
 add_test(NAME lint.odr COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-odr ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(lint.odr PROPERTIES LABELS lint TIMEOUT 60)
+# No include from a lower layer to a higher one, in the order of docs/ARCHITECTURE.md.
+add_test(NAME lint.layers COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers ${PROJECT_SOURCE_DIR})
+set_tests_properties(lint.layers PROPERTIES LABELS lint TIMEOUT 60)
 
 add_subdirectory(fuzz)
 
