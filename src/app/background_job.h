@@ -35,7 +35,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 
 namespace easytoy {
 
@@ -62,7 +62,7 @@ public:
     std::function<void()> on_cancelled;
     std::function<void(const std::exception&)> on_failed;
 
-    void start(std::function<T(const ProgressCallback& progress)> work) {
+    void start(std::function<T(const Progress& progress)> work) {
         if (future_.valid()) {
             state_->cancel = true;
             discarded_.push_back(std::move(future_));

@@ -5,7 +5,7 @@
 #include "app/step_progress.h"
 
 #include "core/doc/command_registry.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 #include "core/util/errors.h"
 
 namespace easytoy {

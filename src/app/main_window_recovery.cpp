@@ -73,7 +73,7 @@ void MainWindow::write_autosave() {
     // the compression and fsync of a big design happen on a worker thread: no pause in the window.
     // The error, if any, comes back as the job's value (a write is not cancelled).
     autosave_job_->start([this, snapshot = snapshot_of(editor_->doc()), generation = recovery_->generation(),
-                          path = path_.toStdString()](const ProgressCallback&) {
+                          path = path_.toStdString()](const Progress&) {
         QString error;
         try {
             recovery_->write(snapshot, path, generation);

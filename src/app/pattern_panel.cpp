@@ -32,7 +32,7 @@
 #include "core/doc/pattern_overlay.h"
 #include "core/pattern/opening_drag.h"
 #include "core/pattern/pattern_settings.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
@@ -558,7 +558,7 @@ void PatternPanel::start_stuffing() {
     auto rough = rough_;
     // A rough toy first (about 400 triangles an object, shown while the rest is solved), then the
     // preview's own resolution; the progress is 0-10 % for the first, 10-100 % for the second.
-    stuffing_->start([set, fabric, firmness, rough](const ProgressCallback& progress) {
+    stuffing_->start([set, fabric, firmness, rough](const Progress& progress) {
         double best = 0;
         auto stage = [&progress, &best](double from, double to) {
             return [&progress, &best, from, to](double f) {
@@ -686,7 +686,7 @@ void PatternPanel::rebuild() {
     std::vector<SceneObject> objects = editor_.doc().objects();  // meshes shared, not copied
     PatternSettings settings = editor_.doc().pattern_settings();
     status_->setText(tr("Making the pieces…"));
-    build_->start([objects = std::move(objects), settings](const ProgressCallback& progress) {
+    build_->start([objects = std::move(objects), settings](const Progress& progress) {
         return std::make_shared<PatternSet>(build_patterns(objects, settings, progress));
     });
 }

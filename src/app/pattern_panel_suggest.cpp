@@ -63,7 +63,7 @@ void PatternPanel::suggest_seams() {
     suggest_->setText(tr("Cancel"));
     status_->setText(tr("Suggesting seams for %1…").arg(QString::fromStdString(o->id)));
     // The object by value: its mesh is shared (never edited in place), so the worker reads it safely.
-    suggesting_->start([object = *o, target](const ProgressCallback& progress) {
+    suggesting_->start([object = *o, target](const Progress& progress) {
         return suggest_seams_for(object, target, progress);
     });
 }

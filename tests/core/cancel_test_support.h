@@ -19,7 +19,7 @@
 #include "core/doc/command_registry.h"
 #include "core/doc/document.h"
 #include "core/mesh/mesh.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 
 namespace easytoy::test {
 

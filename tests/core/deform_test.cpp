@@ -248,11 +248,11 @@ TEST(DiskDeform, ExtremeIntrusionIsFlaggedAndUndoable) {
     // The check of a large moved part polls the progress callback, which can cancel it.
     std::vector<FaceId> all(before->surface().faces().begin(), before->surface().faces().end());
     int polls = 0;
-    const ProgressCallback count_only = [&](double) { return ++polls, true; };
-    EXPECT_EQ(count_moved_self_intersections(*before, all, 1000, &count_only), 0u);
+    const Progress count_only = [&](double) { return ++polls, true; };
+    EXPECT_EQ(count_moved_self_intersections(*before, all, {.progress = count_only}), 0u);
     EXPECT_GT(polls, 0);
-    const ProgressCallback cancel = [](double) { return false; };
-    EXPECT_THROW(count_moved_self_intersections(*before, all, 1000, &cancel), OperationCancelled);
+    const Progress cancel = [](double) { return false; };
+    EXPECT_THROW(count_moved_self_intersections(*before, all, {.progress = cancel}), OperationCancelled);
 }
 
 // --- articulate ---

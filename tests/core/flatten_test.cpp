@@ -269,23 +269,27 @@ TEST(Flatten, CancelLeavesNoResult) {
     int calls = 0;
     double last = -1;
     bool monotone = true;
-    const ProgressCallback cancel = [&](double f) {
+    const Progress cancel = [&](double f) {
         ++calls;
         monotone = monotone && f >= last && f <= 1.0;
         last = f;
         return f < 0.3;
     };
     std::optional<FlatPatch> result;
-    EXPECT_THROW(result = flatten(g, {}, &cancel), OperationCancelled);
+    FlattenOptions cancelling;
+    cancelling.progress = cancel;
+    EXPECT_THROW(result = flatten(g, cancelling), OperationCancelled);
     EXPECT_FALSE(result.has_value());
     EXPECT_GT(calls, 1);
     EXPECT_TRUE(monotone);
     // flatten_patches too, from inside its second patch.
     std::vector<Patch> two{g, g};
     int seen = 0;
-    const ProgressCallback later = [&](double f) { return ++seen < 5 || f < 0.4; };
+    const Progress later = [&](double f) { return ++seen < 5 || f < 0.4; };
     std::vector<FlatPatch> all;
-    EXPECT_THROW(all = flatten_patches(two, {}, &later), OperationCancelled);
+    FlattenOptions stopping;
+    stopping.progress = later;
+    EXPECT_THROW(all = flatten_patches(two, stopping), OperationCancelled);
     EXPECT_TRUE(all.empty());
 }
 

@@ -103,7 +103,7 @@ TEST(Region, FollowsTheObjectTransformAndRefusesMisses) {
 TEST(Refine, IcosahedronSplitsOneToFourWithMidpoints) {
     Mesh m = Mesh::from_soup(icosahedron_soup(1));
     const Mesh before = m;
-    ASSERT_TRUE(refine(m));
+    refine(m);
     expect_valid(m);
     EXPECT_EQ(m.num_faces(), 80u);
     EXPECT_EQ(m.num_vertices(), 12u + 30u);  // V + E
@@ -125,7 +125,7 @@ TEST(Refine, LoopPositionsConvergeToTheLoopLimit) {
     Mesh m = Mesh::from_soup(ico);
     double previous = norm(m.position(VertexId(0)) - limit);
     for (int step = 1; step <= 6; ++step) {
-        ASSERT_TRUE(refine(m, {}, {.loop_positions = true}));
+        refine(m, {}, {.loop_positions = true});
         expect_valid(m);
         EXPECT_EQ(m.num_faces(), 20u << (2 * step));
         const double error = norm(m.position(VertexId(0)) - limit);
@@ -143,7 +143,7 @@ TEST(Refine, LocalIsConformingAndLeavesTheRestAlone) {
     const Mesh before = m;
     const Region region = front_lasso(m, {10, 5}, 20);
     const std::set<std::uint32_t> touched = region_vertices(m, region);
-    ASSERT_TRUE(refine(m, region));
+    refine(m, region);
     expect_valid(m);  // closed and manifold: a T-junction would leave an open edge
     EXPECT_GE(m.num_faces(), before.num_faces() + 3 * region.faces.size());
     EXPECT_LE(m.num_faces(), before.num_faces() + 3 * region.faces.size() + 3 * 200);
@@ -169,7 +169,7 @@ TEST(Smooth, NoisySphereComesBackToTheSphere) {
     radial_noise(m, 1.0, 7);
     const double volume = validate(m).volume;
     const double before = rms_radial_deviation(m, R);
-    ASSERT_TRUE(smooth(m));
+    smooth(m);
     expect_valid(m);
     // Uniform noise ±1 mm has rms 1/√3 = 0.58 mm; ten umbrella steps leave a small fraction.
     EXPECT_NEAR(before, 1 / std::sqrt(3.0), 0.05);
@@ -179,8 +179,8 @@ TEST(Smooth, NoisySphereComesBackToTheSphere) {
 
 TEST(Smooth, WithoutVolumePreservationItShrinks) {
     Mesh a = icosphere(3, 50), b = a;
-    ASSERT_TRUE(smooth(a, {}, {.iterations = 20, .preserve_volume = false}));
-    ASSERT_TRUE(smooth(b, {}, {.iterations = 20, .preserve_volume = true}));
+    smooth(a, {}, {.iterations = 20, .preserve_volume = false});
+    smooth(b, {}, {.iterations = 20, .preserve_volume = true});
     expect_valid(a);
     expect_valid(b);
     EXPECT_LT(validate(a).volume, 0.995 * validate(b).volume);
@@ -204,7 +204,7 @@ TEST(Smooth, TangentialEvensEdgesAndKeepsTheShape) {
         return std::sqrt(s2 / n - mean * mean) / mean;
     };
     const double cv = edge_cv(m);
-    ASSERT_TRUE(smooth(m, {}, {.iterations = 10, .tangential = true}));
+    smooth(m, {}, {.iterations = 10, .tangential = true});
     expect_valid(m);
     EXPECT_LT(edge_cv(m), 0.7 * cv);
     // Tangential steps move along the surface: the shape stays within a tenth of a millimetre.
@@ -218,7 +218,7 @@ TEST(Smooth, LocalChangesOnlyTheInsideAndFades) {
     const Mesh before = m;
     const Region region = front_lasso(m, {0, 0}, 30);
     const std::vector<std::uint8_t> cls = region_vertex_classes(m, region);
-    ASSERT_TRUE(smooth(m, region));
+    smooth(m, region);
     expect_valid(m);
     double inside_before = 0, inside_after = 0;
     int inside = 0;
@@ -241,8 +241,7 @@ TEST(Simplify, SphereStaysOnTheSphere) {
     const double R = 50;
     Mesh m = icosphere(5, R);  // 20480 faces
     const Mesh before = m;
-    const SimplifyResult r = simplify(m, {}, {.target_faces = 2000});
-    ASSERT_TRUE(r.done);
+    simplify(m, {}, {.target_faces = 2000});
     expect_valid(m);
     EXPECT_LE(m.num_faces(), 2000u);
     EXPECT_GE(m.num_faces(), 1990u);
@@ -257,7 +256,7 @@ TEST(Simplify, SpotKeepsItsShape) {
     Mesh m = spot();
     const Mesh before = m;
     const SimplifyResult r = simplify(m, {}, {.target_faces = 1500});
-    ASSERT_TRUE(r.done && r.reached_target);
+    ASSERT_TRUE(r.reached_target);
     expect_valid(m);
     EXPECT_EQ(validate(m).genus, validate(before).genus);
     const Distance d = two_sided(before, m);
@@ -268,12 +267,11 @@ TEST(Simplify, SpotKeepsItsShape) {
 TEST(Simplify, NoisyRefinedSpotTenToOneWithinTheTarget) {
     // The target case: spot refined to 93,696 faces with a little noise, down to 10,000.
     Mesh m = spot();
-    ASSERT_TRUE(refine(m));
-    ASSERT_TRUE(refine(m));
+    refine(m);
+    refine(m);
     radial_noise(m, 1e-4 * diagonal(m), 5, {0, 0, 0});
     const Mesh before = m;
-    const SimplifyResult r = simplify(m, {}, {.target_faces = 10000});
-    ASSERT_TRUE(r.done);
+    simplify(m, {}, {.target_faces = 10000});
     expect_valid(m);
     EXPECT_LE(m.num_faces(), 10000u);
     const Distance d = two_sided(before, m, 1);
@@ -286,8 +284,7 @@ TEST(Simplify, LocalChangesOnlyTheRegion) {
     Mesh m = icosphere(5, 50);
     const Mesh before = m;
     const Region region = front_lasso(m, {0, 0}, 30);
-    const SimplifyResult r = simplify(m, region, {.ratio = 0.25});
-    ASSERT_TRUE(r.done);
+    simplify(m, region, {.ratio = 0.25});
     expect_valid(m);
     const std::size_t removed = before.num_faces() - m.num_faces();
     EXPECT_NEAR(static_cast<double>(removed), 0.75 * region.faces.size(), 2.0);
@@ -320,9 +317,9 @@ TEST(Ops, CancelLeavesTheMeshAsItWas) {
     Mesh m = icosphere(5, 50);
     const TriangleSoup before = m.to_soup();
     auto stop = [](double) { return false; };
-    EXPECT_FALSE(simplify(m, {}, {.target_faces = 1000, .progress = stop}).done);
-    EXPECT_FALSE(smooth(m, {}, {.progress = stop}));
-    EXPECT_FALSE(refine(m, {}, {.progress = stop}));
+    EXPECT_THROW(simplify(m, {}, {.target_faces = 1000, .progress = stop}), OperationCancelled);
+    EXPECT_THROW(smooth(m, {}, {.progress = stop}), OperationCancelled);
+    EXPECT_THROW(refine(m, {}, {.progress = stop}), OperationCancelled);
     const TriangleSoup after = m.to_soup();
     EXPECT_EQ(after.triangles, before.triangles);
     EXPECT_TRUE(after.vertices == before.vertices);

@@ -235,13 +235,13 @@ TEST(Simulate, RefusesBadInput) {
 
 TEST(Simulate, CancelsAndRunsOnABackgroundThread) {
     const SewnShell shell = sphere_shell(40, 8);
-    EXPECT_THROW(simulate(shell, {}, [](double) { return false; }), OperationCancelled);
+    EXPECT_THROW(simulate(shell, {.progress = [](double) { return false; }}), OperationCancelled);
     std::vector<double> seen;
     auto job = std::async(std::launch::async, [&] {
-        return simulate(shell, {}, [&](double f) {
-            seen.push_back(f);
-            return true;
-        });
+        return simulate(shell, {.progress = [&](double f) {
+                                    seen.push_back(f);
+                                    return true;
+                                }});
     });
     const SimulationResult r = job.get();
     EXPECT_TRUE(r.converged);

@@ -92,11 +92,11 @@ void expect_ends_on_seams(const SuggestSeamsResult& r, const Seam& seam) {
 TEST(SuggestSeams, SphereReachesThreePercentWithAFewGores) {
     const Mesh sphere = make_primitive(PrimitiveShape::Sphere, {0, 0, 0}, {100, 100, 100}, {.edge_mm = 3});
     std::vector<double> seen;
-    const ProgressCallback progress = [&](double f) {
+    const Progress progress = [&](double f) {
         seen.push_back(f);
         return true;
     };
-    const SuggestSeamsResult r = suggest_seams(sphere, {}, {}, &progress);
+    const SuggestSeamsResult r = suggest_seams(sphere, {}, {.progress = progress});
     std::cout << "sphere, " << sphere.num_faces() << " faces: " << r.message << ", " << r.darts << " darts\n";
     EXPECT_TRUE(r.reached) << r.message;
     EXPECT_GE(r.pieces, 3) << r.message;
@@ -288,8 +288,8 @@ TEST(SuggestSeams, CoarseSearchGivesSeamsOnTheMeshItself) {
 TEST(SuggestSeams, CancelThrowsOperationCancelled) {
     const Mesh& sphere = test::sphere();
     int calls = 0;
-    const ProgressCallback stop = [&](double) { return ++calls < 5; };
-    EXPECT_THROW(suggest_seams(sphere, {}, {}, &stop), OperationCancelled);
+    const Progress stop = [&](double) { return ++calls < 5; };
+    EXPECT_THROW(suggest_seams(sphere, {}, {.progress = stop}), OperationCancelled);
 }
 
 TEST(SuggestSeams, BadInputIsRefusedClearly) {

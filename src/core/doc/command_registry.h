@@ -11,7 +11,7 @@
 
 #include "core/doc/command.h"
 #include "core/doc/step_args.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 
 namespace easytoy {
 
@@ -22,7 +22,7 @@ struct StepContext {
     std::filesystem::path input_dir = ".";
     std::vector<std::string>* warnings = nullptr;
     //! Long steps report their progress 0..1 here; returning false cancels (OperationCancelled).
-    std::function<bool(double)> progress = {};
+    Progress progress = {};
     //! Reports the fraction done to `progress`; throws OperationCancelled when it says stop.
     //! Steps call it between their phases, so a cancel is honoured within one phase.
     void poll(double fraction) const {

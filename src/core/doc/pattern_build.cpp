@@ -9,7 +9,7 @@
 #include "core/doc/materials.h"
 #include "core/doc/sewing_order.h"
 #include "core/doc/surface_json.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 #include "core/pattern/flatten_patches.h"
 #include "core/paint/paint_field.h"
 #include "core/pattern/pattern_dxf.h"
@@ -100,12 +100,12 @@ PdfOptions pdf_options(const PatternSettings& s) {
 
 }  // namespace
 
-PatternSet build_patterns(const Document& doc, const std::function<bool(double)>& progress) {
+PatternSet build_patterns(const Document& doc, const Progress& progress) {
     return build_patterns(doc.objects(), doc.pattern_settings(), progress);
 }
 
 PatternSet build_patterns(const std::vector<SceneObject>& objects, const PatternSettings& settings,
-                          const std::function<bool(double)>& progress) {
+                          const Progress& progress) {
     std::vector<const SceneObject*> sewn;
     for (const SceneObject& o : objects)
         if (o.visible && o.mesh && !o.seams.empty()) sewn.push_back(&o);
@@ -134,12 +134,13 @@ PatternSet build_patterns(const std::vector<SceneObject>& objects, const Pattern
             if (!t.is_disk) throw TopologyError("object " + in_quotes(o->id) + ": " + t.message);
         const std::size_t n = op.cut.patches.size();
         const double faces = double(o->mesh->num_faces());
-        const ProgressCallback within = [&](double f) {
+        FlattenOptions flat_options;
+        flat_options.progress = [&](double f) {
             report(faces * f);
             return true;
         };
         // All patches together: the two sides of every seam come out the same length.
-        op.flats = flatten_patches(op.cut.patches, {}, &within);
+        op.flats = flatten_patches(op.cut.patches, flat_options);
         // Piece options from the document: seam names and allowances, names, colours, up.
         for (std::size_t s = 0; s < o->seams.size(); ++s) {
             op.options.seam_names[int(s)] = o->seams[s].id;

@@ -11,6 +11,7 @@
 
 #include "core/doc/applique_build.h"
 #include "core/doc/document.h"
+#include "core/util/progress.h"
 #include "core/pattern/flatten.h"
 #include "core/pattern/layout.h"
 #include "core/pattern/opening_place.h"
@@ -52,10 +53,10 @@ Layout printed_layout(const PatternSet& set, const std::vector<PatternPiece>& pr
 //! cancel (OperationCancelled). O(faces) per object for the cut plus the flattening.
 //! \throw InvalidInput when no object has seams
 //! \throw TopologyError naming the object and where a seam is needed when a patch is not a disk
-PatternSet build_patterns(const Document& doc, const std::function<bool(double)>& progress = {});
+PatternSet build_patterns(const Document& doc, const Progress& progress = {});
 //! The same from a copy of the scene (the window builds on a worker thread from a snapshot).
 PatternSet build_patterns(const std::vector<SceneObject>& objects, const PatternSettings& settings,
-                          const std::function<bool(double)>& progress = {});
+                          const Progress& progress = {});
 
 //! Writes the pattern by the path's extension: .svg, .pdf (paper and one-piece-per-page from the
 //! settings), .dxf, .png (preview, 4 px/mm) or .json (the pattern report).

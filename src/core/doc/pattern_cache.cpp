@@ -53,7 +53,7 @@ bool pattern_cache_matches(const PatternCache& cache, const std::vector<SceneObj
 }
 
 std::shared_ptr<const PatternSet> cached_patterns(const Document& doc, const PatternSettings& settings,
-                                                  const std::function<bool(double)>& progress) {
+                                                  const Progress& progress) {
     if (const auto& c = doc.pattern_cache(); c && pattern_cache_matches(*c, doc.objects(), settings)) return c->set;
     auto entry = std::make_shared<PatternCache>();
     entry->set = std::make_shared<const PatternSet>(build_patterns(doc.objects(), settings, progress));
@@ -64,7 +64,7 @@ std::shared_ptr<const PatternSet> cached_patterns(const Document& doc, const Pat
     return entry->set;
 }
 
-std::shared_ptr<const PatternSet> cached_patterns(const Document& doc, const std::function<bool(double)>& progress) {
+std::shared_ptr<const PatternSet> cached_patterns(const Document& doc, const Progress& progress) {
     return cached_patterns(doc, doc.pattern_settings(), progress);
 }
 

@@ -45,8 +45,8 @@ bool pattern_cache_matches(const PatternCache& cache, const std::vector<SceneObj
 
 //! build_patterns(doc.objects(), settings) through the document's cache (see the contract).
 std::shared_ptr<const PatternSet> cached_patterns(const Document& doc, const PatternSettings& settings,
-                                                  const std::function<bool(double)>& progress = {});
+                                                  const Progress& progress = {});
 //! The same with the document's own pattern settings.
-std::shared_ptr<const PatternSet> cached_patterns(const Document& doc, const std::function<bool(double)>& progress = {});
+std::shared_ptr<const PatternSet> cached_patterns(const Document& doc, const Progress& progress = {});
 
 }  // namespace easytoy

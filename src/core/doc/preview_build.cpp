@@ -68,7 +68,7 @@ ObjectPreview sewn_object(const ObjectPattern& op, double triangles) {
 }  // namespace
 
 StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabric, double firmness,
-                             const std::function<bool(double)>& progress, double triangles, LinearSolver solver) {
+                             const Progress& progress, double triangles, LinearSolver solver) {
     if (!(firmness >= 0 && firmness <= 1)) throw InvalidInput("field \"firmness\" must be from 0 (slack) to 1 (firm)");
     StuffedPreview out;
     out.fabric = fabric;
@@ -95,7 +95,8 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
             try {
                 ObjectPreview& pv = previews[i];
                 pv = sewn_object(patterns.objects[i], triangles);
-                const ProgressCallback part = [&, i](double f) {
+                SimulateOptions mine = options;
+                mine.progress = [&, i](double f) {
                     const std::lock_guard<std::mutex> guard(lock);
                     if (stopped) return false;
                     fraction[i] = f;
@@ -104,7 +105,7 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
                     reported = std::max(reported, sum / double(n));  // a solve's own estimate may dip
                     return !progress || progress(reported);
                 };
-                pv.result = simulate(pv.shell, options, part);
+                pv.result = simulate(pv.shell, mine);
             } catch (...) {
                 const std::lock_guard<std::mutex> guard(lock);
                 if (!error) error = std::current_exception();

@@ -47,7 +47,7 @@ inline constexpr double kRoughPreviewTriangles = 400;
 //! fastest measured, docs/performance.md).
 //! \throw InvalidInput for an unknown fabric or a firmness outside 0..1
 StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabric, double firmness,
-                             const std::function<bool(double)>& progress = {}, double triangles = kPreviewTriangles,
+                             const Progress& progress = {}, double triangles = kPreviewTriangles,
                              LinearSolver solver = SimulateOptions{}.solver);
 
 //! Where a point lies on a toy whose bounds are [lo, hi] (world, y up, z towards the viewer), in

@@ -33,7 +33,7 @@ std::deque<Remembered> memo;  // newest first, a few entries (each holds seams, 
 }  // namespace
 
 SuggestSeamsResult suggest_seams_for(const SceneObject& object, double max_strain,
-                                     const std::function<bool(double)>& progress, bool darts) {
+                                     const Progress& progress, bool darts) {
     if (!object.mesh) throw InvalidInput("object \"" + object.id + "\" has no mesh to suggest seams on");
     {
         std::lock_guard lock(memo_mutex);
@@ -45,10 +45,10 @@ SuggestSeamsResult suggest_seams_for(const SceneObject& object, double max_strai
     SuggestSeamsOptions options;
     options.max_strain = max_strain;
     options.darts = darts;
-    const ProgressCallback cb = progress;
+    options.progress = progress;
     SuggestSeamsResult result;
     try {
-        result = suggest_seams(*object.mesh, object.seams, options, progress ? &cb : nullptr);
+        result = suggest_seams(*object.mesh, object.seams, options);
     } catch (const OperationCancelled&) {
         throw;
     } catch (const InvalidInput& e) {

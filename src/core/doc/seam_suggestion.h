@@ -17,6 +17,6 @@ namespace easytoy {
 //! call for the same mesh, seams, target and `darts` returns the remembered result at once.
 //! Same errors as suggest_seams, with the object named.
 SuggestSeamsResult suggest_seams_for(const SceneObject& object, double max_strain,
-                                     const std::function<bool(double)>& progress = {}, bool darts = true);
+                                     const Progress& progress = {}, bool darts = true);
 
 }  // namespace easytoy

@@ -13,7 +13,7 @@
 #include <memory>
 
 #include "core/mesh/mesh.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 
 namespace easytoy {
 
@@ -23,11 +23,11 @@ struct PollingPointMap {
     using reference = const Point3&;
     using category = boost::read_write_property_map_tag;
 
-    PollingPointMap(const SurfaceMesh& sm, const ProgressCallback* progress, double fraction = 0)
+    PollingPointMap(const SurfaceMesh& sm, const Progress* progress, double fraction = 0)
         : points(sm.points()), progress(progress), fraction(fraction), reads(std::make_shared<std::size_t>(0)) {}
 
     SurfaceMesh::Property_map<VertexId, Point3> points;
-    const ProgressCallback* progress;
+    const Progress* progress;
     double fraction;  //!< what is reported: the share done when the algorithm starts
     std::shared_ptr<std::size_t> reads;  //!< shared by the copies CGAL makes of the map
 

@@ -108,7 +108,7 @@ MeshReport validate(const Mesh& mesh, const ValidateOptions& options) {
         std::vector<std::pair<FaceId, FaceId>> pairs;
         try {
             PMP::self_intersections(sm, std::back_inserter(pairs),
-                                    CGAL::parameters::vertex_point_map(PollingPointMap(sm, options.progress, 1.0)));
+                                    CGAL::parameters::vertex_point_map(PollingPointMap(sm, &options.progress, 1.0)));
         } catch (const OperationCancelled&) {
             throw;
         } catch (...) {

@@ -8,16 +8,16 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 
 namespace easytoy {
 
 struct ValidateOptions {
     bool check_self_intersections = true;  //!< O(n log n) with an AABB tree; the slow part
     double degenerate_area_mm2 = 1e-12;    //!< faces at or below this area count as degenerate
-    //! Polled during the self-intersection test (mesh/polling_points.h); when it returns false,
-    //! validate() throws OperationCancelled. Not owned; may be null.
-    const ProgressCallback* progress = nullptr;
+    //! Polled (with 1.0) during the self-intersection test (mesh/polling_points.h); when it
+    //! returns false, validate() throws OperationCancelled (util/progress.h). May be empty.
+    Progress progress = {};
 };
 
 //! What validate() found. `ok` means: non-empty, closed, 2-manifold, every component

@@ -169,7 +169,7 @@ TriangleSoup box_grid(Vec3 h, double cell) {
 // Isotropic remeshing to `edge`, keeping sharp creases (> 60°) and the flagged vertices fixed.
 // CGAL reads the positions through a PollingPointMap, so `progress` is polled all along (the mesh
 // is the primitive's own scratch mesh: a cancel may leave it half remeshed, it is thrown away).
-void remesh(Mesh& mesh, double edge, const std::vector<VertexId>& fixed, const ProgressCallback* progress) {
+void remesh(Mesh& mesh, double edge, const std::vector<VertexId>& fixed, const Progress* progress) {
     SurfaceMesh& sm = mesh.surface();
     auto crease = sm.add_property_map<EdgeId, bool>("e:_crease", false).first;
     auto pinned = sm.add_property_map<VertexId, bool>("v:_pinned", false).first;
@@ -218,7 +218,7 @@ double face_estimate(Vec3 size, double edge) {
     return area / (0.433 * edge * edge);
 }
 
-Mesh build_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, double edge, const ProgressCallback* progress);
+Mesh build_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, double edge, const Progress* progress);
 
 }  // namespace
 
@@ -228,7 +228,7 @@ Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const Primitiv
     if (estimate > static_cast<double>(options.max_faces))
         throw InvalidInput("the primitive would need about " + std::to_string(static_cast<long long>(estimate)) +
                            " triangles (limit " + std::to_string(options.max_faces) + "): use a larger edge_mm");
-    const ProgressCallback* progress = options.progress ? &options.progress : nullptr;
+    const Progress* progress = options.progress ? &options.progress : nullptr;
     auto poll = [&](double fraction) {
         if (progress && !(*progress)(fraction)) throw OperationCancelled();
     };
@@ -252,7 +252,7 @@ Mesh make_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, const Primitiv
 
 namespace {
 
-Mesh build_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, double edge, const ProgressCallback* progress) {
+Mesh build_primitive(PrimitiveShape shape, Vec3 center, Vec3 size, double edge, const Progress* progress) {
     const double largest = std::max({size.x, size.y, size.z});
     const Vec3 h = 0.5 * size;
     Mesh mesh;

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "core/mesh/mesh.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 
 namespace easytoy {
 
@@ -21,7 +21,7 @@ struct PrimitiveOptions {
     //! Polled all along (CGAL's remeshing and self-intersection test read the points through
     //! mesh/polling_points.h, a call every 64k reads: a few ms apart) with the fraction done;
     //! returning false cancels (OperationCancelled). May be empty.
-    ProgressCallback progress = {};
+    Progress progress = {};
 };
 
 //! A closed, outward-oriented 2-manifold with near-uniform triangles (isotropic remeshing to the

@@ -53,7 +53,7 @@ struct OriginVisitor : PMP::Corefinement::Default_visitor<SurfaceMesh> {
 // are const in CGAL's visitor concept, hence the mutable counters.
 template <typename Base>
 struct ProgressVisitor : Base {
-    const ProgressCallback* progress = nullptr;
+    const Progress* progress = nullptr;
     double from = 0, to = 1;  //!< the share of the caller's progress the corefinement stands for
     mutable std::size_t steps = 0, total = 1;
     mutable double at = 0;  //!< fraction of the corefinement done, 0..1
@@ -119,7 +119,7 @@ struct NodesVisitor : ProgressVisitor<Base> {
     }
 };
 
-void poll_progress(const ProgressCallback& progress, double f) {
+void poll_progress(const Progress& progress, double f) {
     if (progress && !progress(f)) throw OperationCancelled();
 }
 
@@ -189,7 +189,7 @@ bool clean(const Mesh& m, const std::vector<FaceId>& near, std::string& why) {
 // the curve), then fair. Returns false (mesh untouched) if the faired band is not a clean solid.
 // `progress` is polled between the phases (each is O(band) or one pass over the mesh).
 bool blend(Mesh& mesh, const std::vector<Vec3>& curve, const std::vector<VertexId>& on_curve, double radius,
-           double edge, std::vector<std::string>& notes, const ProgressCallback& progress) {
+           double edge, std::vector<std::string>& notes, const Progress& progress) {
     Mesh work = mesh;
     poll_progress(progress, 0.87);
     edge = std::min(edge, 0.5 * radius);
@@ -244,9 +244,9 @@ std::string self_intersecting(const std::string& name) {
 
 }  // namespace
 
-void check_solid(const Mesh& mesh, const std::string& name, const ProgressCallback& progress) {
+void check_solid(const Mesh& mesh, const std::string& name, const CheckSolidOptions& options) {
     check_closed_solid(mesh, name);
-    const PollingPointMap points(mesh.surface(), &progress);
+    const PollingPointMap points(mesh.surface(), &options.progress);
     if (PMP::does_self_intersect(mesh.surface(), CGAL::parameters::vertex_point_map(points)))
         throw TopologyError(self_intersecting(name));
 }
@@ -361,7 +361,7 @@ Mesh intersect(const Mesh& a, const Mesh& b) {
     return out;
 }
 
-SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter, const ProgressCallback& progress) {
+SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter, const SplitOptions& options) {
     SurfaceMesh cs = solid.surface(), cc = cutter.surface();
     OriginVisitor::tags(cs);
     auto cutter_tags = OriginVisitor::tags(cc);
@@ -374,7 +374,7 @@ SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter, const ProgressC
     out[PMP::Corefinement::TM1_MINUS_TM2] = &outside;
     std::array<bool, 4> ok{};
     NodesVisitor<OriginVisitor> visitor;
-    visitor.progress = &progress;
+    visitor.progress = &options.progress;
     visitor.output_faces = solid.num_faces() + cutter.num_faces();
     try {
         ok = PMP::corefine_and_compute_boolean_operations(

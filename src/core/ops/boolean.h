@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 
 namespace easytoy {
 
@@ -35,7 +35,7 @@ struct MergeOptions {
     std::array<std::string, 2> names{"the first part", "the second part"};
     //! Called with the fraction done, also from inside the corefinement; false cancels the merge
     //! (OperationCancelled), leaving the inputs as they were.
-    ProgressCallback progress = {};
+    Progress progress = {};
 };
 
 struct MergeResult {
@@ -64,10 +64,20 @@ struct MergeResult {
 //! \throw InvalidInput for empty inputs or a negative blend radius
 MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options = {});
 
+struct CheckSolidOptions {
+    //! Polled (with 0) during the self-intersection test; false cancels (OperationCancelled).
+    Progress progress = {};
+};
+
 //! Throws TopologyError (naming `name`) unless `mesh` is a closed, outward-oriented 2-manifold
 //! without degenerate faces or self-intersections. O(n log n).
-//! \throw OperationCancelled when `progress` (polled during the self-intersection test) says stop
-void check_solid(const Mesh& mesh, const std::string& name, const ProgressCallback& progress = {});
+//! \throw OperationCancelled when options.progress says stop
+void check_solid(const Mesh& mesh, const std::string& name, const CheckSolidOptions& options = {});
+
+struct SplitOptions {
+    //! Called with the fraction done, from inside the corefinement; false cancels (OperationCancelled).
+    Progress progress = {};
+};
 
 //! The two sides of a solid split by another closed solid (the cut's swept stroke).
 struct SolidSplit {
@@ -81,8 +91,8 @@ struct SolidSplit {
 //! Cost: one corefinement, O((n + m) log).
 //! \pre  `solid` passes check_solid(); `cutter` is a closed solid
 //! \throw TopologyError if a side would not be a 2-manifold (the cutter only grazes the solid)
-//! \throw OperationCancelled when `progress` (polled inside the corefinement) returns false
-SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter, const ProgressCallback& progress = {});
+//! \throw OperationCancelled when options.progress returns false
+SolidSplit split_by_solid(const Mesh& solid, const Mesh& cutter, const SplitOptions& options = {});
 
 //! The intersection A ∩ B of two closed solids (used to check merges: vol(A ∪ B) = vol(A) +
 //! vol(B) − vol(A ∩ B)); empty when they do not overlap. One corefinement, O((n + m) log).

@@ -170,7 +170,7 @@ Mesh prism(std::vector<Vec2> region, double w0, double w1) {
 // Re-meshes the cap faces (flag "f:cap") of a side to the object's edge length.
 // `progress` (may be null or empty) is polled after the re-meshing and during the check of its
 // result (with 1.0: done, for the caller to scale): on a 250k-face side they take seconds.
-void finish_side(Mesh& side, double edge, const ProgressCallback* progress) {
+void finish_side(Mesh& side, double edge, const Progress* progress) {
     if (side.empty()) return;
     SurfaceMesh& sm = side.surface();
     auto [cap, found] = sm.property_map<FaceId, bool>("f:cap");
@@ -198,7 +198,7 @@ void finish_side(Mesh& side, double edge, const ProgressCallback* progress) {
         if (auto [c, has] = remeshed.surface().property_map<FaceId, bool>("f:cap"); has)
             remeshed.surface().remove_property_map(c);
         ValidateOptions vo;
-        vo.progress = progress;
+        if (progress) vo.progress = *progress;
         if (swapped && validate(remeshed, vo).ok) {
             side = std::move(remeshed);
             return;
@@ -214,7 +214,7 @@ CutResult cut(const Mesh& mesh, const Affine& to_view, const std::vector<Vec2>& 
         if (options.progress && !options.progress(f)) throw OperationCancelled();
     };
     poll(0);
-    check_solid(mesh, options.name, options.progress);
+    check_solid(mesh, options.name, {.progress = options.progress});
     poll(0.2);
     // The object in the view frame: its silhouette's box and its depth range.
     Rect r{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
@@ -249,8 +249,9 @@ CutResult cut(const Mesh& mesh, const Affine& to_view, const std::vector<Vec2>& 
     Mesh cutter = prism(region, wmin - margin, wmax + margin);
     cutter.transform(to_view.inverse());
     poll(0.25);
-    const ProgressCallback split_progress = [&](double f) { return !options.progress || options.progress(0.25 + 0.4 * f); };
-    SolidSplit split = split_by_solid(mesh, cutter, split_progress);
+    SplitOptions split_options;
+    split_options.progress = [&](double f) { return !options.progress || options.progress(0.25 + 0.4 * f); };
+    SolidSplit split = split_by_solid(mesh, cutter, split_options);
     poll(0.65);
     if (split.inside.empty() || split.outside.empty())
         throw TopologyError("the cut stroke does not cross " + options.name +
@@ -259,12 +260,12 @@ CutResult cut(const Mesh& mesh, const Affine& to_view, const std::vector<Vec2>& 
     CutResult result;
     result.right = std::move(split.inside);
     result.left = std::move(split.outside);
-    const ProgressCallback right_progress = [&](double f) {
+    const Progress right_progress = [&](double f) {
         return !options.progress || options.progress(0.65 + 0.05 * f);
     };
     finish_side(result.right, edge, &right_progress);
     poll(0.7);
-    const ProgressCallback left_progress = [&](double f) {
+    const Progress left_progress = [&](double f) {
         return !options.progress || options.progress(0.7 + 0.05 * f);
     };
     finish_side(result.left, edge, &left_progress);
@@ -274,7 +275,7 @@ CutResult cut(const Mesh& mesh, const Affine& to_view, const std::vector<Vec2>& 
     for (const Mesh* side : {&result.left, &result.right}) {
         poll(side == &result.left ? 0.8 : 0.9);
         ValidateOptions vo;
-        vo.progress = &options.progress;
+        vo.progress = options.progress;
         const MeshReport rep = validate(*side, vo);
         if (!rep.ok)
             throw TopologyError("the cut leaves a side of " + options.name + " that is not a clean solid (" +

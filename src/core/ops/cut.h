@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 
 namespace easytoy {
 
@@ -26,7 +26,7 @@ struct CutOptions {
     std::string name = "the object";
     //! Called with the fraction done (also from inside the corefinement); false cancels the cut
     //! (OperationCancelled).
-    ProgressCallback progress = {};
+    Progress progress = {};
 };
 
 //! Both sides of the cut, in the mesh's coordinates; each is a closed, outward 2-manifold (it may

@@ -28,8 +28,10 @@ using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, FaceId, CGAL::B
 struct Stop {};
 }  // namespace
 
-std::size_t count_moved_self_intersections(const Mesh& mesh, const std::vector<FaceId>& moved, std::size_t cap,
-                                           const ProgressCallback* progress) {
+std::size_t count_moved_self_intersections(const Mesh& mesh, const std::vector<FaceId>& moved,
+                                           const MovedCrossingOptions& options) {
+    const std::size_t cap = options.cap;
+    const Progress* progress = &options.progress;
     if (moved.empty() || cap == 0) return 0;
     const SurfaceMesh& sm = mesh.surface();
     auto box_of = [&](FaceId f) {

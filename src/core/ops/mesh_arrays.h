@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 #include "core/util/errors.h"
 
 namespace easytoy {

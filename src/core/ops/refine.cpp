@@ -54,7 +54,7 @@ Vec3 loop_limit_position(Vec3 p, const std::vector<Vec3>& neighbours) {
     return (1 - n * chi) * p + chi * sum;
 }
 
-bool refine(Mesh& mesh, const Region& region, const RefineOptions& o) {
+void refine(Mesh& mesh, const Region& region, const RefineOptions& o) {
     const MeshArrays m = to_arrays(mesh);
     const std::vector<std::uint32_t> opp = opposite_halfedges(m);
     const std::size_t nf = m.tri.size(), nv = m.pos.size(), nh = 3 * nf;
@@ -79,7 +79,7 @@ bool refine(Mesh& mesh, const Region& region, const RefineOptions& o) {
             }
         }
     }
-    if (o.progress && !o.progress(0.1)) return false;
+    if (o.progress && !o.progress(0.1)) throw OperationCancelled();
 
     // One new vertex per split edge (an edge of a red face), numbered after the old vertices.
     std::vector<std::uint32_t> mid(nh, kNone);
@@ -118,7 +118,7 @@ bool refine(Mesh& mesh, const Region& region, const RefineOptions& o) {
             out.pos[v] = (1 - n * beta) * m.pos[v] + beta * sum;
         }
     }
-    if (o.progress && !o.progress(0.4)) return false;
+    if (o.progress && !o.progress(0.4)) throw OperationCancelled();
 
     out.tri.reserve(global ? 4 * nf : nf + 3 * region.faces.size() + 64);
     for (std::uint32_t f = 0; f < nf; ++f) {
@@ -144,11 +144,10 @@ bool refine(Mesh& mesh, const Region& region, const RefineOptions& o) {
         out.tri.push_back({a, mm, c});
         out.tri.push_back({mm, b, c});
     }
-    if (o.progress && !o.progress(0.6)) return false;
+    if (o.progress && !o.progress(0.6)) throw OperationCancelled();
     Mesh result = global ? to_mesh(out, split_opposites(opp)) : to_mesh(out);
-    if (o.progress && !o.progress(1.0)) return false;
+    if (o.progress && !o.progress(1.0)) throw OperationCancelled();
     mesh = std::move(result);
-    return true;
 }
 
 }  // namespace easytoy

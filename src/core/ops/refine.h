@@ -3,6 +3,7 @@
 #include "core/mesh/mesh.h"
 #include "core/ops/mesh_arrays.h"
 #include "core/ops/region.h"
+#include "core/util/progress.h"
 
 namespace easytoy {
 
@@ -11,7 +12,8 @@ struct RefineOptions {
     //! Loop subdivision: new vertices by the 3/8–1/8 edge rule, old ones by Loop's β rule. Locally
     //! the rules apply where their whole stencil is split; elsewhere points stay / are midpoints.
     bool loop_positions = false;
-    ProgressCallback progress = {};  //!< false cancels
+    //! Called with the fraction done; false cancels (OperationCancelled, the mesh unchanged).
+    Progress progress = {};
 };
 
 //! Splits every face of `region` 1:4 and the faces bordering it 1:2, so the result is conforming
@@ -22,9 +24,9 @@ struct RefineOptions {
 //! \pre mesh is a closed 2-manifold, compact when a region is given
 //! \post faces not in the (closed) 1:4 set and not beside it are unchanged; without Loop
 //!       positions no old vertex moves
-//! \return false if cancelled (mesh unchanged)
-//! \throw InvalidInput if the region names faces not in the mesh; TopologyError if not closed
-bool refine(Mesh& mesh, const Region& region = {}, const RefineOptions& options = {});
+//! \throw InvalidInput if the region names faces not in the mesh; TopologyError if not closed;
+//!        OperationCancelled when options.progress says stop (the mesh is then unchanged)
+void refine(Mesh& mesh, const Region& region = {}, const RefineOptions& options = {});
 
 //! Loop's β for an old vertex of valence n: (1/n)(5/8 − (3/8 + cos(2π/n)/4)²).
 double loop_beta(int n);

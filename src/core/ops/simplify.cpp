@@ -156,7 +156,7 @@ public:
     std::size_t alive_faces() const { return alive_faces_; }
 
     //! Collapses until `target` faces remain or nothing can collapse. False when cancelled.
-    bool run(std::size_t target) {
+    void run(std::size_t target) {
         const std::size_t to_remove = alive_faces_ > target ? alive_faces_ - target : 0;
         std::size_t since_report = 0;
         while (alive_faces_ > target && !heap_.empty()) {
@@ -166,10 +166,9 @@ public:
             if (++since_report == 2048) {
                 since_report = 0;
                 const double done = 1.0 - static_cast<double>(alive_faces_ - target) / static_cast<double>(to_remove);
-                if (options_.progress && !options_.progress(0.9 * done)) return false;
+                if (options_.progress && !options_.progress(0.9 * done)) throw OperationCancelled();
             }
         }
-        return true;
     }
 
     MeshArrays result() const {
@@ -360,17 +359,13 @@ SimplifyResult simplify(Mesh& mesh, const Region& region, const SimplifyOptions&
         target = std::max<std::size_t>(4, total - removed);
     }
     SimplifyResult r;
-    if (!s.run(target)) return r;
+    s.run(target);
     r.faces = s.alive_faces();
     r.reached_target = r.faces <= target;
-    if (r.faces == total) {
-        r.done = true;
-        return r;
-    }
+    if (r.faces == total) return r;
     Mesh result = to_mesh(s.result());
-    if (o.progress && !o.progress(1.0)) return r;
+    if (o.progress && !o.progress(1.0)) throw OperationCancelled();
     mesh = std::move(result);
-    r.done = true;
     return r;
 }
 

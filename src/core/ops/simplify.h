@@ -13,6 +13,7 @@
 #include "core/mesh/mesh.h"
 #include "core/ops/mesh_arrays.h"
 #include "core/ops/region.h"
+#include "core/util/progress.h"
 
 namespace easytoy {
 
@@ -23,11 +24,11 @@ struct SimplifyOptions {
     double ratio = 0.5;
     //! A collapse may turn a neighbouring face's normal by at most this much.
     double max_normal_turn_deg = 60;
-    ProgressCallback progress = {};  //!< false cancels
+    //! Called with the fraction done; false cancels (OperationCancelled, the mesh unchanged).
+    Progress progress = {};
 };
 
 struct SimplifyResult {
-    bool done = false;          //!< false: cancelled, the mesh is unchanged
     std::size_t faces = 0;      //!< faces afterwards
     bool reached_target = true; //!< false when no further collapse was allowed before the target
 };
@@ -38,7 +39,8 @@ struct SimplifyResult {
 //! \pre mesh is a closed 2-manifold, compact when a region is given
 //! \post a closed 2-manifold with no flipped face; old vertex order kept among the survivors
 //! \throw InvalidInput for a target out of range or a region naming faces not in the mesh;
-//!        TopologyError if the mesh is open or non-manifold
+//!        TopologyError if the mesh is open or non-manifold; OperationCancelled when
+//!        options.progress says stop (the mesh is then unchanged)
 SimplifyResult simplify(Mesh& mesh, const Region& region = {}, const SimplifyOptions& options = {});
 
 }  // namespace easytoy

@@ -65,7 +65,7 @@ std::vector<double> vertex_weights(const MeshArrays& m, const VertexAdjacency& a
 
 }  // namespace
 
-bool smooth(Mesh& mesh, const Region& region, const SmoothOptions& o) {
+void smooth(Mesh& mesh, const Region& region, const SmoothOptions& o) {
     if (o.iterations < 1 || o.iterations > 10000) throw InvalidInput("smoothing iterations must be from 1 to 10000");
     if (!(o.strength > 0) || o.strength > 1) throw InvalidInput("smoothing strength must be in (0, 1]");
     if (o.fade_rings < 0 || o.fade_rings > 1000) throw InvalidInput("smoothing fade_rings must be from 0 to 1000");
@@ -93,7 +93,7 @@ bool smooth(Mesh& mesh, const Region& region, const SmoothOptions& o) {
     };
 
     for (int it = 0; it < o.iterations; ++it) {
-        if (o.progress && !o.progress(static_cast<double>(it) / o.iterations)) return false;
+        if (o.progress && !o.progress(static_cast<double>(it) / o.iterations)) throw OperationCancelled();
         if (o.tangential) volume_gradients(m, grad);
         for (std::uint32_t v : moving) {
             const std::uint32_t b = adj.offset[v], e = adj.offset[v + 1];
@@ -112,7 +112,7 @@ bool smooth(Mesh& mesh, const Region& region, const SmoothOptions& o) {
         if (o.preserve_volume && (o.tangential || it % 5 == 4 || it + 1 == o.iterations)) restore_volume();
     }
     if (o.preserve_volume) restore_volume();
-    if (o.progress && !o.progress(1.0)) return false;
+    if (o.progress && !o.progress(1.0)) throw OperationCancelled();
     for (std::uint32_t v : moving) {
         if (!std::isfinite(m.pos[v].x) || !std::isfinite(m.pos[v].y) || !std::isfinite(m.pos[v].z))
             throw SolverError("smoothing diverged at vertex " + std::to_string(v));
@@ -122,7 +122,6 @@ bool smooth(Mesh& mesh, const Region& region, const SmoothOptions& o) {
     ids.reserve(nv);
     for (VertexId v : sm.vertices()) ids.push_back(v);
     for (std::uint32_t v : moving) sm.point(ids[v]) = Point3(m.pos[v].x, m.pos[v].y, m.pos[v].z);
-    return true;
 }
 
 }  // namespace easytoy

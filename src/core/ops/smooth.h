@@ -9,6 +9,7 @@
 #include "core/mesh/mesh.h"
 #include "core/ops/mesh_arrays.h"
 #include "core/ops/region.h"
+#include "core/util/progress.h"
 
 namespace easytoy {
 
@@ -18,16 +19,17 @@ struct SmoothOptions {
     bool tangential = false;       //!< move only within the tangent plane: evens edges, keeps the shape
     bool preserve_volume = true;   //!< restore the enclosed volume (umbrella smoothing shrinks)
     int fade_rings = 3;            //!< local: edge rings over which the weight rises from 0 to 1
-    ProgressCallback progress = {};     //!< called every iteration; false cancels
+    //! Called every iteration; false cancels (OperationCancelled, the mesh unchanged).
+    Progress progress = {};
 };
 
 //! Smooths the whole mesh, or the faces of `region` (their vertices off the region's border).
 //! Connectivity is unchanged; only positions move. O(iterations · V) on a CSR adjacency.
 //! \pre mesh is a closed 2-manifold
 //! \post vertices outside the region and on its border keep their positions bit for bit
-//! \return false if cancelled through options.progress (the mesh is then unchanged)
 //! \throw InvalidInput for options out of range or a region naming faces not in the mesh;
-//!        TopologyError if the mesh is open or non-manifold
-bool smooth(Mesh& mesh, const Region& region = {}, const SmoothOptions& options = {});
+//!        TopologyError if the mesh is open or non-manifold; OperationCancelled when
+//!        options.progress says stop (the mesh is then unchanged)
+void smooth(Mesh& mesh, const Region& region = {}, const SmoothOptions& options = {});
 
 }  // namespace easytoy

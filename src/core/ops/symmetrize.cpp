@@ -153,7 +153,7 @@ SymmetrizeResult mirror_half(const Mesh& mesh, const PlaneFrame& frame, double e
         if (fair_vertices(joined, band)) {
             symmetrize_positions(joined, result.mirror);
             ValidateOptions vo;
-            vo.progress = &options.progress;
+            vo.progress = options.progress;
             if (validate(joined, vo).ok) result.seam_smoothed = true;
             else result.notes.push_back("the seam was left sharp: smoothing it would fold the surface");
         } else {
@@ -163,7 +163,7 @@ SymmetrizeResult mirror_half(const Mesh& mesh, const PlaneFrame& frame, double e
     }
     if (!result.seam_smoothed) {
         ValidateOptions vo;
-        vo.progress = &options.progress;
+        vo.progress = options.progress;
         const MeshReport r = validate(joined, vo);
         if (!r.ok)
             throw TopologyError("the mirrored " + options.name + " is not a clean solid (" +

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 
 namespace easytoy {
 
@@ -25,7 +25,7 @@ struct SymmetrizeOptions {
     //! Name used in messages ("the body").
     std::string name = "the object";
     //! Polled (with 0) during the checks of the result; false cancels (OperationCancelled).
-    ProgressCallback progress = {};
+    Progress progress = {};
 };
 
 struct SymmetrizeResult {

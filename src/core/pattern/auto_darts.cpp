@@ -137,7 +137,7 @@ std::optional<Seam> mirrored(const Mesh& mesh, const MeshPicker& picker, const s
 class DartSearch {
 public:
     DartSearch(const Mesh& mesh, const std::vector<Seam>& seams, const AutoDartsOptions& options,
-               const ProgressCallback* progress)
+               const Progress* progress)
         : mesh_(mesh), options_(options), progress_(progress), picker_(mesh), seams_(seams) {}
 
     AutoDartsResult run() {
@@ -335,7 +335,7 @@ private:
 
     const Mesh& mesh_;
     AutoDartsOptions options_;
-    const ProgressCallback* progress_;
+    const Progress* progress_;
     MeshPicker picker_;
     std::vector<Seam> seams_;
     Build set_;
@@ -350,14 +350,13 @@ private:
 
 }  // namespace
 
-AutoDartsResult auto_darts(const Mesh& mesh, const std::vector<Seam>& seams, const AutoDartsOptions& options,
-                           const ProgressCallback* progress) {
+AutoDartsResult auto_darts(const Mesh& mesh, const std::vector<Seam>& seams, const AutoDartsOptions& options) {
     if (!(options.max_strain > 0 && options.max_strain < 1))
         throw InvalidInput("auto_darts: the target strain must be between 0 and 1 (a fraction: 0.03 is 3 %), not " +
                            std::to_string(options.max_strain));
     if (options.max_darts_per_piece < 0)
         throw InvalidInput("auto_darts: max_darts_per_piece must not be negative");
-    DartSearch search(mesh, seams, options, progress);
+    DartSearch search(mesh, seams, options, &options.progress);
     return search.run();
 }
 

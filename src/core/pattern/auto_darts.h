@@ -22,7 +22,7 @@
 // caller names them), and per piece (in the order of the first cut) what was reached.
 // Cost: per dart tried, one cut and one flatten_patches of the whole object: seconds on a
 // 30k-face toy. Deterministic. Errors: as cut_along_seams and flatten_patches for the first build
-// (a later failure only stops that piece); OperationCancelled when `progress` returns false.
+// (a later failure only stops that piece); OperationCancelled when `options.progress` returns false.
 #pragma once
 #include <optional>
 #include <string>
@@ -30,7 +30,7 @@
 
 #include "core/mesh/mesh.h"
 #include "core/mesh/symmetry_plane.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 #include "core/pattern/patch.h"
 #include "core/pattern/seam.h"
 
@@ -42,6 +42,7 @@ struct AutoDartsOptions {
     double max_strain = 0.03;          //!< target mean edge strain of every piece (fraction)
     int max_darts_per_piece = 3;       //!< (a mirrored pair on one piece counts as two)
     double twin_area_tolerance = 0.02; //!< pieces this close in area are twins for the mirroring
+    Progress progress = {};            //!< the fraction done; false cancels (OperationCancelled)
 };
 
 struct AutoDartsPiece {
@@ -59,8 +60,7 @@ struct AutoDartsResult {
     std::vector<AutoDartsPiece> pieces;
 };
 
-AutoDartsResult auto_darts(const Mesh& mesh, const std::vector<Seam>& seams, const AutoDartsOptions& options = {},
-                           const ProgressCallback* progress = nullptr);
+AutoDartsResult auto_darts(const Mesh& mesh, const std::vector<Seam>& seams, const AutoDartsOptions& options = {});
 
 //! An open seam through `points` (mesh coordinates, border end first), anchored on `mesh` by
 //! closest point (points closer than 0.1 mm to the one before are skipped), its border end joined

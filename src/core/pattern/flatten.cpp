@@ -151,12 +151,12 @@ struct Pattern {
 
 struct Flattener {
     //! The patch, the options and the progress are the inputs; everything else is built by run().
-    Flattener(const Patch& patch, const FlattenOptions& options, const ProgressCallback* progress_cb)
+    Flattener(const Patch& patch, const FlattenOptions& options, const Progress* progress_cb)
         : p(patch), opt(options), progress(progress_cb) {}
 
     const Patch& p;
     const FlattenOptions& opt;
-    const ProgressCallback* progress;
+    const Progress* progress;
     PatchTopology topo;
     std::vector<RestTriangle> rest;
     std::vector<std::array<std::uint32_t, 2>> springs;  // boundary edges, along the loop
@@ -758,8 +758,8 @@ struct Flattener {
 
 }  // namespace
 
-FlatPatch flatten(const Patch& patch, const FlattenOptions& options, const ProgressCallback* progress) {
-    Flattener f(patch, options, progress);
+FlatPatch flatten(const Patch& patch, const FlattenOptions& options) {
+    Flattener f(patch, options, &options.progress);
     return f.run();
 }
 

@@ -25,15 +25,16 @@
 //    FlatPatch::boundary_overlaps.
 //  - Output: uv per patch vertex in mm, counter-clockwise as the patch is seen from outside;
 //    face_strain, mean/max edge strain (pattern/strain.h) and the report fields.
-//  - `progress` (ops/progress.h) is called with the fraction done; when it returns false, flatten
-//    throws OperationCancelled and returns nothing (there is no partial result; the input is
-//    const anyway).
+//  - `options.progress` (util/progress.h) is called with the fraction done; when it returns
+//    false, flatten throws OperationCancelled and returns nothing (there is no partial result;
+//    the input is const anyway).
 #pragma once
 #include <cstdint>
+#include <tuple>
 #include <utility>
 #include <vector>
 
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 #include "core/pattern/patch.h"
 
 namespace easytoy {
@@ -69,12 +70,21 @@ struct FlattenOptions {
     //! with remove_overlaps off too, for a layout only measured or refined further (suggest_seams'
     //! candidates, flatten_patches' first pass): a third to half of the cost of a piece.
     bool spread_peaks = true;
-    friend bool operator==(const FlattenOptions&, const FlattenOptions&) = default;
+    //! Called with the fraction done; false cancels (OperationCancelled). Not an input of the
+    //! layout: operator== does not compare it (flatten_patches remembers results by options).
+    Progress progress = {};
+    friend bool operator==(const FlattenOptions& a, const FlattenOptions& b) {
+        auto inputs = [](const FlattenOptions& o) {
+            return std::tie(o.start, o.max_iterations, o.tolerance, o.keep_seam_lengths, o.seam_weight, o.seam_ratio,
+                            o.edge_ratio, o.seam_tolerance, o.initial_uv, o.remove_overlaps, o.overlap_margin_mm,
+                            o.spread_peaks);
+        };
+        return inputs(a) == inputs(b);
+    }
 };
 
 //! Flattens `patch`; see the contract above. Throws TopologyError, InvalidInput, SolverError,
 //! OperationCancelled.
-FlatPatch flatten(const Patch& patch, const FlattenOptions& options = {},
-                  const ProgressCallback* progress = nullptr);
+FlatPatch flatten(const Patch& patch, const FlattenOptions& options = {});
 
 }  // namespace easytoy

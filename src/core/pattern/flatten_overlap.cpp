@@ -267,7 +267,7 @@ bool outline_overlaps(std::span<const std::uint32_t> loop, const std::vector<Vec
 
 OverlapResult remove_overlaps(const Patch& p, std::span<const std::uint32_t> loop, std::vector<Vec2>& uv,
                               const BoundarySprings& springs, const OverlapOptions& o,
-                              const ProgressCallback* progress, double f0, double f1) {
+                              const Progress* progress, double f0, double f1) {
     const std::size_t n = p.positions.size(), b = loop.size();
     const std::string where = "remove_overlaps: patch " + std::to_string(p.index);
     if (uv.size() != n)

@@ -38,7 +38,7 @@
 #include <span>
 #include <vector>
 
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 #include "core/pattern/patch.h"
 
 namespace easytoy {
@@ -68,7 +68,7 @@ struct OverlapResult {
 //! See the contract above. Throws InvalidInput if uv or loop do not fit the patch.
 OverlapResult remove_overlaps(const Patch& patch, std::span<const std::uint32_t> loop, std::vector<Vec2>& uv,
                               const BoundarySprings& springs, const OverlapOptions& options = {},
-                              const ProgressCallback* progress = nullptr, double f0 = 0, double f1 = 1);
+                              const Progress* progress = nullptr, double f0 = 0, double f1 = 1);
 
 //! Whether two segments of the outline (not sharing a vertex) cross, through the same grid:
 //! O(B) for an outline that does not fold much. A fold-free disk whose outline does not cross

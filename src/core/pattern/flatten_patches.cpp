@@ -164,10 +164,10 @@ std::vector<std::pair<std::uint64_t, double>> edge_targets(const std::vector<std
 
 
 std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const FlattenOptions& options,
-                                   const ProgressCallback* progress) {
+                                   const Progress* progress) {
     const double steps = 3.0 * static_cast<double>(std::max<std::size_t>(1, patches.size()));
     auto stage = [&](std::size_t k) {
-        return ProgressCallback([progress, k, steps](double f) {
+        return Progress([progress, k, steps](double f) {
             return !(progress && *progress) || (*progress)((static_cast<double>(k) + f) / steps);
         });
     };
@@ -183,8 +183,8 @@ std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const Flat
     std::vector<std::vector<std::vector<SideEdge>>> sides;
     std::map<std::uint64_t, std::tuple<double, double, int>> raw;  // shared edge -> both sides' l3, l2; sides
     for (std::size_t i = 0; i < patches.size(); ++i) {
-        const ProgressCallback cb = stage(i);
-        out.push_back(flatten(patches[i], plain, &cb));
+        plain.progress = stage(i);
+        out.push_back(flatten(patches[i], plain));
         sides.push_back(side_edges(patches[i]));
         for (const auto& loop : sides[i])
             for (const SideEdge& e : loop)
@@ -224,7 +224,7 @@ std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const Flat
     // fifth of the tolerance (identical gores are not).
     std::vector<double> none;
     for (std::size_t i = 0; i < patches.size(); ++i) {
-        const ProgressCallback cb = stage(patches.size() + i);
+        const Progress cb = stage(patches.size() + i);
         bool off = false;
         for (const Side& side : reached(sides[i], out[i].uv, ratio, none))
             if (std::abs(side.reached - 1) > 0.2 * options.seam_tolerance) off = true;
@@ -235,7 +235,8 @@ std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const Flat
         FlattenOptions o = tied;
         o.initial_uv = out[i].uv;
         o.edge_ratio = edge_targets(sides[i], ratio, none);
-        out[i] = flatten(patches[i], o, &cb);
+        o.progress = cb;
+        out[i] = flatten(patches[i], o);
         final[i] = 1;
     }
     // Pass 3: a side that could not reach its target (its outline would fold there, at a neck or
@@ -256,7 +257,7 @@ std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const Flat
     for (std::size_t s = 0; s < lo.size(); ++s)
         if (hi[s] > lo[s] * (1 + 0.5 * options.seam_tolerance)) scale[s] = lo[s], any = true;
     for (std::size_t i = 0; i < patches.size(); ++i) {
-        const ProgressCallback cb = stage(2 * patches.size() + i);
+        const Progress cb = stage(2 * patches.size() + i);
         bool off = false;
         for (const Side& side : got[i]) {
             const auto s = static_cast<std::size_t>(side.seam);
@@ -269,19 +270,20 @@ std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const Flat
         FlattenOptions o = tied;
         o.initial_uv = out[i].uv;
         o.edge_ratio = edge_targets(sides[i], ratio, scale);
-        out[i] = flatten(patches[i], o, &cb);
+        o.progress = cb;
+        out[i] = flatten(patches[i], o);
         final[i] = 1;
     }
     // The patches pass 1 left as they were: their overlaps and peaks, from pass 1's layout.
     if (options.remove_overlaps || options.spread_peaks)
         for (std::size_t i = 0; i < patches.size(); ++i) {
             if (final[i]) continue;
-            const ProgressCallback cb = stage(2 * patches.size() + i);
             FlattenOptions o = options;
             o.keep_seam_lengths = false;
             o.initial_uv = out[i].uv;
+            o.progress = stage(2 * patches.size() + i);
             const int before = out[i].iterations;
-            out[i] = flatten(patches[i], o, &cb);
+            out[i] = flatten(patches[i], o);
             out[i].iterations += before;
         }
     return out;
@@ -299,8 +301,8 @@ std::deque<Remembered> remembered;  // newest first
 
 }  // namespace
 
-std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options,
-                                       const ProgressCallback* progress) {
+std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options) {
+    const Progress* progress = &options.progress;
     {
         std::lock_guard lock(remembered_mutex);
         for (const Remembered& r : remembered)
@@ -312,6 +314,7 @@ std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const 
     std::vector<FlatPatch> flats = flatten_all(patches, options, progress);
     std::lock_guard lock(remembered_mutex);
     remembered.push_front({patches, options, flats});
+    remembered.front().options.progress = nullptr;  // the caller's, not an input to remember
     if (remembered.size() > kRemembered) remembered.pop_back();
     return flats;
 }

@@ -9,7 +9,7 @@
 #pragma once
 #include <vector>
 
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 #include "core/pattern/flatten.h"
 
 namespace easytoy {
@@ -36,12 +36,11 @@ namespace easytoy {
 //! and its other sides are relaxed again to them. The first pass skips the overlap penalty and
 //! the spreading of strain peaks (options.remove_overlaps, spread_peaks): most patches are
 //! relaxed again, and those that are not get them from their first layout at the end (the
-//! teddy's patterns: 3.5 -> 2.5 s). Progress runs over the three passes; the
+//! teddy's patterns: 3.5 -> 2.5 s). options.progress runs over the three passes; the
 //! springs' weight, iterations and start come from `options`. Same errors as flatten.
 //! The last two results are remembered (thread-safe; the input is compared whole, O(n)): the
 //! result depends on nothing else, and the patterns step after suggest_seams, or a second export,
 //! flattens the very patches that were just flattened (the teddy body: 1.9 s saved).
-std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options = {},
-                                       const ProgressCallback* progress = nullptr);
+std::vector<FlatPatch> flatten_patches(const std::vector<Patch>& patches, const FlattenOptions& options = {});
 
 }  // namespace easytoy

@@ -137,7 +137,8 @@ void validate_sewn_shell(const SewnShell& shell) {
     }
 }
 
-SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options, const ProgressCallback& progress) {
+SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options) {
+    const Progress& progress = options.progress;
     validate_sewn_shell(shell);
     check_options(options);
     const std::size_t n = shell.positions.size();

@@ -20,13 +20,13 @@
 // directions have no stiffness, robust: the damping takes over there, never a division by zero.
 //
 // Thread-safety: no global state; simulate() may run on a background thread, with progress and
-// cancel through the callback.
+// cancel through options.progress.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <vector>
 
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 #include "core/pattern/fabric.h"
 #include "core/util/geometry.h"
 
@@ -56,6 +56,9 @@ struct SimulateOptions {
     //! PCG 17.5 s, on a loaded machine).
     std::size_t direct_solver_vertices = 20000;
     LinearSolver solver = LinearSolver::SimplicialLDLT;
+    //! Called with the fraction done (an estimate from the residual, which may dip); false
+    //! cancels (OperationCancelled). Called on the thread that runs simulate().
+    Progress progress = {};
 };
 
 //! How far the simulated toy is from the design.
@@ -108,11 +111,10 @@ void validate_sewn_shell(const SewnShell& shell);
 //! 10k-triangle toy takes about 100 Newton iterations, ~5 s (not yet the 2 s of issue 11: the
 //! line search cuts most steps where triangles switch between slack and taut).
 //! \throw InvalidInput for a bad shell (validate_sewn_shell) or bad options
-//! \throw OperationCancelled when the progress callback returns false
+//! \throw OperationCancelled when options.progress returns false
 //! A solve that stalls (no acceptable step after raising the damping 40 times) returns what it
 //! reached with converged = false.
-SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options = {},
-                          const ProgressCallback& progress = {});
+SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options = {});
 
 //! The deviation of `simulated` (same triangles) from the design `shell.positions`.
 Deviation measure_deviation(const SewnShell& shell, const std::vector<Vec3>& simulated);

@@ -194,7 +194,7 @@ public:
     //! `creases`: the crease seams to try in step 1 (none: skipped); `plane`: the object's mirror
     //! plane (none: no mirroring).
     Suggester(const Mesh& mesh, const std::vector<Seam>& existing, std::vector<Seam> creases,
-              std::optional<SymmetryPlane> plane, const SuggestSeamsOptions& options, const ProgressCallback* progress)
+              std::optional<SymmetryPlane> plane, const SuggestSeamsOptions& options, const Progress* progress)
         : mesh_(mesh), options_(options), progress_(progress), n_user_(existing.size()), seams_(existing),
           creases_(std::move(creases)), plane_(plane) {
         normals_ = vertex_normals(mesh);
@@ -224,7 +224,7 @@ private:
     void report(double f) const {
         if (progress_ && *progress_ && !(*progress_)(std::clamp(f, 0.0, 1.0))) throw OperationCancelled();
     }
-    ProgressCallback window(double lo, double hi) const {
+    Progress window(double lo, double hi) const {
         return [this, lo, hi](double f) {
             return !(progress_ && *progress_) || (*progress_)(std::clamp(lo + (hi - lo) * f, 0.0, 1.0));
         };
@@ -265,7 +265,7 @@ private:
     //! `c` (whose last seam is a dart on piece `i`) plus the dart's mirror image.
     Candidate with_mirrored_dart(const SeamCut& cut, Candidate c, std::size_t i) const;
     //! Mean edge strain of a patch by plain ARAP (flatten_patches' first pass), cached.
-    const std::pair<double, FlatPatch>& measure(const Patch& p, const ProgressCallback& cb);
+    const std::pair<double, FlatPatch>& measure(const Patch& p, const Progress& cb);
     //! The candidate cut in, and the worst strain of the pieces its new seam borders (kInf if it
     //! cannot be cut or makes a piece that is not a disk).
     double evaluate(const Candidate& c, SeamCut& cut_out, double lo, double hi);
@@ -291,7 +291,7 @@ private:
 
     const Mesh& mesh_;
     SuggestSeamsOptions options_;
-    const ProgressCallback* progress_;
+    const Progress* progress_;
     std::size_t n_user_;
     std::vector<Seam> seams_;
     std::vector<Seam> creases_;
@@ -652,16 +652,17 @@ std::optional<Candidate> Suggester::dart_candidate(const SeamCut& cut, std::size
     return with_mirrored_dart(cut, std::move(c), piece);
 }
 
-const std::pair<double, FlatPatch>& Suggester::measure(const Patch& p, const ProgressCallback& cb) {
+const std::pair<double, FlatPatch>& Suggester::measure(const Patch& p, const Progress& cb) {
     const std::uint64_t key = fingerprint(p);
     if (auto it = cache_.find(key); it != cache_.end()) return it->second;
     FlattenOptions plain;
     plain.keep_seam_lengths = false;
     plain.remove_overlaps = false;  // only measured: the mean strain barely moves with these
     plain.spread_peaks = false;
+    plain.progress = cb;
     std::pair<double, FlatPatch> entry{kInf, {}};
     try {
-        entry.second = flatten(p, plain, &cb);
+        entry.second = flatten(p, plain);
         entry.first = entry.second.mean_edge_strain;
     } catch (const OperationCancelled&) {
         throw;
@@ -676,8 +677,8 @@ bool Suggester::resolves_overlap(const Patch& p, double at) const {
     o.keep_seam_lengths = false;
     o.spread_peaks = false;
     try {
-        const ProgressCallback cb = window(at, at);
-        return !flatten(p, o, &cb).boundary_overlaps;
+        o.progress = window(at, at);
+        return !flatten(p, o).boundary_overlaps;
     } catch (const OperationCancelled&) {
         throw;
     } catch (const Error&) {
@@ -874,8 +875,9 @@ SuggestSeamsResult Suggester::run() {
             std::vector<FlatPatch> flats;
             std::string failure;
             try {
-                const ProgressCallback cb = window(lo, hi);
-                flats = flatten_patches(cut.patches, FlattenOptions{}, &cb);
+                FlattenOptions flat_options;
+                flat_options.progress = window(lo, hi);
+                flats = flatten_patches(cut.patches, flat_options);
             } catch (const OperationCancelled&) {
                 throw;
             } catch (const Error& e) {
@@ -1051,7 +1053,7 @@ bool cuts_the_same(const Mesh& mesh, const std::vector<Seam>& seams, int pieces)
 // re-meshing fails: then the search runs on the mesh itself, as if there were no copy.
 std::optional<SuggestSeamsResult> coarse_search(const Mesh& mesh, const std::vector<Seam>& existing,
                                                 const std::vector<Seam>& creases, std::optional<SymmetryPlane> plane,
-                                                const SuggestSeamsOptions& options, const ProgressCallback* progress,
+                                                const SuggestSeamsOptions& options, const Progress* progress,
                                                 bool recut_crossing, SeamCut& final_cut,
                                                 std::vector<FlatPatch>& final_flats) {
     const Mesh coarse = coarse_copy(mesh, options.search_faces, options.crease_angle_deg);
@@ -1059,12 +1061,12 @@ std::optional<SuggestSeamsResult> coarse_search(const Mesh& mesh, const std::vec
     const std::vector<Vec3> coarse_normals = vertex_normals(coarse);
     const MeshPicker coarse_picker(coarse);
     const std::vector<Seam> existing_c = carried(existing, coarse, coarse_normals, coarse_picker);
-    auto window = [progress](double lo, double hi) -> ProgressCallback {
+    auto window = [progress](double lo, double hi) -> Progress {
         return [progress, lo, hi](double f) { return !(progress && *progress) || (*progress)(lo + (hi - lo) * f); };
     };
     SuggestSeamsResult first;
     try {
-        const ProgressCallback cb = window(0, 0.6);
+        const Progress cb = window(0, 0.6);
         first = Suggester(coarse, existing_c, carried(creases, coarse, coarse_normals, coarse_picker), plane, options,
                           &cb)
                     .recut_crossing(recut_crossing)
@@ -1080,7 +1082,7 @@ std::optional<SuggestSeamsResult> coarse_search(const Mesh& mesh, const std::vec
     if (!first.reached || !cuts_the_same(mesh, all, first.pieces)) return std::nullopt;
     SuggestSeamsOptions more = options;
     more.creases = false;
-    const ProgressCallback cb = window(0.6, 1);
+    const Progress cb = window(0.6, 1);
     Suggester fine(mesh, all, {}, plane, more, &cb);
     SuggestSeamsResult result = fine.continue_from_coarse().recut_crossing(recut_crossing).run();
     final_cut = std::move(fine.final_cut());
@@ -1111,7 +1113,7 @@ struct Attempt {
 // mesh itself.
 Attempt search_once(const Mesh& mesh, const std::vector<Seam>& existing, const std::vector<Seam>& creases,
                     std::optional<SymmetryPlane> plane, const SuggestSeamsOptions& options,
-                    const ProgressCallback* progress, bool recut_crossing) {
+                    const Progress* progress, bool recut_crossing) {
     Attempt a;
     if (options.search_faces > 0 && mesh.num_faces() > 2 * options.search_faces)
         if (auto r = coarse_search(mesh, existing, creases, plane, options, progress, recut_crossing, a.cut, a.flats)) {
@@ -1128,8 +1130,8 @@ Attempt search_once(const Mesh& mesh, const std::vector<Seam>& existing, const s
 
 }  // namespace
 
-SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& existing, const SuggestSeamsOptions& options,
-                                 const ProgressCallback* progress) {
+SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& existing, const SuggestSeamsOptions& options) {
+    const Progress* progress = &options.progress;
     if (mesh.empty()) throw InvalidInput("suggest_seams: the mesh is empty (nothing to sew)");
     if (!(options.max_strain > 0 && options.max_strain < 1))
         throw InvalidInput("suggest_seams: the target strain must be between 0 and 1 (a fraction: 0.03 is 3 %), not " +
@@ -1148,7 +1150,7 @@ SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& exis
         // Pieces that cannot be cut out: the search again, cutting such pieces once more (it
         // opens the owl's front, laid out in a spiral), kept only if it breaks fewer rules (on
         // the imported bear the pieces it cut had edges 55 % off their length).
-        const ProgressCallback late = [progress](double f) { return !(progress && *progress) || (*progress)(0.9 + 0.1 * f); };
+        const Progress late = [progress](double f) { return !(progress && *progress) || (*progress)(0.9 + 0.1 * f); };
         Attempt again = search_once(mesh, existing, creases, plane, options, &late, true);
         if (again.score() < best.score()) best = std::move(again);
     }

@@ -68,7 +68,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 #include "core/pattern/seam.h"
 
 namespace easytoy {
@@ -85,6 +85,8 @@ struct SuggestSeamsOptions {
     //! Search on a copy re-meshed to about this many faces (ops/band), when the mesh has more
     //! than twice as many: see "Resolution" above. 0: always on the mesh itself.
     std::size_t search_faces = 3000;
+    //! Called with the fraction done (see suggest_seams); false cancels (OperationCancelled).
+    Progress progress = {};
 };
 
 struct SuggestSeamsResult {
@@ -100,13 +102,13 @@ struct SuggestSeamsResult {
                                        //!< (target 3 %)", or why it stopped short
 };
 
-//! See the contract above. `progress` gets 0..1 (an estimate: how many pieces are still over the
-//! target is not known in advance); returning false throws OperationCancelled.
+//! See the contract above. `options.progress` gets 0..1 (an estimate: how many pieces are still
+//! over the target is not known in advance); returning false throws OperationCancelled.
 //! \throw InvalidInput for an empty mesh, a target outside (0, 1) or max_pieces < 2; as
 //!        cut_along_seams for bad existing seams
 //! \throw TopologyError for an open or non-manifold mesh (naming an edge) or a piece with a
 //!        handle that no planar seam can open (naming where)
 SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& existing,
-                                 const SuggestSeamsOptions& options = {}, const ProgressCallback* progress = nullptr);
+                                 const SuggestSeamsOptions& options = {});
 
 }  // namespace easytoy

@@ -73,8 +73,9 @@ ScenePick require_pick(const Document& doc, Vec2 uv, const char* what, const std
 std::unique_ptr<Command> finish(const SceneObject& before, Mesh mesh, const std::vector<VertexId>& moved,
                                 const StepArgs& a, const StepContext& ctx, std::string label) {
     ctx.poll(0.6);
-    const ProgressCallback checking = [&ctx](double) { return !ctx.progress || ctx.progress(0.75); };
-    const std::size_t crossings = count_moved_self_intersections(mesh, faces_around(mesh, moved), 1000, &checking);
+    MovedCrossingOptions checking;
+    checking.progress = [&ctx](double) { return !ctx.progress || ctx.progress(0.75); };
+    const std::size_t crossings = count_moved_self_intersections(mesh, faces_around(mesh, moved), checking);
     const std::string w = self_intersection_warning(before.id, crossings);
     if (!w.empty()) ctx.warn(w);
     ctx.poll(0.9);

@@ -50,7 +50,7 @@ void check_result(const Mesh& m, const SceneObject& o, const std::string& what, 
                   bool self_intersections = true) {
     ValidateOptions options;
     options.check_self_intersections = self_intersections;
-    options.progress = &ctx.progress;
+    options.progress = ctx.progress;
     const MeshReport r = validate(m, options);
     if (r.ok) return;
     std::string why = r.problems.empty() ? "it is not a valid solid" : r.problems.front();
@@ -86,7 +86,6 @@ std::unique_ptr<Command> make_simplify_command(const StepArgs& a, const Document
         throw InvalidInput("field \"max_normal_turn_deg\" must be in (0, 180]");
     o.progress = ctx.progress;
     const SimplifyResult r = simplify(m, region, o);
-    if (!r.done) throw OperationCancelled();
     if (!r.reached_target) {
         char buf[200];
         std::snprintf(buf, sizeof buf, "simplify stopped at %zu faces: no further collapse keeps \"%s\" a valid surface",
@@ -114,7 +113,7 @@ std::unique_ptr<Command> make_smooth_command(const StepArgs& a, const Document& 
     o.preserve_volume = a.boolean_or("preserve_volume", o.preserve_volume);
     o.fade_rings = static_cast<int>(a.integer_or("fade_rings", o.fade_rings, 1000));
     o.progress = ctx.progress;
-    if (!smooth(m, region, o)) throw OperationCancelled();
+    smooth(m, region, o);
     ctx.poll(1.0);
     check_result(m, before, "smoothing", ctx);
     ctx.poll(1.0);
@@ -132,7 +131,7 @@ std::unique_ptr<Command> make_refine_command(const StepArgs& a, const Document& 
     RefineOptions o;
     o.loop_positions = a.boolean_or("loop", false);
     o.progress = ctx.progress;
-    if (!refine(m, region, o)) throw OperationCancelled();
+    refine(m, region, o);
     // Midpoint splitting leaves the surface where it was, so it cannot make it cross itself: only
     // Loop positions need the (costly, O(n log n)) intersection test.
     ctx.poll(1.0);

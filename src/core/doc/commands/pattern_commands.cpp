@@ -93,10 +93,10 @@ SceneObject add_auto_darts(const SceneObject& o, const Document& doc, const std:
                            const PatternSettings& settings, const Camera& view, const StepContext& ctx) {
     AutoDartsOptions options;
     options.max_strain = settings.max_strain;
-    const ProgressCallback progress = [&ctx](double f) { return !ctx.progress || ctx.progress(f); };
+    options.progress = [&ctx](double f) { return !ctx.progress || ctx.progress(f); };
     AutoDartsResult r;
     try {
-        r = auto_darts(*o.mesh, o.seams, options, &progress);
+        r = auto_darts(*o.mesh, o.seams, options);
     } catch (const OperationCancelled&) {
         throw;
     } catch (const TopologyError& e) {
