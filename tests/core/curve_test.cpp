@@ -17,6 +17,7 @@
 #include "core/curve/stroke_loops.h"
 #include "core/curve/tridiagonal.h"
 #include "core/util/errors.h"
+#include "core/util/polygon.h"
 
 using namespace easytoy;
 

@@ -11,6 +11,7 @@
 #include "core/doc/commands/curve_commands.h"
 #include "core/doc/part_names.h"
 #include "core/doc/step_args.h"
+#include "core/util/polygon.h"
 
 namespace easytoy {
 
@@ -22,15 +23,6 @@ constexpr double kClickSlackPx = 4;   // a press that moves less than this is a 
 constexpr double kThicknessMin = 0.05, kThicknessMax = 10;
 
 double distance(QPointF a, QPointF b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
-
-bool inside(const std::vector<Vec2>& polygon, Vec2 p) {
-    bool in = false;
-    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-        const Vec2 a = polygon[i], b = polygon[j];
-        if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
-    }
-    return in;
-}
 
 double enclosed_area(const BSplineCurve& c) {
     return c.is_closed() ? std::abs(signed_area(c.polyline(std::max(1e-3, 1e-3 * c.bounds().size())))) : 0.0;
@@ -162,7 +154,7 @@ std::string SketchTool::closed_curve_around(QPointF px) const {
     for (const SceneCurve& c : doc.curves()) {
         if (!c.curve.is_closed() || !editable_here(c, doc.camera()) || is_baked(doc, c.id)) continue;
         const std::vector<Vec2> polygon = c.curve.polyline(std::max(1e-3, viewport_.mm_per_pixel()));
-        if (!inside(polygon, pixel_to_curve(viewport_, doc.camera(), c, px))) continue;
+        if (!polygon_contains(polygon, pixel_to_curve(viewport_, doc.camera(), c, px))) continue;
         // The innermost curve: a click inside a hole picks the hole, not the outline around it.
         const double area = std::abs(signed_area(polygon));
         if (area < best_area) {

@@ -7,16 +7,13 @@
 
 #include "core/curve/basis.h"
 #include "core/util/errors.h"
+#include "core/util/finite.h"
 
 namespace easytoy {
 
 namespace {
 
 constexpr int kP = BSplineCurve::kDegree;
-
-bool finite(Vec2 v) {
-    return std::isfinite(v.x) && std::isfinite(v.y);
-}
 
 std::string num(double v) {
     char buf[40];

@@ -8,6 +8,7 @@
 
 #include "core/curve/stroke_loops.h"
 #include "core/util/errors.h"
+#include "core/util/polygon.h"
 
 namespace easytoy {
 

@@ -6,14 +6,11 @@
 #include "core/curve/basis.h"
 #include "core/curve/tridiagonal.h"
 #include "core/util/errors.h"
+#include "core/util/finite.h"
 
 namespace easytoy {
 
 namespace {
-
-bool finite(Vec2 v) {
-    return std::isfinite(v.x) && std::isfinite(v.y);
-}
 
 void check_input(const std::vector<Vec2>& points, bool closed) {
     const std::size_t need = closed ? 3 : 2;

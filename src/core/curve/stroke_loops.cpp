@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/util/errors.h"
+#include "core/util/polygon.h"
 
 namespace easytoy {
 
@@ -69,13 +70,6 @@ std::optional<SegmentCrossing> find_crossing(const std::vector<Vec2>& pts, bool 
         g = e;
     }
     return best;
-}
-
-double signed_area(const std::vector<Vec2>& poly) {
-    double a = 0;
-    const std::size_t n = poly.size();
-    for (std::size_t i = 0; i < n; ++i) a += cross(poly[i], poly[(i + 1) % n]);
-    return 0.5 * a;
 }
 
 std::vector<Vec2> outer_loop(std::vector<Vec2> poly) {

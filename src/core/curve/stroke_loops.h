@@ -20,9 +20,6 @@ struct SegmentCrossing {
 //! polylines of strokes (O(n^2) only if all segments pile up in a few cells).
 std::optional<SegmentCrossing> find_crossing(const std::vector<Vec2>& polyline, bool closed);
 
-//! Signed area of the closed polygon (positive when counter-clockwise). O(n).
-double signed_area(const std::vector<Vec2>& polygon);
-
 //! Splits a closed polygon at its crossings until none is left and returns the loop with the
 //! largest |area| — the outer boundary of a stroke that overshoots its start, curls or loops.
 //! The crossing points become vertices. O(n * crossings).

@@ -4,14 +4,11 @@
 #include <vector>
 
 #include "core/util/errors.h"
+#include "core/util/finite.h"
 
 namespace easytoy {
 
 namespace {
-
-bool finite(Vec2 v) {
-    return std::isfinite(v.x) && std::isfinite(v.y);
-}
 
 // Forward elimination and back substitution for several right-hand sides of one matrix.
 template <typename T>

@@ -18,6 +18,7 @@
 #include "core/model/round_section.h"
 #include "core/util/errors.h"
 #include "core/util/limits.h"
+#include "core/util/polygon.h"
 
 namespace easytoy {
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -75,15 +76,6 @@ void check_polygon(const std::vector<Vec2>& p, const char* what) {
     }
     if (std::max(hi.x - lo.x, hi.y - lo.y) > kMaxPartSizeMm)
         throw InvalidInput(std::string(what) + " is larger than " + format_mm(kMaxPartSizeMm) + ": draw it smaller");
-}
-
-bool inside(const std::vector<Vec2>& polygon, Vec2 q) {
-    bool in = false;
-    for (std::size_t i = 0, n = polygon.size(), j = n - 1; i < n; j = i++) {
-        const Vec2 a = polygon[i], b = polygon[j];
-        if ((a.y > q.y) != (b.y > q.y) && q.x < (b.x - a.x) * (q.y - a.y) / (b.y - a.y) + a.x) in = !in;
-    }
-    return in;
 }
 
 // Nesting depth of every finite face: 0 outside, 1 inside the outline, 2 inside a hole, …
@@ -157,9 +149,9 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
     const double size = std::sqrt(area_outer);
     if (!(area_outer > 1.0)) throw InvalidInput("the curve encloses almost nothing (less than 1 mm²): draw it larger");
     for (const auto& h : region.holes) {
-        if (!inside(region.outer, h[0])) throw InvalidInput("a hole lies outside the outline");
+        if (!polygon_contains(region.outer, h[0])) throw InvalidInput("a hole lies outside the outline");
         for (const auto& other : region.holes)
-            if (&other != &h && inside(other, h[0])) throw InvalidInput("a hole lies inside another hole");
+            if (&other != &h && polygon_contains(other, h[0])) throw InvalidInput("a hole lies inside another hole");
     }
     const double edge = options.edge_mm > 0 ? options.edge_mm : default_inflate_edge(region);
     if (!std::isfinite(edge) || options.edge_mm < 0) throw InvalidInput("edge_mm must be a positive number");

@@ -1,5 +1,6 @@
 // src/core/model/round_section.cpp — see round_section.h for the contract.
 #include "core/model/round_section.h"
+#include "core/util/polygon.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,12 +10,6 @@
 namespace easytoy {
 
 namespace {
-
-double loop_area(const std::vector<Vec2>& p) {
-    double a = 0;
-    for (std::size_t i = 0, n = p.size(); i < n; ++i) a += cross(p[i], p[(i + 1) % n]);
-    return 0.5 * a;
-}
 
 Vec2 unit(Vec2 v) {
     const double l = norm(v);
@@ -55,7 +50,7 @@ RoundSection::RoundSection(std::vector<std::vector<Vec2>> loops) : loops_(std::m
         const auto& p = loops_[l];
         const std::size_t n = p.size();
         // The outline's inside is on its left when it runs counter-clockwise; a hole's on its right.
-        const double side = ((loop_area(p) > 0) == (l == 0)) ? 1.0 : -1.0;
+        const double side = ((signed_area(p) > 0) == (l == 0)) ? 1.0 : -1.0;
         auto segment_normal = [&](std::size_t i) {  // inward normal of segment i → i+1
             const Vec2 d = unit(p[(i + 1) % n] - p[i]);
             return Vec2{-side * d.y, side * d.x};

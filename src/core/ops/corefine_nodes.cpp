@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "core/util/finite.h"
+
 namespace easytoy {
 namespace {
 
@@ -13,7 +15,6 @@ void order(Vec3& a, Vec3& b) {
     if (before(b, a)) std::swap(a, b);
 }
 
-bool finite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 }  // namespace
 

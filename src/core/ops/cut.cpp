@@ -11,6 +11,7 @@
 #include "core/ops/band.h"
 #include "core/ops/boolean.h"
 #include "core/util/errors.h"
+#include "core/util/polygon.h"
 
 namespace easytoy {
 

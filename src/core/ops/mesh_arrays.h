@@ -23,6 +23,11 @@ struct MeshArrays {
 //! The mesh as arrays (garbage skipped; indices follow the iteration order). O(n).
 MeshArrays to_arrays(const Mesh& mesh);
 
+//! The next and the previous halfedge of halfedge h = 3f+k inside its triangle f (k = 0, 1, 2:
+//! from corner k to corner k+1).
+constexpr std::uint32_t next_halfedge(std::uint32_t h) { return h % 3 == 2 ? h - 2 : h + 1; }
+constexpr std::uint32_t prev_halfedge(std::uint32_t h) { return h % 3 == 0 ? h + 2 : h - 1; }
+
 //! Opposite of every halfedge 3f+k. O(n).
 //! \throw TopologyError if an edge has no opposite (open) or more than one (non-manifold), naming it
 std::vector<std::uint32_t> opposite_halfedges(const MeshArrays& m);

@@ -10,8 +10,6 @@ namespace easytoy {
 
 namespace {
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-inline std::uint32_t nxt(std::uint32_t h) { return h % 3 == 2 ? h - 2 : h + 1; }
-inline std::uint32_t prv(std::uint32_t h) { return h % 3 == 0 ? h + 2 : h - 1; }
 // Opposite halfedges of the global 1:4 split, derived from the old ones: the halves of an old
 // halfedge pair with the halves of its opposite, and the middle face pairs with the three
 // corner faces (face order and corner order as written in refine()).
@@ -140,7 +138,7 @@ void refine(Mesh& mesh, const Region& region, const RefineOptions& o) {
             continue;
         }
         // 1:2: the split edge a→b with midpoint c' and the opposite corner c.
-        const std::uint32_t a = from(split), b = from(nxt(split)), c = from(prv(split)), mm = mid[split];
+        const std::uint32_t a = from(split), b = from(next_halfedge(split)), c = from(prev_halfedge(split)), mm = mid[split];
         out.tri.push_back({a, mm, c});
         out.tri.push_back({mm, b, c});
     }

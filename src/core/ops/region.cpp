@@ -9,19 +9,6 @@
 
 namespace easytoy {
 
-bool polygon_contains(const std::vector<Vec2>& polygon, Vec2 p) {
-    bool inside = false;
-    const std::size_t n = polygon.size();
-    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-        const Vec2 a = polygon[i], b = polygon[j];
-        if ((a.y > p.y) != (b.y > p.y)) {
-            const double x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
-            if (p.x < x) inside = !inside;
-        }
-    }
-    return inside;
-}
-
 Region select_region(const Mesh& mesh, const Affine& to_world, const Camera& view, const std::vector<Vec2>& stroke,
                      const RegionOptions& options) {
     if (stroke.size() < 3) throw InvalidInput("a region needs a closed stroke of at least 3 points");

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/util/polygon.h"  // polygon_contains, which a lasso region is made of
 #include "core/view/camera.h"
 
 namespace easytoy {
@@ -34,9 +35,6 @@ struct RegionOptions {
 //!        encloses no face of the mesh (the message says which and suggests `through`)
 Region select_region(const Mesh& mesh, const Affine& to_world, const Camera& view, const std::vector<Vec2>& stroke,
                      const RegionOptions& options = {});
-
-//! True if point p lies inside the closed polygon (even-odd rule).
-bool polygon_contains(const std::vector<Vec2>& polygon, Vec2 p);
 
 //! Vertex classes of a region on a compact mesh: 0 outside (no region face), 1 on the region's
 //! border (region and other faces), 2 inside (only region faces). O(F).

@@ -10,10 +10,6 @@
 
 namespace easytoy {
 
-namespace {
-inline std::uint32_t nxt(std::uint32_t h) { return h % 3 == 2 ? h - 2 : h + 1; }
-}  // namespace
-
 std::vector<Seam> crease_seams(const Mesh& mesh, double min_angle_deg, int min_edges) {
     const MeshArrays m = to_arrays(mesh);
     const std::vector<std::uint32_t> opp = opposite_halfedges(m);  // throws naming an open edge
@@ -28,7 +24,7 @@ std::vector<Seam> crease_seams(const Mesh& mesh, double min_angle_deg, int min_e
     }
     const double cos_limit = std::cos(min_angle_deg * std::numbers::pi / 180);
     auto src = [&](std::uint32_t h) { return m.tri[h / 3][h % 3]; };
-    auto dst = [&](std::uint32_t h) { return m.tri[nxt(h) / 3][nxt(h) % 3]; };
+    auto dst = [&](std::uint32_t h) { return m.tri[next_halfedge(h) / 3][next_halfedge(h) % 3]; };
     // Crease edges as vertex adjacency (each edge once, from its halfedge with the lower index).
     std::vector<std::vector<std::uint32_t>> adj(nv);
     std::vector<std::uint32_t> face_at(nv, 0);

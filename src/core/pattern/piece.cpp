@@ -12,6 +12,7 @@
 
 #include "core/pattern/piece_shape.h"
 #include "core/util/errors.h"
+#include "core/util/polygon.h"
 
 namespace easytoy {
 
@@ -139,11 +140,7 @@ std::string seam_name(const PieceOptions& options, int seam) {
     return it != options.seam_names.end() ? it->second : default_seam_name(seam);
 }
 
-double polygon_area(const std::vector<Vec2>& p) {
-    double a = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) a += cross(p[i], p[(i + 1) % p.size()]);
-    return a / 2;
-}
+double polygon_area(const std::vector<Vec2>& p) { return signed_area(p); }
 
 double polygon_perimeter(const std::vector<Vec2>& p) {
     double l = 0;

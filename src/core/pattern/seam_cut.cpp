@@ -29,8 +29,8 @@ constexpr double kCapDegrees = 160;
 constexpr double kTipDeficitDegrees = 180;
 
 // Halfedge h = 3f + k runs from tri[f][k] to tri[f][(k + 1) % 3] (the mesh_arrays layout).
-inline std::uint32_t nxt(std::uint32_t h) { return h % 3 == 2 ? h - 2 : h + 1; }
-inline std::uint32_t prv(std::uint32_t h) { return h % 3 == 0 ? h + 2 : h - 1; }
+constexpr auto nxt = next_halfedge;  // ops/mesh_arrays.h
+constexpr auto prv = prev_halfedge;
 
 std::string seam_name(const std::vector<Seam>& seams, std::size_t s) {
     return "seam \"" + (seams[s].id.empty() ? std::to_string(s) : seams[s].id) + "\"";
@@ -595,7 +595,7 @@ struct Cutter {
                 std::uint32_t h = new_out[v], n = 0;
                 do {
                     ++n;
-                    h = new_opp[h % 3 == 0 ? h + 2 : h - 1];
+                    h = new_opp[prv(h)];
                 } while (h != new_out[v] && n <= corners[v]);
                 if (n != corners[v]) pinched[v] = 1, any_pinched = true;
             }
@@ -633,7 +633,7 @@ struct Cutter {
                 std::uint32_t h = new_out[v], n = 0, found = kNone;
                 do {  // round v's fan for the halfedge v -> w
                     if (new_tri[h / 3][(h % 3 + 1) % 3] == w) found = h;
-                    h = new_opp[h % 3 == 0 ? h + 2 : h - 1];
+                    h = new_opp[prv(h)];
                 } while (h != new_out[v] && ++n <= corners[v]);
                 if (found == kNone) {  // the weld took the edge away (both its faces collapsed)
                     if (!moved[v] && !moved[w]) return false;

@@ -12,6 +12,7 @@
 
 #include "core/pattern/shell_energy.h"
 #include "core/util/errors.h"
+#include "core/util/finite.h"
 
 namespace easytoy {
 
@@ -63,7 +64,6 @@ private:
     Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> cholmod_;
 };
 
-bool finite(Vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 void check_options(const SimulateOptions& o) {
     const Fabric& f = o.fabric;
