@@ -278,29 +278,31 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
 
     // 4. Remesh the steep band along the silhouette, keeping the silhouette itself.
     SurfaceMesh& sm = mesh.surface();
-    auto silhouette = sm.add_property_map<EdgeId, bool>("e:_silhouette", false).first;
-    for (EdgeId e : sm.edges())
-        silhouette[e] = sm.point(sm.vertex(e, 0)).z() == 0.0 && sm.point(sm.vertex(e, 1)).z() == 0.0;
-    auto selected = sm.add_property_map<FaceId, bool>("f:_band", false).first;
-    std::vector<FaceId> band;
-    for (FaceId f : sm.faces()) {
-        auto c = mesh.corners(f);
-        for (int k = 0; k < 3; ++k)
-            if (norm(mesh.position(c[static_cast<std::size_t>(k)]) - mesh.position(c[static_cast<std::size_t>((k + 1) % 3)])) > 1.4 * edge) {
-                band.push_back(f);
-                selected[f] = true;
-                break;
-            }
+    {
+        // Typed flags with no name, for this block only (CGAL's dynamic property maps: nothing
+        // can look them up by a string, and they are removed when the block ends).
+        auto silhouette = get(CGAL::dynamic_edge_property_t<bool>(), sm);
+        for (EdgeId e : sm.edges())
+            put(silhouette, e, sm.point(sm.vertex(e, 0)).z() == 0.0 && sm.point(sm.vertex(e, 1)).z() == 0.0);
+        auto selected = get(CGAL::dynamic_face_property_t<bool>(), sm);
+        std::vector<FaceId> band;
+        for (FaceId f : sm.faces()) {
+            auto c = mesh.corners(f);
+            for (int k = 0; k < 3; ++k)
+                if (norm(mesh.position(c[static_cast<std::size_t>(k)]) - mesh.position(c[static_cast<std::size_t>((k + 1) % 3)])) > 1.4 * edge) {
+                    band.push_back(f);
+                    put(selected, f, true);
+                    break;
+                }
+        }
+        CGAL::expand_face_selection(band, sm, 1, selected, std::back_inserter(band));
+        if (!band.empty())
+            PMP::isotropic_remeshing(band, edge, sm,
+                                     CGAL::parameters::number_of_iterations(3)
+                                         .edge_is_constrained_map(silhouette)
+                                         .protect_constraints(false)
+                                         .face_patch_map(CGAL::Constant_property_map<FaceId, int>(0)));
     }
-    CGAL::expand_face_selection(band, sm, 1, selected, std::back_inserter(band));
-    if (!band.empty())
-        PMP::isotropic_remeshing(band, edge, sm,
-                                 CGAL::parameters::number_of_iterations(3)
-                                     .edge_is_constrained_map(silhouette)
-                                     .protect_constraints(false)
-                                     .face_patch_map(CGAL::Constant_property_map<FaceId, int>(0)));
-    sm.remove_property_map(silhouette);
-    sm.remove_property_map(selected);
     sm.collect_garbage();
 
     // 5. Put every vertex back on z = ±r·√H(u, v), H the round section's height (exact, not

@@ -171,22 +171,24 @@ TriangleSoup box_grid(Vec3 h, double cell) {
 // is the primitive's own scratch mesh: a cancel may leave it half remeshed, it is thrown away).
 void remesh(Mesh& mesh, double edge, const std::vector<VertexId>& fixed, const Progress* progress) {
     SurfaceMesh& sm = mesh.surface();
-    auto crease = sm.add_property_map<EdgeId, bool>("e:_crease", false).first;
-    auto pinned = sm.add_property_map<VertexId, bool>("v:_pinned", false).first;
-    for (VertexId v : fixed) pinned[v] = true;
-    PMP::detect_sharp_edges(sm, 60.0, crease);
-    std::vector<EdgeId> creases;
-    for (EdgeId e : sm.edges())
-        if (crease[e]) creases.push_back(e);
-    if (!creases.empty()) PMP::split_long_edges(creases, edge, sm, CGAL::parameters::edge_is_constrained_map(crease));
-    PMP::isotropic_remeshing(faces(sm), edge, sm,
-                             CGAL::parameters::number_of_iterations(6)
-                                 .edge_is_constrained_map(crease)
-                                 .vertex_is_constrained_map(pinned)
-                                 .protect_constraints(true)
-                                 .vertex_point_map(PollingPointMap(sm, progress, kRemeshShare)));
-    sm.remove_property_map(crease);
-    sm.remove_property_map(pinned);
+    {
+        // Typed flags with no name, for this block only (CGAL's dynamic property maps: nothing
+        // can look them up by a string, and they are removed when the block ends).
+        auto crease = get(CGAL::dynamic_edge_property_t<bool>(), sm);
+        auto pinned = get(CGAL::dynamic_vertex_property_t<bool>(), sm);
+        for (VertexId v : fixed) put(pinned, v, true);
+        PMP::detect_sharp_edges(sm, 60.0, crease);
+        std::vector<EdgeId> creases;
+        for (EdgeId e : sm.edges())
+            if (get(crease, e)) creases.push_back(e);
+        if (!creases.empty()) PMP::split_long_edges(creases, edge, sm, CGAL::parameters::edge_is_constrained_map(crease));
+        PMP::isotropic_remeshing(faces(sm), edge, sm,
+                                 CGAL::parameters::number_of_iterations(6)
+                                     .edge_is_constrained_map(crease)
+                                     .vertex_is_constrained_map(pinned)
+                                     .protect_constraints(true)
+                                     .vertex_point_map(PollingPointMap(sm, progress, kRemeshShare)));
+    }
     sm.collect_garbage();
 }
 
