@@ -10,7 +10,7 @@
 #include "core/doc/commands/boolean_commands.h"
 #include "core/doc/commands/object_commands.h"
 #include "core/doc/pattern_build.h"
-#include "core/ops/progress.h"
+#include "core/util/progress.h"
 #include "core/pattern/seam_project.h"
 #include "core/util/errors.h"
 #include "core/util/text.h"
