@@ -10,6 +10,7 @@
 
 #include "core/paint/paint_field.h"
 #include "core/pattern/piece_shape.h"
+#include "core/util/barycentric.h"
 #include "core/util/errors.h"
 #include "core/util/text.h"
 
@@ -30,16 +31,6 @@ struct FlatPoint {
     int patch = -1;
     Vec2 at{};
 };
-
-// Barycentric weights of q's projection into triangle (a, b, c), unclamped.
-Vec3 weights(Vec3 a, Vec3 b, Vec3 c, Vec3 q) {
-    const Vec3 e0 = b - a, e1 = c - a, e2 = q - a;
-    const double d00 = dot(e0, e0), d01 = dot(e0, e1), d11 = dot(e1, e1), d20 = dot(e2, e0), d21 = dot(e2, e1);
-    const double den = d00 * d11 - d01 * d01;
-    if (!(std::abs(den) > 1e-30)) return {1.0 / 3, 1.0 / 3, 1.0 / 3};
-    const double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
-    return {1 - v - w, v, w};
-}
 
 // The map from the object's surface to the flat pieces, through the cut mesh.
 class FlatMap {
@@ -65,7 +56,7 @@ public:
             if (p < 0) continue;
             const Patch& patch = cut_.patches[std::size_t(p)];
             const auto& tri = patch.triangles[std::size_t(t)];
-            Vec3 w = weights(patch.positions[tri[0]], patch.positions[tri[1]], patch.positions[tri[2]], a.point);
+            Vec3 w = barycentric_weights(patch.positions[tri[0]], patch.positions[tri[1]], patch.positions[tri[2]], a.point);
             const double outside = -std::min({w.x, w.y, w.z, 0.0});
             if (outside >= best) continue;
             best = outside;

@@ -222,31 +222,26 @@ int instructions(cairo_t* cr, const PatternSet& set, const PatternSettings& sett
            " steps. The pattern pages after these print at 1:1 (actual size, 100 %); check the 50 mm square.");
     w.gap(3);
     w.text("Materials", 5, 0, true);
-    for (const FabricNeed& f : m.fabric) {
+    // A colour's square at the start of its line.
+    auto swatch = [&](const auto& color) {
         w.need(kLineMm * 2);
-        if (draw) {
-            cairo_set_source_rgb(cr, f.color.r / 255.0, f.color.g / 255.0, f.color.b / 255.0);
-            cairo_rectangle(cr, kMarginMm, w.y() + 1.2, 4, 4);
-            cairo_fill_preserve(cr);
-            cairo_set_source_rgb(cr, 0, 0, 0);
-            cairo_set_line_width(cr, 0.2);
-            cairo_stroke(cr);
-        }
+        if (!draw) return;
+        cairo_set_source_rgb(cr, color.r / 255.0, color.g / 255.0, color.b / 255.0);
+        cairo_rectangle(cr, kMarginMm, w.y() + 1.2, 4, 4);
+        cairo_fill_preserve(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_set_line_width(cr, 0.2);
+        cairo_stroke(cr);
+    };
+    for (const FabricNeed& f : m.fabric) {
+        swatch(f.color);
         w.text("Fabric " + to_string(f.color) + ": " + std::to_string(f.pieces) + " piece" + (f.pieces == 1 ? "" : "s") + ", " +
                    fmt("%.0f", f.cut_area_mm2 / 100) + " cm² with the seam allowance; " + fmt("%.0f", f.roll_length_mm) +
                    " mm off a roll " + fmt("%.0f", m.fabric_width_mm) + " mm wide (" + (f.nested ? "pieces nested by their outlines" : "pieces laid out by their bounding boxes") + ").",
                kTextMm, 6);
     }
     for (const FeltNeed& f : m.felt) {
-        w.need(kLineMm * 2);
-        if (draw) {
-            cairo_set_source_rgb(cr, f.color.r / 255.0, f.color.g / 255.0, f.color.b / 255.0);
-            cairo_rectangle(cr, kMarginMm, w.y() + 1.2, 4, 4);
-            cairo_fill_preserve(cr);
-            cairo_set_source_rgb(cr, 0, 0, 0);
-            cairo_set_line_width(cr, 0.2);
-            cairo_stroke(cr);
-        }
+        swatch(f.color);
         w.text(felt_line(f), kTextMm, 6);
     }
     w.text("Thread: " + fmt("%.1f", m.thread_m) + " m (" + fmt("%.0f", m.sewn_length_mm) + " mm of seams × " +

@@ -9,6 +9,7 @@
 #include "core/doc/materials.h"
 #include "core/doc/sewing_order.h"
 #include "core/doc/surface_json.h"
+#include "core/util/barycentric.h"
 #include "core/util/progress.h"
 #include "core/pattern/flatten_patches.h"
 #include "core/paint/paint_field.h"
@@ -30,13 +31,7 @@ namespace {
 // The barycentric weights of q in the original face `of` (which the cut face holding q lies in).
 Vec3 weights_in(const Mesh& mesh, std::uint32_t of, Vec3 q) {
     const auto oc = mesh.corners(FaceId(of));
-    const Vec3 p0 = mesh.position(oc[0]), p1 = mesh.position(oc[1]), p2 = mesh.position(oc[2]);
-    const Vec3 e0 = p1 - p0, e1 = p2 - p0, e2 = q - p0;
-    const double d00 = dot(e0, e0), d01 = dot(e0, e1), d11 = dot(e1, e1), d20 = dot(e2, e0), d21 = dot(e2, e1);
-    const double den = d00 * d11 - d01 * d01;
-    if (!(std::abs(den) > 1e-30)) return {1.0 / 3, 1.0 / 3, 1.0 / 3};
-    const double v = (d11 * d20 - d01 * d21) / den, u = (d00 * d21 - d01 * d20) / den;
-    return {1 - v - u, v, u};
+    return barycentric_weights(mesh.position(oc[0]), mesh.position(oc[1]), mesh.position(oc[2]), q);
 }
 
 // The paint printed inside each piece (PatternSettings::print_texture): every flat triangle of
