@@ -6,6 +6,7 @@
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -379,7 +380,25 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
     row->addWidget(heat_);
     row->addWidget(export_button);
     v->addLayout(row);
+    // The opening's length (dragging its gap in the pieces moves it along the seam).
+    auto* opening_row = new QHBoxLayout;
+    opening_label_ = new QLabel(tr("Opening:"), body);
+    opening_length_ = new QDoubleSpinBox(body);
+    opening_length_->setObjectName("opening_length");
+    opening_length_->setSuffix(tr(" mm"));
+    opening_length_->setDecimals(0);
+    opening_length_->setSingleStep(5);
+    opening_length_->setRange(5, 2000);
+    opening_length_->setKeyboardTracking(false);  // one step when the number is entered, not per digit
+    opening_length_->setToolTip(tr("How much of the seam is left open to turn the toy and stuff it "
+                                   "(drag the gap in the pieces to move it along the seam)"));
+    opening_label_->setBuddy(opening_length_);
+    opening_row->addWidget(opening_label_);
+    opening_row->addWidget(opening_length_);
+    opening_row->addStretch(1);
+    v->addLayout(opening_row);
     v->addWidget(texture_);
+    sync_opening_control();
     // The stuffed-toy preview: fabric, firmness, and the simulated toy over the model.
     auto* stuffing = new QHBoxLayout;
     fabric_ = new QComboBox(body);
@@ -436,6 +455,18 @@ PatternPanel::PatternPanel(Editor& editor, Viewport& viewport, QWidget* parent)
         }
     });
     connect(view_, &PatternView::piece_clicked, this, &PatternPanel::highlight);
+    connect(opening_length_, &QDoubleSpinBox::valueChanged, this, [this](double length) {
+        const int oi = opening_object();
+        if (oi < 0) return;
+        const PlacedOpening& o = set_->objects[std::size_t(oi)].opening;
+        if (std::abs(length - o.length_mm) < 0.5) return;
+        if (!editor_.run_step({{"op", "opening"},
+                               {"object", o.object},
+                               {"seam", o.seam_id},
+                               {"at", o.at},
+                               {"length_mm", length}}))
+            sync_opening_control();  // refused (longer than its seam): the message is shown, the value goes back
+    });
     // The opening dragged along its seam: an `opening` step at the seam's nearest vertex, its
     // length kept (undoable; refused with the op's message where it does not fit).
     connect(view_, &PatternView::opening_dragged, this, [this](int piece, Vec2 at) {
@@ -703,6 +734,7 @@ void PatternPanel::show_pieces(std::shared_ptr<const PatternSet> set) {
                          .arg(printed)
                          .arg(worst * 100, 0, 'f', 2));
     view_->set_patterns(set_);
+    sync_opening_control();
     instructions_->setHtml(QString::fromStdString(kit_instructions_html(*set_, editor_.doc().pattern_settings())));
     highlight(view_->selected());
     show_strain_on_model();
@@ -712,10 +744,39 @@ void PatternPanel::show_pieces(std::shared_ptr<const PatternSet> set) {
     }
 }
 
+int PatternPanel::opening_object() const {
+    if (!set_) return -1;
+    const int piece = view_ ? view_->selected() : -1;
+    if (piece >= 0 && std::size_t(piece) < set_->piece_source.size()) {
+        const int oi = set_->piece_source[std::size_t(piece)].first;
+        if (set_->objects[std::size_t(oi)].opening.seam >= 0) return oi;
+    }
+    for (std::size_t i = 0; i < set_->objects.size(); ++i)
+        if (set_->objects[i].opening.seam >= 0) return int(i);
+    return -1;
+}
+
+void PatternPanel::sync_opening_control() {
+    if (!opening_length_) return;
+    const int oi = opening_object();
+    const QSignalBlocker block(opening_length_);
+    opening_length_->setEnabled(oi >= 0);
+    if (oi < 0) {
+        opening_label_->setText(tr("Opening:"));
+        return;
+    }
+    const PlacedOpening& o = set_->objects[std::size_t(oi)].opening;
+    opening_label_->setText(set_->objects.size() > 1 ? tr("Opening of %1, seam %2:").arg(QString::fromStdString(o.object), QString::fromStdString(o.seam_id))
+                                                     : tr("Opening, seam %1:").arg(QString::fromStdString(o.seam_id)));
+    opening_length_->setMaximum(std::max(5.0, std::floor(o.seam_length_mm)));
+    opening_length_->setValue(o.length_mm);
+}
+
 void PatternPanel::show_build_error(const QString& error) {
     set_.reset();
     view_->set_patterns(nullptr);
     instructions_->clear();
+    sync_opening_control();
     status_->setText(error);
     show_strain_on_model();
     if (export_waiting_ && !pending_) {  // nothing to export: said where the user looks
@@ -755,6 +816,7 @@ void PatternPanel::sync_strain_target_texts() {
 }
 
 void PatternPanel::highlight(int piece) {
+    sync_opening_control();
     std::vector<std::vector<Vec3>> loops;
     if (set_ && piece >= 0 && piece < int(set_->pieces.size())) {
         const auto [oi, patch] = set_->piece_source[std::size_t(piece)];

@@ -28,6 +28,7 @@ class QPushButton;
 class QSlider;
 class QTimer;
 class QTextBrowser;
+class QDoubleSpinBox;
 
 namespace easytoy {
 
@@ -168,6 +169,13 @@ private:
     QCheckBox* texture_ = nullptr;  //!< PatternSettings::print_texture, as prints_paint() says
     //! The Instructions tab: the kit's materials, openings and sewing order (doc/kit_pdf.h).
     QTextBrowser* instructions_ = nullptr;
+    //! The length of the opening left for turning (issue 24), of the selected piece's object or
+    //! else the first object that has one: an undoable `opening` step, the same seam and place.
+    QLabel* opening_label_ = nullptr;
+    QDoubleSpinBox* opening_length_ = nullptr;
+    //! The object (index into set_->objects) the opening control shows, -1: none.
+    int opening_object() const;
+    void sync_opening_control();
     //! Whether the patterns print the paint of the visible painted objects (when_painted: if any).
     bool prints_paint() const;
     QTimer* debounce_ = nullptr;

@@ -3,6 +3,7 @@
 // are drawn on the pieces; the opening is drawn as a gap and can be dragged along its seam.
 #include <QApplication>
 #include <QDialog>
+#include <QDoubleSpinBox>
 #include <QTimer>
 #include <QLabel>
 #include <QWheelEvent>
@@ -239,6 +240,38 @@ private slots:
         const double was = set->objects[0].opening.at;
         const double shift = std::abs(std::remainder(moved.at - was, 1.0));
         QVERIFY2(shift > 0.35 && shift <= 0.5, qPrintable(QString("at %1 -> %2").arg(was).arg(moved.at)));
+        QVERIFY(w.editor().undo());
+        QVERIFY(w.editor().doc().object("Sphere").opening.seam.empty());
+    }
+    // Issue 24: the Opening box sets how much of the seam is left open (an `opening` step at the
+    // same place, undoable); a length longer than the seam cannot be typed in.
+    void the_opening_box_resizes_the_opening() {
+        MainWindow w;
+        QVERIFY(gui_test::show_window(w, 1400, 900));
+        w.action("add_sphere")->trigger();
+        w.editor().select("Sphere");
+        w.action("seam_outline")->trigger();
+        auto* dock = w.findChild<PatternPanel*>("patterns_dock");
+        QVERIFY(dock);
+        if (!dock->isVisible()) w.action("patterns_view")->trigger();
+        dock->raise();
+        QTRY_VERIFY_WITH_TIMEOUT(dock->patterns() != nullptr && !dock->busy(), 20000);
+        auto* box = dock->findChild<QDoubleSpinBox*>("opening_length");
+        QVERIFY(box);
+        QVERIFY(box->isEnabled());
+        const PlacedOpening placed = dock->patterns()->objects[0].opening;
+        QCOMPARE(box->value(), std::round(placed.length_mm));
+        // The sphere's seam is its equator: the box cannot go past it.
+        QVERIFY(box->maximum() <= placed.seam_length_mm);
+        box->setValue(placed.length_mm + 20);
+        const SeamOpening set = w.editor().doc().object("Sphere").opening;
+        QCOMPARE(QString::fromStdString(set.seam), QString::fromStdString(placed.seam_id));
+        QVERIFY(std::abs(set.length_mm - (placed.length_mm + 20)) < 0.51);
+        QVERIFY(std::abs(set.at - placed.at) < 1e-9);
+        QTRY_VERIFY_WITH_TIMEOUT(!dock->busy() && dock->patterns() &&
+                                     std::abs(dock->patterns()->objects[0].opening.length_mm - set.length_mm) < 1e-9,
+                                 20000);
+        QCOMPARE(box->value(), std::round(set.length_mm));
         QVERIFY(w.editor().undo());
         QVERIFY(w.editor().doc().object("Sphere").opening.seam.empty());
     }
