@@ -22,6 +22,7 @@
 #include <cmath>
 
 #include "gui_test_support.h"
+#include "patterns_support.h"
 #include "app/editor.h"
 #include "app/main_window.h"
 #include "app/pattern_panel.h"
@@ -285,14 +286,8 @@ private slots:
     void suggest_cut_proposes_accepts_and_rejects_a_dart() {
         MainWindow w;
         QVERIFY(gui_test::show_window(w, 1400, 900));
-        w.action("add_sphere")->trigger();
-        w.editor().select("Sphere");
-        w.action("seam_outline")->trigger();
-        auto* dock = w.findChild<PatternPanel*>("patterns_dock");
+        auto* dock = gui_test::sphere_with_patterns(w);
         QVERIFY(dock);
-        if (!dock->isVisible()) w.action("patterns_view")->trigger();
-        dock->raise();
-        QTRY_VERIFY_WITH_TIMEOUT(dock->patterns() != nullptr && !dock->busy(), 20000);
         auto* suggest = dock->findChild<QPushButton*>("suggest_cut");
         auto* accept = dock->findChild<QPushButton*>("suggest_cut_accept");
         auto* reject = dock->findChild<QPushButton*>("suggest_cut_reject");

@@ -21,6 +21,7 @@
 #include "app/viewport.h"
 #include "core/pattern/pattern_sheet.h"
 #include "gui_test_support.h"
+#include "patterns_support.h"
 
 using namespace easytoy;
 
@@ -170,14 +171,8 @@ private slots:
     void instructions_tab_and_the_opening() {
         MainWindow w;
         QVERIFY(gui_test::show_window(w, 1400, 900));
-        w.action("add_sphere")->trigger();
-        w.editor().select("Sphere");
-        w.action("seam_outline")->trigger();
-        auto* dock = w.findChild<PatternPanel*>("patterns_dock");
+        auto* dock = gui_test::sphere_with_patterns(w);
         QVERIFY(dock);
-        if (!dock->isVisible()) w.action("patterns_view")->trigger();
-        dock->raise();
-        QTRY_VERIFY_WITH_TIMEOUT(dock->patterns() != nullptr && !dock->busy(), 20000);
         auto* tabs = dock->findChild<QTabWidget*>("pattern_tabs");
         QVERIFY(tabs);
         QCOMPARE(tabs->count(), 2);
@@ -203,14 +198,8 @@ private slots:
     void dragging_the_opening_along_its_seam() {
         MainWindow w;
         QVERIFY(gui_test::show_window(w, 1400, 900));
-        w.action("add_sphere")->trigger();
-        w.editor().select("Sphere");
-        w.action("seam_outline")->trigger();
-        auto* dock = w.findChild<PatternPanel*>("patterns_dock");
+        auto* dock = gui_test::sphere_with_patterns(w);
         QVERIFY(dock);
-        if (!dock->isVisible()) w.action("patterns_view")->trigger();
-        dock->raise();
-        QTRY_VERIFY_WITH_TIMEOUT(dock->patterns() != nullptr && !dock->busy(), 20000);
         auto* view = dock->findChild<PatternView*>("pattern_view");
         QVERIFY(view);
         const auto set = dock->patterns();
@@ -248,14 +237,8 @@ private slots:
     void the_opening_box_resizes_the_opening() {
         MainWindow w;
         QVERIFY(gui_test::show_window(w, 1400, 900));
-        w.action("add_sphere")->trigger();
-        w.editor().select("Sphere");
-        w.action("seam_outline")->trigger();
-        auto* dock = w.findChild<PatternPanel*>("patterns_dock");
+        auto* dock = gui_test::sphere_with_patterns(w);
         QVERIFY(dock);
-        if (!dock->isVisible()) w.action("patterns_view")->trigger();
-        dock->raise();
-        QTRY_VERIFY_WITH_TIMEOUT(dock->patterns() != nullptr && !dock->busy(), 20000);
         auto* box = dock->findChild<QDoubleSpinBox*>("opening_length");
         QVERIFY(box);
         QVERIFY(box->isEnabled());
