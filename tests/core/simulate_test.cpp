@@ -199,6 +199,24 @@ TEST(Simulate, ZeroPressureLeavesAValidSlackShell) {
     EXPECT_LT(r.max_strain, 0.01);
 }
 
+// A stuffing no fabric can feel (firmness 1e-300: a push of 5e-303 N/mm²) is no stuffing: the
+// solve must end where the unpressurised one ends, converged, not run all its steps chasing a
+// balance measured against that push (issue 22: it took 5.8 s of 300 steps on a ball, firmness 0
+// 33 steps).
+TEST(Simulate, APressureNoFabricFeelsSolvesLikeNone) {
+    const SewnShell shell = test::capped_cylinder(30, 90, 32, 18, 5);
+    const SimulateOptions none{.fabric = fabric_preset(FabricPreset::Felt), .pressure = 0};
+    SimulateOptions faint = none;
+    faint.pressure = stuffing_pressure(1e-300);
+    ASSERT_GT(faint.pressure, 0);
+    const SimulationResult a = simulate(shell, none);
+    const SimulationResult b = simulate(shell, faint);
+    ASSERT_TRUE(a.converged);
+    EXPECT_TRUE(b.converged) << b.iterations << " iterations, residual " << b.residual;
+    EXPECT_LE(b.iterations, a.iterations + 10);
+    EXPECT_NEAR(b.deviation.volume_ratio, a.deviation.volume_ratio, 1e-3);
+}
+
 TEST(Simulate, RefusesAnOpenShell) {
     SewnShell shell = sphere_shell(40, 10);
     const auto t = shell.triangles.back();

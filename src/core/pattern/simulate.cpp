@@ -26,6 +26,10 @@ namespace {
 // on a vertex) under kExactBelow, after kExactAfterFullSteps full-length steps in a row.
 constexpr double kExactBelow = 10;
 constexpr int kExactAfterFullSteps = 2;
+// The smallest force the residual is measured against, as a strain of a mean rest edge (see
+// simulate()): far below any stuffing (felt at firmness 0.8 pushes a mean vertex with ~500×
+// this), so only a pressure no fabric feels is judged by it.
+constexpr double kFloorStrain = 1e-6;
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -149,15 +153,21 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
     for (std::size_t i = 0; i < n; ++i) x.segment<3>(3 * static_cast<Eigen::Index>(i)) << shell.positions[i].x, shell.positions[i].y, shell.positions[i].z;
 
     // Force scale of the residual: the pressure force on a mean vertex (or, unpressurised, the
-    // membrane force of a 0.1 % strain along a mean rest edge).
+    // membrane force of a 0.1 % strain along a mean rest edge), but never under the membrane
+    // force of a kFloorStrain strain: a pressure the fabric cannot feel (firmness 1e-300, a push
+    // of 1e-303 N) asked for a balance no solve reaches, and ran all 300 steps (5.8 s on the
+    // numeric-fields ball, where firmness 0 converges in 33).
     double rest_area = 0, edge_sum = 0;
     for (const auto& r : shell.rest) {
         rest_area += 0.5 * std::abs(cross(r[1] - r[0], r[2] - r[0]));
         edge_sum += norm(r[1] - r[0]) + norm(r[2] - r[1]) + norm(r[0] - r[2]);
     }
     const double mean_edge = edge_sum / (3.0 * static_cast<double>(shell.rest.size()));
-    const double force_ref = options.pressure > 0 ? options.pressure * rest_area / static_cast<double>(n)
-                                                  : 1e-3 * fabric.stretch_stiffness * mean_edge;
+    const double membrane_force = fabric.stretch_stiffness * mean_edge;  // of a unit strain
+    const double force_ref = options.pressure > 0
+                                 ? std::max(options.pressure * rest_area / static_cast<double>(n),
+                                            kFloorStrain * membrane_force)
+                                 : 1e-3 * membrane_force;
     double lo = x.minCoeff(), hi = x.maxCoeff();
     const double max_step = 0.25 * std::max(hi - lo, mean_edge);
 

@@ -93,7 +93,8 @@ struct SimulationResult {
     std::vector<Vec3> positions;  //!< the stuffed toy, mm
     int iterations = 0;
     //! max over vertices |net force| / mean pressure force on a vertex (p · area / vertices);
-    //! for zero pressure, relative to the membrane force of a 0.1 % strain on a mean edge.
+    //! for zero pressure, relative to the membrane force of a 0.1 % strain on a mean edge; never
+    //! relative to less than that of a 1e-6 strain (a push no fabric feels counts as none).
     double residual = 0;
     bool converged = false;
     double max_strain = 0;  //!< largest principal strain of any triangle (0.01 = 1 %)
