@@ -17,10 +17,10 @@ using namespace easytoy;
 
 namespace {
 
-void run(benchmark::State& state, const Mesh& mesh) {
+void run(benchmark::State& state, const Mesh& mesh, const SuggestSeamsOptions& options = {}) {
     SuggestSeamsResult r;
     for (auto _ : state) {
-        r = suggest_seams(mesh, {});
+        r = suggest_seams(mesh, {}, options);
         benchmark::DoNotOptimize(r.pieces);
     }
     state.counters["faces"] = static_cast<double>(mesh.num_faces());
@@ -49,6 +49,23 @@ void BM_SuggestSeamsTeddyBody(benchmark::State& state) {
     run(state, body);
 }
 BENCHMARK(BM_SuggestSeamsTeddyBody)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+// Step 3's candidates on one core against both (SuggestSeamsOptions::threads; the same seams
+// either way), on the teddy body searched on the mesh itself (no coarse copy), where step 3 is
+// most of the time.
+void BM_SuggestSeamsTeddyBodyThreads(benchmark::State& state) {
+    static const Mesh body = [] {
+        Document doc;
+        bench::replay_teddy(doc, bench::TeddySteps::UpToFirstExport);
+        return *doc.object("body").mesh;
+    }();
+    SuggestSeamsOptions o;
+    o.search_faces = 0;
+    o.threads = static_cast<std::size_t>(state.range(0));
+    run(state, body, o);
+    state.counters["threads"] = static_cast<double>(o.threads);
+}
+BENCHMARK(BM_SuggestSeamsTeddyBodyThreads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 // Issue 19's speed target: `suggest_seams` plus `patterns` within 2 s for a 20k-triangle toy,
 // as a user runs them (the two recipe steps on a Document). The toys: the corpus's imported bear

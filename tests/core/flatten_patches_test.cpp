@@ -77,3 +77,33 @@ TEST(FlattenPatches, SpotsTwoSidesSewTogetherEdgeByEdge) {
     for (std::size_t i = 0; i < 2; ++i)
         EXPECT_EQ(check_layout(cut.patches[i], flats[i].uv).boundary_crossings, 0u) << "piece " << i + 1;
 }
+
+// The patches of each pass are laid out on both cores; the result must be the one one core gives,
+// to the bit (the seams' shared ratios are summed in patch order either way).
+TEST(FlattenPatches, SameLayoutOnOneCoreAsOnTwo) {
+    Mesh spot = read_mesh(std::filesystem::path(EASYTOY_TESTDATA) / "spot.obj").mesh;
+    const auto [lo, hi] = spot.bounds();
+    spot.transform(Affine::scaling(Vec3{1, 1, 1} * (150.0 / std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}))));
+    Camera front, right;
+    right.preset = ViewPreset::Right;
+    const SeamCut cut = cut_along_seams(spot, {test::outline_along(outline_seam(spot, {}, right), "A"),
+                                               test::outline_along(outline_seam(spot, {}, front), "B")});
+    ASSERT_GE(cut.patches.size(), 3u);
+    FlattenOptions two;
+    two.threads = 2;
+    const std::vector<FlatPatch> a = flatten_patches(cut.patches, two);
+    // flatten_patches remembers its last two results: two other calls push this one out.
+    (void)flatten_patches({cut.patches[0]});
+    (void)flatten_patches({cut.patches[1]});
+    FlattenOptions one;
+    one.threads = 1;
+    const std::vector<FlatPatch> b = flatten_patches(cut.patches, one);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a[i].uv.size(), b[i].uv.size());
+        for (std::size_t v = 0; v < a[i].uv.size(); ++v) {
+            ASSERT_EQ(a[i].uv[v].x, b[i].uv[v].x) << "piece " << i << " vertex " << v;
+            ASSERT_EQ(a[i].uv[v].y, b[i].uv[v].y) << "piece " << i << " vertex " << v;
+        }
+    }
+}

@@ -285,6 +285,25 @@ TEST(SuggestSeams, CoarseSearchGivesSeamsOnTheMeshItself) {
     expect_ends_on_seams(r, existing[0]);
 }
 
+// Step 3 tries its candidates on both cores; which finishes first must not change the choice.
+TEST(SuggestSeams, SameSeamsOnOneCoreAsOnTwo) {
+    const Mesh mesh = make_primitive(PrimitiveShape::Sphere, {0, 0, 0}, {80, 60, 160}, {.edge_mm = 4});
+    SuggestSeamsOptions one, two;
+    one.threads = 1;
+    two.threads = 2;
+    one.search_faces = two.search_faces = 0;  // the search itself, on the mesh
+    const SuggestSeamsResult a = suggest_seams(mesh, {}, one);
+    const SuggestSeamsResult b = suggest_seams(mesh, {}, two);
+    ASSERT_GE(a.seams.size(), 2u);  // more than the front/back split: step 3 ran
+    ASSERT_EQ(a.seams.size(), b.seams.size());
+    for (std::size_t i = 0; i < a.seams.size(); ++i) {
+        EXPECT_EQ(a.seams[i].id, b.seams[i].id);
+        EXPECT_TRUE(a.seams[i].path == b.seams[i].path) << "seam " << a.seams[i].id;
+    }
+    EXPECT_EQ(a.pieces, b.pieces);
+    EXPECT_EQ(a.worst_strain, b.worst_strain);
+}
+
 TEST(SuggestSeams, CancelThrowsOperationCancelled) {
     const Mesh& sphere = test::sphere();
     int calls = 0;

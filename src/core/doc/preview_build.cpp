@@ -3,16 +3,15 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <exception>
 #include <mutex>
-#include <thread>
 #include <cstdio>
 #include <map>
 
 #include "core/mesh/io.h"
 #include "core/pattern/sim_mesh.h"
 #include "core/util/errors.h"
+#include "core/util/parallel.h"
 
 namespace easytoy {
 
@@ -89,36 +88,32 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
     std::exception_ptr error;
     bool stopped = false;
     double reported = 0;
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-        for (std::size_t i; (i = next++) < n;) {
-            try {
-                ObjectPreview& pv = previews[i];
-                pv = sewn_object(patterns.objects[i], triangles);
-                SimulateOptions mine = options;
-                mine.progress = [&, i](double f) {
-                    const std::lock_guard<std::mutex> guard(lock);
-                    if (stopped) return false;
-                    fraction[i] = f;
-                    double sum = 0;
-                    for (double d : fraction) sum += d;
-                    reported = std::max(reported, sum / double(n));  // a solve's own estimate may dip
-                    return !progress || progress(reported);
-                };
-                pv.result = simulate(pv.shell, mine);
-            } catch (...) {
-                const std::lock_guard<std::mutex> guard(lock);
-                if (!error) error = std::current_exception();
-                stopped = true;
-                return;
-            }
+    parallel_for(n, [&](std::size_t i) {
+        {
+            const std::lock_guard<std::mutex> guard(lock);
+            if (stopped) return;
         }
-    };
-    const std::size_t threads = std::min<std::size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
-    std::vector<std::thread> pool;
-    for (std::size_t k = 1; k < threads; ++k) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
+        try {
+            ObjectPreview& pv = previews[i];
+            pv = sewn_object(patterns.objects[i], triangles);
+            SimulateOptions mine = options;
+            mine.progress = [&, i](double f) {
+                const std::lock_guard<std::mutex> guard(lock);
+                if (stopped) return false;
+                fraction[i] = f;
+                double sum = 0;
+                for (double d : fraction) sum += d;
+                reported = std::max(reported, sum / double(n));  // a solve's own estimate may dip
+                return !progress || progress(reported);
+            };
+            pv.result = simulate(pv.shell, mine);
+        } catch (...) {
+            // The first error is the one reported: the others stop (their progress says so).
+            const std::lock_guard<std::mutex> guard(lock);
+            if (!error) error = std::current_exception();
+            stopped = true;
+        }
+    });
     if (error) std::rethrow_exception(error);
     out.objects = std::move(previews);
     return out;

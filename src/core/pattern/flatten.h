@@ -73,6 +73,9 @@ struct FlattenOptions {
     //! Called with the fraction done; false cancels (OperationCancelled). Not an input of the
     //! layout: operator== does not compare it (flatten_patches remembers results by options).
     Progress progress = {};
+    //! flatten_patches: the patches laid out on this many threads at once (0: every core,
+    //! util/parallel.h). Not an input of the layout either (the same on one core as on two).
+    std::size_t threads = 0;
     friend bool operator==(const FlattenOptions& a, const FlattenOptions& b) {
         auto inputs = [](const FlattenOptions& o) {
             return std::tie(o.start, o.max_iterations, o.tolerance, o.keep_seam_lengths, o.seam_weight, o.seam_ratio,

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/util/errors.h"
+#include "core/util/parallel.h"
 
 namespace easytoy {
 
@@ -165,12 +166,15 @@ std::vector<std::pair<std::uint64_t, double>> edge_targets(const std::vector<std
 
 std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const FlattenOptions& options,
                                    const Progress* progress) {
+    // The patches of each pass are flattened on every core at once (util/parallel.h): each is
+    // laid out on its own, and what they share (the seams' ratios) is summed in patch order
+    // after, so the result is the same on one core as on two.
     const double steps = 3.0 * static_cast<double>(std::max<std::size_t>(1, patches.size()));
+    const OwnerProgress relay(progress);
     auto stage = [&](std::size_t k) {
-        return Progress([progress, k, steps](double f) {
-            return !(progress && *progress) || (*progress)((static_cast<double>(k) + f) / steps);
-        });
+        return Progress([&relay, k, steps](double f) { return relay((static_cast<double>(k) + f) / steps); });
     };
+    const std::size_t threads = options.threads;
     // Pass 1: ARAP without the springs, to learn how much each seam edge wants to stretch.
     FlattenOptions plain = options;
     plain.keep_seam_lengths = false;
@@ -179,13 +183,16 @@ std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const Flat
     plain.remove_overlaps = false;
     plain.spread_peaks = false;
     std::vector<char> final(patches.size(), 0);
-    std::vector<FlatPatch> out;
-    std::vector<std::vector<std::vector<SideEdge>>> sides;
+    std::vector<FlatPatch> out(patches.size());
+    std::vector<std::vector<std::vector<SideEdge>>> sides(patches.size());
+    parallel_for(patches.size(), [&](std::size_t i) {
+        FlattenOptions mine = plain;
+        mine.progress = stage(i);
+        out[i] = flatten(patches[i], mine);
+        sides[i] = side_edges(patches[i]);
+    }, threads);
     std::map<std::uint64_t, std::tuple<double, double, int>> raw;  // shared edge -> both sides' l3, l2; sides
     for (std::size_t i = 0; i < patches.size(); ++i) {
-        plain.progress = stage(i);
-        out.push_back(flatten(patches[i], plain));
-        sides.push_back(side_edges(patches[i]));
         for (const auto& loop : sides[i])
             for (const SideEdge& e : loop)
                 if (e.seam >= 0) {
@@ -223,14 +230,14 @@ std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const Flat
     // Pass 2, from pass 1's layout, for the patches with a side off its target by more than a
     // fifth of the tolerance (identical gores are not).
     std::vector<double> none;
-    for (std::size_t i = 0; i < patches.size(); ++i) {
+    parallel_for(patches.size(), [&](std::size_t i) {
         const Progress cb = stage(patches.size() + i);
         bool off = false;
         for (const Side& side : reached(sides[i], out[i].uv, ratio, none))
             if (std::abs(side.reached - 1) > 0.2 * options.seam_tolerance) off = true;
         if (!off) {
             if (!cb(1.0)) throw OperationCancelled();
-            continue;
+            return;
         }
         FlattenOptions o = tied;
         o.initial_uv = out[i].uv;
@@ -238,7 +245,7 @@ std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const Flat
         o.progress = cb;
         out[i] = flatten(patches[i], o);
         final[i] = 1;
-    }
+    }, threads);
     // Pass 3: a side that could not reach its target (its outline would fold there, at a neck or
     // a concave bend, so the fold-free relaxation held it back) sets the scale for its seam: the
     // sides that did reach it are relaxed again to the shortest side's, which they can reach by
@@ -256,7 +263,7 @@ std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const Flat
     bool any = false;
     for (std::size_t s = 0; s < lo.size(); ++s)
         if (hi[s] > lo[s] * (1 + 0.5 * options.seam_tolerance)) scale[s] = lo[s], any = true;
-    for (std::size_t i = 0; i < patches.size(); ++i) {
+    parallel_for(patches.size(), [&](std::size_t i) {
         const Progress cb = stage(2 * patches.size() + i);
         bool off = false;
         for (const Side& side : got[i]) {
@@ -265,7 +272,7 @@ std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const Flat
         }
         if (!off) {
             if (!cb(1.0)) throw OperationCancelled();
-            continue;
+            return;
         }
         FlattenOptions o = tied;
         o.initial_uv = out[i].uv;
@@ -273,11 +280,11 @@ std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const Flat
         o.progress = cb;
         out[i] = flatten(patches[i], o);
         final[i] = 1;
-    }
+    }, threads);
     // The patches pass 1 left as they were: their overlaps and peaks, from pass 1's layout.
     if (options.remove_overlaps || options.spread_peaks)
-        for (std::size_t i = 0; i < patches.size(); ++i) {
-            if (final[i]) continue;
+        parallel_for(patches.size(), [&](std::size_t i) {
+            if (final[i]) return;
             FlattenOptions o = options;
             o.keep_seam_lengths = false;
             o.initial_uv = out[i].uv;
@@ -285,7 +292,7 @@ std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const Flat
             const int before = out[i].iterations;
             out[i] = flatten(patches[i], o);
             out[i].iterations += before;
-        }
+        }, threads);
     return out;
 }
 

@@ -36,8 +36,10 @@ namespace easytoy {
 //! and its other sides are relaxed again to them. The first pass skips the overlap penalty and
 //! the spreading of strain peaks (options.remove_overlaps, spread_peaks): most patches are
 //! relaxed again, and those that are not get them from their first layout at the end (the
-//! teddy's patterns: 3.5 -> 2.5 s). options.progress runs over the three passes; the
-//! springs' weight, iterations and start come from `options`. Same errors as flatten.
+//! teddy's patterns: 3.5 -> 2.5 s). Each pass lays its patches out on options.threads threads at
+//! once (0: every core); what they share is summed in patch order after, so the result does not
+//! depend on it. options.progress runs over the three passes (called on the calling thread
+//! only); the springs' weight, iterations and start come from `options`. Same errors as flatten.
 //! The last two results are remembered (thread-safe; the input is compared whole, O(n)): the
 //! result depends on nothing else, and the patterns step after suggest_seams, or a second export,
 //! flattens the very patches that were just flattened (the teddy body: 1.9 s saved).

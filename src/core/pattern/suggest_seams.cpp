@@ -16,6 +16,7 @@
 #include <optional>
 #include <queue>
 #include <set>
+#include <mutex>
 #include <unordered_map>
 
 #include "core/mesh/normals.h"
@@ -35,6 +36,7 @@
 #include "core/pattern/seam_cut.h"
 #include "core/pattern/suggest_cut.h"
 #include "core/util/errors.h"
+#include "core/util/parallel.h"
 
 namespace easytoy {
 
@@ -221,13 +223,15 @@ public:
     }
 
 private:
+    // Progress from step 3's candidates, which run on every core (util/parallel.h): only the
+    // thread that runs the search calls the callback (progress.h's contract); the others only
+    // learn from it that the search was cancelled.
+    bool tell(double f) const { return relay_(f); }
     void report(double f) const {
-        if (progress_ && *progress_ && !(*progress_)(std::clamp(f, 0.0, 1.0))) throw OperationCancelled();
+        if (!tell(f)) throw OperationCancelled();
     }
     Progress window(double lo, double hi) const {
-        return [this, lo, hi](double f) {
-            return !(progress_ && *progress_) || (*progress_)(std::clamp(lo + (hi - lo) * f, 0.0, 1.0));
-        };
+        return [this, lo, hi](double f) { return tell(lo + (hi - lo) * f); };
     }
     SurfaceAnchor anchor(const SeamCut& cut, const Patch& p, std::uint32_t triangle, Vec3 point) const {
         return anchor_on_face(mesh_, normals_, FaceId(cut.original_face[p.source_face[triangle]]), point);
@@ -317,7 +321,10 @@ private:
     std::vector<Vec3> normals_;
     double edge_ = 1;
     double area_ = 0;  // of the whole surface, mm²
-    std::unordered_map<std::uint64_t, std::pair<double, FlatPatch>> cache_;
+    std::unordered_map<std::uint64_t, std::pair<double, FlatPatch>> cache_;  // measure(); node-based, so
+                                                                             // its entries stay put
+    mutable std::mutex cache_lock_;  // cache_, shared by the candidates' threads
+    OwnerProgress relay_{progress_};
     std::optional<SymmetryPlane> plane_;
     std::unique_ptr<MeshPicker> picker_;  // over mesh_, with plane_
 };
@@ -654,7 +661,10 @@ std::optional<Candidate> Suggester::dart_candidate(const SeamCut& cut, std::size
 
 const std::pair<double, FlatPatch>& Suggester::measure(const Patch& p, const Progress& cb) {
     const std::uint64_t key = fingerprint(p);
-    if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+    {
+        const std::lock_guard<std::mutex> guard(cache_lock_);
+        if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+    }
     FlattenOptions plain;
     plain.keep_seam_lengths = false;
     plain.remove_overlaps = false;  // only measured: the mean strain barely moves with these
@@ -669,6 +679,8 @@ const std::pair<double, FlatPatch>& Suggester::measure(const Patch& p, const Pro
     } catch (const Error&) {
         // Not flattenable (not a disk, or the solver failed): a piece to cut further.
     }
+    // Two threads may have flattened the same piece: the same result, kept once.
+    const std::lock_guard<std::mutex> guard(cache_lock_);
     return cache_.emplace(key, std::move(entry)).first->second;
 }
 
@@ -877,6 +889,7 @@ SuggestSeamsResult Suggester::run() {
             try {
                 FlattenOptions flat_options;
                 flat_options.progress = window(lo, hi);
+                flat_options.threads = options_.threads;
                 flats = flatten_patches(cut.patches, flat_options);
             } catch (const OperationCancelled&) {
                 throw;
@@ -984,21 +997,33 @@ SuggestSeamsResult Suggester::run() {
                 candidates.push_back(section_candidate(cut, worst, 0.5 * (from + to), normalized(to - from)));
         }
         // The dart when it alone is enough (a dart that only helps would be one more seam to sew
-        // for a piece still over the target), else the better split if it helps.
+        // for a piece still over the target), else the better split if it helps. The dart (first,
+        // when there is one) is tried alone, since when it is enough no split is needed; the
+        // splits are tried on every core at once, each cut and measured on its own, and chosen
+        // by index as one after the other would be: the same seams on one core as on two.
+        const std::size_t n = candidates.size();
+        std::vector<double> score(n, kInf);
+        std::vector<SeamCut> trial(n);
+        auto try_candidate = [&](std::size_t k) {
+            if (!candidates[k]) return;
+            const double a = done + (hi - done) * static_cast<double>(k) / static_cast<double>(n);
+            const double b = done + (hi - done) * static_cast<double>(k + 1) / static_cast<double>(n);
+            score[k] = evaluate(*candidates[k], trial[k], a, b);
+        };
+        const bool has_dart = n > 0 && candidates[0] && candidates[0]->dart;
+        if (has_dart) try_candidate(0);
+        const std::size_t first_split = has_dart ? 1 : 0;
+        if (!(has_dart && score[0] <= target))
+            parallel_for(n - first_split, [&](std::size_t j) { try_candidate(first_split + j); }, options_.threads);
         double split_score = kInf, dart_score = kInf;
-        std::size_t split = candidates.size(), dart = candidates.size();
+        std::size_t split = n, dart = n;
         SeamCut split_cut, dart_cut;
-        for (std::size_t k = 0; k < candidates.size(); ++k) {
-            if (!candidates[k]) continue;
-            SeamCut trial;
-            const double a = done + (hi - done) * static_cast<double>(k) / static_cast<double>(candidates.size());
-            const double b = done + (hi - done) * static_cast<double>(k + 1) / static_cast<double>(candidates.size());
-            const double score = evaluate(*candidates[k], trial, a, b);
+        for (std::size_t k = 0; k < n; ++k) {
+            if (!candidates[k] || !std::isfinite(score[k])) continue;
             if (candidates[k]->dart) {
-                dart_score = score, dart = k, dart_cut = std::move(trial);
-                if (score <= target) break;  // no extra piece needed
-            } else if (score < split_score) {
-                split_score = score, split = k, split_cut = std::move(trial);
+                dart_score = score[k], dart = k, dart_cut = std::move(trial[k]);
+            } else if (score[k] < split_score) {
+                split_score = score[k], split = k, split_cut = std::move(trial[k]);
             }
         }
         std::size_t best = candidates.size();

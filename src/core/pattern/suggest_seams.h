@@ -59,9 +59,9 @@
 // for a piece found over the target. When the copy's search misses the target, or its seams do
 // not cut the mesh into the same pieces (seams a hair apart cut slivers on one mesh and not on the
 // other: a merged bird's 8 pieces became 17), the whole search runs on the mesh itself instead.
-// Cost: per added seam, 3 cuts of the whole mesh and 3 flattenings of one piece, plus one
-// flatten_patches at the end: a few seconds for a 20k-face sphere (see bench/); twice that when
-// a piece crosses itself (step 5).
+// Cost: per added seam, up to 8 candidates, each a cut of the whole mesh and the flattening of
+// the pieces it makes (on every core at once: `threads`), plus one flatten_patches at the end: a
+// few seconds for a 20k-face sphere (see bench/); twice that when a piece crosses itself (step 5).
 #pragma once
 #include <cstddef>
 #include <string>
@@ -85,6 +85,9 @@ struct SuggestSeamsOptions {
     //! Search on a copy re-meshed to about this many faces (ops/band), when the mesh has more
     //! than twice as many: see "Resolution" above. 0: always on the mesh itself.
     std::size_t search_faces = 3000;
+    //! Step 3's candidates are cut and measured on this many threads at once (0: every core,
+    //! util/parallel.h). The seams do not depend on it: they are chosen as one after the other.
+    std::size_t threads = 0;
     //! Called with the fraction done (see suggest_seams); false cancels (OperationCancelled).
     Progress progress = {};
 };
