@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -15,6 +16,7 @@
 #include "core/mesh/validate.h"
 #include "core/model/primitive.h"
 #include "core/ops/deform_articulate.h"
+#include "core/ops/deform_articulate_phases.h"
 #include "core/ops/deform_box.h"
 #include "core/ops/deform_check.h"
 #include "core/ops/deform_disk.h"
@@ -528,4 +530,88 @@ TEST(DeformCommands, BadInputNamesWhatAndWhere) {
     expect_error({{"op", "deform_box"}, {"object", "ball"}, {"axis", {{0, 0}, {1, 0}}}, {"grid", {1, 2}},
                   {"drags", json::array()}},
                  "field \"grid\"[0]");
+}
+
+// The phases of the ArticulateSelection constructor (deform_articulate_phases.h), on shapes where
+// the answer is known from the geometry alone.
+TEST(ArticulatePhases, CylindersFarSideIsExactlyTheVerticesBeyondTheBandsNearEdge) {
+    using namespace articulate_detail;
+    // A cylinder of radius 10 along y (y from −50 to 50); the bone runs up the axis from the
+    // joint at the origin, so s is y, and with a band of 20 the part is every vertex above −10:
+    // one connected piece, whichever vertex it starts from.
+    const Mesh arm = make_primitive(PrimitiveShape::Cylinder, {}, {20, 100, 20}, {.edge_mm = 3});
+    const std::vector<double> s = along_bone(arm, {}, {0, 0}, {0, 1});
+    for (VertexId v : arm.surface().vertices()) EXPECT_EQ(s[v.idx()], arm.position(v).y);
+    for (const std::optional<VertexId> seed : {std::optional<VertexId>{}, std::optional<VertexId>{nearest_vertex(arm, {0, 50, 0})}}) {
+        std::vector<VertexId> part = part_beyond_joint(arm, {}, s, 20, {0, 40}, seed);
+        std::vector<VertexId> expected;
+        for (VertexId v : arm.surface().vertices()) {
+            if (arm.position(v).y > -10) expected.push_back(v);
+        }
+        std::sort(part.begin(), part.end());
+        EXPECT_EQ(part, expected);
+    }
+    // Its width across the bone where the joint cuts it is the diameter (vertices on the circle
+    // x² + z² = 100: at most 20, and more than the chord of one edge less).
+    const std::vector<VertexId> part = part_beyond_joint(arm, {}, s, 20, {0, 40}, std::nullopt);
+    const double width = width_at_joint(arm, {}, part, s, 20, {0, 0}, {0, 1});
+    EXPECT_LE(width, 20 + 1e-9);
+    EXPECT_GT(width, 19);
+    // Turned on the screen by 90° (x ↦ y): the same vertices, now beyond the joint along −x.
+    const Affine quarter = Affine::rotation_deg({0, 0, 90});
+    const std::vector<double> s90 = along_bone(arm, quarter, {0, 0}, {-1, 0});
+    for (VertexId v : arm.surface().vertices()) EXPECT_NEAR(s90[v.idx()], arm.position(v).y, 1e-9);
+    // Nothing beyond a joint past the top: refused.
+    const std::vector<double> s_top = along_bone(arm, {}, {0, 80}, {0, 1});
+    EXPECT_THROW(part_beyond_joint(arm, {}, s_top, 20, {0, 120}, std::nullopt), InvalidInput);
+}
+
+TEST(ArticulatePhases, PartStaysOnTheBoneEndsComponentAndRimFadesIn) {
+    using namespace articulate_detail;
+    // Two balls of radius 10 centred at x = 30, y = ±20; the joint line x = 0 leaves both wholly
+    // beyond it, and the bone end on the upper one picks exactly that ball's vertices.
+    const Mesh m = two_spheres({30, 20, 0}, {30, -20, 0});
+    const std::vector<double> s = along_bone(m, {}, {0, 20}, {1, 0});
+    std::vector<VertexId> part = part_beyond_joint(m, {}, s, 4, {30, 20}, std::nullopt);
+    std::vector<VertexId> upper;
+    for (VertexId v : m.surface().vertices()) {
+        if (m.position(v).y > 0) upper.push_back(v);
+    }
+    std::sort(part.begin(), part.end());
+    EXPECT_EQ(part, upper);
+
+    // A selection of the cylinder above y = 20 fades in from its rim: 0 on the rim, 1 where the
+    // geodesic distance from the rim is at least the band (10), the smoothstep between.
+    const Mesh arm = make_primitive(PrimitiveShape::Cylinder, {}, {20, 100, 20}, {.edge_mm = 3});
+    std::vector<VertexId> above;
+    for (VertexId v : arm.surface().vertices()) {
+        if (arm.position(v).y > 20) above.push_back(v);
+    }
+    const std::vector<double> fade = rim_fade(arm, checked_selection(arm, above), 10, {});
+    ASSERT_EQ(fade.size(), arm.surface().num_vertices());
+    const SurfaceMesh& sm = arm.surface();
+    double rim_top = 20;  // the highest rim vertex (a selected vertex with an unselected neighbour)
+    for (VertexId v : above) {
+        bool on_rim = false;
+        for (VertexId w : CGAL::vertices_around_target(sm.halfedge(v), sm)) on_rim = on_rim || arm.position(w).y <= 20;
+        if (on_rim) {
+            EXPECT_EQ(fade[v.idx()], 0.0);
+            rim_top = std::max(rim_top, arm.position(v).y);
+        }
+    }
+    for (VertexId v : above) {
+        // Farther than the band from every rim vertex along the surface (at least the height
+        // difference): fully in.
+        if (arm.position(v).y > rim_top + 10.5) {
+            EXPECT_EQ(fade[v.idx()], 1.0) << arm.position(v).y;
+        }
+        EXPECT_GE(fade[v.idx()], 0.0);
+        EXPECT_LE(fade[v.idx()], 1.0);
+    }
+    EXPECT_TRUE(rim_fade(arm, {}, 10, {}).empty());
+    EXPECT_THROW(checked_selection(arm, {VertexId(static_cast<std::uint32_t>(arm.surface().num_vertices()))}), InvalidInput);
+
+    // Turns and uniform scalings are similarities; an uneven scaling is not.
+    EXPECT_TRUE(is_similarity(Affine::rotation_deg({20, 10, 5}).compose(Affine::scaling({1.5, 1.5, 1.5}))));
+    EXPECT_FALSE(is_similarity(Affine::scaling({1.5, 1, 0.8})));
 }

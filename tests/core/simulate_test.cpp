@@ -11,6 +11,7 @@
 #include "core/model/primitive.h"
 #include "core/pattern/fabric.h"
 #include "core/pattern/simulate.h"
+#include "core/pattern/simulate_phases.h"
 #include "simulate_support.h"
 
 using namespace easytoy;
@@ -334,4 +335,90 @@ TEST(PreviewSuggestion, SaysWhyASolveDidNotConverge) {
     EXPECT_NE(cap.find("2.1 %"), std::string::npos) << cap;
     r.iterations = 41;
     EXPECT_NE(convergence_note(r).find("stalled after 41 steps"), std::string::npos) << convergence_note(r);
+}
+
+// The phases of simulate() (simulate_phases.h) on inputs whose results are arithmetic.
+TEST(SimulatePhases, ForceScaleDampingProgressAndStepLimit) {
+    using namespace simulate_detail;
+    // Four rest triangles with legs 3 and 4 (area 6, edges 3 + 4 + 5) on 4 vertices: the pressure
+    // force on a mean vertex is p · 24 / 4, the mean edge 4 mm.
+    SewnShell shell;
+    shell.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    shell.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    shell.rest.assign(4, {Vec2{0, 0}, Vec2{3, 0}, Vec2{0, 4}});
+    const ForceScale f = force_scale(shell, 0.002, 5);
+    EXPECT_DOUBLE_EQ(f.force_ref, 0.002 * 24 / 4);
+    EXPECT_DOUBLE_EQ(f.mean_edge, 4);
+    // Without pressure: the membrane force of a 0.1 % strain on the mean edge, 1e-3 · k · 4.
+    EXPECT_DOUBLE_EQ(force_scale(shell, 0, 5).force_ref, 1e-3 * 5 * 4);
+
+    // The damping starts at 1e-6 of the mean |diagonal| (here (2 + 4 + 6) / 3 = 4), floor 1e-10 of it.
+    Eigen::SparseMatrix<double> h(3, 3);
+    h.insert(0, 0) = 2;
+    h.insert(1, 1) = -4;
+    h.insert(2, 2) = 6;
+    h.insert(0, 1) = 100;  // off the diagonal: not counted
+    const Damping d = initial_damping(h);
+    EXPECT_DOUBLE_EQ(d.start, 4e-6);
+    EXPECT_DOUBLE_EQ(d.floor, 4e-10);
+
+    // Progress on a log scale from residual0 = 100 to the tolerance 0.01: at 1 halfway, at the
+    // start 0 (or the iteration count's share), never past 0.99 before the end.
+    EXPECT_NEAR(progress_fraction(100, 1, 0.01, 0, 300), 0.5, 1e-12);
+    EXPECT_NEAR(progress_fraction(100, 100, 0.01, 30, 300), 0.1, 1e-12);
+    EXPECT_EQ(progress_fraction(100, 0.001, 0.01, 0, 300), 0.99);
+
+    // Step limits: the whole step scaled so no vertex moves more than max_step (10), then each
+    // vertex capped at the mean edge (1) when that still goes downhill.
+    Eigen::VectorXd step(6), g(6);
+    step << 20, 0, 0, 0, 0.5, 0;  // vertex 0 would move 20, vertex 1 0.5
+    g << -1, 0, 0, 0, -1, 0;
+    limit_step(step, g, 10, 1);
+    EXPECT_DOUBLE_EQ(step.segment<3>(0).norm(), 1.0);   // 20 → 10 (max_step) → 1 (mean edge)
+    EXPECT_DOUBLE_EQ(step.segment<3>(3).norm(), 0.25);  // 0.5 scaled with the whole step
+    EXPECT_DOUBLE_EQ(max_vertex_norm(step), 1.0);
+    // When the capped step would go uphill, the uncapped (but max_step-scaled) one is kept.
+    Eigen::VectorXd up(6), gu(6);
+    up << 20, 0, 0, 0, 0.5, 0;
+    gu << -0.01, 0, 0, 0, 1, 0;  // the long move is what makes the step go downhill
+    limit_step(up, gu, 10, 1);
+    EXPECT_DOUBLE_EQ(up.segment<3>(0).norm(), 10.0);
+
+    // The normal of a triangle: (b − a) × (c − a).
+    Eigen::VectorXd x(9);
+    x << 0, 0, 0, 2, 0, 0, 0, 3, 0;
+    EXPECT_EQ(normal_of(x, {0, 1, 2}), Eigen::Vector3d(0, 0, 6));
+}
+
+// The line search on a real energy: from the design of a pressurised sphere the Newton
+// direction's full step (or a shortened one) is accepted, lowering the energy (Armijo).
+TEST(SimulatePhases, LineSearchAcceptsADescentStepAndLowersTheEnergy) {
+    using namespace simulate_detail;
+    const Mesh ball = make_primitive(PrimitiveShape::Sphere, {}, {60, 60, 60}, {.edge_mm = 8});
+    const SewnShell shell = test::isometric_shell(ball);
+    const Fabric fabric = fabric_preset(FabricPreset::Felt);
+    const ShellEnergy energy(shell.positions.size(), shell.triangles, shell.rest, fabric, kFirmPressure);
+    Eigen::VectorXd x(3 * static_cast<Eigen::Index>(shell.positions.size()));
+    for (std::size_t i = 0; i < shell.positions.size(); ++i)
+        x.segment<3>(3 * static_cast<Eigen::Index>(i)) << shell.positions[i].x, shell.positions[i].y, shell.positions[i].z;
+    Eigen::VectorXd g;
+    double e = energy.gradient(x, g);
+    const double e0 = e;
+    std::vector<Eigen::Vector3d> normals;
+    for (const auto& t : shell.triangles) normals.push_back(normal_of(x, t));
+    // Steepest descent, one mean edge at the most: a descent direction (g · d < 0).
+    Eigen::VectorXd d = -g;
+    const ForceScale scale = force_scale(shell, kFirmPressure, fabric.stretch_stiffness);
+    d *= 0.1 * scale.mean_edge / max_vertex_norm(d);
+    const double gd = g.dot(d);
+    ASSERT_LT(gd, 0);
+    Eigen::VectorXd xt, gt;
+    SolveStats stats;
+    const Eigen::VectorXd before = x;
+    const LineSearchResult r = line_search(energy, shell.triangles, normals, d, gd, 0, x, g, e, xt, gt, stats);
+    ASSERT_TRUE(r.accepted);
+    EXPECT_LE(e, e0 + 1e-4 * r.alpha * gd);  // Armijo
+    EXPECT_LT(e, e0);
+    EXPECT_LT((x - (before + r.alpha * d)).norm(), 1e-12 * before.norm());
+    EXPECT_GE(stats.energy_evaluations, 1);
 }

@@ -65,6 +65,11 @@ public:
     void update_normals(const Mesh& mesh, double angle, std::vector<Vec3>& normals) const;
 
 private:
+    // The constructor's last two phases: the weights of the part (and its fade from the rim, when
+    // not empty), then which normals turn rigidly and which are recomputed.
+    void weigh(const Mesh& mesh, const std::vector<VertexId>& part, Vec2 dir, const std::vector<double>& fade);
+    void split_normals(const Mesh& mesh);
+
     Vec2 joint_, bone_end_;
     double band_ = 0;
     Affine to_view_, from_view_;
