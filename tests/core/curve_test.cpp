@@ -595,3 +595,41 @@ TEST(CurveJson, MalformedJsonIsRefused) {
     bad(json{{"closed", true}, {"knots", {0, 0.5, 1}}, {"control_points", {{0, 0}, {1, 1}, {2, 0}}}});
     bad(json{{"closed", true}, {"knots", {0, 0.3, 0.6, 1}}, {"control_points", {{0, 0}, {1}, {2, 0}}}});
 }
+
+// util/polygon.h's three resamplings, on shapes whose samples can be written down by hand.
+TEST(Resample, EqualArcStepsOnASquareAndALine) {
+    // A 10 mm square, 8 equal steps of 5 mm round it: its corners and the midpoints of its sides.
+    const std::vector<Vec2> square = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+    const std::vector<Vec2> expected = {{0, 0}, {5, 0}, {10, 0}, {10, 5}, {10, 10}, {5, 10}, {0, 10}, {0, 5}};
+    const std::vector<Vec2> got = resample_equal_arc(square, true, 8);
+    ASSERT_EQ(got.size(), expected.size());
+    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_LT(norm(got[i] - expected[i]), 1e-12) << i;
+    // Open, unevenly sampled line of length 9: 3 steps of 3, both ends included, the end exact.
+    const std::vector<Vec2> line = {{0, 0}, {1, 0}, {7, 0}, {9, 0}};
+    const std::vector<Vec2> open = resample_equal_arc(line, false, 3);
+    ASSERT_EQ(open.size(), 4u);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(open[static_cast<std::size_t>(k)].x, 3.0 * k, 1e-12);
+    EXPECT_EQ(open.back(), line.back());
+    EXPECT_EQ(arc_lengths(line, false), (std::vector<double>{0, 1, 7, 9}));
+    EXPECT_EQ(arc_lengths(square, true).back(), 40.0);
+}
+
+TEST(Resample, EveryStepFromTheStartAndSubdividedSegmentsKeepCorners) {
+    // Every 3 mm along an L of legs 4 and 4 (length 8): 0, 3, then 2 mm up the second leg, the
+    // end added after a 2 mm step.
+    const std::vector<Vec2> ell = {{0, 0}, {4, 0}, {4, 4}};
+    const std::vector<Vec2> every = resample_every(ell, false, 3);
+    const std::vector<Vec2> every_expected = {{0, 0}, {3, 0}, {4, 2}, {4, 4}};
+    ASSERT_EQ(every.size(), every_expected.size());
+    for (std::size_t i = 0; i < every.size(); ++i) EXPECT_LT(norm(every[i] - every_expected[i]), 1e-12) << i;
+    // Closed 10 mm square every 5 mm: the corners and midpoints, the start not repeated.
+    const std::vector<Vec2> square = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+    EXPECT_EQ(resample_every(square, true, 5).size(), 8u);
+    // Subdivided at 3 mm: each leg of 4 in two parts of 2, the corner (4, 0) kept.
+    const std::vector<Vec2> sub = subdivide_segments(ell, false, 3);
+    const std::vector<Vec2> sub_expected = {{0, 0}, {2, 0}, {4, 0}, {4, 2}, {4, 4}};
+    ASSERT_EQ(sub.size(), sub_expected.size());
+    for (std::size_t i = 0; i < sub.size(); ++i) EXPECT_LT(norm(sub[i] - sub_expected[i]), 1e-12) << i;
+    // Closed: back to, not repeating, the start; each side of 10 in four parts of 2.5.
+    EXPECT_EQ(subdivide_segments(square, true, 3).size(), 16u);
+}

@@ -8,7 +8,10 @@
 
 #include "core/mesh/validate.h"
 #include "core/model/inflate.h"
+#include "core/model/inflate_phases.h"
+#include "core/model/round_section.h"
 #include "core/util/errors.h"
+#include "core/util/polygon.h"
 
 using namespace easytoy;
 
@@ -265,4 +268,95 @@ TEST(Inflate, RefusesBadCurves) {
     EXPECT_THROW(inflate({bowtie, {}}), InvalidInput);
     EXPECT_THROW(inflate({circle(10, 50), {circle(5, 30, {30, 0})}}), InvalidInput);
     EXPECT_THROW(inflate({circle(10, 50), {circle(12, 60)}}), InvalidInput);
+}
+
+// The phases of inflate() one by one (inflate_phases.h), on a disc of radius R, where each has a
+// value known without the program: the region's area is the disc's, H = R² − ρ², the two halves
+// make the sphere.
+TEST(InflatePhases, DiscRegionHasTheDiscsAreaAndTheSectionOfASphere) {
+    using namespace inflate_detail;
+    const double R = 30;
+    const InflateRegion region{circle(R, 400), {}};
+    // Phase 0: the default edge is √area / 28, the area that of the disc (a 400-gon: within 1e-4).
+    const double edge = inflate_edge_length(region, {});
+    EXPECT_NEAR(edge, std::sqrt(std::numbers::pi) * R / 28, 1e-4 * edge);
+    EXPECT_EQ(inflate_edge_length(region, {.edge_mm = 2}), 2.0);
+    EXPECT_THROW(inflate_edge_length(region, {.thickness = 0}), InvalidInput);
+
+    // Phase 1: counter-clockwise triangles that cover the disc: their areas add up to πR² (less
+    // the slivers between the circle and its resampled chords, under 0.2 %), and exactly to the
+    // area of the boundary loop as meshed. Every boundary vertex is on the circle (on a chord of it).
+    const RegionTriangulation t(region, edge);
+    ASSERT_EQ(t.loops().size(), 1u);
+    const auto& v = t.vertices();
+    double area = 0;
+    for (const auto& tri : t.triangles()) {
+        const double a = 0.5 * cross(v[static_cast<std::size_t>(tri[1])] - v[static_cast<std::size_t>(tri[0])],
+                                     v[static_cast<std::size_t>(tri[2])] - v[static_cast<std::size_t>(tri[0])]);
+        EXPECT_GT(a, 0);
+        area += a;
+    }
+    EXPECT_NEAR(area, std::numbers::pi * R * R, 2e-3 * std::numbers::pi * R * R);
+    EXPECT_LE(area, std::numbers::pi * R * R);
+    EXPECT_NEAR(area, std::abs(signed_area(t.loops()[0])), 1e-9 * area);
+    std::size_t on_boundary = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (t.on_boundary()[i]) {
+            ++on_boundary;
+            EXPECT_NEAR(norm(v[i]), R, 1e-3 * R);
+        }
+    }
+    // The loop's points, and those the refinement put on its edges (it splits them to the edge length).
+    EXPECT_GE(on_boundary, t.loops()[0].size());
+    EXPECT_TRUE(t.contains({0, 0}));
+    EXPECT_TRUE(t.contains({0.9 * R, 0}));
+    EXPECT_FALSE(t.contains({1.1 * R, 0}));
+
+    // Phase 2: the round section of a disc is the sphere's, H = R² − ρ² (the medial balls of a
+    // 400-gon: within 3 % of R²), 0 on the boundary.
+    const RoundSection section(t.loops());
+    const std::vector<double> h = section_heights(t, section);
+    ASSERT_EQ(h.size(), v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (t.on_boundary()[i]) {
+            EXPECT_EQ(h[i], 0.0);
+        } else {
+            EXPECT_NEAR(h[i], R * R - dot(v[i], v[i]), 0.03 * R * R) << v[i].x << " " << v[i].y;
+        }
+    }
+
+    // Phase 3: the halves at r = 1 are a closed solid of the sphere's volume (the triangles are
+    // chords of it, so a little less), with one vertex per boundary vertex and two per inside one.
+    Mesh m = front_and_back(t, h, 1.0);
+    EXPECT_EQ(m.surface().num_vertices(), 2 * v.size() - on_boundary);
+    EXPECT_EQ(m.num_faces(), 2 * t.triangles().size());
+    const MeshReport r = validate(m);
+    EXPECT_TRUE(r.ok) << r.to_json().dump();
+    const double ball = 4.0 / 3.0 * std::numbers::pi * R * R * R;
+    EXPECT_NEAR(r.volume / ball, 1.0, 0.03);
+
+    // Phases 4–6: after remeshing the band, lifting and unfolding, no face is folded over and
+    // every vertex is on the section surface: |p|² = ρ² + H = R² within the section's 3 %.
+    remesh_silhouette_band(m, edge);
+    const SectionSurface surface(t, section, 1.0);
+    lift_onto_section(m, surface);
+    unfold_halves(m, surface);
+    for (FaceId f : m.surface().faces()) EXPECT_FALSE(folded_over(m, f));
+    for (VertexId w : m.surface().vertices()) EXPECT_NEAR(dot(m.position(w), m.position(w)), R * R, 0.03 * R * R);
+    EXPECT_TRUE(validate(m).ok);
+}
+
+// Phase 1 with a hole: the region's area is the annulus's.
+TEST(InflatePhases, AnnulusRegionHasTheAnnulussArea) {
+    const inflate_detail::RegionTriangulation t({circle(30, 300), {circle(10, 100)}}, 1.5);
+    ASSERT_EQ(t.loops().size(), 2u);
+    double area = 0;
+    const auto& v = t.vertices();
+    for (const auto& tri : t.triangles())
+        area += 0.5 * cross(v[static_cast<std::size_t>(tri[1])] - v[static_cast<std::size_t>(tri[0])],
+                            v[static_cast<std::size_t>(tri[2])] - v[static_cast<std::size_t>(tri[0])]);
+    const double annulus = std::numbers::pi * (30.0 * 30.0 - 10.0 * 10.0);
+    EXPECT_NEAR(area, annulus, 2e-3 * annulus);
+    EXPECT_FALSE(t.contains({0, 0}));  // in the hole
+    EXPECT_TRUE(t.contains({20, 0}));
 }

@@ -20,15 +20,6 @@ std::string mm(double v) {
     return buf;
 }
 
-// Cumulative arc length at every vertex; closed polylines get one more entry (back to the start).
-std::vector<double> arc_lengths(const std::vector<Vec2>& p, bool closed) {
-    const std::size_t n = p.size();
-    std::vector<double> s(closed ? n + 1 : n, 0.0);
-    for (std::size_t i = 1; i < n; ++i) s[i] = s[i - 1] + norm(p[i] - p[i - 1]);
-    if (closed) s[n] = s[n - 1] + norm(p[0] - p[n - 1]);
-    return s;
-}
-
 // The point at arc length t along the polyline with cumulative lengths s.
 Vec2 point_at(const std::vector<Vec2>& p, const std::vector<double>& s, double t) {
     const std::size_t n = p.size();
@@ -38,27 +29,6 @@ Vec2 point_at(const std::vector<Vec2>& p, const std::vector<double>& s, double t
     const double seg = s[i + 1] - s[i];
     const double f = seg > 0 ? (t - s[i]) / seg : 0.0;
     return p[i] + f * (p[(i + 1) % n] - p[i]);
-}
-
-// `count` equal arc-length steps: open polylines give count+1 points (both ends), closed ones
-// give count points (the start is not repeated).
-std::vector<Vec2> resample(const std::vector<Vec2>& p, bool closed, int count) {
-    const std::vector<double> s = arc_lengths(p, closed);
-    const double total = s.back();
-    const std::size_t n = p.size();
-    std::vector<Vec2> out;
-    out.reserve(static_cast<std::size_t>(count) + 1);
-    std::size_t i = 0;
-    const int m = closed ? count : count + 1;
-    for (int k = 0; k < m; ++k) {
-        const double t = total * k / count;
-        while (i + 2 < s.size() && s[i + 1] <= t) ++i;
-        const double seg = s[i + 1] - s[i];
-        const double f = seg > 0 ? std::clamp((t - s[i]) / seg, 0.0, 1.0) : 0.0;
-        out.push_back(p[i] + f * (p[(i + 1) % n] - p[i]));
-    }
-    if (!closed) out.back() = p.back();
-    return out;
 }
 
 int resample_count(double length, const FitOptions& o) {
@@ -194,7 +164,7 @@ void smooth_and_resample(std::vector<Vec2>& r, bool closed, double sigma, const 
         smooth(r, closed, want - done);
         done = want;
     }
-    r = resample(r, closed, resample_count(arc_lengths(r, closed).back(), o));
+    r = resample_equal_arc(r, closed, resample_count(arc_lengths(r, closed).back(), o));
 }
 
 // A closed stroke usually ends a little short of its start or a little past it. Past it, head
@@ -273,7 +243,7 @@ BSplineCurve fit_stroke(const std::vector<Vec2>& samples, bool closed, const Fit
     // A closed stroke is first treated as the open path it was drawn as, so that its overshoot
     // (if any) can be cut before the ends are joined.
     const double path_length = arc_lengths(p, false).back();
-    std::vector<Vec2> r = resample(p, false, resample_count(path_length, o));
+    std::vector<Vec2> r = resample_equal_arc(p, false, resample_count(path_length, o));
     const double sigma = std::min(o.smoothing_mm, 0.02 * path_length);
     smooth_and_resample(r, false, sigma, o);
     // Overshoots and crossings are looked for only now: the little loops of jitter are gone, the
@@ -286,7 +256,7 @@ BSplineCurve fit_stroke(const std::vector<Vec2>& samples, bool closed, const Fit
                 throw InvalidInput("the closed stroke crosses itself; draw an outline that does not");
             r = outer_loop(std::move(r));
             check_extent(r, true, o);
-            r = resample(r, true, resample_count(arc_lengths(r, true).back(), o));
+            r = resample_equal_arc(r, true, resample_count(arc_lengths(r, true).back(), o));
             smooth_and_resample(r, true, sigma, o);
         }
         check_area(r, o);

@@ -1,5 +1,7 @@
 #include "core/model/inflate.h"
 
+#include "core/model/inflate_phases.h"
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
@@ -32,37 +34,6 @@ using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds>;
 using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
-
-double perimeter(const std::vector<Vec2>& p) {
-    double l = 0;
-    for (std::size_t i = 0, n = p.size(); i < n; ++i) l += norm(p[(i + 1) % n] - p[i]);
-    return l;
-}
-
-// Points along the closed polyline at equal arc length, about `spacing` apart (at least 8).
-std::vector<Vec2> resample(const std::vector<Vec2>& p, double spacing) {
-    const double total = perimeter(p);
-    const auto n = static_cast<std::size_t>(std::max(8.0, std::round(total / spacing)));
-    std::vector<Vec2> out;
-    out.reserve(n);
-    const double step = total / static_cast<double>(n);
-    std::size_t seg = 0;
-    double seg_start = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-        const double s = step * static_cast<double>(k);
-        while (true) {
-            const double len = norm(p[(seg + 1) % p.size()] - p[seg]);
-            if (s <= seg_start + len || seg + 1 >= p.size()) {
-                const double t = len > 0 ? std::clamp((s - seg_start) / len, 0.0, 1.0) : 0.0;
-                out.push_back(p[seg] + t * (p[(seg + 1) % p.size()] - p[seg]));
-                break;
-            }
-            seg_start += len;
-            ++seg;
-        }
-    }
-    return out;
-}
 
 void check_polygon(const std::vector<Vec2>& p, const char* what) {
     if (p.size() < 3) throw InvalidInput(std::string(what) + " needs at least 3 points");
@@ -117,36 +88,14 @@ double default_inflate_edge(const InflateRegion& region) {
     return std::max(std::sqrt(std::max(area, 0.0)) / 28.0, 1e-3);
 }
 
-namespace {
-Mesh inflate_once(const InflateRegion& region, const InflateOptions& options);
-}  // namespace
+namespace inflate_detail {
 
-Mesh inflate(const InflateRegion& region, const InflateOptions& options) {
-    // Now and then an outline gives a zero-area triangle (three nearly collinear points of the
-    // remeshed cross-section, found by the soak test): the mesh would not be a valid solid. A
-    // slightly shorter edge meshes the region differently; after three tries it is refused.
-    InflateOptions o = options;
-    for (int attempt = 0;; ++attempt) {
-        Mesh mesh = inflate_once(region, o);
-        ValidateOptions vo;
-        vo.check_self_intersections = false;
-        const MeshReport r = validate(mesh, vo);
-        if (r.degenerate_faces == 0) return mesh;
-        if (attempt == 3)
-            throw TopologyError("inflating this curve gives " + std::to_string(r.degenerate_faces) +
-                                " degenerate triangles: change edge_mm a little or move a control point");
-        o.edge_mm = 0.97 * (o.edge_mm > 0 ? o.edge_mm : default_inflate_edge(region));
-    }
-}
-
-namespace {
-Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
+double inflate_edge_length(const InflateRegion& region, const InflateOptions& options) {
     check_polygon(region.outer, "the outline");
     for (const auto& h : region.holes) check_polygon(h, "a hole");
     if (!(options.thickness > 0) || !std::isfinite(options.thickness))
         throw InvalidInput("the thickness must be a positive number");
     const double area_outer = std::abs(signed_area(region.outer));
-    const double size = std::sqrt(area_outer);
     if (!(area_outer > 1.0)) throw InvalidInput("the curve encloses almost nothing (less than 1 mm²): draw it larger");
     for (const auto& h : region.holes) {
         if (!polygon_contains(region.outer, h[0])) throw InvalidInput("a hole lies outside the outline");
@@ -160,13 +109,28 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
     if (estimate > static_cast<double>(options.max_faces))
         throw InvalidInput("inflating at " + std::to_string(edge) + " mm would make about " +
                            std::to_string(static_cast<long long>(estimate)) + " triangles: use a larger edge_mm");
+    return edge;
+}
 
-    // 1. Quality constrained Delaunay mesh of the region, the boundaries at the edge length.
+struct RegionTriangulation::Cdt {
     CDT cdt;
+    std::unordered_map<CDT::Face_handle, int> in_domain;  // nesting depth, odd inside the region
+    CDT::Face_handle hint;                                // contains(): the face found last
+    bool inside(CDT::Face_handle f) const {
+        auto d = in_domain.find(f);
+        return d != in_domain.end() && d->second % 2 != 0;
+    }
+};
+
+RegionTriangulation::RegionTriangulation(const InflateRegion& region, double edge) : cdt_(std::make_unique<Cdt>()) {
+    CDT& cdt = cdt_->cdt;
+    const double size = std::sqrt(std::abs(signed_area(region.outer)));
     std::size_t inserted = 0;
-    std::vector<std::vector<Vec2>> loops;  // the boundaries as meshed, for the section's height
     auto insert_loop = [&](const std::vector<Vec2>& loop) {
-        std::vector<Vec2> pts = resample(loop, edge);
+        // Equal arc-length steps of about `edge` (at least 8): every boundary edge as long.
+        const double length = arc_lengths(loop, true).back();
+        const int count = static_cast<int>(std::max(8.0, std::round(length / edge)));
+        std::vector<Vec2> pts = resample_equal_arc(loop, true, count);
         if (std::abs(signed_area(pts)) < 1e-12 * size * size) throw InvalidInput("a curve encloses no area");
         std::vector<Point2> cg;
         for (Vec2 q : pts) cg.emplace_back(q.x, q.y);
@@ -174,7 +138,7 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
             throw InvalidInput("the curve crosses itself: draw the outline without loops");
         cdt.insert_constraint(cg.begin(), cg.end(), true);
         inserted += cg.size();
-        loops.push_back(std::move(pts));
+        loops_.push_back(std::move(pts));
     };
     insert_loop(region.outer);
     for (const auto& h : region.holes) insert_loop(h);
@@ -192,7 +156,8 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
     // An edge inside the region whose two ends are on a boundary (across a sharp tip or a narrow
     // neck) would lie at z = 0 on both sides, shared by four triangles: split it. Insertions keep
     // the constraints, so the domain is found again by nesting depth afterwards.
-    auto in_domain = nesting(cdt);
+    auto& in_domain = cdt_->in_domain;
+    in_domain = nesting(cdt);
     auto on_boundary = [&](CDT::Vertex_handle v) { return cdt.are_there_incident_constraints(v); };
     for (int pass = 0; pass < 6; ++pass) {
         std::vector<Point2> extra;
@@ -217,66 +182,75 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
         in_domain = nesting(cdt);
     }
 
-    // 2. The round section's height at every vertex of the triangulation (round_section.h).
+    // The triangles of the domain, their vertices numbered in the order the faces first use them.
     std::unordered_map<CDT::Vertex_handle, int> index;
-    std::vector<CDT::Vertex_handle> verts;
-    std::vector<std::array<int, 3>> tris;
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-        auto d = in_domain.find(f);
-        if (d == in_domain.end() || d->second % 2 == 0) continue;
+        if (!cdt_->inside(f)) continue;
         std::array<int, 3> t{};
         for (int i = 0; i < 3; ++i) {
             auto v = f->vertex(i);
-            auto [it, fresh] = index.emplace(v, static_cast<int>(verts.size()));
-            if (fresh) verts.push_back(v);
+            auto [it, fresh] = index.emplace(v, static_cast<int>(vertices_.size()));
+            if (fresh) {
+                vertices_.push_back({v->point().x(), v->point().y()});
+                on_boundary_.push_back(cdt.are_there_incident_constraints(v));
+            }
             t[static_cast<std::size_t>(i)] = it->second;
         }
-        tris.push_back(t);
+        triangles_.push_back(t);
     }
-    const int n = static_cast<int>(verts.size());
-    std::vector<bool> boundary(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) boundary[static_cast<std::size_t>(i)] = cdt.are_there_incident_constraints(verts[static_cast<std::size_t>(i)]);
-    auto pos = [&](int i) {
-        const Point2& p = verts[static_cast<std::size_t>(i)]->point();
-        return Vec2{p.x(), p.y()};
-    };
-    const RoundSection section(std::move(loops));
-    std::vector<double> h(static_cast<std::size_t>(n), 0.0);
-    for (int i = 0; i < n; ++i)
-        if (!boundary[static_cast<std::size_t>(i)]) h[static_cast<std::size_t>(i)] = section.height_squared(pos(i));
+}
 
-    // 3. Front and back halves sharing the silhouette.
-    const double r = options.thickness;
+RegionTriangulation::~RegionTriangulation() = default;
+
+bool RegionTriangulation::contains(Vec2 q) const {
+    CDT::Face_handle f = cdt_->cdt.locate(Point2(q.x, q.y), cdt_->hint);
+    if (f == nullptr || cdt_->cdt.is_infinite(f) || !cdt_->inside(f)) return false;
+    cdt_->hint = f;
+    return true;
+}
+
+std::vector<double> section_heights(const RegionTriangulation& region, const RoundSection& section) {
+    const std::size_t n = region.vertices().size();
+    std::vector<double> h(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+        if (!region.on_boundary()[i]) h[i] = section.height_squared(region.vertices()[i]);
+    return h;
+}
+
+Mesh front_and_back(const RegionTriangulation& region, const std::vector<double>& h, double r) {
+    const std::size_t n = region.vertices().size();
+    const std::vector<bool>& boundary = region.on_boundary();
     TriangleSoup soup;
-    std::vector<std::uint32_t> front(static_cast<std::size_t>(n)), back(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-        const Vec2 p = pos(i);
-        const double z = r * std::sqrt(h[static_cast<std::size_t>(i)]);
-        front[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(soup.vertices.size());
-        soup.vertices.push_back({p.x, p.y, boundary[static_cast<std::size_t>(i)] ? 0.0 : z});
-        if (boundary[static_cast<std::size_t>(i)]) {
-            back[static_cast<std::size_t>(i)] = front[static_cast<std::size_t>(i)];
+    std::vector<std::uint32_t> front(n), back(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 p = region.vertices()[i];
+        const double z = r * std::sqrt(h[i]);
+        front[i] = static_cast<std::uint32_t>(soup.vertices.size());
+        soup.vertices.push_back({p.x, p.y, boundary[i] ? 0.0 : z});
+        if (boundary[i]) {
+            back[i] = front[i];
         } else {
-            back[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(soup.vertices.size());
+            back[i] = static_cast<std::uint32_t>(soup.vertices.size());
             soup.vertices.push_back({p.x, p.y, -z});
         }
     }
-    for (const auto& t : tris) {
+    auto at = [](const std::vector<std::uint32_t>& side, int i) { return side[static_cast<std::size_t>(i)]; };
+    for (const auto& t : region.triangles()) {
         // CDT faces are counter-clockwise in (u, v): outward on the front (facing +z).
-        soup.triangles.push_back({front[static_cast<std::size_t>(t[0])], front[static_cast<std::size_t>(t[1])], front[static_cast<std::size_t>(t[2])]});
-        soup.triangles.push_back({back[static_cast<std::size_t>(t[0])], back[static_cast<std::size_t>(t[2])], back[static_cast<std::size_t>(t[1])]});
+        soup.triangles.push_back({at(front, t[0]), at(front, t[1]), at(front, t[2])});
+        soup.triangles.push_back({at(back, t[0]), at(back, t[2]), at(back, t[1])});
     }
     // A triangle with all three corners on the boundary lies flat at z = 0 on both sides: the two
     // copies would coincide. Mesh_2 splits such faces away except in slivers of the region; the
-    // remeshing below reshapes what is left.
-    Mesh mesh;
+    // remeshing of phase 4 reshapes what is left.
     try {
-        mesh = Mesh::from_soup(soup);
+        return Mesh::from_soup(soup);
     } catch (const TopologyError&) {
         throw InvalidInput("the region is too thin somewhere to inflate at this resolution: draw it wider or use a smaller edge_mm");
     }
+}
 
-    // 4. Remesh the steep band along the silhouette, keeping the silhouette itself.
+void remesh_silhouette_band(Mesh& mesh, double edge) {
     SurfaceMesh& sm = mesh.surface();
     {
         // Typed flags with no name, for this block only (CGAL's dynamic property maps: nothing
@@ -304,44 +278,36 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
                                          .face_patch_map(CGAL::Constant_property_map<FaceId, int>(0)));
     }
     sm.collect_garbage();
+}
 
-    // 5. Put every vertex back on z = ±r·√H(u, v), H the round section's height (exact, not
-    //    interpolated, so the remeshed band lies on the same surface as the rest).
-    CDT::Face_handle hint;
-    // The section's squared height at q, or −1 when q is outside the region.
-    auto height_at = [&](Vec2 q) {
-        CDT::Face_handle f = cdt.locate(Point2(q.x, q.y), hint);
-        if (f == nullptr || cdt.is_infinite(f)) return -1.0;
-        auto d = in_domain.find(f);
-        if (d == in_domain.end() || d->second % 2 == 0) return -1.0;
-        hint = f;
-        return section.height_squared(q);
-    };
-    // Returns false (and leaves the vertex) when its (u, v) is outside the region.
-    auto lift = [&](VertexId v, Vec2 q) {
-        Vec3 p = mesh.position(v);
-        if (p.z == 0.0) return true;  // the silhouette
-        const double hh = height_at(q);
-        if (hh < 0) return false;
-        mesh.set_position(v, {q.x, q.y, (p.z > 0 ? 1.0 : -1.0) * r * std::sqrt(hh)});
-        return true;
-    };
-    for (VertexId v : sm.vertices()) lift(v, {mesh.position(v).x, mesh.position(v).y});
+bool SectionSurface::lift(Mesh& mesh, VertexId v, Vec2 q) const {
+    Vec3 p = mesh.position(v);
+    if (p.z == 0.0) return true;  // the silhouette
+    if (!region_.contains(q)) return false;
+    const double hh = section_.height_squared(q);
+    if (hh < 0) return false;
+    mesh.set_position(v, {q.x, q.y, (p.z > 0 ? 1.0 : -1.0) * r_ * std::sqrt(hh)});
+    return true;
+}
 
-    // 6. Each half must be a graph over (u, v), or changing the thickness later would fold it:
-    //    a face whose (u, v) projection turned over in the remeshing gets its free corners moved
-    //    to the mean of their neighbours and lifted again, until none is left.
-    auto folded = [&](FaceId f) {
-        auto c = mesh.corners(f);
-        const Vec3 a = mesh.position(c[0]), b = mesh.position(c[1]), d = mesh.position(c[2]);
-        const double side = a.z + b.z + d.z;
-        const double area = cross(Vec2{b.x - a.x, b.y - a.y}, Vec2{d.x - a.x, d.y - a.y});
-        return side > 0 ? area <= 0 : (side < 0 ? area >= 0 : false);
-    };
+void lift_onto_section(Mesh& mesh, const SectionSurface& surface) {
+    for (VertexId v : mesh.surface().vertices()) surface.lift(mesh, v, {mesh.position(v).x, mesh.position(v).y});
+}
+
+bool folded_over(const Mesh& mesh, FaceId f) {
+    auto c = mesh.corners(f);
+    const Vec3 a = mesh.position(c[0]), b = mesh.position(c[1]), d = mesh.position(c[2]);
+    const double side = a.z + b.z + d.z;
+    const double area = cross(Vec2{b.x - a.x, b.y - a.y}, Vec2{d.x - a.x, d.y - a.y});
+    return side > 0 ? area <= 0 : (side < 0 ? area >= 0 : false);
+}
+
+void unfold_halves(Mesh& mesh, const SectionSurface& surface) {
+    const SurfaceMesh& sm = mesh.surface();
     for (int pass = 0; pass < 20; ++pass) {
         std::vector<VertexId> move;
         for (FaceId f : sm.faces())
-            if (folded(f))
+            if (folded_over(mesh, f))
                 for (VertexId v : mesh.corners(f))
                     if (mesh.position(v).z != 0.0) move.push_back(v);
         if (move.empty()) break;
@@ -350,7 +316,7 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
             auto folds_around = [&] {
                 int folds = 0;
                 for (FaceId f : CGAL::faces_around_target(sm.halfedge(v), sm))
-                    if (f != SurfaceMesh::null_face() && folded(f)) ++folds;
+                    if (f != SurfaceMesh::null_face() && folded_over(mesh, f)) ++folds;
                 return folds;
             };
             const int before = folds_around();
@@ -362,15 +328,49 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
                 ++count;
             }
             const Vec3 old = mesh.position(v);
-            if (count == 0 || !lift(v, (1.0 / count) * mean)) continue;
+            if (count == 0 || !surface.lift(mesh, v, (1.0 / count) * mean)) continue;
             if (folds_around() >= before) mesh.set_position(v, old);  // no better: keep it
             else improved = true;
         }
         if (!improved) break;
     }
+}
+
+}  // namespace inflate_detail
+
+namespace {
+// One try of inflate(): the phases of inflate_phases.h in order.
+Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
+    using namespace inflate_detail;
+    const double edge = inflate_edge_length(region, options);
+    const RegionTriangulation triangulation(region, edge);
+    const RoundSection section(triangulation.loops());
+    Mesh mesh = front_and_back(triangulation, section_heights(triangulation, section), options.thickness);
+    remesh_silhouette_band(mesh, edge);
+    const SectionSurface surface(triangulation, section, options.thickness);
+    lift_onto_section(mesh, surface);
+    unfold_halves(mesh, surface);
     return mesh;
 }
 }  // namespace
+
+Mesh inflate(const InflateRegion& region, const InflateOptions& options) {
+    // Now and then an outline gives a zero-area triangle (three nearly collinear points of the
+    // remeshed cross-section, found by the soak test): the mesh would not be a valid solid. A
+    // slightly shorter edge meshes the region differently; after three tries it is refused.
+    InflateOptions o = options;
+    for (int attempt = 0;; ++attempt) {
+        Mesh mesh = inflate_once(region, o);
+        ValidateOptions vo;
+        vo.check_self_intersections = false;
+        const MeshReport r = validate(mesh, vo);
+        if (r.degenerate_faces == 0) return mesh;
+        if (attempt == 3)
+            throw TopologyError("inflating this curve gives " + std::to_string(r.degenerate_faces) +
+                                " degenerate triangles: change edge_mm a little or move a control point");
+        o.edge_mm = 0.97 * (o.edge_mm > 0 ? o.edge_mm : default_inflate_edge(region));
+    }
+}
 
 void rescale_thickness(Mesh& mesh, double r_old, double r_new) {
     if (!(r_old > 0) || !(r_new > 0) || !std::isfinite(r_old) || !std::isfinite(r_new))

@@ -6,6 +6,7 @@
 
 #include "core/mesh/near_faces.h"
 #include "core/util/errors.h"
+#include "core/util/polygon.h"
 
 namespace easytoy {
 namespace {
@@ -21,23 +22,6 @@ Vec3 face_point(const Mesh& mesh, FaceId f, Vec3 w) {
     return w.x * mesh.position(c[0]) + w.y * mesh.position(c[1]) + w.z * mesh.position(c[2]);
 }
 
-// Samples every ~spacing along the polyline, ends included (closed: back to, not repeating, the start).
-std::vector<Vec2> resample(std::span<const Vec2> pts, double spacing, bool closed) {
-    std::vector<Vec2> out;
-    const std::size_t n = pts.size();
-    const std::size_t segs = closed ? n : n - 1;
-    out.push_back(pts[0]);
-    for (std::size_t i = 0; i < segs; ++i) {
-        const Vec2 a = pts[i], b = pts[(i + 1) % n];
-        const double len = norm(b - a);
-        if (!(len > 0)) continue;
-        const int k = std::max(1, static_cast<int>(std::ceil(len / spacing)));
-        for (int j = 1; j <= k; ++j) out.push_back(a + (static_cast<double>(j) / k) * (b - a));
-    }
-    if (closed && out.size() > 1) out.pop_back();  // the start again
-    return out;
-}
-
 }  // namespace
 
 std::vector<SurfaceAnchor> project_to_surface(const Mesh& mesh, const MeshPicker& picker, const Affine& to_world,
@@ -51,7 +35,7 @@ std::vector<SurfaceAnchor> project_to_surface(const Mesh& mesh, const MeshPicker
     for (const Vec2& p : points)
         if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InvalidInput("paint: a stroke point is not finite");
     (void)to_world;  // the picker already places the mesh; hits carry local barycentrics
-    const std::vector<Vec2> samples = resample(points, spacing_mm, closed);
+    const std::vector<Vec2> samples = subdivide_segments(points, closed, spacing_mm);
     std::vector<SurfaceAnchor> out;
     std::vector<Vec2> kept;
     out.reserve(samples.size());

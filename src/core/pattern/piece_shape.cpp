@@ -1,5 +1,6 @@
 // src/core/pattern/piece_shape.cpp — see piece_shape.h for the contract.
 #include "core/pattern/piece_shape.h"
+#include "core/util/polygon.h"
 
 #include <algorithm>
 #include <cmath>
@@ -34,27 +35,6 @@ Moments moments(const std::vector<Vec2>& p) {
 
 // Angle of the axis of largest spread (the piece's length direction).
 double main_axis_angle(const Moments& m) { return 0.5 * std::atan2(2 * m.ixy, m.ixx - m.iyy); }
-
-std::vector<Vec2> resample(const std::vector<Vec2>& p, int count) {
-    const double total = polygon_perimeter(p);
-    std::vector<Vec2> out;
-    std::size_t i = 0;
-    double along = 0;  // arc length at p[i]
-    for (int k = 0; k < count; ++k) {
-        const double t = total * k / count;
-        while (true) {
-            const Vec2 a = p[i % p.size()], b = p[(i + 1) % p.size()];
-            const double l = norm(b - a);
-            if (t <= along + l || i + 1 >= p.size()) {
-                out.push_back(l > 0 ? a + std::clamp((t - along) / l, 0.0, 1.0) * (b - a) : a);
-                break;
-            }
-            along += l;
-            ++i;
-        }
-    }
-    return out;
-}
 
 double point_segment(Vec2 p, Vec2 a, Vec2 b) {
     const Vec2 d = b - a;
@@ -149,9 +129,9 @@ bool congruent(const std::vector<Vec2>& a, const std::vector<Vec2>& b_in, bool r
     const Moments ma = moments(a), mb = moments(b);
     // Samples of each against the other's exact outline (samples against samples would cut
     // corners by up to half a sample spacing).
-    const auto fa = to_frame(resample(a, kSamples), ma.centroid, main_axis_angle(ma));
+    const auto fa = to_frame(resample_equal_arc(a, true, kSamples), ma.centroid, main_axis_angle(ma));
     const auto fa_poly = to_frame(a, ma.centroid, main_axis_angle(ma));
-    const auto sb = resample(b, kSamples);
+    const auto sb = resample_equal_arc(b, true, kSamples);
     auto fits = [&](double angle) {
         const auto fb = to_frame(sb, mb.centroid, angle);
         const auto fb_poly = to_frame(b, mb.centroid, angle);

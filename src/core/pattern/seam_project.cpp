@@ -9,6 +9,7 @@
 #include "core/mesh/pick.h"
 #include "core/ops/mesh_arrays.h"
 #include "core/util/errors.h"
+#include "core/util/polygon.h"
 
 namespace easytoy {
 
@@ -20,28 +21,6 @@ std::string uv_text(Vec2 p) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "(u=%.1f, v=%.1f mm)", p.x, p.y);
     return buf;
-}
-
-// Samples every `spacing` along the polyline (closed: round the loop).
-std::vector<Vec2> resample(std::span<const Vec2> points, bool closed, double spacing) {
-    std::vector<Vec2> out{points[0]};
-    const std::size_t n = points.size();
-    const std::size_t segments = closed ? n : n - 1;
-    double carry = 0;  // arc length since the last sample
-    for (std::size_t i = 0; i < segments; ++i) {
-        const Vec2 a = points[i], b = points[(i + 1) % n];
-        const double len = norm(b - a);
-        double s = spacing - carry;
-        while (s < len) {
-            out.push_back(a + (s / len) * (b - a));
-            s += spacing;
-        }
-        carry = len - (s - spacing);
-    }
-    if (!closed && n > 1 && !(out.back() == points[n - 1])) out.push_back(points[n - 1]);
-    // A closed loop's last sample may be a hair from its first: drop it.
-    if (closed && out.size() > 1 && norm(out.back() - out.front()) < 1e-3 * spacing) out.pop_back();
-    return out;
 }
 
 SurfaceAnchor anchor_at(const Mesh& mesh, const std::vector<Vec3>& normals, FaceId f, Vec3 w) {
@@ -67,7 +46,7 @@ std::vector<SurfaceAnchor> project_seam(const Mesh& mesh, const Affine& to_world
         throw InvalidInput("the seam's sample spacing must be a positive number of mm");
     for (const Vec2& p : points)
         if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InvalidInput("a seam stroke point is not finite");
-    const std::vector<Vec2> samples = resample(points, closed, spacing_mm);
+    const std::vector<Vec2> samples = resample_every(points, closed, spacing_mm);
     const MeshPicker picker(mesh, to_world);
     const std::vector<Vec3> normals = vertex_normals(mesh);
 
