@@ -5,6 +5,15 @@
 // stretch; Export writes PDF (1:1, tiled), SVG, DXF, PNG or the JSON report.
 // Its three workers (the pieces, the stuffed preview, Suggest seams) are BackgroundJobs
 // (app/background_job.h): progress, cancel and the result handed back on the GUI thread.
+//
+// The two classes are defined in five files:
+//   pattern_view.cpp           PatternView: the sheet, drawn as the exports draw it; zoom, pan,
+//                              piece selection, dragging an opening
+//   pattern_panel.cpp          PatternPanel: layout, workers, the build of the pieces, strain on
+//                              the model, the opening control, export
+//   pattern_panel_stuff.cpp    the stuffed-toy preview (stuff, re-stuff, present, the worst place)
+//   pattern_panel_suggest.cpp  the Suggest seams row
+//   pattern_panel_cut.cpp      the Suggest cut row
 #pragma once
 #include <QDockWidget>
 #include <QWidget>
@@ -134,7 +143,8 @@ private:
     void show_strain_on_model();
     //! The document's strain target (PatternSettings::max_strain), in the tooltips that name it.
     void sync_strain_target_texts();
-    //! Stuffed preview: sews and stuffs the current pieces on a worker thread (again: cancel).
+    //! Stuffed preview (this and every member about stuffing below: pattern_panel_stuff.cpp):
+    //! sews and stuffs the current pieces on a worker thread (again: cancel).
     void stuff();
     //! While the stuffing runs: its percentage, and the rough first toy once the worker has it.
     void show_stuffing_progress();
