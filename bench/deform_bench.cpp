@@ -12,6 +12,7 @@
 #include "core/ops/deform_box.h"
 #include "core/ops/deform_check.h"
 #include "core/ops/deform_disk.h"
+#include "core/util/parallel.h"
 
 using namespace easytoy;
 
@@ -145,7 +146,10 @@ static void BM_BoxSelect(benchmark::State& state) {
 }
 BENCHMARK(BM_BoxSelect)->Unit(benchmark::kMillisecond);
 
-static void BM_BoxDragUpdate(benchmark::State& state) {
+// Every vertex moves with each drag: the positions from the stored Bernstein weights, then every
+// normal; both split over the cores (util/parallel.h). The OneCore run does the same on one thread.
+static void box_drag_update(benchmark::State& state, unsigned threads) {
+    set_parallel_threads(threads);
     Mesh m = ball_100k();
     BoxLattice lattice = make_box_lattice(m, {}, {-1, 0}, {1, 0});
     const BoxSelection box(m, {}, lattice);
@@ -161,8 +165,13 @@ static void BM_BoxDragUpdate(benchmark::State& state) {
         benchmark::DoNotOptimize(normals.data());
     }
     state.counters["moving_vertices"] = static_cast<double>(box.vertices().size());
+    state.counters["threads"] = static_cast<double>(parallel_threads());
+    set_parallel_threads(0);
 }
+static void BM_BoxDragUpdate(benchmark::State& state) { box_drag_update(state, 0); }
 BENCHMARK(BM_BoxDragUpdate)->Unit(benchmark::kMillisecond);
+static void BM_BoxDragUpdateOneCore(benchmark::State& state) { box_drag_update(state, 1); }
+BENCHMARK(BM_BoxDragUpdateOneCore)->Unit(benchmark::kMillisecond);
 
 // On release: do the moved faces now cross the surface? (A disk of radius 25.)
 static void BM_DiskReleaseCheck(benchmark::State& state) {

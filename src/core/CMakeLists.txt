@@ -27,3 +27,8 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/pattern/nest_backend.cpp
   SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS "-std=c++17")
 find_library(NLOPT_CXX_LIBRARY nlopt_cxx REQUIRED)
 target_link_libraries(easytoy_core PRIVATE ${NLOPT_CXX_LIBRARY})
+# util/angle.cpp: its corner-angle loop vectorises only where GCC may compute both sides of each
+# select, i.e. without CGAL's -frounding-math and with no floating-point traps. It calls no CGAL
+# and never runs inside CGAL's interval arithmetic (the only code that changes the rounding mode).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/util/angle.cpp PROPERTIES
+  SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS "-fno-trapping-math;-fno-rounding-math")

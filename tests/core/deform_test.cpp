@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
 
 #include "core/doc/command_registry.h"
 #include "core/doc/commands/deform_commands.h"
@@ -20,8 +21,10 @@
 #include "core/ops/deform_box.h"
 #include "core/ops/deform_check.h"
 #include "core/ops/deform_disk.h"
+#include "core/ops/deform_normals.h"
 #include "core/ops/geodesic.h"
 #include "core/util/errors.h"
+#include "core/util/parallel.h"
 
 using namespace easytoy;
 using nlohmann::json;
@@ -465,6 +468,66 @@ TEST(BoxDeform, TranslationElevationAndReduction) {
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 2; ++j) EXPECT_LT(norm(l2.displacement(i, j) - original.displacement(i, j)), 1e-9);
     EXPECT_THROW(l2.reduce(false), InvalidInput);
+}
+
+namespace {
+// B_i^n(x) from its closed form, C(n, i) xⁱ (1 − x)ⁿ⁻ⁱ (not the program's de Casteljau recurrence).
+double bernstein_closed(int n, int i, double x) {
+    double c = 1;
+    for (int k = 1; k <= i; ++k) c = c * (n - i + k) / k;
+    return c * std::pow(x, i) * std::pow(1 - x, n - i);
+}
+}  // namespace
+
+// The drag's fast path (per-vertex weights stored once, summed over both cores) moves every vertex
+// where the tensor-product Bézier map, evaluated from scratch, sends it; also when the lattice has
+// another size than the one the selection was made for, and with one thread or two alike.
+TEST(BoxDeform, FastPathEqualsTheLatticeEvaluatedAgainOnRandomLattices) {
+    const Mesh& rest = sphere50();
+    std::mt19937 rng(2025);
+    std::uniform_real_distribution<double> u(-12, 12);
+    const Affine to_view =
+        Affine::translation({3, -4, 5}).compose(Affine::rotation_deg({25, -40, 70})).compose(Affine::scaling({1.3, 0.8, 1.1}));
+    const Affine from_view = to_view.inverse();
+    for (const auto [nu, nv, enu, env] : {std::array{4, 2, 4, 2}, std::array{5, 3, 5, 3}, std::array{7, 6, 7, 6}, std::array{4, 2, 6, 3}}) {
+        const BoxLattice shape = make_box_lattice(rest, to_view, {-3, 1}, {4, 5}, nu, nv);
+        BoxLattice lattice = make_box_lattice(rest, to_view, {-3, 1}, {4, 5}, enu, env);
+        const BoxSelection box(rest, to_view, shape);
+        ASSERT_EQ(box.vertices().size(), rest.num_vertices());
+        for (int i = 0; i < enu; ++i)
+            for (int j = 0; j < env; ++j) lattice.set_point(i, j, lattice.rest(i, j) + Vec2{u(rng), u(rng)});
+        std::vector<std::vector<Vec3>> results;
+        for (unsigned threads : {1u, 2u}) {
+            set_parallel_threads(threads);
+            Mesh m = rest;
+            box.apply(m, lattice);
+            double worst = 0;
+            for (VertexId v : box.vertices()) {
+                const Vec3 p = to_view.apply(rest.position(v));
+                const Vec2 st = lattice.box_coordinates({p.x, p.y});
+                Vec2 d{};
+                for (int i = 0; i < enu; ++i)
+                    for (int j = 0; j < env; ++j)
+                        d = d + (bernstein_closed(enu - 1, i, st.x) * bernstein_closed(env - 1, j, st.y)) * lattice.displacement(i, j);
+                const Vec3 want = from_view.apply({p.x + d.x, p.y + d.y, p.z});
+                worst = std::max(worst, norm(m.position(v) - want));
+            }
+            EXPECT_LT(worst, 1e-9) << nu << "x" << nv << " applied as " << enu << "x" << env << ", " << threads << " threads";
+            results.push_back(positions(m));
+        }
+        EXPECT_EQ(results[0], results[1]);  // the same bits on one core or two
+        // The normals of the whole deformed mesh, updated in place, are the recomputed ones.
+        Mesh m = rest;
+        box.apply(m, lattice);
+        std::vector<VertexId> all(m.surface().vertices().begin(), m.surface().vertices().end());
+        std::vector<Vec3> normals = vertex_normals(rest);
+        NormalPatch(m, all).update(m, normals);
+        const std::vector<Vec3> fresh = vertex_normals(m);
+        double worst = 0;
+        for (VertexId v : all) worst = std::max(worst, norm(normals[v.idx()] - fresh[v.idx()]));
+        EXPECT_LT(worst, 1e-12);
+    }
+    set_parallel_threads(0);
 }
 
 TEST(BoxDeform, RecipeDragsAControlPoint) {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/util/errors.h"
+#include "core/util/parallel.h"
 
 namespace easytoy {
 
@@ -152,28 +153,64 @@ BoxLattice make_box_lattice(const Mesh& mesh, const Affine& to_view, Vec2 axis_f
 }
 
 BoxSelection::BoxSelection(const Mesh& mesh, const Affine& to_view, const BoxLattice& rest)
-    : from_view_(to_view.inverse()) {
+    : nu_(rest.nu()), nv_(rest.nv()) {
+    const Affine from_view = to_view.inverse();
+    along_u_ = from_view.apply_linear({1, 0, 0});
+    along_v_ = from_view.apply_linear({0, 1, 0});
+    const std::size_t stride = static_cast<std::size_t>(nu_ + nv_);
+    basis_.reserve(mesh.num_vertices() * stride);
     for (VertexId v : mesh.surface().vertices()) {
         const Vec3 p = to_view.apply(mesh.position(v));
         const Vec2 st = rest.box_coordinates({p.x, p.y});
         if (st.x < 0 || st.x > 1 || st.y < 0 || st.y > 1) continue;
         vertices_.push_back(v);
-        original_view_.push_back(p);
         original_local_.push_back(mesh.position(v));
         st_.push_back(st);
+        basis_.resize(basis_.size() + stride);
+        double* b = basis_.data() + basis_.size() - stride;
+        bernstein(nu_ - 1, st.x, b);
+        bernstein(nv_ - 1, st.y, b + nu_);
     }
 }
 
 void BoxSelection::apply(Mesh& mesh, const BoxLattice& lattice) const {
+    const std::size_t n = vertices_.size();
     if (!lattice.moved()) {
-        for (std::size_t i = 0; i < vertices_.size(); ++i) mesh.set_position(vertices_[i], original_local_[i]);
+        for (std::size_t i = 0; i < n; ++i) mesh.set_position(vertices_[i], original_local_[i]);
         return;
     }
-    for (std::size_t i = 0; i < vertices_.size(); ++i) {
-        const Vec2 d = lattice.displacement_at(st_[i]);
-        const Vec3 p = original_view_[i];
-        mesh.set_position(vertices_[i], from_view_.apply({p.x + d.x, p.y + d.y, p.z}));
+    // A view-plane move (d.x, d.y, 0) is this local move: to_view⁻¹ is affine.
+    auto place = [&](std::size_t k, Vec2 d) {
+        mesh.set_position(vertices_[k], original_local_[k] + d.x * along_u_ + d.y * along_v_);
+    };
+    constexpr std::size_t kMinChunk = 8192;  // vertices a thread takes at least
+    if (lattice.nu() != nu_ || lattice.nv() != nv_) {
+        parallel_ranges(n, kMinChunk, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t k = begin; k < end; ++k) place(k, lattice.displacement_at(st_[k]));
+        });
+        return;
     }
+    // The control points' displacements, x and y apart; the sums run in displacement_at's order.
+    double dx[BoxLattice::kMaxPoints * BoxLattice::kMaxPoints], dy[BoxLattice::kMaxPoints * BoxLattice::kMaxPoints];
+    for (int i = 0; i < nu_; ++i)
+        for (int j = 0; j < nv_; ++j) {
+            const Vec2 d = lattice.displacement(i, j);
+            dx[i * nv_ + j] = d.x, dy[i * nv_ + j] = d.y;
+        }
+    const std::size_t stride = static_cast<std::size_t>(nu_ + nv_);
+    parallel_ranges(n, kMinChunk, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const double* bu = basis_.data() + k * stride;
+            const double* bv = bu + nu_;
+            double x = 0, y = 0;
+            for (int i = 0; i < nu_; ++i) {
+                double cx = 0, cy = 0;
+                for (int j = 0; j < nv_; ++j) cx += bv[j] * dx[i * nv_ + j], cy += bv[j] * dy[i * nv_ + j];
+                x += bu[i] * cx, y += bu[i] * cy;
+            }
+            place(k, {x, y});
+        }
+    });
 }
 
 }  // namespace easytoy

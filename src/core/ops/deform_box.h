@@ -80,18 +80,24 @@ BoxLattice make_box_lattice(const Mesh& mesh, const Affine& to_view, Vec2 axis_f
 
 class BoxSelection {
 public:
-    //! Precomputes the box coordinates of every vertex of `mesh` inside the lattice's box. O(n).
+    //! Precomputes the box coordinates of every vertex of `mesh` inside the lattice's box, and
+    //! their Bernstein weights for a lattice of rest's size (the vertices keep their box
+    //! coordinates through a drag: only the control points move). O(n · (nu + nv)).
     BoxSelection(const Mesh& mesh, const Affine& to_view, const BoxLattice& rest);
     //! Moves every enclosed vertex by the lattice's displacement (from the original positions);
-    //! an unmoved lattice writes back the original positions bit for bit. Cost: O(n · nu · nv).
+    //! an unmoved lattice writes back the original positions bit for bit. Cost: O(n · nu · nv)
+    //! multiply-adds from the stored weights, split over the cores (util/parallel.h); a lattice of
+    //! another size than the rest one evaluates the basis again for every vertex.
     void apply(Mesh& mesh, const BoxLattice& lattice) const;
     const std::vector<VertexId>& vertices() const { return vertices_; }
 
 private:
-    Affine from_view_;
+    Vec3 along_u_{}, along_v_{};  //!< local-coordinate moves for one mm along the view's x and y
+    int nu_ = 0, nv_ = 0;
     std::vector<VertexId> vertices_;
-    std::vector<Vec3> original_view_, original_local_;
+    std::vector<Vec3> original_local_;
     std::vector<Vec2> st_;
+    std::vector<double> basis_;  //!< per vertex: B_i(s), i < nu, then B_j(t), j < nv
 };
 
 }  // namespace easytoy

@@ -14,8 +14,10 @@ std::vector<VertexId> with_one_ring(const Mesh& mesh, const std::vector<VertexId
 
 //! Recomputes the unit angle-weighted normals (as vertex_normals() defines them, to rounding) of a
 //! fixed set of vertices after their neighbourhood moved. Precomputation O(k) for k vertices;
-//! update() computes each face around them once (one cross product, one square root and three
-//! atan2 a face).
+//! update() computes each face around them once (one cross product, one square root, the
+//! dot products at two corners), then the corner angles in one vectorised loop (util/angle.h; the
+//! third is π minus the other two), then sums each vertex's faces in face order; the face and
+//! vertex phases are split over the cores (util/parallel.h) when there are thousands.
 class NormalPatch {
 public:
     NormalPatch() = default;
@@ -27,8 +29,11 @@ public:
 private:
     std::vector<VertexId> vertices_;
     std::vector<std::array<VertexId, 3>> faces_;
-    std::vector<std::array<std::int32_t, 3>> slots_;  //!< corner → index in vertices_, or −1
-    mutable std::vector<Vec3> sum_;
+    std::vector<std::uint32_t> first_;     //!< per vertex: its corners in corners_ (size k + 1)
+    std::vector<std::uint32_t> corners_;   //!< corner i of face f as i · F + f, per vertex, in face order
+    mutable std::vector<Vec3> unit_;       //!< per face: unit normal (zero if degenerate)
+    mutable std::vector<double> cosine_;   //!< e1 · e2 at corners 0 (first F) and 1 (next F); then 2A
+    mutable std::vector<double> angle_;    //!< corner i of face f at i · F + f
 };
 
 }  // namespace easytoy
