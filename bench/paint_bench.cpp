@@ -2,13 +2,21 @@
 //   dragging a paint curve's control point on a 50k-triangle model — rebuild the path, find the
 //   dirty faces, re-bake their fragments — ≤ 16 ms per update;
 //   a 14,550-triangle model with every triangle painted (fills and about 20 curves) gives a GLB
-//   ≤ 1.5 MB (counter glb_bytes).
+//   ≤ 1.5 MB (counter glb_bytes);
+// issue 25: a `fill` on a painted 30k-triangle toy — the step (projecting the loop, the undoable
+//   command) and the window's re-bake after it (paint/paint_bake.h) — ≤ 50 ms.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <filesystem>
+#include <numbers>
 
 #include "../tests/core/paint_test_support.h"
+#include "teddy_support.h"
+#include "core/doc/command_registry.h"
+#include "core/doc/document.h"
 #include "core/paint/atlas.h"
+#include "core/paint/paint_bake.h"
 #include "core/paint/textured_mesh.h"
 
 using namespace easytoy;
@@ -63,6 +71,88 @@ void BM_PaintGlb14550(benchmark::State& state) {
     state.counters["fragments"] = painted;
 }
 BENCHMARK(BM_PaintGlb14550)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Fills a loop on object `id` of `doc` (24 points drawn in its view, radius 20 mm about `at`),
+// as the window sends it: no "object", the one under the loop is found; then bakes what the
+// window shows (paint/paint_bake.h; `whole`: everything baked again, as the window did before
+// issue 25). The undo and its bake run outside the timing.
+void fill_and_bake(benchmark::State& state, Document& doc, const std::string& id, Vec2 at, bool whole = false) {
+    nlohmann::json region = nlohmann::json::array();
+    for (int i = 0; i < 24; ++i)
+        region.push_back({at.x + 20 * std::cos(2 * std::numbers::pi * i / 24), at.y + 20 * std::sin(2 * std::numbers::pi * i / 24)});
+    const nlohmann::json step = {{"op", "fill"}, {"region", region}, {"color", "#2050c0"}};
+    AtlasOptions options;
+    options.texels_per_mm = 4;
+    PaintBake bake(0.25, options);
+    auto show = [&] {
+        const SceneObject& o = doc.object(id);
+        return bake.sync(*o.mesh, o.base_color, o.paint, false);
+    };
+    show();
+    using Clock = std::chrono::steady_clock;
+    double step_ms = 0, bake_ms = 0;
+    std::size_t rebakes = 0, dirty = 0, n = 0;
+    for (auto _ : state) {
+        const auto t0 = Clock::now();
+        StepContext ctx;
+        doc.execute(CommandRegistry::builtin().make(step, doc, ctx));
+        const auto t1 = Clock::now();
+        if (whole) bake = PaintBake(0.25, options);
+        rebakes += show() == PaintBake::Sync::Rebaked;
+        const auto t2 = Clock::now();
+        dirty += bake.dirty().size();
+        step_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+        bake_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
+        ++n;
+        state.PauseTiming();
+        doc.undo();
+        show();
+        state.ResumeTiming();
+    }
+    state.counters["faces"] = static_cast<double>(doc.object(id).mesh->num_faces());
+    state.counters["layers"] = static_cast<double>(doc.object(id).paint.size() + 1);
+    state.counters["step_ms"] = step_ms / static_cast<double>(n);
+    state.counters["bake_ms"] = bake_ms / static_cast<double>(n);
+    state.counters["rebakes"] = static_cast<double>(rebakes);
+    state.counters["dirty_faces"] = static_cast<double>(dirty) / static_cast<double>(n);
+}
+
+// A 28k-triangle ball (the 30k of the issue, as the primitive remeshes) painted all over: six cap
+// fills and six curves, as the GLB target's toy.
+void fill_on_painted_toy(benchmark::State& state, bool whole) {
+    static const Mesh ball = test::sphere(75, 2.3);
+    Document doc;
+    SceneObject toy;
+    toy.id = "toy";
+    toy.base_color = kSkin;
+    toy.mesh = std::make_shared<const Mesh>(ball);
+    toy.paint = toy_paint(ball, 75, 6);
+    doc.insert_object(std::move(toy), 0);
+    doc.set_camera(test::camera(ViewPreset::Front));
+    fill_and_bake(state, doc, "toy", {10, 5}, whole);
+}
+void BM_FillOnPaintedToy30k(benchmark::State& state) { fill_on_painted_toy(state, false); }
+BENCHMARK(BM_FillOnPaintedToy30k)->Unit(benchmark::kMillisecond)->MinTime(2);
+void BM_FillOnPaintedToy30kWholeBake(benchmark::State& state) { fill_on_painted_toy(state, true); }
+BENCHMARK(BM_FillOnPaintedToy30kWholeBake)->Unit(benchmark::kMillisecond)->MinTime(2);
+
+// The sample teddy (examples/teddy.json up to its first export: 28.8k triangles), a loop about
+// the middle of its largest object in the view the recipe leaves.
+void fill_on_teddy(benchmark::State& state, bool whole) {
+    Document doc;
+    bench::replay_teddy(doc, bench::TeddySteps::UpToFirstExport);
+    const SceneObject* largest = &doc.objects().front();
+    for (const SceneObject& o : doc.objects())
+        if (o.mesh && o.mesh->num_faces() > largest->mesh->num_faces()) largest = &o;
+    const auto [lo, hi] = largest->world_mesh().bounds();
+    const Vec2 mid = doc.camera().to_view(0.5 * (lo + hi));
+    fill_and_bake(state, doc, largest->id, mid, whole);
+    state.counters["objects"] = static_cast<double>(doc.objects().size());
+}
+void BM_FillOnTeddy(benchmark::State& state) { fill_on_teddy(state, false); }
+BENCHMARK(BM_FillOnTeddy)->Unit(benchmark::kMillisecond)->MinTime(2);
+void BM_FillOnTeddyWholeBake(benchmark::State& state) { fill_on_teddy(state, true); }
+BENCHMARK(BM_FillOnTeddyWholeBake)->Unit(benchmark::kMillisecond)->MinTime(2);
 
 }  // namespace
 

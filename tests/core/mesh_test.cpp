@@ -7,6 +7,7 @@
 #include <numbers>
 #include <set>
 
+#include "core/mesh/faces_under.h"
 #include "core/mesh/near_faces.h"
 #include "core/mesh/normals.h"
 #include "core/mesh/pick.h"
@@ -298,4 +299,48 @@ TEST(SymmetryPlane, FindsThePlanesOfSymmetricShapesAndNotOthers) {
     const SymmetryPlane x10{0, 10, 1};
     EXPECT_EQ(x10.mirror({13, 2, 3}), (Vec3{7, 2, 3}));
     EXPECT_FALSE(find_symmetry_plane(Mesh{}).has_value());
+}
+
+// A picker over only the faces under a stroke's box (a turned view, a placed mesh) casts every
+// ray through the box to the point the one-ray scan of the whole mesh finds, and the box holds
+// only faces whose projection comes near it.
+TEST(Pick, FacesUnderAStrokeHitWhatTheWholeMeshHits) {
+    const Mesh sphere = make_primitive(PrimitiveShape::Sphere, {}, {40, 40, 40}, {.edge_mm = 1});
+    const Affine place = Affine::translation({3, -2, 100}).compose(Affine::rotation_deg({10, 30, 0}));
+    Camera view;
+    view.yaw_deg = 35;
+    view.pitch_deg = -20;
+    view.target = {3, -2, 100};
+    const std::vector<Vec2> stroke{{-6, 2}, {4, 9}, {11, -3}};
+    const std::vector<FaceId> under = faces_under_points(sphere, place, view, stroke, 0);
+    EXPECT_GT(under.size(), 50u);
+    EXPECT_LT(under.size(), sphere.num_faces() / 4);
+    for (FaceId f : under) {
+        // Some corner projects within the box's reach (a face is at most ~1.5 mm across).
+        double nearest = 1e9;
+        for (VertexId v : sphere.corners(f)) {
+            const Vec2 p = view.to_view(place.apply(sphere.position(v)));
+            nearest = std::min(nearest, std::max({-6 - p.x, p.x - 11, -3 - p.y, p.y - 9, 0.0}));
+        }
+        EXPECT_LT(nearest, 2.0);
+    }
+    const MeshPicker part(sphere, under, place), whole(sphere, place);
+    int hits = 0;
+    for (double u = -6; u <= 11; u += 0.53)
+        for (double v = -3; v <= 9; v += 0.61) {
+            const Ray ray = view.ray({u, v});
+            const auto scan = first_hit(sphere, place, ray);
+            const auto a = whole.first_hit(ray);
+            const auto b = part.first_hit(ray);
+            ASSERT_EQ(a.has_value(), b.has_value()) << u << ", " << v;
+            ASSERT_EQ(scan.has_value(), b.has_value()) << u << ", " << v;
+            if (!a) continue;
+            ++hits;
+            EXPECT_NEAR(norm(a->point - b->point), 0, 1e-9);
+            // The scan solves the ray's equation another way: the same point to rounding at the
+            // ray's 1e5 mm start.
+            EXPECT_NEAR(norm(scan->point - b->point), 0, 1e-5);
+        }
+    EXPECT_GT(hits, 500);
+    EXPECT_TRUE(faces_under_points(sphere, place, view, {}, 1).empty());
 }

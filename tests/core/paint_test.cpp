@@ -13,6 +13,7 @@
 #include "core/ops/refine.h"
 #include "core/ops/simplify.h"
 #include "core/paint/atlas.h"
+#include "core/paint/paint_bake.h"
 #include "core/paint/segment_index.h"
 #include "core/paint/textured_mesh.h"
 #include "core/util/errors.h"
@@ -643,4 +644,138 @@ TEST(PaintAtlas, FillOnHugeFacesIsRightInsideAndOutside) {
             const Vec3 w{1 - a - b, a, b};
             ASSERT_EQ(field.color_at(f, w), scanned.color_at(f, w)) << f << " " << k;
         }
+}
+
+// --- the window's bake kept current (paint/paint_bake.h) ---
+
+namespace {
+
+// The atlas shows, on every face, the colours a fresh field of `layers` gives: a fragment exactly
+// where that field is not one colour, the field's colour at every fragment texel, and the one
+// colour's texel elsewhere.
+void expect_bake_shows(const PaintBake& bake, const Mesh& m, const std::vector<PaintLayer>& layers) {
+    const PaintField fresh(m, kBase, layers, 0.25);
+    const TextureAtlas& atlas = *bake.atlas();
+    std::size_t wrong_kind = 0, wrong_colour = 0;
+    for (std::uint32_t f = 0; f < m.num_faces(); ++f) {
+        Color c;
+        const bool one = fresh.uniform(f, c);
+        wrong_kind += one == atlas.has_fragment(f);
+        if (!one) continue;
+        const Vec2 t = atlas.uv_texels(f)[0];
+        const std::size_t o = (static_cast<std::size_t>(t.y) * static_cast<std::size_t>(atlas.width()) + static_cast<std::size_t>(t.x)) * 4;
+        wrong_colour += !(Color{atlas.rgba()[o], atlas.rgba()[o + 1], atlas.rgba()[o + 2]} == c);
+    }
+    EXPECT_EQ(wrong_kind, 0u);
+    EXPECT_EQ(wrong_colour, 0u);
+    int compared = 0;
+    for (int y = 0; y < atlas.used_height(); y += 2)
+        for (int x = 0; x < atlas.width(); x += 2) {
+            const auto src = atlas.texel_source(x, y);
+            if (!src) continue;
+            const std::uint8_t* p = &atlas.rgba()[(static_cast<std::size_t>(y) * static_cast<std::size_t>(atlas.width()) + static_cast<std::size_t>(x)) * 4];
+            ASSERT_EQ((Color{p[0], p[1], p[2]}), fresh.color_at(src->face, src->barycentric));
+            ++compared;
+        }
+    EXPECT_GT(compared, 100);
+}
+
+}  // namespace
+
+// A new fill on a painted object, its undo, erasing a layer below others and a colour change
+// re-bake only the faces they touch, and show what a fresh bake shows; a reordered stack bakes all.
+TEST(PaintBake, AddUndoEraseAndEditBakeOnlyWhatChanged) {
+    const Mesh& m = sphere50();
+    std::vector<PaintLayer> layers = sphere_paint(m);
+    PaintBake bake(0.25, {});
+    EXPECT_EQ(bake.sync(m, kBase, layers, false), PaintBake::Sync::Rebaked);
+    EXPECT_EQ(bake.sync(m, kBase, layers, false), PaintBake::Sync::Unchanged);
+    const std::vector<PaintLayer> painted = layers;
+    layers.push_back(fill_layer(m, camera(ViewPreset::Front), circle({10, 0}, 15), kRed, "spot"));
+    ASSERT_EQ(bake.sync(m, kBase, layers, false), PaintBake::Sync::Updated);
+    EXPECT_EQ(bake.dirty(), bake.field()->faces_touched(layers.size() - 1));
+    EXPECT_GT(bake.dirty().size(), 50u);
+    expect_bake_shows(bake, m, layers);
+    // Undo: the stack as it was.
+    ASSERT_EQ(bake.sync(m, kBase, painted, false), PaintBake::Sync::Updated);
+    expect_bake_shows(bake, m, painted);
+    // Erase c1 (index 1): the layers above it move down one.
+    layers = painted;
+    layers.erase(layers.begin() + 1);
+    ASSERT_EQ(bake.sync(m, kBase, layers, false), PaintBake::Sync::Updated);
+    EXPECT_EQ(bake.field()->layer_count(), layers.size());
+    expect_bake_shows(bake, m, layers);
+    layers[0].color = kBlack;
+    ASSERT_EQ(bake.sync(m, kBase, layers, false), PaintBake::Sync::Updated);
+    expect_bake_shows(bake, m, layers);
+    std::swap(layers[0], layers[1]);
+    EXPECT_EQ(bake.sync(m, kBase, layers, false), PaintBake::Sync::Rebaked);
+    expect_bake_shows(bake, m, layers);
+    EXPECT_EQ(bake.sync(m, kBase, layers, true), PaintBake::Sync::Rebaked);
+}
+
+// A fill added on top of a painted object colours exactly the faces a plain flood fill reaches:
+// from the face under the loop's middle, across the mesh's edges (CGAL's halfedges, not the paint
+// module's face table), stopping at the faces within a texel of the loop. Faces clear of the loop
+// are compared one by one; those it runs through may go either way (their texels are anti-aliased).
+TEST(PaintBake, FillColoursExactlyTheFacesAFloodInsideItsLoopReaches) {
+    const Mesh& m = sphere50();
+    const double texel = 0.25;
+    PaintBake bake(texel, {});
+    std::vector<PaintLayer> layers = sphere_paint(m);
+    bake.sync(m, kBase, layers, false);
+    const Camera front = camera(ViewPreset::Front);
+    // A loop over the front's curves: a square with one side bowed, off-centre.
+    std::vector<Vec2> loop;
+    for (int i = 0; i < 60; ++i) {
+        const double s = i / 15.0;
+        if (s < 1) loop.push_back({-20 + 40 * s, -18});
+        else if (s < 2) loop.push_back({20 + 6 * std::sin(std::numbers::pi * (s - 1)), -18 + 36 * (s - 1)});
+        else if (s < 3) loop.push_back({20 - 40 * (s - 2), 18});
+        else loop.push_back({-20, 18 - 36 * (s - 3)});
+    }
+    layers.push_back(fill_layer(m, front, loop, kRed, "patch"));
+    ASSERT_EQ(bake.sync(m, kBase, layers, false), PaintBake::Sync::Updated);
+    const std::vector<SurfaceAnchor>& path = layers.back().path;
+    ASSERT_GT(path.size(), 100u);
+    // The barrier: every face within a texel of a segment of the closed loop (all pairs).
+    const SurfaceMesh& sm = m.surface();
+    std::vector<char> barrier(m.num_faces(), 0), reached(m.num_faces(), 0);
+    for (FaceId f : sm.faces()) {
+        const auto c = m.corners(f);
+        for (std::size_t k = 0; k < path.size() && !barrier[f.idx()]; ++k)
+            barrier[f.idx()] = segment_triangle_distance(path[k].point, path[(k + 1) % path.size()].point, m.position(c[0]),
+                                                         m.position(c[1]), m.position(c[2])) <= texel;
+    }
+    // The flood, from the face the view ray through the loop's middle hits first.
+    const auto hit = first_hit(m, Affine{}, front.ray({0, 0}));
+    ASSERT_TRUE(hit.has_value());
+    ASSERT_FALSE(barrier[hit->face.idx()]);
+    std::vector<FaceId> queue{hit->face};
+    reached[hit->face.idx()] = 1;
+    while (!queue.empty()) {
+        const FaceId f = queue.back();
+        queue.pop_back();
+        for (auto h : CGAL::halfedges_around_face(sm.halfedge(f), sm)) {
+            const FaceId g = sm.face(sm.opposite(h));
+            if (g == SurfaceMesh::null_face() || reached[g.idx()] || barrier[g.idx()]) continue;
+            reached[g.idx()] = 1;
+            queue.push_back(g);
+        }
+    }
+    std::vector<char> touched(m.num_faces(), 0);
+    for (std::uint32_t f : bake.field()->faces_touched(layers.size() - 1)) touched[f] = 1;
+    std::size_t inside = 0, mismatched = 0, stray = 0;
+    for (std::uint32_t f = 0; f < m.num_faces(); ++f) {
+        if (barrier[f]) continue;
+        inside += reached[f];
+        mismatched += reached[f] != touched[f];
+        Color c;
+        if (reached[f]) mismatched += !(bake.field()->uniform(f, c) && c == kRed);
+    }
+    for (std::uint32_t f = 0; f < m.num_faces(); ++f) stray += touched[f] && !barrier[f] && !reached[f];
+    EXPECT_GT(inside, 100u);
+    EXPECT_EQ(mismatched, 0u);
+    EXPECT_EQ(stray, 0u);
+    expect_bake_shows(bake, m, layers);
 }

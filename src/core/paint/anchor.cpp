@@ -4,12 +4,17 @@
 #include <cmath>
 #include <memory>
 
+#include "core/mesh/faces_under.h"
 #include "core/mesh/near_faces.h"
 #include "core/util/errors.h"
 #include "core/util/polygon.h"
 
 namespace easytoy {
 namespace {
+
+// How far beyond a stroke's points the faces under it are looked for (rounding only: a sample
+// lies on the polyline, and a ray meets only the faces whose projection holds it).
+constexpr double kUnderMarginMm = 1e-3;
 
 Vec3 face_normal(const Mesh& mesh, FaceId f) {
     const auto c = mesh.corners(f);
@@ -66,7 +71,9 @@ std::vector<SurfaceAnchor> project_to_surface(const Mesh& mesh, const MeshPicker
 std::vector<SurfaceAnchor> project_to_surface(const Mesh& mesh, const Affine& to_world, const Camera& view,
                                               std::span<const Vec2> points, double spacing_mm, bool closed) {
     if (mesh.empty()) throw InvalidInput("paint: the object has no surface");
-    const MeshPicker picker(mesh, to_world);
+    // Only the faces under the stroke can be hit: the samples lie on its polyline, inside the
+    // bounding box of its points (the margin covers rounding).
+    const MeshPicker picker(mesh, faces_under_points(mesh, to_world, view, points, kUnderMarginMm), to_world);
     return project_to_surface(mesh, picker, to_world, view, points, spacing_mm, closed);
 }
 
@@ -97,7 +104,8 @@ void rebuild_path(PaintLayer& layer, const Mesh& mesh, const MeshPicker& picker,
 
 void rebuild_path(PaintLayer& layer, const Mesh& mesh, const Affine& to_world, double spacing_mm) {
     if (mesh.empty()) throw InvalidInput("paint layer '" + layer.id + "': the object has no surface");
-    const MeshPicker picker(mesh, to_world);
+    const std::vector<Vec2> source = layer_source_polyline(layer);
+    const MeshPicker picker(mesh, faces_under_points(mesh, to_world, layer.view, source, kUnderMarginMm), to_world);
     rebuild_path(layer, mesh, picker, to_world, spacing_mm);
 }
 

@@ -27,7 +27,8 @@ namespace easytoy {
 std::vector<SurfaceAnchor> project_to_surface(const Mesh& mesh, const MeshPicker& picker, const Affine& to_world,
                                               const Camera& view, std::span<const Vec2> points, double spacing_mm,
                                               bool closed);
-//! Same, building the picker (O(F log F)).
+//! Same, building the picker over the faces under the polyline only (mesh/faces_under.h): O(F)
+//! to find them plus O(k log k) for the k faces under it.
 std::vector<SurfaceAnchor> project_to_surface(const Mesh& mesh, const Affine& to_world, const Camera& view,
                                               std::span<const Vec2> points, double spacing_mm, bool closed);
 
@@ -36,7 +37,8 @@ std::vector<SurfaceAnchor> project_to_surface(const Mesh& mesh, const Affine& to
 std::vector<Vec2> layer_source_polyline(const PaintLayer& layer, bool* closed = nullptr);
 
 //! Recomputes layer.path from its source with its own `view` camera (O(samples · log F) with a
-//! picker on (mesh, to_world)). \throw InvalidInput as project_to_surface, naming the layer id
+//! picker on (mesh, to_world); without one, a picker over the faces under the source, as
+//! project_to_surface). \throw InvalidInput as project_to_surface, naming the layer id
 void rebuild_path(PaintLayer& layer, const Mesh& mesh, const MeshPicker& picker, const Affine& to_world,
                   double spacing_mm);
 void rebuild_path(PaintLayer& layer, const Mesh& mesh, const Affine& to_world, double spacing_mm);

@@ -259,6 +259,30 @@ std::vector<std::uint32_t> PaintField::set_layer(std::size_t i, const PaintLayer
     return out;
 }
 
+std::vector<std::uint32_t> PaintField::add_layer(const PaintLayer& layer) {
+    layers_.emplace_back();
+    try {
+        build_layer(layers_.size() - 1, layer);
+    } catch (...) {
+        layers_.pop_back();
+        throw;
+    }
+    return layers_.back().touched;
+}
+
+std::vector<std::uint32_t> PaintField::remove_layer(std::size_t i) {
+    if (i >= layers_.size()) throw InvalidInput("paint: no layer " + std::to_string(i));
+    std::vector<std::uint32_t> touched = layers_[i].touched;
+    remove_entries(i);
+    layers_.erase(layers_.begin() + static_cast<std::ptrdiff_t>(i));
+    // The layers above move down one: their entries are on the faces they touch.
+    for (std::size_t j = i; j < layers_.size(); ++j)
+        for (std::uint32_t f : layers_[j].touched)
+            for (Entry& e : per_face_[f])
+                if (e.layer == j + 1) e.layer = static_cast<std::uint32_t>(j);
+    return touched;
+}
+
 Color PaintField::color_at(std::uint32_t face, Vec3 w) const {
     const auto& v = per_face_.at(face);
     std::size_t start = 0;

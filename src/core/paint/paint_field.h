@@ -50,6 +50,12 @@ public:
     //! Replaces layer i (e.g. a curve whose control point moved, its path rebuilt) and returns the
     //! faces whose colour may have changed: those it touched before or touches now (ascending).
     std::vector<std::uint32_t> set_layer(std::size_t i, const PaintLayer& layer);
+    //! Puts `layer` on top of the stack (a new fill or stroke) and returns the faces it colours
+    //! (ascending): O(path · faces near it) (+ O(inside) for a fill), the other layers untouched.
+    std::vector<std::uint32_t> add_layer(const PaintLayer& layer);
+    //! Takes layer i out of the stack (the ones above move down one) and returns the faces it
+    //! coloured (ascending). O(faces it touched + paint entries above it).
+    std::vector<std::uint32_t> remove_layer(std::size_t i);
     //! Faces within `radius` of a path (closed: with the segment back to the start), ascending.
     //! Not thread-safe (the face table's grid query keeps a visit stamp).
     std::vector<std::uint32_t> faces_near(std::span<const SurfaceAnchor> path, bool closed, double radius) const;

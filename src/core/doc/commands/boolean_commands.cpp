@@ -8,6 +8,7 @@
 #include "core/doc/commands/curve_commands.h"
 #include "core/doc/commands/object_commands.h"
 #include "core/doc/commands/surface_carry.h"
+#include "core/mesh/faces_under.h"
 #include "core/ops/boolean.h"
 #include "core/ops/cut.h"
 #include "core/util/errors.h"
@@ -48,10 +49,12 @@ std::optional<std::string> object_under_stroke(const Document& doc, const std::v
     }
     const Camera& cam = doc.camera();
     std::map<std::string, int> votes;
-    // One picker per object, then the nearest hit per sample.
+    // One picker per object, over the faces under the stroke only (a sample lies on it, inside
+    // its points' bounding box), then the nearest hit per sample.
     std::vector<std::pair<std::string, MeshPicker>> pickers;
     for (const SceneObject& o : doc.objects())
-        if (o.visible && o.mesh) pickers.emplace_back(o.id, MeshPicker(*o.mesh, o.transform));
+        if (o.visible && o.mesh)
+            pickers.emplace_back(o.id, MeshPicker(*o.mesh, faces_under_points(*o.mesh, o.transform, cam, stroke, 1e-3), o.transform));
     for (Vec2 p : samples) {
         const Ray ray = cam.ray(p);
         const std::string* best = nullptr;
