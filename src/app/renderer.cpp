@@ -117,11 +117,6 @@ double depth_range(const Document& doc, const Camera& camera) {
     return r;
 }
 
-bool same_layer(const PaintLayer& a, const PaintLayer& b) {
-    return a.id == b.id && a.kind == b.kind && a.color == b.color && a.width_mm == b.width_mm &&
-           a.visible == b.visible && a.path == b.path;
-}
-
 // Four texels a millimetre, as the exports: what the window shows is what gets printed.
 constexpr double kTexelsPerMm = 4;
 
@@ -251,7 +246,7 @@ void Renderer::upload_painted(GpuMesh& gpu, const Mesh& mesh) {
 }
 
 void Renderer::upload_uvs(GpuMesh& gpu, const Mesh& mesh) {
-    const TextureAtlas& atlas = *gpu.paint->atlas;
+    const TextureAtlas& atlas = *gpu.paint->bake.atlas();
     std::vector<float> uv;
     uv.reserve(mesh.num_faces() * 6);
     for (FaceId f : mesh.surface().faces())
@@ -284,7 +279,7 @@ void Renderer::upload_face_colors(GpuMesh& gpu, const Mesh& mesh, const std::vec
 }
 
 void Renderer::upload_texture(GpuPaint& p) {
-    const TextureAtlas& atlas = *p.atlas;
+    const TextureAtlas& atlas = *p.bake.atlas();
     if (!p.texture) glGenTextures(1, &p.texture);
     glBindTexture(GL_TEXTURE_2D, p.texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -306,38 +301,16 @@ void Renderer::upload_texture(GpuPaint& p) {
 
 void Renderer::sync_paint(GpuMesh& gpu, const Mesh& mesh, Color base, const std::vector<PaintLayer>& layers,
                           bool mesh_changed) {
-    if (!gpu.paint) gpu.paint = std::make_unique<GpuPaint>();
+    if (!gpu.paint) {
+        AtlasOptions options;
+        options.texels_per_mm = kTexelsPerMm;
+        gpu.paint = std::make_unique<GpuPaint>(PaintBake(1 / kTexelsPerMm, options));
+    }
     GpuPaint& p = *gpu.paint;
-    bool full = mesh_changed || !p.field || !(p.base == base) || p.layers.size() != layers.size();
-    std::vector<std::size_t> changed;
-    if (!full) {
-        for (std::size_t i = 0; i < layers.size(); ++i)
-            if (!same_layer(p.layers[i], layers[i])) changed.push_back(i);
-        if (changed.empty()) return;
-        full = changed.size() > 2 || std::any_of(changed.begin(), changed.end(), [&](std::size_t i) {
-                   return p.layers[i].id != layers[i].id;  // reordered: the stack changed
-               });
-    }
     const auto started = std::chrono::steady_clock::now();
-    AtlasOptions options;
-    options.texels_per_mm = kTexelsPerMm;
-    if (full) {
-        p.field = std::make_unique<PaintField>(mesh, base, layers, 1 / kTexelsPerMm);
-        p.atlas = std::make_unique<TextureAtlas>(*p.field, options);
-        ++paint_bakes_;
-    } else {
-        std::vector<std::uint32_t> dirty;
-        for (std::size_t i : changed) {
-            std::vector<std::uint32_t> d = p.field->set_layer(i, layers[i]);
-            dirty.insert(dirty.end(), d.begin(), d.end());
-        }
-        std::sort(dirty.begin(), dirty.end());
-        dirty.erase(std::unique(dirty.begin(), dirty.end()), dirty.end());
-        p.atlas->update(*p.field, dirty);
-        ++paint_updates_;
-    }
-    p.layers = layers;
-    p.base = base;
+    const PaintBake::Sync done = p.bake.sync(mesh, base, layers, mesh_changed);
+    if (done == PaintBake::Sync::Unchanged) return;
+    ++(done == PaintBake::Sync::Rebaked ? paint_bakes_ : paint_updates_);
     upload_uvs(gpu, mesh);
     upload_texture(p);
     last_paint_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();

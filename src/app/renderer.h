@@ -4,7 +4,8 @@
 // view_height_mm(), so what is drawn is exactly what recipes and picking compute.
 //
 // A painted object is drawn with its paint baked into a per-triangle texture atlas
-// (core/paint/atlas.h); when one layer changes only its fragments are re-baked.
+// (core/paint/atlas.h, kept current by core/paint/paint_bake.h): when a layer is edited, added
+// or erased only the faces it touches are re-baked.
 //
 // GPU buffers are kept per object id and uploaded again only when the object's mesh pointer
 // changes (meshes are copy-on-write, so a new pointer is the only way a mesh changes); moving or
@@ -21,8 +22,7 @@
 #include <vector>
 
 #include "core/doc/document.h"
-#include "core/paint/atlas.h"
-#include "core/paint/paint_field.h"
+#include "core/paint/paint_bake.h"
 
 namespace easytoy {
 
@@ -74,10 +74,8 @@ private:
     //! A painted object's baked paint: the field and atlas are kept so that a changed layer
     //! re-bakes only the fragments it touches.
     struct GpuPaint {
-        std::vector<PaintLayer> layers;  //!< what the atlas shows
-        Color base{};
-        std::unique_ptr<PaintField> field;
-        std::unique_ptr<TextureAtlas> atlas;
+        explicit GpuPaint(PaintBake b) : bake(std::move(b)) {}
+        PaintBake bake;  //!< the field and atlas the texture shows
         GLuint texture = 0;
         int tex_w = 0, tex_h = 0;
     };
