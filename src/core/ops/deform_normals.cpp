@@ -34,6 +34,8 @@ NormalPatch::NormalPatch(const Mesh& mesh, std::vector<VertexId> vertices) : ver
     for (std::size_t i = 0; i < vertices_.size(); ++i) slot[vertices_[i].idx()] = static_cast<std::int32_t>(i);
     std::vector<std::uint8_t> seen(sm.num_faces(), 0);
     std::vector<std::array<std::int32_t, 3>> slots;
+    faces_.reserve(2 * vertices_.size() + 16);  // a closed surface has about two faces a vertex
+    slots.reserve(faces_.capacity());
     for (VertexId v : vertices_) {
         if (sm.is_isolated(v)) continue;
         for (FaceId f : CGAL::faces_around_target(sm.halfedge(v), sm)) {
@@ -57,14 +59,18 @@ NormalPatch::NormalPatch(const Mesh& mesh, std::vector<VertexId> vertices) : ver
         for (std::size_t i = 0; i < 3; ++i)
             if (const std::int32_t s = slots[k][i]; s >= 0)
                 corners_[next[static_cast<std::size_t>(s)]++] = static_cast<std::uint32_t>(i * nf + k);
-    unit_.resize(nf);
-    cosine_.resize(3 * nf);
-    angle_.resize(3 * nf);
+    // The scratch arrays of update() are sized by its first call, not here (a selection that is
+    // never dragged does not pay for them).
 }
 
 void NormalPatch::update(const Mesh& mesh, std::vector<Vec3>& normals) const {
     if (normals.size() < mesh.surface().num_vertices()) normals.resize(mesh.surface().num_vertices());
     const std::size_t nf = faces_.size();
+    if (unit_.size() != nf) {
+        unit_.resize(nf);
+        cosine_.resize(3 * nf);
+        angle_.resize(3 * nf);
+    }
     // Phase 1, each face writing only its own: its unit normal, twice its area and the dot
     // products at two corners; |e1 × e2| is twice the area at every corner, so the angle there is
     // atan2(2A, e1 · e2). Then the angles, corner 2's from the other two (they sum to π). A
