@@ -49,6 +49,22 @@ std::vector<PaintLayer> sphere_paint(const Mesh& m) {
     return layers;
 }
 
+// Every `step`-th texel (in x and y) inside a fragment's triangle shows `field`'s colour at the
+// surface point it maps back to; returns how many were compared (each mismatch fails).
+int expect_fragment_texels_show(const TextureAtlas& atlas, const PaintField& field, int step) {
+    int compared = 0, wrong = 0;
+    for (int y = 0; y < atlas.used_height(); y += step)
+        for (int x = 0; x < atlas.width(); x += step) {
+            const auto src = atlas.texel_source(x, y);
+            if (!src) continue;
+            const std::uint8_t* p = &atlas.rgba()[(static_cast<std::size_t>(y) * static_cast<std::size_t>(atlas.width()) + static_cast<std::size_t>(x)) * 4];
+            wrong += !(Color{p[0], p[1], p[2]} == field.color_at(src->face, src->barycentric));
+            ++compared;
+        }
+    EXPECT_EQ(wrong, 0);
+    return compared;
+}
+
 double signed_view_area(const std::vector<SurfaceAnchor>& path, const Camera& c) {
     double a = 0;
     for (std::size_t i = 0; i < path.size(); ++i)
@@ -317,16 +333,7 @@ TEST(PaintAtlas, EditingOneCurveRebakesOnlyTheFragmentsNearIt) {
     EXPECT_LT(baked_fragments_faces.size(), 400u);
     // The re-baked atlas equals a fresh bake of the edited field wherever fragments are.
     const TextureAtlas fresh(PaintField(m, kBase, layers, 0.25));
-    int compared = 0;
-    for (int y = 0; y < atlas.used_height(); y += 3)
-        for (int x = 0; x < atlas.width(); x += 3) {
-            const auto src = atlas.texel_source(x, y);
-            if (!src) continue;
-            const std::uint8_t* p = &atlas.rgba()[(static_cast<std::size_t>(y) * static_cast<std::size_t>(atlas.width()) + static_cast<std::size_t>(x)) * 4];
-            ASSERT_EQ((Color{p[0], p[1], p[2]}), field.color_at(src->face, src->barycentric));
-            ++compared;
-        }
-    EXPECT_GT(compared, 1000);
+    EXPECT_GT(expect_fragment_texels_show(atlas, field, 3), 1000);
     // Texels of fragments that were not re-baked did not change.
     std::size_t changed_elsewhere = 0;
     for (int y = 0; y < atlas.used_height(); ++y)
@@ -668,16 +675,7 @@ void expect_bake_shows(const PaintBake& bake, const Mesh& m, const std::vector<P
     }
     EXPECT_EQ(wrong_kind, 0u);
     EXPECT_EQ(wrong_colour, 0u);
-    int compared = 0;
-    for (int y = 0; y < atlas.used_height(); y += 2)
-        for (int x = 0; x < atlas.width(); x += 2) {
-            const auto src = atlas.texel_source(x, y);
-            if (!src) continue;
-            const std::uint8_t* p = &atlas.rgba()[(static_cast<std::size_t>(y) * static_cast<std::size_t>(atlas.width()) + static_cast<std::size_t>(x)) * 4];
-            ASSERT_EQ((Color{p[0], p[1], p[2]}), fresh.color_at(src->face, src->barycentric));
-            ++compared;
-        }
-    EXPECT_GT(compared, 100);
+    EXPECT_GT(expect_fragment_texels_show(atlas, fresh, 2), 100);
 }
 
 }  // namespace
