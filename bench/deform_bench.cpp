@@ -172,6 +172,8 @@ static void BM_BoxDragUpdate(benchmark::State& state) { box_drag_update(state, 0
 BENCHMARK(BM_BoxDragUpdate)->Unit(benchmark::kMillisecond);
 static void BM_BoxDragUpdateOneCore(benchmark::State& state) { box_drag_update(state, 1); }
 BENCHMARK(BM_BoxDragUpdateOneCore)->Unit(benchmark::kMillisecond);
+static void BM_BoxDragUpdateTwoCores(benchmark::State& state) { box_drag_update(state, 2); }
+BENCHMARK(BM_BoxDragUpdateTwoCores)->Unit(benchmark::kMillisecond);
 
 // On release: do the moved faces now cross the surface? (A disk of radius 25.)
 static void BM_DiskReleaseCheck(benchmark::State& state) {

@@ -11,6 +11,7 @@
 
 #if defined(__linux__)
 #include <sched.h>
+#include <stdlib.h>
 #endif
 
 namespace easytoy {
@@ -63,11 +64,32 @@ struct Shared {
 
 }  // namespace
 
+// The cores not already busy: all of them, or one when the load average says the others are
+// taken (then a helper would wait for a core and the loop would take longer than on one). Read
+// at most every half second.
+unsigned free_cores(unsigned cores) {
+    if (cores <= 1) return cores;
+    static std::atomic<long long> checked_ms{-1'000'000};
+    static std::atomic<unsigned> last{cores};
+    const long long now = std::chrono::duration_cast<std::chrono::milliseconds>(
+                              std::chrono::steady_clock::now().time_since_epoch()).count();
+    if (now - checked_ms.load(std::memory_order_relaxed) < 500) return last.load(std::memory_order_relaxed);
+    checked_ms.store(now, std::memory_order_relaxed);
+    double load = 0;
+#if defined(__linux__)
+    if (getloadavg(&load, 1) != 1) load = 0;
+#endif
+    // This process's own running thread counts about 1 in the load.
+    const unsigned free = load < static_cast<double>(cores) - 0.5 ? cores : 1;
+    last.store(free, std::memory_order_relaxed);
+    return free;
+}
+
 unsigned parallel_threads() {
     const unsigned set = g_threads.load(std::memory_order_relaxed);
     if (set > 0) return set;
     static const unsigned cores = available_cores();
-    return cores;
+    return free_cores(cores);
 }
 
 void set_parallel_threads(unsigned threads) { g_threads.store(threads, std::memory_order_relaxed); }
