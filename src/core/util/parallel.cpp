@@ -64,9 +64,9 @@ struct Shared {
 
 }  // namespace
 
-// The cores not already busy: all of them, or one when the load average says the others are
-// taken (then a helper would wait for a core and the loop would take longer than on one). Read
-// at most every half second.
+// All the cores, or one when the load average says more than one other process keeps them busy
+// (then a helper waits for a core and the loop takes longer than on one). Read at most every
+// half second.
 unsigned free_cores(unsigned cores) {
     if (cores <= 1) return cores;
     static std::atomic<long long> checked_ms{-1'000'000};
@@ -79,8 +79,9 @@ unsigned free_cores(unsigned cores) {
 #if defined(__linux__)
     if (getloadavg(&load, 1) != 1) load = 0;
 #endif
-    // This process's own running thread counts about 1 in the load.
-    const unsigned free = load < static_cast<double>(cores) - 0.5 ? cores : 1;
+    // Measured on the 2-core VM (box drag, 100k vertices): two threads beat one at load 1.8-2.5
+    // (2.4 against 3.7 ms), lost at 3.3-3.9 (7.7-8.1 against 5.7 ms); this process counts ~1.
+    const unsigned free = load < static_cast<double>(cores) + 0.5 ? cores : 1;
     last.store(free, std::memory_order_relaxed);
     return free;
 }

@@ -21,8 +21,8 @@ namespace easytoy {
 
 //! Threads a parallel loop uses: the count given to set_parallel_threads, else the cores this
 //! process may run on (its CPU affinity, so `taskset -c 0` gives 1) — or 1 while the 1-minute
-//! load average shows the other cores busy (at least cores − ½, this process counting ~1), when a
-//! helper thread would mostly wait for a core. Always ≥ 1.
+//! load average is cores + ½ or more (this process counts ~1), when a helper thread would mostly
+//! wait for a core. Always ≥ 1.
 unsigned parallel_threads();
 //! Sets that count (benchmarks compare one core with two); 0 goes back to the cores available.
 void set_parallel_threads(unsigned threads);
