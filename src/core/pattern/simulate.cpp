@@ -29,7 +29,7 @@ namespace {
 constexpr double kExactBelow = 10;
 constexpr int kExactAfterFullSteps = 2;
 // The smallest force the residual is measured against, as a strain of a mean rest edge (see
-// simulate()): far below any stuffing (felt at firmness 0.8 pushes a mean vertex with ~500×
+// force_scale): far below any stuffing (felt at firmness 0.8 pushes a mean vertex with ~500×
 // this), so only a pressure no fabric feels is judged by it.
 constexpr double kFloorStrain = 1e-6;
 
