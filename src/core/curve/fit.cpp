@@ -31,6 +31,30 @@ Vec2 point_at(const std::vector<Vec2>& p, const std::vector<double>& s, double t
     return p[i] + f * (p[(i + 1) % n] - p[i]);
 }
 
+// `count` equal arc-length steps: open polylines give count+1 points (both ends), closed ones
+// give count points (the start is not repeated). The fit's own rounding (total·k/count, the end
+// pinned), not util/polygon.h's resample_equal_arc, which differs in the last bit: the strokes a
+// user draws feed inflate, seams and the pattern, and with the shared one the first-toy test's
+// bear nested on 3 A4 pages instead of 2 (gui.first_toy).
+std::vector<Vec2> resample_stroke(const std::vector<Vec2>& p, bool closed, int count) {
+    const std::vector<double> s = arc_lengths(p, closed);
+    const double total = s.back();
+    const std::size_t n = p.size();
+    std::vector<Vec2> out;
+    out.reserve(static_cast<std::size_t>(count) + 1);
+    std::size_t i = 0;
+    const int m = closed ? count : count + 1;
+    for (int k = 0; k < m; ++k) {
+        const double t = total * k / count;
+        while (i + 2 < s.size() && s[i + 1] <= t) ++i;
+        const double seg = s[i + 1] - s[i];
+        const double f = seg > 0 ? std::clamp((t - s[i]) / seg, 0.0, 1.0) : 0.0;
+        out.push_back(p[i] + f * (p[(i + 1) % n] - p[i]));
+    }
+    if (!closed) out.back() = p.back();
+    return out;
+}
+
 int resample_count(double length, const FitOptions& o) {
     const double steps = std::ceil(length / std::max(o.resample_spacing_mm, 1e-6));
     return static_cast<int>(std::clamp(steps, 64.0, 4096.0));
@@ -164,7 +188,7 @@ void smooth_and_resample(std::vector<Vec2>& r, bool closed, double sigma, const 
         smooth(r, closed, want - done);
         done = want;
     }
-    r = resample_equal_arc(r, closed, resample_count(arc_lengths(r, closed).back(), o));
+    r = resample_stroke(r, closed, resample_count(arc_lengths(r, closed).back(), o));
 }
 
 // A closed stroke usually ends a little short of its start or a little past it. Past it, head
@@ -243,7 +267,7 @@ BSplineCurve fit_stroke(const std::vector<Vec2>& samples, bool closed, const Fit
     // A closed stroke is first treated as the open path it was drawn as, so that its overshoot
     // (if any) can be cut before the ends are joined.
     const double path_length = arc_lengths(p, false).back();
-    std::vector<Vec2> r = resample_equal_arc(p, false, resample_count(path_length, o));
+    std::vector<Vec2> r = resample_stroke(p, false, resample_count(path_length, o));
     const double sigma = std::min(o.smoothing_mm, 0.02 * path_length);
     smooth_and_resample(r, false, sigma, o);
     // Overshoots and crossings are looked for only now: the little loops of jitter are gone, the
@@ -256,7 +280,7 @@ BSplineCurve fit_stroke(const std::vector<Vec2>& samples, bool closed, const Fit
                 throw InvalidInput("the closed stroke crosses itself; draw an outline that does not");
             r = outer_loop(std::move(r));
             check_extent(r, true, o);
-            r = resample_equal_arc(r, true, resample_count(arc_lengths(r, true).back(), o));
+            r = resample_stroke(r, true, resample_count(arc_lengths(r, true).back(), o));
             smooth_and_resample(r, true, sigma, o);
         }
         check_area(r, o);
