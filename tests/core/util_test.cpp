@@ -1,5 +1,6 @@
 // The small helpers of core/util that the hot loops use: corner_angle (util/angle.h) against the C
-// library's atan2, and parallel_ranges (util/parallel.h) covering a range exactly once.
+// library's atan2, parallel_ranges (util/parallel.h) covering a range exactly once, and
+// parallel_for running every job once, on the calling thread among others.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -96,4 +97,34 @@ TEST(ParallelRanges, RethrowsWhatARangeThrewAfterAllFinish) {
                  std::runtime_error);
     EXPECT_EQ(covered.load(), 1000u);
     set_parallel_threads(0);
+}
+
+TEST(ParallelFor, RunsEveryJobExactlyOnce) {
+    for (std::size_t threads : {0u, 1u, 2u, 7u}) {
+        std::vector<std::atomic<int>> runs(1000);
+        parallel_for(runs.size(), [&](std::size_t i) { ++runs[i]; }, threads);
+        for (std::size_t i = 0; i < runs.size(); ++i) {
+            ASSERT_EQ(runs[i], 1) << "job " << i << " with " << threads << " threads";
+        }
+    }
+    parallel_for(0, [](std::size_t) { FAIL() << "no job to run"; });
+}
+
+TEST(ParallelFor, OneThreadRunsInOrderOnTheCaller) {
+    std::vector<std::size_t> order;
+    const auto caller = std::this_thread::get_id();
+    parallel_for(5, [&](std::size_t i) {
+        EXPECT_EQ(std::this_thread::get_id(), caller);
+        order.push_back(i);
+    }, 1);
+    EXPECT_EQ(order, (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+}
+
+TEST(ParallelFor, AJobsExceptionReachesTheCaller) {
+    std::atomic<int> ran{0};
+    EXPECT_THROW(parallel_for(100, [&](std::size_t i) {
+        ++ran;
+        if (i == 3) throw std::runtime_error("job 3");
+    }, 2), std::runtime_error);
+    EXPECT_GE(ran, 4);
 }
