@@ -26,7 +26,9 @@
 #include "core/doc/pattern_build.h"
 #include "core/doc/project_file.h"
 #include "core/doc/recipe.h"
+#include "core/pattern/label_fit.h"
 #include "core/pattern/layout.h"
+#include "core/pattern/pattern_pdf.h"
 #include "core/pattern/pattern_sheet.h"
 #include "core/util/errors.h"
 
@@ -227,6 +229,57 @@ TEST(Applique, AcrossASeamInsideItsPieceItIsCutOffThereWithAWarning) {
         }
         EXPECT_TRUE(inside(host.outline, q) || edge < 0.05) << q.x << ", " << q.y;
     }
+}
+
+// Four small felt appliqués (disks of 3 mm radius, 6 mm across) with long layer names: each
+// name, written under its piece on one line, is several times wider than the piece (the teddy's
+// "ear_left inner, cut 1 in felt" is about 30 mm under a 20 mm disk). On the printed roll and on
+// the nested PDF pages, no name runs over another piece's cutting line or another name.
+TEST(Applique, NamesUnderSmallAppliquesKeepClearOfEveryOtherPiece) {
+    Document doc;
+    cylinder(doc);
+    const char* names[] = {"left_eye_button", "right_eye_button", "left_cheek_patch", "right_cheek_patch"};
+    const double xs[] = {-20, -8, 4, 16};
+    for (int i = 0; i < 4; ++i)
+        run_recipe(doc, recipe({{{"op", "fill"}, {"object", "can"}, {"id", names[i]}, {"region", disk(xs[i], 20, 3, 64)}, {"color", "#202020"}},
+                                {{"op", "paint_layer"}, {"object", "can"}, {"layer", names[i]}, {"applique", "felt"}}}),
+                   {});
+    const PatternSet set = build_patterns(doc);
+    ASSERT_EQ(set.kit.appliques.size(), 4u);
+    const std::vector<PatternPiece> printed = printed_pieces(set);
+    auto box_of = [](const SheetText& t) { return text_box(t.at, t.angle, t.size_mm, t.text.size()); };
+    auto clear = [&](const std::vector<Sheet>& sheets, const std::string& where) {
+        int labels = 0;
+        for (const Sheet& s : sheets)
+            for (const SheetPiece& a : s.pieces) {
+                if (a.piece < int(set.pieces.size())) continue;  // the toy's own pieces write inside
+                ASSERT_EQ(a.texts.size(), 1u);
+                const LabelBox label = box_of(a.texts[0]);
+                ++labels;
+                for (const SheetPiece& b : s.pieces) {
+                    if (&b == &a) continue;
+                    // No corner or middle of the name's box inside b's cutting line, and no
+                    // point of b's cutting line inside the box.
+                    const Vec2 mid = 0.5 * (label.lo + label.hi);
+                    for (Vec2 q : {label.lo, label.hi, Vec2{label.lo.x, label.hi.y}, Vec2{label.hi.x, label.lo.y}, mid}) {
+                        EXPECT_FALSE(inside(b.cutting, q)) << where << ": " << a.texts[0].text << " over " << b.name;
+                    }
+                    for (Vec2 q : b.cutting) {
+                        EXPECT_FALSE(q.x > label.lo.x && q.x < label.hi.x && q.y > label.lo.y && q.y < label.hi.y)
+                            << where << ": " << a.texts[0].text << " over " << b.name;
+                    }
+                    if (b.piece >= int(set.pieces.size()) && b.texts.size() == 1) {
+                        EXPECT_FALSE(overlap(label, box_of(b.texts[0]))) << where << ": " << a.texts[0].text << " and " << b.texts[0].text;
+                    }
+                }
+            }
+        EXPECT_EQ(labels, 4) << where;
+    };
+    const Layout roll = printed_layout(set, printed);
+    clear(make_sheets(printed, roll), "the roll");
+    PdfOptions pdf;
+    pdf.test_square = false;
+    clear(pdf_sheets(printed, roll, pdf).sheets, "the PDF");
 }
 
 TEST(Applique, FlagIsUndoableSavedAndNotPrintedAsPaint) {

@@ -13,6 +13,7 @@
 #include "core/util/progress.h"
 #include "core/pattern/flatten_patches.h"
 #include "core/paint/paint_field.h"
+#include "core/pattern/label_fit.h"
 #include "core/pattern/pattern_dxf.h"
 #include "core/pattern/pattern_pdf.h"
 #include "core/pattern/pattern_png.h"
@@ -210,11 +211,18 @@ Layout printed_layout(const PatternSet& set, const std::vector<PatternPiece>& pr
     Layout layout = set.layout;
     if (set.kit.appliques.empty()) return layout;
     // The appliqués in a band of their own after the fabric's pieces (they are cut from felt).
-    const std::vector<PatternPiece> small(printed.begin() + std::ptrdiff_t(set.pieces.size()), printed.end());
-    // 10 mm round each (not 5): their names are written under them, wider than an eye.
+    // Each takes the room of its cutting line and of its name written under it (label_fit.h: one
+    // line, often wider than the eye it names), so no name runs over a neighbour: the band is laid
+    // out with those boxes as the pieces' outlines, unturned (the name is always written under).
+    std::vector<PatternPiece> small(printed.begin() + std::ptrdiff_t(set.pieces.size()), printed.end());
+    for (PatternPiece& p : small) {
+        const auto [lo, hi] = bounds(p.allowance.empty() ? p.outline : p.allowance);
+        const LabelBox room = applique_room(lo, hi, applique_label(p.name, p.count_text), false);
+        p.allowance = {room.lo, {room.hi.x, room.lo.y}, room.hi, {room.lo.x, room.hi.y}};
+    }
     LayoutOptions lo;
     lo.fabric_width_mm = layout.width_mm;
-    lo.gap_mm = 10;
+    lo.allow_180 = false;
     const Layout band = layout_pieces(small, lo);
     const double gap = 10;
     for (Placement pl : band.placements) {

@@ -89,6 +89,19 @@ LabelBox text_box(Vec2 at, double angle, double size_mm, std::size_t chars) {
     return b;
 }
 
+LabelBox applique_room(Vec2 lo, Vec2 hi, const std::string& text, bool turns) {
+    if (!turns) {
+        const LabelBox l = applique_label_box(lo, hi, text);
+        return {{std::min(lo.x, l.lo.x), std::min(lo.y, l.lo.y)}, {std::max(hi.x, l.hi.x), std::max(hi.y, l.hi.y)}};
+    }
+    // Turned a quarter, the piece's extents swap: the larger one, each way, from the middle.
+    const Vec2 c = 0.5 * (lo + hi);
+    const double r = 0.5 * std::max(hi.x - lo.x, hi.y - lo.y);
+    const LabelBox l = applique_label_box({c.x - r, c.y - r}, {c.x + r, c.y + r}, text);
+    const double half = std::max({r, c.x - l.lo.x, l.hi.x - c.x, c.y - l.lo.y});
+    return {{c.x - half, c.y - half}, {c.x + half, c.y + half}};
+}
+
 LabelFit fit_label(const std::vector<Vec2>& outline, const std::vector<LabelBox>& avoid,
                    const std::vector<std::pair<Vec2, Vec2>>& avoid_lines, double width_mm, double height_mm,
                    double min_scale) {

@@ -14,6 +14,7 @@
 // Cost: O(grid · scales · (outline + avoid)), well under a millisecond for a 500-point outline.
 #pragma once
 #include <utility>
+#include <string>
 #include <vector>
 
 #include "core/util/geometry.h"
@@ -53,5 +54,26 @@ bool overlap(const LabelBox& a, const LabelBox& b);
 //! The box a text of `chars` characters at cap height `size_mm` covers around the middle of its
 //! baseline `at`, written horizontally or (`angle` != 0) its bounding box when turned.
 LabelBox text_box(Vec2 at, double angle, double size_mm, std::size_t chars);
+
+//! An appliqué (an eye: 6 mm) is too small to write in: its name and count go under it, on one
+//! line of this cap height (mm), with its baseline this far under the lowest point of its cutting
+//! line (pattern_sheet draws it there; the band of appliqués keeps room for it).
+constexpr double kAppliqueLabelMm = 1.6;
+constexpr double kAppliqueLabelDrop = 2.5;
+//! The baseline middle of that line, for a cutting line with bounds (lo, hi).
+inline Vec2 applique_label_at(Vec2 lo, Vec2 hi) { return {0.5 * (lo.x + hi.x), lo.y - kAppliqueLabelDrop}; }
+//! Its text: "eye_left, cut 1 in felt".
+inline std::string applique_label(const std::string& name, const std::string& count_text) {
+    return name + ", " + count_text;
+}
+//! The box that line covers (text_box).
+inline LabelBox applique_label_box(Vec2 lo, Vec2 hi, const std::string& text) {
+    return text_box(applique_label_at(lo, hi), 0, kAppliqueLabelMm, text.size());
+}
+//! The room an appliqué with cutting-line bounds (lo, hi) and label `text` takes on a sheet: the
+//! box of both. With `turns`, a square about the middle of (lo, hi) that holds both at every
+//! quarter turn of the piece (the label is always written level, under it): for a nester that
+//! may turn pieces.
+LabelBox applique_room(Vec2 lo, Vec2 hi, const std::string& text, bool turns);
 
 }  // namespace easytoy

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/pattern/label_fit.h"
 #include "core/pattern/nest.h"
 #include "core/pattern/pattern_cairo.h"
 #include "core/pattern/pattern_pdf_pages.h"
@@ -116,9 +117,18 @@ PdfSheets pdf_sheets(const std::vector<PatternPiece>& pieces, const Layout& layo
     no.page_w_mm = t.tile_w;
     no.page_h_mm = t.tile_h;
     no.first_page_box_mm = o.test_square ? kBandMm : 0;
+    // An appliqué is nested by the room it and its name under it take (label_fit.h), a square
+    // that holds both at any quarter turn: its name never runs over a neighbour.
+    std::vector<PatternPiece> rooms = pieces;
+    for (PatternPiece& p : rooms) {
+        if (!p.applique || p.allowance.empty()) continue;
+        const auto [lo, hi] = bounds(p.allowance);
+        const LabelBox r = applique_room(lo, hi, applique_label(p.name, p.count_text), true);
+        p.allowance = {r.lo, {r.hi.x, r.lo.y}, r.hi, {r.lo.x, r.hi.y}};
+    }
     Nesting nested;
     try {
-        nested = nest_on_pages(pieces, no);
+        nested = nest_on_pages(rooms, no);
     } catch (const SolverError&) {
         // The nester failed (or its result did not pass check_nest): the layout's sheets, tiled,
         // print the same pieces on more paper. An export never fails for want of nesting.

@@ -204,10 +204,10 @@ SheetPiece draw_piece(const PatternPiece& p, const Placement& pl) {
         }
     }
     if (p.applique) {
-        // An appliqué is small (an eye: 6 mm): its name and count go under it on one small line,
-        // inside the 3 mm the PDF's nesting keeps between pieces.
+        // An appliqué is small (an eye: 6 mm): its name and count go under it on one small line
+        // (label_fit.h), in the room the band of appliqués keeps for it.
         const auto [lo, hi] = bounds(s.cutting);
-        s.texts.push_back({{0.5 * (lo.x + hi.x), lo.y - 2.5}, 0, 1.6, p.name + ", " + p.count_text});
+        s.texts.push_back({applique_label_at(lo, hi), 0, kAppliqueLabelMm, applique_label(p.name, p.count_text)});
         return s;
     }
     const double k = fit.scale, angle = fit.vertical ? std::numbers::pi / 2 : 0.0;
