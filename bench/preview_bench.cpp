@@ -60,12 +60,15 @@ BENCHMARK(BM_PreviewTeddyMinky)->Unit(benchmark::kMillisecond)->Iterations(1)->U
 void BM_PreviewTeddySolver(benchmark::State& state) {
     static const char* fabrics[] = {"felt", "fleece", "minky"};
     const auto solver = static_cast<LinearSolver>(state.range(0));
-    state.SetLabel(std::string(fabrics[state.range(1)]) +
-                   (solver == LinearSolver::CholmodSupernodal ? " CHOLMOD supernodal" : " SimplicialLDLT"));
+    const char* name = solver == LinearSolver::CholmodSupernodal ? " CHOLMOD supernodal"
+                       : solver == LinearSolver::LocalGlobal     ? " local-global"
+                                                                 : " SimplicialLDLT";
+    state.SetLabel(std::string(fabrics[state.range(1)]) + name);
     run(state, fabrics[state.range(1)], kPreviewTriangles, solver);
 }
 BENCHMARK(BM_PreviewTeddySolver)
-    ->ArgsProduct({{static_cast<int>(LinearSolver::SimplicialLDLT), static_cast<int>(LinearSolver::CholmodSupernodal)},
+    ->ArgsProduct({{static_cast<int>(LinearSolver::SimplicialLDLT), static_cast<int>(LinearSolver::CholmodSupernodal),
+                    static_cast<int>(LinearSolver::LocalGlobal)},
                    {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)

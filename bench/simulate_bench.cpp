@@ -62,8 +62,67 @@ void BM_SimulateToy10kFeltCholmod(benchmark::State& state) {
     run(state, FabricPreset::Felt, SimulateOptions{}.direct_solver_vertices, LinearSolver::CholmodSupernodal);
 }
 
+void BM_SimulateToy10kFeltLocalGlobal(benchmark::State& state) {
+    run(state, FabricPreset::Felt, SimulateOptions{}.direct_solver_vertices, LinearSolver::LocalGlobal);
+}
+
+// Paulsen's Mylar balloon (issue 20's accuracy target: width 2a/K = 1.5255 a, thickness
+// 2aJ/K = 0.9139 a within 2 %) from two discs of radius a = 100 mm in range(0) rings, at the
+// default fabric and firmness (felt, 0.8), with felt's bending stiffness (range(1) = 0) or a
+// film's (0.01 N·mm, range(1) = 1), by range(2)'s solver. Counters: the width's and thickness's
+// error in %, the largest and the mean principal strain, where the thickest point is.
+void BM_MylarBalloon(benchmark::State& state) {
+    const double a = 100, K = 1.31103, J = 0.59907;
+    const SewnShell shell = test::mylar_balloon(a, static_cast<int>(state.range(0)));
+    Fabric fabric = fabric_preset(FabricPreset::Felt);
+    if (state.range(1) == 1) fabric.bending_stiffness = 0.01;
+    const auto solver = static_cast<LinearSolver>(state.range(2));
+    state.SetLabel(solver == LinearSolver::LocalGlobal ? "local-global" : "SimplicialLDLT");
+    SimulationResult r;
+    for (auto _ : state) {
+        r = simulate(shell, {.fabric = fabric, .pressure = stuffing_pressure(0.8), .solver = solver});
+        benchmark::DoNotOptimize(r);
+    }
+    double width = 0, zmin = 0, zmax = 0;
+    for (const Vec3& p : r.positions) {
+        width = std::max(width, 2 * std::hypot(p.x, p.y));
+        zmin = std::min(zmin, p.z);
+        zmax = std::max(zmax, p.z);
+    }
+    // The mean of each triangle's larger principal stretch − 1 (the meridian's strain).
+    double strain = 0;
+    for (std::size_t t = 0; t < shell.triangles.size(); ++t) {
+        const auto& tri = shell.triangles[t];
+        const auto& rest = shell.rest[t];
+        // F = D Dm⁻¹ with D the 3D edges, Dm the rest edges: σ₁² the largest eigenvalue of FᵀF.
+        const Vec3 e1 = r.positions[tri[1]] - r.positions[tri[0]], e2 = r.positions[tri[2]] - r.positions[tri[0]];
+        const Vec2 r1 = rest[1] - rest[0], r2 = rest[2] - rest[0];
+        const double det = r1.x * r2.y - r2.x * r1.y;
+        const double i00 = r2.y / det, i01 = -r2.x / det, i10 = -r1.y / det, i11 = r1.x / det;
+        const Vec3 f0 = e1 * i00 + e2 * i10, f1 = e1 * i01 + e2 * i11;
+        const double A = dot(f0, f0), C = dot(f1, f1), B = dot(f0, f1);
+        strain += std::sqrt(0.5 * (A + C) + std::hypot(0.5 * (A - C), B)) - 1;
+    }
+    state.counters["width_err_pct"] = 100 * (width / a / (2 / K) - 1);
+    state.counters["thickness_err_pct"] = 100 * ((zmax - zmin) / a / (2 * J / K) - 1);
+    state.counters["max_strain_pct"] = 100 * r.max_strain;
+    state.counters["mean_strain_pct"] = 100 * strain / static_cast<double>(shell.triangles.size());
+    state.counters["iterations"] = r.iterations;
+    state.counters["converged"] = r.converged;
+    state.counters["triangles"] = static_cast<double>(shell.triangles.size());
+    state.counters["solve_s"] = r.stats.solve_total_s;
+}
+
 }  // namespace
 
+BENCHMARK(BM_MylarBalloon)
+    ->ArgsProduct({{24, 48, 96}, {0, 1}, {static_cast<int>(LinearSolver::SimplicialLDLT)}})
+    ->Args({24, 0, static_cast<int>(LinearSolver::LocalGlobal)})
+    ->Args({24, 1, static_cast<int>(LinearSolver::LocalGlobal)})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK(BM_SimulateToy10kFeltLocalGlobal)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SimulateToy10kFelt)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SimulateToy10kFleece)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SimulateToy10kFeltPCG)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "seam_test_support.h"
@@ -89,6 +90,30 @@ TEST(SimMesh, SixGoresStuffToTheSphereInFelt) {
     for (const Vec3& p : r.positions) mean += norm(p);
     mean /= double(r.positions.size());
     EXPECT_NEAR(mean, R, 0.03 * R);
+}
+
+// The local-global solver (issue 20) on the same six gores: within 3 % of R too, and at Newton's
+// equilibrium: every vertex within 0.1 % of R of Newton's (both stop at a residual of 1e-4).
+TEST(SimMesh, SixGoresStuffToTheSameSphereWithTheLocalGlobalSolver) {
+    const MeshPicker picker(sphere());
+    std::vector<Seam> seams;
+    for (int k = 0; k < 6; ++k) seams.push_back(meridian(picker, 60.0 * k, std::string("ABCDEF").substr(static_cast<std::size_t>(k), 1)));
+    const Sewn s = sewn(seams);
+    const SewnShell shell = sim_mesh(s.cut.patches, s.flats, {6});
+    const SimulationResult newton = simulate(shell, {});
+    const SimulationResult lg = simulate(shell, {.solver = LinearSolver::LocalGlobal});
+    ASSERT_TRUE(newton.converged);
+    EXPECT_TRUE(lg.converged) << "residual " << lg.residual << " after " << lg.iterations;
+    double mean = 0, apart = 0;
+    for (std::size_t i = 0; i < lg.positions.size(); ++i) {
+        mean += norm(lg.positions[i]);
+        apart = std::max(apart, norm(lg.positions[i] - newton.positions[i]));
+    }
+    mean /= double(lg.positions.size());
+    EXPECT_NEAR(mean, R, 0.03 * R);
+    EXPECT_LT(apart, 1e-3 * R);
+    std::printf("six gores, %zu triangles: Newton %d iterations %.3f s, local-global %d iterations %.3f s\n",
+                shell.triangles.size(), newton.iterations, newton.stats.solve_total_s, lg.iterations, lg.stats.solve_total_s);
 }
 
 TEST(SimMesh, BadInputIsRefused) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <future>
 #include <numbers>
 
@@ -112,6 +113,70 @@ TEST(Simulate, CholmodStepsKeepTheSphere) {
     double mean = 0;
     for (const Vec3& q : fleece.positions) mean += norm(q);
     EXPECT_NEAR(mean / static_cast<double>(fleece.positions.size()) / R, lambda, 0.01);
+}
+
+// The local-global solver (one prefactorised matrix, issue 20) minimises the same energy, so it
+// reaches Newton's equilibria: the felt sphere keeps its radius within 3 %, fleece grows to λR
+// with λ − 1 = cλ² (see FleeceSphereGrowsByItsStrain), and every vertex lies where Newton's does,
+// within the distance a residual force of 1e-4 of the pressure force can leave (both solves stop
+// there): under 0.1 % of R.
+TEST(Simulate, LocalGlobalReachesNewtonsSpheres) {
+    const double R = 50;
+    const SewnShell shell = sphere_shell(R, 6);
+    for (FabricPreset preset : {FabricPreset::Felt, FabricPreset::Fleece}) {
+        const SimulateOptions newton_options{.fabric = fabric_preset(preset), .pressure = stuffing_pressure(1)};
+        SimulateOptions lg_options = newton_options;
+        lg_options.solver = LinearSolver::LocalGlobal;
+        const SimulationResult newton = simulate(shell, newton_options);
+        const SimulationResult lg = simulate(shell, lg_options);
+        ASSERT_TRUE(newton.converged);
+        EXPECT_TRUE(lg.converged) << to_string(preset) << ": residual " << lg.residual << " after " << lg.iterations;
+        EXPECT_LT(lg.residual, 1e-4);
+        EXPECT_EQ(lg.stats.factorizations, 1);
+        const double p = stuffing_pressure(1), k = fabric_preset(preset).stretch_stiffness;
+        const double c = p * R / (2 * k), lambda = (1 - std::sqrt(1 - 4 * c)) / (2 * c);
+        // The sphere may turn about its centre (no force holds its orientation): each vertex's
+        // distance from the centroid is compared.
+        Vec3 c_lg{0, 0, 0}, c_newton{0, 0, 0};
+        for (std::size_t i = 0; i < lg.positions.size(); ++i) {
+            c_lg = c_lg + lg.positions[i];
+            c_newton = c_newton + newton.positions[i];
+        }
+        c_lg = (1.0 / static_cast<double>(lg.positions.size())) * c_lg;
+        c_newton = (1.0 / static_cast<double>(lg.positions.size())) * c_newton;
+        double mean = 0, apart = 0;
+        for (std::size_t i = 0; i < lg.positions.size(); ++i) {
+            mean += norm(lg.positions[i] - c_lg);
+            apart = std::max(apart, std::abs(norm(lg.positions[i] - c_lg) - norm(newton.positions[i] - c_newton)));
+        }
+        mean /= static_cast<double>(lg.positions.size());
+        EXPECT_NEAR(mean / R, lambda, 0.01) << to_string(preset);
+        EXPECT_LT(apart, 1e-3 * R) << to_string(preset);
+        std::printf("%s sphere: Newton %d iterations %.3f s, local-global %d iterations %.3f s, radii %.2g mm apart\n",
+                    to_string(preset).c_str(), newton.iterations, newton.stats.solve_total_s, lg.iterations,
+                    lg.stats.solve_total_s, apart);
+    }
+}
+
+// The local-global solver on Paulsen's balloon (the setting of MylarBalloon): within 2 % of its
+// width and thickness, as Newton is.
+TEST(Simulate, LocalGlobalMylarBalloon) {
+    const double a = 100;
+    const SewnShell shell = test::mylar_balloon(a, 24);
+    Fabric mylar = fabric_preset(FabricPreset::Felt);
+    mylar.bending_stiffness = 0.01;
+    const SimulationResult r =
+        simulate(shell, {.fabric = mylar, .pressure = stuffing_pressure(0.2), .solver = LinearSolver::LocalGlobal});
+    EXPECT_TRUE(r.converged) << "residual " << r.residual << " after " << r.iterations;
+    double width = 0, zmin = 0, zmax = 0;
+    for (const Vec3& p : r.positions) {
+        width = std::max(width, 2 * std::hypot(p.x, p.y));
+        zmin = std::min(zmin, p.z);
+        zmax = std::max(zmax, p.z);
+    }
+    const double K = 1.31103, J = 0.59907;
+    EXPECT_NEAR(width / a, 2 / K, 0.02 * 2 / K);
+    EXPECT_NEAR((zmax - zmin) / a, 2 * J / K, 0.02 * 2 * J / K);
 }
 
 // Fleece stretches: the same sphere grows by pR/(2k) ≈ 12.5 % strain, capped by the 30 % limit.
@@ -250,6 +315,7 @@ TEST(Simulate, RefusesBadInput) {
     EXPECT_NE(message_of([&] { simulate(bad_index); }).find("triangle 3"), std::string::npos);
     EXPECT_NE(message_of([&] { simulate(SewnShell{}); }).find("no triangles"), std::string::npos);
     EXPECT_THROW(simulate(shell, {.pressure = -1}), InvalidInput);
+    EXPECT_THROW(simulate(shell, {.solver = LinearSolver::LocalGlobal, .local_global_iterations = 0}), InvalidInput);
 }
 
 TEST(Simulate, CancelsAndRunsOnABackgroundThread) {

@@ -160,7 +160,11 @@ std::string convergence_note(const SimulationResult& r, const SimulateOptions& o
     std::snprintf(buf, sizeof buf,
                   "not converged: %s after %d steps with the forces out of balance by %.2g %% of the stuffing's push "
                   "on a point, where %.2g %% is needed (the shape is close, not final)",
-                  r.iterations >= options.max_iterations ? "stopped" : "the solver stalled", r.iterations,
+                  r.iterations >= (options.solver == LinearSolver::LocalGlobal ? options.local_global_iterations
+                                                                                : options.max_iterations)
+                      ? "stopped"
+                      : "the solver stalled",
+                  r.iterations,
                   100 * r.residual, 100 * options.tolerance);
     return buf;
 }

@@ -275,6 +275,23 @@ void ShellEnergy::hessian(const Eigen::VectorXd& x, double damping, Eigen::Spars
     for (std::int64_t d : diagonal_) val[d] += damping;
 }
 
+Eigen::SparseMatrix<double> ShellEnergy::constant_stiffness(double membrane_weight) const {
+    std::vector<Eigen::Triplet<double>> trips;
+    trips.reserve(tri_.size() * 9 + hinge_.size() * 16);
+    for (const auto& T : tri_)
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b)
+                trips.emplace_back(T.v[a], T.v[b], membrane_weight * T.area * (T.b[a][0] * T.b[b][0] + T.b[a][1] * T.b[b][1]));
+    for (const auto& h : hinge_)
+        for (int a = 0; a < 4; ++a)
+            for (int b = 0; b < 4; ++b) trips.emplace_back(h.v[a], h.v[b], h.k[a] * h.k[b]);
+    const auto n = static_cast<Eigen::Index>(pattern_.rows() / 3);
+    Eigen::SparseMatrix<double> m(n, n);
+    m.setFromTriplets(trips.begin(), trips.end());
+    m.makeCompressed();
+    return m;
+}
+
 double ShellEnergy::max_strain(const Eigen::VectorXd& x) const {
     double m = 0;
     for (const auto& T : tri_) m = std::max(m, principal(deformation(x, T.v, T.b)).s1 - 1);

@@ -41,6 +41,13 @@ public:
     //! membrane eigenvalues are clamped at zero (PSD) unless `exact`: then they are kept as they
     //! are, negative where a compressed triangle would buckle, and the matrix may be indefinite.
     void hessian(const Eigen::VectorXd& x, double damping, Eigen::SparseMatrix<double>& H, bool exact = false) const;
+    //! The constant quadratic part a local–global solver factorises once (pattern/
+    //! simulate_local_global): an n×n matrix, one row a vertex and the same for each coordinate,
+    //! membrane_weight · Σ_triangles A₀ GᵀG (G the rest-shape gradient operator, F = G x: the
+    //! membrane's Hessian where every triangle is taut at its rest shape, at that weight) plus the
+    //! bending term's Hessian (constant, exact). Symmetric, full storage, PSD with the constant
+    //! vectors (translations) in its kernel. O(triangles + hinges).
+    Eigen::SparseMatrix<double> constant_stiffness(double membrane_weight) const;
     //! An empty matrix with the Hessian's pattern (analyse it once).
     const Eigen::SparseMatrix<double>& pattern() const { return pattern_; }
     //! Largest principal strain σ₁ − 1 over the triangles at x.

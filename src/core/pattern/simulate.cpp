@@ -1,6 +1,7 @@
 // src/core/pattern/simulate.cpp — damped Newton solve of the stuffed shell (see simulate.h).
 #include "core/pattern/simulate.h"
 
+#include "core/pattern/simulate_local_global.h"
 #include "core/pattern/simulate_phases.h"
 
 #include <Eigen/CholmodSupport>
@@ -83,6 +84,7 @@ void check_options(const SimulateOptions& o) {
     if (!std::isfinite(o.pressure) || o.pressure < 0) throw InvalidInput("stuffing pressure must be finite and not negative");
     if (!positive(o.tolerance)) throw InvalidInput("simulation tolerance must be positive");
     if (o.max_iterations < 1) throw InvalidInput("simulation needs at least one iteration");
+    if (o.local_global_iterations < 1) throw InvalidInput("the local-global solver needs at least one iteration");
 }
 
 using CgSolver = Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
@@ -357,36 +359,40 @@ SimulationResult simulate(const SewnShell& shell, const SimulateOptions& options
 
     Eigen::VectorXd x(3 * static_cast<Eigen::Index>(n));
     for (std::size_t i = 0; i < n; ++i) x.segment<3>(3 * static_cast<Eigen::Index>(i)) << shell.positions[i].x, shell.positions[i].y, shell.positions[i].z;
-    const ForceScale scale = force_scale(shell, options.pressure, options.fabric.stretch_stiffness);
-    const double max_step = 0.25 * std::max(x.maxCoeff() - x.minCoeff(), scale.mean_edge);
-    Newton newton(shell, options, energy, std::move(x), scale, max_step);
-
     SimulationResult result;
-    result.residual = newton.residual();
-    const double residual0 = std::max(result.residual, options.tolerance * 1.0001);
-    const auto start = Clock::now();
-    for (int it = 0; it < options.max_iterations; ++it) {
-        if (result.residual < options.tolerance) {
-            result.converged = true;
-            break;
-        }
-        if (progress && !progress(progress_fraction(residual0, result.residual, options.tolerance, it, options.max_iterations)))
-            throw OperationCancelled();
-        const bool accepted = newton.iterate(result.residual, residual0, result.stats);
-        result.iterations = it + 1;
+    if (options.solver == LinearSolver::LocalGlobal) {
+        solve_local_global(shell, options, energy, x, result);
+    } else {
+        const ForceScale scale = force_scale(shell, options.pressure, options.fabric.stretch_stiffness);
+        const double max_step = 0.25 * std::max(x.maxCoeff() - x.minCoeff(), scale.mean_edge);
+        Newton newton(shell, options, energy, std::move(x), scale, max_step);
         result.residual = newton.residual();
-        if (!accepted) break;  // stalled: report what was reached, not converged
+        const double residual0 = std::max(result.residual, options.tolerance * 1.0001);
+        const auto start = Clock::now();
+        for (int it = 0; it < options.max_iterations; ++it) {
+            if (result.residual < options.tolerance) {
+                result.converged = true;
+                break;
+            }
+            if (progress && !progress(progress_fraction(residual0, result.residual, options.tolerance, it, options.max_iterations)))
+                throw OperationCancelled();
+            const bool accepted = newton.iterate(result.residual, residual0, result.stats);
+            result.iterations = it + 1;
+            result.residual = newton.residual();
+            if (!accepted) break;  // stalled: report what was reached, not converged
+        }
+        if (!result.converged && result.residual < options.tolerance) result.converged = true;
+        result.stats.solve_total_s = since(start);
+        x = newton.positions();
     }
-    if (!result.converged && result.residual < options.tolerance) result.converged = true;
-    result.stats.solve_total_s = since(start);
     if (progress && !progress(1.0)) throw OperationCancelled();
 
     result.positions.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        const auto p = newton.positions().segment<3>(3 * static_cast<Eigen::Index>(i));
+        const auto p = x.segment<3>(3 * static_cast<Eigen::Index>(i));
         result.positions[i] = {p.x(), p.y(), p.z()};
     }
-    result.max_strain = energy.max_strain(newton.positions());
+    result.max_strain = energy.max_strain(x);
     result.deviation = measure_deviation(shell, result.positions);
     return result;
 }

@@ -42,6 +42,9 @@ struct SewnShell {
 enum class LinearSolver {
     SimplicialLDLT,     //!< Eigen's, natural AMD ordering
     CholmodSupernodal,  //!< SuiteSparse CHOLMOD's supernodal LLᵀ (AMD/METIS ordering, BLAS kernels)
+    //! Not Newton: local–global (projective-dynamics) iterations with one constant matrix,
+    //! factorised once (pattern/simulate_local_global.h), to options.local_global_iterations.
+    LocalGlobal,
 };
 
 struct SimulateOptions {
@@ -56,6 +59,9 @@ struct SimulateOptions {
     //! PCG 17.5 s, on a loaded machine).
     std::size_t direct_solver_vertices = 20000;
     LinearSolver solver = LinearSolver::SimplicialLDLT;
+    //! The iteration budget of LinearSolver::LocalGlobal (each one a gradient and a triangular
+    //! solve, no factorisation: far cheaper than a Newton iteration, and many more are needed).
+    int local_global_iterations = 20000;
     //! Called with the fraction done (an estimate from the residual, which may dip); false
     //! cancels (OperationCancelled). Called on the thread that runs simulate().
     Progress progress = {};
