@@ -68,14 +68,17 @@ void BM_SimulateToy10kFeltLocalGlobal(benchmark::State& state) {
 
 // Paulsen's Mylar balloon (issue 20's accuracy target: width 2a/K = 1.5255 a, thickness
 // 2aJ/K = 0.9139 a within 2 %) from two discs of radius a = 100 mm in range(0) rings, at the
-// default fabric and firmness (felt, 0.8), with felt's bending stiffness (range(1) = 0) or a
-// film's (0.01 N·mm, range(1) = 1), by range(2)'s solver. Counters: the width's and thickness's
-// error in %, the largest and the mean principal strain, where the thickest point is.
+// default fabric and firmness (felt, 0.8), with felt's bending stiffness (range(1) = 0), a
+// film's (0.01 N·mm, range(1) = 1), or a film's and 10× felt's stretch stiffness (range(1) = 2:
+// towards Paulsen's inextensible sheet), by range(2)'s solver. Counters: the width's and
+// thickness's error in %, the largest and the mean principal strain, and the mean strain of the
+// triangles at the top pole (where an inextensible balloon's meridian tension grows without bound).
 void BM_MylarBalloon(benchmark::State& state) {
     const double a = 100, K = 1.31103, J = 0.59907;
     const SewnShell shell = test::mylar_balloon(a, static_cast<int>(state.range(0)));
     Fabric fabric = fabric_preset(FabricPreset::Felt);
-    if (state.range(1) == 1) fabric.bending_stiffness = 0.01;
+    if (state.range(1) >= 1) fabric.bending_stiffness = 0.01;
+    if (state.range(1) == 2) fabric.stretch_stiffness *= 10;
     const auto solver = static_cast<LinearSolver>(state.range(2));
     state.SetLabel(solver == LinearSolver::LocalGlobal ? "local-global" : "SimplicialLDLT");
     SimulationResult r;
@@ -90,7 +93,8 @@ void BM_MylarBalloon(benchmark::State& state) {
         zmax = std::max(zmax, p.z);
     }
     // The mean of each triangle's larger principal stretch − 1 (the meridian's strain).
-    double strain = 0;
+    double strain = 0, pole = 0;
+    int at_pole = 0;
     for (std::size_t t = 0; t < shell.triangles.size(); ++t) {
         const auto& tri = shell.triangles[t];
         const auto& rest = shell.rest[t];
@@ -101,8 +105,11 @@ void BM_MylarBalloon(benchmark::State& state) {
         const double i00 = r2.y / det, i01 = -r2.x / det, i10 = -r1.y / det, i11 = r1.x / det;
         const Vec3 f0 = e1 * i00 + e2 * i10, f1 = e1 * i01 + e2 * i11;
         const double A = dot(f0, f0), C = dot(f1, f1), B = dot(f0, f1);
-        strain += std::sqrt(0.5 * (A + C) + std::hypot(0.5 * (A - C), B)) - 1;
+        const double e = std::sqrt(0.5 * (A + C) + std::hypot(0.5 * (A - C), B)) - 1;
+        strain += e;
+        if (tri[0] == 0 || tri[1] == 0 || tri[2] == 0) pole += e, ++at_pole;  // vertex 0: the top disc's centre
     }
+    state.counters["pole_strain_pct"] = 100 * pole / std::max(1, at_pole);
     state.counters["width_err_pct"] = 100 * (width / a / (2 / K) - 1);
     state.counters["thickness_err_pct"] = 100 * ((zmax - zmin) / a / (2 * J / K) - 1);
     state.counters["max_strain_pct"] = 100 * r.max_strain;
@@ -116,7 +123,12 @@ void BM_MylarBalloon(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_MylarBalloon)
-    ->ArgsProduct({{24, 48, 96}, {0, 1}, {static_cast<int>(LinearSolver::SimplicialLDLT)}})
+    ->Args({12, 0, static_cast<int>(LinearSolver::SimplicialLDLT)})
+    ->Args({24, 0, static_cast<int>(LinearSolver::SimplicialLDLT)})
+    ->Args({48, 0, static_cast<int>(LinearSolver::SimplicialLDLT)})
+    ->Args({12, 1, static_cast<int>(LinearSolver::SimplicialLDLT)})
+    ->Args({24, 1, static_cast<int>(LinearSolver::SimplicialLDLT)})
+    ->Args({24, 2, static_cast<int>(LinearSolver::SimplicialLDLT)})
     ->Args({24, 0, static_cast<int>(LinearSolver::LocalGlobal)})
     ->Args({24, 1, static_cast<int>(LinearSolver::LocalGlobal)})
     ->Unit(benchmark::kMillisecond)
