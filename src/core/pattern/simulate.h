@@ -16,7 +16,11 @@
 // stiffness is 10⁴× the pressure (felt); a second-order method converges quadratically near the
 // solution (a sphere: 5 iterations), while both alternatives converge linearly at a rate that
 // worsens with that stiffness ratio. (On a cow-shaped toy the line search still cuts many steps
-// where triangles switch between slack and taut: ~100 iterations, see bench/simulate_bench.) Energy descent also makes the tension-field (wrinkling) membrane, whose compressed
+// where triangles switch between slack and taut: ~100 iterations, see bench/simulate_bench.)
+// LinearSolver::LocalGlobal is the projective-dynamics alternative (pattern/simulate_local_global),
+// with an L-BFGS history on its one prefactorised matrix: hundreds of cheap iterations, faster
+// than Newton in felt and on the test shapes, slower in fleece (docs/performance.md), so not the
+// default. Energy descent also makes the tension-field (wrinkling) membrane, whose compressed
 // directions have no stiffness, robust: the damping takes over there, never a division by zero.
 //
 // Thread-safety: no global state; simulate() may run on a background thread, with progress and
