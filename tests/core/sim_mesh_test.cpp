@@ -93,7 +93,8 @@ TEST(SimMesh, SixGoresStuffToTheSphereInFelt) {
 }
 
 // The local-global solver (issue 20) on the same six gores: within 3 % of R too, and at Newton's
-// equilibrium: every vertex within 0.1 % of R of Newton's (both stop at a residual of 1e-4).
+// equilibrium: every vertex as far from the centroid as Newton's, within 0.1 % of R (both stop at
+// a residual of 1e-4).
 TEST(SimMesh, SixGoresStuffToTheSameSphereWithTheLocalGlobalSolver) {
     const MeshPicker picker(sphere());
     std::vector<Seam> seams;
@@ -104,10 +105,19 @@ TEST(SimMesh, SixGoresStuffToTheSameSphereWithTheLocalGlobalSolver) {
     const SimulationResult lg = simulate(shell, {.solver = LinearSolver::LocalGlobal});
     ASSERT_TRUE(newton.converged);
     EXPECT_TRUE(lg.converged) << "residual " << lg.residual << " after " << lg.iterations;
+    // Nothing holds the sphere's place and orientation: each vertex's distance from the
+    // centroid is compared (a rigid motion keeps it).
+    Vec3 c_lg{0, 0, 0}, c_newton{0, 0, 0};
+    for (std::size_t i = 0; i < lg.positions.size(); ++i) {
+        c_lg = c_lg + lg.positions[i];
+        c_newton = c_newton + newton.positions[i];
+    }
+    c_lg = (1.0 / double(lg.positions.size())) * c_lg;
+    c_newton = (1.0 / double(lg.positions.size())) * c_newton;
     double mean = 0, apart = 0;
     for (std::size_t i = 0; i < lg.positions.size(); ++i) {
         mean += norm(lg.positions[i]);
-        apart = std::max(apart, norm(lg.positions[i] - newton.positions[i]));
+        apart = std::max(apart, std::abs(norm(lg.positions[i] - c_lg) - norm(newton.positions[i] - c_newton)));
     }
     mean /= double(lg.positions.size());
     EXPECT_NEAR(mean, R, 0.03 * R);
@@ -207,4 +217,33 @@ TEST(SimMesh, APieceWhoseOutlineCrossesItselfIsRemeshedInsideItsOwnOutline) {
     // Re-meshed in 3D at the preview's edge inside: far fewer triangles than the pattern's.
     EXPECT_LT(shell.triangles.size(), (s.cut.patches[0].triangles.size() + s.cut.patches[1].triangles.size()) / 2);
     for (const auto& r : shell.rest) EXPECT_GT(cross(r[1] - r[0], r[2] - r[0]), 0);  // none turned over or flat
+}
+
+// The rough preview's option: the same folded piece, its outline at the samples' spacing too.
+// The equator of length 2πR resampled at 5 mm has ceil(2πR / 5) = 63 points, all on y = 0 and
+// on the sphere's equator circle, and the shell is valid (sim_mesh validates it) and far
+// smaller than with the full outline; the outline's flat points lie on the turned flat outline,
+// so no rest triangle there is turned over or flat either.
+TEST(SimMesh, TheRoughPreviewCoarsensAFoldedPiecesOutlineToo) {
+    const MeshPicker picker(sphere());
+    Sewn s = sewn({equator(picker)});
+    const auto& loop = s.cut.patches[0].boundary_loops[0];
+    Vec2 centre{};
+    for (std::uint32_t v : loop) centre = centre + (1.0 / double(loop.size())) * s.flats[0].uv[v];
+    for (std::size_t k = 0; k < loop.size() / 2; ++k) {
+        const Vec2 d = s.flats[0].uv[loop[k]] - centre;
+        s.flats[0].uv[loop[k]] = centre + Vec2{-d.y, d.x};
+    }
+    const SewnShell full = sim_mesh(s.cut.patches, s.flats, {.edge_mm = 5});
+    const SewnShell rough = sim_mesh(s.cut.patches, s.flats, {.edge_mm = 5, .coarse_folded_outlines = true});
+    std::size_t on_equator = 0;
+    for (const Vec3& p : rough.positions) {
+        if (std::abs(p.y) < 1e-9) {
+            ++on_equator;
+            EXPECT_NEAR(std::hypot(p.x, p.z), R, 0.01 * R);
+        }
+    }
+    EXPECT_EQ(on_equator, static_cast<std::size_t>(std::ceil(2 * kPi * R / 5)));
+    EXPECT_LT(rough.triangles.size(), full.triangles.size());
+    for (const auto& r : rough.rest) EXPECT_GT(cross(r[1] - r[0], r[2] - r[0]), 0);
 }

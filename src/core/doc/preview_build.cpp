@@ -56,7 +56,10 @@ ObjectPreview sewn_object(const ObjectPattern& op, double triangles) {
     pv.object = op.object;
     pv.transform = op.transform;
     try {
-        pv.shell = sim_mesh(op.cut.patches, op.flats, {sim_edge_for(fabric_area_mm2(op.cut.patches), triangles)});
+        // The rough preview coarsens the outlines of folded pieces too (sim_mesh.h).
+        pv.shell = sim_mesh(op.cut.patches, op.flats,
+                            {.edge_mm = sim_edge_for(fabric_area_mm2(op.cut.patches), triangles),
+                             .coarse_folded_outlines = triangles <= kRoughPreviewTriangles});
     } catch (const InvalidInput& e) {
         pv.shell = sewn_shell(op);
         pv.mesh_note = std::string("simulated on the pattern's own triangles (slower): ") + e.what();

@@ -169,10 +169,12 @@ void do_pick_color(Document& doc, const StepArgs& a, const RecipeOptions&, StepR
 
 // The stuffed-toy preview: the patterns sewn and stuffed; export with "preview": true writes it.
 void do_preview(Document& doc, const StepArgs& a, const RecipeOptions&, StepReport& report) {
-    a.allow_only({"fabric", "firmness"});
+    a.allow_only({"fabric", "firmness", "rough"});
     const std::string fabric = a.string_or("fabric", "felt");
     const double firmness = a.number_or("firmness", 0.8);
-    auto preview = std::make_shared<StuffedPreview>(build_preview(*cached_patterns(doc), fabric, firmness));
+    // "rough": the window's first result (kRoughPreviewTriangles an object), to time it.
+    const double triangles = a.boolean_or("rough", false) ? kRoughPreviewTriangles : kPreviewTriangles;
+    auto preview = std::make_shared<StuffedPreview>(build_preview(*cached_patterns(doc), fabric, firmness, {}, triangles));
     for (const ObjectPreview& pv : preview->objects) {
         char buf[200];
         std::snprintf(buf, sizeof buf, "%s: %s after %d iterations on %zu triangles, Hausdorff %.2f mm, volume ratio %.3f",

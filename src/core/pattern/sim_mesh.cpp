@@ -2,6 +2,8 @@
 #include "core/pattern/sim_mesh.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
@@ -447,6 +449,158 @@ void coarse_own_triangles(const Patch& p, const FlatPatch& flat, const Samples& 
     shell.rest.insert(shell.rest.end(), rest.begin(), rest.end());
 }
 
+// The rough preview's version of coarse_own_triangles: the folded piece re-meshed in 3D with its
+// outline at the samples' resolution too, so the pieces around it are not sewn at full
+// resolution along it (the corpus bird and bunny: 3,300 triangles for a 400-a-piece preview).
+// The samples are put on the outline (each cut design edge split at its samples, the triangles
+// along it fanned from their centroid), pinned with the corners, and CGAL's isotropic
+// re-meshing, free to collapse the outline's other vertices along it, runs at `edge` (without
+// edge flips); outline vertices it left are collapsed into their neighbour along the outline and
+// the inside evened once more. (A dart's sides stay at full resolution: sim_mesh's make_own.) Each
+// pinned vertex keeps its sim vertex and its flat point on the flat outline (as piece_outline
+// puts it); an inner vertex's flat point is read under its nearest design point. False, with
+// `shell` unchanged, when an outline vertex other than a sample survives, or the result is not
+// sewable (an edge run twice the same way): the caller then keeps the full outline.
+bool coarse_outline_triangles(const Patch& p, const FlatPatch& flat, const Samples& samples, double edge, SewnShell& shell) {
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    const auto& loop = p.boundary_loops[0];
+    std::vector<Vec3> pos = p.positions;
+    std::vector<Vec2> uv = flat.uv;
+    std::vector<std::uint32_t> sim(p.positions.size(), kNone);  // pinned: its sim vertex
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> inserted;  // loop edge u -> w
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+        const std::uint32_t u = loop[k], w = loop[(k + 1) % loop.size()];
+        const std::uint32_t a = p.source_vertex[u], b = p.source_vertex[w];
+        if (samples.corner_id[a] != kNone) sim[u] = samples.corner_id[a];
+        for (const auto& [t, id] : samples.along(a, b)) {
+            inserted[{u, w}].push_back(static_cast<std::uint32_t>(pos.size()));
+            pos.push_back(samples.positions[id]);
+            uv.push_back(flat.uv[u] + t * (flat.uv[w] - flat.uv[u]));
+            sim.push_back(id);
+        }
+    }
+    std::vector<std::array<std::uint32_t, 3>> tris;
+    for (const auto& t : p.triangles) {
+        std::vector<std::uint32_t> poly;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t x = t[k], y = t[(k + 1) % 3];
+            poly.push_back(x);
+            if (auto it = inserted.find({x, y}); it != inserted.end()) poly.insert(poly.end(), it->second.begin(), it->second.end());
+            else if (auto jt = inserted.find({y, x}); jt != inserted.end()) poly.insert(poly.end(), jt->second.rbegin(), jt->second.rend());
+        }
+        if (poly.size() == 3) {
+            tris.push_back(t);
+            continue;
+        }
+        const std::uint32_t c = static_cast<std::uint32_t>(pos.size());
+        pos.push_back((1.0 / 3) * (p.positions[t[0]] + p.positions[t[1]] + p.positions[t[2]]));
+        uv.push_back((1.0 / 3) * (flat.uv[t[0]] + flat.uv[t[1]] + flat.uv[t[2]]));
+        sim.push_back(kNone);
+        for (std::size_t j = 0; j < poly.size(); ++j) tris.push_back({poly[j], poly[(j + 1) % poly.size()], c});
+    }
+    SurfaceMesh sub;
+    std::vector<VertexId> vid;
+    vid.reserve(pos.size());
+    for (const Vec3& q : pos) vid.push_back(sub.add_vertex(Point3(q.x, q.y, q.z)));
+    for (const auto& t : tris)
+        if (sub.add_face(vid[t[0]], vid[t[1]], vid[t[2]]) == SurfaceMesh::null_face()) return false;
+    auto pinned = sub.add_property_map<VertexId, bool>("v:_pinned", false).first;
+    auto sim_of = sub.add_property_map<VertexId, std::uint32_t>("v:_sim", kNone).first;
+    auto uv_of = sub.add_property_map<VertexId, Vec2>("v:_uv", Vec2{0, 0}).first;
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+        pinned[vid[i]] = sim[i] != kNone;
+        sim_of[vid[i]] = sim[i];
+        uv_of[vid[i]] = uv[i];
+    }
+    auto border = sub.add_property_map<EdgeId, bool>("e:_border", false).first;
+    for (EdgeId e : sub.edges()) border[e] = sub.is_border(e);
+    PMP::isotropic_remeshing(CGAL::faces(sub), edge, sub,
+                             CGAL::parameters::number_of_iterations(3)
+                                 .edge_is_constrained_map(border)
+                                 .vertex_is_constrained_map(pinned)
+                                 .protect_constraints(false)
+                                 .do_flip(false));
+    // Outline vertices the re-mesh could not collapse (the edges that would leave were too long):
+    // collapsed into their neighbour along the outline, a pinned one where there is one, then
+    // the inside evened again with the outline fixed.
+    bool collapsed = false;
+    for (bool progress = true; progress;) {
+        progress = false;
+        for (VertexId v : sub.vertices()) {
+            if (sub.is_removed(v) || pinned[v] || !sub.is_border(v)) continue;
+            HalfedgeId in = SurfaceMesh::null_halfedge();  // the border halfedge into v
+            for (HalfedgeId g : CGAL::halfedges_around_target(sub.halfedge(v), sub))
+                if (sub.is_border(g)) in = g;
+            if (in == SurfaceMesh::null_halfedge()) continue;
+            const VertexId prev = sub.source(in), next = sub.target(sub.next(in));
+            const bool to_prev = pinned[prev] || !pinned[next];
+            const HalfedgeId h = to_prev ? in : sub.next(in);
+            const VertexId keep = to_prev ? prev : next;
+            if (!CGAL::Euler::does_satisfy_link_condition(sub.edge(h), sub)) continue;
+            const Point3 at = sub.point(keep);
+            const bool pin = pinned[keep];
+            const std::uint32_t id_kept = sim_of[keep];
+            const Vec2 uv_kept = uv_of[keep];
+            const VertexId r = CGAL::Euler::collapse_edge(sub.edge(h), sub);
+            sub.point(r) = at;
+            pinned[r] = pin;
+            sim_of[r] = id_kept;
+            uv_of[r] = uv_kept;
+            progress = collapsed = true;
+        }
+    }
+    if (collapsed) {
+        for (EdgeId e : sub.edges()) border[e] = sub.is_border(e);
+        PMP::isotropic_remeshing(CGAL::faces(sub), edge, sub,
+                                 CGAL::parameters::number_of_iterations(1)
+                                     .edge_is_constrained_map(border)
+                                     .vertex_is_constrained_map(pinned)
+                                     .protect_constraints(true));
+    }
+    sub.collect_garbage();
+    TriangleSoup soup;
+    soup.vertices = p.positions;
+    soup.triangles = p.triangles;
+    const Mesh design = Mesh::from_soup(soup);
+    const MeshPicker picker(design);
+    std::vector<std::uint32_t> id(sub.num_vertices(), kNone);
+    std::vector<Vec2> flat_of(sub.num_vertices());
+    std::vector<Vec3> added;
+    for (VertexId v : sub.vertices()) {
+        if (pinned[v]) {
+            id[v.idx()] = sim_of[v];
+            flat_of[v.idx()] = uv_of[v];
+            continue;
+        }
+        if (sub.is_border(v)) return false;  // an outline vertex between the samples survived
+        const Vec3 q = to_vec3(sub.point(v));
+        const SurfaceHit hit = picker.closest_point(q);
+        const auto c = design.corners(hit.face);
+        flat_of[v.idx()] = hit.barycentric.x * flat.uv[c[0].idx()] + hit.barycentric.y * flat.uv[c[1].idx()] +
+                           hit.barycentric.z * flat.uv[c[2].idx()];
+        id[v.idx()] = static_cast<std::uint32_t>(shell.positions.size() + added.size());
+        added.push_back(q);
+    }
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    std::vector<std::array<Vec2, 3>> rest;
+    std::vector<std::uint64_t> directed;
+    for (FaceId f : sub.faces()) {
+        std::array<VertexId, 3> c{};
+        int k = 0;
+        for (VertexId v : CGAL::vertices_around_face(sub.halfedge(f), sub)) c[static_cast<std::size_t>(k++)] = v;
+        triangles.push_back({id[c[0].idx()], id[c[1].idx()], id[c[2].idx()]});
+        rest.push_back(usable_rest({to_vec3(sub.point(c[0])), to_vec3(sub.point(c[1])), to_vec3(sub.point(c[2]))},
+                                   {flat_of[c[0].idx()], flat_of[c[1].idx()], flat_of[c[2].idx()]}));
+        for (int j = 0; j < 3; ++j) directed.push_back((std::uint64_t{triangles.back()[j]} << 32) | triangles.back()[(j + 1) % 3]);
+    }
+    std::sort(directed.begin(), directed.end());
+    if (std::adjacent_find(directed.begin(), directed.end()) != directed.end()) return false;
+    shell.positions.insert(shell.positions.end(), added.begin(), added.end());
+    shell.triangles.insert(shell.triangles.end(), triangles.begin(), triangles.end());
+    shell.rest.insert(shell.rest.end(), rest.begin(), rest.end());
+    return true;
+}
+
 // The pieces (piece_of: per triangle) of the triangles that run along an edge in the same
 // direction as another triangle.
 std::vector<std::size_t> pieces_sewn_the_same_way(const SewnShell& shell, const std::vector<std::size_t>& piece_of) {
@@ -507,6 +661,21 @@ SewnShell sim_mesh(const std::vector<Patch>& patches, const std::vector<FlatPatc
     std::vector<int> level(seams.stretches.size(), 0);
     std::vector<char> own(patches.size(), 0);
     constexpr int kFull = 30, kRefineRounds = 4;
+    // A piece re-meshed in 3D: with its outline at full resolution (kOwnFullOutline), or, with
+    // options.coarse_folded_outlines, first at the samples' (its stretches back at level 0: the
+    // crossing that made it so is its flat outline's, which a 3D re-mesh does not use).
+    constexpr char kOwnFullOutline = 1, kOwnCoarseOutline = 2;
+    // Both sides of a dart are on the one piece: those stretches stay at full resolution (at one
+    // segment a side, the re-mesh closed the corpus bird's dart with a triangle from one side to
+    // the other, two corners the same sewn vertex).
+    auto make_own = [&](std::size_t i, const Outline& outline) {
+        own[i] = options.coarse_folded_outlines ? kOwnCoarseOutline : kOwnFullOutline;
+        std::map<std::uint32_t, int> runs;  // per stretch: how many separate runs along the outline
+        const std::size_t n = outline.stretch.size();
+        for (std::size_t k = 0; k < n; ++k)
+            if (outline.stretch[k] != outline.stretch[(k + n - 1) % n]) ++runs[outline.stretch[k]];
+        for (std::uint32_t c : outline.stretch) level[c] = options.coarse_folded_outlines && runs[c] < 2 ? 0 : kFull;
+    };
     for (int round = 0;; ++round) {
         const Samples samples(seams, options.edge_mm, level);
         std::vector<Outline> outlines;
@@ -526,10 +695,7 @@ SewnShell sim_mesh(const std::vector<Patch>& patches, const std::vector<FlatPatc
             for (std::uint32_t c : crossing)
                 if (level[c] < kFull) level[c] = round < kRefineRounds ? level[c] + 1 : kFull, raised = true;
             if (!raised)  // at full resolution already: those pieces keep their own triangles
-                for (std::size_t i : crossing_pieces) {
-                    own[i] = 1;
-                    for (std::uint32_t c : outlines[i].stretch) level[c] = kFull;
-                }
+                for (std::size_t i : crossing_pieces) make_own(i, outlines[i]);
             continue;
         }
         // An outline that crosses nowhere but is not simple either (it touches itself: design
@@ -538,30 +704,44 @@ SewnShell sim_mesh(const std::vector<Patch>& patches, const std::vector<FlatPatc
         bool touching = false;
         for (std::size_t i = 0; i < patches.size(); ++i)
             if (!own[i] && !simple_outline(outlines[i])) {
-                own[i] = 1;
-                for (std::uint32_t c : outlines[i].stretch) level[c] = kFull;
+                make_own(i, outlines[i]);
                 touching = true;
             }
         if (touching) continue;
         SewnShell shell;
         shell.positions = samples.positions;
         std::vector<std::size_t> piece_of;  // per triangle
-        for (std::size_t i = 0; i < patches.size(); ++i) {
-            if (own[i]) coarse_own_triangles(patches[i], flats[i], samples, options.edge_mm, shell);
-            else mesh_piece(patches[i], flats[i], outlines[i], options.edge_mm, shell);
+        bool outline_kept = false;
+        for (std::size_t i = 0; i < patches.size() && !outline_kept; ++i) {
+            if (own[i] == kOwnCoarseOutline) {
+                if (!coarse_outline_triangles(patches[i], flats[i], samples, options.edge_mm, shell)) {
+                    own[i] = kOwnFullOutline;  // its outline at full resolution after all
+                    for (std::uint32_t c : outlines[i].stretch) level[c] = kFull;
+                    outline_kept = true;
+                }
+            } else if (own[i]) {
+                coarse_own_triangles(patches[i], flats[i], samples, options.edge_mm, shell);
+            } else {
+                mesh_piece(patches[i], flats[i], outlines[i], options.edge_mm, shell);
+            }
             piece_of.resize(shell.triangles.size(), i);
         }
+        if (outline_kept) continue;
         // Re-meshed pieces sewn the wrong way round at a seam (two triangles running along an
         // edge in the same direction: the bird's beak, two tips 0.2 mm apart either side of its
         // middle seam) keep their own triangles instead, and the rest stays re-meshed; before,
         // the whole object fell back to the pattern's 41k triangles and ran for minutes.
         std::vector<std::size_t> wrong = pieces_sewn_the_same_way(shell, piece_of);
-        wrong.erase(std::remove_if(wrong.begin(), wrong.end(), [&](std::size_t i) { return own[i] != 0; }), wrong.end());
+        wrong.erase(std::remove_if(wrong.begin(), wrong.end(), [&](std::size_t i) { return own[i] == kOwnFullOutline; }),
+                    wrong.end());
         if (!wrong.empty()) {
-            for (std::size_t i : wrong) {
-                own[i] = 1;
-                for (std::uint32_t c : outlines[i].stretch) level[c] = kFull;
-            }
+            for (std::size_t i : wrong)
+                if (own[i] == kOwnCoarseOutline) {
+                    own[i] = kOwnFullOutline;
+                    for (std::uint32_t c : outlines[i].stretch) level[c] = kFull;
+                } else {
+                    make_own(i, outlines[i]);
+                }
             continue;
         }
         validate_sewn_shell(shell);

@@ -40,6 +40,11 @@ namespace easytoy {
 
 struct SimMeshOptions {
     double edge_mm = 4;  //!< target edge length of the simulation mesh, mm
+    //! A piece re-meshed in 3D (its flattening folded) gets its outline at the samples' spacing
+    //! too, where that re-mesh keeps no other outline vertex and sews; else (and by default) it
+    //! keeps the outline at full resolution, and so do the pieces sewn to it there. The rough
+    //! preview sets it (doc/preview_build: a few hundred triangles an object).
+    bool coarse_folded_outlines = false;
 };
 
 SewnShell sim_mesh(const std::vector<Patch>& patches, const std::vector<FlatPatch>& flats,
