@@ -337,6 +337,25 @@ TEST(Simulate, CancelsAndRunsOnABackgroundThread) {
 
 // The deviation of a known shape: the design sphere scaled by 1.1 is 0.1 R from it everywhere
 // (up to the chord sag), with 1.331 times its volume; a dent is found where it is.
+// The local-global solver reports progress, ends at 1, and cancels through it too.
+TEST(Simulate, LocalGlobalReportsProgressAndCancels) {
+    const SewnShell shell = sphere_shell(40, 8);
+    EXPECT_THROW(simulate(shell, {.solver = LinearSolver::LocalGlobal, .progress = [](double) { return false; }}),
+                 OperationCancelled);
+    std::vector<double> seen;
+    const SimulationResult r = simulate(shell, {.solver = LinearSolver::LocalGlobal, .progress = [&](double f) {
+                                                    seen.push_back(f);
+                                                    return true;
+                                                }});
+    EXPECT_TRUE(r.converged);
+    ASSERT_FALSE(seen.empty());
+    EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+    for (double f : seen) {
+        EXPECT_GE(f, 0.0);
+        EXPECT_LE(f, 1.0);
+    }
+}
+
 TEST(Deviation, ScaledAndDentedSphere) {
     const double R = 50;
     const SewnShell shell = sphere_shell(R, 5);
