@@ -1,5 +1,7 @@
 #include "core/pattern/seam_cut.h"
 
+#include "core/pattern/seam_cut_phases.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -902,9 +904,11 @@ DiskCheck disk_check(const Patch& patch) {
     return t;
 }
 
-// Phase: the cut mesh, its edge labels, the patches (faces joined across unlabelled edges) and
-// their boundary loops, from the cutter's arrays and the seams' vertex chains.
-SeamCut assemble(const Cutter& c, const std::vector<std::vector<std::uint32_t>>& chains, const std::vector<std::uint32_t>& face_id) {
+namespace {
+
+// seam_cut_detail::assemble on the cutter's arrays (merge_slivers assembles trial copies too).
+SeamCut assemble_arrays(const Cutter& c, const std::vector<std::vector<std::uint32_t>>& chains,
+                        const std::vector<std::uint32_t>& face_id) {
     SeamCut result;
     result.seam_vertices = chains;
     // The cut mesh and its edge labels.
@@ -1022,6 +1026,8 @@ SeamCut assemble(const Cutter& c, const std::vector<std::vector<std::uint32_t>>&
     return result;
 }
 
+}  // namespace
+
 // Patches smaller than 1 % of the object's area (or than 100 mm² when that is under a tenth of
 // it) are slivers: a seam doubling back or two seams almost meeting cut them off, and nobody
 // can sew a piece of a few mm². Each is joined to the neighbour it shares the longest seam with
@@ -1032,11 +1038,20 @@ double patch_area(const Patch& p) {
     return a;
 }
 
+namespace {
+
 std::size_t non_disks(const SeamCut& cut) {
     return static_cast<std::size_t>(std::count_if(cut.topology.begin(), cut.topology.end(), [](const DiskCheck& t) { return !t.is_disk; }));
 }
 
-void merge_slivers(Cutter& c, SeamCut& result, const std::vector<std::uint32_t>& face_id) {
+}  // namespace
+
+namespace seam_cut_detail {
+
+struct CutMesh::Arrays : Cutter {};
+
+void merge_slivers(CutMesh& cut, SeamCut& result, const std::vector<std::uint32_t>& face_id) {
+    Cutter& c = cut.arrays();
     // Only a cut whose pieces are all disks, the one that gets flattened: the intermediate cuts
     // of suggest_seams, with pieces still to open, keep their structure.
     if (non_disks(result) > 0) return;
@@ -1084,7 +1099,7 @@ void merge_slivers(Cutter& c, SeamCut& result, const std::vector<std::uint32_t>&
                     (what == Uncut::Whole || (result.patch_of_face[trial.opp[h] / 3] == into &&
                                               (what == Uncut::Neighbour || trial.label[h] == along))))
                     trial.label[h] = trial.label[trial.opp[h]] = -1;
-            SeamCut next = assemble(trial, result.seam_vertices, face_id);
+            SeamCut next = assemble_arrays(trial, result.seam_vertices, face_id);
             next.slivers_merged = result.slivers_merged;
             return std::pair<Cutter, SeamCut>{std::move(trial), std::move(next)};
         };
@@ -1101,14 +1116,15 @@ void merge_slivers(Cutter& c, SeamCut& result, const std::vector<std::uint32_t>&
     }
 }
 
-SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
+
+InputFaces checked_input(const Mesh& mesh, const std::vector<Seam>& seams) {
     const SurfaceMesh& sm = mesh.surface();
-    // Input face ids (with garbage) -> array index, and input vertex positions for the anchors.
-    std::vector<std::uint32_t> face_index(sm.num_faces(), kNone);
-    std::vector<std::uint32_t> face_id;
+    // Input face ids (with garbage) -> array index.
+    InputFaces faces;
+    faces.index.assign(sm.num_faces(), kNone);
     for (FaceId f : sm.faces()) {
-        face_index[f.idx()] = static_cast<std::uint32_t>(face_id.size());
-        face_id.push_back(static_cast<std::uint32_t>(f.idx()));
+        faces.index[f.idx()] = static_cast<std::uint32_t>(faces.id.size());
+        faces.id.push_back(static_cast<std::uint32_t>(f.idx()));
     }
     for (std::size_t s = 0; s < seams.size(); ++s) {
         const Seam& seam = seams[s];
@@ -1120,16 +1136,19 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
             throw InvalidInput(seam_name(seams, s) + " has a single anchor (an open seam needs at least 2)");
         for (std::size_t i = 0; i < seam.path.size(); ++i) {
             const std::uint32_t f = seam.path[i].face;
-            if (f >= face_index.size() || face_index[f] == kNone)
+            if (f >= faces.index.size() || faces.index[f] == kNone)
                 throw InvalidInput(seam_name(seams, s) + ", anchor " + std::to_string(i) + " refers to face " +
                                    std::to_string(f) + ", but the mesh has " + std::to_string(sm.number_of_faces()) +
                                    " faces");
             checked_barycentric(seam.path[i], seams, s, i);
         }
     }
+    return faces;
+}
 
+CutMesh::CutMesh(const Mesh& mesh) : arrays_(std::make_unique<Arrays>()) {
+    Cutter& c = *arrays_;
     MeshArrays arrays = to_arrays(mesh);
-    Cutter c;
     c.opp = opposite_halfedges(arrays);  // throws TopologyError naming an open edge
     c.pos = std::move(arrays.pos);
     c.tri = std::move(arrays.tri);
@@ -1157,6 +1176,28 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
     c.edge = mean_edge;
     c.snap = 1e-4 * mean_edge;
     c.plane_tol = 1e-10 * mean_edge;
+}
+
+CutMesh::~CutMesh() = default;
+CutMesh::CutMesh(const CutMesh& other) : arrays_(std::make_unique<Arrays>(*other.arrays_)) {}
+CutMesh& CutMesh::operator=(const CutMesh& other) {
+    *arrays_ = *other.arrays_;
+    return *this;
+}
+std::size_t CutMesh::num_vertices() const { return arrays_->pos.size(); }
+std::size_t CutMesh::num_faces() const { return arrays_->tri.size(); }
+Vec3 CutMesh::position(std::uint32_t v) const { return arrays_->pos.at(v); }
+double CutMesh::mean_edge() const { return arrays_->edge; }
+int CutMesh::edge_label(std::uint32_t a, std::uint32_t b) const {
+    const Cutter& c = *arrays_;
+    for (std::uint32_t h = 0; h < c.label.size(); ++h)
+        if (c.src(h) == a && c.dst(h) == b) return c.label[h];
+    return -2;
+}
+
+std::vector<std::vector<std::uint32_t>> anchor_vertices(CutMesh& cut, const std::vector<Seam>& seams,
+                                                        const InputFaces& faces) {
+    Cutter& c = cut.arrays();
     // Anchor positions from the input faces, before any face is split.
     std::vector<std::vector<Vec3>> anchor_point(seams.size());
     for (std::size_t s = 0; s < seams.size(); ++s)
@@ -1164,24 +1205,28 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
             const SurfaceAnchor& a = seams[s].path[i];
             // Mesh::corners order is (t1, t2, t0) of the array triangle.
             const Vec3 w = checked_barycentric(a, seams, s, i);
-            const auto& t = c.tri[face_index[a.face]];
+            const auto& t = c.tri[faces.index[a.face]];
             anchor_point[s].push_back(w.z * c.pos[t[0]] + w.x * c.pos[t[1]] + w.y * c.pos[t[2]]);
         }
     // Every anchor becomes a vertex first, so that the walks below run between vertices.
     std::vector<std::vector<std::uint32_t>> anchor_vertex(seams.size());
     for (std::size_t s = 0; s < seams.size(); ++s)
         for (std::size_t i = 0; i < seams[s].path.size(); ++i) {
-            const std::uint32_t v = c.insert_point(face_index[seams[s].path[i].face], anchor_point[s][i]);
+            const std::uint32_t v = c.insert_point(faces.index[seams[s].path[i].face], anchor_point[s][i]);
             c.pinned[v] = 1;
             anchor_vertex[s].push_back(v);
         }
+    return anchor_vertex;
+}
 
-    SeamCut result;
-    result.seam_vertices.resize(seams.size());
+std::vector<std::vector<std::uint32_t>> trace_seams(CutMesh& cut, const std::vector<Seam>& seams,
+                                                    const std::vector<std::vector<std::uint32_t>>& anchor_vertex) {
+    Cutter& c = cut.arrays();
+    std::vector<std::vector<std::uint32_t>> chains(seams.size());
     for (std::size_t s = 0; s < seams.size(); ++s) {
         const Seam& seam = seams[s];
         const std::size_t n = seam.path.size();
-        std::vector<std::uint32_t>& chain = result.seam_vertices[s];
+        std::vector<std::uint32_t>& chain = chains[s];
         chain.push_back(anchor_vertex[s][0]);
         const std::size_t segments = seam.closed ? n : n - 1;
         for (std::size_t i = 0; i < segments; ++i) {
@@ -1205,18 +1250,37 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
         }
         if (seam.closed && chain.size() > 1 && chain.back() == chain.front()) chain.pop_back();
     }
+    return chains;
+}
 
+void tidy_seams(CutMesh& cut, const std::vector<Seam>& seams, std::vector<std::vector<std::uint32_t>>& chains) {
+    Cutter& c = cut.arrays();
     // No edge much shorter than the mesh's own (see weld_short_edges), no caps, no cone tip
     // beside a seam.
     std::vector<char> closed(seams.size());
     for (std::size_t s = 0; s < seams.size(); ++s) closed[s] = seams[s].closed;
-    c.weld_short_edges(kWeldFraction * mean_edge, result.seam_vertices, closed);
-    c.relax_short_edges(kWeldFraction * mean_edge);
+    c.weld_short_edges(kWeldFraction * c.edge, chains, closed);
+    c.relax_short_edges(kWeldFraction * c.edge);
     c.flip_caps(kCapDegrees);
-    c.route_through_tips(result.seam_vertices, closed);
+    c.route_through_tips(chains, closed);
+}
 
-    result = assemble(c, result.seam_vertices, face_id);
-    merge_slivers(c, result, face_id);
+SeamCut assemble(const CutMesh& cut, const std::vector<std::vector<std::uint32_t>>& chains,
+                 const std::vector<std::uint32_t>& face_id) {
+    return assemble_arrays(cut.arrays(), chains, face_id);
+}
+
+}  // namespace seam_cut_detail
+
+SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
+    using namespace seam_cut_detail;
+    const InputFaces faces = checked_input(mesh, seams);
+    CutMesh cut(mesh);
+    const auto anchors = anchor_vertices(cut, seams, faces);
+    std::vector<std::vector<std::uint32_t>> chains = trace_seams(cut, seams, anchors);
+    tidy_seams(cut, seams, chains);
+    SeamCut result = assemble(cut, chains, faces.id);
+    merge_slivers(cut, result, faces.id);
     return result;
 }
 
