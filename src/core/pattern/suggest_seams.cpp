@@ -1,6 +1,8 @@
 // src/core/pattern/suggest_seams.cpp — see suggest_seams.h.
 #include "core/pattern/suggest_seams.h"
 
+#include "core/pattern/suggest_seams_phases.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -205,7 +207,17 @@ public:
         if (plane_) picker_ = std::make_unique<MeshPicker>(mesh);
     }
 
+    //! The whole search: steps 1 to 4 and the proposals named (suggest_seams.h).
     SuggestSeamsResult run();
+    //! Step 1: the creases kept (those the mesh can be cut along; open arcs that only slit a
+    //! closed part dropped), and the cut by the existing seams and them.
+    SeamCut creases_in();
+    //! Step 2: a seam added for each piece that is not a disk, until all are.
+    void open_to_disks(SeamCut& cut);
+    //! Steps 3 and 4 from `cut` (every piece a disk): the result but for the proposals' names.
+    SuggestSeamsResult lower_strain(SeamCut& cut);
+    //! The seams so far: the existing ones, then the proposals.
+    const std::vector<Seam>& seams() const { return seams_; }
     //! Step 4 sends up to kMaxCrossingRecuts pieces whose outline crosses itself back to step 3
     //! to be cut again (off by default: suggest_seams tries it when the plain search crosses).
     Suggester& recut_crossing(bool on) {
@@ -223,6 +235,41 @@ public:
     }
 
 private:
+    //! What steps 3 and 4 keep from one round to the next.
+    struct StrainRounds {
+        std::set<std::uint64_t> stuck;  // pieces no candidate helped
+        std::unordered_map<std::uint64_t, double> verified;  // flatten_patches' strain, where higher
+        // Pieces flatten_patches last found under the target (and not overstretched anywhere): not
+        // measured again by plain ARAP, which could only say they are fine. A neighbour's new seam
+        // can still push one over (its seams' ratios change): step 4 then finds it, and it is
+        // measured. Seams carried back from a coarse search start with every piece unknown
+        // (all_unknown): step 4 first.
+        std::set<std::uint64_t> passed;
+        bool all_unknown = false;
+        int verifications = 0;
+        double done = 0.1;  // progress
+    };
+    //! Step 3's measure of the pieces: plain ARAP's strain (0 where unmeasured: passed, or all
+    //! unknown), the worst piece over the target and not stuck (patches.size() for none), and
+    //! whether max_pieces is reached.
+    struct PieceStrains {
+        std::vector<double> strain;
+        std::vector<char> unmeasured;
+        std::size_t worst = 0;
+        bool full = false;
+    };
+    PieceStrains measure_pieces(const SeamCut& cut, StrainRounds& rounds);
+    //! Step 4: the pieces flattened by flatten_patches; true when the search ends there (`result`
+    //! filled, final_cut() and final_flats() set), false when pieces go back to step 3.
+    bool verify(SeamCut& cut, const PieceStrains& m, StrainRounds& rounds, SuggestSeamsResult& result);
+    //! Step 3's candidates for piece `worst`: a dart, the splits across its axes, through its
+    //! strain and along the strained region's axes, and for a piece whose outline crossed, the cut
+    //! between the two places that land on each other.
+    std::vector<std::optional<Candidate>> candidates_for(const SeamCut& cut, std::size_t worst, double done);
+    //! Step 3: the candidates tried and the best taken into `cut` and the seams, or the piece
+    //! marked stuck.
+    void cut_worst(SeamCut& cut, const PieceStrains& m, StrainRounds& rounds);
+
     // Progress from step 3's candidates, which run on every core (util/parallel.h): only the
     // thread that runs the search calls the callback (progress.h's contract); the others only
     // learn from it that the search was cancelled.
@@ -787,9 +834,7 @@ std::string percent(double f) {
     return buf;
 }
 
-SuggestSeamsResult Suggester::run() {
-    const double target = options_.max_strain;
-    report(0);
+SeamCut Suggester::creases_in() {
     // 1. Creases (kept only if the mesh can be cut along them).
     if (!creases_.empty()) {
         std::vector<Seam> with = seams_;
@@ -819,7 +864,10 @@ SuggestSeamsResult Suggester::run() {
     // The creases kept are proposals too (not darts, each a step of its own): every proposal has
     // its flags from here on, which drop_crossing_dart reads by seam index.
     if (is_dart_.size() + n_user_ < seams_.size()) added(false);
-    report(0.05);
+    return cut;
+}
+
+void Suggester::open_to_disks(SeamCut& cut) {
     // 2. Every piece a disk.
     for (int guard = 0;; ++guard) {
         std::size_t bad = cut.patches.size();
@@ -849,209 +897,229 @@ SuggestSeamsResult Suggester::run() {
         cut = std::move(next);
         report(0.1);
     }
-    // 3. Strain: cut the worst piece until all are under the target.
-    std::set<std::uint64_t> stuck;
-    std::unordered_map<std::uint64_t, double> verified;  // flatten_patches' strain, where higher
-    // Pieces flatten_patches last found under the target (and not overstretched anywhere): not
-    // measured again by plain ARAP, which could only say they are fine. A neighbour's new seam can
-    // still push one over (its seams' ratios change): step 4 then finds it, and it is measured.
-    // Seams carried back from a coarse search start with every piece unknown: step 4 first.
-    std::set<std::uint64_t> passed;
-    bool all_unknown = verify_first_;
-    SuggestSeamsResult result;
-    int verifications = 0;
-    double done = 0.1;
-    for (int step = 0;; ++step) {
-        std::vector<double> strain(cut.patches.size());
-        std::vector<char> unmeasured(cut.patches.size(), 0);
-        for (std::size_t i = 0; i < cut.patches.size(); ++i) {
-            const std::uint64_t key = fingerprint(cut.patches[i]);
-            if (all_unknown || passed.count(key)) {
-                unmeasured[i] = 1;
-                continue;
-            }
-            strain[i] = measure(cut.patches[i], window(done, done)).first;
-            if (auto it = verified.find(key); it != verified.end()) strain[i] = std::max(strain[i], it->second);
-        }
-        all_unknown = false;
-        std::size_t worst = cut.patches.size();
-        for (std::size_t i = 0; i < cut.patches.size(); ++i)
-            if (strain[i] > target && !stuck.count(fingerprint(cut.patches[i])) &&
-                (worst == cut.patches.size() || strain[i] > strain[worst]))
-                worst = i;
-        const bool full = static_cast<int>(cut.patches.size()) >= options_.max_pieces;
-        if (worst == cut.patches.size() || full) {
-            // 4. The pieces as flatten_patches makes them.
-            const double lo = done, hi = done + 0.5 * (1 - done);
-            done = hi;  // if it has to go on, from here
-            std::vector<FlatPatch> flats;
-            std::string failure;
-            try {
-                FlattenOptions flat_options;
-                flat_options.progress = window(lo, hi);
-                flat_options.threads = options_.threads;
-                flats = flatten_patches(cut.patches, flat_options);
-            } catch (const OperationCancelled&) {
-                throw;
-            } catch (const Error& e) {
-                failure = e.what();
-            }
-            const bool any_unmeasured = std::any_of(unmeasured.begin(), unmeasured.end(), [](char u) { return u; });
-            if (any_unmeasured && !failure.empty()) {  // reported with plain ARAP's figures: measure them
-                passed.clear();
-                continue;
-            }
-            if (failure.empty() && undone_darts_ < kMaxUndoneDarts && drop_crossing_dart(cut, flats)) {
-                ++undone_darts_;
-                continue;
-            }
-            bool again = false;
-            int blown = 0;
-            result.piece_strain.clear();
-            for (std::size_t i = 0; i < cut.patches.size(); ++i) {
-                const std::uint64_t key = fingerprint(cut.patches[i]);
-                const double s = failure.empty() ? flats[i].mean_edge_strain : strain[i];
-                const double plain = unmeasured[i] ? s : strain[i];  // not measured: taken as the same
-                const bool over_edge = failure.empty() && flats[i].max_edge_strain > kMaxEdgeStrain;
-                // An outline that crosses itself (a long piece laid out in a spiral, the imported
-                // bear's) cannot be cut out: cut it once more too (a dart on it was taken out above).
-                const LayoutCheck layout = failure.empty() ? check_layout(cut.patches[i], flats[i].uv) : LayoutCheck{};
-                const bool crossing = layout.boundary_crossings > 0;
-                result.piece_strain.push_back(s);
-                if (failure.empty() && s <= target && !over_edge && !crossing) passed.insert(key);
-                else passed.erase(key);
-                // Tying the seam sides raises the strain a little; far more than that is the
-                // flattening failing on the piece (plain ARAP laid it out fine), which more seams
-                // would not cure: reported, not chased. A piece no seam helped (stuck) is not
-                // flattened again for nothing.
-                if (s > 4 * target && s > 4 * plain) {
-                    ++blown;
-                } else if (s > target && (unmeasured[i] || s > strain[i]) && !full && !stuck.count(key)) {
-                    verified[key] = s;
-                    again = true;
-                } else if ((over_edge || (crossing && crossing_recuts_ < max_crossing_recuts_)) && !full &&
-                           !stuck.count(key) && plain <= target) {
-                    if (!over_edge) {
-                        ++crossing_recuts_;
-                        crossing_sides_[key] = {layout.first_crossing_sides[0], layout.first_crossing_sides[1]};
-                    }
-                    // An edge stretched past what can be cut and sewn (pattern_check's limit), or
-                    // a crossing outline, makes the piece count as over the target: cut it again.
-                    verified[key] = target * (1 + 1e-6);
-                    again = true;
-                }
-            }
-            if (again && ++verifications < kMaxVerifications) continue;
-            result.pieces = static_cast<int>(cut.patches.size());
-            result.worst_strain = *std::max_element(result.piece_strain.begin(), result.piece_strain.end());
-            result.reached = result.worst_strain <= target && failure.empty();
-            result.message = std::to_string(result.pieces) + " pieces, worst mean strain " + percent(result.worst_strain) +
-                             " (target " + percent(target) + ")";
-            if (!failure.empty()) result.message += "; flattening failed: " + failure;
-            else if (blown > 0)
-                result.message += "; flatten_patches strains " + std::to_string(blown) +
-                                  " piece(s) far more than plain ARAP does (a flattening problem, not the seams)";
-            else if (!result.reached && full)
-                result.message += ": stopped at " + std::to_string(options_.max_pieces) + " pieces";
-            else if (!result.reached && again)
-                result.message += ": tying the seam sides together still raises " +
-                                  std::string(verifications > 1 ? "pieces" : "a piece") + " over it after " +
-                                  std::to_string(verifications) + " rounds of seams";
-            else if (!result.reached)
-                result.message += ": no seam lowered the strain of the pieces still over it";
-            if (undone_darts_ > 0 && !result.reached)
-                result.message += "; " + std::to_string(undone_darts_) +
-                                  " dart(s) taken out again, their sides overlapped once laid flat (a saddle needs a "
-                                  "seam there, not a dart)";
-            if (failure.empty()) {
-                final_cut_ = std::move(cut);
-                final_flats_ = std::move(flats);
-            }
-            break;
-        }
-        // Candidates for the worst piece: a dart, the splits across each of its axes.
-        const Patch& piece = cut.patches[worst];
-        const double hi = done + 0.8 * (1 - done) * 0.25;
-        std::vector<std::optional<Candidate>> candidates;
-        if (options_.darts && !no_darts_.count(fingerprint(piece)) && darts_on(piece) < kMaxDartsPerPiece) {
-            const auto& flat = measure(piece, window(done, done));
-            if (std::isfinite(flat.first)) candidates.push_back(dart_candidate(cut, worst, flat.second));
-        }
-        for (int axis : {2, 1, 0}) candidates.push_back(split_candidate(cut, worst, axis));
-        // Splits through where it strains most: a bent piece (an arm and the side it grows from)
-        // strains at its bend, not at its centroid.
-        if (const auto& flat = measure(piece, window(done, done)); std::isfinite(flat.first))
-            for (int axis : {2, 1}) candidates.push_back(split_candidate(cut, worst, axis, &flat.second));
-        // And along the strained region's own axes, when it is a part of the piece of its own
-        // shape (a tail, a limb).
-        if (const auto& flat = measure(piece, window(done, done)); std::isfinite(flat.first))
-            for (int axis : {0, 2}) candidates.push_back(split_candidate(cut, worst, axis, &flat.second, true));
-        // A piece sent back because it is laid out in a curl that overlaps itself: also the cut
-        // half-way between the two places that land on each other, across the line joining them
-        // (where the curl turns); and no split whose pieces still overlap is taken.
-        const auto sides = crossing_sides_.find(fingerprint(piece));
-        refuse_overlaps_ = sides != crossing_sides_.end();
-        if (refuse_overlaps_) {
-            const auto [from, to] = sides->second;
-            if (norm(to - from) > 2 * edge_)
-                candidates.push_back(section_candidate(cut, worst, 0.5 * (from + to), normalized(to - from)));
-        }
-        // The dart when it alone is enough (a dart that only helps would be one more seam to sew
-        // for a piece still over the target), else the better split if it helps. The dart (first,
-        // when there is one) is tried alone, since when it is enough no split is needed; the
-        // splits are tried on every core at once, each cut and measured on its own, and chosen
-        // by index as one after the other would be: the same seams on one core as on two.
-        const std::size_t n = candidates.size();
-        std::vector<double> score(n, kInf);
-        std::vector<SeamCut> trial(n);
-        auto try_candidate = [&](std::size_t k) {
-            if (!candidates[k]) return;
-            const double a = done + (hi - done) * static_cast<double>(k) / static_cast<double>(n);
-            const double b = done + (hi - done) * static_cast<double>(k + 1) / static_cast<double>(n);
-            score[k] = evaluate(*candidates[k], trial[k], a, b);
-        };
-        const bool has_dart = n > 0 && candidates[0] && candidates[0]->dart;
-        if (has_dart) try_candidate(0);
-        const std::size_t first_split = has_dart ? 1 : 0;
-        if (!(has_dart && score[0] <= target))
-            parallel_for(n - first_split, [&](std::size_t j) { try_candidate(first_split + j); }, options_.threads);
-        double split_score = kInf, dart_score = kInf;
-        std::size_t split = n, dart = n;
-        SeamCut split_cut, dart_cut;
-        for (std::size_t k = 0; k < n; ++k) {
-            if (!candidates[k] || !std::isfinite(score[k])) continue;
-            if (candidates[k]->dart) {
-                dart_score = score[k], dart = k, dart_cut = std::move(trial[k]);
-            } else if (score[k] < split_score) {
-                split_score = score[k], split = k, split_cut = std::move(trial[k]);
-            }
-        }
-        std::size_t best = candidates.size();
-        if (dart < candidates.size() && dart_score <= target) {
-            best = dart, cut = std::move(dart_cut);
-        } else if (split < candidates.size() && split_score < strain[worst]) {
-            best = split, cut = std::move(split_cut);
-        } else {
-            stuck.insert(fingerprint(piece));
+}
+
+Suggester::PieceStrains Suggester::measure_pieces(const SeamCut& cut, StrainRounds& rounds) {
+    PieceStrains m;
+    m.strain.assign(cut.patches.size(), 0.0);
+    m.unmeasured.assign(cut.patches.size(), 0);
+    for (std::size_t i = 0; i < cut.patches.size(); ++i) {
+        const std::uint64_t key = fingerprint(cut.patches[i]);
+        if (rounds.all_unknown || rounds.passed.count(key)) {
+            m.unmeasured[i] = 1;
             continue;
         }
-        seams_ = std::move(candidates[best]->seams);
-        added(candidates[best]->dart);  // the seam, and its image
-        done = hi;
-        report(done);
+        m.strain[i] = measure(cut.patches[i], window(rounds.done, rounds.done)).first;
+        if (auto it = rounds.verified.find(key); it != rounds.verified.end()) m.strain[i] = std::max(m.strain[i], it->second);
     }
-    // The proposals, named.
-    std::set<std::string> taken;
-    for (std::size_t i = 0; i < n_user_; ++i) taken.insert(seams_[i].id);
-    std::size_t next = 0;
-    for (std::size_t i = n_user_; i < seams_.size(); ++i) {
-        Seam s = seams_[i];
-        while (taken.count(seam_label(next))) ++next;
-        s.id = seam_label(next++);
-        s.points.clear();
-        s.outline = false;
-        result.seams.push_back(std::move(s));
+    rounds.all_unknown = false;
+    m.worst = cut.patches.size();
+    for (std::size_t i = 0; i < cut.patches.size(); ++i)
+        if (m.strain[i] > options_.max_strain && !rounds.stuck.count(fingerprint(cut.patches[i])) &&
+            (m.worst == cut.patches.size() || m.strain[i] > m.strain[m.worst]))
+            m.worst = i;
+    m.full = static_cast<int>(cut.patches.size()) >= options_.max_pieces;
+    return m;
+}
+
+bool Suggester::verify(SeamCut& cut, const PieceStrains& m, StrainRounds& rounds, SuggestSeamsResult& result) {
+    const double target = options_.max_strain;
+    const std::vector<double>& strain = m.strain;
+    const std::vector<char>& unmeasured = m.unmeasured;
+    const bool full = m.full;
+    // 4. The pieces as flatten_patches makes them.
+    const double lo = rounds.done, hi = rounds.done + 0.5 * (1 - rounds.done);
+    rounds.done = hi;  // if it has to go on, from here
+    std::vector<FlatPatch> flats;
+    std::string failure;
+    try {
+        FlattenOptions flat_options;
+        flat_options.progress = window(lo, hi);
+        flat_options.threads = options_.threads;
+        flats = flatten_patches(cut.patches, flat_options);
+    } catch (const OperationCancelled&) {
+        throw;
+    } catch (const Error& e) {
+        failure = e.what();
     }
+    const bool any_unmeasured = std::any_of(unmeasured.begin(), unmeasured.end(), [](char u) { return u; });
+    if (any_unmeasured && !failure.empty()) {  // reported with plain ARAP's figures: measure them
+        rounds.passed.clear();
+        return false;
+    }
+    if (failure.empty() && undone_darts_ < kMaxUndoneDarts && drop_crossing_dart(cut, flats)) {
+        ++undone_darts_;
+        return false;
+    }
+    bool again = false;
+    int blown = 0;
+    result.piece_strain.clear();
+    for (std::size_t i = 0; i < cut.patches.size(); ++i) {
+        const std::uint64_t key = fingerprint(cut.patches[i]);
+        const double s = failure.empty() ? flats[i].mean_edge_strain : strain[i];
+        const double plain = unmeasured[i] ? s : strain[i];  // not measured: taken as the same
+        const bool over_edge = failure.empty() && flats[i].max_edge_strain > kMaxEdgeStrain;
+        // An outline that crosses itself (a long piece laid out in a spiral, the imported
+        // bear's) cannot be cut out: cut it once more too (a dart on it was taken out above).
+        const LayoutCheck layout = failure.empty() ? check_layout(cut.patches[i], flats[i].uv) : LayoutCheck{};
+        const bool crossing = layout.boundary_crossings > 0;
+        result.piece_strain.push_back(s);
+        if (failure.empty() && s <= target && !over_edge && !crossing) rounds.passed.insert(key);
+        else rounds.passed.erase(key);
+        // Tying the seam sides raises the strain a little; far more than that is the
+        // flattening failing on the piece (plain ARAP laid it out fine), which more seams
+        // would not cure: reported, not chased. A piece no seam helped (stuck) is not
+        // flattened again for nothing.
+        if (s > 4 * target && s > 4 * plain) {
+            ++blown;
+        } else if (s > target && (unmeasured[i] || s > strain[i]) && !full && !rounds.stuck.count(key)) {
+            rounds.verified[key] = s;
+            again = true;
+        } else if ((over_edge || (crossing && crossing_recuts_ < max_crossing_recuts_)) && !full &&
+                   !rounds.stuck.count(key) && plain <= target) {
+            if (!over_edge) {
+                ++crossing_recuts_;
+                crossing_sides_[key] = {layout.first_crossing_sides[0], layout.first_crossing_sides[1]};
+            }
+            // An edge stretched past what can be cut and sewn (pattern_check's limit), or
+            // a crossing outline, makes the piece count as over the target: cut it again.
+            rounds.verified[key] = target * (1 + 1e-6);
+            again = true;
+        }
+    }
+    if (again && ++rounds.verifications < kMaxVerifications) return false;
+    result.pieces = static_cast<int>(cut.patches.size());
+    result.worst_strain = *std::max_element(result.piece_strain.begin(), result.piece_strain.end());
+    result.reached = result.worst_strain <= target && failure.empty();
+    result.message = std::to_string(result.pieces) + " pieces, worst mean strain " + percent(result.worst_strain) +
+                     " (target " + percent(target) + ")";
+    if (!failure.empty()) result.message += "; flattening failed: " + failure;
+    else if (blown > 0)
+        result.message += "; flatten_patches strains " + std::to_string(blown) +
+                          " piece(s) far more than plain ARAP does (a flattening problem, not the seams)";
+    else if (!result.reached && full)
+        result.message += ": stopped at " + std::to_string(options_.max_pieces) + " pieces";
+    else if (!result.reached && again)
+        result.message += ": tying the seam sides together still raises " +
+                          std::string(rounds.verifications > 1 ? "pieces" : "a piece") + " over it after " +
+                          std::to_string(rounds.verifications) + " rounds of seams";
+    else if (!result.reached)
+        result.message += ": no seam lowered the strain of the pieces still over it";
+    if (undone_darts_ > 0 && !result.reached)
+        result.message += "; " + std::to_string(undone_darts_) +
+                          " dart(s) taken out again, their sides overlapped once laid flat (a saddle needs a "
+                          "seam there, not a dart)";
+    if (failure.empty()) {
+        final_cut_ = std::move(cut);
+        final_flats_ = std::move(flats);
+    }
+    return true;
+}
+
+std::vector<std::optional<Candidate>> Suggester::candidates_for(const SeamCut& cut, std::size_t worst, double done) {
+    // Candidates for the worst piece: a dart, the splits across each of its axes.
+    const Patch& piece = cut.patches[worst];
+    std::vector<std::optional<Candidate>> candidates;
+    if (options_.darts && !no_darts_.count(fingerprint(piece)) && darts_on(piece) < kMaxDartsPerPiece) {
+        const auto& flat = measure(piece, window(done, done));
+        if (std::isfinite(flat.first)) candidates.push_back(dart_candidate(cut, worst, flat.second));
+    }
+    for (int axis : {2, 1, 0}) candidates.push_back(split_candidate(cut, worst, axis));
+    // Splits through where it strains most: a bent piece (an arm and the side it grows from)
+    // strains at its bend, not at its centroid.
+    if (const auto& flat = measure(piece, window(done, done)); std::isfinite(flat.first))
+        for (int axis : {2, 1}) candidates.push_back(split_candidate(cut, worst, axis, &flat.second));
+    // And along the strained region's own axes, when it is a part of the piece of its own
+    // shape (a tail, a limb).
+    if (const auto& flat = measure(piece, window(done, done)); std::isfinite(flat.first))
+        for (int axis : {0, 2}) candidates.push_back(split_candidate(cut, worst, axis, &flat.second, true));
+    // A piece sent back because it is laid out in a curl that overlaps itself: also the cut
+    // half-way between the two places that land on each other, across the line joining them
+    // (where the curl turns); and no split whose pieces still overlap is taken.
+    const auto sides = crossing_sides_.find(fingerprint(piece));
+    refuse_overlaps_ = sides != crossing_sides_.end();
+    if (refuse_overlaps_) {
+        const auto [from, to] = sides->second;
+        if (norm(to - from) > 2 * edge_)
+            candidates.push_back(section_candidate(cut, worst, 0.5 * (from + to), normalized(to - from)));
+    }
+    return candidates;
+}
+
+void Suggester::cut_worst(SeamCut& cut, const PieceStrains& m, StrainRounds& rounds) {
+    const double target = options_.max_strain;
+    const std::size_t worst = m.worst;
+    const double done = rounds.done;
+    const Patch& piece = cut.patches[worst];
+    const double hi = done + 0.8 * (1 - done) * 0.25;
+    std::vector<std::optional<Candidate>> candidates = candidates_for(cut, worst, done);
+    // The dart when it alone is enough (a dart that only helps would be one more seam to sew
+    // for a piece still over the target), else the better split if it helps. The dart (first,
+    // when there is one) is tried alone, since when it is enough no split is needed; the
+    // splits are tried on every core at once, each cut and measured on its own, and chosen
+    // by index as one after the other would be: the same seams on one core as on two.
+    const std::size_t n = candidates.size();
+    std::vector<double> score(n, kInf);
+    std::vector<SeamCut> trial(n);
+    auto try_candidate = [&](std::size_t k) {
+        if (!candidates[k]) return;
+        const double a = done + (hi - done) * static_cast<double>(k) / static_cast<double>(n);
+        const double b = done + (hi - done) * static_cast<double>(k + 1) / static_cast<double>(n);
+        score[k] = evaluate(*candidates[k], trial[k], a, b);
+    };
+    const bool has_dart = n > 0 && candidates[0] && candidates[0]->dart;
+    if (has_dart) try_candidate(0);
+    const std::size_t first_split = has_dart ? 1 : 0;
+    if (!(has_dart && score[0] <= target))
+        parallel_for(n - first_split, [&](std::size_t j) { try_candidate(first_split + j); }, options_.threads);
+    double split_score = kInf, dart_score = kInf;
+    std::size_t split = n, dart = n;
+    SeamCut split_cut, dart_cut;
+    for (std::size_t k = 0; k < n; ++k) {
+        if (!candidates[k] || !std::isfinite(score[k])) continue;
+        if (candidates[k]->dart) {
+            dart_score = score[k], dart = k, dart_cut = std::move(trial[k]);
+        } else if (score[k] < split_score) {
+            split_score = score[k], split = k, split_cut = std::move(trial[k]);
+        }
+    }
+    std::size_t best = candidates.size();
+    if (dart < candidates.size() && dart_score <= target) {
+        best = dart, cut = std::move(dart_cut);
+    } else if (split < candidates.size() && split_score < m.strain[worst]) {
+        best = split, cut = std::move(split_cut);
+    } else {
+        rounds.stuck.insert(fingerprint(piece));
+        return;
+    }
+    seams_ = std::move(candidates[best]->seams);
+    added(candidates[best]->dart);  // the seam, and its image
+    rounds.done = hi;
+    report(rounds.done);
+}
+
+SuggestSeamsResult Suggester::lower_strain(SeamCut& cut) {
+    StrainRounds rounds;
+    rounds.all_unknown = verify_first_;
+    SuggestSeamsResult result;
+    for (;;) {
+        const PieceStrains m = measure_pieces(cut, rounds);
+        if (m.worst == cut.patches.size() || m.full) {
+            if (verify(cut, m, rounds, result)) break;
+            continue;
+        }
+        cut_worst(cut, m, rounds);
+    }
+    return result;
+}
+
+SuggestSeamsResult Suggester::run() {
+    report(0);
+    SeamCut cut = creases_in();
+    report(0.05);
+    open_to_disks(cut);
+    SuggestSeamsResult result = lower_strain(cut);
+    result.seams = suggest_seams_detail::named_proposals(seams_, n_user_);
     for (char d : is_dart_) result.darts += d;
     report(1);
     return result;
@@ -1154,6 +1222,47 @@ Attempt search_once(const Mesh& mesh, const std::vector<Seam>& existing, const s
 }
 
 }  // namespace
+
+namespace suggest_seams_detail {
+
+struct SeamSearch::Impl {
+    Impl(const Mesh& mesh, const std::vector<Seam>& existing, const SuggestSeamsOptions& options)
+        : progress(options.progress),
+          search(mesh, existing,
+                 options.creases ? crease_seams(mesh, options.crease_angle_deg) : std::vector<Seam>{},
+                 options.symmetric ? find_symmetry_plane(mesh) : std::nullopt, options, &progress) {}
+    Progress progress;
+    Suggester search;
+};
+
+SeamSearch::SeamSearch(const Mesh& mesh, const std::vector<Seam>& existing, const SuggestSeamsOptions& options)
+    : impl_(std::make_unique<Impl>(mesh, existing, options)) {}
+SeamSearch::~SeamSearch() = default;
+SeamCut SeamSearch::creases_in() { return impl_->search.creases_in(); }
+SeamCut& SeamSearch::open_to_disks(SeamCut& cut) {
+    impl_->search.open_to_disks(cut);
+    return cut;
+}
+SuggestSeamsResult SeamSearch::lower_strain(SeamCut& cut) { return impl_->search.lower_strain(cut); }
+const std::vector<Seam>& SeamSearch::seams() const { return impl_->search.seams(); }
+
+std::vector<Seam> named_proposals(const std::vector<Seam>& seams, std::size_t n_user) {
+    std::vector<Seam> named;
+    std::set<std::string> taken;
+    for (std::size_t i = 0; i < n_user; ++i) taken.insert(seams[i].id);
+    std::size_t next = 0;
+    for (std::size_t i = n_user; i < seams.size(); ++i) {
+        Seam s = seams[i];
+        while (taken.count(seam_label(next))) ++next;
+        s.id = seam_label(next++);
+        s.points.clear();
+        s.outline = false;
+        named.push_back(std::move(s));
+    }
+    return named;
+}
+
+}  // namespace suggest_seams_detail
 
 SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& existing, const SuggestSeamsOptions& options) {
     const Progress* progress = &options.progress;
