@@ -3,6 +3,7 @@
 #include <QPainter>
 
 #include <cmath>
+#include <numbers>
 
 #include "app/editor.h"
 #include "app/view_math.h"
@@ -15,7 +16,7 @@ namespace easytoy {
 namespace {
 constexpr double kHandlePx = 7, kRotateOffsetPx = 26;
 
-double angle_of(QPointF d) { return std::atan2(-d.y(), d.x()) * 180 / M_PI; }  // widget y runs down
+double angle_of(QPointF d) { return std::atan2(-d.y(), d.x()) * 180 / std::numbers::pi; }  // widget y runs down
 }  // namespace
 
 QString SelectTool::hint() const {

@@ -1,6 +1,7 @@
 #include "core/ops/deform_normals.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "core/util/angle.h"
 #include "core/util/parallel.h"
@@ -92,8 +93,7 @@ void NormalPatch::update(const Mesh& mesh, std::vector<Vec3>& normals) const {
         const std::span<const double> twice_area = cosine.subspan(2 * nf + begin, m);
         corner_angles(twice_area, cosine.subspan(begin, m), angle.subspan(begin, m));
         corner_angles(twice_area, cosine.subspan(nf + begin, m), angle.subspan(nf + begin, m));
-        constexpr double kPi = 3.14159265358979323846;
-        for (std::size_t k = begin; k < end; ++k) angle_[2 * nf + k] = kPi - angle_[k] - angle_[nf + k];
+        for (std::size_t k = begin; k < end; ++k) angle_[2 * nf + k] = std::numbers::pi - angle_[k] - angle_[nf + k];
     });
     // Phase 2: each vertex sums its corners (each vertex writes only its own normal).
     parallel_ranges(vertices_.size(), kMinChunk, [&](std::size_t begin, std::size_t end) {

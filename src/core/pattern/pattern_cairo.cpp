@@ -3,6 +3,8 @@
 
 #include <cairo.h>
 
+#include <numbers>
+
 #include "core/pattern/guide_ink.h"
 
 namespace easytoy {
@@ -114,7 +116,7 @@ void draw_sheet(cairo_t* cr, const Sheet& sheet) {
                 for (Vec2 end : {g.points.front(), g.points.back()}) {
                     const Vec2 q = to(end);
                     cairo_new_sub_path(cr);
-                    cairo_arc(cr, q.x, q.y, 0.6, 0, 6.283185307179586);
+                    cairo_arc(cr, q.x, q.y, 0.6, 0, 2 * std::numbers::pi);
                     cairo_fill(cr);
                 }
         }

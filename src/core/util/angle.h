@@ -2,6 +2,7 @@
 // without a call to the C library: the hot loop of the vertex normals (three angles a face)
 // spends most of its time in atan2.
 #pragma once
+#include <numbers>
 #include <span>
 
 namespace easytoy {
@@ -11,9 +12,10 @@ namespace easytoy {
 //! atan after reducing the ratio to |r| ≤ 0.66, within 2 ulp of std::atan2 (tests/core/angle_test);
 //! no branches, so loops over it vectorise. 0 when x = y = 0 (std::atan2 gives 0 or π).
 inline double corner_angle(double y, double x) {
-    constexpr double kPi = 3.14159265358979323846, kPiLo = 1.2246467991473531772e-16;  // π = kPi + kPiLo
-    constexpr double kHalfPi = 1.57079632679489661923, kHalfPiLo = 6.123233995736765886130e-17;
-    constexpr double kQuarterPi = 0.78539816339744830962, kQuarterPiLo = 3.061616997868382943065e-17;
+    // std::numbers::pi is the double nearest π; the *Lo terms are what it leaves out.
+    constexpr double kPi = std::numbers::pi, kPiLo = 1.2246467991473531772e-16;  // π = kPi + kPiLo
+    constexpr double kHalfPi = std::numbers::pi / 2, kHalfPiLo = 6.123233995736765886130e-17;
+    constexpr double kQuarterPi = std::numbers::pi / 4, kQuarterPiLo = 3.061616997868382943065e-17;
     const double ax = x < 0 ? -x : x;
     const double lo = ax < y ? ax : y, hi = ax < y ? y : ax;
     // atan(lo/hi) ∈ [0, π/4]: directly below 0.66, else π/4 + atan((lo − hi)/(lo + hi)) (lo − hi
