@@ -743,9 +743,12 @@ struct Flattener {
             // step shortened so that it does not fold again.
             out.iterations += arap(uv, 0.95, 0.99, true);
         }
-        if (opt.remove_overlaps)
-            out.overlap_iterations = remove_overlaps(p, loop, uv, {springs, spring_len, opt.keep_seam_lengths ? spring_w : 0.0},
-                                                     {.margin_mm = opt.overlap_margin_mm}, progress, 0.99, 0.995).iterations;
+        if (opt.remove_overlaps) {
+            OverlapOptions overlap{.margin_mm = opt.overlap_margin_mm};
+            overlap.progress = [this](double f) { return !(progress && *progress) || (*progress)(0.99 + 0.005 * f); };
+            out.overlap_iterations =
+                remove_overlaps(p, loop, uv, {springs, spring_len, opt.keep_seam_lengths ? spring_w : 0.0}, overlap).iterations;
+        }
         if (opt.spread_peaks) out.iterations += spread_peaks(uv);
         open_slivers(uv);
         out.uv = std::move(uv);

@@ -266,8 +266,7 @@ bool outline_overlaps(std::span<const std::uint32_t> loop, const std::vector<Vec
 }
 
 OverlapResult remove_overlaps(const Patch& p, std::span<const std::uint32_t> loop, std::vector<Vec2>& uv,
-                              const BoundarySprings& springs, const OverlapOptions& o,
-                              const Progress* progress, double f0, double f1) {
+                              const BoundarySprings& springs, const OverlapOptions& o) {
     const std::size_t n = p.positions.size(), b = loop.size();
     const std::string where = "remove_overlaps: patch " + std::to_string(p.index);
     if (uv.size() != n)
@@ -319,7 +318,7 @@ OverlapResult remove_overlaps(const Patch& p, std::span<const std::uint32_t> loo
     std::vector<Vec2> clean;  // the last layout without overlap, once there is one
     int since_clean = 0;
     for (int it = 0; it < o.max_iterations; ++it) {
-        if (progress && *progress && !(*progress)(f0 + (f1 - f0) * (it + 1) / std::max(1, o.max_iterations)))
+        if (o.progress && !o.progress(static_cast<double>(it + 1) / std::max(1, o.max_iterations)))
             throw OperationCancelled();
         if (!c.overlap()) {
             clean = uv;

@@ -30,8 +30,8 @@
 //    without one, the last fold-free layout is returned and `resolved` is false (flatten then
 //    reports boundary_overlaps). A layout whose outline does not cross itself at the start is
 //    returned untouched (iterations 0): well-behaved pieces pay only the O(B) grid check.
-//  - `progress` (may be null) is called with f0..f1 and throws OperationCancelled when it
-//    returns false.
+//  - `options.progress` is called with the fraction of max_iterations done, 0..1; when it
+//    returns false, remove_overlaps throws OperationCancelled.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -49,6 +49,8 @@ struct OverlapOptions {
     //! the interior and fold triangles (on the spiral test: 50 folds, 3–5 resolve in ~35 steps).
     double weight = 3;
     int max_iterations = 400;
+    //! Called with the fraction done; false cancels (OperationCancelled).
+    Progress progress = {};
 };
 
 //! flatten's boundary springs: edges[k] (along the loop) pulled toward length[k] with `weight`
@@ -67,8 +69,7 @@ struct OverlapResult {
 
 //! See the contract above. Throws InvalidInput if uv or loop do not fit the patch.
 OverlapResult remove_overlaps(const Patch& patch, std::span<const std::uint32_t> loop, std::vector<Vec2>& uv,
-                              const BoundarySprings& springs, const OverlapOptions& options = {},
-                              const Progress* progress = nullptr, double f0 = 0, double f1 = 1);
+                              const BoundarySprings& springs, const OverlapOptions& options = {});
 
 //! Whether two segments of the outline (not sharing a vertex) cross, through the same grid:
 //! O(B) for an outline that does not fold much. A fold-free disk whose outline does not cross
