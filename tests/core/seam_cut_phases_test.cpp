@@ -16,14 +16,6 @@ namespace {
 
 using namespace seam_cut_detail;
 
-Seam ring_at(const MeshPicker& picker, double lat_deg, const std::string& id, int n = 24) {
-    Seam s;
-    s.id = id;
-    s.closed = true;
-    for (int k = 0; k < n; ++k) s.path.push_back(sphere_anchor(picker, lat_deg, 360.0 * k / n + 7.3));
-    return s;
-}
-
 TEST(SeamCutPhases, InputFacesAreNumberedInOrderAndBadSeamsRefused) {
     const MeshPicker picker(sphere());
     const InputFaces faces = checked_input(sphere(), {equator(picker)});
@@ -112,7 +104,7 @@ TEST(SeamCutPhases, MergeSliversJoinsASmallCapToItsNeighbour) {
     Seam down;
     down.id = std::string("M");
     for (double lat : {80.0, 60.0, 30.0, 0.0}) down.path.push_back(sphere_anchor(picker, lat, 7.3));
-    const std::vector<Seam> seams{equator(picker), ring_at(picker, 80, "C"), down};
+    const std::vector<Seam> seams{equator(picker), ring(picker, 80, "C"), down};
     const InputFaces faces = checked_input(sphere(), seams);
     CutMesh cut(sphere());
     auto chains = trace_seams(cut, seams, anchor_vertices(cut, seams, faces));

@@ -292,14 +292,6 @@ TEST(SeamCut, AnchorsOnTwoSeparatePartsCannotBeJoined) {
 namespace easytoy::test {
 namespace {
 
-Seam ring(const MeshPicker& picker, double lat_deg, const std::string& id, int n = 24) {
-    Seam s;
-    s.id = id;
-    s.closed = true;
-    for (int k = 0; k < n; ++k) s.path.push_back(sphere_anchor(picker, lat_deg, 360.0 * k / n + 7.3));
-    return s;
-}
-
 // A seam that passes close to the mesh's vertices splits the edges beside them into short
 // pieces, and the sliver triangles beside those became the flat pieces' worst edges (thousands of
 // % on the corpus). Rings at several latitudes meet the sphere's vertices at every distance from

@@ -81,6 +81,16 @@ inline SurfaceAnchor sphere_anchor(const MeshPicker& picker, double lat_deg, dou
     return ray_anchor(picker, 2 * R * d, -d, d);
 }
 
+// A closed ring of `n` anchors at latitude `lat_deg`, starting at longitude 7.3° (off the
+// sphere's own meridians).
+inline Seam ring(const MeshPicker& picker, double lat_deg, const std::string& id, int n = 24) {
+    Seam s;
+    s.id = id;
+    s.closed = true;
+    for (int k = 0; k < n; ++k) s.path.push_back(sphere_anchor(picker, lat_deg, 360.0 * k / n + 7.3));
+    return s;
+}
+
 inline Seam equator(const MeshPicker& picker, int n = 12) {
     Seam s;
     s.id = std::string("E");
