@@ -127,4 +127,30 @@ inline std::vector<PaintLayer> toy_paint(const Mesh& m, double radius, int curve
     return layers;
 }
 
+// The paint tests' colours and painted sphere (radius 50 mm, edge 3 mm).
+inline const Color kRed{220, 30, 30}, kBlue{20, 40, 200}, kBase{240, 230, 210}, kBlack{10, 10, 10};
+
+inline const Mesh& sphere50() {
+    static const Mesh m = sphere(50, 3);
+    return m;
+}
+
+// A painted sphere: a cap fill on top, two curves on the front and a stroke on the right.
+inline std::vector<PaintLayer> sphere_paint(const Mesh& m) {
+    std::vector<PaintLayer> layers;
+    layers.push_back(fill_layer(m, camera(ViewPreset::Top), circle({0, 0}, 30), kBlue, "cap"));
+    layers.push_back(curve_layer(m, camera(ViewPreset::Front), {{-30, -10}, {-10, 10}, {10, -10}, {30, 10}}, 4, kRed, "c1"));
+    layers.push_back(curve_layer(m, camera(ViewPreset::Front), {{-20, -30}, {-7, -20}, {7, -20}, {20, -30}}, 2, kBlack, "c2"));
+    PaintLayer s;
+    s.id = "s1";
+    s.kind = PaintKind::Stroke;
+    s.color = kBlack;
+    s.width_mm = 3;
+    s.points = {{-20, 5}, {0, 8}, {20, 5}};
+    s.view = camera(ViewPreset::Right);
+    rebuild_path(s, m, Affine{}, 1.0);
+    layers.push_back(s);
+    return layers;
+}
+
 }  // namespace easytoy::test
