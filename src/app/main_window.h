@@ -3,7 +3,8 @@
 // and the status bar with the active tool's hint.
 //
 // The class is split over seven files, each building one part of the window:
-//   main_window.cpp           construction, files (new, open, save, import, export), drops,
+//   main_window.cpp           construction, the dock layout (saved, reset, fitted to the
+//                             screen), files (new, open, save, import, export), drops,
 //                             reference images, errors, the title and the undo/redo actions
 //   main_window_actions.cpp   every tool (registered with the ToolManager, tools/tool_manager.h),
 //                             the view and object actions, and the toolbars
