@@ -14,6 +14,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/pattern/arap_rest.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
@@ -219,38 +220,6 @@ private:
     Grid seg_, tri_;
 };
 
-// Per triangle: rest edge vectors in a local frame (edge k from t[k+1] to t[k+2]) and the
-// cotangent weights of the edges, as in flatten.cpp (the same ARAP energy).
-struct Rest {
-    double x[3][2];
-    double w[3];
-};
-
-std::vector<Rest> rest_shapes(const Patch& p) {
-    std::vector<Rest> out(p.triangles.size());
-    for (std::size_t f = 0; f < p.triangles.size(); ++f) {
-        const auto& t = p.triangles[f];
-        const Vec3 a = p.positions[t[0]], b = p.positions[t[1]], c = p.positions[t[2]];
-        const Vec3 e1 = normalized(b - a), nrm = cross(b - a, c - a);
-        const Vec3 e2 = normalized(cross(normalized(nrm), e1));
-        const double q[3][2] = {{0, 0}, {norm(b - a), 0}, {dot(c - a, e1), dot(c - a, e2)}};
-        Rest& r = out[f];
-        for (int k = 0; k < 3; ++k) {
-            const int i = (k + 1) % 3, j = (k + 2) % 3;
-            r.x[k][0] = q[j][0] - q[i][0];
-            r.x[k][1] = q[j][1] - q[i][1];
-        }
-        const double area2 = norm(nrm);
-        const double scale = dot(b - a, b - a) + dot(c - a, c - a) + dot(c - b, c - b);
-        for (int k = 0; k < 3; ++k) {
-            const double* u = r.x[(k + 2) % 3];
-            const double* v = r.x[(k + 1) % 3];
-            r.w[k] = area2 > 1e-12 * scale ? -0.5 * (u[0] * v[0] + u[1] * v[1]) / area2 : 0.0;
-        }
-    }
-    return out;
-}
-
 bool fold_free(const Patch& p, const std::vector<Vec2>& uv) {
     for (const auto& t : p.triangles)
         if (!(cross(uv[t[1]] - uv[t[0]], uv[t[2]] - uv[t[0]]) > 0)) return false;
@@ -284,7 +253,7 @@ OverlapResult remove_overlaps(const Patch& p, std::span<const std::uint32_t> loo
     Contacts c = detector.detect(uv);
     if (!c.overlap()) return result;
 
-    const std::vector<Rest> rest = rest_shapes(p);
+    const std::vector<RestTriangle> rest = rest_shapes(p);
     constexpr double kEdge = 0.29;  // ARAP stiffness of a well-shaped triangle's edge, ½·cot 60°
     const double wc = o.weight * kEdge;
     std::vector<Eigen::Triplet<double>> base;
@@ -332,7 +301,7 @@ OverlapResult remove_overlaps(const Patch& p, std::span<const std::uint32_t> loo
         rhs.setZero();
         for (std::size_t f = 0; f < p.triangles.size(); ++f) {
             const auto& t = p.triangles[f];
-            const Rest& r = rest[f];
+            const RestTriangle& r = rest[f];
             double a = 0, bb = 0, cc = 0, d = 0;
             for (int k = 0; k < 3; ++k) {
                 const Vec2 u = uv[t[(k + 2) % 3]] - uv[t[(k + 1) % 3]];
