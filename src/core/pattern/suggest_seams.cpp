@@ -262,6 +262,11 @@ private:
     //! Step 4: the pieces flattened by flatten_patches; true when the search ends there (`result`
     //! filled, final_cut() and final_flats() set), false when pieces go back to step 3.
     bool verify(SeamCut& cut, const PieceStrains& m, StrainRounds& rounds, SuggestSeamsResult& result);
+    //! Step 4's message: the pieces and the worst strain against the target, then why the target
+    //! was missed (the flattening failed, a piece strains far more than plain ARAP said,
+    //! max_pieces, the rounds of verification used up, no seam helped) and the darts taken out.
+    std::string summary(const SuggestSeamsResult& result, const std::string& failure, int blown, bool full, bool again,
+                        int verifications) const;
     //! Step 3's candidates for piece `worst`: a dart, the splits across its axes, through its
     //! strain and along the strained region's axes, and for a piece whose outline crossed, the cut
     //! between the two places that land on each other.
@@ -922,6 +927,29 @@ Suggester::PieceStrains Suggester::measure_pieces(const SeamCut& cut, StrainRoun
     return m;
 }
 
+std::string Suggester::summary(const SuggestSeamsResult& result, const std::string& failure, int blown, bool full,
+                               bool again, int verifications) const {
+    std::string message = std::to_string(result.pieces) + " pieces, worst mean strain " + percent(result.worst_strain) +
+                          " (target " + percent(options_.max_strain) + ")";
+    if (!failure.empty()) message += "; flattening failed: " + failure;
+    else if (blown > 0)
+        message += "; flatten_patches strains " + std::to_string(blown) +
+                   " piece(s) far more than plain ARAP does (a flattening problem, not the seams)";
+    else if (!result.reached && full)
+        message += ": stopped at " + std::to_string(options_.max_pieces) + " pieces";
+    else if (!result.reached && again)
+        message += ": tying the seam sides together still raises " +
+                   std::string(verifications > 1 ? "pieces" : "a piece") + " over it after " +
+                   std::to_string(verifications) + " rounds of seams";
+    else if (!result.reached)
+        message += ": no seam lowered the strain of the pieces still over it";
+    if (undone_darts_ > 0 && !result.reached)
+        message += "; " + std::to_string(undone_darts_) +
+                   " dart(s) taken out again, their sides overlapped once laid flat (a saddle needs a "
+                   "seam there, not a dart)";
+    return message;
+}
+
 bool Suggester::verify(SeamCut& cut, const PieceStrains& m, StrainRounds& rounds, SuggestSeamsResult& result) {
     const double target = options_.max_strain;
     const std::vector<double>& strain = m.strain;
@@ -991,24 +1019,7 @@ bool Suggester::verify(SeamCut& cut, const PieceStrains& m, StrainRounds& rounds
     result.pieces = static_cast<int>(cut.patches.size());
     result.worst_strain = *std::max_element(result.piece_strain.begin(), result.piece_strain.end());
     result.reached = result.worst_strain <= target && failure.empty();
-    result.message = std::to_string(result.pieces) + " pieces, worst mean strain " + percent(result.worst_strain) +
-                     " (target " + percent(target) + ")";
-    if (!failure.empty()) result.message += "; flattening failed: " + failure;
-    else if (blown > 0)
-        result.message += "; flatten_patches strains " + std::to_string(blown) +
-                          " piece(s) far more than plain ARAP does (a flattening problem, not the seams)";
-    else if (!result.reached && full)
-        result.message += ": stopped at " + std::to_string(options_.max_pieces) + " pieces";
-    else if (!result.reached && again)
-        result.message += ": tying the seam sides together still raises " +
-                          std::string(rounds.verifications > 1 ? "pieces" : "a piece") + " over it after " +
-                          std::to_string(rounds.verifications) + " rounds of seams";
-    else if (!result.reached)
-        result.message += ": no seam lowered the strain of the pieces still over it";
-    if (undone_darts_ > 0 && !result.reached)
-        result.message += "; " + std::to_string(undone_darts_) +
-                          " dart(s) taken out again, their sides overlapped once laid flat (a saddle needs a "
-                          "seam there, not a dart)";
+    result.message = summary(result, failure, blown, full, again, rounds.verifications);
     if (failure.empty()) {
         final_cut_ = std::move(cut);
         final_flats_ = std::move(flats);
