@@ -1,6 +1,7 @@
 // src/core/pattern/crease_seams.cpp — see crease_seams.h.
 #include "core/pattern/crease_seams.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -10,7 +11,7 @@
 
 namespace easytoy {
 
-std::vector<Seam> crease_seams(const Mesh& mesh, double min_angle_deg, int min_edges) {
+std::vector<Seam> crease_seams(const Mesh& mesh, double min_angle_deg, int min_edges, const CreaseLimits& limits) {
     const MeshArrays m = to_arrays(mesh);
     const std::vector<std::uint32_t> opp = opposite_halfedges(m);  // throws naming an open edge
     const std::size_t nf = m.tri.size(), nv = m.pos.size();
@@ -42,15 +43,60 @@ std::vector<Seam> crease_seams(const Mesh& mesh, double min_angle_deg, int min_e
     };
     // Prune dangling chains: a vertex with one crease edge is the end of a slit.
     std::vector<std::uint32_t> stack;
-    for (std::uint32_t v = 0; v < nv; ++v)
-        if (adj[v].size() == 1) stack.push_back(v);
-    while (!stack.empty()) {
-        const std::uint32_t v = stack.back();
-        stack.pop_back();
-        if (adj[v].size() != 1) continue;
-        const std::uint32_t w = adj[v][0];
-        unlink(v, w);
-        if (adj[w].size() == 1) stack.push_back(w);
+    auto prune_dangling = [&] {
+        for (std::uint32_t v = 0; v < nv; ++v)
+            if (adj[v].size() == 1) stack.push_back(v);
+        while (!stack.empty()) {
+            const std::uint32_t v = stack.back();
+            stack.pop_back();
+            if (adj[v].size() != 1) continue;
+            const std::uint32_t w = adj[v][0];
+            unlink(v, w);
+            if (adj[w].size() == 1) stack.push_back(w);
+        }
+    };
+    prune_dangling();
+    // Uncrease the rims of regions too small to be pieces of their own (a claw's tip).
+    auto is_crease = [&](std::uint32_t h) {
+        const auto& around = adj[src(h)];
+        return std::find(around.begin(), around.end(), dst(h)) != around.end();
+    };
+    std::vector<double> face_area(nf);
+    double total_area = 0;
+    for (std::size_t f = 0; f < nf; ++f) {
+        const auto& t = m.tri[f];
+        total_area += face_area[f] = 0.5 * norm(cross(m.pos[t[1]] - m.pos[t[0]], m.pos[t[2]] - m.pos[t[0]]));
+    }
+    const double min_region = std::min(std::max(limits.min_region_mm2, limits.min_region_fraction * total_area),
+                                       0.1 * total_area);
+    for (int round = 0; round < 16; ++round) {
+        std::vector<int> region(nf, -1);
+        std::vector<double> region_area;
+        for (std::uint32_t f0 = 0; f0 < nf; ++f0) {
+            if (region[f0] >= 0) continue;
+            const int id = static_cast<int>(region_area.size());
+            double a = 0;
+            region[f0] = id;
+            stack = {f0};
+            while (!stack.empty()) {
+                const std::uint32_t f = stack.back();
+                stack.pop_back();
+                a += face_area[f];
+                for (std::uint32_t h = 3 * f; h < 3 * f + 3; ++h)
+                    if (const std::uint32_t g = opp[h] / 3; region[g] < 0 && !is_crease(h)) region[g] = id, stack.push_back(g);
+            }
+            region_area.push_back(a);
+        }
+        bool changed = false;
+        for (std::uint32_t h = 0; h < 3 * nf; ++h) {
+            const int r = region[h / 3];
+            if (region_area[static_cast<std::size_t>(r)] < min_region && region[opp[h] / 3] != r && is_crease(h)) {
+                unlink(src(h), dst(h));
+                changed = true;
+            }
+        }
+        if (!changed) break;
+        prune_dangling();
     }
     // Drop small connected parts of the network.
     std::vector<int> part(nv, -1);

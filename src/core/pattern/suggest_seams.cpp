@@ -36,6 +36,7 @@
 #include "core/pattern/seam_carry.h"
 #include "core/pattern/layout_check.h"
 #include "core/pattern/seam_cut.h"
+#include "core/pattern/squashed_parts.h"
 #include "core/pattern/suggest_cut.h"
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
@@ -304,6 +305,10 @@ private:
     //! The longest border-to-border arc of the section of piece `piece` by the plane through
     //! `origin` normal to `normal` (and its mirror image).
     std::optional<Candidate> section_candidate(const SeamCut& cut, std::size_t piece, Vec3 origin, Vec3 normal) const;
+    std::optional<Candidate> section_candidate(const SeamCut& cut, std::size_t piece, Vec3 origin, Vec3 normal,
+                                               Vec3 through) const;
+    std::vector<std::optional<Candidate>> fold_candidates(const SeamCut& cut, std::size_t piece,
+                                                          const FlatPatch& flat) const;
     // Symmetry: on a mirror-symmetric object (SuggestSeamsOptions::symmetric) every proposal comes
     // with its mirror image, so mirrored pieces stay twins.
     //! The piece the plane maps piece `i` onto (i itself when it halves it); -1 with no plane, or
@@ -576,15 +581,57 @@ std::optional<Candidate> Suggester::split_candidate(const SeamCut& cut, std::siz
 
 std::optional<Candidate> Suggester::section_candidate(const SeamCut& cut, std::size_t piece, Vec3 origin,
                                                       Vec3 normal) const {
+    return section_candidate(cut, piece, origin, normal, Vec3{kInf, kInf, kInf});
+}
+
+// The border-to-border arc of the piece's section by the plane (origin, normal): the longest one,
+// or, when `through` is finite, the one that passes nearest to it.
+std::optional<Candidate> Suggester::section_candidate(const SeamCut& cut, std::size_t piece, Vec3 origin,
+                                                      Vec3 normal, Vec3 through) const {
     const Patch& p = cut.patches[piece];
     const SectionCurve* best = nullptr;
     const auto curves = plane_section(p, origin, normal);
-    for (const SectionCurve& c : curves)
-        if (!c.closed && c.end_seam[0] >= 0 && c.end_seam[1] >= 0 && (!best || c.length > best->length)) best = &c;
+    const bool nearest = std::isfinite(through.x);
+    auto distance = [&](const SectionCurve& c) {
+        double d = kInf;
+        for (const SectionPoint& q : c.points) d = std::min(d, norm(q.position - through));
+        return d;
+    };
+    double best_d = kInf;
+    for (const SectionCurve& c : curves) {
+        if (c.closed || c.end_seam[0] < 0 || c.end_seam[1] < 0) continue;
+        if (nearest) {
+            if (const double d = distance(c); d < best_d) best_d = d, best = &c;
+        } else if (!best || c.length > best->length) {
+            best = &c;
+        }
+    }
     if (!best) return std::nullopt;
     auto c = from_points(cut, p, best->points, false, best->end_seam, seams_);
     if (c) return with_mirrored_section(cut, std::move(*c), *best, origin, normal, piece);
     return c;
+}
+
+// A piece laid flat with a part of it squashed to nothing (pattern/squashed_parts: a limb or a
+// finger that is a closed sock inside the piece): the cut along that part's length, through it.
+// For each of the two largest squashed parts, if at least kMinSquashedShare of the piece: the
+// sections by the two planes through its centroid that contain its longest axis, the arc of each
+// that passes nearest to that centroid.
+std::vector<std::optional<Candidate>> Suggester::fold_candidates(const SeamCut& cut, std::size_t piece,
+                                                                 const FlatPatch& flat) const {
+    constexpr double kMinSquashedShare = 0.01;
+    const Patch& p = cut.patches[piece];
+    std::vector<std::optional<Candidate>> out;
+    if (flat.uv.size() != p.positions.size()) return out;
+    const std::vector<SquashedPart> parts = squashed_parts(p, flat.uv);
+    for (std::size_t k = 0; k < parts.size() && k < 2; ++k) {
+        if (parts[k].area_mm2 < kMinSquashedShare * patch_area(p)) break;
+        std::vector<double> weight(p.triangles.size(), 0.0);
+        for (std::uint32_t t : parts[k].triangles) weight[t] = 1.0;
+        const Frame f = principal_frame(p, &weight);
+        for (std::size_t axis : {0u, 1u}) out.push_back(section_candidate(cut, piece, f.centroid, f.axis[axis], f.centroid));
+    }
+    return out;
 }
 
 int Suggester::mirror_piece(const SeamCut& cut, std::size_t i) const {
@@ -1065,7 +1112,8 @@ void Suggester::cut_worst(SeamCut& cut, const PieceStrains& m, StrainRounds& rou
     const double hi = done + 0.8 * (1 - done) * 0.25;
     std::vector<std::optional<Candidate>> candidates = candidates_for(cut, worst, done);
     // The dart when it alone is enough (a dart that only helps would be one more seam to sew
-    // for a piece still over the target), else the better split if it helps. The dart (first,
+    // for a piece still over the target), else the better split if it helps, else the dart if
+    // it helps (rather than leaving the piece as it is). The dart (first,
     // when there is one) is tried alone, since when it is enough no split is needed; the
     // splits are tried on every core at once, each cut and measured on its own, and chosen
     // by index as one after the other would be: the same seams on one core as on two.
@@ -1094,11 +1142,32 @@ void Suggester::cut_worst(SeamCut& cut, const PieceStrains& m, StrainRounds& rou
             split_score = score[k], split = k, split_cut = std::move(trial[k]);
         }
     }
+    // When neither is enough: the cuts through a part that could not be laid flat at all (a
+    // sock: see fold_candidates), also on every core at once, the best if it helps; else the
+    // dart if it helps, and the next darts or splits go on from there. Only then, so that a
+    // piece the splits lower is cut as before.
+    if (!(dart < n && dart_score <= target) && !(split < n && split_score < m.strain[worst])) {
+        const auto& flat = measure(piece, window(done, done));
+        if (std::isfinite(flat.first))
+            for (auto& c : fold_candidates(cut, worst, flat.second)) candidates.push_back(std::move(c));
+        const std::size_t folds = candidates.size() - n;
+        score.resize(candidates.size(), kInf);
+        trial.resize(candidates.size());
+        parallel_for(folds, [&](std::size_t j) {
+            if (!candidates[n + j]) return;
+            score[n + j] = evaluate(*candidates[n + j], trial[n + j], hi, hi);
+        }, options_.threads);
+        for (std::size_t k = n; k < candidates.size(); ++k)
+            if (candidates[k] && std::isfinite(score[k]) && score[k] < split_score)
+                split_score = score[k], split = k, split_cut = std::move(trial[k]);
+    }
     std::size_t best = candidates.size();
     if (dart < candidates.size() && dart_score <= target) {
         best = dart, cut = std::move(dart_cut);
     } else if (split < candidates.size() && split_score < m.strain[worst]) {
         best = split, cut = std::move(split_cut);
+    } else if (dart < candidates.size() && dart_score < m.strain[worst]) {
+        best = dart, cut = std::move(dart_cut);
     } else {
         rounds.stuck.insert(fingerprint(piece));
         return;

@@ -24,6 +24,12 @@
 //     where it is longest, and a long piece is what strains (the strain of a piece of a surface
 //     of curvature K and width w grows like K·w²: gores of a sphere halve their strain every time
 //     their width is divided by √2), and they come out as smooth, straight-looking seams.
+//     When neither the dart alone nor a split is enough, a piece with a part that could not be
+//     laid flat at all (pattern/squashed_parts: a limb or a finger that is a closed sock inside
+//     it, folded and collapsed by the flattening) gets the cuts along that part's length, through
+//     it; and when none of those helps either but the dart does, the dart is taken (a hand whose
+//     fingers are socks: 31 % → 13 %), and the next darts or splits go on from there. The
+//     imported dinosaur: its side pieces at 58 % with limbs and fingers collapsed, 3.6 % after.
 //     A piece whose candidates all fail (cannot be cut or do not lower its strain) is left as it
 //     is and reported.
 //     A piece bordering 3 of the search's darts gets splits only (the bunny's feet had a dozen).
