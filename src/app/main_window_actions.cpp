@@ -260,8 +260,9 @@ void MainWindow::build_view_actions() {
                         tr("Take this view's drawing away (undo brings it back)")),
             &QAction::triggered, this, [this] { editor_->run_step({{"op", "background"}, {"remove", true}}); });
 
-    QAction* overlay = make_action("debug_overlay", tr("Debug overlay"), "", {Qt::Key_F12},
-                                   tr("Frame time and triangle count over the view"));
+    QAction* overlay = make_action("debug_overlay", tr("Frame times"), "", {Qt::Key_F12},
+                                   tr("The last frame's time, the mean and max of the last 30, and the time between "
+                                      "frames, in the view's corner"));
     overlay->setCheckable(true);
     connect(overlay, &QAction::toggled, viewport_, &Viewport::set_overlay_visible);
 }

@@ -228,7 +228,9 @@ void MainWindow::show_help() {
         "<b>Edit</b><p>Undo Ctrl+Z, Redo Ctrl+Shift+Z or Ctrl+Y: every edit can be undone.</p>"
         "<b>Files</b><p>Ctrl+N new, Ctrl+O open, Ctrl+S save (.etoy), Ctrl+I import mesh, Ctrl+E export "
         "(GLB, OBJ, STL, PLY). Drop a project, mesh or image on the window to open or import it.</p>"
-        "<p>F12 shows the debug overlay (frame time, triangles).</p>")
+        "<p>F12 shows the frame times in the view's top-right corner: the last frame, and the mean and max of "
+        "the last 30 (drawing, uploading meshes, and the time between two frames), with the triangles "
+        "drawn.</p>")
                      .arg(percent_text(editor_->doc().pattern_settings().max_strain)));
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &box);
     connect(buttons, &QDialogButtonBox::rejected, &box, &QDialog::reject);

@@ -194,6 +194,7 @@ void Renderer::upload(GpuMesh& gpu, const Mesh& mesh) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ebo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(soup.triangles.size() * 3 * sizeof(std::uint32_t)),
                  soup.triangles.data(), GL_STATIC_DRAW);
+    upload_bytes_ += data.size() * sizeof(float) + soup.triangles.size() * 3 * sizeof(std::uint32_t);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
     glEnableVertexAttribArray(1);
@@ -235,6 +236,7 @@ void Renderer::upload_painted(GpuMesh& gpu, const Mesh& mesh) {
     glBindVertexArray(gpu.vao);
     glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    upload_bytes_ += data.size() * sizeof(float);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
     glEnableVertexAttribArray(1);
@@ -532,7 +534,9 @@ void Renderer::draw_objects(const Document& doc, const RenderState& s, const QMa
 
 void Renderer::render(const Document& doc, const RenderState& s) {
     triangles_drawn_ = 0;
+    const auto started = std::chrono::steady_clock::now();
     sync_meshes(doc, s);
+    last_upload_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
     sync_background(doc);
     glViewport(0, 0, s.width_px, s.height_px);
     glClearColor(0.87f, 0.89f, 0.92f, 1.f);

@@ -66,6 +66,10 @@ public:
     std::size_t triangles_drawn() const { return triangles_drawn_; }
     //! Mesh uploads since start: stays put while the scene only moves (checked by the tests).
     std::size_t uploads() const { return uploads_; }
+    //! Bytes of vertex and index data handed to OpenGL for meshes since start.
+    std::size_t upload_bytes() const { return upload_bytes_; }
+    //! What bringing the meshes up to date took in the last render(), CPU work included (ms).
+    double last_upload_ms() const { return last_upload_ms_; }
 
     //! The world → clip matrix of the camera for a framebuffer of the given aspect (w / h).
     static QMatrix4x4 view_projection(const Camera& camera, double aspect, double depth_range_mm);
@@ -116,7 +120,8 @@ private:
     std::vector<GpuImage> images_;  //!< one per Document::backgrounds(), in its order
     bool background_dirty_ = true;
     bool initialized_ = false;
-    std::size_t triangles_drawn_ = 0, uploads_ = 0;
+    std::size_t triangles_drawn_ = 0, uploads_ = 0, upload_bytes_ = 0;
+    double last_upload_ms_ = 0;
     std::size_t paint_bakes_ = 0, paint_updates_ = 0;
     double last_paint_ms_ = 0;
 

@@ -73,6 +73,11 @@ void Viewport::paintGL() {
     }
     QElapsedTimer timer;
     timer.start();
+    double interval_ms = -1;
+    if (overlay_) {
+        if (frame_clock_.isValid()) interval_ms = double(frame_clock_.nsecsElapsed()) / 1e6;
+        frame_clock_.start();
+    }
     state_.camera = editor_.doc().camera();
     state_.selected = editor_.selected();
     state_.width_px = std::max(1, int(std::lround(width() * devicePixelRatioF())));
@@ -110,8 +115,40 @@ void Viewport::paintGL() {
     if (overlay_) {
         // Wait for the GPU so the overlay shows the real cost of the frame, not just submission.
         context()->functions()->glFinish();
-        last_frame_ms_ = double(timer.nsecsElapsed()) / 1e6;
-        draw_overlay(last_frame_ms_);
+        record_frame(double(timer.nsecsElapsed()) / 1e6, renderer_.last_upload_ms(), interval_ms);
+        QPainter p(this);
+        draw_overlay(p);
+    }
+}
+
+namespace {
+// Appends `value` to a window of at most `size` samples; gives its mean and max.
+void push_sample(std::vector<double>& window, double value, std::size_t size, double& mean, double& max) {
+    if (window.size() == size) window.erase(window.begin());
+    window.push_back(value);
+    double sum = 0;
+    max = 0;
+    for (double x : window) {
+        sum += x;
+        max = std::max(max, x);
+    }
+    mean = sum / double(window.size());
+}
+}  // namespace
+
+void Viewport::record_frame(double frame_ms, double upload_ms, double interval_ms) {
+    FrameTimes& t = frame_times_;
+    const auto n = std::size_t(kFrameWindow);
+    t.frame_ms = frame_ms;
+    push_sample(frame_samples_, frame_ms, n, t.frame_mean_ms, t.frame_max_ms);
+    t.upload_ms = upload_ms;
+    push_sample(upload_samples_, upload_ms, n, t.upload_mean_ms, t.upload_max_ms);
+    t.frames = int(frame_samples_.size());
+    // Over a second since the last frame: the view was idle, not drawing slowly.
+    if (interval_ms >= 0 && interval_ms <= 1000) {
+        t.interval_ms = interval_ms;
+        push_sample(interval_samples_, interval_ms, n, t.interval_mean_ms, t.interval_max_ms);
+        t.intervals = int(interval_samples_.size());
     }
 }
 
@@ -154,22 +191,35 @@ void Viewport::draw_proposal(QPainter& p) const {
     p.drawEllipse(line.back(), 5, 5);
 }
 
-void Viewport::draw_overlay(double frame_ms) {
-    QPainter p(this);
+// Small and in the corner away from the tools' labels: three lines of figures, the counters and
+// the OpenGL renderer (llvmpipe or a GPU: the figures mean little without it).
+void Viewport::draw_overlay(QPainter& p) const {
+    const FrameTimes& t = frame_times_;
+    const auto ms = [](double x) { return QString::number(x, 'f', x < 10 ? 2 : 1); };
+    const auto row = [&](const char* name, double last, double mean, double max) {
+        return QStringLiteral("%1 %2 ms  mean %3  max %4").arg(QLatin1String(name), -8).arg(ms(last), ms(mean), ms(max));
+    };
     auto* gl = context()->functions();
     const QString gl_name = QString::fromLatin1(reinterpret_cast<const char*>(gl->glGetString(GL_RENDERER)));
-    const QString text = tr("frame %1 ms\n%2 triangles, %3 objects\nmesh uploads %4\n%5")
-                             .arg(frame_ms, 0, 'f', 2)
-                             .arg(renderer_.triangles_drawn())
-                             .arg(editor_.doc().objects().size())
-                             .arg(renderer_.uploads())
-                             .arg(gl_name);
-    QFont font = p.font();
-    font.setFamily("monospace");
+    QStringList lines{row("frame", t.frame_ms, t.frame_mean_ms, t.frame_max_ms),
+                      row("upload", t.upload_ms, t.upload_mean_ms, t.upload_max_ms),
+                      t.intervals ? row("interval", t.interval_ms, t.interval_mean_ms, t.interval_max_ms)
+                                  : QStringLiteral("interval -"),
+                      tr("%1 frames, %2 triangles, %3 uploads, %4 MB")
+                          .arg(t.frames)
+                          .arg(renderer_.triangles_drawn())
+                          .arg(renderer_.uploads())
+                          .arg(double(renderer_.upload_bytes()) / 1e6, 0, 'f', 1),
+                      gl_name.left(40)};
+    QFont font("monospace");
+    font.setStyleHint(QFont::Monospace);
+    font.setPointSizeF(std::max(6.0, p.font().pointSizeF() * 0.85));
     p.setFont(font);
-    const QRect box = p.boundingRect(QRect(10, 10, 600, 200), Qt::AlignLeft | Qt::AlignTop, text).adjusted(-6, -4, 6, 4);
-    p.fillRect(box, QColor(0, 0, 0, 150));
-    p.setPen(Qt::white);
+    const QString text = lines.join('\n');
+    QRect box = p.boundingRect(QRect(0, 0, 2000, 400), Qt::AlignLeft | Qt::AlignTop, text).adjusted(-6, -4, 6, 4);
+    box.moveTopRight(QPoint(width() - 8, 8));
+    p.fillRect(box, QColor(0, 0, 0, 140));
+    p.setPen(QColor(235, 235, 235));
     p.drawText(box.adjusted(6, 4, -6, -4), Qt::AlignLeft | Qt::AlignTop, text);
 }
 
@@ -195,6 +245,12 @@ void Viewport::set_opacity(double opacity) {
 
 void Viewport::set_overlay_visible(bool on) {
     overlay_ = on;
+    // A fresh window each time it is shown: the figures are of the frames since.
+    frame_samples_.clear();
+    upload_samples_.clear();
+    interval_samples_.clear();
+    frame_times_ = {};
+    frame_clock_.invalidate();
     update();
 }
 

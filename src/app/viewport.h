@@ -40,7 +40,23 @@ public:
     RenderMode render_mode() const { return state_.mode; }
     void set_opacity(double opacity);
     double opacity() const { return state_.opacity; }
+    //! The frame-time overlay (F12): drawn in the top-right corner, and frame_times() measured,
+    //! while on.
     void set_overlay_visible(bool on);
+    //! What the overlay shows: the last frame and the mean and max over the last kFrameWindow
+    //! frames. `frame` is paintGL's work, waited for with glFinish (the renderer's sync and
+    //! draw, the painted overlays); `upload` its part spent bringing meshes up to date (CPU
+    //! work, buffer uploads and paint re-bakes); `interval` the time between the starts of two
+    //! frames (the event loop and the tools' work between them included; a gap over 1 s is idle
+    //! time, not a frame, and is not counted). Only measured while the overlay is on.
+    struct FrameTimes {
+        double frame_ms = 0, frame_mean_ms = 0, frame_max_ms = 0;
+        double upload_ms = 0, upload_mean_ms = 0, upload_max_ms = 0;
+        double interval_ms = 0, interval_mean_ms = 0, interval_max_ms = 0;
+        int frames = 0, intervals = 0;  //!< how many are in the window
+    };
+    static constexpr int kFrameWindow = 30;
+    const FrameTimes& frame_times() const { return frame_times_; }
     //! Seams drawn over the model (on by default).
     void set_seams_visible(bool on) {
         seams_visible_ = on;
@@ -135,7 +151,8 @@ protected:
 
 private:
     void cleanup_gl();
-    void draw_overlay(double frame_ms);
+    void record_frame(double frame_ms, double upload_ms, double interval_ms);
+    void draw_overlay(QPainter& p) const;
     void draw_proposal(QPainter& p) const;
     //! On an empty design (no part, no curve, nothing being drawn): start_hint(), centred.
     void draw_start_hint(QPainter& p) const;
@@ -163,7 +180,10 @@ private:
     enum class Drag { None, Orbit, Pan } nav_ = Drag::None;
     QPointF nav_last_;
     std::map<std::string, PickEntry> pickers_;
-    double last_frame_ms_ = 0;
+    //! The rolling window of frame_times(): the last kFrameWindow samples of each, oldest first.
+    std::vector<double> frame_samples_, upload_samples_, interval_samples_;
+    FrameTimes frame_times_;
+    QElapsedTimer frame_clock_;  //!< since the last frame's start (invalid before the first)
 };
 
 }  // namespace easytoy
