@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/mesh/normals.h"
+#include "core/mesh/normals_update.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
@@ -172,9 +173,26 @@ void Renderer::release() {
     initialized_ = false;
 }
 
-void Renderer::upload(GpuMesh& gpu, const Mesh& mesh) {
+namespace {
+// Gaps of at most this many unchanged slots between two changed ones are sent along in one
+// glBufferSubData (fewer calls): a span's bytes are at most 1 + kSpanGap times its changed slots'.
+constexpr std::size_t kSpanGap = 4;
+
+void keep_staging(std::vector<float>& staging, std::vector<Vec3>& normals, std::vector<float>&& data,
+                  std::vector<Vec3>&& vertex_normals, bool keep) {
+    if (keep) {
+        staging = std::move(data);
+        normals = std::move(vertex_normals);
+    } else {
+        std::vector<float>().swap(staging);
+        std::vector<Vec3>().swap(normals);
+    }
+}
+}  // namespace
+
+void Renderer::upload(GpuMesh& gpu, const Mesh& mesh, bool keep) {
     const TriangleSoup soup = mesh.to_soup();
-    const std::vector<Vec3> normals = vertex_normals(mesh);
+    std::vector<Vec3> normals = vertex_normals(mesh);
     // to_soup() numbers the live vertices in index order; vertex_normals() is indexed by idx().
     std::vector<float> data;
     data.reserve(soup.vertices.size() * 6);
@@ -202,6 +220,45 @@ void Renderer::upload(GpuMesh& gpu, const Mesh& mesh) {
     glBindVertexArray(0);
     gpu.index_count = GLsizei(soup.triangles.size() * 3);
     ++uploads_;
+    keep_staging(gpu.staging, gpu.normals, std::move(data), std::move(normals), keep && !mesh.surface().has_garbage());
+}
+
+bool Renderer::upload_moved(GpuMesh& gpu, const Mesh& mesh, const std::vector<VertexId>& moved) {
+    const SurfaceMesh& sm = mesh.surface();
+    const std::size_t slot_count = gpu.textured ? 3 * sm.num_faces() : sm.num_vertices();
+    if (!gpu.vao || gpu.heat || sm.has_garbage() || gpu.staging.size() != 6 * slot_count || gpu.normals.size() != sm.num_vertices())
+        return false;
+    // The same normals vertex_normals() gives, bit for bit, so a partial frame draws what a full
+    // upload of the same mesh draws.
+    update_vertex_normals(mesh, moved, gpu.normals, changed_, gpu.textured ? &changed_faces_ : nullptr);
+    std::vector<std::pair<std::size_t, std::size_t>> spans;  // [begin, end) in slots, ascending
+    const auto write = [&](std::size_t slot, VertexId v) {
+        const Vec3 p = mesh.position(v), n = gpu.normals[v.idx()];
+        float* d = gpu.staging.data() + 6 * slot;
+        d[0] = float(p.x), d[1] = float(p.y), d[2] = float(p.z);
+        d[3] = float(n.x), d[4] = float(n.y), d[5] = float(n.z);
+        if (!spans.empty() && slot <= spans.back().second + kSpanGap) spans.back().second = slot + 1;
+        else spans.emplace_back(slot, slot + 1);
+    };
+    if (gpu.textured) {
+        // A painted object's corners, three a face in face order (no garbage: slot 3 f + i).
+        for (std::uint32_t f : changed_faces_) {
+            const auto c = mesh.corners(FaceId(f));
+            for (std::size_t i = 0; i < 3; ++i) write(3 * std::size_t(f) + i, c[i]);
+        }
+    } else {
+        for (std::uint32_t v : changed_) write(v, VertexId(v));
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
+    for (const auto& [begin, end] : spans) {
+        const std::size_t bytes = (end - begin) * 6 * sizeof(float);
+        glBufferSubData(GL_ARRAY_BUFFER, GLintptr(begin * 6 * sizeof(float)), GLsizeiptr(bytes),
+                        gpu.staging.data() + 6 * begin);
+        upload_bytes_ += bytes;
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    ++partial_uploads_;
+    return true;
 }
 
 void Renderer::free_mesh(GpuMesh& gpu) {
@@ -216,9 +273,9 @@ void Renderer::free_mesh(GpuMesh& gpu) {
     gpu = GpuMesh{};
 }
 
-void Renderer::upload_painted(GpuMesh& gpu, const Mesh& mesh) {
+void Renderer::upload_painted(GpuMesh& gpu, const Mesh& mesh, bool keep) {
     // Every corner its own vertex: a face's UVs are its fragment's, unrelated to its neighbours'.
-    const std::vector<Vec3> normals = vertex_normals(mesh);
+    std::vector<Vec3> normals = vertex_normals(mesh);
     std::vector<float> data;
     data.reserve(mesh.num_faces() * 18);
     for (FaceId f : mesh.surface().faces())
@@ -245,6 +302,7 @@ void Renderer::upload_painted(GpuMesh& gpu, const Mesh& mesh) {
     gpu.index_count = GLsizei(mesh.num_faces() * 3);
     gpu.textured = true;
     ++uploads_;
+    keep_staging(gpu.staging, gpu.normals, std::move(data), std::move(normals), keep && !mesh.surface().has_garbage());
 }
 
 void Renderer::upload_uvs(GpuMesh& gpu, const Mesh& mesh) {
@@ -293,6 +351,9 @@ void Renderer::upload_texture(GpuPaint& p) {
         p.tex_w = atlas.width();
         p.tex_h = atlas.height();
     }
+    // Back to OpenGL's default: QPainter's glyph cache uploads its 4-byte-aligned rows with the
+    // state it finds, and with 1 the text drawn over a painted object came out sheared.
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     // No mipmaps: the gutters guard bilinear filtering, not the averaging of a mip chain.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -330,15 +391,19 @@ void Renderer::sync_meshes(const Document& doc, const RenderState& s) {
     for (const SceneObject& o : doc.objects()) {
         GpuMesh& gpu = meshes_[o.id];
         const auto preview = s.preview_meshes.find(o.id);
-        const MeshPtr& mesh = preview != s.preview_meshes.end() ? preview->second : o.mesh;
+        const bool is_preview = preview != s.preview_meshes.end();
+        const MeshPtr& mesh = is_preview ? preview->second : o.mesh;
         if (!mesh) continue;
+        // A preview edited in place since the last frame (same pointer, some vertices moved).
+        const auto moved = s.preview_moved.find(o.id);
+        const bool in_place = is_preview && gpu.source == mesh && moved != s.preview_moved.end() && !moved->second.empty();
         const auto preview_paint = s.preview_paint.find(o.id);
         const std::vector<PaintLayer>& layers = preview_paint != s.preview_paint.end() ? preview_paint->second : o.paint;
         const bool painted = std::any_of(layers.begin(), layers.end(), [](const PaintLayer& l) { return l.visible; });
         const auto heat = s.face_colors.find(o.id);
         if (heat != s.face_colors.end()) {
             // A heat map: every corner its own vertex (as painted), coloured by its face.
-            const bool changed = gpu.source != mesh;
+            const bool changed = gpu.source != mesh || in_place;
             if (changed || !gpu.textured) upload_painted(gpu, *mesh);
             if (changed || !gpu.heat || gpu.heat_colors != heat->second) {
                 upload_face_colors(gpu, *mesh, heat->second);
@@ -352,11 +417,16 @@ void Renderer::sync_meshes(const Document& doc, const RenderState& s) {
         const bool mesh_changed = gpu.source != mesh;
         try {
             if (painted) {
-                if (mesh_changed || !gpu.textured) upload_painted(gpu, *mesh);
+                // During a drag the paint stays baked as it was at the drag's start (the surface
+                // carries it as it moves); the command's new mesh is baked again when it lands.
+                if (mesh_changed || !gpu.textured || (in_place && !upload_moved(gpu, *mesh, moved->second)))
+                    upload_painted(gpu, *mesh, is_preview);
                 sync_paint(gpu, *mesh, o.base_color, layers, mesh_changed || !gpu.paint);
             } else if (mesh_changed || gpu.textured) {
                 if (gpu.textured) free_mesh(gpu);
-                upload(gpu, *mesh);
+                upload(gpu, *mesh, is_preview);
+            } else if (in_place && !upload_moved(gpu, *mesh, moved->second)) {
+                upload(gpu, *mesh, is_preview);
             }
         } catch (const Error&) {
             // Paint that cannot be baked (an atlas over the size limit) shows the base colour.
@@ -539,6 +609,15 @@ void Renderer::render(const Document& doc, const RenderState& s) {
     last_upload_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
     sync_background(doc);
     glViewport(0, 0, s.width_px, s.height_px);
+    // QPainter's OpenGL engine leaves its state behind when it has drawn (the seams, a tool's
+    // handles, the F12 overlay): a painter without antialiasing turns multisampling off, and the
+    // next frame's edges came out aliased; the masks and tests it sets are reset as well.
+    glEnable(GL_MULTISAMPLE);
+    glDepthMask(GL_TRUE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_STENCIL_TEST);
     glClearColor(0.87f, 0.89f, 0.92f, 1.f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

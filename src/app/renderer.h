@@ -9,7 +9,10 @@
 //
 // GPU buffers are kept per object id and uploaded again only when the object's mesh pointer
 // changes (meshes are copy-on-write, so a new pointer is the only way a mesh changes); moving or
-// recolouring an object only changes uniforms.
+// recolouring an object only changes uniforms. The one exception is a drag's preview
+// (RenderState::preview_moved): a tool moves some vertices of its own copy in place, says which,
+// and only those vertices and the normals around them are written again (glBufferSubData over
+// the changed spans, from a copy of the buffer kept while the mesh is a preview).
 #pragma once
 #include <QMatrix4x4>
 #include <QOpenGLFunctions_3_3_Core>
@@ -42,6 +45,11 @@ struct RenderState {
     std::optional<Affine> preview_transform;
     //! Objects drawn with another mesh than their own (an inflated part following a curve edit).
     std::map<std::string, MeshPtr> preview_meshes;
+    //! Preview meshes edited in place (a deformation drag): the vertices moved since the frame
+    //! before, when the mesh is the same pointer as then. Only they and the normals around them
+    //! are uploaded again; without an entry, or with another pointer, the mesh is uploaded whole.
+    //! The connectivity must be the one drawn last.
+    std::map<std::string, std::vector<VertexId>> preview_moved;
     //! Objects drawn with these paint layers instead of their own (a control point being dragged).
     std::map<std::string, std::vector<PaintLayer>> preview_paint;
     //! Objects drawn in these colours, one per mesh face (a heat map), instead of their paint.
@@ -66,7 +74,10 @@ public:
     std::size_t triangles_drawn() const { return triangles_drawn_; }
     //! Mesh uploads since start: stays put while the scene only moves (checked by the tests).
     std::size_t uploads() const { return uploads_; }
-    //! Bytes of vertex and index data handed to OpenGL for meshes since start.
+    //! Partial uploads (RenderState::preview_moved) since start; they are not in uploads().
+    std::size_t partial_uploads() const { return partial_uploads_; }
+    //! Bytes of vertex and index data handed to OpenGL for meshes since start, partial uploads
+    //! included.
     std::size_t upload_bytes() const { return upload_bytes_; }
     //! What bringing the meshes up to date took in the last render(), CPU work included (ms).
     double last_upload_ms() const { return last_upload_ms_; }
@@ -93,10 +104,19 @@ private:
         std::vector<Color> heat_colors;  //!< what the colour buffer holds
         GLuint uv_vbo = 0;
         std::unique_ptr<GpuPaint> paint;
+        //! While the mesh is a preview: what vbo holds (6 floats a vertex, or a painted face's
+        //! corner) and the mesh's vertex_normals(), so that a move uploads only what changed.
+        std::vector<float> staging;
+        std::vector<Vec3> normals;
     };
     void sync_meshes(const Document& doc, const RenderState& state);
-    void upload(GpuMesh& gpu, const Mesh& mesh);
-    void upload_painted(GpuMesh& gpu, const Mesh& mesh);
+    //! keep: the mesh is a preview a tool will edit in place: keep the staging copy.
+    void upload(GpuMesh& gpu, const Mesh& mesh, bool keep = false);
+    void upload_painted(GpuMesh& gpu, const Mesh& mesh, bool keep = false);
+    //! Writes again only the vertices (or painted corners) whose position or normal the move of
+    //! `moved` changed. False when it cannot (no staging copy, another size, garbage in the
+    //! mesh): then the caller uploads the mesh whole.
+    bool upload_moved(GpuMesh& gpu, const Mesh& mesh, const std::vector<VertexId>& moved);
     void upload_uvs(GpuMesh& gpu, const Mesh& mesh);
     void upload_face_colors(GpuMesh& gpu, const Mesh& mesh, const std::vector<Color>& colors);
     void upload_texture(GpuPaint& paint);
@@ -120,7 +140,8 @@ private:
     std::vector<GpuImage> images_;  //!< one per Document::backgrounds(), in its order
     bool background_dirty_ = true;
     bool initialized_ = false;
-    std::size_t triangles_drawn_ = 0, uploads_ = 0, upload_bytes_ = 0;
+    std::size_t triangles_drawn_ = 0, uploads_ = 0, upload_bytes_ = 0, partial_uploads_ = 0;
+    std::vector<std::uint32_t> changed_, changed_faces_;  //!< upload_moved()'s scratch
     double last_upload_ms_ = 0;
     std::size_t paint_bakes_ = 0, paint_updates_ = 0;
     double last_paint_ms_ = 0;

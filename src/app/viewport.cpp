@@ -83,6 +83,7 @@ void Viewport::paintGL() {
     state_.width_px = std::max(1, int(std::lround(width() * devicePixelRatioF())));
     state_.height_px = std::max(1, int(std::lround(height() * devicePixelRatioF())));
     renderer_.render(editor_.doc(), state_);
+    state_.preview_moved.clear();  // drawn: the next frame's moves start from here
     {
         QPainter p(this);
         p.setRenderHint(QPainter::Antialiasing);
@@ -367,6 +368,20 @@ void Viewport::set_preview_transform(const std::string& id, const Affine& transf
 
 void Viewport::set_preview_meshes(std::map<std::string, MeshPtr> meshes) {
     state_.preview_meshes = std::move(meshes);
+    state_.preview_moved.clear();
+    update();
+}
+
+void Viewport::update_preview_mesh(const std::string& id, MeshPtr mesh, const std::vector<VertexId>& moved) {
+    const auto it = state_.preview_meshes.find(id);
+    if (state_.preview_meshes.size() == 1 && it != state_.preview_meshes.end() && it->second == mesh) {
+        // Moves between two frames add up; the renderer takes each vertex once.
+        std::vector<VertexId>& all = state_.preview_moved[id];
+        all.insert(all.end(), moved.begin(), moved.end());
+    } else {
+        state_.preview_meshes = {{id, std::move(mesh)}};
+        state_.preview_moved.clear();
+    }
     update();
 }
 

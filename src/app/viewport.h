@@ -126,6 +126,12 @@ public:
     void clear_preview() { set_preview({}, {}); }
     //! Objects drawn with these meshes instead of their own until called again (empty: none).
     void set_preview_meshes(std::map<std::string, MeshPtr> meshes);
+    //! The object drawn with `mesh`, a copy the caller edits in place through a drag: `moved`
+    //! lists the vertices it changed since it last passed the same mesh, and only those (with the
+    //! normals around them) are uploaded again. A first call, or another mesh, uploads it whole.
+    //! The connectivity must not change; a new shape is a new mesh (set_preview_meshes).
+    void update_preview_mesh(const std::string& id, MeshPtr mesh, const std::vector<VertexId>& moved);
+    const std::map<std::string, MeshPtr>& preview_meshes() const { return state_.preview_meshes; }
     //! The object drawn with these paint layers until called again (empty id: none).
     void set_preview_paint(const std::string& id, std::vector<PaintLayer> layers);
     Vec3 preview_offset() const { return state_.preview_offset; }

@@ -10,6 +10,7 @@
 #include "core/mesh/faces_under.h"
 #include "core/mesh/near_faces.h"
 #include "core/mesh/normals.h"
+#include "core/mesh/normals_update.h"
 #include "core/mesh/pick.h"
 #include "core/mesh/symmetry_plane.h"
 #include "core/mesh/validate.h"
@@ -134,6 +135,44 @@ TEST(Normals, SphereNormalsAreRadial) {
     auto n = vertex_normals(m);
     for (VertexId v : m.surface().vertices()) EXPECT_GT(dot(n[v.idx()], normalized(m.position(v))), 0.995);
     for (FaceId f : m.surface().faces()) EXPECT_GT(dot(face_normal(m, f), normalized(m.position(m.corners(f)[0]))), 0.95);
+}
+
+// The window's live previews upload only what a drag changed (issue 25): the normals brought up
+// to date after a few vertices moved must be the whole mesh's again, to the bit, and only the
+// moved vertices with their neighbours (the corners of their faces) are recomputed.
+TEST(Normals, UpdateAfterAMoveGivesTheWholeMeshsNormalsBitForBit) {
+    Mesh m = make_primitive(PrimitiveShape::Sphere, {}, {60, 60, 60}, {.edge_mm = 4});
+    std::vector<Vec3> normals = vertex_normals(m);
+    const SurfaceMesh& sm = m.surface();
+    std::vector<VertexId> moved;
+    for (VertexId v : sm.vertices()) {
+        const Vec3 p = m.position(v);
+        if (p.z > 20) {
+            moved.push_back(v);
+            m.set_position(v, p + Vec3{0.3 * p.y, 0, 0.05 * (p.z - 20) * (p.z - 20)});
+        }
+    }
+    ASSERT_GT(moved.size(), 10u);
+    moved.push_back(moved.front());  // a repeat changes nothing
+    std::vector<std::uint32_t> changed, faces;
+    update_vertex_normals(m, moved, normals, changed, &faces);
+    const std::vector<Vec3> whole = vertex_normals(m);
+    for (VertexId v : sm.vertices()) {
+        const Vec3 a = normals[v.idx()], b = whole[v.idx()];
+        ASSERT_TRUE(a.x == b.x && a.y == b.y && a.z == b.z) << "vertex " << v.idx();
+    }
+    // Changed: the moved vertices and every neighbour of one; faces: those with a changed corner.
+    std::set<std::uint32_t> expect_v, expect_f;
+    for (VertexId v : moved) {
+        expect_v.insert(std::uint32_t(v.idx()));
+        for (VertexId w : CGAL::vertices_around_target(sm.halfedge(v), sm)) expect_v.insert(std::uint32_t(w.idx()));
+    }
+    for (std::uint32_t v : expect_v) {
+        for (FaceId f : CGAL::faces_around_target(sm.halfedge(VertexId(v)), sm)) expect_f.insert(std::uint32_t(f.idx()));
+    }
+    EXPECT_EQ(changed, std::vector<std::uint32_t>(expect_v.begin(), expect_v.end()));
+    EXPECT_EQ(faces, std::vector<std::uint32_t>(expect_f.begin(), expect_f.end()));
+    EXPECT_LT(changed.size(), sm.num_vertices() / 2);
 }
 
 TEST(Camera, PresetsMatchTheRecipeConvention) {

@@ -69,6 +69,95 @@ private slots:
         QCOMPARE(e.doc().object("ball").mesh.get(), before.get());
     }
 
+    // Issue 25: a drag's preview is one copy of the mesh moved in place, and each move uploads
+    // only the vertices whose position or normal changed; what it draws is what a full upload of
+    // the same mesh draws, pixel for pixel.
+    void disk_drag_uploads_only_what_moved() {
+        Editor& e = window_->editor();
+        QVERIFY(e.run_step({{"op", "primitive"}, {"id", "ball"}, {"shape", "sphere"}, {"size", {100, 100, 100}}, {"edge_mm", 2}}));
+        window_->action("tool_deform_disk")->trigger();
+        Viewport& v = window_->viewport();
+        const Renderer& r = v.renderer();
+        const MeshPtr own = e.doc().object("ball").mesh;
+        const std::size_t nv = own->surface().num_vertices();
+        const QImage rest = v.grabFramebuffer();
+        const QPoint o = v.to_pixel({15, 10}).toPoint();
+        QTest::mouseClick(&v, Qt::LeftButton, {}, o);
+        auto* disk = qobject_cast<DiskDeformTool*>(v.tool());
+        QVERIFY(disk && disk->selection());
+        for (int i = 0; i < 20; ++i) QTest::keyClick(&v, Qt::Key_Down);  // about 11 mm of the 50 mm radius
+        const std::size_t ring = disk->selection()->normal_vertices().size();  // the disk and its one-ring
+        QVERIFY2(ring * 10 < nv, qPrintable(QString("%1 of %2").arg(ring).arg(nv)));
+        QTest::mousePress(&v, Qt::LeftButton, {}, o);
+        QTest::mouseMove(&v, o + QPoint(0, -20));
+        v.grabFramebuffer();  // the drag's first frame: its copy is uploaded whole, once
+        const MeshPtr copy = v.preview_meshes().at("ball");
+        QVERIFY(copy && copy != own);
+        const std::size_t uploads = r.uploads(), partial = r.partial_uploads(), bytes = r.upload_bytes();
+        for (int step = 1; step <= 3; ++step) {
+            QTest::mouseMove(&v, o + QPoint(0, -20 - 10 * step));
+            const QImage frame = v.grabFramebuffer();
+            QCOMPARE(v.preview_meshes().at("ball").get(), copy.get());  // the same copy, moved in place
+            QCOMPARE(r.uploads(), uploads);
+            QCOMPARE(r.partial_uploads(), partial + std::size_t(step));
+            QVERIFY(frame != rest);
+        }
+        // Three moves, each writing the disk's vertices and their one-ring (6 floats, 24 bytes,
+        // a vertex), in spans that take along at most 4 unchanged vertices after a changed one.
+        const std::size_t sent = r.upload_bytes() - bytes;
+        QVERIFY2(sent >= 3 * 24 * ring && sent <= 3 * 24 * 5 * ring,
+                 qPrintable(QString("%1 bytes for 3 x %2 vertices").arg(sent).arg(ring)));
+        QVERIFY2(sent < 3 * 24 * nv / 5, qPrintable(QString("%1 bytes, the whole buffer %2").arg(sent).arg(24 * nv)));
+        const QImage partial_frame = v.grabFramebuffer();
+        // An equal copy under a new pointer is uploaded whole: the same pixels.
+        v.set_preview_meshes({{"ball", std::make_shared<Mesh>(*copy)}});
+        const QImage full_frame = v.grabFramebuffer();
+        QCOMPARE(r.uploads(), uploads + 1);
+        QVERIFY(full_frame == partial_frame);
+        QTest::mouseRelease(&v, Qt::LeftButton, {}, o + QPoint(0, -50));
+        QCOMPARE(e.doc().history().next_undo()->op(), std::string("deform_disk"));
+        QVERIFY(v.preview_meshes().empty());
+    }
+
+    // A bigger disk sends proportionally more: bytes per changed vertex stay within the same
+    // bounds (24 to 5 x 24) whatever the disk's size.
+    void disk_drag_upload_grows_with_the_disk() {
+        Editor& e = window_->editor();
+        QVERIFY(e.run_step({{"op", "primitive"}, {"id", "ball"}, {"shape", "sphere"}, {"size", {100, 100, 100}}, {"edge_mm", 2}}));
+        window_->action("tool_deform_disk")->trigger();
+        Viewport& v = window_->viewport();
+        const Renderer& r = v.renderer();
+        const QPoint o = v.to_pixel({15, 10}).toPoint();
+        QTest::mouseClick(&v, Qt::LeftButton, {}, o);
+        auto* disk = qobject_cast<DiskDeformTool*>(v.tool());
+        QVERIFY(disk && disk->selection());
+        for (int i = 0; i < 25; ++i) QTest::keyClick(&v, Qt::Key_Down);
+        std::vector<std::pair<std::size_t, std::size_t>> ring_bytes;
+        for (int size = 0; size < 2; ++size) {
+            if (size == 1) {
+                for (int i = 0; i < 25; ++i) QTest::keyClick(&v, Qt::Key_Up);
+            }
+            const std::size_t ring = disk->selection()->normal_vertices().size();
+            QTest::mousePress(&v, Qt::LeftButton, {}, o);
+            QTest::mouseMove(&v, o + QPoint(0, -10));
+            v.grabFramebuffer();
+            const std::size_t bytes = r.upload_bytes();
+            QTest::mouseMove(&v, o + QPoint(0, -14));
+            v.grabFramebuffer();
+            ring_bytes.emplace_back(ring, r.upload_bytes() - bytes);
+            QTest::keyClick(&v, Qt::Key_Escape);  // cancel: no edit, the next drag starts afresh
+            QTest::mouseRelease(&v, Qt::LeftButton, {}, o + QPoint(0, -14));
+            QVERIFY(v.preview_meshes().empty());
+            QTest::qWait(600);  // not a double click with the next press
+        }
+        const auto [small_ring, small_bytes] = ring_bytes[0];
+        const auto [big_ring, big_bytes] = ring_bytes[1];
+        QVERIFY2(big_ring > 2 * small_ring, qPrintable(QString("%1 -> %2 vertices").arg(small_ring).arg(big_ring)));
+        for (const auto& [ring, sent] : ring_bytes)
+            QVERIFY2(sent >= 24 * ring && sent <= 5 * 24 * ring, qPrintable(QString("%1 bytes for %2").arg(sent).arg(ring)));
+        QVERIFY(big_bytes > 2 * small_bytes);
+    }
+
     void disk_self_intersection_is_flagged() {
         Editor& e = window_->editor();
         QVERIFY(e.run_step({{"op", "primitive"}, {"id", "ball"}, {"shape", "sphere"}, {"size", {60, 60, 60}}, {"edge_mm", 4}}));

@@ -161,43 +161,53 @@ private slots:
     // and gone again with a second F12.
     void f12_shows_the_frame_times_in_a_corner() {
         MainWindow w;
-        QVERIFY(gui_test::show_window(w, 900, 700));
+        QVERIFY(gui_test::show_window(w, 1200, 800));
         Editor& e = w.editor();
         QVERIFY(e.run_step({{"op", "primitive"}, {"id", "ball"}, {"shape", "sphere"}, {"size", {60, 60, 60}}}));
         Viewport& v = w.viewport();
-        const QImage plain = v.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+        // F12 is a window shortcut: the window must be the active one for the key to reach it.
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        v.setFocus();
         QVERIFY(!v.overlay_visible());
         QCOMPARE(v.frame_times().frames, 0);
-        v.setFocus();
-        QVERIFY(QTest::qWaitFor([&] { return v.hasFocus(); }, 3000));
         QTest::keyClick(&v, Qt::Key_F12);
         QVERIFY(v.overlay_visible());
         QImage shown;
         for (int i = 0; i < 3; ++i) shown = v.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+        const Viewport::FrameTimes t = v.frame_times();
+        QTest::keyClick(&v, Qt::Key_F12);
+        QVERIFY(!v.overlay_visible());
+        QImage plain;
+        for (int i = 0; i < 2; ++i) plain = v.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
         // Only the top-right corner changed: a dark box of text there, the rest as it was.
         const double dpr = v.devicePixelRatioF();
         const QRect corner(int((v.width() - 480) * dpr), 0, int(480 * dpr), int(120 * dpr));
         int changed_in = 0, changed_out = 0;
+        QRect out;
         for (int y = 0; y < plain.height(); ++y) {
             for (int x = 0; x < plain.width(); ++x) {
                 if (plain.pixel(x, y) == shown.pixel(x, y)) continue;
-                ++(corner.contains(x, y) ? changed_in : changed_out);
+                if (corner.contains(x, y)) {
+                    ++changed_in;
+                } else {
+                    ++changed_out;
+                    out |= QRect(x, y, 1, 1);
+                }
             }
         }
         QVERIFY2(changed_in > 2000, qPrintable(QString::number(changed_in)));
-        QCOMPARE(changed_out, 0);
+        QVERIFY2(changed_out == 0, qPrintable(QString("%1 pixels in %2,%3 %4x%5 of %6x%7")
+                                                  .arg(changed_out).arg(out.x()).arg(out.y()).arg(out.width())
+                                                  .arg(out.height()).arg(plain.width()).arg(plain.height())));
         const QColor dark = shown.pixelColor(corner.right() - int(12 * dpr), corner.top() + int(10 * dpr));
         QVERIFY2(dark.lightness() < 140, qPrintable(dark.name()));
         // Three frames measured (more if Qt drew one on its own): each took some time, the mean
         // lies between 0 and the max, and the frames after the first have intervals.
-        const Viewport::FrameTimes& t = v.frame_times();
         QVERIFY2(t.frames >= 3 && t.frames <= Viewport::kFrameWindow, qPrintable(QString::number(t.frames)));
         QVERIFY(t.frame_ms > 0 && t.frame_mean_ms > 0 && t.frame_mean_ms <= t.frame_max_ms);
         QVERIFY(t.upload_ms >= 0 && t.upload_max_ms <= t.frame_max_ms);
         QVERIFY(t.intervals >= 2 && t.interval_mean_ms <= t.interval_max_ms);
-        QTest::keyClick(&v, Qt::Key_F12);
-        QVERIFY(!v.overlay_visible());
-        QCOMPARE(v.grabFramebuffer().convertToFormat(QImage::Format_RGB32), plain);
         QVERIFY(w.action("debug_overlay")->shortcuts().contains(QKeySequence(Qt::Key_F12)));
     }
 

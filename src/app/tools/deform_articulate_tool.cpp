@@ -47,6 +47,7 @@ void ArticulateTool::reset() {
     dragging_ = false;
     part_.reset();
     object_.clear();
+    preview_.reset();
     viewport_.set_preview_meshes({});
 }
 
@@ -111,9 +112,8 @@ void ArticulateTool::mouse_move(QMouseEvent* event) {
     if (!o) return reset();
     to_ = viewport_.to_view_plane(event->position());
     const double angle = articulate_angle(joint_, bone_end_, to_);
-    auto mesh = std::make_shared<Mesh>(*o->mesh);
-    part_->apply(*mesh, angle);
-    viewport_.set_preview_meshes({{object_, std::move(mesh)}});
+    part_->apply(preview_.of(o->mesh), angle);
+    viewport_.update_preview_mesh(object_, preview_.mesh(), part_->vertices());
     emit status(tr("Turn %1°").arg(angle * 180 / std::numbers::pi, 0, 'f', 1));
 }
 
@@ -130,6 +130,7 @@ void ArticulateTool::mouse_release(QMouseEvent* event) {
             rebuild();
         }
     }
+    preview_.reset();
     viewport_.set_preview_meshes({});
 }
 

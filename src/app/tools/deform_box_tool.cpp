@@ -53,6 +53,7 @@ void BoxDeformTool::reset() {
     box_.reset();
     object_.clear();
     nu_ = nv_ = 0;
+    preview_.reset();
     viewport_.set_preview_meshes({});
 }
 
@@ -161,9 +162,8 @@ void BoxDeformTool::mouse_move(QMouseEvent* event) {
     const SceneObject* o = editor_.doc().find_object(object_);
     if (!o) return reset();
     lattice_->set_point(dragged_ / nv_, dragged_ % nv_, viewport_.to_view_plane(event->position()));
-    auto mesh = std::make_shared<Mesh>(*o->mesh);
-    box_->apply(*mesh, *lattice_);
-    viewport_.set_preview_meshes({{object_, std::move(mesh)}});
+    box_->apply(preview_.of(o->mesh), *lattice_);
+    viewport_.update_preview_mesh(object_, preview_.mesh(), box_->vertices());
 }
 
 void BoxDeformTool::mouse_release(QMouseEvent* event) {
@@ -182,6 +182,7 @@ void BoxDeformTool::mouse_release(QMouseEvent* event) {
         else emit status(tr("Deformed %1: drag another control point; click a side to add one, right-click one to "
                             "delete it; Esc ends").arg(QString::fromStdString(object_)));
     }
+    preview_.reset();
     viewport_.set_preview_meshes({});
 }
 

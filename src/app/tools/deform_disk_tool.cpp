@@ -115,9 +115,8 @@ void DiskDeformTool::mouse_move(QMouseEvent* event) {
     const Vec2 drag = viewport_.to_view_plane(event->position()) - viewport_.to_view_plane(press_px_);
     const Vec3 n = disk_->normal_world();
     magnitude_ = disk_drag_magnitude(drag, {dot(n, cam.u_axis()), dot(n, cam.v_axis())});
-    auto mesh = std::make_shared<Mesh>(*o->mesh);
-    disk_->apply(*mesh, magnitude_);
-    viewport_.set_preview_meshes({{object_, std::move(mesh)}});
+    disk_->apply(preview_.of(o->mesh), magnitude_);
+    viewport_.update_preview_mesh(object_, preview_.mesh(), disk_->vertices());
     emit status(magnitude_ >= 0 ? tr("Extrude %1 mm").arg(magnitude_, 0, 'f', 1)
                                 : tr("Intrude %1 mm").arg(-magnitude_, 0, 'f', 1));
 }
@@ -133,6 +132,7 @@ void DiskDeformTool::mouse_release(QMouseEvent* event) {
         const Vec2 center = editor_.doc().camera().to_view(disk_->center_world());
         editor_.run_step({{"op", "deform_disk"}, {"center", to_json(center)}, {"radius", radius_}, {"drag", to_json(drag)}});
     }
+    preview_.reset();
     viewport_.set_preview_meshes({});
 }
 
@@ -156,6 +156,7 @@ bool DiskDeformTool::key_press(QKeyEvent* event) {
 void DiskDeformTool::cancel_drag() {
     dragging_ = false;
     moved_ = false;
+    preview_.reset();
     viewport_.set_preview_meshes({});
 }
 

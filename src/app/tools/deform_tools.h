@@ -22,6 +22,32 @@ namespace easytoy {
 
 struct ChangeEvent;
 
+//! The mesh a drag previews: one copy of the object's mesh a drag (not one a mouse move), whose
+//! selection the tool moves in place at each move; the viewport then uploads only those vertices
+//! (Viewport::update_preview_mesh). The selections write their vertices from the originals, so
+//! one copy serves the whole drag; reset() at its end, or a copy made for an older selection
+//! would keep what it moved.
+class PreviewCopy {
+public:
+    //! The copy of `source` (made on the first call after reset() or for another source).
+    Mesh& of(const MeshPtr& source) {
+        if (!copy_ || source_ != source) {
+            copy_ = std::make_shared<Mesh>(*source);
+            source_ = source;
+        }
+        return *copy_;
+    }
+    MeshPtr mesh() const { return copy_; }
+    void reset() {
+        copy_.reset();
+        source_.reset();
+    }
+
+private:
+    std::shared_ptr<Mesh> copy_;
+    MeshPtr source_;
+};
+
 //! Local disk (D): click an object to choose O (its normal is drawn as an arrow, the geodesic disk
 //! as a colour ramp), Up/Down change r by kRadiusStep (Shift: kFineRadiusStep), drag from O to
 //! extrude (towards where the arrow points on screen) or intrude; release commits. The radius
@@ -64,6 +90,7 @@ private:
     bool dragging_ = false, moved_ = false;
     QPointF press_px_;
     double magnitude_ = 0;
+    PreviewCopy preview_;
 };
 
 //! Articulate (J): click the joint, click the bone's end, then drag the bone's end: the part
@@ -92,6 +119,7 @@ private:
     double band_ = 0;  //!< 0: the default, 0.4 × the bone
     std::unique_ptr<ArticulateSelection> part_;
     bool dragging_ = false;
+    PreviewCopy preview_;
 };
 
 //! Bounding box (G): click on an object and click again to give the axis; the box with its
@@ -123,6 +151,7 @@ private:
     std::unique_ptr<BoxSelection> box_;
     int dragged_ = -1;
     Vec2 drag_from_{};
+    PreviewCopy preview_;
 };
 
 }  // namespace easytoy
