@@ -316,13 +316,26 @@ void mesh_piece(const Patch& p, const FlatPatch& flat, const Outline& o, double 
     // chord (a sharp tip, an ear's, with no lattice point near), and four triangles on one edge
     // are no closed surface. Each such chord is split at its midpoint, which is inside.
     auto outline_point = [&](CDT::Vertex_handle v) { return v->info() < first_inner; };
+    // The chords are split in the order of their end points, not in CGAL's edge order: its edge
+    // iterator names each edge from the face at the lower address (Face_handle's operator<), so
+    // that order changed from one run to the next, and with it the new vertices' numbers and the
+    // triangles' order (Newton's last digits, and a replay's bits, with them).
     for (int round = 0; round < 8; ++round) {
+        std::vector<std::array<double, 4>> chords;  // (x, y) of its lesser end, then of the other
+        for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+            for (int k = 0; k < 3; ++k) {
+                if (cdt.is_constrained({f, k})) continue;
+                const CDT::Vertex_handle a = f->vertex(CDT::cw(k)), b = f->vertex(CDT::ccw(k));
+                if (!outline_point(a) || !outline_point(b)) continue;
+                std::array<double, 2> u{a->point().x(), a->point().y()}, w{b->point().x(), b->point().y()};
+                if (w < u) std::swap(u, w);
+                chords.push_back({u[0], u[1], w[0], w[1]});
+            }
+        std::sort(chords.begin(), chords.end());
+        chords.erase(std::unique(chords.begin(), chords.end()), chords.end());
         std::vector<Vec2> splits;
-        for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
-            if (cdt.is_constrained(*e)) continue;
-            const CDT::Vertex_handle a = e->first->vertex(CDT::cw(e->second)), b = e->first->vertex(CDT::ccw(e->second));
-            if (!outline_point(a) || !outline_point(b)) continue;
-            const Vec2 m{0.5 * (a->point().x() + b->point().x()), 0.5 * (a->point().y() + b->point().y())};
+        for (const auto& c : chords) {
+            const Vec2 m{0.5 * (c[0] + c[2]), 0.5 * (c[1] + c[3])};
             if (polygon_contains(outline, m)) splits.push_back(m);
         }
         if (splits.empty()) break;
