@@ -193,6 +193,18 @@ TEST(SimMesh, UsableRestOfADegenerateDesignTriangleIsStillAValidRest) {
     }
 }
 
+// Half the first piece's outline turned by a quarter turn about the piece's centre: its chords
+// interleave with the other half's on the same circle, so the outline crosses itself.
+void cross_first_outline(Sewn& s) {
+    const auto& loop = s.cut.patches[0].boundary_loops[0];
+    Vec2 centre{};
+    for (std::uint32_t v : loop) centre = centre + (1.0 / double(loop.size())) * s.flats[0].uv[v];
+    for (std::size_t k = 0; k < loop.size() / 2; ++k) {
+        const Vec2 d = s.flats[0].uv[loop[k]] - centre;
+        s.flats[0].uv[loop[k]] = centre + Vec2{-d.y, d.x};
+    }
+}
+
 // A piece whose flat outline crosses itself (a fold the flattening left) cannot be re-meshed in
 // the plane: it is re-meshed in 3D inside its own outline, the stretches round it at full
 // resolution so that its neighbour meets it point for point, its flat points read from the
@@ -200,15 +212,7 @@ TEST(SimMesh, UsableRestOfADegenerateDesignTriangleIsStillAValidRest) {
 TEST(SimMesh, APieceWhoseOutlineCrossesItselfIsRemeshedInsideItsOwnOutline) {
     const MeshPicker picker(sphere());
     Sewn s = sewn({equator(picker)});
-    const auto& loop = s.cut.patches[0].boundary_loops[0];
-    // Half the outline turned by a quarter turn about the piece's centre: its chords interleave
-    // with the other half's on the same circle, so the outline crosses itself.
-    Vec2 centre{};
-    for (std::uint32_t v : loop) centre = centre + (1.0 / double(loop.size())) * s.flats[0].uv[v];
-    for (std::size_t k = 0; k < loop.size() / 2; ++k) {
-        const Vec2 d = s.flats[0].uv[loop[k]] - centre;
-        s.flats[0].uv[loop[k]] = centre + Vec2{-d.y, d.x};
-    }
+    cross_first_outline(s);
     const SewnShell shell = sim_mesh(s.cut.patches, s.flats, {5});  // validated inside
     // Its outline at full resolution: every seam vertex of the cut is a shell vertex on y = 0.
     std::size_t on_equator = 0;
@@ -227,13 +231,7 @@ TEST(SimMesh, APieceWhoseOutlineCrossesItselfIsRemeshedInsideItsOwnOutline) {
 TEST(SimMesh, TheRoughPreviewCoarsensAFoldedPiecesOutlineToo) {
     const MeshPicker picker(sphere());
     Sewn s = sewn({equator(picker)});
-    const auto& loop = s.cut.patches[0].boundary_loops[0];
-    Vec2 centre{};
-    for (std::uint32_t v : loop) centre = centre + (1.0 / double(loop.size())) * s.flats[0].uv[v];
-    for (std::size_t k = 0; k < loop.size() / 2; ++k) {
-        const Vec2 d = s.flats[0].uv[loop[k]] - centre;
-        s.flats[0].uv[loop[k]] = centre + Vec2{-d.y, d.x};
-    }
+    cross_first_outline(s);
     const SewnShell full = sim_mesh(s.cut.patches, s.flats, {.edge_mm = 5});
     const SewnShell rough = sim_mesh(s.cut.patches, s.flats, {.edge_mm = 5, .coarse_folded_outlines = true});
     std::size_t on_equator = 0;

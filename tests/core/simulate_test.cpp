@@ -19,6 +19,21 @@ using namespace easytoy;
 
 namespace {
 
+// Paulsen's Mylar balloon from two discs of radius a: width 2a/K and thickness 2aJ/K, with
+// K = ∫₀¹(1−u⁴)^−½ du ≈ 1.31103 and J = ∫₀¹u²(1−u⁴)^−½ du ≈ 0.59907; each within 2 %.
+void expect_mylar_shape(const SimulationResult& r, double a) {
+    EXPECT_TRUE(r.converged) << "residual " << r.residual << " after " << r.iterations;
+    double width = 0, zmin = 0, zmax = 0;
+    for (const Vec3& p : r.positions) {
+        width = std::max(width, 2 * std::hypot(p.x, p.y));
+        zmin = std::min(zmin, p.z);
+        zmax = std::max(zmax, p.z);
+    }
+    const double K = 1.31103, J = 0.59907;
+    EXPECT_NEAR(width / a, 2 / K, 0.02 * 2 / K);
+    EXPECT_NEAR((zmax - zmin) / a, 2 * J / K, 0.02 * 2 * J / K);
+}
+
 SewnShell sphere_shell(double r, double edge) {
     return test::isometric_shell(make_primitive(PrimitiveShape::Sphere, {0, 0, 0}, {2 * r, 2 * r, 2 * r}, {.edge_mm = edge}));
 }
@@ -167,16 +182,7 @@ TEST(Simulate, LocalGlobalMylarBalloon) {
     mylar.bending_stiffness = 0.01;
     const SimulationResult r =
         simulate(shell, {.fabric = mylar, .pressure = stuffing_pressure(0.2), .solver = LinearSolver::LocalGlobal});
-    EXPECT_TRUE(r.converged) << "residual " << r.residual << " after " << r.iterations;
-    double width = 0, zmin = 0, zmax = 0;
-    for (const Vec3& p : r.positions) {
-        width = std::max(width, 2 * std::hypot(p.x, p.y));
-        zmin = std::min(zmin, p.z);
-        zmax = std::max(zmax, p.z);
-    }
-    const double K = 1.31103, J = 0.59907;
-    EXPECT_NEAR(width / a, 2 / K, 0.02 * 2 / K);
-    EXPECT_NEAR((zmax - zmin) / a, 2 * J / K, 0.02 * 2 * J / K);
+    expect_mylar_shape(r, a);
 }
 
 // Fleece stretches: the same sphere grows by pR/(2k) ≈ 12.5 % strain, capped by the 30 % limit.
@@ -209,16 +215,7 @@ TEST(Simulate, MylarBalloon) {
     Fabric mylar = fabric_preset(FabricPreset::Felt);
     mylar.bending_stiffness = 0.01;
     const SimulationResult r = simulate(shell, {.fabric = mylar, .pressure = stuffing_pressure(0.2)});
-    EXPECT_TRUE(r.converged) << "residual " << r.residual << " after " << r.iterations;
-    double width = 0, zmin = 0, zmax = 0;
-    for (const Vec3& p : r.positions) {
-        width = std::max(width, 2 * std::hypot(p.x, p.y));
-        zmin = std::min(zmin, p.z);
-        zmax = std::max(zmax, p.z);
-    }
-    const double K = 1.31103, J = 0.59907;
-    EXPECT_NEAR(width / a, 2 / K, 0.02 * 2 / K);
-    EXPECT_NEAR((zmax - zmin) / a, 2 * J / K, 0.02 * 2 * J / K);
+    expect_mylar_shape(r, a);
 }
 
 // A cylinder sewn from a rectangle and two discs stays a cylinder along its middle. The
