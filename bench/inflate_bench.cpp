@@ -32,6 +32,20 @@ static void BM_Inflate100mmCurve(benchmark::State& state) {
 }
 BENCHMARK(BM_Inflate100mmCurve)->Unit(benchmark::kMillisecond);
 
+// The draft the sketch tool shows while a control point is dragged (InflateOptions::draft: the
+// silhouette band not remeshed); the full inflation runs once, on release.
+static void BM_Inflate100mmCurveDraft(benchmark::State& state) {
+    const InflateRegion region = disc(100);
+    std::size_t faces = 0;
+    for (auto _ : state) {
+        Mesh m = inflate(region, {.draft = true});
+        faces = m.num_faces();
+        benchmark::DoNotOptimize(m);
+    }
+    state.counters["faces"] = static_cast<double>(faces);
+}
+BENCHMARK(BM_Inflate100mmCurveDraft)->Unit(benchmark::kMillisecond);
+
 static void BM_ChangeThickness(benchmark::State& state) {
     Mesh m = inflate(disc(100));
     double r = 1.0;

@@ -129,6 +129,25 @@ TEST(Inflate, CircleWithThicknessOneIsASphere) {
     EXPECT_NEAR(validate(m).volume / exact, 1.0, 0.02);
 }
 
+// Issue 25: the draft the sketch tool shows while a control point is dragged is the plane
+// triangulation lifted onto the same surface (no remeshed band): a closed solid with the two
+// halves of the region's triangles, every vertex on the sphere (the section's 3 % in R²), and
+// the sphere's volume less the thin shells its chords cut off the steep rim (under 2 %).
+TEST(Inflate, DraftIsTheSameSphereWithoutTheRemeshedBand) {
+    const double R = 50;
+    const InflateRegion region{circle(R, 400), {}};
+    Mesh draft = inflate(region, {.thickness = 1.0, .draft = true});
+    expect_valid(draft);
+    const inflate_detail::RegionTriangulation t(region, inflate_detail::inflate_edge_length(region, {}));
+    EXPECT_EQ(draft.num_faces(), 2 * t.triangles().size());
+    for (VertexId v : draft.surface().vertices())
+        EXPECT_NEAR(dot(draft.position(v), draft.position(v)), R * R, 0.03 * R * R);
+    const double exact = 4.0 / 3.0 * std::numbers::pi * R * R * R;
+    const double volume = validate(draft).volume;
+    EXPECT_NEAR(volume / exact, 1.0, 0.02);
+    EXPECT_LT(volume, validate(inflate(region, {.thickness = 1.0})).volume);
+}
+
 TEST(Inflate, HalfThicknessHalvesTheDepth) {
     const double R = 40;
     Mesh m = inflate({circle(R, 300), {}}, {.thickness = 0.5});

@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "gui_test_support.h"
+#include "core/mesh/validate.h"
 #include "app/cursor_message.h"
 #include "app/curve_overlay.h"
 #include "app/editor.h"
@@ -158,6 +159,44 @@ private slots:
         QCOMPARE(doc.curves().size(), std::size_t{1});
         window_->action("undo")->trigger();
         QVERIFY(curve().curve.control_point(2) == before);
+    }
+
+    // Issue 25: while a control point of an inflated curve is dragged, the part follows as a
+    // draft (InflateOptions::draft: the plane triangulation lifted, no remeshed silhouette band),
+    // a valid closed solid; the release inflates it in full, in one undo step.
+    void dragging_an_inflated_curve_shows_a_draft_then_the_full_part() {
+        Viewport& v = window_->viewport();
+        Document& doc = window_->editor().doc();
+        stroke(&v, circle({v.width() / 2, v.height() / 2}, 120));
+        QTest::keyClick(&v, Qt::Key_Return);
+        QCOMPARE(doc.objects().size(), std::size_t{1});
+        const std::string id = doc.objects().front().id;
+        const std::string curve_id = doc.objects().front().source_curve;
+        const std::size_t full_before = doc.object(id).mesh->num_faces();
+        const SceneCurve& curve = doc.curve(curve_id);
+        const QPoint from = to_point(curve_to_pixel(v, doc.camera(), curve, curve.curve.control_point(2)));
+        QTest::mousePress(&v, Qt::LeftButton, {}, from);
+        for (int k = 1; k <= 4; ++k) {
+            QTest::mouseMove(&v, from + QPoint(8 * k, 3 * k));
+            QTest::qWait(60);  // past the live preview's throttle (twice its last cost)
+        }
+        const auto live = v.preview_meshes();
+        QVERIFY(live.count(id) == 1);
+        const Mesh& draft = *live.at(id);
+        const MeshReport r = validate(draft);
+        QVERIFY2(r.ok, r.to_json().dump().c_str());
+        QCOMPARE(r.components, 1u);
+        QCOMPARE(r.genus, 0);
+        // Front and back of the plane triangulation only: fewer faces than the part with its
+        // silhouette band remeshed, every vertex on the silhouette or off the plane.
+        QVERIFY2(draft.num_faces() < full_before, qPrintable(QString("%1 vs %2").arg(draft.num_faces()).arg(full_before)));
+        QTest::mouseRelease(&v, Qt::LeftButton, {}, from + QPoint(32, 12));
+        QTRY_VERIFY_WITH_TIMEOUT(v.preview_meshes().empty(), 3000);
+        // The release inflated it in full again: more faces than the draft (the band remeshed).
+        QVERIFY(doc.object(id).mesh->num_faces() > draft.num_faces());
+        QVERIFY(validate(*doc.object(id).mesh).ok);
+        window_->action("undo")->trigger();
+        QCOMPARE(doc.object(id).mesh->num_faces(), full_before);
     }
 
     void holes_double_click_and_edit_curve() {

@@ -107,8 +107,10 @@ void SketchTool::regenerate_live() {
             std::find(o.hole_curves.begin(), o.hole_curves.end(), replaced.id) == o.hole_curves.end())
             continue;
         try {
+            // A draft (InflateOptions::draft): half the time, so the shape keeps up with the
+            // mouse; the move command on release inflates it in full.
             live_meshes_[o.id] = std::make_shared<const Mesh>(
-                inflate_curves(doc, o.source_curve, o.hole_curves, o.thickness, o.edge_mm, &replaced));
+                inflate_curves(doc, o.source_curve, o.hole_curves, o.thickness, o.edge_mm, &replaced, true));
         } catch (const std::exception&) {
             // Mid-drag the curve may cross itself: keep showing the last shape that inflated.
         }

@@ -346,6 +346,10 @@ Mesh inflate_once(const InflateRegion& region, const InflateOptions& options) {
     const RegionTriangulation triangulation(region, edge);
     const RoundSection section(triangulation.loops());
     Mesh mesh = front_and_back(triangulation, section_heights(triangulation, section), options.thickness);
+    // A draft keeps the plane triangulation: front_and_back put every vertex on the surface
+    // already, and its faces are the plane's, so none is folded over (phases 5 and 6 are for the
+    // remeshed band).
+    if (options.draft) return mesh;
     remesh_silhouette_band(mesh, edge);
     const SectionSurface surface(triangulation, section, options.thickness);
     lift_onto_section(mesh, surface);

@@ -2,12 +2,13 @@
 // "Creating 3D Shapes from Planar Sketching Curves").
 //
 // The region inside the outline (minus the holes) is triangulated with a quality constrained
-// Delaunay mesh (CGAL Mesh_2). A height field solves the Poisson problem ∇²h = −4 with h = 0 on
-// every boundary; the surface is z = ±r·√h. For a disc of radius R this is exactly h = R² − ρ²,
-// so r = 1 gives a sphere and other r an ellipsoid with radii (1, r) in the paper's sense: wide
-// parts come out fat, narrow ones thin. Front and back share the silhouette vertices, so there
-// is no gap; the band along the silhouette, steep in z, is remeshed isotropically (CGAL) and put
-// back on the surface, so there are no slivers.
+// Delaunay mesh (CGAL Mesh_2). The surface is z = ±r·√H, H the round section's squared height
+// (model/round_section.h: the union of the medial balls, so every part is round across its local
+// width): for a disc of radius R, H = R² − ρ², so r = 1 gives a sphere and other r an ellipsoid
+// with radii (1, r) in the paper's sense: wide parts come out fat, narrow ones thin. Front and
+// back share the silhouette vertices, so there is no gap; the band along the silhouette, steep in
+// z, is remeshed isotropically (CGAL) and put back on the surface, so there are no slivers.
+// Phases: model/inflate_phases.h.
 #pragma once
 #include <vector>
 
@@ -25,6 +26,12 @@ struct InflateOptions {
     //! Target edge length in mm; 0 chooses √(area)/28, about 10k triangles for any region.
     double edge_mm = 0;
     std::size_t max_faces = 2'000'000;  //!< refuse hostile resolutions
+    //! A draft for a live preview (the sketch tool while a control point is dragged): the band
+    //! along the silhouette is not remeshed (inflate_phases.h phase 4), so its triangles keep the
+    //! plane triangulation's spacing and are long and steep in 3D there; the same surface, the
+    //! same silhouette, a closed valid solid, in about half the time (bench/inflate_bench). The
+    //! command that ends the drag inflates in full.
+    bool draft = false;
 };
 
 //! The solid in view-plane coordinates: x = u, y = v, z towards the viewer; the curve is the

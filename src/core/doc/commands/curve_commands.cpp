@@ -54,7 +54,7 @@ std::vector<Vec2> outline_of(const SceneCurve& c) {
 }  // namespace
 
 Mesh inflate_curves(const Document& doc, const std::string& outer, const std::vector<std::string>& holes,
-                    double thickness, double edge_mm, const SceneCurve* replaced) {
+                    double thickness, double edge_mm, const SceneCurve* replaced, bool draft) {
     auto get = [&](const std::string& id) -> const SceneCurve& {
         if (replaced && replaced->id == id) return *replaced;
         return doc.curve(id);
@@ -70,6 +70,7 @@ Mesh inflate_curves(const Document& doc, const std::string& outer, const std::ve
     InflateOptions options;
     options.thickness = thickness;
     options.edge_mm = edge_mm;
+    options.draft = draft;
     return inflate(region, options);
 }
 

@@ -48,9 +48,10 @@ private:
 
 //! The mesh of an object inflated from `outer` (and `holes`) as they stand in `doc` — or as
 //! given in `replaced` when a curve is being edited — in the outline's view-plane coordinates.
+//! `draft`: InflateOptions::draft (a live preview while a curve is dragged).
 //! \throw InvalidInput (curves missing, open, drawn in different views, or not inflatable)
 Mesh inflate_curves(const Document& doc, const std::string& outer, const std::vector<std::string>& holes,
-                    double thickness, double edge_mm, const SceneCurve* replaced = nullptr);
+                    double thickness, double edge_mm, const SceneCurve* replaced = nullptr, bool draft = false);
 
 //! Local → world map of a mesh in the view-plane coordinates of `view`.
 Affine view_plane_frame(const Camera& view);
