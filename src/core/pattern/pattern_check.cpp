@@ -33,9 +33,11 @@ std::string percent(double fraction) {
     return buf;
 }
 
+std::string place(const PlaceText& where, Vec3 p) { return where ? where(p) : location(p); }
+
 // "3 flipped triangles, the first around x=…" / "1 flipped triangle around x=…".
-std::string counted(std::size_t n, const char* what, Vec3 first) {
-    return std::to_string(n) + " " + what + (n == 1 ? " " : "s, the first ") + location(first);
+std::string counted(std::size_t n, const char* what, Vec3 first, const PlaceText& where) {
+    return std::to_string(n) + " " + what + (n == 1 ? " " : "s, the first ") + place(where, first);
 }
 
 }  // namespace
@@ -47,7 +49,8 @@ std::string StageCheck::message() const {
     return s;
 }
 
-StageCheck check_patches(const std::vector<Patch>& patches, const PatternLimits& limits, const std::string& object) {
+StageCheck check_patches(const std::vector<Patch>& patches, const PatternLimits& limits, const std::string& object,
+                         const PlaceText& where) {
     StageCheck r{"cut", {}};
     std::vector<double> area(patches.size(), 0);
     double total = 0;
@@ -70,14 +73,14 @@ StageCheck check_patches(const std::vector<Patch>& patches, const PatternLimits&
             char buf[96];
             std::snprintf(buf, sizeof buf, " is a sliver: %.1f mm² (%.2f %% of the object)", area[i],
                           total > 0 ? 100 * area[i] / total : 0.0);
-            r.problems.push_back(piece_name(object, i) + " " + location(centroid(p, p.triangles.front())) + buf);
+            r.problems.push_back(piece_name(object, i) + " " + place(where, centroid(p, p.triangles.front())) + buf);
         }
     }
     return r;
 }
 
 StageCheck check_flats(const std::vector<Patch>& patches, const std::vector<FlatPatch>& flats,
-                       const PatternLimits& limits, const std::string& object) {
+                       const PatternLimits& limits, const std::string& object, const PlaceText& where) {
     if (patches.size() != flats.size())
         throw InvalidInput("check_flats: " + std::to_string(flats.size()) + " flat pieces for " +
                            std::to_string(patches.size()) + " patches");
@@ -112,14 +115,14 @@ StageCheck check_flats(const std::vector<Patch>& patches, const std::vector<Flat
                 if (s > worst) worst = s, worst_at = 0.5 * (p.positions[a] + p.positions[b]);
             }
         }
-        if (flipped) r.problems.push_back(piece_name(object, i) + ": " + counted(flipped, "flipped flat triangle", first_flipped));
+        if (flipped) r.problems.push_back(piece_name(object, i) + ": " + counted(flipped, "flipped flat triangle", first_flipped, where));
         if (degenerate)
-            r.problems.push_back(piece_name(object, i) + ": " + counted(degenerate, "degenerate flat triangle", first_degenerate));
+            r.problems.push_back(piece_name(object, i) + ": " + counted(degenerate, "degenerate flat triangle", first_degenerate, where));
         if (worst > limits.max_edge_strain)
-            r.problems.push_back(piece_name(object, i) + ": an edge " + location(worst_at) + " is " + percent(worst) +
+            r.problems.push_back(piece_name(object, i) + ": an edge " + place(where, worst_at) + " is " + percent(worst) +
                                  " off its length on the model (at most " + percent(limits.max_edge_strain) + ")");
         if (const LayoutCheck layout = check_layout(p, uv); flipped == 0 && layout.boundary_crossings > 0)
-            r.problems.push_back(piece_name(object, i) + ": its outline crosses itself " + location(layout.first_crossing));
+            r.problems.push_back(piece_name(object, i) + ": its outline crosses itself " + place(where, layout.first_crossing));
     }
     return r;
 }

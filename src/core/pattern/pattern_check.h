@@ -20,12 +20,14 @@
 //     no two placed cutting lines (allowance outlines) overlap.
 // Each problem is one line naming the piece as printed ("<object> 2", or "piece 2" without an
 // object name; 1-based patch order, as PatternSet names them) and where:
-// object-local 3D mm for the cut and flatten stages, the seam index for pairs, the sheet for the
-// layout. A check never throws for bad geometry (that is what it reports); it throws
+// object-local 3D mm for the cut and flatten stages ("around x=…, y=…, z=… mm", util/geometry.h
+// location(); `where`, when given, words a place instead: the doc layer names it on the toy, "at
+// the bottom front left (around x=…)"), the seam index for pairs, the sheet for the layout. A check never throws for bad geometry (that is what it reports); it throws
 // InvalidInput only when its arguments do not belong together (flats and patches of different
 // counts). Cost: O(n) per stage plus O(B log B) for the outline sweep and O(P²·B) for the layout
 // (P pieces, B outline points).
 #pragma once
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -52,10 +54,14 @@ struct StageCheck {
     std::string message() const;
 };
 
+//! Words for a place on an object (object-local mm), as the problems print it.
+using PlaceText = std::function<std::string(Vec3)>;
+
 StageCheck check_patches(const std::vector<Patch>& patches, const PatternLimits& limits = {},
-                         const std::string& object = {});
+                         const std::string& object = {}, const PlaceText& where = {});
 StageCheck check_flats(const std::vector<Patch>& patches, const std::vector<FlatPatch>& flats,
-                       const PatternLimits& limits = {}, const std::string& object = {});
+                       const PatternLimits& limits = {}, const std::string& object = {},
+                       const PlaceText& where = {});
 //! Seams are named by `seam_names` (by seam index), else default_seam_name ("A", "B"…).
 StageCheck check_pairs(const std::vector<Patch>& patches, const std::vector<FlatPatch>& flats,
                        const PatternLimits& limits = {}, const std::string& object = {},

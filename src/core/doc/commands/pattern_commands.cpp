@@ -18,6 +18,7 @@
 #include "core/doc/commands/object_commands.h"
 #include "core/doc/pattern_build.h"
 #include "core/doc/pattern_cache.h"
+#include "core/doc/preview_build.h"
 #include "core/pattern/auto_darts.h"
 #include "core/pattern/pattern_check.h"
 #include "core/doc/surface_json.h"
@@ -59,6 +60,30 @@ Seam dart_seam(const SceneObject& o, const ObjectPattern& op, std::size_t piece,
     return dart;
 }
 
+// Where a point of object `op` (object-local) lies on the toy, in words, then in the object's
+// millimetres: "at the bottom front left (around x=…, y=…, z=… mm)" (place_name over the bounds
+// of every object's pieces, world coordinates). The maker finds the place on the model.
+class ToyPlaces {
+public:
+    explicit ToyPlaces(const PatternSet& set) {
+        for (const ObjectPattern& op : set.objects)
+            for (const Patch& p : op.cut.patches)
+                for (const Vec3& q : p.positions) {
+                    const Vec3 w = op.transform.apply(q);
+                    lo_ = {std::min(lo_.x, w.x), std::min(lo_.y, w.y), std::min(lo_.z, w.z)};
+                    hi_ = {std::max(hi_.x, w.x), std::max(hi_.y, w.y), std::max(hi_.z, w.z)};
+                }
+    }
+    PlaceText of(const ObjectPattern& op) const {
+        return [this, &op](Vec3 p) {
+            return "at the " + place_name(op.transform.apply(p), lo_, hi_) + " (" + location(p) + ")";
+        };
+    }
+
+private:
+    Vec3 lo_{1e300, 1e300, 1e300}, hi_{-1e300, -1e300, -1e300};
+};
+
 // The problems the stage checks find in a built pattern set, at most kMaxProblemsPerObject an
 // object (then how many more), pieces named as printed.
 std::vector<std::string> pattern_problems(const PatternSet& set) {
@@ -74,10 +99,11 @@ std::vector<std::string> pattern_problems(const PatternSet& set) {
             out.push_back(p);
         }
     };
+    const ToyPlaces places(set);
     for (const ObjectPattern& op : set.objects) {
         std::size_t shown = 0, more = 0;
-        add(check_patches(op.cut.patches, {}, op.object), shown, more);
-        add(check_flats(op.cut.patches, op.flats, {}, op.object), shown, more);
+        add(check_patches(op.cut.patches, {}, op.object, places.of(op)), shown, more);
+        add(check_flats(op.cut.patches, op.flats, {}, op.object, places.of(op)), shown, more);
         add(check_pairs(op.cut.patches, op.flats, {}, op.object, op.options.seam_names), shown, more);
         if (more) out.push_back(op.object + ": and " + std::to_string(more) + " more problem" + (more == 1 ? "" : "s"));
     }
@@ -220,7 +246,8 @@ std::unique_ptr<Command> make_patterns(const StepArgs& a, const Document& doc, c
         set = std::make_shared<const PatternSet>(build_patterns(scene, after, ctx.progress));
     }
     // What the maker needs to hear: which pieces will not lie as the model does (how many to cut
-    // is printed on each piece).
+    // is printed on each piece), and where on the toy they strain most.
+    const ToyPlaces places(*set);
     for (std::size_t i = 0; i < set->pieces.size(); ++i) {
         const PatternPiece& p = set->pieces[i];
         const auto [object, patch] = set->piece_source[i];
@@ -229,12 +256,6 @@ std::unique_ptr<Command> make_patterns(const StepArgs& a, const Document& doc, c
         char buf[64];
         std::snprintf(buf, sizeof buf, "mean strain %.1f %% exceeds the %.1f %% target", 100 * strain,
                       100 * after.max_strain);
-        if (strain <= kDartsCanHelp) {
-            ctx.warn(p.name + ": " + buf + ": add darts or seams (Suggest cut in the Patterns dock)");
-            continue;
-        }
-        // Far from flat (a deep pocket, a limb inside the piece): darts only nibble at that. Where
-        // it strains most is where a seam is missing.
         const Patch& patch_3d = set->objects[object].cut.patches[patch];
         const FlatPatch& flat = set->objects[object].flats[patch];
         std::size_t peak = 0;
@@ -244,12 +265,15 @@ std::unique_ptr<Command> make_patterns(const StepArgs& a, const Document& doc, c
         if (peak < patch_3d.triangles.size()) {
             const auto& tri = patch_3d.triangles[peak];
             const Vec3 c = (1.0 / 3) * (patch_3d.positions[tri[0]] + patch_3d.positions[tri[1]] + patch_3d.positions[tri[2]]);
-            char at[96];
-            std::snprintf(at, sizeof at, ", first where it strains most, around x=%.1f, y=%.1f, z=%.1f mm", c.x, c.y, c.z);
-            where = at;
+            where = ", straining most " + places.of(set->objects[object])(c);
         }
-        ctx.warn(p.name + ": " + buf + ": too far from flat for darts; it needs seams (Suggest seams in the Patterns "
-                 "dock, or the Seam tool)" + where);
+        // Far from flat (a deep pocket, a limb inside the piece): darts only nibble at that. Where
+        // it strains most is where a seam is missing.
+        if (strain <= kDartsCanHelp)
+            ctx.warn(p.name + ": " + buf + where + ": add darts or seams (Suggest cut in the Patterns dock)");
+        else
+            ctx.warn(p.name + ": " + buf + where + ": too far from flat for darts; it needs seams (Suggest seams in the "
+                     "Patterns dock, or the Seam tool)");
     }
     // And what would make a piece hard to cut or sew: each stage's check (pattern_check.h).
     for (const std::string& problem : pattern_problems(*set)) ctx.warn(problem);
