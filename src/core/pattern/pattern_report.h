@@ -7,9 +7,10 @@
 // "length_difference_mm" (the worst sewing pair of the seam: the largest |a − b| of its pairs)}],
 // "pairs": [{"seam" (label), "pieces": [name a, name b], "lengths_mm": [a, b] (flat),
 // "length_3d_mm", "difference_pct" (|a − b| over their mean)}]} — one pair per stretch of seam
-// shared by two pieces (sewing_pairs.h), so a seam along several pieces lists each stretch and
-// its sides, rather than comparing sides that are never sewn together. `pieces` are
-// build_pieces' output for these patches; the seam labels come from `options`.
+// shared by two pieces (sewing_pairs.h; one under 1 mm is folded into its seam's longest), so a
+// seam along several pieces lists each stretch and its sides, rather than comparing sides that
+// are never sewn together. `pieces` are build_pieces' output for these patches; the seam labels
+// come from `options`.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <vector>

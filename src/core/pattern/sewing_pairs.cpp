@@ -123,6 +123,31 @@ std::vector<SewingPair> stretches(const Boundary& b) {
     return out;
 }
 
+bool is_short(const SewingPair& p) { return p.flat_a_mm < kMinSewnStretchMm && p.flat_b_mm < kMinSewnStretchMm; }
+
+// Phase 3: every short stretch into the longest stretch of its seam (when that one is not short).
+std::vector<SewingPair> fold_short(std::vector<SewingPair> pairs) {
+    std::map<int, std::size_t> longest;  // seam -> index of its longest stretch
+    auto length = [](const SewingPair& p) { return p.flat_a_mm + p.flat_b_mm; };
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+        auto [it, fresh] = longest.emplace(pairs[i].seam, i);
+        if (!fresh && length(pairs[i]) > length(pairs[it->second])) it->second = i;
+    }
+    std::vector<char> folded(pairs.size(), 0);
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+        const std::size_t into = longest.at(pairs[i].seam);
+        if (i == into || !is_short(pairs[i]) || is_short(pairs[into])) continue;
+        pairs[into].flat_a_mm += pairs[i].flat_a_mm;
+        pairs[into].flat_b_mm += pairs[i].flat_b_mm;
+        pairs[into].space_mm += pairs[i].space_mm;
+        folded[i] = 1;
+    }
+    std::vector<SewingPair> out;
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+        if (!folded[i]) out.push_back(pairs[i]);
+    return out;
+}
+
 }  // namespace
 
 std::vector<SewingPair> sewing_pairs(const std::vector<Patch>& patches, const std::vector<FlatPatch>& flats) {
@@ -131,7 +156,7 @@ std::vector<SewingPair> sewing_pairs(const std::vector<Patch>& patches, const st
                            " flat patches must match");
     Boundary b{patches, flats, {}};
     index_edges(b);
-    return stretches(b);
+    return fold_short(stretches(b));
 }
 
 }  // namespace easytoy

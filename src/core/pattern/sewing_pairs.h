@@ -8,6 +8,13 @@
 // A stretch is a maximal run of consecutive boundary edges of one loop with the same seam and the
 // same piece on the other side.
 //
+// A stretch whose two sides are both shorter than kMinSewnStretchMm (1 mm, under half of one
+// stitch of 2–2.5 mm) is not sewn as a stretch of its own: it is where seams meet (a seam crossing
+// another a few tenths of a millimetre off one point, or a dart's end grazing the next piece), and
+// a sewer passes it inside the stitch that joins the neighbouring stretch. Its two sides are added
+// to the longest stretch of the same seam (side a to side a), which then carries its mismatch too,
+// and it is not listed. A seam whose every stretch is that short keeps them all.
+//
 // Cost: O(boundary edges · log). Throws InvalidInput when flats and patches do not match.
 #pragma once
 #include <vector>
@@ -25,7 +32,11 @@ struct SewingPair {
     double difference_pct() const;
 };
 
-//! One entry per stretch, ordered by seam, then by the first side's patch and position.
+//! Under this flat length (both sides) a stretch is folded into its seam's longest stretch.
+inline constexpr double kMinSewnStretchMm = 1.0;
+
+//! One entry per stretch (short ones folded, see above), ordered by seam, then by the first
+//! side's patch and position.
 std::vector<SewingPair> sewing_pairs(const std::vector<Patch>& patches, const std::vector<FlatPatch>& flats);
 
 }  // namespace easytoy
