@@ -34,6 +34,9 @@ constexpr double kMaxSeamStretch = 0.3;
 // one ratio for the whole seam forced the extra length in there, where the outline then folded
 // and crossed itself.
 constexpr double kRatioWindowMm = 10.0;
+// Pass 4 (see there) evens out a seam whose sides are at most this fraction apart.
+constexpr double kMaxPass4Gap = 0.10;
+constexpr int kPass4Rounds = 4;
 
 // One boundary edge of a patch on a seam: its patch vertices (as the boundary runs), the edge of
 // the cut mesh it lies on (the same key on both sides of the seam) and its 3D length.
@@ -281,6 +284,56 @@ std::vector<FlatPatch> flatten_all(const std::vector<Patch>& patches, const Flat
         out[i] = flatten(patches[i], o);
         final[i] = 1;
     }, threads);
+    // Pass 4: a side that pass 3 could not shrink either (its piece far from flat, the springs
+    // held back by the fold-free relaxation: design-soak's design 7, a body cut front and back
+    // with a cube limb, whose front sides stayed 1.7 % over the back's at 28 % mean strain) sets
+    // the scale the other way: the shorter sides of its seam are relaxed again to the longest
+    // side's, which they can reach by stretching. Only for a seam whose sides are still more than
+    // 1.5 tolerances apart (so no pattern that sews today changes) and less than kMaxPass4Gap (a
+    // piece whose side is off by more has collapsed somewhere, and stretching its neighbour would
+    // spread that). A patch keeps its pass-4 layout only where its sides came closer; up to
+    // kPass4Rounds rounds, while one came closer (a darted side gets there in steps: design 7's
+    // darted back 1.7 % short of the front, 1.4 % after one round).
+    for (int round = 0; any && round < kPass4Rounds; ++round) {
+        std::vector<std::vector<Side>> now(patches.size());
+        for (std::size_t i = 0; i < patches.size(); ++i) now[i] = reached(sides[i], out[i].uv, ratio, none);
+        std::vector<double> lo4(lo.size(), std::numeric_limits<double>::infinity()), hi4(lo.size(), 0.0);
+        for (const auto& g : now)
+            for (const Side& side : g) {
+                const auto k = static_cast<std::size_t>(side.seam);
+                lo4[k] = std::min(lo4[k], side.reached), hi4[k] = std::max(hi4[k], side.reached);
+            }
+        std::vector<double> scale4 = scale;
+        std::vector<char> widen(lo.size(), 0);
+        for (std::size_t k = 0; k < lo.size(); ++k)
+            if (hi4[k] > lo4[k] * (1 + 1.5 * options.seam_tolerance) && hi4[k] < lo4[k] * (1 + kMaxPass4Gap))
+                scale4[k] = hi4[k], widen[k] = 1;
+        // How far patch i's sides on a widened seam are from its longest side.
+        auto gap = [&](const std::vector<Side>& g) {
+            double worst = 0;
+            for (const Side& side : g) {
+                const auto k = static_cast<std::size_t>(side.seam);
+                if (widen[k]) worst = std::max(worst, 1 - side.reached / scale4[k]);
+            }
+            return worst;
+        };
+        std::vector<char> kept(patches.size(), 0);
+        parallel_for(patches.size(), [&](std::size_t i) {
+            if (!(gap(now[i]) > 0.2 * options.seam_tolerance)) return;
+            FlattenOptions o = tied;
+            o.initial_uv = out[i].uv;
+            o.edge_ratio = edge_targets(sides[i], ratio, scale4);
+            o.progress = stage(2 * patches.size() + i);
+            FlatPatch again = flatten(patches[i], o);
+            if (gap(reached(sides[i], again.uv, ratio, none)) < gap(now[i])) {
+                again.iterations += out[i].iterations;
+                out[i] = std::move(again);
+                final[i] = 1;
+                kept[i] = 1;
+            }
+        }, threads);
+        if (std::find(kept.begin(), kept.end(), 1) == kept.end()) break;
+    }
     // The patches pass 1 left as they were: their overlaps and peaks, from pass 1's layout.
     if (options.remove_overlaps || options.spread_peaks)
         parallel_for(patches.size(), [&](std::size_t i) {

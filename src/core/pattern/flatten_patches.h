@@ -33,12 +33,16 @@ namespace easytoy {
 //! (10.9 -> 24 %) and stuffed two of them into 0.31 of the ball's volume. A piece that far from
 //! flat needs darts (auto_darts). A third pass: where a side could not reach its targets (its
 //! outline would fold, at a neck), its seam's targets are scaled down to what that side reached
-//! and its other sides are relaxed again to them. The first pass skips the overlap penalty and
+//! and its other sides are relaxed again to them. A fourth, only for a seam whose sides pass 3
+//! left more than 1.5 tolerances (and under 10 %) apart, because a side could not shrink either
+//! (a piece far from flat: the soak's design 7, 28 % mean strain, stayed 1.7 % long): its shorter
+//! sides are relaxed again to the longest's, in up to 4 rounds while they come closer (0.30 %
+//! there). The first pass skips the overlap penalty and
 //! the spreading of strain peaks (options.remove_overlaps, spread_peaks): most patches are
 //! relaxed again, and those that are not get them from their first layout at the end (the
 //! teddy's patterns: 3.5 -> 2.5 s). Each pass lays its patches out on options.threads threads at
 //! once (0: every core); what they share is summed in patch order after, so the result does not
-//! depend on it. options.progress runs over the three passes (called on the calling thread
+//! depend on it. options.progress runs over the passes (called on the calling thread
 //! only); the springs' weight, iterations and start come from `options`. Same errors as flatten.
 //! The last two results are remembered (thread-safe; the input is compared whole, O(n)): the
 //! result depends on nothing else, and the patterns step after suggest_seams, or a second export,
