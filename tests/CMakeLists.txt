@@ -118,6 +118,9 @@ else()
   set(soak_mem 2048)
 endif()
 easytoy_timeout(soak_timeout 400)
+# soak.found replays every recipe kept (27 since seeds 251–502 were run, 5–45 s each on a loaded
+# machine), so it gets more time than the 50 designs.
+easytoy_timeout(soak_found_timeout 900)
 add_test(NAME soak.designs
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/design-soak $<TARGET_FILE:easytoy-cli> ${CMAKE_CURRENT_BINARY_DIR}/soak-designs
                  --designs 50 --seed 1 --keep-found ${CMAKE_CURRENT_BINARY_DIR}/soak-found
@@ -126,7 +129,8 @@ add_test(NAME soak.designs
 add_test(NAME soak.found
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak/replay_found.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR}
                  --timeout ${soak_design_timeout} --mem-limit-mb ${soak_mem})
-set_tests_properties(soak.designs soak.found PROPERTIES LABELS soak TIMEOUT ${soak_timeout})
+set_tests_properties(soak.designs PROPERTIES LABELS soak TIMEOUT ${soak_timeout})
+set_tests_properties(soak.found PROPERTIES LABELS soak TIMEOUT ${soak_found_timeout})
 
 # Source checks: no class or struct name defined twice (an ODR violation that compiles).
 add_test(NAME lint.odr COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-odr ${PROJECT_SOURCE_DIR}/src)
