@@ -56,10 +56,13 @@ ObjectPreview sewn_object(const ObjectPattern& op, double triangles) {
     pv.object = op.object;
     pv.transform = op.transform;
     try {
-        // The rough preview coarsens the outlines of folded pieces too (sim_mesh.h).
+        // The outlines of folded pieces at the preview's resolution too (sim_mesh.h), in the
+        // rough and the full preview: at full resolution the corpus elephant's folded piece made
+        // 6,792 triangles instead of 3,224 and took 103 Newton iterations instead of 35, its
+        // preview 5.6 s instead of under 2 (docs/performance.md).
         pv.shell = sim_mesh(op.cut.patches, op.flats,
                             {.edge_mm = sim_edge_for(fabric_area_mm2(op.cut.patches), triangles),
-                             .coarse_folded_outlines = triangles <= kRoughPreviewTriangles});
+                             .coarse_folded_outlines = true});
     } catch (const InvalidInput& e) {
         pv.shell = sewn_shell(op);
         pv.mesh_note = std::string("simulated on the pattern's own triangles (slower): ") + e.what();
