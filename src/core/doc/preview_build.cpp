@@ -56,13 +56,18 @@ ObjectPreview sewn_object(const ObjectPattern& op, double triangles) {
     pv.object = op.object;
     pv.transform = op.transform;
     try {
-        // The outlines of folded pieces at the preview's resolution too (sim_mesh.h), in the
-        // rough and the full preview: at full resolution the corpus elephant's folded piece made
-        // 6,792 triangles instead of 3,224 and took 103 Newton iterations instead of 35, its
-        // preview 5.6 s instead of under 2 (docs/performance.md).
-        pv.shell = sim_mesh(op.cut.patches, op.flats,
-                            {.edge_mm = sim_edge_for(fabric_area_mm2(op.cut.patches), triangles),
-                             .coarse_folded_outlines = true});
+        // The rough preview coarsens the outlines of folded pieces too (sim_mesh.h). The full
+        // one does where their full outlines make more than twice the triangles asked for: the
+        // corpus elephant's folded piece made 6,792 instead of 3,224, 103 Newton iterations
+        // instead of 35, 5.6 s instead of under 2; the bunny's, 3,678 instead of 3,028, converges
+        // in 24 iterations against 74 coarse (docs/performance.md).
+        const double edge = sim_edge_for(fabric_area_mm2(op.cut.patches), triangles);
+        const bool rough = triangles <= kRoughPreviewTriangles;
+        pv.shell = sim_mesh(op.cut.patches, op.flats, {.edge_mm = edge, .coarse_folded_outlines = rough});
+        if (!rough && static_cast<double>(pv.shell.triangles.size()) > 2 * triangles) {
+            SewnShell coarse = sim_mesh(op.cut.patches, op.flats, {.edge_mm = edge, .coarse_folded_outlines = true});
+            if (coarse.triangles.size() < pv.shell.triangles.size()) pv.shell = std::move(coarse);
+        }
     } catch (const InvalidInput& e) {
         pv.shell = sewn_shell(op);
         pv.mesh_note = std::string("simulated on the pattern's own triangles (slower): ") + e.what();

@@ -42,9 +42,9 @@ struct SimMeshOptions {
     double edge_mm = 4;  //!< target edge length of the simulation mesh, mm
     //! A piece re-meshed in 3D (its flattening folded) gets its outline at the samples' spacing
     //! too, where that re-mesh keeps no other outline vertex and sews; else (and by default) it
-    //! keeps the outline at full resolution, and so do the pieces sewn to it there. The preview
-    //! sets it, rough and full (doc/preview_build; the corpus elephant: 3,224 triangles instead
-    //! of 6,792, and a third of the Newton iterations).
+    //! keeps the outline at full resolution, and so do the pieces sewn to it there. The rough
+    //! preview sets it, and the full one where the full outlines make over twice the triangles
+    //! asked for (doc/preview_build; the corpus elephant: 3,224 triangles instead of 6,792).
     bool coarse_folded_outlines = false;
 };
 
