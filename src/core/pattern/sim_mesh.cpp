@@ -570,6 +570,36 @@ bool coarse_outline_triangles(const Patch& p, const FlatPatch& flat, const Sampl
                                      .vertex_is_constrained_map(pinned)
                                      .protect_constraints(true));
     }
+    // An inner edge between two pinned vertices that are sewn as an outline edge of the piece
+    // (a dart's two sides are one seam: the re-mesh closed the corpus bird's dart near its tip
+    // with an edge from one side to the other) would run along that seam edge a second time:
+    // such an edge is split at its middle, each of its two triangles split in two from there
+    // (as mesh_piece splits a chord). Before, the piece kept its full outline and the bird's
+    // rough preview had 3,296 triangles.
+    {
+        std::vector<std::uint64_t> sewn;  // the outline's edges, as pairs of sim vertices
+        for (HalfedgeId h : sub.halfedges())
+            if (sub.is_border(h)) sewn.push_back(edge_key(sim_of[sub.source(h)], sim_of[sub.target(h)]));
+        std::sort(sewn.begin(), sewn.end());
+        std::vector<EdgeId> across;
+        for (EdgeId e : sub.edges()) {
+            const VertexId a = sub.vertex(e, 0), b = sub.vertex(e, 1);
+            if (sub.is_border(e) || !pinned[a] || !pinned[b]) continue;
+            if (std::binary_search(sewn.begin(), sewn.end(), edge_key(sim_of[a], sim_of[b]))) across.push_back(e);
+        }
+        for (EdgeId e : across) {
+            const HalfedgeId h = sub.halfedge(e);
+            const Point3 mid = CGAL::midpoint(sub.point(sub.source(h)), sub.point(sub.target(h)));
+            const HalfedgeId hnew = CGAL::Euler::split_edge(h, sub);  // source(h) -> v, then h: v -> target
+            const VertexId v = sub.target(hnew);
+            sub.point(v) = mid;
+            pinned[v] = false;
+            sim_of[v] = kNone;
+            CGAL::Euler::split_face(hnew, sub.next(h), sub);
+            const HalfedgeId o = sub.opposite(h);  // target -> v
+            CGAL::Euler::split_face(o, sub.next(sub.opposite(hnew)), sub);
+        }
+    }
     sub.collect_garbage();
     TriangleSoup soup;
     soup.vertices = p.positions;
