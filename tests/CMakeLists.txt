@@ -101,6 +101,11 @@ foreach(toy bird bunny)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/preview_toy.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} ${toy})
   set_tests_properties(preview.${toy} PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})
 endforeach()
+# The bird's rough preview (the window's first result): its folded piece re-meshed coarse, the
+# dart closed across near its tip now split (sim_mesh), 1,162 triangles; 3,296 before (issue 20).
+add_test(NAME preview.bird_rough
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/preview_toy.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} bird rough 2000)
+set_tests_properties(preview.bird_rough PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})
 
 # Random designs (issue 22, item 2): scripts/design-soak builds 50 toys from seed 1 the way users
 # build them (parts inflated or primitives, merged, mirrored, deformed, painted, seams drawn or
