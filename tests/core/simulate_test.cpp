@@ -402,6 +402,16 @@ TEST(PreviewSuggestion, NamesThePlaceOnTheModel) {
     pv.result.deviation.worst_bulges_out = false;
     EXPECT_NE(deviation_suggestion(pv).find("sinks in 4.0 mm"), std::string::npos);
     EXPECT_NE(deviation_suggestion(pv).find("seam"), std::string::npos);
+    // A part that stayed flat and slack (the teddy's felt ears: 3 % of their volume, unstretched)
+    // needs no seam: the fabric is too stiff for its size. Stretched, it is the seams again.
+    pv.result.deviation.volume_ratio = 0.03;
+    pv.result.max_strain = 0.0;
+    const std::string flat = deviation_suggestion(pv);
+    EXPECT_NE(flat.find("stays flat, nowhere stretched"), std::string::npos) << flat;
+    EXPECT_NE(flat.find("softer fabric"), std::string::npos) << flat;
+    EXPECT_EQ(flat.find("add a seam"), std::string::npos) << flat;
+    pv.result.max_strain = 0.05;
+    EXPECT_NE(deviation_suggestion(pv).find("add a seam there"), std::string::npos);
 }
 
 // A solve that did not converge says which way it ended and how far off it was.

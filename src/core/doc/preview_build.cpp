@@ -150,6 +150,16 @@ std::string place_name(Vec3 point, Vec3 lo, Vec3 hi) {
 
 std::string deviation_suggestion(const ObjectPreview& pv) {
     const Deviation& d = pv.result.deviation;
+    // A part that stays slack and flat (well under its design's volume, its fabric nowhere
+    // stretched) is not missing a seam: the stuffing cannot bend the fabric round at that size.
+    // Bending a lens of radius a costs about 4πD whatever its size, the stuffing's work on it
+    // grows like p·a³: the sample teddy's 17 mm felt ears (D = 2 N·mm, 4 kPa) get ~4 N·mm of
+    // work against ~25 N·mm of bending, and come out at 3 % of their volume (fleece: 90 %).
+    constexpr double kFlatVolume = 0.5, kSlackStrain = 0.01;
+    if (d.volume_ratio < kFlatVolume && pv.result.max_strain < kSlackStrain) {
+        return "it stays flat, nowhere stretched: this fabric is too stiff to round a part this small; choose a "
+               "softer fabric (fleece) or stuff it firmer";
+    }
     Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
     for (const Vec3& p : pv.shell.positions) {
         const Vec3 w = pv.transform.apply(p);

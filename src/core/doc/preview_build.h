@@ -55,7 +55,9 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
 std::string place_name(Vec3 point, Vec3 lo, Vec3 hi);
 //! The suggestion for the largest deviation of one object, naming the place on the model and how
 //! far the stuffed toy is off there, in words, not coordinates: "the toy bulges out 8.0 mm at the
-//! top front: add a dart there to take it in" (or, sinking in, "… add a seam there …").
+//! top front: add a dart there to take it in" (or, sinking in, "… add a seam there …"); for a part
+//! that stays slack and flat (under half its volume, no strain over 1 %), that the fabric is too
+//! stiff to round a part that small.
 std::string deviation_suggestion(const ObjectPreview& preview);
 //! Empty for a converged solve; else why the shape shown is not final: "not converged: stopped
 //! after 300 steps with the forces out of balance by 2.1 % of the stuffing's push on a point
