@@ -156,12 +156,67 @@ struct Flattener {
     }
 
     Eigen::MatrixXd solve_arap(const Eigen::MatrixXd& rhs) const {
-        Eigen::MatrixXd b(rhs.rows(), rhs.cols());
-        for (std::size_t v = 0; v < n; ++v) b.row(pattern.perm[v]) = rhs.row(static_cast<Eigen::Index>(v));
-        const Eigen::MatrixXd x = arap_solver.solve(b);
+        std::vector<double> xy(2 * n);
+        for (std::size_t v = 0; v < n; ++v) {
+            xy[2 * static_cast<std::size_t>(pattern.perm[v])] = rhs(static_cast<Eigen::Index>(v), 0);
+            xy[2 * static_cast<std::size_t>(pattern.perm[v]) + 1] = rhs(static_cast<Eigen::Index>(v), 1);
+        }
+        solve_xy_in_place(xy);
         Eigen::MatrixXd out(rhs.rows(), rhs.cols());
-        for (std::size_t v = 0; v < n; ++v) out.row(static_cast<Eigen::Index>(v)) = x.row(pattern.perm[v]);
+        for (std::size_t v = 0; v < n; ++v) {
+            out(static_cast<Eigen::Index>(v), 0) = xy[2 * static_cast<std::size_t>(pattern.perm[v])];
+            out(static_cast<Eigen::Index>(v), 1) = xy[2 * static_cast<std::size_t>(pattern.perm[v]) + 1];
+        }
         return out;
+    }
+
+    // arap_solver.solve() of both columns of an n × 2 right-hand side at once, interleaved
+    // (xy[2i], xy[2i + 1] for row i in the factor's order): Eigen's SimplicialLDLT solve (the
+    // forward substitution by the unit lower factor L, the product by D's inverse, the back
+    // substitution by Lᵀ) done with the same operations in the same order for each column, so
+    // to the same bits, but in one pass over the factor for both columns instead of one each:
+    // the solve was a quarter of every flattening. O(nnz(L)).
+    void solve_xy_in_place(std::vector<double>& xy) const {
+        const SpMat& L = arap_solver.matrixL().nestedExpression();
+        const auto& d = arap_solver.vectorD();
+        const auto rows = static_cast<Eigen::Index>(n);
+        // The entries of column i below the diagonal (as Eigen's triangular solvers skip them).
+        auto below = [&L](Eigen::Index i) {
+            SpMat::InnerIterator it(L, i);
+            while (it && it.index() < i) ++it;
+            if (it && it.index() == i) ++it;
+            return it;
+        };
+        for (Eigen::Index i = 0; i < rows; ++i) {
+            const double x0 = xy[2 * static_cast<std::size_t>(i)], x1 = xy[2 * static_cast<std::size_t>(i) + 1];
+            // Eigen skips a column whose value is zero (x − 0·l could turn a −0 into +0).
+            if (x0 != 0 && x1 != 0) {
+                for (auto it = below(i); it; ++it) {
+                    const auto r = 2 * static_cast<std::size_t>(it.index());
+                    xy[r] -= x0 * it.value();
+                    xy[r + 1] -= x1 * it.value();
+                }
+            } else if (x0 != 0) {
+                for (auto it = below(i); it; ++it) xy[2 * static_cast<std::size_t>(it.index())] -= x0 * it.value();
+            } else if (x1 != 0) {
+                for (auto it = below(i); it; ++it) xy[2 * static_cast<std::size_t>(it.index()) + 1] -= x1 * it.value();
+            }
+        }
+        for (Eigen::Index i = 0; i < rows; ++i) {
+            const double inv = 1.0 / d[i];
+            xy[2 * static_cast<std::size_t>(i)] = inv * xy[2 * static_cast<std::size_t>(i)];
+            xy[2 * static_cast<std::size_t>(i) + 1] = inv * xy[2 * static_cast<std::size_t>(i) + 1];
+        }
+        for (Eigen::Index i = rows - 1; i >= 0; --i) {
+            double x0 = xy[2 * static_cast<std::size_t>(i)], x1 = xy[2 * static_cast<std::size_t>(i) + 1];
+            for (auto it = below(i); it; ++it) {
+                const auto r = 2 * static_cast<std::size_t>(it.index());
+                x0 -= it.value() * xy[r];
+                x1 -= it.value() * xy[r + 1];
+            }
+            xy[2 * static_cast<std::size_t>(i)] = x0;
+            xy[2 * static_cast<std::size_t>(i) + 1] = x1;
+        }
     }
 
     void report(double fraction) const {
@@ -361,13 +416,16 @@ struct Flattener {
     // energy is a convex quadratic minimised by the full step, so a shorter step along it still
     // lowers it: the iteration still descends, only slower where a triangle is about to fold.
     int arap(std::vector<Vec2>& uv, double f0, double f1, bool fold_free = false, int max_iterations = -1) const {
-        Eigen::MatrixXd rhs(n, 2);
+        // The right-hand side, interleaved in the factor's order (solve_xy_in_place): row perm[v].
+        std::vector<double> xy(2 * n);
+        std::vector<std::size_t> at(n);
+        for (std::size_t v = 0; v < n; ++v) at[v] = 2 * static_cast<std::size_t>(pattern.perm[v]);
         const Vec2 pinned = uv[pin];
         double last = std::numeric_limits<double>::infinity();
         int it = 0;
         const int cap = max_iterations >= 0 ? std::min(max_iterations, opt.max_iterations) : opt.max_iterations;
         for (; it < cap; ++it) {
-            rhs.setZero();
+            std::fill(xy.begin(), xy.end(), 0.0);
             double energy = 0;
             for (std::size_t f = 0; f < p.triangles.size(); ++f) {
                 const auto& t = p.triangles[f];
@@ -392,8 +450,8 @@ struct Flattener {
                     const double dx = e[k][0] - rx, dy = e[k][1] - ry;
                     energy += r.w[k] * (dx * dx + dy * dy);
                     const std::uint32_t i = t[(k + 1) % 3], j = t[(k + 2) % 3];
-                    rhs(j, 0) += r.w[k] * rx, rhs(j, 1) += r.w[k] * ry;
-                    rhs(i, 0) -= r.w[k] * rx, rhs(i, 1) -= r.w[k] * ry;
+                    xy[at[j]] += r.w[k] * rx, xy[at[j] + 1] += r.w[k] * ry;
+                    xy[at[i]] -= r.w[k] * rx, xy[at[i] + 1] -= r.w[k] * ry;
                 }
             }
             if (opt.keep_seam_lengths)
@@ -403,22 +461,22 @@ struct Flattener {
                     const double len = norm(u);
                     const Vec2 target = len > 0 ? (spring_len[s] / len) * u : Vec2{spring_len[s], 0};
                     energy += spring_w * (len - spring_len[s]) * (len - spring_len[s]);
-                    rhs(j, 0) += spring_w * target.x, rhs(j, 1) += spring_w * target.y;
-                    rhs(i, 0) -= spring_w * target.x, rhs(i, 1) -= spring_w * target.y;
+                    xy[at[j]] += spring_w * target.x, xy[at[j] + 1] += spring_w * target.y;
+                    xy[at[i]] -= spring_w * target.x, xy[at[i] + 1] -= spring_w * target.y;
                 }
-            rhs(pin, 0) += pin_w * pinned.x;
-            rhs(pin, 1) += pin_w * pinned.y;
+            xy[at[pin]] += pin_w * pinned.x;
+            xy[at[pin] + 1] += pin_w * pinned.y;
             // (The fold-free move, vertex by vertex, may raise the energy a little on the way
             // to its length: it stops when the energy settles, not at the first rise.)
             if (it > 0 && (fold_free ? std::abs(last - energy) : last - energy) <= opt.tolerance * last) break;
             last = energy;
-            const Eigen::MatrixXd x = solve_arap(rhs);
+            solve_xy_in_place(xy);
             if (fold_free) {
                 std::vector<Vec2> d(n);
-                for (std::size_t v = 0; v < n; ++v) d[v] = Vec2{x(v, 0), x(v, 1)} - uv[v];
+                for (std::size_t v = 0; v < n; ++v) d[v] = Vec2{xy[at[v]], xy[at[v] + 1]} - uv[v];
                 fold_free_move(uv, d);
             } else {
-                for (std::size_t v = 0; v < n; ++v) uv[v] = {x(v, 0), x(v, 1)};
+                for (std::size_t v = 0; v < n; ++v) uv[v] = {xy[at[v]], xy[at[v] + 1]};
             }
             report(f0 + (f1 - f0) * (it + 1) / std::max(1, opt.max_iterations));
         }
