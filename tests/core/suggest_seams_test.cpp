@@ -19,10 +19,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <numbers>
 #include <set>
 
+#include "core/mesh/io.h"
 #include "core/mesh/validate.h"
 #include "core/model/primitive.h"
 #include "core/ops/boolean.h"
@@ -302,6 +304,31 @@ TEST(SuggestSeams, SameSeamsOnOneCoreAsOnTwo) {
     }
     EXPECT_EQ(a.pieces, b.pieces);
     EXPECT_EQ(a.worst_strain, b.worst_strain);
+}
+
+TEST(SuggestSeams, SecondSearchFromWhereItPartsGivesTheSameSeamsAsFromTheStart) {
+    // Spot at 150 mm, as the corpus imports it: its first search leaves a piece whose outline
+    // crosses itself, so step 5 searches again. Going on from where that search parts from the
+    // first must give what searching again from the start gives, bit for bit.
+    Mesh spot = read_mesh(std::filesystem::path(EASYTOY_TESTDATA) / "spot.obj").mesh;
+    const auto [lo, hi] = spot.bounds();
+    spot.transform(Affine::scaling(Vec3{1, 1, 1} * (150.0 / std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}))));
+    SuggestSeamsOptions resumed, fresh;
+    fresh.resume_second_search = false;
+    const SuggestSeamsResult a = suggest_seams(spot, {}, resumed);
+    const SuggestSeamsResult b = suggest_seams(spot, {}, fresh);
+    ASSERT_EQ(a.searches, 2) << "spot's first search no longer crosses: this test needs another toy";
+    EXPECT_EQ(b.searches, 2);
+    ASSERT_EQ(a.seams.size(), b.seams.size());
+    for (std::size_t i = 0; i < a.seams.size(); ++i) {
+        EXPECT_EQ(a.seams[i].id, b.seams[i].id);
+        EXPECT_TRUE(a.seams[i].path == b.seams[i].path) << "seam " << a.seams[i].id;
+    }
+    EXPECT_EQ(a.pieces, b.pieces);
+    EXPECT_EQ(a.darts, b.darts);
+    EXPECT_EQ(a.worst_strain, b.worst_strain);
+    EXPECT_EQ(a.piece_strain, b.piece_strain);
+    EXPECT_EQ(a.message, b.message);
 }
 
 TEST(SuggestSeams, CancelThrowsOperationCancelled) {

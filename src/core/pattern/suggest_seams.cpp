@@ -200,7 +200,8 @@ public:
     //! plane (none: no mirroring).
     Suggester(const Mesh& mesh, const std::vector<Seam>& existing, std::vector<Seam> creases,
               std::optional<SymmetryPlane> plane, const SuggestSeamsOptions& options, const Progress* progress)
-        : mesh_(mesh), options_(options), progress_(progress), n_user_(existing.size()), seams_(existing),
+        : mesh_(mesh), options_(options), progress_(progress && *progress ? *progress : Progress{}),
+          n_user_(existing.size()), seams_(existing),
           creases_(std::move(creases)), plane_(plane) {
         normals_ = vertex_normals(mesh);
         edge_ = mean_edge_length(mesh);
@@ -234,6 +235,20 @@ public:
         verify_first_ = true;
         return *this;
     }
+    //! run() keeps the search's state where a search with recut_crossing(true) would part from
+    //! it (step 4's first piece it would send back because its outline crosses), for
+    //! rerun_recutting().
+    Suggester& record_fork() {
+        record_fork_ = true;
+        return *this;
+    }
+    //! After run() with record_fork() and recut_crossing off: what a search with
+    //! recut_crossing(true) run from the start returns (the same seams, bit for bit: every step
+    //! before the fork is the same, and the flattenings measured since are a cache of pure
+    //! results), but from the fork, with progress now to `progress`. nullopt when the two never
+    //! part: the search with recut_crossing(true) returns what run() did. Once only.
+    std::optional<SuggestSeamsResult> rerun_recutting(const Progress* progress);
+    bool has_fork() const { return fork_.has_value(); }
 
 private:
     //! What steps 3 and 4 keep from one round to the next.
@@ -258,6 +273,25 @@ private:
         std::vector<char> unmeasured;
         std::size_t worst = 0;
         bool full = false;
+    };
+    //! Steps 3 and 4 from `cut` and `rounds`; `pending`: step 4 first, with these strains.
+    SuggestSeamsResult lower_strain(SeamCut& cut, StrainRounds& rounds, const PieceStrains* pending);
+    //! The result's proposals named and its darts counted: the end of run().
+    SuggestSeamsResult& named(SuggestSeamsResult& result) const;
+    //! verify()'s note that a search recutting crossing pieces parts from this one here: the
+    //! state verify() was called with (`rounds` as it came in).
+    void note_fork(const SeamCut& cut, const PieceStrains& m, const StrainRounds& rounds);
+    //! Where a search with recut_crossing(true) parts from this one (record_fork()).
+    struct Fork {
+        SeamCut cut;
+        PieceStrains m;
+        StrainRounds rounds;
+        std::vector<Seam> seams;
+        std::vector<char> is_dart;
+        std::vector<int> group;
+        int next_group = 0;
+        int undone_darts = 0;
+        std::set<std::uint64_t> no_darts;
     };
     PieceStrains measure_pieces(const SeamCut& cut, StrainRounds& rounds);
     //! Step 4: the pieces flattened by flatten_patches; true when the search ends there (`result`
@@ -352,11 +386,13 @@ private:
 
     const Mesh& mesh_;
     SuggestSeamsOptions options_;
-    const Progress* progress_;
+    Progress progress_;  // relay_ calls it; rerun_recutting() sets it anew
     std::size_t n_user_;
     std::vector<Seam> seams_;
     std::vector<Seam> creases_;
     bool verify_first_ = false;  // set by continue_from_coarse()
+    bool record_fork_ = false;   // set by record_fork()
+    std::optional<Fork> fork_;
     //! The flags of the proposals seams_ gained since the last call: one step's, `dart` or not.
     void added(bool dart) {
         is_dart_.resize(seams_.size() - n_user_, dart);
@@ -381,7 +417,7 @@ private:
     std::unordered_map<std::uint64_t, std::pair<double, FlatPatch>> cache_;  // measure(); node-based, so
                                                                              // its entries stay put
     mutable std::mutex cache_lock_;  // cache_, shared by the candidates' threads
-    OwnerProgress relay_{progress_};
+    OwnerProgress relay_{&progress_};
     std::optional<SymmetryPlane> plane_;
     std::unique_ptr<MeshPicker> picker_;  // over mesh_, with plane_
 };
@@ -1002,6 +1038,8 @@ bool Suggester::verify(SeamCut& cut, const PieceStrains& m, StrainRounds& rounds
     const std::vector<double>& strain = m.strain;
     const std::vector<char>& unmeasured = m.unmeasured;
     const bool full = m.full;
+    const bool forks = record_fork_ && !fork_ && max_crossing_recuts_ == 0;
+    const StrainRounds rounds_in = forks ? rounds : StrainRounds{};
     // 4. The pieces as flatten_patches makes them.
     const double lo = rounds.done, hi = rounds.done + 0.5 * (1 - rounds.done);
     rounds.done = hi;  // if it has to go on, from here
@@ -1060,6 +1098,8 @@ bool Suggester::verify(SeamCut& cut, const PieceStrains& m, StrainRounds& rounds
             // a crossing outline, makes the piece count as over the target: cut it again.
             rounds.verified[key] = target * (1 + 1e-6);
             again = true;
+        } else if (forks && !fork_ && crossing && !full && !rounds.stuck.count(key) && plain <= target) {
+            note_fork(cut, m, rounds_in);  // a search recutting crossing pieces sends this one back
         }
     }
     if (again && ++rounds.verifications < kMaxVerifications) return false;
@@ -1178,10 +1218,19 @@ void Suggester::cut_worst(SeamCut& cut, const PieceStrains& m, StrainRounds& rou
     report(rounds.done);
 }
 
+void Suggester::note_fork(const SeamCut& cut, const PieceStrains& m, const StrainRounds& rounds) {
+    fork_ = Fork{cut, m, rounds, seams_, is_dart_, group_, next_group_, undone_darts_, no_darts_};
+}
+
 SuggestSeamsResult Suggester::lower_strain(SeamCut& cut) {
     StrainRounds rounds;
     rounds.all_unknown = verify_first_;
+    return lower_strain(cut, rounds, nullptr);
+}
+
+SuggestSeamsResult Suggester::lower_strain(SeamCut& cut, StrainRounds& rounds, const PieceStrains* pending) {
     SuggestSeamsResult result;
+    if (pending && verify(cut, *pending, rounds, result)) return result;
     for (;;) {
         const PieceStrains m = measure_pieces(cut, rounds);
         if (m.worst == cut.patches.size() || m.full) {
@@ -1199,8 +1248,37 @@ SuggestSeamsResult Suggester::run() {
     report(0.05);
     open_to_disks(cut);
     SuggestSeamsResult result = lower_strain(cut);
+    named(result);
+    report(1);
+    return result;
+}
+
+SuggestSeamsResult& Suggester::named(SuggestSeamsResult& result) const {
     result.seams = suggest_seams_detail::named_proposals(seams_, n_user_);
+    result.darts = 0;
     for (char d : is_dart_) result.darts += d;
+    return result;
+}
+
+std::optional<SuggestSeamsResult> Suggester::rerun_recutting(const Progress* progress) {
+    if (!fork_) return std::nullopt;
+    Fork f = std::move(*fork_);
+    fork_.reset();
+    record_fork_ = false;
+    progress_ = progress && *progress ? *progress : Progress{};
+    seams_ = std::move(f.seams);
+    is_dart_ = std::move(f.is_dart);
+    group_ = std::move(f.group);
+    next_group_ = f.next_group;
+    undone_darts_ = f.undone_darts;
+    no_darts_ = std::move(f.no_darts);
+    crossing_recuts_ = 0;
+    crossing_sides_.clear();
+    recut_crossing(true);
+    final_cut_ = {};
+    final_flats_.clear();
+    SuggestSeamsResult result = lower_strain(f.cut, f.rounds, &f.m);
+    named(result);
     report(1);
     return result;
 }
@@ -1219,55 +1297,6 @@ bool cuts_the_same(const Mesh& mesh, const std::vector<Seam>& seams, int pieces)
     }
 }
 
-// Phase: the whole search on a coarse copy of the mesh (coarse_copy), its
-// seams carried back onto the mesh and the search continued there from them (usually only its
-// step 4: the pieces flattened at full resolution). nullopt when the search on the copy misses
-// the target, its seams do not cut the mesh into the same pieces (cuts_the_same), or the
-// re-meshing fails: then the search runs on the mesh itself, as if there were no copy.
-std::optional<SuggestSeamsResult> coarse_search(const Mesh& mesh, const std::vector<Seam>& existing,
-                                                const std::vector<Seam>& creases, std::optional<SymmetryPlane> plane,
-                                                const SuggestSeamsOptions& options, const Progress* progress,
-                                                bool recut_crossing, SeamCut& final_cut,
-                                                std::vector<FlatPatch>& final_flats) {
-    const Mesh coarse = coarse_copy(mesh, options.search_faces, options.crease_angle_deg);
-    if (coarse.empty()) return std::nullopt;
-    const std::vector<Vec3> coarse_normals = vertex_normals(coarse);
-    const MeshPicker coarse_picker(coarse);
-    const std::vector<Seam> existing_c = carried(existing, coarse, coarse_normals, coarse_picker);
-    auto window = [progress](double lo, double hi) -> Progress {
-        return [progress, lo, hi](double f) { return !(progress && *progress) || (*progress)(lo + (hi - lo) * f); };
-    };
-    SuggestSeamsResult first;
-    try {
-        const Progress cb = window(0, 0.6);
-        first = Suggester(coarse, existing_c, carried(creases, coarse, coarse_normals, coarse_picker), plane, options,
-                          &cb)
-                    .recut_crossing(recut_crossing)
-                    .run();
-    } catch (const OperationCancelled&) {
-        throw;
-    } catch (const Error&) {
-        return std::nullopt;  // the coarse copy failed where the mesh may not
-    }
-    std::vector<Seam> proposals = carry_back(first.seams, coarse, existing_c, existing, mesh);
-    std::vector<Seam> all = existing;
-    all.insert(all.end(), proposals.begin(), proposals.end());
-    if (!first.reached || !cuts_the_same(mesh, all, first.pieces)) return std::nullopt;
-    SuggestSeamsOptions more = options;
-    more.creases = false;
-    const Progress cb = window(0.6, 1);
-    Suggester fine(mesh, all, {}, plane, more, &cb);
-    SuggestSeamsResult result = fine.continue_from_coarse().recut_crossing(recut_crossing).run();
-    final_cut = std::move(fine.final_cut());
-    final_flats = std::move(fine.final_flats());
-    result.darts += first.darts;
-    result.searched_faces = coarse.num_faces();
-    proposals.insert(proposals.end(), std::make_move_iterator(result.seams.begin()),
-                     std::make_move_iterator(result.seams.end()));
-    result.seams = std::move(proposals);
-    return result;
-}
-
 // One search and the pieces it ended with, ranked by the rules of a pattern that sews
 // (issue 19): pieces that cross themselves or have an edge over 50 % off first, then a missed
 // strain target, then more pieces.
@@ -1282,24 +1311,135 @@ struct Attempt {
     }
 };
 
-// Phase: the search, on a coarse copy first when the mesh is large (coarse_search), else on the
-// mesh itself.
-Attempt search_once(const Mesh& mesh, const std::vector<Seam>& existing, const std::vector<Seam>& creases,
-                    std::optional<SymmetryPlane> plane, const SuggestSeamsOptions& options,
-                    const Progress* progress, bool recut_crossing) {
-    Attempt a;
-    if (options.search_faces > 0 && mesh.num_faces() > 2 * options.search_faces)
-        if (auto r = coarse_search(mesh, existing, creases, plane, options, progress, recut_crossing, a.cut, a.flats)) {
-            a.r = std::move(*r);
-            return a;
+// The searches of suggest_seams: the first attempt, on a coarse copy first when the mesh is large
+// ("Resolution"), else on the mesh itself; and the second (step 5, recutting pieces whose outline
+// crosses itself), which is the first run again with recut_crossing(true). The second goes on from
+// where it parts from the first (Suggester::rerun_recutting) instead of from the start: the same
+// seams, without searching the steps they share twice (the imported bear: 24 → 13 s).
+class Searches {
+public:
+    Searches(const Mesh& mesh, const std::vector<Seam>& existing, const std::vector<Seam>& creases,
+             std::optional<SymmetryPlane> plane, const SuggestSeamsOptions& options)
+        : mesh_(mesh), existing_(existing), creases_(creases), plane_(plane), options_(options) {}
+
+    //! The first attempt (recut_crossing off), or with `recut` a second one from the start.
+    Attempt first(const Progress* progress, bool recut = false) {
+        if (options_.search_faces > 0 && mesh_.num_faces() > 2 * options_.search_faces) {
+            coarse_ = coarse_copy(mesh_, options_.search_faces, options_.crease_angle_deg);
+            if (!coarse_.empty()) {
+                const std::vector<Vec3> normals = vertex_normals(coarse_);
+                const MeshPicker picker(coarse_);
+                existing_c_ = carried(existing_, coarse_, normals, picker);
+                const Progress cb = window(progress, 0, 0.6);
+                on_copy_ = std::make_unique<Suggester>(coarse_, existing_c_, carried(creases_, coarse_, normals, picker),
+                                                       plane_, options_, &cb);
+                on_copy_->recut_crossing(recut).record_fork();
+                copy_ = run_copy([&] { return on_copy_->run(); });
+                if (copy_)
+                    if (auto a = continue_on_mesh(*copy_, progress, recut)) return std::move(*a);
+            }
         }
-    Suggester search(mesh, existing, creases, plane, options, progress);
-    a.r = search.recut_crossing(recut_crossing).run();
-    a.r.searched_faces = mesh.num_faces();
-    a.cut = std::move(search.final_cut());
-    a.flats = std::move(search.final_flats());
-    return a;
-}
+        return whole_on_mesh(progress, recut);
+    }
+
+    //! The second attempt, as the first with recut_crossing(true) would run; nullopt when it
+    //! would give the first's result again (no piece was sent back for crossing).
+    std::optional<Attempt> second(const Progress* progress) {
+        if (on_copy_ && on_copy_->has_fork()) {
+            // The copy's search goes another way: everything after it is new.
+            const Progress cb = window(progress, 0, 0.6);
+            const std::optional<SuggestSeamsResult> copy = run_copy([&] { return on_copy_->rerun_recutting(&cb); });
+            if (copy)
+                if (auto a = continue_on_mesh(*copy, progress, true)) return a;
+            if (on_mesh_ && !continued_) return rerun_on_mesh(progress, 0.6);
+            return whole_on_mesh(progress, true);
+        }
+        // The copy's search (if any) gives what it gave, so the search on the mesh is the same one.
+        return rerun_on_mesh(progress, on_copy_ && continued_ ? 0.6 : 0);
+    }
+
+private:
+    static Progress window(const Progress* progress, double lo, double hi) {
+        return [progress, lo, hi](double f) { return !(progress && *progress) || (*progress)(lo + (hi - lo) * f); };
+    }
+    // The copy's search; nullopt when it failed where the mesh may not.
+    template <class Run>
+    static std::optional<SuggestSeamsResult> run_copy(Run run) {
+        try {
+            return run();
+        } catch (const OperationCancelled&) {
+            throw;
+        } catch (const Error&) {
+            return std::nullopt;
+        }
+    }
+    // The copy's seams carried back onto the mesh and the search continued there from them
+    // (usually only its step 4: the pieces flattened at full resolution). nullopt when the copy's
+    // search missed the target or its seams do not cut the mesh into the same pieces
+    // (cuts_the_same): then the whole search runs on the mesh itself.
+    std::optional<Attempt> continue_on_mesh(const SuggestSeamsResult& copy, const Progress* progress, bool recut) {
+        std::vector<Seam> proposals = carry_back(copy.seams, coarse_, existing_c_, existing_, mesh_);
+        std::vector<Seam> all = existing_;
+        all.insert(all.end(), proposals.begin(), proposals.end());
+        if (!copy.reached || !cuts_the_same(mesh_, all, copy.pieces)) return std::nullopt;
+        SuggestSeamsOptions more = options_;
+        more.creases = false;
+        const Progress cb = window(progress, 0.6, 1);
+        on_mesh_ = std::make_unique<Suggester>(mesh_, all, std::vector<Seam>{}, plane_, more, &cb);
+        on_mesh_->continue_from_coarse().recut_crossing(recut).record_fork();
+        continued_ = true;
+        carried_ = std::move(proposals);
+        copy_darts_ = copy.darts;
+        return finish(on_mesh_->run());
+    }
+    // The whole search on the mesh itself.
+    Attempt whole_on_mesh(const Progress* progress, bool recut) {
+        on_mesh_ = std::make_unique<Suggester>(mesh_, existing_, creases_, plane_, options_, progress);
+        on_mesh_->recut_crossing(recut).record_fork();
+        continued_ = false;
+        return finish(on_mesh_->run());
+    }
+    // The search on the mesh again from where recutting parts from it; nullopt: it never does.
+    std::optional<Attempt> rerun_on_mesh(const Progress* progress, double lo) {
+        if (!on_mesh_) return std::nullopt;
+        const Progress cb = window(progress, lo, 1);
+        std::optional<SuggestSeamsResult> r = on_mesh_->rerun_recutting(&cb);
+        if (!r) return std::nullopt;
+        return finish(std::move(*r));
+    }
+    // The attempt from the search on the mesh's result: the carried proposals first when it
+    // continued the copy's.
+    Attempt finish(SuggestSeamsResult r) {
+        Attempt a;
+        a.r = std::move(r);
+        a.cut = std::move(on_mesh_->final_cut());
+        a.flats = std::move(on_mesh_->final_flats());
+        if (continued_) {
+            a.r.darts += copy_darts_;
+            a.r.searched_faces = coarse_.num_faces();
+            std::vector<Seam> seams = carried_;
+            seams.insert(seams.end(), std::make_move_iterator(a.r.seams.begin()), std::make_move_iterator(a.r.seams.end()));
+            a.r.seams = std::move(seams);
+        } else {
+            a.r.searched_faces = mesh_.num_faces();
+        }
+        return a;
+    }
+
+    const Mesh& mesh_;
+    const std::vector<Seam>& existing_;
+    const std::vector<Seam>& creases_;
+    std::optional<SymmetryPlane> plane_;
+    const SuggestSeamsOptions& options_;
+    Mesh coarse_;                            // the copy (empty: none)
+    std::vector<Seam> existing_c_;           // the existing seams on it
+    std::unique_ptr<Suggester> on_copy_;     // its search
+    std::optional<SuggestSeamsResult> copy_;  // what the first attempt's search on it gave (nullopt: failed)
+    std::unique_ptr<Suggester> on_mesh_;     // the last search on the mesh
+    bool continued_ = false;                 // on_mesh_ continued the copy's seams
+    std::vector<Seam> carried_;              // then: the copy's proposals carried back
+    int copy_darts_ = 0;
+};
 
 }  // namespace
 
@@ -1359,14 +1499,18 @@ SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& exis
     }
     const std::optional<SymmetryPlane> plane = options.symmetric ? find_symmetry_plane(mesh) : std::nullopt;
     const std::vector<Seam> creases = options.creases ? crease_seams(mesh, options.crease_angle_deg) : std::vector<Seam>{};
-    Attempt best = search_once(mesh, existing, creases, plane, options, progress, false);
+    Searches searches(mesh, existing, creases, plane, options);
+    Attempt best = searches.first(progress);
     if (crossing_pieces(best.cut.patches, best.flats) > 0) {
         // Pieces that cannot be cut out: the search again, cutting such pieces once more (it
         // opens the owl's front, laid out in a spiral), kept only if it breaks fewer rules (on
         // the imported bear the pieces it cut had edges 55 % off their length).
         const Progress late = [progress](double f) { return !(progress && *progress) || (*progress)(0.9 + 0.1 * f); };
-        Attempt again = search_once(mesh, existing, creases, plane, options, &late, true);
-        if (again.score() < best.score()) best = std::move(again);
+        std::optional<Attempt> again = options.resume_second_search
+                                           ? searches.second(&late)
+                                           : Searches(mesh, existing, creases, plane, options).first(&late, true);
+        if (again && again->score() < best.score()) best = std::move(*again);
+        best.r.searches = 2;
     }
     return std::move(best.r);
 }

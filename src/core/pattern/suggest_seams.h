@@ -42,6 +42,8 @@
 //     piece laid out in a spiral, the owl's front); the second result is kept only if it has fewer
 //     crossing pieces and pieces with an edge over 50 % off, or as many and reaches the target or
 //     has fewer pieces (the imported bear's re-cut pieces had edges 55 % off).
+//     The second search is the first one until its first piece sent back for crossing: it goes on
+//     from the first's state there (resume_second_search), not from the start.
 //
 // Symmetry: a toy symmetric about a plane should get mirrored twin pieces (one pattern, "cut 2").
 // When the object is (find_symmetry_plane), each seam added in steps 2 and 3 comes with its mirror
@@ -67,7 +69,8 @@
 // other: a merged bird's 8 pieces became 17), the whole search runs on the mesh itself instead.
 // Cost: per added seam, up to 8 candidates, each a cut of the whole mesh and the flattening of
 // the pieces it makes (on every core at once: `threads`), plus one flatten_patches at the end: a
-// few seconds for a 20k-face sphere (see bench/); twice that when a piece crosses itself (step 5).
+// few seconds for a 20k-face sphere (see bench/); more when a piece crosses itself (step 5: the
+// second search from where it parts from the first).
 #pragma once
 #include <cstddef>
 #include <string>
@@ -94,6 +97,11 @@ struct SuggestSeamsOptions {
     //! Step 3's candidates are cut and measured on this many threads at once (0: every core,
     //! util/parallel.h). The seams do not depend on it: they are chosen as one after the other.
     std::size_t threads = 0;
+    //! Step 5's second search goes on from where it parts from the first (the first piece the
+    //! first search left crossing itself) instead of starting again: the same seams, bit for bit,
+    //! without searching what the two share twice (the imported bear: 24 → 15 s). false: from the
+    //! start, the reference the tests compare with.
+    bool resume_second_search = true;
     //! Called with the fraction done (see suggest_seams); false cancels (OperationCancelled).
     Progress progress = {};
 };
@@ -105,6 +113,7 @@ struct SuggestSeamsResult {
     int darts = 0;                     //!< how many proposals are darts (open seams ending inside)
     double worst_strain = 0;           //!< max of piece_strain
     bool reached = false;              //!< every piece at or under max_strain
+    int searches = 1;                  //!< 2 when step 5 searched again (a piece crossed itself)
     std::size_t searched_faces = 0;    //!< faces of the mesh the seams were found on: the coarse
                                        //!< copy (see "Resolution"), or the mesh itself
     std::string message;               //!< what was reached, e.g. "6 pieces, worst mean strain 2.4 %
