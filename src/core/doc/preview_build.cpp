@@ -130,6 +130,15 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
     return out;
 }
 
+WorldBounds& WorldBounds::add(const std::vector<Vec3>& points, const Affine& transform) {
+    for (const Vec3& p : points) {
+        const Vec3 w = transform.apply(p);
+        lo = {std::min(lo.x, w.x), std::min(lo.y, w.y), std::min(lo.z, w.z)};
+        hi = {std::max(hi.x, w.x), std::max(hi.y, w.y), std::max(hi.z, w.z)};
+    }
+    return *this;
+}
+
 std::string place_name(Vec3 point, Vec3 lo, Vec3 hi) {
     // -1 … 1 across the bounds on each axis; the outer thirds get a word.
     auto t = [](double v, double a, double b) { return b > a ? 2 * (v - a) / (b - a) - 1 : 0.0; };
@@ -160,17 +169,13 @@ std::string deviation_suggestion(const ObjectPreview& pv) {
         return "it stays flat, nowhere stretched: this fabric is too stiff to round a part this small; choose a "
                "softer fabric (fleece) or stuff it firmer";
     }
-    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-    for (const Vec3& p : pv.shell.positions) {
-        const Vec3 w = pv.transform.apply(p);
-        lo = {std::min(lo.x, w.x), std::min(lo.y, w.y), std::min(lo.z, w.z)};
-        hi = {std::max(hi.x, w.x), std::max(hi.y, w.y), std::max(hi.z, w.z)};
-    }
+    WorldBounds b;
+    b.add(pv.shell.positions, pv.transform);
     const Vec3 c = pv.transform.apply(d.worst_region_centre);
     const double mm = d.worst_vertex < d.vertex_mm.size() ? d.vertex_mm[d.worst_vertex] : 0.0;
     char buf[320];
     std::snprintf(buf, sizeof buf, "the toy %s %.1f mm at the %s: %s", d.worst_bulges_out ? "bulges out" : "sinks in", mm,
-                  place_name(c, lo, hi).c_str(),
+                  place_name(c, b.lo, b.hi).c_str(),
                   d.worst_bulges_out ? "add a dart there to take it in" : "add a seam there to hold the hollow");
     return buf;
 }

@@ -50,6 +50,12 @@ StuffedPreview build_preview(const PatternSet& patterns, const std::string& fabr
                              const Progress& progress = {}, double triangles = kPreviewTriangles,
                              LinearSolver solver = SimulateOptions{}.solver);
 
+//! Bounds [lo, hi] grown to hold `points` moved by `transform` (object-local points to world),
+//! for place_name. Default-constructed: empty. O(points).
+struct WorldBounds {
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    WorldBounds& add(const std::vector<Vec3>& points, const Affine& transform);
+};
 //! Where a point lies on a toy whose bounds are [lo, hi] (world, y up, z towards the viewer), in
 //! words: "top front", "bottom left", "middle" (each axis thirds; the viewer's left and right).
 std::string place_name(Vec3 point, Vec3 lo, Vec3 hi);

@@ -67,21 +67,16 @@ class ToyPlaces {
 public:
     explicit ToyPlaces(const PatternSet& set) {
         for (const ObjectPattern& op : set.objects)
-            for (const Patch& p : op.cut.patches)
-                for (const Vec3& q : p.positions) {
-                    const Vec3 w = op.transform.apply(q);
-                    lo_ = {std::min(lo_.x, w.x), std::min(lo_.y, w.y), std::min(lo_.z, w.z)};
-                    hi_ = {std::max(hi_.x, w.x), std::max(hi_.y, w.y), std::max(hi_.z, w.z)};
-                }
+            for (const Patch& p : op.cut.patches) bounds_.add(p.positions, op.transform);
     }
     PlaceText of(const ObjectPattern& op) const {
         return [this, &op](Vec3 p) {
-            return "at the " + place_name(op.transform.apply(p), lo_, hi_) + " (" + location(p) + ")";
+            return "at the " + place_name(op.transform.apply(p), bounds_.lo, bounds_.hi) + " (" + location(p) + ")";
         };
     }
 
 private:
-    Vec3 lo_{1e300, 1e300, 1e300}, hi_{-1e300, -1e300, -1e300};
+    WorldBounds bounds_;
 };
 
 // The problems the stage checks find in a built pattern set, at most kMaxProblemsPerObject an
