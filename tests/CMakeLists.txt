@@ -74,8 +74,11 @@ endforeach()
 # Session 18: the cat joined both lists when seams were routed through cone tips beside them (its
 # ears had an edge 81 % off); the imported bear joined the clean outlines when a piece laid out
 # in a curl is cut where the curl turns.
-set(EASYTOY_CLEAN_OUTLINES bear_mesh bird cat dinosaur fish octopus owl ring snowman star)
-foreach(toy bear_mesh bird bunny cat dinosaur elephant fish octopus owl ring snowman star)
+# Session 23: the bear joined both lists when flatten tried stiffer contacts where the default
+# could not part a crossing outline: the search goes another way and reaches 2.8 % in 14 pieces
+# (before, two thin strips were left at 3.2 %, too small to split without cutting slivers).
+set(EASYTOY_CLEAN_OUTLINES bear bear_mesh bird cat dinosaur fish octopus owl ring snowman star)
+foreach(toy bear bear_mesh bird bunny cat dinosaur elephant fish octopus owl ring snowman star)
   set(clean "")
   if(toy IN_LIST EASYTOY_CLEAN_OUTLINES)
     set(clean "--clean-outlines")
@@ -91,6 +94,11 @@ endforeach()
 add_test(NAME corpus.dino_mesh
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/patcheck_toy.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} dino_mesh --sews)
 set_tests_properties(corpus.dino_mesh PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})
+# Session 23: spot sews and every piece can be cut out (its crossing dart tip parted by stiffer
+# contacts), at 3.3 % in 21 pieces: the strain rule is not enforced for it.
+add_test(NAME corpus.spot
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/patcheck_toy.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} spot --sews --clean-outlines)
+set_tests_properties(corpus.spot PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})
 
 # The stuffed preview of a toy whose pieces once made it fall back to the pattern's own triangles
 # (issue 20, session 18: the bird's beak; minutes of preview before, 4 s after; session 19: the

@@ -9,6 +9,7 @@
 // overlap has to bend the strip open, which costs a few % of strain, not tens.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -95,4 +96,37 @@ TEST(FlattenOverlap, RefusesBadInput) {
     OverlapOptions neg;
     neg.margin_mm = -1;
     EXPECT_THROW(remove_overlaps(p, p.boundary_loops[0], ok, {}, neg), InvalidInput);
+}
+
+TEST(FlattenOverlap, StifferContactsPartWhatTheDefaultCannot) {
+    // 1.8 turns with the seam sides held at their 3D length (flatten_patches' springs): the
+    // springs resist the contacts, and at the default stiffness 400 steps do not part the outline
+    // (spot's dart tip in the corpus did the same). flatten tries stiffer contacts then.
+    const Patch p = spiral_ramp(1.8, 7);
+    FlattenOptions o;
+    o.keep_seam_lengths = true;
+    o.remove_overlaps = false;
+    const FlatPatch plain = flatten(p, o);
+    ASSERT_TRUE(plain.boundary_overlaps);
+    const auto& loop = p.boundary_loops[0];
+    std::vector<std::array<std::uint32_t, 2>> edges;
+    std::vector<double> length;
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+        edges.push_back({loop[k], loop[(k + 1) % loop.size()]});
+        length.push_back(norm(p.positions[edges.back()[1]] - p.positions[edges.back()[0]]));
+    }
+    std::vector<Vec2> uv = plain.uv;
+    const OverlapResult by_default = remove_overlaps(p, loop, uv, {edges, length, o.seam_weight * 0.29});
+    EXPECT_FALSE(by_default.resolved) << "the premise: the default stiffness does not part it";
+
+    FlattenOptions on;
+    on.keep_seam_lengths = true;
+    const FlatPatch f = flatten(p, on);
+    EXPECT_GT(f.overlap_iterations, OverlapOptions{}.max_iterations);  // the default ran out first
+    EXPECT_FALSE(f.boundary_overlaps);
+    EXPECT_FALSE(test::boundary_self_intersects(p, f.uv));
+    EXPECT_EQ(flips(p, f.uv), 0u);
+    // Opening 1.8 turns bends the strip more than the 1.15 turns above: still a few %.
+    EXPECT_LT(test::mean_edge_strain(p, f.uv), 0.05);
+    EXPECT_LT(f.max_edge_strain, 0.5);
 }

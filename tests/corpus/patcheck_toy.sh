@@ -9,14 +9,23 @@
 # With --sews, for a toy that does not pass every rule yet (dino_mesh): only the rules of pieces
 # that can be cut and sewn are enforced: no sliver, no sewing pair over 0.5 %, no degenerate flat
 # triangle (patcheck's strain and max-edge figures are printed, not enforced).
-# Usage: patcheck_toy.sh CLI SOURCE_DIR NAME [--clean-outlines | --sews]
+# Both may be given (spot: it sews and cuts out, at 3.3 %).
+# Usage: patcheck_toy.sh CLI SOURCE_DIR NAME [--clean-outlines] [--sews]
 set -euo pipefail
-cli=$1; src=$2; name=$3; clean=${4:-}
+cli=$1; src=$2; name=$3; shift 3
+outlines=""; sews=""
+for flag in "$@"; do
+  case "$flag" in
+    --clean-outlines) outlines=1 ;;
+    --sews) sews=1 ;;
+    *) echo "patcheck_toy.sh: unknown option $flag" >&2; exit 2 ;;
+  esac
+done
 out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
 patcheck="$src/../shared/tools/patcheck.py"
 [ -f "$patcheck" ] || { echo "patcheck.py not found at $patcheck"; exit 1; }
 "$cli" run "$src/tests/corpus/$name.json" --out "$out" > "$out/log" 2>&1 || { cat "$out/log"; exit 1; }
-if [ "$clean" = "--sews" ]; then
+if [ -n "$sews" ]; then
   verdict=$(python3 "$patcheck" "$out/$name.json" --strain 0.03 || true)
   echo "$verdict"
   if echo "$verdict" | grep -Eq "sliver|sewing pair|no pieces|no sewing pairs"; then exit 1; fi
@@ -29,7 +38,7 @@ if grep -q "degenerate flat triangle" "$out/log"; then
   grep "degenerate flat triangle" "$out/log"
   exit 1
 fi
-if [ "$clean" = "--clean-outlines" ] && grep -q "outline crosses itself" "$out/log"; then
+if [ -n "$outlines" ] && grep -q "outline crosses itself" "$out/log"; then
   echo "FAIL: a piece's outline crosses itself (it cannot be cut out):"
   grep "outline crosses itself" "$out/log"
   exit 1

@@ -12,6 +12,7 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -22,6 +23,7 @@
 #include "core/pattern/arap_rest.h"
 #include "core/pattern/flatten_overlap.h"
 #include "core/pattern/layout_check.h"
+#include "core/pattern/pattern_check.h"
 #include "core/pattern/patch_topology.h"
 #include "core/pattern/strain.h"
 #include "core/util/errors.h"
@@ -29,6 +31,13 @@
 namespace easytoy {
 
 namespace {
+
+// part_overlaps' contact stiffness, times OverlapOptions' default, tried in turn.
+constexpr std::array<double, 3> kStifferContacts{1.0, 10.0 / 3.0, 10.0};
+// How far a stiffer layout may pull a seam side off its target (or no further than the default
+// left it): half the 0.5 % a sewing pair may differ by.
+constexpr double kStifferSeamDrift = 0.0025;
+
 
 using SpMat = Eigen::SparseMatrix<double>;
 using Trip = Eigen::Triplet<double>;
@@ -125,6 +134,7 @@ struct Flattener {
     std::vector<RestTriangle> rest;
     std::vector<std::array<std::uint32_t, 2>> springs;  // boundary edges, along the loop
     std::vector<double> spring_len;
+    std::vector<int> spring_seam;  // per spring: the seam of its boundary edge (-1: an open border)
     double spring_w = 0;
     std::uint32_t pin = 0;
     double pin_w = 0;
@@ -691,6 +701,68 @@ struct Flattener {
         return uv;
     }
 
+    // The overlap penalty (flatten_overlap.h) on an outline that crosses itself. Its default
+    // contact stiffness keeps the interior moving with the outline; where that cannot part it
+    // in max_iterations (spot's dart tip: 400 steps, 18 contacts, still crossing), stiffer
+    // contacts again from the same layout, which part it (spot: in 350 steps at ×10/3). Pieces
+    // the default parts are laid out as before. Returns the steps run, in all.
+    // The largest |flat / target − 1| of the seam sides along the outline (runs of boundary edges
+    // of one seam; a dart's two sides are two runs), targets the springs' lengths.
+    double seam_side_drift(const std::vector<Vec2>& uv) const {
+        const std::size_t m = springs.size();
+        std::size_t start = 0;  // a run's first edge, so no run wraps past the end
+        while (start < m && spring_seam[start] == spring_seam[(start + m - 1) % m]) ++start;
+        if (start == m) start = 0;  // one seam all round
+        double worst = 0, flat = 0, target = 0;
+        for (std::size_t k = 0; k < m; ++k) {
+            const std::size_t e = (start + k) % m;
+            flat += norm(uv[springs[e][1]] - uv[springs[e][0]]);
+            target += spring_len[e];
+            const bool ends = k + 1 == m || spring_seam[(e + 1) % m] != spring_seam[e];
+            if (ends) {
+                if (spring_seam[e] >= 0 && target > 0) worst = std::max(worst, std::abs(flat / target - 1));
+                flat = target = 0;
+            }
+        }
+        return worst;
+    }
+
+    double max_edge_strain(const std::vector<Vec2>& uv) const {
+        FlatPatch f;
+        f.uv = uv;
+        measure_strain(p, f);
+        return f.max_edge_strain;
+    }
+
+    int part_overlaps(const std::vector<std::uint32_t>& loop, std::vector<Vec2>& uv) const {
+        const BoundarySprings pull{springs, spring_len, opt.keep_seam_lengths ? spring_w : 0.0};
+        const std::vector<Vec2> before = uv;
+        std::vector<Vec2> plain;  // the default's layout: kept when no stiffness parts the outline
+        int steps = 0;
+        for (double stiffer : kStifferContacts) {
+            OverlapOptions overlap{.margin_mm = opt.overlap_margin_mm};
+            overlap.weight *= stiffer;
+            overlap.progress = [this](double f) { return !(progress && *progress) || (*progress)(0.99 + 0.005 * f); };
+            std::vector<Vec2> trial = before;
+            const OverlapResult r = remove_overlaps(p, loop, trial, pull, overlap);
+            steps += r.iterations;
+            // A stiffer push that parts the outline by squashing an edge past what can be cut
+            // and sewn (pattern_check's limit), or by pulling a seam side off the length its
+            // other side is held to, is no better than the crossing (the octopus got an edge 60 %
+            // off, a random design a dart's sides 10 % apart).
+            if (r.resolved && (stiffer == kStifferContacts.front() ||
+                               (max_edge_strain(trial) <= PatternLimits{}.max_edge_strain &&
+                                (!opt.keep_seam_lengths ||
+                                 seam_side_drift(trial) <= std::max(seam_side_drift(plain), kStifferSeamDrift))))) {
+                uv = std::move(trial);
+                return steps;
+            }
+            if (plain.empty()) plain = std::move(trial);
+        }
+        uv = std::move(plain);
+        return steps;
+    }
+
     FlatPatch run() {
         if (opt.max_iterations < 0 || !(opt.seam_weight >= 0) || !(opt.tolerance >= 0))
             throw InvalidInput("flatten: max_iterations, seam_weight and tolerance must not be negative");
@@ -723,6 +795,7 @@ struct Flattener {
                 ratio = e->second;
             springs.push_back({i, j});
             spring_len.push_back(ratio * norm(p.positions[j] - p.positions[i]));
+            spring_seam.push_back(seam);
         }
         // The stiffness of an ARAP edge of a well-shaped triangle is ½·cot 60° ≈ 0.29.
         spring_w = opt.seam_weight * 0.29;
@@ -765,12 +838,7 @@ struct Flattener {
             // step shortened so that it does not fold again.
             out.iterations += arap(uv, 0.95, 0.99, true);
         }
-        if (opt.remove_overlaps) {
-            OverlapOptions overlap{.margin_mm = opt.overlap_margin_mm};
-            overlap.progress = [this](double f) { return !(progress && *progress) || (*progress)(0.99 + 0.005 * f); };
-            out.overlap_iterations =
-                remove_overlaps(p, loop, uv, {springs, spring_len, opt.keep_seam_lengths ? spring_w : 0.0}, overlap).iterations;
-        }
+        if (opt.remove_overlaps) out.overlap_iterations = part_overlaps(loop, uv);
         if (opt.spread_peaks) out.iterations += spread_peaks(uv);
         open_slivers(uv);
         out.uv = std::move(uv);

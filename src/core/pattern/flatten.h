@@ -21,8 +21,9 @@
 //    guaranteed fold-free Tutte-based restart if needed): the output never has flipped triangles.
 //    A boundary that crosses itself (the piece overlapping itself) is relaxed again with the
 //    overlap penalty of flatten_overlap.h (unless options.remove_overlaps is off), still without
-//    flipped triangles; what remains is detected (layout_check.h) and reported in
-//    FlatPatch::boundary_overlaps.
+//    flipped triangles; where its default contact stiffness cannot part the outline (the seam
+//    springs resist it), again from the same layout with stiffer contacts (×10/3, then ×10);
+//    what remains is detected (layout_check.h) and reported in FlatPatch::boundary_overlaps.
 //  - Output: uv per patch vertex in mm, counter-clockwise as the patch is seen from outside;
 //    face_strain, mean/max edge strain (pattern/strain.h) and the report fields.
 //  - `options.progress` (util/progress.h) is called with the fraction done; when it returns

@@ -46,7 +46,8 @@ namespace easytoy {
 struct OverlapOptions {
     double margin_mm = 0.5;  //!< outline parts not adjacent along it are kept this far apart
     //! Contact stiffness relative to an ARAP edge's. Stiffer contacts move the outline ahead of
-    //! the interior and fold triangles (on the spiral test: 50 folds, 3–5 resolve in ~35 steps).
+    //! the interior and fold triangles (on the spiral test: 50 folds, 3–5 resolve in ~35 steps);
+    //! flatten tries stiffer ones only where this one does not part the outline.
     double weight = 3;
     int max_iterations = 400;
     //! Called with the fraction done; false cancels (OperationCancelled).
