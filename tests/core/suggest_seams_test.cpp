@@ -307,17 +307,18 @@ TEST(SuggestSeams, SameSeamsOnOneCoreAsOnTwo) {
 }
 
 TEST(SuggestSeams, SecondSearchFromWhereItPartsGivesTheSameSeamsAsFromTheStart) {
-    // Spot at 150 mm, as the corpus imports it: its first search leaves a piece whose outline
-    // crosses itself, so step 5 searches again. Going on from where that search parts from the
-    // first must give what searching again from the start gives, bit for bit.
-    Mesh spot = read_mesh(std::filesystem::path(EASYTOY_TESTDATA) / "spot.obj").mesh;
-    const auto [lo, hi] = spot.bounds();
-    spot.transform(Affine::scaling(Vec3{1, 1, 1} * (150.0 / std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}))));
+    // The corpus's imported bear (CGAL's bear_bis, 20k triangles) at 200 mm: its first search
+    // leaves a piece whose outline crosses itself, so step 5 searches again. Going on from where
+    // that search parts from the first must give what searching again from the start gives, bit
+    // for bit.
+    Mesh bear = read_mesh(std::filesystem::path(EASYTOY_SOURCE_DIR) / "tests/corpus/data/bear_bis.off").mesh;
+    const auto [lo, hi] = bear.bounds();
+    bear.transform(Affine::scaling(Vec3{1, 1, 1} * (200.0 / std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}))));
     SuggestSeamsOptions resumed, fresh;
     fresh.resume_second_search = false;
-    const SuggestSeamsResult a = suggest_seams(spot, {}, resumed);
-    const SuggestSeamsResult b = suggest_seams(spot, {}, fresh);
-    ASSERT_EQ(a.searches, 2) << "spot's first search no longer crosses: this test needs another toy";
+    const SuggestSeamsResult a = suggest_seams(bear, {}, resumed);
+    const SuggestSeamsResult b = suggest_seams(bear, {}, fresh);
+    ASSERT_EQ(a.searches, 2) << "the bear's first search no longer crosses: this test needs another toy";
     EXPECT_EQ(b.searches, 2);
     ASSERT_EQ(a.seams.size(), b.seams.size());
     for (std::size_t i = 0; i < a.seams.size(); ++i) {
