@@ -6,6 +6,62 @@
 #include <tuple>
 
 namespace easytoy {
+namespace {
+
+using Corners = std::array<std::uint32_t, 3>;
+
+// Every halfedge has a face and every vertex one: what the direct build below assumes.
+bool closed_without_isolated_vertices(const SurfaceMesh& sm) {
+    for (HalfedgeId h : sm.halfedges())
+        if (sm.is_border(h)) return false;
+    for (VertexId v : sm.vertices())
+        if (sm.is_isolated(v)) return false;
+    return true;
+}
+
+// The mesh Mesh::from_soup gives for `points` and the faces `order` (old face index, its corners
+// in new vertex indices, rotated), built straight from the old connectivity: no halfedge search,
+// no border relinking, no allocation per face. For a closed mesh from_soup's add_face numbers the
+// edges in the order the faces first use them (halfedge 2e from corner k to k+1 of the face that
+// creates edge e, 2e+1 its opposite), points each face at its halfedge into corner 0, and leaves
+// each vertex on the halfedge into it of the last face around it (the face that closed its fan).
+// canonical_order_test checks the two builds give the same arrays.
+SurfaceMesh build_closed(const SurfaceMesh& sm, const std::vector<Point3>& points,
+                         const std::vector<std::pair<Corners, std::uint32_t>>& order,
+                         const std::vector<Corners>& leaving) {
+    // All elements at once (a closed triangle mesh has 3/2 edges a face): adding them one by one
+    // costs a virtual call per property array and element, most of the build.
+    SurfaceMesh out;
+    out.resize(static_cast<SurfaceMesh::size_type>(points.size()),
+               static_cast<SurfaceMesh::size_type>(order.size() * 3 / 2),
+               static_cast<SurfaceMesh::size_type>(order.size()));
+    for (std::uint32_t i = 0; i < points.size(); ++i) out.point(VertexId(i)) = points[i];
+    std::vector<std::uint32_t> new_halfedge(sm.num_halfedges(), UINT32_MAX);
+    std::uint32_t edges = 0;
+    for (std::uint32_t i = 0; i < order.size(); ++i) {
+        const auto& [t, old_face] = order[i];
+        const Corners& h = leaving[old_face];  // old halfedges, the k-th leaving corner t[k]
+        for (std::uint32_t k : h)
+            if (new_halfedge[k] == UINT32_MAX) {
+                new_halfedge[k] = 2 * edges;
+                new_halfedge[k ^ 1u] = 2 * edges + 1;  // the opposite halfedge
+                ++edges;
+            }
+        const FaceId f(i);
+        for (std::size_t k = 0; k < 3; ++k) {
+            const HalfedgeId n(new_halfedge[h[k]]);
+            const VertexId to(t[(k + 1) % 3]);
+            out.set_target(n, to);
+            out.set_face(n, f);
+            out.set_next(n, HalfedgeId(new_halfedge[h[(k + 1) % 3]]));
+            out.set_halfedge(to, n);
+        }
+        out.set_halfedge(f, HalfedgeId(new_halfedge[h[2]]));
+    }
+    return out;
+}
+
+}  // namespace
 
 Renumbering canonical_order(Mesh& mesh) {
     const SurfaceMesh& sm = mesh.surface();
@@ -19,29 +75,50 @@ Renumbering canonical_order(Mesh& mesh) {
         return std::make_tuple(p.x(), p.y(), p.z()) < std::make_tuple(q.x(), q.y(), q.z());
     });
     std::vector<std::uint32_t> new_index(sm.num_vertices(), UINT32_MAX);
-    TriangleSoup soup;
-    soup.vertices.reserve(old_vertices.size());
+    std::vector<Point3> points;
+    points.reserve(old_vertices.size());
     for (std::uint32_t i = 0; i < old_vertices.size(); ++i) {
         new_index[old_vertices[i]] = i;
-        soup.vertices.push_back(to_vec3(at(old_vertices[i])));
+        points.push_back(at(old_vertices[i]));
     }
     // Phase 2: faces by their corners, each rotated to start at its smallest corner.
-    std::vector<std::pair<std::array<std::uint32_t, 3>, std::uint32_t>> faces;  // corners, old index
+    // With each old face, its old halfedges in the same rotation (the k-th leaves corner k), for
+    // the direct build of phase 3.
+    std::vector<std::pair<Corners, std::uint32_t>> faces;  // corners, old index
     faces.reserve(sm.number_of_faces());
+    std::vector<Corners> leaving(sm.num_faces());
     for (FaceId f : sm.faces()) {
-        std::array<std::uint32_t, 3> t{};
-        const auto c = mesh.corners(f);
-        for (int k = 0; k < 3; ++k) t[static_cast<std::size_t>(k)] = new_index[c[static_cast<std::size_t>(k)].idx()];
-        std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+        const HalfedgeId h2 = sm.halfedge(f), h0 = sm.next(h2), h1 = sm.next(h0);
+        const Corners c{new_index[sm.source(h0).idx()], new_index[sm.source(h1).idx()],
+                        new_index[sm.source(h2).idx()]};
+        const Corners hs{static_cast<std::uint32_t>(h0.idx()), static_cast<std::uint32_t>(h1.idx()),
+                         static_cast<std::uint32_t>(h2.idx())};
+        const std::size_t r = static_cast<std::size_t>(std::min_element(c.begin(), c.end()) - c.begin());
+        Corners t{}, l{};
+        for (std::size_t k = 0; k < 3; ++k) {
+            t[k] = c[(k + r) % 3];
+            l[k] = hs[(k + r) % 3];
+        }
+        leaving[f.idx()] = l;
         faces.emplace_back(t, static_cast<std::uint32_t>(f.idx()));
     }
     std::sort(faces.begin(), faces.end());
     Renumbering r{std::move(new_index), std::vector<std::uint32_t>(sm.num_faces(), UINT32_MAX)};
-    soup.triangles.reserve(faces.size());
-    for (std::uint32_t i = 0; i < faces.size(); ++i) {
-        soup.triangles.push_back(faces[i].first);
-        r.face[faces[i].second] = i;
+    for (std::uint32_t i = 0; i < faces.size(); ++i) r.face[faces[i].second] = i;
+    // Phase 3: the renumbered mesh (garbage in the old one is skipped, so no collect_garbage is
+    // needed before). Closed meshes, the corefinement's, are built directly; any other through
+    // from_soup (which also drops isolated vertices).
+    if (closed_without_isolated_vertices(sm)) {
+        SurfaceMesh out = build_closed(sm, points, faces, leaving);
+        mesh = Mesh();
+        mesh.surface() = std::move(out);
+        return r;
     }
+    TriangleSoup soup;
+    soup.vertices.reserve(points.size());
+    for (const Point3& p : points) soup.vertices.push_back(to_vec3(p));
+    soup.triangles.reserve(faces.size());
+    for (const auto& face : faces) soup.triangles.push_back(face.first);
     mesh = Mesh::from_soup(soup);
     return r;
 }
