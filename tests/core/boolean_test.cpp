@@ -283,6 +283,68 @@ TEST(CopyCommand, DuplicatesEverythingTheObjectCarries) {
 // cases on purpose. Every merge is a valid closed 2-manifold or a clean refusal (a TopologyError
 // that says "Wrong placement" or names a part), never a crash, and a refusal leaves the scene
 // unchanged. Every sharp union's volume is vol(A) + vol(B) − vol(A ∩ B) within 0.5%.
+// The union of the faces near the other part only (the default, issue 25) is CGAL's union of the
+// whole parts (the same triangles, the points to 1e-9 mm), or the same refusal; random placements of shapes with curved and
+// flat sides, and faces coplanar with the other part (cubes on a grid: the fallback).
+TEST(Merge, NearFacesGiveTheWholeCorefinementsUnion) {
+    const std::vector<Mesh> shapes{sphere(30, {}, 2), cube(24, {}, 3), sphere(20, {}, 1.5),
+                                   make_primitive(PrimitiveShape::Cylinder, {}, {20, 30, 20}, {.edge_mm = 3})};
+    std::mt19937 rng(25);
+    std::uniform_real_distribution<double> unit(0, 1);
+    int same = 0, bitwise = 0, refused = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        Mesh a = shapes[static_cast<std::size_t>(trial) % shapes.size()];
+        Mesh b = shapes[static_cast<std::size_t>(trial / 4) % shapes.size()];
+        if (trial % 5 == 4) {
+            b.transform(Affine::translation({std::round(20 * unit(rng) - 10), std::round(20 * unit(rng) - 10), 0}));
+        } else {
+            a.transform(Affine::rotation_deg({360 * unit(rng), 360 * unit(rng), 360 * unit(rng)}));
+            b.transform(Affine::translation({30 * unit(rng) - 15, 30 * unit(rng) - 15, 30 * unit(rng) - 15})
+                            .compose(Affine::rotation_deg({360 * unit(rng), 360 * unit(rng), 360 * unit(rng)})));
+        }
+        const bool blend = trial % 3 == 0;
+        std::string near_error, whole_error;
+        MergeResult near, whole;
+        try {
+            near = merge(a, b, {.blend = blend});
+        } catch (const TopologyError& e) {
+            near_error = e.what();
+        }
+        try {
+            whole = merge(a, b, {.blend = blend, .whole_corefinement = true});
+        } catch (const TopologyError& e) {
+            whole_error = e.what();
+        }
+        EXPECT_EQ(near_error, whole_error) << "trial " << trial;
+        if (!whole_error.empty()) {
+            ++refused;
+            continue;
+        }
+        // The same points but for a few crossings (where the corefinement's rounded point is kept,
+        // corefine_nodes.h) a few ulps apart, each path giving its own bits in every run; an ulp
+        // can swap two vertices in the canonical order, and the blend then walks another mesh.
+        const TriangleSoup x = near.mesh.to_soup(), y = whole.mesh.to_soup();
+        EXPECT_EQ(near.curve_edges, whole.curve_edges) << "trial " << trial;
+        EXPECT_NEAR(mesh_volume(near.mesh), mesh_volume(whole.mesh), 1e-4 * mesh_volume(whole.mesh)) << "trial " << trial;
+        if (!blend) {
+            ASSERT_EQ(x.vertices.size(), y.vertices.size()) << "trial " << trial;
+            EXPECT_EQ(x.triangles.size(), y.triangles.size()) << "trial " << trial;
+            double apart = 0;
+            for (const Vec3& p : x.vertices) {
+                double nearest = 1e300;
+                for (const Vec3& q : y.vertices) nearest = std::min(nearest, norm(p - q));
+                apart = std::max(apart, nearest);
+            }
+            EXPECT_LT(apart, 1e-9) << "trial " << trial;
+        }
+        bitwise += x.vertices == y.vertices;
+        ++same;
+    }
+    EXPECT_GT(same, 30);
+    std::printf("near faces vs whole corefinement: %d the same union (%d bit for bit), %d refused alike\n", same,
+                bitwise, refused);
+}
+
 TEST(MergeStress, ThousandRandomPlacements) {
     std::vector<Mesh> shapes;
     shapes.push_back(sphere(30, {}, 4));

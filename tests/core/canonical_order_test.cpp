@@ -115,3 +115,26 @@ TEST(CanonicalOrder, OpenMeshIsTheSortedSoupToo) {
     canonical_order(m);
     expect_same_arrays(m.surface(), Mesh::from_soup(sorted(soup)).surface());
 }
+
+TEST(CanonicalMesh, IsCanonicalOrderOfTheSoupsMesh) {
+    const TriangleSoup soup = sphere_soup();
+    const std::optional<Mesh> direct = canonical_mesh(shuffled(soup, 6));
+    ASSERT_TRUE(direct.has_value());
+    expect_same_arrays(direct->surface(), Mesh::from_soup(sorted(soup)).surface());
+}
+
+TEST(CanonicalMesh, RefusesWhatIsNotAClosedTwoManifold) {
+    TriangleSoup open = sphere_soup();
+    open.triangles.pop_back();
+    EXPECT_FALSE(canonical_mesh(open).has_value());
+    // Two tetrahedra sharing one vertex (closed, every edge in two faces, pinched at the vertex).
+    TriangleSoup pinched;
+    pinched.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
+    pinched.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {0, 5, 4}, {0, 4, 6}, {0, 6, 5}, {4, 5, 6}};
+    EXPECT_FALSE(canonical_mesh(pinched).has_value());
+    // A face twice (an edge of four faces).
+    TriangleSoup doubled = sphere_soup();
+    doubled.triangles.push_back(doubled.triangles.front());
+    doubled.triangles.push_back({doubled.triangles[1][0], doubled.triangles[1][2], doubled.triangles[1][1]});
+    EXPECT_FALSE(canonical_mesh(doubled).has_value());
+}

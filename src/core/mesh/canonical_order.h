@@ -16,6 +16,7 @@
 // it needs through the returned maps. The mesh must be a valid triangle mesh.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/mesh/mesh.h"
@@ -29,5 +30,12 @@ struct Renumbering {
 
 //! Renumbers `mesh` in place (garbage collected) and says where every element went.
 Renumbering canonical_order(Mesh& mesh);
+
+//! The mesh canonical_order(Mesh::from_soup(soup)) gives, built straight from the soup when it
+//! is a closed 2-manifold (merge's union of the near faces, issue 25); nullopt otherwise (a
+//! border, an edge of three triangles or twice in one direction, a pinched vertex, an unused
+//! vertex). Cost: the sorts and O(n), no per-face search beyond the few edges at a vertex.
+//! `vertex_index`, if given, receives each soup vertex's index in the mesh.
+std::optional<Mesh> canonical_mesh(const TriangleSoup& soup, std::vector<std::uint32_t>* vertex_index = nullptr);
 
 }  // namespace easytoy

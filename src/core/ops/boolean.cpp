@@ -2,15 +2,21 @@
 // compile): merge (union) and the split used by cut both live here.
 #include "core/ops/boolean.h"
 
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/boost/graph/Face_filtered_graph.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/Polygon_mesh_processing/intersection.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <memory>
 #include <optional>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "core/mesh/canonical_order.h"
 #include "core/mesh/polling_points.h"
@@ -18,6 +24,7 @@
 #include "core/ops/band.h"
 #include "core/ops/corefine_nodes.h"
 #include "core/util/errors.h"
+#include "core/util/parallel.h"
 
 namespace easytoy {
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -75,7 +82,12 @@ struct ProgressVisitor : Base {
     void progress_filtering_intersections(double d) const { poll(0.4 * d); }
     void start_handling_edge_face_intersections(std::size_t n) const { start(n, 0.4); }
     void edge_face_intersections_step() const { step(0.4, 0.55); }
-    void start_handling_intersection_of_coplanar_faces(std::size_t n) const { start(n, 0.55); }
+    //! Pairs of coplanar faces the corefinement found (union_of_near_faces leaves those to the whole one).
+    mutable std::size_t coplanar_pairs = 0;
+    void start_handling_intersection_of_coplanar_faces(std::size_t n) const {
+        coplanar_pairs = n;
+        start(n, 0.55);
+    }
     void intersection_of_coplanar_faces_step() const { step(0.55, 0.6); }
     void start_triangulating_faces(std::size_t n) const { start(n, 0.6); }
     void triangulating_faces_step() const { step(0.6, 0.85); }
@@ -242,6 +254,369 @@ std::string self_intersecting(const std::string& name) {
     return name + " intersects itself: smooth it or undo the edit that folded it, then try again";
 }
 
+// The merge's input checks and the inputs' volumes. Without check_whole_inputs, the two parts are
+// checked at once on two cores (parallel.h); an error in the first part is reported before one
+// in the second, as when they run one after the other. The whole-input check polls the progress
+// callback, which must stay on the calling thread: it runs there, one part after the other.
+void check_inputs(const Mesh& a, const Mesh& b, const MergeOptions& options, MergeResult& result) {
+    const std::array<const Mesh*, 2> parts{&a, &b};
+    if (options.check_whole_inputs) {
+        for (std::size_t i = 0; i < 2; ++i) check_solid(*parts[i], options.names[i]);
+        result.volume_a = mesh_volume(a);
+        result.volume_b = mesh_volume(b);
+        return;
+    }
+    std::array<std::exception_ptr, 2> error;
+    std::array<double, 2> volume{};
+    parallel_ranges(2, 1, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) try {
+                check_closed_solid(*parts[i], options.names[i]);
+                volume[i] = mesh_volume(*parts[i]);
+            } catch (...) {
+                error[i] = std::current_exception();
+            }
+    });
+    for (const std::exception_ptr& e : error)
+        if (e) std::rethrow_exception(e);
+    result.volume_a = volume[0];
+    result.volume_b = volume[1];
+}
+
+// ---- The union from the faces near the other part (issue 25) ----
+// CGAL's corefinement looks for crossings among all faces and edges of both parts and builds its
+// output over all of them: 390 of the 620 ms of merging two 130k-triangle parts, though only 3k
+// faces of each can meet the other. So the faces that can meet the other part are corefined and
+// united alone (as open surfaces), and the rest of each part (its far faces) is kept or dropped
+// with the near face it joins across the seam: a far face does not meet the other part, so it
+// lies on the side of it its connected far region lies on, and that region joins a near face
+// the union kept or dropped. Whenever that reasoning might not hold the caller falls back on the
+// whole corefinement: faces coplanar with the other part, a near piece that no intersection
+// crosses (the open union would keep it whatever side it is on), a far region that joins no near
+// face or near faces of both fates, a result that is not a closed 2-manifold.
+
+// A uniform grid over the overlap of two boxes (about a million cells, each side at most 2000).
+struct NearGrid {
+    std::array<double, 3> lo{};
+    std::array<int, 3> n{};
+    double cell = 1;
+    std::vector<char> marked;
+
+    NearGrid(const CGAL::Bbox_3& p, const CGAL::Bbox_3& q) {
+        std::array<double, 3> hi{};
+        double volume = 1, longest = 0;
+        for (int i = 0; i < 3; ++i) {
+            lo[i] = std::max(p.min(i), q.min(i));
+            hi[i] = std::min(p.max(i), q.max(i));
+            volume *= std::max(hi[i] - lo[i], 0.0);
+            longest = std::max(longest, hi[i] - lo[i]);
+        }
+        cell = std::max({std::cbrt(volume / 1e6), longest / 2000, 1e-9});
+        for (int i = 0; i < 3; ++i) n[i] = static_cast<int>((hi[i] - lo[i]) / cell) + 1;
+        marked.assign(static_cast<std::size_t>(n[0]) * n[1] * n[2], 0);
+    }
+    // The cells a box covers, clamped to the grid; false when it misses the grid.
+    bool cells(const CGAL::Bbox_3& box, std::array<int, 3>& from, std::array<int, 3>& to) const {
+        for (int i = 0; i < 3; ++i) {
+            from[i] = static_cast<int>(std::floor((box.min(i) - lo[i]) / cell));
+            to[i] = static_cast<int>(std::floor((box.max(i) - lo[i]) / cell));
+            if (to[i] < 0 || from[i] >= n[i]) return false;
+            from[i] = std::max(from[i], 0);
+            to[i] = std::min(to[i], n[i] - 1);
+        }
+        return true;
+    }
+    // Marks the box's cells (mark) or says whether one of them is marked.
+    bool visit(const CGAL::Bbox_3& box, bool mark) {
+        std::array<int, 3> from{}, to{};
+        if (!cells(box, from, to)) return false;
+        for (int x = from[0]; x <= to[0]; ++x)
+            for (int y = from[1]; y <= to[1]; ++y)
+                for (int z = from[2]; z <= to[2]; ++z) {
+                    char& c = marked[(static_cast<std::size_t>(x) * n[1] + y) * n[2] + z];
+                    if (mark) c = 1;
+                    else if (c) return true;
+                }
+        return false;
+    }
+};
+
+CGAL::Bbox_3 face_box(const SurfaceMesh& m, FaceId f) {
+    const HalfedgeId h = m.halfedge(f);
+    return m.point(m.source(h)).bbox() + m.point(m.target(h)).bbox() + m.point(m.target(m.next(h))).bbox();
+}
+
+CGAL::Bbox_3 mesh_box(const SurfaceMesh& m) {
+    CGAL::Bbox_3 box;
+    for (VertexId v : m.vertices()) box += m.point(v).bbox();
+    return box;
+}
+
+// The faces of `m` whose box shares a cell with the box of a face of `other`: among them every
+// face that meets `other` (two overlapping boxes share the cell of a common point). O(n).
+std::vector<FaceId> faces_near_other(const SurfaceMesh& m, const SurfaceMesh& other) {
+    NearGrid grid(mesh_box(m), mesh_box(other));
+    for (FaceId f : other.faces()) grid.visit(face_box(other, f), true);
+    std::vector<FaceId> near;
+    for (FaceId f : m.faces())
+        if (grid.visit(face_box(m, f), false)) near.push_back(f);
+    return near;
+}
+
+// Whether point p is inside the closed surface `solid`, by the parity of the crossings of a
+// segment from p to a point outside the solid's box, with exact predicates; nullopt when p is on
+// the surface or every segment tried meets an edge or a vertex. O(n) (about 5 ms for 137k faces).
+std::optional<bool> inside_solid(const SurfaceMesh& solid, const CGAL::Bbox_3& box, const Point3& p) {
+    const double reach = 2 * std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                       CGAL::square(box.zmax() - box.zmin())) + 1;
+    static constexpr std::array<std::array<double, 3>, 3> kDirections{
+        {{0.8506508, 0.4472136, 0.2763932}, {-0.3090170, 0.8090170, -0.5}, {0.1624598, -0.5257311, 0.8347526}}};
+    for (const auto& d : kDirections) {
+        const Point3 q(p.x() + reach * d[0], p.y() + reach * d[1], p.z() + reach * d[2]);
+        bool odd = false, degenerate = false;
+        for (FaceId f : solid.faces()) {
+            const HalfedgeId h = solid.halfedge(f);
+            const Point3 &a = solid.point(solid.source(h)), &b = solid.point(solid.target(h)),
+                         &c = solid.point(solid.target(solid.next(h)));
+            const CGAL::Orientation op = CGAL::orientation(a, b, c, p), oq = CGAL::orientation(a, b, c, q);
+            if (op == oq && op != CGAL::COPLANAR) continue;  // both ends on one side of the plane
+            const CGAL::Orientation s1 = CGAL::orientation(p, q, a, b), s2 = CGAL::orientation(p, q, b, c),
+                                    s3 = CGAL::orientation(p, q, c, a);
+            if ((s1 == CGAL::POSITIVE || s2 == CGAL::POSITIVE || s3 == CGAL::POSITIVE) &&
+                (s1 == CGAL::NEGATIVE || s2 == CGAL::NEGATIVE || s3 == CGAL::NEGATIVE))
+                continue;  // the segment's line passes beside the triangle
+            if (op == CGAL::COPLANAR) return std::nullopt;  // p on the triangle
+            if (s1 == CGAL::COPLANAR || s2 == CGAL::COPLANAR || s3 == CGAL::COPLANAR || oq == CGAL::COPLANAR) {
+                degenerate = true;  // through an edge or a vertex: another direction
+                break;
+            }
+            odd = !odd;
+        }
+        if (!degenerate) return odd;
+    }
+    return std::nullopt;
+}
+
+// Per vertex of `m`: 1 on an edge of the curve.
+std::vector<char> curve_vertex_flags(const SurfaceMesh& m, const SurfaceMesh::Property_map<EdgeId, bool>& curve) {
+    std::vector<char> on_curve(m.num_vertices(), 0);
+    for (EdgeId e : m.edges())
+        if (curve[e]) on_curve[m.vertex(e, 0).idx()] = on_curve[m.vertex(e, 1).idx()] = 1;
+    return on_curve;
+}
+
+// Per piece of the corefined near faces `m` (faces joined across edges off the curve): whether
+// the union keeps it (it lies outside `other`). `piece` receives each face's piece. nullopt when
+// a piece has no vertex off the other surface whose side is clear.
+std::optional<std::vector<char>> kept_pieces(const SurfaceMesh& m, const SurfaceMesh::Property_map<EdgeId, bool>& curve,
+                                             FaceProperty<std::size_t>& piece, const SurfaceMesh& other,
+                                             const CGAL::Bbox_3& other_box) {
+    const std::size_t pieces = PMP::connected_components(m, piece, CGAL::parameters::edge_is_constrained_map(curve));
+    // The curve's vertices are rounded crossings, off the other surface by a rounding: not asked.
+    const std::vector<char> on_curve = curve_vertex_flags(m, curve);
+    std::vector<char> kept(pieces, 2);  // 2: not decided yet
+    std::vector<int> tries(pieces, 0);
+    std::size_t left = pieces;
+    for (FaceId f : m.faces()) {
+        const std::size_t k = piece[f];
+        const VertexId v = m.target(m.halfedge(f));
+        if (kept[k] != 2 || tries[k] >= 4 || on_curve[v.idx()]) continue;
+        ++tries[k];
+        if (const std::optional<bool> in = inside_solid(other, other_box, m.point(v))) {
+            kept[k] = !*in;
+            if (--left == 0) break;
+        }
+    }
+    if (left) return std::nullopt;
+    return kept;
+}
+
+using PointKey = std::array<double, 3>;
+struct PointKeyHash {
+    std::size_t operator()(const PointKey& p) const {
+        std::size_t h = 0;
+        for (double d : p) h = h * 1000003u ^ std::hash<double>()(d);
+        return h;
+    }
+};
+struct SegmentKeyHash {
+    std::size_t operator()(const std::pair<PointKey, PointKey>& s) const {
+        return PointKeyHash()(s.first) * 31u ^ PointKeyHash()(s.second);
+    }
+};
+PointKey key(const Point3& p) { return {p.x(), p.y(), p.z()}; }
+
+// The far faces of `m` (those not in `near`) that the union keeps: a far region (far faces joined
+// across far edges) goes with the near pieces it joins across its seam edges, `seam_kept(source,
+// target)` saying for each (1 kept, 2 dropped). nullopt when a region has no seam edge or joins
+// pieces of both fates.
+template <class SeamKept>
+std::optional<std::vector<FaceId>> kept_far_faces(const SurfaceMesh& m, const std::vector<FaceId>& near,
+                                                  const SeamKept& seam_kept) {
+    std::vector<char> is_near(m.num_faces(), 0);
+    for (FaceId f : near) is_near[f.idx()] = 1;
+    std::vector<std::uint32_t> region(m.num_faces(), UINT32_MAX);
+    std::vector<char> fate;  // per region: 1 kept, 2 dropped, 3 both (or unknown)
+    std::vector<FaceId> stack;
+    for (FaceId start : m.faces()) {
+        if (is_near[start.idx()] || region[start.idx()] != UINT32_MAX) continue;
+        const auto r = static_cast<std::uint32_t>(fate.size());
+        fate.push_back(0);
+        region[start.idx()] = r;
+        stack.push_back(start);
+        while (!stack.empty()) {
+            const FaceId f = stack.back();
+            stack.pop_back();
+            for (HalfedgeId h : m.halfedges_around_face(m.halfedge(f))) {
+                const FaceId g = m.face(m.opposite(h));
+                if (is_near[g.idx()]) {
+                    fate[r] |= seam_kept(m.point(m.source(h)), m.point(m.target(h)));
+                } else if (region[g.idx()] == UINT32_MAX) {
+                    region[g.idx()] = r;
+                    stack.push_back(g);
+                }
+            }
+        }
+    }
+    for (char c : fate)
+        if (c != 1 && c != 2) return std::nullopt;
+    std::vector<FaceId> kept;
+    for (FaceId f : m.faces())
+        if (!is_near[f.idx()] && fate[region[f.idx()]] == 1) kept.push_back(f);
+    return kept;
+}
+
+// The union of a and b with its intersection curve marked ("e:_curve"), from the faces near the
+// other part only (see above); nullopt when the whole corefinement must decide. `visitor`
+// records the crossings (corefine_nodes.h) and polls the progress. O(n) besides the corefinement
+// of the near faces; both parts' near faces are found at once on two cores.
+template <class Visitor>
+std::optional<Mesh> union_of_near_faces(const Mesh& a, const Mesh& b, Visitor& visitor) {
+    const std::array<const SurfaceMesh*, 2> part{&a.surface(), &b.surface()};
+    std::array<std::vector<FaceId>, 2> near;
+    parallel_ranges(2, 1, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) near[i] = faces_near_other(*part[i], *part[1 - i]);
+    });
+    for (std::size_t i = 0; i < 2; ++i)
+        if (near[i].empty() || 2 * near[i].size() > part[i]->number_of_faces()) return std::nullopt;
+    std::array<SurfaceMesh, 2> piece;
+    std::array<std::vector<VertexId>, 2> to_piece;  // a part's vertex -> its copy (null: far)
+    for (std::size_t i = 0; i < 2; ++i) {
+        to_piece[i].assign(part[i]->num_vertices(), VertexId());
+        CGAL::copy_face_graph(CGAL::Face_filtered_graph<SurfaceMesh>(*part[i], near[i]), piece[i],
+                              CGAL::parameters::vertex_to_vertex_map(CGAL::make_property_map(to_piece[i])));
+    }
+    auto curve = piece[0].add_property_map<EdgeId, bool>("e:_curve", false).first;
+    auto curve_b = piece[1].add_property_map<EdgeId, bool>("e:_curve", false).first;
+    try {
+        PMP::corefine(piece[0], piece[1],
+                      CGAL::parameters::throw_on_self_intersection(true).visitor(visitor).edge_is_constrained_map(curve),
+                      CGAL::parameters::edge_is_constrained_map(curve_b));
+    } catch (const PMP::Corefinement::Self_intersection_exception&) {
+        return std::nullopt;  // the whole corefinement says which part
+    }
+    if (visitor.coplanar_pairs > 0) return std::nullopt;
+    // Each piece kept when outside the other part; each far region goes with its seam's pieces.
+    const std::array<CGAL::Bbox_3, 2> box{mesh_box(*part[0]), mesh_box(*part[1])};
+    std::array<std::vector<char>, 2> kept;
+    std::array<FaceProperty<std::size_t>, 2> piece_of;
+    std::array<std::vector<FaceId>, 2> far;
+    const std::array<const SurfaceMesh::Property_map<EdgeId, bool>*, 2> curves{&curve, &curve_b};
+    for (std::size_t i = 0; i < 2; ++i) {
+        piece_of[i] = piece[i].add_property_map<FaceId, std::size_t>("f:_piece", 0).first;
+        auto k = kept_pieces(piece[i], *curves[i], piece_of[i], *part[1 - i], box[1 - i]);
+        if (!k) return std::nullopt;
+        kept[i] = std::move(*k);
+    }
+    for (std::size_t i = 0; i < 2; ++i) {
+        // The seam: the near faces' border halfedges (a far face's edge seen from the far side).
+        std::unordered_map<std::pair<PointKey, PointKey>, char, SegmentKeyHash> seam;
+        const SurfaceMesh& m = piece[i];
+        for (HalfedgeId h : m.halfedges())
+            if (m.is_border(h))
+                seam.emplace(std::make_pair(key(m.point(m.source(h))), key(m.point(m.target(h)))),
+                             kept[i][piece_of[i][m.face(m.opposite(h))]] ? 1 : 2);
+        auto kept_far = kept_far_faces(*part[i], near[i], [&](const Point3& s, const Point3& t) -> char {
+            const auto it = seam.find({key(s), key(t)});
+            return it == seam.end() ? 3 : it->second;
+        });
+        if (!kept_far) return std::nullopt;
+        far[i] = std::move(*kept_far);
+    }
+    // The crossings at their recomputed points (corefine_nodes.h), in both pieces alike.
+    for (SurfaceMesh& m : piece) {
+        Mesh moved;
+        moved.surface() = std::move(m);
+        visitor.nodes->snap(moved);
+        m = std::move(moved.surface());
+    }
+    // One soup: the pieces kept and the far faces kept. A far face's vertex on the seam is its
+    // copy's; a crossing is one vertex of both pieces (the same point in both).
+    TriangleSoup soup;
+    soup.vertices.reserve(a.num_vertices() + b.num_vertices());
+    std::array<std::vector<std::uint32_t>, 2> piece_index, part_index;
+    std::array<std::vector<char>, 2> crossing;
+    std::unordered_map<PointKey, std::uint32_t, PointKeyHash> crossing_index;
+    const auto add = [&](const Point3& p) {
+        soup.vertices.push_back(to_vec3(p));
+        return static_cast<std::uint32_t>(soup.vertices.size() - 1);
+    };
+    const auto piece_vertex = [&](std::size_t i, VertexId w) {
+        std::uint32_t& slot = piece_index[i][w.idx()];
+        if (slot == UINT32_MAX) {
+            const Point3& p = piece[i].point(w);
+            if (crossing[i][w.idx()]) {
+                const auto [it, added] = crossing_index.emplace(key(p), 0);
+                if (added) it->second = add(p);
+                slot = it->second;
+            } else {
+                slot = add(p);
+            }
+        }
+        return slot;
+    };
+    for (std::size_t i = 0; i < 2; ++i) {
+        piece_index[i].assign(piece[i].num_vertices(), UINT32_MAX);
+        part_index[i].assign(part[i]->num_vertices(), UINT32_MAX);
+        crossing[i] = curve_vertex_flags(piece[i], *curves[i]);
+        const SurfaceMesh& m = piece[i];
+        for (FaceId f : m.faces()) {
+            if (!kept[i][piece_of[i][f]]) continue;
+            const HalfedgeId h = m.halfedge(f);
+            soup.triangles.push_back({piece_vertex(i, m.source(h)), piece_vertex(i, m.target(h)),
+                                      piece_vertex(i, m.target(m.next(h)))});
+        }
+        const SurfaceMesh& whole = *part[i];
+        const auto part_vertex = [&](VertexId v) {
+            if (const VertexId w = to_piece[i][v.idx()]; w != VertexId()) return piece_vertex(i, w);
+            std::uint32_t& slot = part_index[i][v.idx()];
+            if (slot == UINT32_MAX) slot = add(whole.point(v));
+            return slot;
+        };
+        for (FaceId f : far[i]) {
+            const HalfedgeId h = whole.halfedge(f);
+            soup.triangles.push_back({part_vertex(whole.source(h)), part_vertex(whole.target(h)),
+                                      part_vertex(whole.target(whole.next(h)))});
+        }
+    }
+    // Renumbered as canonical_order would (merge then skips it), or nullopt if not a closed
+    // 2-manifold (the parts only touch somewhere, say).
+    std::vector<std::uint32_t> new_index;
+    std::optional<Mesh> out = canonical_mesh(soup, &new_index);
+    if (!out) return std::nullopt;
+    SurfaceMesh& sm = out->surface();
+    auto marked = sm.add_property_map<EdgeId, bool>("e:_curve", false).first;
+    const SurfaceMesh& cut = piece[0];
+    for (EdgeId e : cut.edges()) {
+        if (!curve[e]) continue;
+        const std::uint32_t u = piece_index[0][cut.vertex(e, 0).idx()], v = piece_index[0][cut.vertex(e, 1).idx()];
+        if (u == UINT32_MAX || v == UINT32_MAX) return std::nullopt;
+        const HalfedgeId h = sm.halfedge(VertexId(new_index[u]), VertexId(new_index[v]));
+        if (h == SurfaceMesh::null_halfedge()) return std::nullopt;
+        marked[sm.edge(h)] = true;
+    }
+    return out;
+}
+
 }  // namespace
 
 void check_solid(const Mesh& mesh, const std::string& name, const CheckSolidOptions& options) {
@@ -257,52 +632,62 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
     const std::string& na = options.names[0];
     const std::string& nb = options.names[1];
     poll_progress(options.progress, 0);
-    if (options.check_whole_inputs) {
-        check_solid(a, na);
-        check_solid(b, nb);
-    } else {
-        check_closed_solid(a, na);
-        check_closed_solid(b, nb);
-    }
     MergeResult result;
-    result.volume_a = mesh_volume(a);
-    result.volume_b = mesh_volume(b);
+    check_inputs(a, b, options, result);
     const std::string apart = "Wrong placement: " + na + " and " + nb + " do not meet — move one so they overlap";
     if (!boxes_overlap(a, b)) throw TopologyError(apart);
 
     poll_progress(options.progress, 0.1);
-    SurfaceMesh ca = a.surface(), cb = b.surface();
-    auto curve = ca.add_property_map<EdgeId, bool>("e:_curve", false).first;
-    bool manifold = false;
-    NodesVisitor<PMP::Corefinement::Default_visitor<SurfaceMesh>> visitor;
-    visitor.progress = &options.progress;
-    visitor.output_faces = a.num_faces() + b.num_faces();
-    visitor.from = 0.15;
-    visitor.to = 0.75;
-    try {
-        // The corefinement checks the faces near the intersection for self-intersections itself.
-        manifold = PMP::corefine_and_compute_union(ca, cb, ca,
-                                                   CGAL::parameters::throw_on_self_intersection(true).visitor(visitor),
-                                                   CGAL::parameters::default_values(),
-                                                   CGAL::parameters::edge_is_constrained_map(curve));
-    } catch (const PMP::Corefinement::Self_intersection_exception&) {
-        const bool a_bad = PMP::does_self_intersect(a.surface());
-        throw TopologyError("Wrong placement: " + self_intersecting(a_bad ? na : nb));
+    using Visitor = NodesVisitor<PMP::Corefinement::Default_visitor<SurfaceMesh>>;
+    const auto make_visitor = [&](double from, double to) {
+        Visitor v;
+        v.progress = &options.progress;
+        v.output_faces = a.num_faces() + b.num_faces();
+        v.from = from;
+        v.to = to;
+        return v;
+    };
+    // The near faces' union first (0.15-0.2 of the progress); when it cannot decide, the whole
+    // corefinement (up to 0.75), so the fractions reported only grow.
+    Visitor visitor = make_visitor(0.15, 0.2);
+    std::optional<Mesh> near = options.whole_corefinement ? std::nullopt : union_of_near_faces(a, b, visitor);
+    SurfaceMesh ca;
+    bool manifold = true;
+    if (!near) {
+        // Everything else: CGAL's corefinement of the whole parts, with a fresh record of crossings.
+        visitor = make_visitor(0.2, 0.75);
+        ca = a.surface();
+        SurfaceMesh cb = b.surface();
+        auto curve = ca.add_property_map<EdgeId, bool>("e:_curve", false).first;
+        try {
+            // The corefinement checks the faces near the intersection for self-intersections itself.
+            manifold = PMP::corefine_and_compute_union(ca, cb, ca,
+                                                       CGAL::parameters::throw_on_self_intersection(true).visitor(visitor),
+                                                       CGAL::parameters::default_values(),
+                                                       CGAL::parameters::edge_is_constrained_map(curve));
+        } catch (const PMP::Corefinement::Self_intersection_exception&) {
+            const bool a_bad = PMP::does_self_intersect(a.surface());
+            throw TopologyError("Wrong placement: " + self_intersecting(a_bad ? na : nb));
+        }
     }
     const std::string touch = "Wrong placement: " + na + " and " + nb + " only touch — move one so they overlap";
     if (!manifold) throw TopologyError(touch);
-    poll_progress(options.progress, 0.75);
-    ca.collect_garbage();
     poll_progress(options.progress, 0.77);
     Mesh& u = result.mesh;
-    u.surface() = std::move(ca);
-    visitor.nodes->snap(u);
+    if (near) {
+        u = std::move(*near);  // snapped and in canonical order already
+    } else {
+        u.surface() = std::move(ca);
+        visitor.nodes->snap(u);
+    }
     auto ucurve = u.surface().property_map<EdgeId, bool>("e:_curve").first;
     std::vector<VertexId> on_curve = curve_vertices(u, ucurve, result.curve_edges);
     // The corefinement numbers the union's elements in an order that depends on memory addresses
     // (canonical_order.h): renumbered, the blend below walks the same mesh in every run.
-    const Renumbering renumber = canonical_order(u);
-    for (VertexId& v : on_curve) v = VertexId(renumber.vertex[v.idx()]);
+    if (!near) {
+        const Renumbering renumber = canonical_order(u);
+        for (VertexId& v : on_curve) v = VertexId(renumber.vertex[v.idx()]);
+    }
     std::sort(on_curve.begin(), on_curve.end());
     poll_progress(options.progress, 0.79);
     std::vector<Vec3> points;

@@ -31,6 +31,10 @@ struct MergeOptions {
     //! faces near the intersection are checked (by the corefinement itself); a fold elsewhere is
     //! not touched by the merge and stays as it was.
     bool check_whole_inputs = false;
+    //! Corefine the whole parts with CGAL instead of the faces near the other part only (the
+    //! default, boolean.cpp: the same union, 40 % of the time for two 130k-triangle parts, with
+    //! this as its fallback wherever it cannot decide). Tests compare the two.
+    bool whole_corefinement = false;
     //! Names used in messages ("the body", "the head").
     std::array<std::string, 2> names{"the first part", "the second part"};
     //! Called with the fraction done, also from inside the corefinement; false cancels the merge
@@ -51,8 +55,10 @@ struct MergeResult {
 //! The union of two closed solids given in the same coordinates: one closed, outward-oriented
 //! 2-manifold without self-intersections or degenerate faces. Properties of the inputs' elements
 //! are not carried over (no paint or seam lives in mesh properties yet).
-//! Cost: O((n_a + n_b) log) for the input checks and the corefinement, plus O(band) for the
-//! blend; about 0.1 s for two 20k-triangle parts.
+//! Cost: O(n_a + n_b) for the input checks (both parts at once on two cores), for finding the
+//! faces near the other part and for joining the union, O(near log near) for corefining those
+//! faces, plus O(band) for the blend: about 60 ms for two 20k-triangle parts and 0.32 s for two
+//! 130k ones (bench/boolean_bench; the whole corefinement, the fallback, took 0.1 and 0.62 s).
 //! \pre  nothing: the inputs are checked (closed, 2-manifold, outward, no degenerate face, no
 //!       self-intersection where they meet, or anywhere with check_whole_inputs) and refused
 //!       otherwise
