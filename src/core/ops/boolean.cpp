@@ -496,6 +496,11 @@ std::optional<Mesh> union_of_near_faces(const Mesh& a, const Mesh& b, Visitor& v
     parallel_ranges(2, 1, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) near[i] = faces_near_other(*part[i], *part[1 - i]);
     });
+    // Between the phases below (each O(n), ~0.1 s at 500k faces) a Cancel is answered too.
+    const auto poll = [&visitor] {
+        if (visitor.progress) poll_progress(*visitor.progress, visitor.to);
+    };
+    poll();
     for (std::size_t i = 0; i < 2; ++i)
         if (near[i].empty() || 2 * near[i].size() > part[i]->number_of_faces()) return std::nullopt;
     std::array<SurfaceMesh, 2> piece;
@@ -526,6 +531,7 @@ std::optional<Mesh> union_of_near_faces(const Mesh& a, const Mesh& b, Visitor& v
         auto k = kept_pieces(piece[i], *curves[i], piece_of[i], *part[1 - i], box[1 - i]);
         if (!k) return std::nullopt;
         kept[i] = std::move(*k);
+        poll();
     }
     for (std::size_t i = 0; i < 2; ++i) {
         // The seam: the near faces' border halfedges (a far face's edge seen from the far side).
@@ -541,6 +547,7 @@ std::optional<Mesh> union_of_near_faces(const Mesh& a, const Mesh& b, Visitor& v
         });
         if (!kept_far) return std::nullopt;
         far[i] = std::move(*kept_far);
+        poll();
     }
     // The crossings at their recomputed points (corefine_nodes.h), in both pieces alike.
     for (SurfaceMesh& m : piece) {
@@ -600,6 +607,7 @@ std::optional<Mesh> union_of_near_faces(const Mesh& a, const Mesh& b, Visitor& v
     }
     // Renumbered as canonical_order would (merge then skips it), or nullopt if not a closed
     // 2-manifold (the parts only touch somewhere, say).
+    poll();
     std::vector<std::uint32_t> new_index;
     std::optional<Mesh> out = canonical_mesh(soup, &new_index);
     if (!out) return std::nullopt;
