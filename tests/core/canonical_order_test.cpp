@@ -132,6 +132,16 @@ TEST(CanonicalMesh, RefusesWhatIsNotAClosedTwoManifold) {
     pinched.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
     pinched.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {0, 5, 4}, {0, 4, 6}, {0, 6, 5}, {4, 5, 6}};
     EXPECT_FALSE(canonical_mesh(pinched).has_value());
+    // The same two tetrahedra apart in the soup but touching: vertex 0 twice at one point.
+    TriangleSoup touching = pinched;
+    touching.vertices.push_back({0, 0, 0});
+    for (std::size_t t = 4; t < 8; ++t)
+        for (auto& c : touching.triangles[t])
+            if (c == 0) c = 7;
+    EXPECT_TRUE(canonical_mesh(TriangleSoup{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+                                            {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}})
+                    .has_value());
+    EXPECT_FALSE(canonical_mesh(touching).has_value());
     // A face twice (an edge of four faces).
     TriangleSoup doubled = sphere_soup();
     doubled.triangles.push_back(doubled.triangles.front());

@@ -87,6 +87,7 @@ std::optional<Mesh> canonical_mesh(const TriangleSoup& soup, std::vector<std::ui
     for (std::uint32_t i = 0; i < nv; ++i) {
         new_index[order[i]] = i;
         points[i] = given[order[i]];
+        if (i > 0 && points[i] == points[i - 1]) return std::nullopt;  // two vertices at one point
     }
     std::vector<Corners> faces;
     faces.reserve(soup.triangles.size());

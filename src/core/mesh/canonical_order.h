@@ -34,7 +34,7 @@ Renumbering canonical_order(Mesh& mesh);
 //! The mesh canonical_order(Mesh::from_soup(soup)) gives, built straight from the soup when it
 //! is a closed 2-manifold (merge's union of the near faces, issue 25); nullopt otherwise (a
 //! border, an edge of three triangles or twice in one direction, a pinched vertex, an unused
-//! vertex). Cost: the sorts and O(n), no per-face search beyond the few edges at a vertex.
+//! vertex, two vertices at one point: their order would not follow from the shape). Cost: the sorts and O(n), no per-face search beyond the few edges at a vertex.
 //! `vertex_index`, if given, receives each soup vertex's index in the mesh.
 std::optional<Mesh> canonical_mesh(const TriangleSoup& soup, std::vector<std::uint32_t>* vertex_index = nullptr);
 

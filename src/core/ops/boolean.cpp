@@ -512,6 +512,7 @@ std::optional<Mesh> union_of_near_faces(const Mesh& a, const Mesh& b, Visitor& v
     }
     auto curve = piece[0].add_property_map<EdgeId, bool>("e:_curve", false).first;
     auto curve_b = piece[1].add_property_map<EdgeId, bool>("e:_curve", false).first;
+    const std::array<std::size_t, 2> copied{piece[0].num_vertices(), piece[1].num_vertices()};
     try {
         PMP::corefine(piece[0], piece[1],
                       CGAL::parameters::throw_on_self_intersection(true).visitor(visitor).edge_is_constrained_map(curve),
@@ -520,6 +521,13 @@ std::optional<Mesh> union_of_near_faces(const Mesh& a, const Mesh& b, Visitor& v
         return std::nullopt;  // the whole corefinement says which part
     }
     if (visitor.coplanar_pairs > 0) return std::nullopt;
+    // Every vertex the corefinement added (a fresh copy's are appended) must be on the curve: one
+    // off it is a point where the parts only touch, which the whole corefinement judges.
+    for (std::size_t i = 0; i < 2; ++i) {
+        const std::vector<char> on_curve = curve_vertex_flags(piece[i], i == 0 ? curve : curve_b);
+        for (std::size_t v = copied[i]; v < piece[i].num_vertices(); ++v)
+            if (!on_curve[v]) return std::nullopt;
+    }
     // Each piece kept when outside the other part; each far region goes with its seam's pieces.
     const std::array<CGAL::Bbox_3, 2> box{mesh_box(*part[0]), mesh_box(*part[1])};
     std::array<std::vector<char>, 2> kept;
