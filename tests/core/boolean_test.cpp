@@ -295,6 +295,7 @@ TEST(Merge, NearFacesGiveTheWholeCorefinementsUnion) {
     for (int trial = 0; trial < 60; ++trial) {
         Mesh a = shapes[static_cast<std::size_t>(trial) % shapes.size()];
         Mesh b = shapes[static_cast<std::size_t>(trial / 4) % shapes.size()];
+        if (trial % 10 == 9) a = b = shapes[1];  // two cubes on the grid: coplanar faces
         if (trial % 5 == 4) {
             b.transform(Affine::translation({std::round(20 * unit(rng) - 10), std::round(20 * unit(rng) - 10), 0}));
         } else {
