@@ -285,14 +285,16 @@ void check_inputs(const Mesh& a, const Mesh& b, const MergeOptions& options, Mer
 // ---- The union from the faces near the other part (issue 25) ----
 // CGAL's corefinement looks for crossings among all faces and edges of both parts and builds its
 // output over all of them: 390 of the 620 ms of merging two 130k-triangle parts, though only 3k
-// faces of each can meet the other. So the faces that can meet the other part are corefined and
-// united alone (as open surfaces), and the rest of each part (its far faces) is kept or dropped
-// with the near face it joins across the seam: a far face does not meet the other part, so it
-// lies on the side of it its connected far region lies on, and that region joins a near face
-// the union kept or dropped. Whenever that reasoning might not hold the caller falls back on the
-// whole corefinement: faces coplanar with the other part, a near piece that no intersection
-// crosses (the open union would keep it whatever side it is on), a far region that joins no near
-// face or near faces of both fates, a result that is not a closed 2-manifold.
+// faces of each can meet the other. So only the faces that can meet the other part (the near
+// faces) are copied and corefined. Each piece of those (faces joined across edges off the
+// intersection curve) lies on one side of the other part: it is kept when outside, by an exact
+// ray parity. A far face does not meet the other part, so its far region (far faces joined
+// across far edges) lies on one side too, the side of the pieces it joins across its seam. (CGAL
+// 5.5's union of the two open near surfaces would do the classifying, but refuses: its
+// consistency check for open surfaces reads the first mesh's bits for the second's patches.)
+// Wherever this might not hold, the caller falls back on the whole corefinement: faces coplanar
+// with the other part, a point where the parts only touch, a piece with no clear side, a far
+// region with no seam or seams of both fates, a result that is not a closed 2-manifold.
 
 // A uniform grid over the overlap of two boxes (about a million cells, each side at most 2000).
 struct NearGrid {
