@@ -370,15 +370,22 @@ std::vector<FaceId> faces_near_other(const SurfaceMesh& m, const SurfaceMesh& ot
 std::optional<bool> inside_solid(const SurfaceMesh& solid, const CGAL::Bbox_3& box, const Point3& p) {
     const double reach = 2 * std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                        CGAL::square(box.zmax() - box.zmin())) + 1;
+    // Along +x first: a triangle whose y or z range misses p's, or that ends before p's x, is
+    // passed by without a predicate. Then two slanted directions, should that ray meet an edge.
     static constexpr std::array<std::array<double, 3>, 3> kDirections{
-        {{0.8506508, 0.4472136, 0.2763932}, {-0.3090170, 0.8090170, -0.5}, {0.1624598, -0.5257311, 0.8347526}}};
+        {{1, 0, 0}, {0.8506508, 0.4472136, 0.2763932}, {-0.3090170, 0.8090170, -0.5}}};
     for (const auto& d : kDirections) {
+        const bool along_x = d[1] == 0 && d[2] == 0;
         const Point3 q(p.x() + reach * d[0], p.y() + reach * d[1], p.z() + reach * d[2]);
         bool odd = false, degenerate = false;
         for (FaceId f : solid.faces()) {
             const HalfedgeId h = solid.halfedge(f);
             const Point3 &a = solid.point(solid.source(h)), &b = solid.point(solid.target(h)),
                          &c = solid.point(solid.target(solid.next(h)));
+            if (along_x && (std::max({a.y(), b.y(), c.y()}) < p.y() || std::min({a.y(), b.y(), c.y()}) > p.y() ||
+                            std::max({a.z(), b.z(), c.z()}) < p.z() || std::min({a.z(), b.z(), c.z()}) > p.z() ||
+                            std::max({a.x(), b.x(), c.x()}) < p.x()))
+                continue;
             const CGAL::Orientation op = CGAL::orientation(a, b, c, p), oq = CGAL::orientation(a, b, c, q);
             if (op == oq && op != CGAL::COPLANAR) continue;  // both ends on one side of the plane
             const CGAL::Orientation s1 = CGAL::orientation(p, q, a, b), s2 = CGAL::orientation(p, q, b, c),
