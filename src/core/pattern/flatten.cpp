@@ -736,15 +736,21 @@ struct Flattener {
 
     int part_overlaps(const std::vector<std::uint32_t>& loop, std::vector<Vec2>& uv) const {
         const BoundarySprings pull{springs, spring_len, opt.keep_seam_lengths ? spring_w : 0.0};
+        auto relax = [&](std::vector<Vec2>& layout, double stiffer) {
+            OverlapOptions overlap{.margin_mm = opt.overlap_margin_mm};
+            overlap.weight *= stiffer;
+            overlap.progress = [this](double f) { return !(progress && *progress) || (*progress)(0.99 + 0.005 * f); };
+            return remove_overlaps(p, loop, layout, pull, overlap);
+        };
+        // An outline that does not cross at the start always comes out uncrossed (only its near
+        // contacts are opened): the default, in place (no copies: every flattening passes here).
+        if (!outline_overlaps(loop, uv)) return relax(uv, kStifferContacts.front()).iterations;
         const std::vector<Vec2> before = uv;
         std::vector<Vec2> plain;  // the default's layout: kept when no stiffness parts the outline
         int steps = 0;
         for (double stiffer : kStifferContacts) {
-            OverlapOptions overlap{.margin_mm = opt.overlap_margin_mm};
-            overlap.weight *= stiffer;
-            overlap.progress = [this](double f) { return !(progress && *progress) || (*progress)(0.99 + 0.005 * f); };
             std::vector<Vec2> trial = before;
-            const OverlapResult r = remove_overlaps(p, loop, trial, pull, overlap);
+            const OverlapResult r = relax(trial, stiffer);
             steps += r.iterations;
             // A stiffer push that parts the outline by squashing an edge past what can be cut
             // and sewn (pattern_check's limit), or by pulling a seam side off the length its
