@@ -287,6 +287,16 @@ TEST(SuggestSeams, CoarseSearchGivesSeamsOnTheMeshItself) {
     expect_ends_on_seams(r, existing[0]);
 }
 
+// The same proposals (ids and paths, bit for bit) and pieces.
+void expect_same_seams(const SuggestSeamsResult& a, const SuggestSeamsResult& b) {
+    ASSERT_EQ(a.seams.size(), b.seams.size());
+    for (std::size_t i = 0; i < a.seams.size(); ++i) {
+        EXPECT_EQ(a.seams[i].id, b.seams[i].id);
+        EXPECT_TRUE(a.seams[i].path == b.seams[i].path) << "seam " << a.seams[i].id;
+    }
+    EXPECT_EQ(a.pieces, b.pieces);
+}
+
 // Step 3 tries its candidates on both cores; which finishes first must not change the choice.
 TEST(SuggestSeams, SameSeamsOnOneCoreAsOnTwo) {
     const Mesh mesh = make_primitive(PrimitiveShape::Sphere, {0, 0, 0}, {80, 60, 160}, {.edge_mm = 4});
@@ -297,12 +307,7 @@ TEST(SuggestSeams, SameSeamsOnOneCoreAsOnTwo) {
     const SuggestSeamsResult a = suggest_seams(mesh, {}, one);
     const SuggestSeamsResult b = suggest_seams(mesh, {}, two);
     ASSERT_GE(a.seams.size(), 2u);  // more than the front/back split: step 3 ran
-    ASSERT_EQ(a.seams.size(), b.seams.size());
-    for (std::size_t i = 0; i < a.seams.size(); ++i) {
-        EXPECT_EQ(a.seams[i].id, b.seams[i].id);
-        EXPECT_TRUE(a.seams[i].path == b.seams[i].path) << "seam " << a.seams[i].id;
-    }
-    EXPECT_EQ(a.pieces, b.pieces);
+    expect_same_seams(a, b);
     EXPECT_EQ(a.worst_strain, b.worst_strain);
 }
 
@@ -320,12 +325,7 @@ TEST(SuggestSeams, SecondSearchFromWhereItPartsGivesTheSameSeamsAsFromTheStart) 
     const SuggestSeamsResult b = suggest_seams(bear, {}, fresh);
     ASSERT_EQ(a.searches, 2) << "the bear's first search no longer crosses: this test needs another toy";
     EXPECT_EQ(b.searches, 2);
-    ASSERT_EQ(a.seams.size(), b.seams.size());
-    for (std::size_t i = 0; i < a.seams.size(); ++i) {
-        EXPECT_EQ(a.seams[i].id, b.seams[i].id);
-        EXPECT_TRUE(a.seams[i].path == b.seams[i].path) << "seam " << a.seams[i].id;
-    }
-    EXPECT_EQ(a.pieces, b.pieces);
+    expect_same_seams(a, b);
     EXPECT_EQ(a.darts, b.darts);
     EXPECT_EQ(a.worst_strain, b.worst_strain);
     EXPECT_EQ(a.piece_strain, b.piece_strain);
