@@ -38,7 +38,6 @@ constexpr std::array<double, 3> kStifferContacts{1.0, 10.0 / 3.0, 10.0};
 // left it): half the 0.5 % a sewing pair may differ by.
 constexpr double kStifferSeamDrift = 0.0025;
 
-
 using SpMat = Eigen::SparseMatrix<double>;
 using Trip = Eigen::Triplet<double>;
 
@@ -701,11 +700,6 @@ struct Flattener {
         return uv;
     }
 
-    // The overlap penalty (flatten_overlap.h) on an outline that crosses itself. Its default
-    // contact stiffness keeps the interior moving with the outline; where that cannot part it
-    // in max_iterations (spot's dart tip: 400 steps, 18 contacts, still crossing), stiffer
-    // contacts again from the same layout, which part it (spot: in 350 steps at ×10/3). Pieces
-    // the default parts are laid out as before. Returns the steps run, in all.
     // The largest |flat / target − 1| of the seam sides along the outline (runs of boundary edges
     // of one seam; a dart's two sides are two runs), targets the springs' lengths.
     double seam_side_drift(const std::vector<Vec2>& uv) const {
@@ -734,6 +728,11 @@ struct Flattener {
         return f.max_edge_strain;
     }
 
+    // The overlap penalty (flatten_overlap.h) on an outline that crosses itself. Its default
+    // contact stiffness keeps the interior moving with the outline; where that cannot part it
+    // in max_iterations (spot's dart tip: 400 steps, 18 contacts, still crossing), stiffer
+    // contacts again from the same layout, which part it (spot: in 350 steps at ×10/3). Pieces
+    // the default parts are laid out as before. Returns the steps run, in all.
     int part_overlaps(const std::vector<std::uint32_t>& loop, std::vector<Vec2>& uv) const {
         const BoundarySprings pull{springs, spring_len, opt.keep_seam_lengths ? spring_w : 0.0};
         auto relax = [&](std::vector<Vec2>& layout, double stiffer) {
@@ -753,9 +752,9 @@ struct Flattener {
             const OverlapResult r = relax(trial, stiffer);
             steps += r.iterations;
             // A stiffer push that parts the outline by squashing an edge past what can be cut
-            // and sewn (pattern_check's limit), or by pulling a seam side off the length its
-            // other side is held to, is no better than the crossing (the octopus got an edge 60 %
-            // off, a random design a dart's sides 10 % apart).
+            // and sewn (pattern_check's limit: the octopus got one 60 % off), or by pulling a
+            // seam side off the length its other side is held to (the pair would not sew), is
+            // no better than the crossing.
             if (r.resolved && (stiffer == kStifferContacts.front() ||
                                (max_edge_strain(trial) <= PatternLimits{}.max_edge_strain &&
                                 (!opt.keep_seam_lengths ||
