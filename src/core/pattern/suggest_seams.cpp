@@ -38,6 +38,7 @@
 #include "core/pattern/seam_cut.h"
 #include "core/pattern/squashed_parts.h"
 #include "core/pattern/suggest_cut.h"
+#include "core/pattern/untangle_seams.h"
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
 
@@ -1311,6 +1312,51 @@ struct Attempt {
     }
 };
 
+// The message of a result whose pieces changed after it was written: its figures restated
+// (pieces, worst strain), its reasons kept, `more` appended.
+std::string restated(const SuggestSeamsResult& r, double target, const std::string& more) {
+    const std::size_t figures = r.message.find(')');
+    const std::string reasons = figures == std::string::npos ? std::string() : r.message.substr(figures + 1);
+    return std::to_string(r.pieces) + " pieces, worst mean strain " + percent(r.worst_strain) + " (target " +
+           percent(target) + ")" + reasons + more;
+}
+
+// The figures of a result from its pieces' layouts.
+void measured_result(SuggestSeamsResult& r, const std::vector<FlatPatch>& flats, double target) {
+    r.piece_strain.clear();
+    for (const FlatPatch& f : flats) r.piece_strain.push_back(f.mean_edge_strain);
+    r.pieces = static_cast<int>(flats.size());
+    r.worst_strain = r.piece_strain.empty() ? 0 : *std::max_element(r.piece_strain.begin(), r.piece_strain.end());
+    r.reached = r.worst_strain <= target;
+}
+
+// 6. Pieces that still cannot be cut out: the proposals that tangle them taken out again
+// (pattern/untangle_seams), the result's figures restated. The pieces are left less relieved:
+// going on with the search from there was tried on the corpus's bunny and gave its foot a crossing
+// outline again (10 pieces at 2.2 %, one crossing, for another 30 s), so it stops here.
+void untangle(Attempt& a, const Mesh& mesh, const std::vector<Seam>& existing,
+             const std::optional<SymmetryPlane>& plane, const SuggestSeamsOptions& options) {
+    FlattenOptions flat_options;
+    flat_options.threads = options.threads;
+    flat_options.progress = [progress = &options.progress](double) { return !(*progress) || (*progress)(1.0); };
+    UntangleResult u = untangle_seams(mesh, existing, a.r.seams, std::move(a.cut), std::move(a.flats), plane,
+                                      flat_options);
+    a.cut = std::move(u.cut);
+    a.flats = std::move(u.flats);
+    if (u.removed.empty()) return;
+    SuggestSeamsResult& r = a.r;
+    std::vector<Seam> all = existing;
+    all.insert(all.end(), u.proposals.begin(), u.proposals.end());
+    r.seams = suggest_seams_detail::named_proposals(all, existing.size());
+    r.darts -= u.removed_darts;
+    measured_result(r, a.flats, options.max_strain);
+    r.message = restated(r, options.max_strain,
+                         "; " + std::to_string(u.removed.size()) + " seam(s) taken out again: " +
+                             std::to_string(u.crossing_before - u.crossing_after) +
+                             " piece(s) overlapped themselves once laid flat and could not be cut out" +
+                             (u.crossing_after > 0 ? " (" + std::to_string(u.crossing_after) + " still do)" : ""));
+}
+
 // The searches of suggest_seams: the first attempt, on a coarse copy first when the mesh is large
 // ("Resolution"), else on the mesh itself; and the second (step 5, recutting pieces whose outline
 // crosses itself), which is the first run again with recut_crossing(true). The second goes on from
@@ -1512,6 +1558,7 @@ SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& exis
         if (again && again->score() < best.score()) best = std::move(*again);
         best.r.searches = 2;
     }
+    if (crossing_pieces(best.cut.patches, best.flats) > 0) untangle(best, mesh, existing, plane, options);
     return std::move(best.r);
 }
 

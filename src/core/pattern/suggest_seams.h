@@ -44,6 +44,12 @@
 //     has fewer pieces (the imported bear's re-cut pieces had edges 55 % off).
 //     The second search is the first one until its first piece sent back for crossing: it goes on
 //     from the first's state there (resume_second_search), not from the start.
+//  6. A piece that still crosses itself loses the proposals that tangle it (pattern/untangle_seams:
+//     its darts and slits together, else one seam on its border at a time), kept only if fewer
+//     pieces cross and no other rule breaks: the bunny's foot, where three darts and four seams'
+//     ends met round a saddle. Its pieces are then less relieved, and the result says what they
+//     reach: a piece that can be cut out over the target is a pattern, one that overlaps itself
+//     is not.
 //
 // Symmetry: a toy symmetric about a plane should get mirrored twin pieces (one pattern, "cut 2").
 // When the object is (find_symmetry_plane), each seam added in steps 2 and 3 comes with its mirror

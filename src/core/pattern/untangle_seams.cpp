@@ -1,0 +1,205 @@
+// src/core/pattern/untangle_seams.cpp — see untangle_seams.h.
+#include "core/pattern/untangle_seams.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "core/pattern/flatten_patches.h"
+#include "core/pattern/layout_check.h"
+#include "core/util/errors.h"
+
+namespace easytoy {
+
+namespace {
+
+// pattern_check's limit on an edge's flat length against its 3D length.
+constexpr double kMaxEdgeStrain = 0.5;
+
+// What the rules of a pattern that can be cut out say about one cut and layout.
+struct Layout {
+    SeamCut cut;
+    std::vector<FlatPatch> flats;
+    int crossing = 0;
+    int over_edge = 0;
+};
+
+Layout measured(SeamCut cut, std::vector<FlatPatch> flats) {
+    Layout l;
+    l.crossing = crossing_pieces(cut.patches, flats);
+    for (const FlatPatch& f : flats) l.over_edge += f.max_edge_strain > kMaxEdgeStrain;
+    l.cut = std::move(cut);
+    l.flats = std::move(flats);
+    return l;
+}
+
+// The object cut along existing + proposals and flattened; nullopt when it cannot be, or when a
+// piece is not a disk.
+std::optional<Layout> trial(const Mesh& mesh, const std::vector<Seam>& existing, const std::vector<Seam>& proposals,
+                            const FlattenOptions& flat_options) {
+    std::vector<Seam> all = existing;
+    all.insert(all.end(), proposals.begin(), proposals.end());
+    try {
+        SeamCut cut = cut_along_seams(mesh, all);
+        if (!std::all_of(cut.topology.begin(), cut.topology.end(), [](const DiskCheck& t) { return t.is_disk; }))
+            return std::nullopt;
+        std::vector<FlatPatch> flats = flatten_patches(cut.patches, flat_options);
+        return measured(std::move(cut), std::move(flats));
+    } catch (const OperationCancelled&) {
+        throw;
+    } catch (const Error&) {
+        return std::nullopt;
+    }
+}
+
+// The proposals (indices into them) on the border of patch `piece`, and those of them that border
+// no other patch (its darts and slits: both sides in it).
+struct Border {
+    std::set<std::size_t> on;
+    std::set<std::size_t> alone;
+};
+
+Border border_of(const SeamCut& cut, std::size_t piece, std::size_t n_existing) {
+    Border b;
+    std::set<std::size_t> elsewhere;
+    for (std::size_t i = 0; i < cut.patches.size(); ++i)
+        for (const auto& loop : cut.patches[i].boundary_seam)
+            for (int s : loop) {
+                if (s < static_cast<int>(n_existing)) continue;
+                const std::size_t k = static_cast<std::size_t>(s) - n_existing;
+                (i == piece ? b.on : elsewhere).insert(k);
+            }
+    for (std::size_t k : b.on)
+        if (!elsewhere.count(k)) b.alone.insert(k);
+    return b;
+}
+
+// A seam's shape for the mirror test: its length, and its two ends and middle by arc length (a
+// loop: its centroid instead of the ends, which depend on where it starts).
+struct Shape {
+    double length = 0;
+    std::vector<Vec3> marks;
+};
+
+Shape shape_of(const Seam& s) {
+    Shape sh;
+    const std::size_t n = s.path.size();
+    if (n == 0) return sh;
+    std::vector<double> at(1, 0.0);
+    const std::size_t segments = s.closed ? n : n - 1;
+    for (std::size_t i = 0; i < segments; ++i) at.push_back(at.back() + norm(s.path[(i + 1) % n].point - s.path[i].point));
+    sh.length = at.back();
+    auto point_at = [&](double d) {
+        const std::size_t i = static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), d) - at.begin());
+        const std::size_t j = std::min(i, at.size() - 1);
+        const std::size_t a = j == 0 ? 0 : j - 1;
+        const double len = at[j] - at[a];
+        const double t = len > 0 ? (d - at[a]) / len : 0.0;
+        return s.path[a % n].point + t * (s.path[j % n].point - s.path[a % n].point);
+    };
+    if (s.closed) {
+        Vec3 c{0, 0, 0};
+        for (const SurfaceAnchor& a : s.path) c = c + a.point;
+        sh.marks = {(1.0 / static_cast<double>(n)) * c};
+    } else {
+        sh.marks = {s.path.front().point, point_at(0.5 * sh.length), s.path.back().point};
+    }
+    return sh;
+}
+
+// The proposal that is the mirror image of proposal k about `plane`, if there is one (not k).
+std::optional<std::size_t> mirror_of(const std::vector<Shape>& shapes, const std::vector<Seam>& proposals,
+                                     std::size_t k, const SymmetryPlane& plane) {
+    const Shape& a = shapes[k];
+    const double tol = std::max(1.5, 0.02 * a.length);
+    std::vector<Vec3> image;
+    for (const Vec3& p : a.marks) image.push_back(plane.mirror(p));
+    for (std::size_t j = 0; j < proposals.size(); ++j) {
+        if (j == k || proposals[j].closed != proposals[k].closed) continue;
+        const Shape& b = shapes[j];
+        if (std::abs(b.length - a.length) > tol || b.marks.size() != image.size()) continue;
+        auto near = [&](bool reversed) {
+            for (std::size_t m = 0; m < image.size(); ++m)
+                if (norm(b.marks[reversed ? image.size() - 1 - m : m] - image[m]) > tol) return false;
+            return true;
+        };
+        if (near(false) || near(true)) return j;
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+UntangleResult untangle_seams(const Mesh& mesh, const std::vector<Seam>& existing, std::vector<Seam> proposals,
+                              SeamCut cut, std::vector<FlatPatch> flats, const std::optional<SymmetryPlane>& plane,
+                              const FlattenOptions& flat_options, int max_trials) {
+    Layout now = measured(std::move(cut), std::move(flats));
+    UntangleResult result;
+    result.crossing_before = now.crossing;
+    // Original indices of the proposals still in.
+    std::vector<std::size_t> index(proposals.size());
+    for (std::size_t k = 0; k < index.size(); ++k) index[k] = k;
+    std::set<std::size_t> tried_pieces;  // pieces (by their first vertex's 3D position) given up on
+    int trials = 0;
+    while (now.crossing > 0 && trials < max_trials) {
+        // The first piece that crosses itself and has not been given up on.
+        std::optional<std::size_t> piece;
+        for (std::size_t i = 0; i < now.cut.patches.size() && !piece; ++i)
+            if (check_layout(now.cut.patches[i], now.flats[i].uv).boundary_crossings > 0 && !tried_pieces.count(i))
+                piece = i;
+        if (!piece) break;
+        const Border border = border_of(now.cut, *piece, existing.size());
+        // The sets to try: its darts and slits together, then each proposal on it, newest first.
+        std::vector<std::set<std::size_t>> sets;
+        if (!border.alone.empty()) sets.push_back(border.alone);
+        for (auto it = border.on.rbegin(); it != border.on.rend(); ++it)
+            if (border.alone.size() != 1 || !border.alone.count(*it)) sets.push_back({*it});
+        std::vector<Shape> shapes;
+        for (const Seam& s : proposals) shapes.push_back(shape_of(s));
+        bool parted = false;
+        for (std::set<std::size_t> out : sets) {
+            if (trials >= max_trials) break;
+            if (plane)
+                for (std::size_t k : std::set<std::size_t>(out))
+                    if (auto m = mirror_of(shapes, proposals, k, *plane)) out.insert(*m);
+            std::vector<Seam> kept;
+            for (std::size_t k = 0; k < proposals.size(); ++k)
+                if (!out.count(k)) kept.push_back(proposals[k]);
+            ++trials;
+            std::optional<Layout> t = trial(mesh, existing, kept, flat_options);
+            if (!t || t->crossing >= now.crossing || t->over_edge > now.over_edge ||
+                t->cut.slivers_merged > now.cut.slivers_merged)
+                continue;
+            for (std::size_t k : out) {
+                const auto on = [&](std::size_t i) {
+                    for (const auto& loop : now.cut.patches[i].boundary_seam)
+                        for (int s : loop)
+                            if (s == static_cast<int>(existing.size() + k)) return true;
+                    return false;
+                };
+                int pieces = 0;
+                for (std::size_t i = 0; i < now.cut.patches.size(); ++i) pieces += on(i);
+                result.removed_darts += pieces == 1;
+            }
+            std::vector<std::size_t> kept_index;
+            for (std::size_t k = 0; k < proposals.size(); ++k)
+                if (out.count(k)) result.removed.push_back(index[k]);
+                else kept_index.push_back(index[k]);
+            proposals = std::move(kept);
+            index = std::move(kept_index);
+            now = std::move(*t);
+            tried_pieces.clear();  // the pieces are numbered anew
+            parted = true;
+            break;
+        }
+        if (!parted) tried_pieces.insert(*piece);
+    }
+    std::sort(result.removed.begin(), result.removed.end());
+    result.proposals = std::move(proposals);
+    result.crossing_after = now.crossing;
+    result.cut = std::move(now.cut);
+    result.flats = std::move(now.flats);
+    return result;
+}
+
+}  // namespace easytoy
