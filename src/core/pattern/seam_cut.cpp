@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -1036,6 +1037,19 @@ double patch_area(const Patch& p) {
     double a = 0;
     for (const auto& t : p.triangles) a += 0.5 * norm(cross(p.positions[t[1]] - p.positions[t[0]], p.positions[t[2]] - p.positions[t[0]]));
     return a;
+}
+
+std::uint64_t patch_fingerprint(const Patch& p) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](std::uint64_t x) { h = (h ^ x) * 1099511628211ull; };
+    for (const Vec3& v : p.positions)
+        for (double c : {v.x, v.y, v.z}) {
+            std::uint64_t bits;
+            std::memcpy(&bits, &c, sizeof bits);
+            mix(bits);
+        }
+    for (const auto& t : p.triangles) mix((std::uint64_t(t[0]) << 42) ^ (std::uint64_t(t[1]) << 21) ^ t[2]);
+    return h;
 }
 
 namespace {

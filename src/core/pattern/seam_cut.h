@@ -89,6 +89,10 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams);
 //! The 3D area of a patch, mm² (what the sliver rule measures).
 double patch_area(const Patch& p);
 
+//! An order-dependent hash of a patch (its positions' bits and its triangles): equal for the same
+//! piece cut out again, to tell the pieces a change of seams left alone from those it made.
+std::uint64_t patch_fingerprint(const Patch& p);
+
 //! Topology of one patch from its own triangle list and boundary loops (pieces are refused by
 //! pattern/flatten when !is_disk, with `message`). O(patch size).
 DiskCheck disk_check(const Patch& patch);

@@ -175,21 +175,6 @@ bool slits_only(const Patch& p) {
     return true;
 }
 
-// Order-dependent hash of a patch (positions and triangles), to reuse flattenings of the pieces a
-// new seam did not touch.
-std::uint64_t fingerprint(const Patch& p) {
-    std::uint64_t h = 1469598103934665603ull;
-    auto mix = [&h](std::uint64_t x) { h = (h ^ x) * 1099511628211ull; };
-    for (const Vec3& v : p.positions)
-        for (double c : {v.x, v.y, v.z}) {
-            std::uint64_t bits;
-            std::memcpy(&bits, &c, sizeof bits);
-            mix(bits);
-        }
-    for (const auto& t : p.triangles) mix((std::uint64_t(t[0]) << 42) ^ (std::uint64_t(t[1]) << 21) ^ t[2]);
-    return h;
-}
-
 struct Candidate {
     std::vector<Seam> seams;
     bool dart = false;
@@ -796,7 +781,7 @@ std::optional<Candidate> Suggester::dart_candidate(const SeamCut& cut, std::size
 }
 
 const std::pair<double, FlatPatch>& Suggester::measure(const Patch& p, const Progress& cb) {
-    const std::uint64_t key = fingerprint(p);
+    const std::uint64_t key = patch_fingerprint(p);
     {
         const std::lock_guard<std::mutex> guard(cache_lock_);
         if (auto it = cache_.find(key); it != cache_.end()) return it->second;
@@ -865,9 +850,9 @@ bool Suggester::drop_crossing_dart(SeamCut& cut, const std::vector<FlatPatch>& f
             !std::all_of(without.topology.begin(), without.topology.end(), [](const DiskCheck& t) { return t.is_disk; }))
             continue;  // it held pieces apart
         std::set<std::uint64_t> before;
-        for (const Patch& p : cut.patches) before.insert(fingerprint(p));
+        for (const Patch& p : cut.patches) before.insert(patch_fingerprint(p));
         for (const Patch& p : without.patches)
-            if (!before.count(fingerprint(p))) no_darts_.insert(fingerprint(p));
+            if (!before.count(patch_fingerprint(p))) no_darts_.insert(patch_fingerprint(p));
         seams_ = std::move(kept);
         is_dart_ = std::move(kept_dart);
         group_ = std::move(kept_group);
@@ -993,7 +978,7 @@ Suggester::PieceStrains Suggester::measure_pieces(const SeamCut& cut, StrainRoun
     m.strain.assign(cut.patches.size(), 0.0);
     m.unmeasured.assign(cut.patches.size(), 0);
     for (std::size_t i = 0; i < cut.patches.size(); ++i) {
-        const std::uint64_t key = fingerprint(cut.patches[i]);
+        const std::uint64_t key = patch_fingerprint(cut.patches[i]);
         if (rounds.all_unknown || rounds.passed.count(key)) {
             m.unmeasured[i] = 1;
             continue;
@@ -1004,7 +989,7 @@ Suggester::PieceStrains Suggester::measure_pieces(const SeamCut& cut, StrainRoun
     rounds.all_unknown = false;
     m.worst = cut.patches.size();
     for (std::size_t i = 0; i < cut.patches.size(); ++i)
-        if (m.strain[i] > options_.max_strain && !rounds.stuck.count(fingerprint(cut.patches[i])) &&
+        if (m.strain[i] > options_.max_strain && !rounds.stuck.count(patch_fingerprint(cut.patches[i])) &&
             (m.worst == cut.patches.size() || m.strain[i] > m.strain[m.worst]))
             m.worst = i;
     m.full = static_cast<int>(cut.patches.size()) >= options_.max_pieces;
@@ -1069,7 +1054,7 @@ bool Suggester::verify(SeamCut& cut, const PieceStrains& m, StrainRounds& rounds
     int blown = 0;
     result.piece_strain.clear();
     for (std::size_t i = 0; i < cut.patches.size(); ++i) {
-        const std::uint64_t key = fingerprint(cut.patches[i]);
+        const std::uint64_t key = patch_fingerprint(cut.patches[i]);
         const double s = failure.empty() ? flats[i].mean_edge_strain : strain[i];
         const double plain = unmeasured[i] ? s : strain[i];  // not measured: taken as the same
         const bool over_edge = failure.empty() && flats[i].max_edge_strain > kMaxEdgeStrain;
@@ -1119,7 +1104,7 @@ std::vector<std::optional<Candidate>> Suggester::candidates_for(const SeamCut& c
     // Candidates for the worst piece: a dart, the splits across each of its axes.
     const Patch& piece = cut.patches[worst];
     std::vector<std::optional<Candidate>> candidates;
-    if (options_.darts && !no_darts_.count(fingerprint(piece)) && darts_on(piece) < kMaxDartsPerPiece) {
+    if (options_.darts && !no_darts_.count(patch_fingerprint(piece)) && darts_on(piece) < kMaxDartsPerPiece) {
         const auto& flat = measure(piece, window(done, done));
         if (std::isfinite(flat.first)) candidates.push_back(dart_candidate(cut, worst, flat.second));
     }
@@ -1135,7 +1120,7 @@ std::vector<std::optional<Candidate>> Suggester::candidates_for(const SeamCut& c
     // A piece sent back because it is laid out in a curl that overlaps itself: also the cut
     // half-way between the two places that land on each other, across the line joining them
     // (where the curl turns); and no split whose pieces still overlap is taken.
-    const auto sides = crossing_sides_.find(fingerprint(piece));
+    const auto sides = crossing_sides_.find(patch_fingerprint(piece));
     refuse_overlaps_ = sides != crossing_sides_.end();
     if (refuse_overlaps_) {
         const auto [from, to] = sides->second;
@@ -1210,7 +1195,7 @@ void Suggester::cut_worst(SeamCut& cut, const PieceStrains& m, StrainRounds& rou
     } else if (dart < candidates.size() && dart_score < m.strain[worst]) {
         best = dart, cut = std::move(dart_cut);
     } else {
-        rounds.stuck.insert(fingerprint(piece));
+        rounds.stuck.insert(patch_fingerprint(piece));
         return;
     }
     seams_ = std::move(candidates[best]->seams);
@@ -1338,7 +1323,7 @@ void untangle(Attempt& a, const Mesh& mesh, const std::vector<Seam>& existing,
              const std::optional<SymmetryPlane>& plane, const SuggestSeamsOptions& options) {
     FlattenOptions flat_options;
     flat_options.threads = options.threads;
-    flat_options.progress = [progress = &options.progress](double) { return !(*progress) || (*progress)(1.0); };
+    flat_options.progress = [progress = &options.progress](double f) { return !(*progress) || (*progress)(0.96 + 0.04 * f); };
     UntangleResult u = untangle_seams(mesh, existing, a.r.seams, std::move(a.cut), std::move(a.flats), plane,
                                       flat_options);
     a.cut = std::move(u.cut);
@@ -1551,7 +1536,7 @@ SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& exis
         // Pieces that cannot be cut out: the search again, cutting such pieces once more (it
         // opens the owl's front, laid out in a spiral), kept only if it breaks fewer rules (on
         // the imported bear the pieces it cut had edges 55 % off their length).
-        const Progress late = [progress](double f) { return !(progress && *progress) || (*progress)(0.9 + 0.1 * f); };
+        const Progress late = [progress](double f) { return !(progress && *progress) || (*progress)(0.9 + 0.06 * f); };
         std::optional<Attempt> again = options.resume_second_search
                                            ? searches.second(&late)
                                            : Searches(mesh, existing, creases, plane, options).first(&late, true);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/pattern/flatten.h"
 #include "core/pattern/flatten_patches.h"
 #include "core/pattern/layout_check.h"
 #include "core/util/errors.h"
@@ -33,16 +34,27 @@ Layout measured(SeamCut cut, std::vector<FlatPatch> flats) {
     return l;
 }
 
-// The object cut along existing + proposals and flattened; nullopt when it cannot be, or when a
-// piece is not a disk.
+// Whether a piece of `cut` that `before` does not have (patch_fingerprint), laid flat alone,
+// crosses itself: then the whole object is not flattened for it (flatten_patches ties the seams'
+// sides to each other, which is not counted on to part a piece that crosses on its own; on the
+// elephant this saves most of the 9 s its trials took).
+bool new_piece_crosses(const SeamCut& cut, const std::set<std::uint64_t>& before, const FlattenOptions& flat_options) {
+    for (const Patch& p : cut.patches)
+        if (!before.count(patch_fingerprint(p)) && flatten(p, flat_options).boundary_overlaps) return true;
+    return false;
+}
+
+// The object cut along existing + proposals and flattened; nullopt when it cannot be, when a
+// piece is not a disk, or when a new piece crosses itself laid flat alone.
 std::optional<Layout> trial(const Mesh& mesh, const std::vector<Seam>& existing, const std::vector<Seam>& proposals,
-                            const FlattenOptions& flat_options) {
+                            const std::set<std::uint64_t>& before, const FlattenOptions& flat_options) {
     std::vector<Seam> all = existing;
     all.insert(all.end(), proposals.begin(), proposals.end());
     try {
         SeamCut cut = cut_along_seams(mesh, all);
         if (!std::all_of(cut.topology.begin(), cut.topology.end(), [](const DiskCheck& t) { return t.is_disk; }))
             return std::nullopt;
+        if (new_piece_crosses(cut, before, flat_options)) return std::nullopt;
         std::vector<FlatPatch> flats = flatten_patches(cut.patches, flat_options);
         return measured(std::move(cut), std::move(flats));
     } catch (const OperationCancelled&) {
@@ -154,6 +166,8 @@ UntangleResult untangle_seams(const Mesh& mesh, const std::vector<Seam>& existin
         if (!border.alone.empty()) sets.push_back(border.alone);
         for (auto it = border.on.rbegin(); it != border.on.rend(); ++it)
             if (border.alone.size() != 1 || !border.alone.count(*it)) sets.push_back({*it});
+        std::set<std::uint64_t> before;
+        for (const Patch& p : now.cut.patches) before.insert(patch_fingerprint(p));
         std::vector<Shape> shapes;
         for (const Seam& s : proposals) shapes.push_back(shape_of(s));
         bool parted = false;
@@ -165,8 +179,14 @@ UntangleResult untangle_seams(const Mesh& mesh, const std::vector<Seam>& existin
             std::vector<Seam> kept;
             for (std::size_t k = 0; k < proposals.size(); ++k)
                 if (!out.count(k)) kept.push_back(proposals[k]);
+            // Progress: trial k of at most max_trials takes [k, k + 1) / max_trials.
+            FlattenOptions options = flat_options;
+            if (flat_options.progress) {
+                const double lo = static_cast<double>(trials) / max_trials, width = 1.0 / max_trials;
+                options.progress = [&flat_options, lo, width](double f) { return flat_options.progress(lo + width * f); };
+            }
             ++trials;
-            std::optional<Layout> t = trial(mesh, existing, kept, flat_options);
+            std::optional<Layout> t = trial(mesh, existing, kept, before, options);
             if (!t || t->crossing >= now.crossing || t->over_edge > now.over_edge ||
                 t->cut.slivers_merged > now.cut.slivers_merged)
                 continue;

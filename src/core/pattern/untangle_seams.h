@@ -13,17 +13,21 @@
 //
 // A trial is the whole object cut (cut_along_seams) and flattened (flatten_patches) again, and
 // is kept when fewer pieces cross themselves, every piece is a disk, no more slivers are merged
-// and no more pieces have an edge over 50 % off (pattern_check's limit). The pieces are then less
+// and no more pieces have an edge over 50 % off (pattern_check's limit). A trial whose new pieces
+// (those the cut before did not have) cross themselves laid flat alone (pattern/flatten) is
+// refused before the whole object is flattened. The pieces are then less
 // relieved: the caller reports the strain they reach. Strain is never traded back: a piece
 // that can be cut out at 3.4 % is a pattern, one at 2.9 % that overlaps itself is not.
 //
 // Inputs: `mesh` closed (the one the seams are anchored on), `existing` the user's seams (never
 // taken out), `proposals` the search's seams in the order they were added, and `cut`/`flats`
 // their cut and flatten_patches layout (of existing + proposals, as suggest_seams' final step
-// made them). Cost: per trial one cut and one flatten_patches of the object (0.6 s on the
-// corpus's 31k-face bunny), at most `max_trials`; nothing when no piece crosses itself.
-// Deterministic (the trials are in a fixed order). Errors: OperationCancelled when
-// `flat_options.progress` returns false; a trial that fails to cut or flatten is skipped.
+// made them). Cost: per trial one cut, a flatten of its new pieces and, unless they cross, one
+// flatten_patches of the object (0.6 s on the corpus's 31k-face bunny), at most `max_trials`;
+// nothing when no piece crosses itself.
+// Deterministic (the trials are in a fixed order). `flat_options.progress` gets 0..1 over the
+// max_trials (trial k from k / max_trials); returning false throws OperationCancelled. A trial
+// that fails to cut or flatten is skipped.
 #pragma once
 #include <cstddef>
 #include <optional>
@@ -50,6 +54,6 @@ struct UntangleResult {
 
 UntangleResult untangle_seams(const Mesh& mesh, const std::vector<Seam>& existing, std::vector<Seam> proposals,
                               SeamCut cut, std::vector<FlatPatch> flats, const std::optional<SymmetryPlane>& plane,
-                              const FlattenOptions& flat_options, int max_trials = 6);
+                              const FlattenOptions& flat_options, int max_trials = 4);
 
 }  // namespace easytoy
