@@ -99,9 +99,13 @@ set_tests_properties(corpus.dino_mesh PROPERTIES LABELS corpus TIMEOUT ${recipe_
 # Session 24: the bunny joined it. Its foot piece crossed itself (three darts and four seams'
 # ends round the saddle where the foot meets the body); suggest_seams now takes those seams out
 # again (pattern/untangle_seams), and the pieces left reach 4.1 %, with a warning that says so.
-foreach(toy spot bunny)
+# Each is held to the strain it reaches (spot 3.3 %, the bunny 4.1 %) with some margin.
+foreach(toy_strain spot:3.5 bunny:4.5)
+  string(REPLACE ":" ";" pair ${toy_strain})
+  list(GET pair 0 toy)
+  list(GET pair 1 strain)
   add_test(NAME corpus.${toy}
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/patcheck_toy.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} ${toy} --sews --clean-outlines)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/patcheck_toy.sh $<TARGET_FILE:easytoy-cli> ${PROJECT_SOURCE_DIR} ${toy} --sews --clean-outlines --max-strain ${strain})
   set_tests_properties(corpus.${toy} PROPERTIES LABELS corpus TIMEOUT ${recipe_timeout})
 endforeach()
 

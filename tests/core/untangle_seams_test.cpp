@@ -7,6 +7,7 @@
 #include "core/pattern/flatten_patches.h"
 #include "core/pattern/layout_check.h"
 #include "core/pattern/untangle_seams.h"
+#include "core/util/errors.h"
 #include "seam_test_support.h"
 
 namespace easytoy {
@@ -64,7 +65,7 @@ TEST(UntangleSeams, TakesOutTheSeamThatMakesAPieceOverlapItself) {
     EXPECT_EQ(u.crossing_before, 1);
     EXPECT_EQ(u.crossing_after, 0);
     ASSERT_EQ(u.removed, (std::vector<std::size_t>{1}));  // the spiral; the dart is on the other piece
-    EXPECT_EQ(u.removed_darts, 1);                           // it bordered the northern piece alone
+    EXPECT_EQ(u.darts_left, 1);                              // the southern dart, inside its piece
     ASSERT_EQ(u.proposals.size(), 1u);
     EXPECT_EQ(u.proposals[0].id, "A");
     // What is returned is the cut and layout of what is kept: two hemispheres, neither crossing.
@@ -150,21 +151,52 @@ TEST(UntangleSeams, LeavesPiecesThatCanBeCutOutAlone) {
     for (std::size_t i = 0; i < flats.size(); ++i) EXPECT_TRUE(u.flats[i].uv == flats[i].uv);
 }
 
-// The user's seams are never taken out, even when they make the piece that crosses.
+// A short dart from the equator into the northern hemisphere at longitude `lon_deg`, up to
+// latitude 10° (below the spiral's first turn there).
+Seam north_dart(const MeshPicker& picker, double lon_deg, const std::string& id) {
+    Seam s;
+    s.id = id;
+    for (double lat : {0.0, 5.0, 10.0}) s.path.push_back(test::sphere_anchor(picker, lat, lon_deg));
+    return s;
+}
+
+// The user's seams are never taken out, even when they make the piece that crosses: taking out
+// the search's dart on that piece is tried, and does not part it.
 TEST(UntangleSeams, NeverTakesOutTheUsersSeams) {
     const Mesh& sphere = test::sphere();
     const MeshPicker picker(sphere);
     const std::vector<Seam> existing = {test::equator(picker), spiral(picker, 2.5, 80, "S")};
-    const std::vector<Seam> proposals = {south_dart(picker, 200, "A")};
+    const std::vector<Seam> proposals = {south_dart(picker, 200, "A"), north_dart(picker, 200, "B")};
+    std::vector<Seam> all = existing;
+    all.insert(all.end(), proposals.begin(), proposals.end());
+    Laid l = laid(sphere, all);
+    ASSERT_EQ(l.cut.patches.size(), 2u);
+    ASSERT_EQ(crossing_pieces(l.cut.patches, l.flats), 1);
+    int calls = 0;
+    FlattenOptions counted;
+    counted.progress = [&calls](double) { return ++calls > 0; };
+    const UntangleResult u = untangle_seams(sphere, existing, proposals, std::move(l.cut), std::move(l.flats),
+                                            std::nullopt, counted);
+    EXPECT_GT(calls, 0);             // a trial was flattened
+    EXPECT_TRUE(u.removed.empty());  // and refused: the user's spiral still curls
+    EXPECT_EQ(u.crossing_after, 1);
+    EXPECT_EQ(u.proposals.size(), 2u);
+}
+
+// Cancelling (the progress callback returns false) stops it with OperationCancelled.
+TEST(UntangleSeams, CancelThrowsOperationCancelled) {
+    const Mesh& sphere = test::sphere();
+    const MeshPicker picker(sphere);
+    const std::vector<Seam> existing = {test::equator(picker)};
+    const std::vector<Seam> proposals = {spiral(picker, 2.5, 80, "A")};
     std::vector<Seam> all = existing;
     all.insert(all.end(), proposals.begin(), proposals.end());
     Laid l = laid(sphere, all);
     ASSERT_EQ(crossing_pieces(l.cut.patches, l.flats), 1);
-    const UntangleResult u = untangle_seams(sphere, existing, proposals, std::move(l.cut), std::move(l.flats),
-                                            std::nullopt, {});
-    EXPECT_TRUE(u.removed.empty());  // the dart borders the other piece: nothing of the search's helps
-    EXPECT_EQ(u.crossing_after, 1);
-    EXPECT_EQ(u.proposals.size(), 1u);
+    FlattenOptions stop;
+    stop.progress = [](double) { return false; };
+    EXPECT_THROW(untangle_seams(sphere, existing, proposals, std::move(l.cut), std::move(l.flats), std::nullopt, stop),
+                 OperationCancelled);
 }
 
 }  // namespace

@@ -10,16 +10,20 @@
 # that can be cut and sewn are enforced: no sliver, no sewing pair over 0.5 %, no degenerate flat
 # triangle (patcheck's strain and max-edge figures are printed, not enforced).
 # Both may be given (spot: it sews and cuts out, at 3.3 %).
-# Usage: patcheck_toy.sh CLI SOURCE_DIR NAME [--clean-outlines] [--sews]
+# With --sews, --max-strain PCT bounds the worst mean strain it reaches (the bunny: 4.1 % with
+# a warning, checked against 4.5 %), so it cannot drift further from the 3 % target unnoticed.
+# Usage: patcheck_toy.sh CLI SOURCE_DIR NAME [--clean-outlines] [--sews [--max-strain PCT]]
 set -euo pipefail
 cli=$1; src=$2; name=$3; shift 3
-outlines=""; sews=""
-for flag in "$@"; do
-  case "$flag" in
+outlines=""; sews=""; max_strain=""
+while [ $# -gt 0 ]; do
+  case "$1" in
     --clean-outlines) outlines=1 ;;
     --sews) sews=1 ;;
-    *) echo "patcheck_toy.sh: unknown option $flag" >&2; exit 2 ;;
+    --max-strain) max_strain=${2:?--max-strain needs a percentage}; shift ;;
+    *) echo "patcheck_toy.sh: unknown option $1" >&2; exit 2 ;;
   esac
+  shift
 done
 out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
 patcheck="$src/../shared/tools/patcheck.py"
@@ -29,6 +33,13 @@ if [ -n "$sews" ]; then
   verdict=$(python3 "$patcheck" "$out/$name.json" --strain 0.03 || true)
   echo "$verdict"
   if echo "$verdict" | grep -Eq "sliver|sewing pair|no pieces|no sewing pairs"; then exit 1; fi
+  if [ -n "$max_strain" ]; then
+    worst=$(echo "$verdict" | grep -Eo "worst mean [0-9.]+%" | tail -1 | grep -Eo "[0-9.]+")
+    [ -n "$worst" ] || { echo "FAIL: no worst mean strain in patcheck's verdict"; exit 1; }
+    if python3 -c "import sys; sys.exit(0 if float('$worst') <= float('$max_strain') else 1)"; then :; else
+      echo "FAIL: worst mean strain $worst % is over the $max_strain % this toy is held to"; exit 1
+    fi
+  fi
 else
   python3 "$patcheck" "$out/$name.json" --strain 0.03
 fi

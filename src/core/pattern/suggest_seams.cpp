@@ -1297,15 +1297,6 @@ struct Attempt {
     }
 };
 
-// The message of a result whose pieces changed after it was written: its figures restated
-// (pieces, worst strain), its reasons kept, `more` appended.
-std::string restated(const SuggestSeamsResult& r, double target, const std::string& more) {
-    const std::size_t figures = r.message.find(')');
-    const std::string reasons = figures == std::string::npos ? std::string() : r.message.substr(figures + 1);
-    return std::to_string(r.pieces) + " pieces, worst mean strain " + percent(r.worst_strain) + " (target " +
-           percent(target) + ")" + reasons + more;
-}
-
 // The figures of a result from its pieces' layouts.
 void measured_result(SuggestSeamsResult& r, const std::vector<FlatPatch>& flats, double target) {
     r.piece_strain.clear();
@@ -1316,7 +1307,7 @@ void measured_result(SuggestSeamsResult& r, const std::vector<FlatPatch>& flats,
 }
 
 // 6. Pieces that still cannot be cut out: the proposals that tangle them taken out again
-// (pattern/untangle_seams), the result's figures restated. The pieces are left less relieved:
+// (pattern/untangle_seams), the result's figures and message made again. The pieces are left less relieved:
 // going on with the search from there was tried on the corpus's bunny and gave its foot a crossing
 // outline again (10 pieces at 2.2 %, one crossing, for another 30 s), so it stops here.
 void untangle(Attempt& a, const Mesh& mesh, const std::vector<Seam>& existing,
@@ -1333,13 +1324,16 @@ void untangle(Attempt& a, const Mesh& mesh, const std::vector<Seam>& existing,
     std::vector<Seam> all = existing;
     all.insert(all.end(), u.proposals.begin(), u.proposals.end());
     r.seams = suggest_seams_detail::named_proposals(all, existing.size());
-    r.darts -= u.removed_darts;
+    r.darts = u.darts_left;
     measured_result(r, a.flats, options.max_strain);
-    r.message = restated(r, options.max_strain,
-                         "; " + std::to_string(u.removed.size()) + " seam(s) taken out again: " +
-                             std::to_string(u.crossing_before - u.crossing_after) +
-                             " piece(s) overlapped themselves once laid flat and could not be cut out" +
-                             (u.crossing_after > 0 ? " (" + std::to_string(u.crossing_after) + " still do)" : ""));
+    // The search's reasons for stopping were about the pieces before: the message says what is
+    // left and why.
+    r.message = std::to_string(r.pieces) + " pieces, worst mean strain " + percent(r.worst_strain) + " (target " +
+                percent(options.max_strain) + "): " + std::to_string(u.removed.size()) +
+                " seam(s) taken out again so that " + std::to_string(u.crossing_before - u.crossing_after) +
+                " piece(s) that overlapped themselves once laid flat can be cut out" +
+                (u.crossing_after > 0 ? " (" + std::to_string(u.crossing_after) + " still overlap)" : "") +
+                (r.reached ? "" : "; the pieces those seams relieved are left over the target");
 }
 
 // The searches of suggest_seams: the first attempt, on a coarse copy first when the mesh is large
@@ -1544,6 +1538,7 @@ SuggestSeamsResult suggest_seams(const Mesh& mesh, const std::vector<Seam>& exis
         best.r.searches = 2;
     }
     if (crossing_pieces(best.cut.patches, best.flats) > 0) untangle(best, mesh, existing, plane, options);
+    if (best.r.searches == 2 && options.progress) (void)options.progress(1.0);  // steps 5 and 6 stop short of it
     return std::move(best.r);
 }
 

@@ -76,7 +76,8 @@
 // Cost: per added seam, up to 8 candidates, each a cut of the whole mesh and the flattening of
 // the pieces it makes (on every core at once: `threads`), plus one flatten_patches at the end: a
 // few seconds for a 20k-face sphere (see bench/); more when a piece crosses itself (step 5: the
-// second search from where it parts from the first).
+// second search from where it parts from the first; step 6: up to 4 trials, each a cut and a
+// flatten_patches of the object).
 #pragma once
 #include <cstddef>
 #include <string>

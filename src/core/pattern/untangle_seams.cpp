@@ -8,27 +8,27 @@
 #include "core/pattern/flatten.h"
 #include "core/pattern/flatten_patches.h"
 #include "core/pattern/layout_check.h"
+#include "core/pattern/pattern_check.h"
 #include "core/util/errors.h"
 
 namespace easytoy {
 
 namespace {
 
-// pattern_check's limit on an edge's flat length against its 3D length.
-constexpr double kMaxEdgeStrain = 0.5;
 
 // What the rules of a pattern that can be cut out say about one cut and layout.
-struct Layout {
+struct LaidOut {
     SeamCut cut;
     std::vector<FlatPatch> flats;
     int crossing = 0;
     int over_edge = 0;
 };
 
-Layout measured(SeamCut cut, std::vector<FlatPatch> flats) {
-    Layout l;
+LaidOut measured(SeamCut cut, std::vector<FlatPatch> flats) {
+    LaidOut l;
     l.crossing = crossing_pieces(cut.patches, flats);
-    for (const FlatPatch& f : flats) l.over_edge += f.max_edge_strain > kMaxEdgeStrain;
+    const double limit = PatternLimits{}.max_edge_strain;
+    for (const FlatPatch& f : flats) l.over_edge += f.max_edge_strain > limit;
     l.cut = std::move(cut);
     l.flats = std::move(flats);
     return l;
@@ -46,7 +46,7 @@ bool new_piece_crosses(const SeamCut& cut, const std::set<std::uint64_t>& before
 
 // The object cut along existing + proposals and flattened; nullopt when it cannot be, when a
 // piece is not a disk, or when a new piece crosses itself laid flat alone.
-std::optional<Layout> trial(const Mesh& mesh, const std::vector<Seam>& existing, const std::vector<Seam>& proposals,
+std::optional<LaidOut> trial(const Mesh& mesh, const std::vector<Seam>& existing, const std::vector<Seam>& proposals,
                             const std::set<std::uint64_t>& before, const FlattenOptions& flat_options) {
     std::vector<Seam> all = existing;
     all.insert(all.end(), proposals.begin(), proposals.end());
@@ -86,6 +86,18 @@ Border border_of(const SeamCut& cut, std::size_t piece, std::size_t n_existing) 
     return b;
 }
 
+// How many pieces of `cut` seam `seam` (an index into the cut's seam list) borders.
+int pieces_on(const SeamCut& cut, std::size_t seam) {
+    int pieces = 0;
+    for (const Patch& p : cut.patches) {
+        bool on = false;
+        for (const auto& loop : p.boundary_seam)
+            on = on || std::find(loop.begin(), loop.end(), static_cast<int>(seam)) != loop.end();
+        pieces += on;
+    }
+    return pieces;
+}
+
 // A seam's shape for the mirror test: its length, and its two ends and middle by arc length (a
 // loop: its centroid instead of the ends, which depend on where it starts).
 struct Shape {
@@ -110,9 +122,15 @@ Shape shape_of(const Seam& s) {
         return s.path[a % n].point + t * (s.path[j % n].point - s.path[a % n].point);
     };
     if (s.closed) {
+        // The centroid of the loop as a curve (each segment weighted by its length), which does
+        // not depend on where the anchors fall along it.
         Vec3 c{0, 0, 0};
-        for (const SurfaceAnchor& a : s.path) c = c + a.point;
-        sh.marks = {(1.0 / static_cast<double>(n)) * c};
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3 a = s.path[i].point, b = s.path[(i + 1) % n].point;
+            c = c + (0.5 * norm(b - a)) * (a + b);
+        }
+        if (!(sh.length > 0)) return {};
+        sh.marks = {(1.0 / sh.length) * c};
     } else {
         sh.marks = {s.path.front().point, point_at(0.5 * sh.length), s.path.back().point};
     }
@@ -123,13 +141,14 @@ Shape shape_of(const Seam& s) {
 std::optional<std::size_t> mirror_of(const std::vector<Shape>& shapes, const std::vector<Seam>& proposals,
                                      std::size_t k, const SymmetryPlane& plane) {
     const Shape& a = shapes[k];
+    if (a.marks.empty()) return std::nullopt;
     const double tol = std::max(1.5, 0.02 * a.length);
     std::vector<Vec3> image;
     for (const Vec3& p : a.marks) image.push_back(plane.mirror(p));
     for (std::size_t j = 0; j < proposals.size(); ++j) {
         if (j == k || proposals[j].closed != proposals[k].closed) continue;
         const Shape& b = shapes[j];
-        if (std::abs(b.length - a.length) > tol || b.marks.size() != image.size()) continue;
+        if (b.marks.empty() || std::abs(b.length - a.length) > tol || b.marks.size() != image.size()) continue;
         auto near = [&](bool reversed) {
             for (std::size_t m = 0; m < image.size(); ++m)
                 if (norm(b.marks[reversed ? image.size() - 1 - m : m] - image[m]) > tol) return false;
@@ -145,13 +164,14 @@ std::optional<std::size_t> mirror_of(const std::vector<Shape>& shapes, const std
 UntangleResult untangle_seams(const Mesh& mesh, const std::vector<Seam>& existing, std::vector<Seam> proposals,
                               SeamCut cut, std::vector<FlatPatch> flats, const std::optional<SymmetryPlane>& plane,
                               const FlattenOptions& flat_options, int max_trials) {
-    Layout now = measured(std::move(cut), std::move(flats));
+    LaidOut now = measured(std::move(cut), std::move(flats));
     UntangleResult result;
     result.crossing_before = now.crossing;
     // Original indices of the proposals still in.
     std::vector<std::size_t> index(proposals.size());
     for (std::size_t k = 0; k < index.size(); ++k) index[k] = k;
-    std::set<std::size_t> tried_pieces;  // pieces (by their first vertex's 3D position) given up on
+    std::set<std::set<std::size_t>> tried;  // removals tried since the last one kept (input indices)
+    std::set<std::size_t> tried_pieces;  // pieces (indices into now.cut) given up on, until a trial is kept
     int trials = 0;
     while (now.crossing > 0 && trials < max_trials) {
         // The first piece that crosses itself and has not been given up on.
@@ -176,6 +196,11 @@ UntangleResult untangle_seams(const Mesh& mesh, const std::vector<Seam>& existin
             if (plane)
                 for (std::size_t k : std::set<std::size_t>(out))
                     if (auto m = mirror_of(shapes, proposals, k, *plane)) out.insert(*m);
+            // The same removal gives the same trial: not tried twice (a seam and its mirror both
+            // on the piece's border, or a seam on the border of two crossing pieces).
+            std::set<std::size_t> original;
+            for (std::size_t k : out) original.insert(index[k]);
+            if (!tried.insert(original).second) continue;
             std::vector<Seam> kept;
             for (std::size_t k = 0; k < proposals.size(); ++k)
                 if (!out.count(k)) kept.push_back(proposals[k]);
@@ -186,21 +211,10 @@ UntangleResult untangle_seams(const Mesh& mesh, const std::vector<Seam>& existin
                 options.progress = [&flat_options, lo, width](double f) { return flat_options.progress(lo + width * f); };
             }
             ++trials;
-            std::optional<Layout> t = trial(mesh, existing, kept, before, options);
+            std::optional<LaidOut> t = trial(mesh, existing, kept, before, options);
             if (!t || t->crossing >= now.crossing || t->over_edge > now.over_edge ||
                 t->cut.slivers_merged > now.cut.slivers_merged)
                 continue;
-            for (std::size_t k : out) {
-                const auto on = [&](std::size_t i) {
-                    for (const auto& loop : now.cut.patches[i].boundary_seam)
-                        for (int s : loop)
-                            if (s == static_cast<int>(existing.size() + k)) return true;
-                    return false;
-                };
-                int pieces = 0;
-                for (std::size_t i = 0; i < now.cut.patches.size(); ++i) pieces += on(i);
-                result.removed_darts += pieces == 1;
-            }
             std::vector<std::size_t> kept_index;
             for (std::size_t k = 0; k < proposals.size(); ++k)
                 if (out.count(k)) result.removed.push_back(index[k]);
@@ -209,12 +223,16 @@ UntangleResult untangle_seams(const Mesh& mesh, const std::vector<Seam>& existin
             index = std::move(kept_index);
             now = std::move(*t);
             tried_pieces.clear();  // the pieces are numbered anew
+            tried.clear();         // and each removal is tried from the new seams
             parted = true;
             break;
         }
         if (!parted) tried_pieces.insert(*piece);
     }
     std::sort(result.removed.begin(), result.removed.end());
+    if (!result.removed.empty())
+        for (std::size_t k = 0; k < proposals.size(); ++k)
+            if (!proposals[k].closed && pieces_on(now.cut, existing.size() + k) == 1) ++result.darts_left;
     result.proposals = std::move(proposals);
     result.crossing_after = now.crossing;
     result.cut = std::move(now.cut);

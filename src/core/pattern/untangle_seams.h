@@ -7,8 +7,9 @@
 // four seams' ends in one 1,500 mm² piece); step 4 takes out one dart at a time, and no single
 // one is enough there. This step takes out, for each such piece, first every proposal that
 // borders that piece alone (its darts and slits) at once, then, if that does not part it, each
-// proposal on its border, newest first. A proposal goes with its mirror image about `plane` (the
-// proposal whose ends and middle are the mirror of its own within max(1.5 mm, 2 % of its
+// proposal on its border, newest first (a removal already tried is not tried again). A proposal
+// goes with its mirror image about `plane` (the proposal of the same length whose ends and middle
+// are the mirror of its own, a loop's centroid for a loop, within max(1.5 mm, 2 % of its
 // length)), so mirrored twins stay twins.
 //
 // A trial is the whole object cut (cut_along_seams) and flattened (flatten_patches) again, and
@@ -45,7 +46,9 @@ namespace easytoy {
 struct UntangleResult {
     std::vector<Seam> proposals;        //!< the proposals kept, in their order (ids as given)
     std::vector<std::size_t> removed;   //!< indices into the input proposals taken out, ascending
-    int removed_darts = 0;              //!< of them, those that bordered one piece only (darts, slits)
+    //! When some were taken out: the open proposals kept that border one piece only (darts and
+    //! slits, counted again because a seam that ended on one taken out now ends inside); else 0.
+    int darts_left = 0;
     SeamCut cut;                        //!< of existing + proposals (kept)
     std::vector<FlatPatch> flats;       //!< flatten_patches of cut.patches
     int crossing_before = 0;            //!< pieces whose outline crossed itself, given
