@@ -17,6 +17,7 @@
 #include "core/pattern/pattern_check.h"
 #include "core/pattern/strain.h"
 #include "core/pattern/suggest_cut.h"
+#include "core/util/parallel.h"
 #include "pattern_test_support.h"
 
 using namespace easytoy;
@@ -312,6 +313,37 @@ TEST(Strain, HeatMapAndEnergy) {
     for (double x : e) EXPECT_GE(x, 0.0);
     f.uv.pop_back();
     EXPECT_THROW(measure_strain(p, f), InvalidInput);
+}
+
+// A grid of n × n unit squares (two triangles each) laid flat stretched 2 % along x: each
+// triangle has a horizontal edge (strain 0.02), a vertical one (0) and a diagonal of 3D length
+// √2 and flat length √(1.02² + 1), strain √(1.0202) − 1. So every face strain is their mean, the
+// largest edge strain 0.02, and the length-weighted mean over the n(n+1) horizontal, n(n+1)
+// vertical and n² diagonal edges (Σ l3D · strain / Σ l3D) follows. The grid is big enough that
+// two threads split both of measure_strain's parallel phases (≥ 2 × 4096 faces, ≥ 2 × 2048
+// vertices): the results must be the same bits on one thread and on two.
+TEST(Strain, MeasureGivesTheSameBitsOnOneAndTwoThreads) {
+    const int n = 72;
+    const Patch p = test::grid_patch(n, n, [](int i, int j) { return Vec3{double(j), double(i), 0}; });
+    FlatPatch one, two;
+    one.uv.clear();
+    for (const Vec3& q : p.positions) one.uv.push_back({1.02 * q.x, q.y});
+    two.uv = one.uv;
+    set_parallel_threads(1);
+    measure_strain(p, one);
+    set_parallel_threads(2);
+    measure_strain(p, two);
+    set_parallel_threads(0);
+    const double diag = std::sqrt(1.0202) - 1;
+    const double N = n, expected_mean = (N * (N + 1) * 0.02 + N * N * std::sqrt(2.0) * diag) /
+                                        (2 * N * (N + 1) + N * N * std::sqrt(2.0));
+    ASSERT_EQ(one.face_strain.size(), p.triangles.size());
+    for (double s : one.face_strain) EXPECT_NEAR(s, (0.02 + diag) / 3, 1e-12);
+    EXPECT_NEAR(one.max_edge_strain, 0.02, 1e-12);
+    EXPECT_NEAR(one.mean_edge_strain, expected_mean, 1e-12);
+    EXPECT_EQ(one.face_strain, two.face_strain);
+    EXPECT_EQ(one.mean_edge_strain, two.mean_edge_strain);
+    EXPECT_EQ(one.max_edge_strain, two.max_edge_strain);
 }
 
 // Suggest cut on a flattened hemisphere: the dart starts on the rim and ends where the strain

@@ -6,10 +6,15 @@
 #include <string>
 
 #include "core/util/errors.h"
+#include "core/util/parallel.h"
 
 namespace easytoy {
 
 namespace {
+
+// Below these a range is not worth a thread (some 20–60 µs to start, util/parallel.h); a face
+// costs ~10 ns in phase 1, a vertex ~15 ns in phase 3.
+constexpr std::size_t kMinFaces = 4096, kMinVertices = 2048;
 
 void require_uv(const Patch& patch, const FlatPatch& flat) {
     if (flat.uv.size() != patch.positions.size())
@@ -28,36 +33,79 @@ double edge_strain(const Patch& patch, const FlatPatch& flat, std::uint32_t a, s
 
 void measure_strain(const Patch& patch, FlatPatch& flat) {
     require_uv(patch, flat);
-    flat.face_strain.assign(patch.triangles.size(), 0.0);
-    // Each interior edge is in two triangles: count it once, from the triangle where it runs
-    // a -> b with a < b, or from its only triangle if it is on the boundary.
-    double sum = 0, mx = 0;
-    std::size_t count = 0;
-    std::vector<std::pair<std::uint64_t, double>> edges;
-    edges.reserve(patch.triangles.size() * 3);
-    for (std::size_t f = 0; f < patch.triangles.size(); ++f) {
-        const auto& t = patch.triangles[f];
-        double fs = 0;
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-            const double s = edge_strain(patch, flat, a, b);
-            fs += s;
-            edges.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), s});
+    const std::size_t F = patch.triangles.size(), V = patch.positions.size();
+    flat.face_strain.assign(F, 0.0);
+    // Phase 1, faces split over the cores: the strain of each face's three edges (corner k: edge
+    // k -> k+1) and the face's mean. Each range writes only its faces' slots.
+    std::vector<double> corner_strain(3 * F);
+    parallel_ranges(F, kMinFaces, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t f = begin; f < end; ++f) {
+            const auto& t = patch.triangles[f];
+            double fs = 0;
+            for (std::size_t k = 0; k < 3; ++k) {
+                const double s = edge_strain(patch, flat, t[k], t[(k + 1) % 3]);
+                corner_strain[3 * f + k] = s;
+                fs += s;
+            }
+            flat.face_strain[f] = fs / 3;
         }
-        flat.face_strain[f] = fs / 3;
+    });
+    // Phase 2: every edge once, in the order of (lower vertex, higher vertex). Each interior edge
+    // is in two triangles with the same strain (|a − b| = |b − a| exactly): the corners are put
+    // in buckets by their lower vertex (CSR, in corner order), each bucket sorted by the higher
+    // one (split over the cores: a range of vertices owns its buckets), and the first of equal
+    // keys kept. The same order as sorting all (key, strain) pairs, without the O(E log E) sort.
+    std::vector<std::uint32_t> start(V + 1, 0);
+    for (const auto& t : patch.triangles)
+        for (std::size_t k = 0; k < 3; ++k) ++start[std::min(t[k], t[(k + 1) % 3]) + 1];
+    for (std::size_t v = 0; v < V; ++v) start[v + 1] += start[v];
+    struct Slot {
+        std::uint32_t other;
+        double strain;
+    };
+    std::vector<Slot> slots(3 * F);
+    {
+        std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+        for (std::size_t f = 0; f < F; ++f)
+            for (std::size_t k = 0; k < 3; ++k) {
+                const std::uint32_t a = patch.triangles[f][k], b = patch.triangles[f][(k + 1) % 3];
+                slots[next[std::min(a, b)]++] = {std::max(a, b), corner_strain[3 * f + k]};
+            }
     }
-    std::sort(edges.begin(), edges.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    // The mean is weighted by the edges' 3D lengths (Σ|l2D − l3D| / Σ l3D): it measures how much
-    // the fabric stretches. A plain mean over edges let the sliver triangles a seam cut leaves
-    // along its path (edges of a few µm, whose relative strain is huge and means nothing to the
+    // Phase 3, vertices split over the cores: per kept edge, l3D · strain and l3D (0, 0 for a
+    // repeat), so that phase 4 only adds.
+    std::vector<double> weighted(3 * F), length(3 * F);
+    parallel_ranges(V, kMinVertices, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t v = begin; v < end; ++v) {
+            Slot* b = slots.data() + start[v];
+            Slot* e = slots.data() + start[v + 1];
+            // A few slots a bucket: insertion sort, stable (the first of equal keys stays first).
+            for (Slot* i = b + 1; i < e; ++i)
+                for (Slot* j = i; j > b && (j - 1)->other > j->other; --j) std::swap(*(j - 1), *j);
+            for (Slot* i = b; i < e; ++i) {
+                const std::size_t at = static_cast<std::size_t>(i - slots.data());
+                if (i > b && (i - 1)->other == i->other) {
+                    weighted[at] = length[at] = -1;  // a repeat
+                    continue;
+                }
+                const double l3 = norm(patch.positions[v] - patch.positions[i->other]);
+                weighted[at] = l3 * i->strain;
+                length[at] = l3;
+            }
+        }
+    });
+    // Phase 4, in that order on one thread (the same sums whatever the thread count). The mean
+    // is weighted by the edges' 3D lengths (Σ|l2D − l3D| / Σ l3D): it measures how much the
+    // fabric stretches. A plain mean over edges let the sliver triangles a seam cut leaves along
+    // its path (edges of a few µm, whose relative strain is huge and means nothing to the
     // fabric) decide the figure: the teddy's body read 80 % where its fabric strains by 9 %.
-    double weight = 0;
-    for (std::size_t i = 0; i < edges.size(); ++i) {
-        if (i > 0 && edges[i].first == edges[i - 1].first) continue;
-        const double l3 = norm(patch.positions[edges[i].first >> 32] - patch.positions[edges[i].first & 0xffffffffu]);
-        sum += l3 * edges[i].second;
-        weight += l3;
-        mx = std::max(mx, edges[i].second);
+    double sum = 0, weight = 0, mx = 0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+        if (length[i] < 0) continue;
+        sum += weighted[i];
+        weight += length[i];
+        mx = std::max(mx, slots[i].strain);
         ++count;
     }
     flat.mean_edge_strain = count && weight > 0 ? sum / weight : 0.0;
