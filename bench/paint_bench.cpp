@@ -4,7 +4,8 @@
 //   a 14,550-triangle model with every triangle painted (fills and about 20 curves) gives a GLB
 //   ≤ 1.5 MB (counter glb_bytes);
 // issue 25: a `fill` on a painted 30k-triangle toy — the step (projecting the loop, the undoable
-//   command) and the window's re-bake after it (paint/paint_bake.h) — ≤ 50 ms.
+//   command) and the window's re-bake after it (paint/paint_bake.h) — ≤ 50 ms; and the whole
+//   bake of that toy on one core and on two.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -18,6 +19,7 @@
 #include "core/paint/atlas.h"
 #include "core/paint/paint_bake.h"
 #include "core/paint/textured_mesh.h"
+#include "core/util/parallel.h"
 
 using namespace easytoy;
 
@@ -135,6 +137,61 @@ void BM_FillOnPaintedToy30k(benchmark::State& state) { fill_on_painted_toy(state
 BENCHMARK(BM_FillOnPaintedToy30k)->Unit(benchmark::kMillisecond)->MinTime(2);
 void BM_FillOnPaintedToy30kWholeBake(benchmark::State& state) { fill_on_painted_toy(state, true); }
 BENCHMARK(BM_FillOnPaintedToy30kWholeBake)->Unit(benchmark::kMillisecond)->MinTime(2);
+
+// issue 25, both cores: the whole bake (PaintBake::sync with everything baked again: the field,
+// then the atlas) of the painted toy of BM_FillOnPaintedToy30kWholeBake with its fill, 13
+// layers, on one thread and on two (set_parallel_threads). Counters: the field's and the atlas's
+// share, timed after the loop by building them directly, as sync does.
+void whole_bake(benchmark::State& state, unsigned threads) {
+    static const Mesh ball = test::sphere(75, 2.3);
+    static const std::vector<PaintLayer> layers = [] {
+        Document doc;
+        SceneObject toy;
+        toy.id = "toy";
+        toy.base_color = kSkin;
+        toy.mesh = std::make_shared<const Mesh>(ball);
+        toy.paint = toy_paint(ball, 75, 6);
+        doc.insert_object(std::move(toy), 0);
+        doc.set_camera(test::camera(ViewPreset::Front));
+        nlohmann::json region = nlohmann::json::array();
+        for (int i = 0; i < 24; ++i)
+            region.push_back({10 + 20 * std::cos(2 * std::numbers::pi * i / 24), 5 + 20 * std::sin(2 * std::numbers::pi * i / 24)});
+        StepContext ctx;
+        doc.execute(CommandRegistry::builtin().make({{"op", "fill"}, {"region", region}, {"color", "#2050c0"}}, doc, ctx));
+        return doc.object("toy").paint;
+    }();
+    AtlasOptions options;
+    options.texels_per_mm = 4;
+    set_parallel_threads(threads);
+    std::size_t fragments = 0;
+    for (auto _ : state) {
+        PaintBake bake(0.25, options);
+        benchmark::DoNotOptimize(bake.sync(ball, kSkin, layers, true));
+        fragments = bake.atlas()->fragment_count();
+    }
+    using Clock = std::chrono::steady_clock;
+    double field_ms = 0, atlas_ms = 0;
+    const int runs = 5;
+    for (int i = 0; i < runs; ++i) {
+        const auto t0 = Clock::now();
+        const PaintField field(ball, kSkin, layers, 0.25);
+        const auto t1 = Clock::now();
+        const TextureAtlas atlas(field, options);
+        const auto t2 = Clock::now();
+        field_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+        atlas_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    }
+    set_parallel_threads(0);
+    state.counters["faces"] = static_cast<double>(ball.num_faces());
+    state.counters["layers"] = static_cast<double>(layers.size());
+    state.counters["fragments"] = static_cast<double>(fragments);
+    state.counters["field_ms"] = field_ms / runs;
+    state.counters["atlas_ms"] = atlas_ms / runs;
+}
+void BM_WholeBakePaintedToy30kOneCore(benchmark::State& state) { whole_bake(state, 1); }
+BENCHMARK(BM_WholeBakePaintedToy30kOneCore)->Unit(benchmark::kMillisecond)->MinTime(2);
+void BM_WholeBakePaintedToy30kTwoCores(benchmark::State& state) { whole_bake(state, 2); }
+BENCHMARK(BM_WholeBakePaintedToy30kTwoCores)->Unit(benchmark::kMillisecond)->MinTime(2);
 
 // The sample teddy (examples/teddy.json up to its first export: 28.8k triangles), a loop about
 // the middle of its largest object in the view the recipe leaves.

@@ -16,6 +16,7 @@
 #include "core/paint/segment_index.h"
 #include "core/paint/textured_mesh.h"
 #include "core/util/errors.h"
+#include "core/util/parallel.h"
 #include "paint_test_support.h"
 
 using namespace easytoy;
@@ -439,4 +440,49 @@ TEST(PaintBake, FillColoursExactlyTheFacesAFloodInsideItsLoopReaches) {
     EXPECT_EQ(mismatched, 0u);
     EXPECT_EQ(stray, 0u);
     expect_bake_shows(bake, m, layers);
+}
+
+// issue 25: the whole bake split over two threads gives the atlas one thread gives, byte for
+// byte (the same packing, UVs and texels), and so does an update. The toy is the whole-bake
+// benchmark's (bench/paint_bench.cpp): a 28k-triangle ball with six cap fills and six curves,
+// ~1,100 fragments, so that every parallel phase really splits (faces ≥ 2 × 4096, fragments
+// ≥ 2 × 16). Its texels show the field's colours where they map back (checked on one thread).
+TEST(PaintBake, OneAndTwoThreadsBakeTheSameBytes) {
+    const Mesh ball = sphere(75, 2.3);
+    std::vector<PaintLayer> layers = toy_paint(ball, 75, 6);
+    AtlasOptions options;
+    options.texels_per_mm = 4;
+    PaintBake one(0.25, options), two(0.25, options);
+    auto same = [&](const char* what) {
+        SCOPED_TRACE(what);
+        const TextureAtlas &a = *one.atlas(), &b = *two.atlas();
+        ASSERT_EQ(a.width(), b.width());
+        ASSERT_EQ(a.height(), b.height());
+        EXPECT_EQ(a.used_height(), b.used_height());
+        EXPECT_TRUE(a.rgba() == b.rgba());
+        EXPECT_EQ(a.last_baked(), b.last_baked());
+        std::size_t uv_differ = 0;
+        for (std::uint32_t f = 0; f < ball.num_faces(); ++f) uv_differ += !(a.uv_texels(f) == b.uv_texels(f));
+        EXPECT_EQ(uv_differ, 0u);
+    };
+    set_parallel_threads(1);
+    ASSERT_EQ(one.sync(ball, kSkin, layers, true), PaintBake::Sync::Rebaked);
+    set_parallel_threads(2);
+    ASSERT_EQ(two.sync(ball, kSkin, layers, true), PaintBake::Sync::Rebaked);
+    ASSERT_GT(one.atlas()->fragment_count(), 1000u);
+    same("whole bake");
+    set_parallel_threads(1);
+    EXPECT_GT(expect_fragment_texels_show(*one.atlas(), *one.field(), 4), 4000);  // a few per fragment
+    // A curve's control point dragged: only its faces baked again, the same way on both.
+    const std::size_t curve = 6;
+    const Vec2 p = layers[curve].curve.control_point(1);
+    layers[curve].curve.move_control_point(1, {p.x + 4, p.y + 2});
+    rebuild_path(layers[curve], ball, Affine{}, 1.0);
+    ASSERT_EQ(one.sync(ball, kSkin, layers, false), PaintBake::Sync::Updated);
+    set_parallel_threads(2);
+    ASSERT_EQ(two.sync(ball, kSkin, layers, false), PaintBake::Sync::Updated);
+    set_parallel_threads(0);
+    EXPECT_GT(one.dirty().size(), 32u);
+    EXPECT_EQ(one.dirty(), two.dirty());
+    same("update");
 }

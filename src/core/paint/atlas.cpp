@@ -8,8 +8,15 @@
 #include <string>
 
 #include "core/util/errors.h"
+#include "core/util/parallel.h"
 
 namespace easytoy {
+
+namespace {
+// Below these a range is not worth a thread (util/parallel.h: 20–60 µs to start one): a face
+// costs ~0.1 µs to classify, a fragment ~10 µs to bake (its ~100 texels' colours).
+constexpr std::size_t kMinFaces = 4096, kMinFragments = 16;
+}  // namespace
 
 // The skyline packer keeps its state so that update() can add fragments above the packed ones.
 struct TextureAtlas::Packer {
@@ -53,17 +60,24 @@ void TextureAtlas::build(const PaintField& field) {
     std::vector<int> side(F, 0);
     std::vector<Color> flat;
     std::vector<Color> face_colour(F);
-    for (std::uint32_t f = 0; f < F; ++f) {
-        if (!t.valid(f)) continue;
-        Color c;
-        if (field.uniform(f, c)) {
-            face_colour[f] = c;
-            if (std::find(flat.begin(), flat.end(), c) == flat.end()) flat.push_back(c);
-        } else {
-            painted[f] = 1;
-            side[f] = fragment_side(field, f);
+    // Phase 1, faces split over the cores: one colour or painted, and a painted face's side.
+    parallel_ranges(F, kMinFaces, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const auto f = static_cast<std::uint32_t>(i);
+            if (!t.valid(f)) continue;
+            Color c;
+            if (field.uniform(f, c)) {
+                face_colour[f] = c;
+            } else {
+                painted[f] = 1;
+                side[f] = fragment_side(field, f);
+            }
         }
-    }
+    });
+    // The distinct colours in face order (so the packing is the same whatever the thread count).
+    for (std::uint32_t f = 0; f < F; ++f)
+        if (t.valid(f) && !painted[f] && std::find(flat.begin(), flat.end(), face_colour[f]) == flat.end())
+            flat.push_back(face_colour[f]);
     // Pair painted neighbours (greedy, closest sizes first) into squares split along their edge.
     for (std::uint32_t f = 0; f < F; ++f) {
         if (!painted[f] || paired[f]) continue;
@@ -135,8 +149,11 @@ void TextureAtlas::build(const PaintField& field) {
         slots_[f0].rect = static_cast<int>(i);
         if (f1 != kNoFace) slots_[f1].rect = static_cast<int>(i);
         set_fragment_uvs(static_cast<int>(i));
-        bake(field, static_cast<int>(i));
     }
+    // Phase 2, fragments split over the cores: their texels (gutters included) are disjoint.
+    std::vector<int> all(fragments_.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    bake_fragments(field, all);
     for (std::uint32_t f = 0; f < F; ++f) {
         if (!t.valid(f) || painted[f]) continue;
         Vec2 c;
@@ -255,8 +272,18 @@ void TextureAtlas::bake(const PaintField& field, int i) {
                                       static_cast<std::size_t>(fr.r.x + 1 + k)) * 4];
             p[0] = c.r, p[1] = c.g, p[2] = c.b, p[3] = 255;
         }
-    for (std::uint32_t f : fr.face)
-        if (f != kNoFace) last_baked_.push_back(f);
+}
+
+void TextureAtlas::bake_fragments(const PaintField& field, const std::vector<int>& fragments) {
+    parallel_ranges(fragments.size(), kMinFragments, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) bake(field, fragments[k]);
+    });
+    for (int i : fragments) {
+        const Fragment& fr = fragments_[static_cast<std::size_t>(i)];
+        if (fr.free) continue;
+        for (std::uint32_t f : fr.face)
+            if (f != kNoFace) last_baked_.push_back(f);
+    }
 }
 
 void TextureAtlas::release(std::uint32_t face) {
@@ -331,7 +358,7 @@ TextureAtlas::Update TextureAtlas::update(const PaintField& field, std::span<con
     }
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-    for (int i : touched) bake(field, i);
+    bake_fragments(field, touched);
     return grown_ ? Update::Grown : Update::InPlace;
 }
 

@@ -109,7 +109,10 @@ private:
     bool grow();
     bool grown_ = false;
     void set_fragment_uvs(int fragment);
+    //! One fragment's texels; thread-safe for distinct fragments (their rectangles are disjoint).
     void bake(const PaintField& field, int fragment);
+    //! bake() on each, split over the cores, then their faces appended to last_baked_ in order.
+    void bake_fragments(const PaintField& field, const std::vector<int>& fragments);
     bool colour_texel(Color c, Vec2& centre);
     void release(std::uint32_t face);
 
