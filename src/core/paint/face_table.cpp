@@ -2,8 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
+
+#include "core/util/parallel.h"
 
 namespace easytoy {
+
+namespace {
+// Below this a range of faces is not worth a thread (util/parallel.h): ~60 ns a face.
+constexpr std::size_t kMinFaces = 4096;
+}  // namespace
 
 Vec3 FaceTable::point(std::uint32_t f, Vec3 w) const {
     const auto& c = corner_[f];
@@ -22,40 +30,60 @@ FaceTable::FaceTable(const Mesh& mesh) {
     radius_.assign(n, 0);
     valid_.assign(n, 0);
     vertex_count_ = sm.num_vertices();
-    double edge_sum = 0;
-    std::size_t edge_count = 0;
-    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-    for (FaceId f : sm.faces()) {
-        const std::uint32_t i = static_cast<std::uint32_t>(f.idx());
-        const auto c = mesh.corners(f);
-        for (int k = 0; k < 3; ++k) {
-            corner_[i][static_cast<std::size_t>(k)] = mesh.position(c[static_cast<std::size_t>(k)]);
-            vid_[i][static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(c[static_cast<std::size_t>(k)].idx());
-        }
-        const auto& p = corner_[i];
-        const Vec3 cr = cross(p[1] - p[0], p[2] - p[0]);
-        area_[i] = 0.5 * norm(cr);
-        normal_[i] = normalized(cr);
-        centre_[i] = (1.0 / 3) * (p[0] + p[1] + p[2]);
-        radius_[i] = std::max({norm(p[0] - centre_[i]), norm(p[1] - centre_[i]), norm(p[2] - centre_[i])});
-        valid_[i] = 1;
-        for (HalfedgeId h : CGAL::halfedges_around_face(sm.halfedge(f), sm)) {
-            const std::uint32_t s = static_cast<std::uint32_t>(sm.source(h).idx());
-            const FaceId g = sm.face(sm.opposite(h));
-            for (int k = 0; k < 3; ++k)
-                if (vid_[i][static_cast<std::size_t>(k)] == s)
-                    adjacent_[i][static_cast<std::size_t>(k)] = g == SurfaceMesh::null_face() ? kNone : static_cast<std::uint32_t>(g.idx());
-        }
-        for (int k = 0; k < 3; ++k) {
-            edge_sum += norm(p[static_cast<std::size_t>(k)] - p[static_cast<std::size_t>((k + 1) % 3)]);
-            ++edge_count;
-            for (int a = 0; a < 3; ++a) {
-                lo[a] = std::min(lo[a], p[static_cast<std::size_t>(k)][a]);
-                hi[a] = std::max(hi[a], p[static_cast<std::size_t>(k)][a]);
+    // Phase 1, faces split over the cores (each range writes only its faces' rows; a FaceId's
+    // index is the row): geometry, neighbours, edge lengths, and each range's bounds.
+    std::vector<FaceId> faces(sm.faces().begin(), sm.faces().end());
+    std::vector<std::array<double, 3>> edge_length(faces.size());
+    struct Bounds {
+        Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    };
+    std::vector<Bounds> range_bounds;
+    std::mutex bounds_lock;
+    parallel_ranges(faces.size(), kMinFaces, [&](std::size_t begin, std::size_t end) {
+        Bounds b;
+        for (std::size_t j = begin; j < end; ++j) {
+            const FaceId f = faces[j];
+            const std::uint32_t i = static_cast<std::uint32_t>(f.idx());
+            const auto c = mesh.corners(f);
+            for (int k = 0; k < 3; ++k) {
+                corner_[i][static_cast<std::size_t>(k)] = mesh.position(c[static_cast<std::size_t>(k)]);
+                vid_[i][static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(c[static_cast<std::size_t>(k)].idx());
+            }
+            const auto& p = corner_[i];
+            const Vec3 cr = cross(p[1] - p[0], p[2] - p[0]);
+            area_[i] = 0.5 * norm(cr);
+            normal_[i] = normalized(cr);
+            centre_[i] = (1.0 / 3) * (p[0] + p[1] + p[2]);
+            radius_[i] = std::max({norm(p[0] - centre_[i]), norm(p[1] - centre_[i]), norm(p[2] - centre_[i])});
+            valid_[i] = 1;
+            for (HalfedgeId h : CGAL::halfedges_around_face(sm.halfedge(f), sm)) {
+                const std::uint32_t s = static_cast<std::uint32_t>(sm.source(h).idx());
+                const FaceId g = sm.face(sm.opposite(h));
+                for (int k = 0; k < 3; ++k)
+                    if (vid_[i][static_cast<std::size_t>(k)] == s)
+                        adjacent_[i][static_cast<std::size_t>(k)] = g == SurfaceMesh::null_face() ? kNone : static_cast<std::uint32_t>(g.idx());
+            }
+            for (int k = 0; k < 3; ++k) {
+                edge_length[j][static_cast<std::size_t>(k)] = norm(p[static_cast<std::size_t>(k)] - p[static_cast<std::size_t>((k + 1) % 3)]);
+                for (int a = 0; a < 3; ++a) {
+                    b.lo[a] = std::min(b.lo[a], p[static_cast<std::size_t>(k)][a]);
+                    b.hi[a] = std::max(b.hi[a], p[static_cast<std::size_t>(k)][a]);
+                }
             }
         }
-    }
-    stamp_.assign(n, 0);
+        const std::lock_guard guard(bounds_lock);
+        range_bounds.push_back(b);
+    });
+    // Phase 2, one thread: the mean edge length summed in face order (the same bits whatever the
+    // thread count; min and max do not depend on the order).
+    double edge_sum = 0;
+    std::size_t edge_count = 0;
+    for (const auto& l : edge_length)
+        for (double x : l) edge_sum += x, ++edge_count;
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const Bounds& b : range_bounds)
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], b.lo[a]), hi[a] = std::max(hi[a], b.hi[a]);
+    visits_.stamp.assign(n, 0);
     if (edge_count == 0) {
         cell_start_.assign(2, 0);
         return;
@@ -103,10 +131,17 @@ FaceTable::FaceTable(const Mesh& mesh) {
 }
 
 void FaceTable::faces_near_segment(Vec3 a, Vec3 b, double r, std::vector<std::uint32_t>& out) const {
+    faces_near_segment(a, b, r, out, visits_);
+}
+
+void FaceTable::faces_near_segment(Vec3 a, Vec3 b, double r, std::vector<std::uint32_t>& out, Visits& visits) const {
     if (cell_faces_.empty()) return;
-    if (++current_stamp_ == 0) {
-        std::fill(stamp_.begin(), stamp_.end(), 0);
-        current_stamp_ = 1;
+    std::vector<std::uint32_t>& stamp = visits.stamp;
+    std::uint32_t& current = visits.current;
+    if (stamp.size() != corner_.size()) stamp.assign(corner_.size(), 0), current = 0;
+    if (++current == 0) {
+        std::fill(stamp.begin(), stamp.end(), 0);
+        current = 1;
     }
     std::array<int, 3> i0, i1;
     for (int k = 0; k < 3; ++k) {
@@ -121,8 +156,8 @@ void FaceTable::faces_near_segment(Vec3 a, Vec3 b, double r, std::vector<std::ui
                 const std::size_t c = (static_cast<std::size_t>(z) * static_cast<std::size_t>(dims_[1]) + static_cast<std::size_t>(y)) * static_cast<std::size_t>(dims_[0]) + static_cast<std::size_t>(x);
                 for (std::uint32_t i = cell_start_[c]; i < cell_start_[c + 1]; ++i) {
                     const std::uint32_t f = cell_faces_[i];
-                    if (stamp_[f] == current_stamp_) continue;
-                    stamp_[f] = current_stamp_;
+                    if (stamp[f] == current) continue;
+                    stamp[f] = current;
                     if (point_segment_distance(centre_[f], a, b) - radius_[f] <= r) out.push_back(f);
                 }
             }

@@ -18,7 +18,9 @@ class FaceTable {
 public:
     static constexpr std::uint32_t kNone = 0xffffffffu;
 
-    //! O(F). Builds the grid with cells of about twice the mean edge length.
+    //! O(F). Builds the grid with cells of about twice the mean edge length. The per-face rows
+    //! are split over the cores (util/parallel.h); the mean edge length is summed in face order
+    //! and the grid built on one thread, so the table is the same whatever the thread count.
     explicit FaceTable(const Mesh& mesh);
 
     std::size_t size() const { return corner_.size(); }
@@ -36,8 +38,17 @@ public:
     std::size_t vertex_count() const { return vertex_count_; }
 
     //! Appends to `out` every face whose bounding sphere comes within r of segment [a, b] (a
-    //! superset of the faces within r of it). Not thread-safe (uses a visit stamp). O(cells + hits).
+    //! superset of the faces within r of it). Not thread-safe (uses the table's visit stamps; the
+    //! overload below takes the caller's). O(cells + hits).
     void faces_near_segment(Vec3 a, Vec3 b, double r, std::vector<std::uint32_t>& out) const;
+    //! The visit stamps of a query, so that threads can query the table at once, each with its own
+    //! (sized on first use: O(F)).
+    struct Visits {
+        std::vector<std::uint32_t> stamp;
+        std::uint32_t current = 0;
+    };
+    //! The same with the caller's stamps: thread-safe for distinct `visits`.
+    void faces_near_segment(Vec3 a, Vec3 b, double r, std::vector<std::uint32_t>& out, Visits& visits) const;
 
 private:
     std::vector<std::array<Vec3, 3>> corner_;
@@ -52,8 +63,7 @@ private:
     double cell_ = 1;
     std::array<int, 3> dims_{1, 1, 1};
     std::vector<std::uint32_t> cell_start_, cell_faces_;
-    mutable std::vector<std::uint32_t> stamp_;
-    mutable std::uint32_t current_stamp_ = 0;
+    mutable Visits visits_;
 };
 
 //! Distance from p to segment [a, b] and the parameter of the closest point. Inline: the paint

@@ -5,6 +5,7 @@
 #include <deque>
 
 #include "core/util/errors.h"
+#include "core/util/parallel.h"
 
 namespace easytoy {
 namespace {
@@ -24,7 +25,21 @@ PaintField::PaintField(const Mesh& mesh, Color base, const std::vector<PaintLaye
     if (!(texel_mm > 0) || !std::isfinite(texel_mm)) throw InvalidInput("paint: the texel size must be a positive number of mm");
     per_face_.resize(table_.size());
     layers_.resize(layers.size());
-    for (std::size_t i = 0; i < layers.size(); ++i) build_layer(i, layers[i]);
+    // The layers are worked out at once (split over the cores, each job with its own grid
+    // stamps), then published in stack order on this thread: the same field whatever the thread
+    // count. Checked first, so that a bad stack names the same (lowest) layer every time.
+    for (const PaintLayer& layer : layers) check_layer(layer);
+    std::vector<Worked> worked(layers.size());
+    parallel_for(layers.size(), [&](std::size_t i) {
+        FaceTable::Visits visits;
+        worked[i] = work_out_layer(i, layers[i], &visits);
+    });
+    for (std::size_t i = 0; i < layers.size(); ++i) publish_layer(i, std::move(worked[i]));
+}
+
+void PaintField::check_layer(const PaintLayer& layer) {
+    if (layer.kind != PaintKind::Fill && !(layer.width_mm > 0))
+        throw InvalidInput("paint layer '" + layer.id + "': the width must be positive");
 }
 
 void PaintField::remove_entries(std::size_t i) {
@@ -120,11 +135,15 @@ int PaintField::fill_side(const LayerData& d, Vec3 p) const {
 }
 
 void PaintField::build_layer(std::size_t i, const PaintLayer& layer) {
-    LayerData d;
+    check_layer(layer);
+    publish_layer(i, work_out_layer(i, layer, nullptr));
+}
+
+PaintField::Worked PaintField::work_out_layer(std::size_t i, const PaintLayer& layer, FaceTable::Visits* visits) const {
+    Worked w;
+    LayerData& d = w.d;
     d.kind = layer.kind;
     d.color = layer.color;
-    if (layer.kind != PaintKind::Fill && !(layer.width_mm > 0))
-        throw InvalidInput("paint layer '" + layer.id + "': the width must be positive");
     d.half_width = layer.kind == PaintKind::Fill ? 0 : 0.5 * layer.width_mm;
     const bool closed = path_is_closed(layer);
     const std::size_t n = layer.path.size();
@@ -150,7 +169,8 @@ void PaintField::build_layer(std::size_t i, const PaintLayer& layer) {
     for (std::uint32_t s = 0; s < d.segments.size(); ++s) {
         near.clear();
         const Segment& seg = d.segments[s];
-        table_.faces_near_segment(seg.a, seg.b, reach, near);
+        if (visits) table_.faces_near_segment(seg.a, seg.b, reach, near, *visits);
+        else table_.faces_near_segment(seg.a, seg.b, reach, near);
         for (std::uint32_t f : near) {
             if (d.kind != PaintKind::Fill && dot(table_.normal(f), seg.normal) < kMinNormalDot) continue;
             const auto& c = table_.corners(f);
@@ -159,8 +179,8 @@ void PaintField::build_layer(std::size_t i, const PaintLayer& layer) {
         }
     }
     std::sort(pairs.begin(), pairs.end());
-    std::vector<Entry> entries;  // in face order
-    std::vector<std::uint32_t> entry_face;
+    std::vector<Entry>& entries = w.entries;  // in face order
+    std::vector<std::uint32_t>& entry_face = w.entry_face;
     const double half_texel = 0.5 * texel_;
     for (std::size_t k = 0; k < pairs.size();) {
         const std::uint32_t f = pairs[k].first;
@@ -203,7 +223,7 @@ void PaintField::build_layer(std::size_t i, const PaintLayer& layer) {
     // outside front never enters; where the barrier has a gap (a loop closed through the air
     // after running off the silhouette) the two fronts meet half way instead of the fill
     // leaking over the whole object.
-    std::vector<std::uint32_t> inside;
+    std::vector<std::uint32_t>& inside = w.inside;
     if (d.kind == PaintKind::Fill && !entries.empty()) {
         std::vector<char> state(table_.size(), 0);  // 1 barrier, 2 inside, 3 outside
         for (std::uint32_t f : entry_face) state[f] = 1;
@@ -231,19 +251,30 @@ void PaintField::build_layer(std::size_t i, const PaintLayer& layer) {
             }
         }
     }
-    // Publish: merge crossed faces and inside faces into per_face_ (kept in ascending layer order).
+    // The crossed faces' entries, without the outside markers, their many segments indexed.
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+        if (entries[k].count == 0xffffffffu) continue;
+        index_segments(d, entries[k]);
+        entries[kept] = entries[k];
+        entry_face[kept++] = entry_face[k];
+    }
+    entries.resize(kept);
+    entry_face.resize(kept);
+    return w;
+}
+
+void PaintField::publish_layer(std::size_t i, Worked&& w) {
+    // Merge crossed faces and inside faces into per_face_ (kept in ascending layer order).
+    LayerData& d = w.d;
     auto insert = [&](std::uint32_t f, const Entry& e) {
         auto& v = per_face_[f];
         auto it = std::lower_bound(v.begin(), v.end(), e.layer, [](const Entry& a, std::uint32_t l) { return a.layer < l; });
         v.insert(it, e);
         d.touched.push_back(f);
     };
-    for (std::size_t k = 0; k < entries.size(); ++k) {
-        if (entries[k].count == 0xffffffffu) continue;
-        index_segments(d, entries[k]);
-        insert(entry_face[k], entries[k]);
-    }
-    for (std::uint32_t f : inside) insert(f, Entry{static_cast<std::uint32_t>(i), Cover::Full, 0, 0});
+    for (std::size_t k = 0; k < w.entries.size(); ++k) insert(w.entry_face[k], w.entries[k]);
+    for (std::uint32_t f : w.inside) insert(f, Entry{static_cast<std::uint32_t>(i), Cover::Full, 0, 0});
     std::sort(d.touched.begin(), d.touched.end());
     layers_[i] = std::move(d);
 }

@@ -32,6 +32,9 @@ public:
     static constexpr std::uint32_t kIndexedSegments = 16;
 
     //! O(F) for the face table plus, per layer, O(path · faces near it) (+ O(inside) for fills).
+    //! The layers are worked out on the cores at once (util/parallel.h parallel_for, one job a
+    //! layer), then put in the per-face lists in stack order on the calling thread: the field is
+    //! the same whatever the thread count (~19 ms on one core for 13 layers on 28k faces).
     //! `indexed_segments` only changes the cost, never a colour (the tests compare 0, every
     //! partial face indexed, with no face indexed).
     //! \throw InvalidInput if texel_mm is not positive or a layer has a non-positive width
@@ -87,7 +90,23 @@ private:
         std::vector<SegmentIndex> indexes;         // the nearest of a face's segments, when many
     };
 
+    //! A layer worked out (work_out_layer) but not yet in per_face_ (publish_layer).
+    struct Worked {
+        LayerData d;
+        std::vector<Entry> entries;              //!< the crossed faces', in face order
+        std::vector<std::uint32_t> entry_face;   //!< their faces
+        std::vector<std::uint32_t> inside;       //!< a fill's faces inside the loop
+    };
+    //! \throw InvalidInput if a stroke's or curve's width is not positive
+    static void check_layer(const PaintLayer& layer);
+    //! check_layer, work_out_layer, publish_layer.
     void build_layer(std::size_t i, const PaintLayer& layer);
+    //! Everything about layer i that needs no other layer: its segments, the faces within reach,
+    //! their cover, a fill's flood. Reads only the face table: thread-safe given distinct
+    //! `visits` (null: the table's own stamps, one thread at a time).
+    Worked work_out_layer(std::size_t i, const PaintLayer& layer, FaceTable::Visits* visits) const;
+    //! Puts a worked-out layer into per_face_ and layers_[i]. O(its faces · layers on them).
+    void publish_layer(std::size_t i, Worked&& w);
     void remove_entries(std::size_t i);
     //! Gives a partial entry with many segments a SegmentIndex, so that its texels need not
     //! measure the distance to every one (a huge face crossed by a long path).
