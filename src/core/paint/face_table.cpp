@@ -105,18 +105,28 @@ FaceTable::FaceTable(const Mesh& mesh) {
         }
     };
     const std::size_t cells = static_cast<std::size_t>(dims_[0]) * static_cast<std::size_t>(dims_[1]) * static_cast<std::size_t>(dims_[2]);
-    std::vector<std::uint32_t> count(cells + 1, 0);
-    for (int pass = 0; pass < 2; ++pass) {
-        for (std::uint32_t f = 0; f < n; ++f) {
+    // Phase 3, faces split over the cores: the cells each face's bounding box meets.
+    std::vector<std::array<int, 6>> range(n);
+    parallel_ranges(n, kMinFaces, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t f = begin; f < end; ++f) {
             if (!valid_[f]) continue;
             Vec3 a = corner_[f][0], b = corner_[f][0];
             for (const Vec3& p : corner_[f])
                 for (int k = 0; k < 3; ++k) a[k] = std::min(a[k], p[k]), b[k] = std::max(b[k], p[k]);
             std::array<int, 3> i0, i1;
             cell_range(a, b, i0, i1);
-            for (int x = i0[0]; x <= i1[0]; ++x)
-                for (int y = i0[1]; y <= i1[1]; ++y)
-                    for (int z = i0[2]; z <= i1[2]; ++z) {
+            range[f] = {i0[0], i0[1], i0[2], i1[0], i1[1], i1[2]};
+        }
+    });
+    // Phase 4, one thread: the grid's lists (CSR), faces ascending in each cell.
+    std::vector<std::uint32_t> count(cells + 1, 0);
+    for (int pass = 0; pass < 2; ++pass) {
+        for (std::uint32_t f = 0; f < n; ++f) {
+            if (!valid_[f]) continue;
+            const std::array<int, 6>& r = range[f];
+            for (int x = r[0]; x <= r[3]; ++x)
+                for (int y = r[1]; y <= r[4]; ++y)
+                    for (int z = r[2]; z <= r[5]; ++z) {
                         const std::size_t c = (static_cast<std::size_t>(z) * static_cast<std::size_t>(dims_[1]) + static_cast<std::size_t>(y)) * static_cast<std::size_t>(dims_[0]) + static_cast<std::size_t>(x);
                         if (pass == 0) ++count[c + 1];
                         else cell_faces_[count[c]++] = f;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <iterator>
 
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
@@ -261,6 +262,7 @@ PaintField::Worked PaintField::work_out_layer(std::size_t i, const PaintLayer& l
     }
     entries.resize(kept);
     entry_face.resize(kept);
+    std::sort(inside.begin(), inside.end());  // here rather than in publish_layer: off the one thread
     return w;
 }
 
@@ -271,11 +273,13 @@ void PaintField::publish_layer(std::size_t i, Worked&& w) {
         auto& v = per_face_[f];
         auto it = std::lower_bound(v.begin(), v.end(), e.layer, [](const Entry& a, std::uint32_t l) { return a.layer < l; });
         v.insert(it, e);
-        d.touched.push_back(f);
     };
     for (std::size_t k = 0; k < w.entries.size(); ++k) insert(w.entry_face[k], w.entries[k]);
     for (std::uint32_t f : w.inside) insert(f, Entry{static_cast<std::uint32_t>(i), Cover::Full, 0, 0});
-    std::sort(d.touched.begin(), d.touched.end());
+    // Both ascending and disjoint (the crossed faces are the flood's barrier).
+    d.touched.clear();
+    d.touched.reserve(w.entry_face.size() + w.inside.size());
+    std::merge(w.entry_face.begin(), w.entry_face.end(), w.inside.begin(), w.inside.end(), std::back_inserter(d.touched));
     layers_[i] = std::move(d);
 }
 

@@ -94,8 +94,8 @@ private:
     struct Worked {
         LayerData d;
         std::vector<Entry> entries;              //!< the crossed faces', in face order
-        std::vector<std::uint32_t> entry_face;   //!< their faces
-        std::vector<std::uint32_t> inside;       //!< a fill's faces inside the loop
+        std::vector<std::uint32_t> entry_face;   //!< their faces, ascending
+        std::vector<std::uint32_t> inside;       //!< a fill's faces inside the loop, ascending
     };
     //! \throw InvalidInput if a stroke's or curve's width is not positive
     static void check_layer(const PaintLayer& layer);
