@@ -119,10 +119,16 @@ int PaintField::fill_side(const LayerData& d, Vec3 p) const {
     if (m == 0) return -1;
     double best = 1e300, best_t = 0;
     std::size_t best_k = 0;
-    for (std::size_t k = 0; k < m; ++k) {
-        double t = 0;
-        const double dist = point_segment_distance(p, d.segments[k].a, d.segments[k].b, &t);
-        if (dist < best) best = dist, best_t = t, best_k = k;
+    if (d.loop_index.size() == m) {
+        // The same nearest segment, parameter and tie (the lowest k) as the scan (segment_index.h).
+        const SegmentIndex::Nearest near = d.loop_index.nearest(p);
+        best = near.distance, best_t = near.t, best_k = near.id;
+    } else {
+        for (std::size_t k = 0; k < m; ++k) {
+            double t = 0;
+            const double dist = point_segment_distance(p, d.segments[k].a, d.segments[k].b, &t);
+            if (dist < best) best = dist, best_t = t, best_k = k;
+        }
     }
     auto left = [&](std::size_t k) {
         const Segment& s = d.segments[k];
@@ -226,6 +232,14 @@ PaintField::Worked PaintField::work_out_layer(std::size_t i, const PaintLayer& l
     // leaking over the whole object.
     std::vector<std::uint32_t>& inside = w.inside;
     if (d.kind == PaintKind::Fill && !entries.empty()) {
+        // The seeds' sides (fill_side: the nearest of all the loop's segments) from a tree over
+        // the loop when it is long: O(log m) a seed instead of O(m).
+        if (d.segments.size() > indexed_segments_) {
+            std::vector<SegmentIndex::Segment> all;
+            all.reserve(d.segments.size());
+            for (std::uint32_t k = 0; k < d.segments.size(); ++k) all.push_back({k, d.segments[k].a, d.segments[k].b});
+            d.loop_index = SegmentIndex(std::move(all));
+        }
         std::vector<char> state(table_.size(), 0);  // 1 barrier, 2 inside, 3 outside
         for (std::uint32_t f : entry_face) state[f] = 1;
         std::deque<std::uint32_t> queue;

@@ -36,7 +36,8 @@ public:
     //! layer), then put in the per-face lists in stack order on the calling thread: the field is
     //! the same whatever the thread count (~19 ms on one core for 13 layers on 28k faces).
     //! `indexed_segments` only changes the cost, never a colour (the tests compare 0, every
-    //! partial face indexed, with no face indexed).
+    //! partial face and every fill loop indexed, with none indexed): a fill loop longer than it
+    //! finds its flood seeds' side with a SegmentIndex too.
     //! \throw InvalidInput if texel_mm is not positive or a layer has a non-positive width
     PaintField(const Mesh& mesh, Color base, const std::vector<PaintLayer>& layers, double texel_mm,
                std::uint32_t indexed_segments = kIndexedSegments);
@@ -88,6 +89,7 @@ private:
         std::vector<std::uint32_t> touched;
         std::vector<std::uint32_t> face_segments;  // segment indices, grouped per touched face
         std::vector<SegmentIndex> indexes;         // the nearest of a face's segments, when many
+        SegmentIndex loop_index;                   // a long fill loop's segments (fill_side), else empty
     };
 
     //! A layer worked out (work_out_layer) but not yet in per_face_ (publish_layer).
