@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <numbers>
 
@@ -141,7 +142,8 @@ BENCHMARK(BM_FillOnPaintedToy30kWholeBake)->Unit(benchmark::kMillisecond)->MinTi
 // issue 25, both cores: the whole bake (PaintBake::sync with everything baked again: the field,
 // then the atlas) of the painted toy of BM_FillOnPaintedToy30kWholeBake with its fill, 13
 // layers, on one thread and on two (set_parallel_threads). Counters: the field's and the atlas's
-// share, timed after the loop by building them directly, as sync does.
+// share, timed after the loop by building them directly, as sync does; process_cpu_ms, the CPU
+// time of all the threads (the CPU column is the calling thread's).
 void whole_bake(benchmark::State& state, unsigned threads) {
     static const Mesh ball = test::sphere(75, 2.3);
     static const std::vector<PaintLayer> layers = [] {
@@ -163,12 +165,15 @@ void whole_bake(benchmark::State& state, unsigned threads) {
     AtlasOptions options;
     options.texels_per_mm = 4;
     set_parallel_threads(threads);
-    std::size_t fragments = 0;
+    std::size_t fragments = 0, n = 0;
+    const std::clock_t cpu0 = std::clock();  // the process's CPU time: both threads
     for (auto _ : state) {
         PaintBake bake(0.25, options);
         benchmark::DoNotOptimize(bake.sync(ball, kSkin, layers, true));
         fragments = bake.atlas()->fragment_count();
+        ++n;
     }
+    const double process_cpu_ms = 1000.0 * double(std::clock() - cpu0) / CLOCKS_PER_SEC / static_cast<double>(n);
     using Clock = std::chrono::steady_clock;
     double field_ms = 0, atlas_ms = 0;
     const int runs = 5;
@@ -187,6 +192,7 @@ void whole_bake(benchmark::State& state, unsigned threads) {
     state.counters["fragments"] = static_cast<double>(fragments);
     state.counters["field_ms"] = field_ms / runs;
     state.counters["atlas_ms"] = atlas_ms / runs;
+    state.counters["process_cpu_ms"] = process_cpu_ms;
 }
 void BM_WholeBakePaintedToy30kOneCore(benchmark::State& state) { whole_bake(state, 1); }
 BENCHMARK(BM_WholeBakePaintedToy30kOneCore)->Unit(benchmark::kMillisecond)->MinTime(2);

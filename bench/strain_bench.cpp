@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <numbers>
 
 #include "../tests/core/pattern_test_support.h"
@@ -33,7 +34,8 @@ const Piece& piece30k() {
 }
 
 // measure_strain (face strains, mean and max edge strain) then strain_heat (the colours), with
-// each phase's mean time as a counter.
+// each phase's mean time as a counter, and process_cpu_ms: the CPU time of all the threads (the
+// CPU column is the calling thread's).
 void strain_map(benchmark::State& state, unsigned threads) {
     const Piece& p = piece30k();
     FlatPatch flat = p.flat;
@@ -41,6 +43,7 @@ void strain_map(benchmark::State& state, unsigned threads) {
     using Clock = std::chrono::steady_clock;
     double measure_ms = 0, heat_ms = 0;
     std::size_t n = 0;
+    const std::clock_t cpu0 = std::clock();  // the process's CPU time: both threads
     for (auto _ : state) {
         const auto t0 = Clock::now();
         measure_strain(p.patch, flat);
@@ -52,10 +55,12 @@ void strain_map(benchmark::State& state, unsigned threads) {
         heat_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
         ++n;
     }
+    const double process_cpu_ms = 1000.0 * double(std::clock() - cpu0) / CLOCKS_PER_SEC / static_cast<double>(n);
     set_parallel_threads(0);
     state.counters["faces"] = static_cast<double>(p.patch.triangles.size());
     state.counters["measure_ms"] = measure_ms / static_cast<double>(n);
     state.counters["heat_ms"] = heat_ms / static_cast<double>(n);
+    state.counters["process_cpu_ms"] = process_cpu_ms;
     state.counters["mean_strain_pct"] = 100 * flat.mean_edge_strain;
 }
 
