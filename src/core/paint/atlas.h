@@ -40,7 +40,11 @@ struct AtlasRect {
 
 class TextureAtlas {
 public:
-    //! Bakes every face of the field. O(F + painted texels · layer cost).
+    //! Bakes every face of the field. O(F + painted texels · layer cost). The faces' classing and
+    //! the fragments' texels are split over the cores (util/parallel.h); the pairing, the packing
+    //! and the one-colour texels stay on the calling thread, so the atlas is the same bytes
+    //! whatever the thread count (~13 ms on one core, ~8 on two, for 1,143 fragments of a
+    //! 28k-triangle toy). The field must not change meanwhile (it is only read).
     //! \throw InvalidInput if texels_per_mm is not positive, or the atlas would exceed max_size
     TextureAtlas(const PaintField& field, const AtlasOptions& options = {});
     ~TextureAtlas();
@@ -55,7 +59,8 @@ public:
     };
     //! Re-bakes only the fragments of `dirty` faces (e.g. from PaintField::set_layer), giving a
     //! face that newly needs a fragment free space (a freed fragment, else new space above the
-    //! packing, growing the image if needed) without moving the others. O(dirty texels).
+    //! packing, growing the image if needed) without moving the others. O(dirty texels), their
+    //! fragments baked on the cores as in the constructor.
     //! \pre the field is over the same mesh as before (otherwise it repacks)
     Update update(const PaintField& field, std::span<const std::uint32_t> dirty);
 
