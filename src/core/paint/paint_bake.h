@@ -30,7 +30,10 @@ public:
         Rebaked     //!< everything was baked again
     };
     //! Brings the bake to (mesh, base, layers). mesh_changed: the mesh is not the one baked last.
-    //! Cost: a full bake O(F + painted texels), else O(faces the change touches · their texels).
+    //! Cost: a full bake O(F + painted texels), else O(faces the change touches · their texels);
+    //! either on the cores (PaintField's layers, TextureAtlas's faces and fragments:
+    //! util/parallel.h), giving the same bytes whatever the thread count. A full bake of a 13-layer
+    //! 28k-triangle toy: ~29 ms on one core, ~20 on two (bench/paint_bench.cpp).
     //! \throw InvalidInput as PaintField and TextureAtlas (then the next call bakes everything)
     Sync sync(const Mesh& mesh, Color base, const std::vector<PaintLayer>& layers, bool mesh_changed);
 
