@@ -444,11 +444,12 @@ TEST(PaintBake, FillColoursExactlyTheFacesAFloodInsideItsLoopReaches) {
 
 // issue 25: the whole bake split over two threads gives the atlas one thread gives, byte for
 // byte (the same packing, UVs and texels), and so does an update. The toy is the whole-bake
-// benchmark's (bench/paint_bench.cpp): a 28k-triangle ball with six cap fills and six curves,
-// ~1,100 fragments, so that every parallel phase really splits (faces ≥ 2 × 4096, fragments
-// ≥ 2 × 16). Its texels show the field's colours where they map back (checked on one thread).
+// benchmark's painting (bench/paint_bench.cpp: six cap fills and six curves) on a finer ball,
+// 37k triangles, so that every parallel phase really splits: the layers, the face table's rows
+// (≥ 2 × 4096 faces), the faces' classing (≥ 2 × 16384) and the fragments (≥ 2 × 16). Its texels
+// show the field's colours where they map back (checked on one thread).
 TEST(PaintBake, OneAndTwoThreadsBakeTheSameBytes) {
-    const Mesh ball = sphere(75, 2.3);
+    const Mesh ball = sphere(75, 2.0);
     std::vector<PaintLayer> layers = toy_paint(ball, 75, 6);
     AtlasOptions options;
     options.texels_per_mm = 4;
@@ -469,6 +470,7 @@ TEST(PaintBake, OneAndTwoThreadsBakeTheSameBytes) {
     ASSERT_EQ(one.sync(ball, kSkin, layers, true), PaintBake::Sync::Rebaked);
     set_parallel_threads(2);
     ASSERT_EQ(two.sync(ball, kSkin, layers, true), PaintBake::Sync::Rebaked);
+    ASSERT_GT(ball.num_faces(), 2u * 16384);
     ASSERT_GT(one.atlas()->fragment_count(), 1000u);
     same("whole bake");
     set_parallel_threads(1);

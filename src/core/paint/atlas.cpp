@@ -14,8 +14,9 @@ namespace easytoy {
 
 namespace {
 // Below these a range is not worth a thread (util/parallel.h: 20–60 µs to start one): a face
-// costs ~0.1 µs to classify, a fragment ~10 µs to bake (its ~100 texels' colours).
-constexpr std::size_t kMinFaces = 4096, kMinFragments = 16;
+// costs ~10 ns to classify (28k faces: 0.32 ms on one thread, 0.42 on two, so they stay on one
+// below 2 × 16384), a fragment ~10 µs to bake (its ~100 texels' colours).
+constexpr std::size_t kMinFaces = 16384, kMinFragments = 16;
 }  // namespace
 
 // The skyline packer keeps its state so that update() can add fragments above the packed ones.
