@@ -11,6 +11,7 @@
 #include "core/doc/document.h"
 #include "core/doc/pattern_build.h"
 #include "core/doc/preview_build.h"
+#include "core/util/parallel.h"
 #include "teddy_support.h"
 
 using namespace easytoy;
@@ -55,6 +56,22 @@ BENCHMARK(BM_PreviewTeddyRoughFelt)->Unit(benchmark::kMillisecond)->Iterations(1
 BENCHMARK(BM_PreviewTeddyFelt)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_PreviewTeddyFleece)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_PreviewTeddyMinky)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+// One core against two (issue 25: "the preview's assembly"): build_preview sews and stuffs each
+// object as a job of its own (util/parallel.h parallel_for), the teddy's body on one core while
+// its head, muzzle and ears go on the other.
+void BM_PreviewTeddyFeltOneCore(benchmark::State& state) {
+    set_parallel_threads(1);
+    run(state, "felt");
+    set_parallel_threads(0);
+}
+void BM_PreviewTeddyFeltTwoCores(benchmark::State& state) {
+    set_parallel_threads(2);
+    run(state, "felt");
+    set_parallel_threads(0);
+}
+BENCHMARK(BM_PreviewTeddyFeltOneCore)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
+BENCHMARK(BM_PreviewTeddyFeltTwoCores)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
 
 // The solver comparison of issue 20: the same previews with each linear solver of the Newton steps.
 void BM_PreviewTeddySolver(benchmark::State& state) {
