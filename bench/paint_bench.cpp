@@ -121,17 +121,23 @@ void fill_and_bake(benchmark::State& state, Document& doc, const std::string& id
 }
 
 // A 28k-triangle ball (the 30k of the issue, as the primitive remeshes) painted all over: six cap
-// fills and six curves, as the GLB target's toy.
-void fill_on_painted_toy(benchmark::State& state, bool whole) {
+// fills and six curves, as the GLB target's toy; a document holding it as "toy", seen from the front.
+const Mesh& painted_ball() {
     static const Mesh ball = test::sphere(75, 2.3);
-    Document doc;
+    return ball;
+}
+void put_painted_toy(Document& doc) {
     SceneObject toy;
     toy.id = "toy";
     toy.base_color = kSkin;
-    toy.mesh = std::make_shared<const Mesh>(ball);
-    toy.paint = toy_paint(ball, 75, 6);
+    toy.mesh = std::make_shared<const Mesh>(painted_ball());
+    toy.paint = toy_paint(painted_ball(), 75, 6);
     doc.insert_object(std::move(toy), 0);
     doc.set_camera(test::camera(ViewPreset::Front));
+}
+void fill_on_painted_toy(benchmark::State& state, bool whole) {
+    Document doc;
+    put_painted_toy(doc);
     fill_and_bake(state, doc, "toy", {10, 5}, whole);
 }
 void BM_FillOnPaintedToy30k(benchmark::State& state) { fill_on_painted_toy(state, false); }
@@ -145,16 +151,10 @@ BENCHMARK(BM_FillOnPaintedToy30kWholeBake)->Unit(benchmark::kMillisecond)->MinTi
 // share, timed after the loop by building them directly, as sync does; process_cpu_ms, the CPU
 // time of all the threads (the CPU column is the calling thread's).
 void whole_bake(benchmark::State& state, unsigned threads) {
-    static const Mesh ball = test::sphere(75, 2.3);
+    const Mesh& ball = painted_ball();
     static const std::vector<PaintLayer> layers = [] {
         Document doc;
-        SceneObject toy;
-        toy.id = "toy";
-        toy.base_color = kSkin;
-        toy.mesh = std::make_shared<const Mesh>(ball);
-        toy.paint = toy_paint(ball, 75, 6);
-        doc.insert_object(std::move(toy), 0);
-        doc.set_camera(test::camera(ViewPreset::Front));
+        put_painted_toy(doc);
         nlohmann::json region = nlohmann::json::array();
         for (int i = 0; i < 24; ++i)
             region.push_back({10 + 20 * std::cos(2 * std::numbers::pi * i / 24), 5 + 20 * std::sin(2 * std::numbers::pi * i / 24)});
