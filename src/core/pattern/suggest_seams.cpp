@@ -1330,8 +1330,11 @@ void untangle(Attempt& a, const Mesh& mesh, const std::vector<Seam>& existing,
     // left and why.
     r.message = std::to_string(r.pieces) + " pieces, worst mean strain " + percent(r.worst_strain) + " (target " +
                 percent(options.max_strain) + "): " + std::to_string(u.removed.size()) +
-                " seam(s) taken out again so that " + std::to_string(u.crossing_before - u.crossing_after) +
-                " piece(s) that overlapped themselves once laid flat can be cut out" +
+                (u.removed.size() == 1 ? " seam" : " seams") + " taken out again so that " +
+                (u.crossing_before - u.crossing_after == 1
+                     ? std::string("a piece that overlapped itself")
+                     : std::to_string(u.crossing_before - u.crossing_after) + " pieces that overlapped themselves") +
+                " once laid flat can be cut out" +
                 (u.crossing_after > 0 ? " (" + std::to_string(u.crossing_after) + " still overlap)" : "") +
                 (r.reached ? "" : "; the pieces those seams relieved are left over the target");
 }
