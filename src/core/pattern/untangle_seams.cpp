@@ -64,6 +64,18 @@ std::optional<LaidOut> trial(const Mesh& mesh, const std::vector<Seam>& existing
     }
 }
 
+// Per seam of the cut's seam list (the first `seams` of them), how many of its pieces it borders.
+std::vector<int> pieces_per_seam(const SeamCut& cut, std::size_t seams) {
+    std::vector<int> count(seams, 0);
+    for (const Patch& p : cut.patches) {
+        std::set<int> on;
+        for (const auto& loop : p.boundary_seam) on.insert(loop.begin(), loop.end());
+        for (int s : on)
+            if (s >= 0 && static_cast<std::size_t>(s) < seams) ++count[static_cast<std::size_t>(s)];
+    }
+    return count;
+}
+
 // The proposals (indices into them) on the border of patch `piece`, and those of them that border
 // no other patch (its darts and slits: both sides in it).
 struct Border {
@@ -71,31 +83,15 @@ struct Border {
     std::set<std::size_t> alone;
 };
 
-Border border_of(const SeamCut& cut, std::size_t piece, std::size_t n_existing) {
+Border border_of(const SeamCut& cut, std::size_t piece, std::size_t n_existing, std::size_t n_proposals) {
+    const std::vector<int> count = pieces_per_seam(cut, n_existing + n_proposals);
     Border b;
-    std::set<std::size_t> elsewhere;
-    for (std::size_t i = 0; i < cut.patches.size(); ++i)
-        for (const auto& loop : cut.patches[i].boundary_seam)
-            for (int s : loop) {
-                if (s < static_cast<int>(n_existing)) continue;
-                const std::size_t k = static_cast<std::size_t>(s) - n_existing;
-                (i == piece ? b.on : elsewhere).insert(k);
-            }
+    for (const auto& loop : cut.patches[piece].boundary_seam)
+        for (int s : loop)
+            if (s >= static_cast<int>(n_existing)) b.on.insert(static_cast<std::size_t>(s) - n_existing);
     for (std::size_t k : b.on)
-        if (!elsewhere.count(k)) b.alone.insert(k);
+        if (count[n_existing + k] == 1) b.alone.insert(k);
     return b;
-}
-
-// How many pieces of `cut` seam `seam` (an index into the cut's seam list) borders.
-int pieces_on(const SeamCut& cut, std::size_t seam) {
-    int pieces = 0;
-    for (const Patch& p : cut.patches) {
-        bool on = false;
-        for (const auto& loop : p.boundary_seam)
-            on = on || std::find(loop.begin(), loop.end(), static_cast<int>(seam)) != loop.end();
-        pieces += on;
-    }
-    return pieces;
 }
 
 // A seam's shape for the mirror test: its length, and its two ends and middle by arc length (a
@@ -180,7 +176,7 @@ UntangleResult untangle_seams(const Mesh& mesh, const std::vector<Seam>& existin
             if (check_layout(now.cut.patches[i], now.flats[i].uv).boundary_crossings > 0 && !tried_pieces.count(i))
                 piece = i;
         if (!piece) break;
-        const Border border = border_of(now.cut, *piece, existing.size());
+        const Border border = border_of(now.cut, *piece, existing.size(), proposals.size());
         // The sets to try: its darts and slits together, then each proposal on it, newest first.
         std::vector<std::set<std::size_t>> sets;
         if (!border.alone.empty()) sets.push_back(border.alone);
@@ -230,9 +226,11 @@ UntangleResult untangle_seams(const Mesh& mesh, const std::vector<Seam>& existin
         if (!parted) tried_pieces.insert(*piece);
     }
     std::sort(result.removed.begin(), result.removed.end());
-    if (!result.removed.empty())
+    if (!result.removed.empty()) {
+        const std::vector<int> count = pieces_per_seam(now.cut, existing.size() + proposals.size());
         for (std::size_t k = 0; k < proposals.size(); ++k)
-            if (!proposals[k].closed && pieces_on(now.cut, existing.size() + k) == 1) ++result.darts_left;
+            if (!proposals[k].closed && count[existing.size() + k] == 1) ++result.darts_left;
+    }
     result.proposals = std::move(proposals);
     result.crossing_after = now.crossing;
     result.cut = std::move(now.cut);
