@@ -361,7 +361,7 @@ void MainWindow::build_toolbars() {
     // The seams and patterns, the last step of a toy, under the parts (the modeling column ran
     // past a 1280×800 screen with them: its last three hid behind an overflow arrow).
     QToolBar* seams = make_toolbar("seams_toolbar", tr("Seams and patterns"), Qt::LeftToolBarArea);
-    for (const char* n : {"tool_seam", "seam_outline", "seam_suggest", "seams_show", "patterns_view", "pattern_export"})
+    for (const char* n : {"tool_seam", "seam_outline", "seam_joins", "seam_suggest", "seams_show", "patterns_view", "pattern_export"})
         seams->addAction(action(n));
 
     // The modeling tools outgrow one column under the primitives: they get a column of their own.

@@ -218,6 +218,8 @@ void MainWindow::show_help() {
         "closes it; start or end on a seam's end to join it; right-click a seam to remove it</td></tr>"
         "<tr><td>Outline seam <i>Shift+N</i></td><td>sew the selected part along its outline as seen now "
         "(front and back pieces)</td></tr>"
+        "<tr><td>Seams where parts join <i>Shift+J</i></td><td>sew the selected part round every place where "
+        "a part was merged into it: each ear, leg or head its own piece</td></tr>"
         "<tr><td>Suggest seams <i>Ctrl+Shift+N</i></td><td>propose seams for the selected part so every piece "
         "stretches less than the strain target (%1), with few pieces; shown in magenta until you Accept all or "
         "Reject them in the Patterns view</td></tr>"

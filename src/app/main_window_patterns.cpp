@@ -1,4 +1,5 @@
-// The sewing actions of the seams toolbar: the outline seam (front/back split), the Patterns dock
+// The sewing actions of the seams toolbar: the outline seam (front/back split), seams where parts
+// join (each merged limb its own piece), the Patterns dock
 // with the flat pieces, Suggest seams and exporting the pattern (the Seam tool is registered with
 // the other tools, main_window_actions.cpp).
 #include <QAction>
@@ -26,6 +27,24 @@ void MainWindow::build_pattern_actions() {
                                                 "The Patterns view (Ctrl+P) shows them")
                                                  .arg(id),
                                              8000);
+            });
+    connect(make_action("seam_joins", tr("Seams where parts join"), "seam_joins", {QKeySequence(Qt::SHIFT | Qt::Key_J)},
+                        tr("Sew the selected part where parts were merged into it: each ear, leg or head its own piece, "
+                           "as plush makers sew limbs on")),
+            &QAction::triggered, this, [this] {
+                const SceneObject* o = editor_->require_selection();
+                if (!o) return;
+                const QString id = QString::fromStdString(o->id);
+                const int before = static_cast<int>(o->seams.size());
+                if (editor_->run_step({{"op", "seam"}, {"joins", o->id}})) {
+                    const SceneObject* after = editor_->doc().find_object(id.toStdString());
+                    const int added = after ? static_cast<int>(after->seams.size()) - before : 0;
+                    const QString seams = added == 1 ? tr("1 new seam") : tr("%1 new seams").arg(added);
+                    statusBar()->showMessage(tr("“%1” is sewn where its parts join: %2. The Patterns view (Ctrl+P) "
+                                                "shows the pieces; Suggest seams opens what is left into flat pieces")
+                                                 .arg(id, seams),
+                                             8000);
+                }
             });
     QAction* show = make_action("seams_show", tr("Show seams"), "seams_show", {QKeySequence(Qt::ALT | Qt::Key_N)},
                                 tr("Show or hide the seams drawn on the model"));

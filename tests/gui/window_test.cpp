@@ -53,7 +53,7 @@ private slots:
              {"tool_sketch", "edit_curve", "tool_region", "simplify", "smooth", "refine", "tool_deform_disk", "tool_merge",
               "tool_cut", "tool_symmetrize"}},
             {"seams_toolbar", Qt::LeftToolBarArea,
-             {"tool_seam", "seam_outline", "seam_suggest", "seams_show", "patterns_view", "pattern_export"}},
+             {"tool_seam", "seam_outline", "seam_joins", "seam_suggest", "seams_show", "patterns_view", "pattern_export"}},
             {"painting_toolbar", Qt::BottomToolBarArea,
              {"tool_paint_curve", "tool_paint_stroke", "tool_fill", "tool_eyedropper", "tool_eraser", "paint_brown",
               "paint_red", "paint_base", "paint_custom", "paint_layers"}},

@@ -170,6 +170,9 @@ svg("seam", f'<path d="M4 19 C8 8 15 16 20 5" fill="none" stroke="#1a5ac8" strok
             f'<circle cx="4" cy="19" r="1.8" fill="{A}" {S} stroke-width="1"/><circle cx="20" cy="5" r="1.8" fill="{A}" {S} stroke-width="1"/>')
 svg("seam_outline", f'<ellipse cx="12" cy="12" rx="8" ry="9" fill="{A}" {S}/>'
                     f'<ellipse cx="12" cy="12" rx="8" ry="9" fill="none" stroke="#1a5ac8" stroke-width="1.6" stroke-dasharray="3 2"/>')
+svg("seam_joins", f'<circle cx="10" cy="14" r="7.5" fill="{A}" {S}/>'
+                  f'<circle cx="17" cy="6.5" r="4.8" fill="{A}" {S}/>'
+                  f'<path d="M12.6 7.2 C13.4 10 15.8 11.6 18.8 11" fill="none" stroke="#1a5ac8" stroke-width="1.8" stroke-dasharray="2.5 1.5" stroke-linecap="round"/>')
 svg("seam_suggest", f'<ellipse cx="11" cy="13" rx="8" ry="8.5" fill="{A}" {S}/>'
                     f'<path d="M3 13 C7 10 15 10 19 13" fill="none" stroke="#d61ea0" stroke-width="1.6" stroke-dasharray="3 2"/>'
                     f'<path d="M11 4.5 C8.5 8 8.5 18 11 21.5" fill="none" stroke="#d61ea0" stroke-width="1.6" stroke-dasharray="3 2"/>'

@@ -44,6 +44,11 @@ struct SceneObject {
     std::vector<PaintLayer> paint;
     //! Sewing lines on the surface, anchored on `mesh` (object-local).
     std::vector<Seam> seams;
+    //! Where parts were merged into this one: each merge's intersection curve loops (closed, ids
+    //! "join 1", "join 2"…), anchored and carried through edits as seams are. They are not sewn:
+    //! the `seam` op with "joins" makes seams of them, as a plush maker sews each limb on as its
+    //! own piece. A loop an edit breaks (a later merge over it, a cut) is dropped.
+    std::vector<Seam> joins;
     //! Where the sewn object is left open to turn and stuff it (the `opening` op,
     //! pattern/opening.h); an empty seam id: the default rule.
     SeamOpening opening;

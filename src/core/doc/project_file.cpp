@@ -240,7 +240,7 @@ std::vector<std::uint8_t> project_to_bytes(const ProjectSnapshot& doc) {
                              {"transform", affine_to_json(o.transform)},
                              {"base_color", to_string(o.base_color)},
                              {"visible", o.visible}};
-        if (!o.paint.empty() || !o.seams.empty()) {
+        if (!o.paint.empty() || !o.seams.empty() || !o.joins.empty()) {
             std::vector<const std::vector<SurfaceAnchor>*> paths;
             // Mesh buffers hold the faces densely (garbage skipped): anchors follow the same
             // numbering, so a mesh with deleted faces gets its anchors renumbered.
@@ -250,7 +250,7 @@ std::vector<std::uint8_t> project_to_bytes(const ProjectSnapshot& doc) {
                 dense.assign(o.mesh->surface().number_of_faces() + o.mesh->surface().number_of_removed_faces(), 0);
                 std::uint32_t k = 0;
                 for (FaceId f : o.mesh->surface().faces()) dense[f.idx()] = k++;
-                renumbered.reserve(o.paint.size() + o.seams.size());
+                renumbered.reserve(o.paint.size() + o.seams.size() + o.joins.size());
             }
             auto add_path = [&](const std::vector<SurfaceAnchor>& path) {
                 if (dense.empty()) return paths.push_back(&path);
@@ -258,7 +258,7 @@ std::vector<std::uint8_t> project_to_bytes(const ProjectSnapshot& doc) {
                 for (SurfaceAnchor& a : renumbered.back()) a.face = a.face < dense.size() ? dense[a.face] : 0;
                 paths.push_back(&renumbered.back());
             };
-            nlohmann::json layers = nlohmann::json::array(), seams = nlohmann::json::array();
+            nlohmann::json layers = nlohmann::json::array(), seams = nlohmann::json::array(), joins = nlohmann::json::array();
             for (const PaintLayer& l : o.paint) {
                 layers.push_back(paint_layer_to_json(l));
                 add_path(l.path);
@@ -267,11 +267,16 @@ std::vector<std::uint8_t> project_to_bytes(const ProjectSnapshot& doc) {
                 seams.push_back(seam_to_json(sm));
                 add_path(sm.path);
             }
+            for (const Seam& sm : o.joins) {  // after the seams: older files have none
+                joins.push_back(seam_to_json(sm));
+                add_path(sm.path);
+            }
             const std::string anchors = "anchors/" + std::to_string(index - 1) + ".bin";
             zip.add(anchors, anchors_to_bytes(paths), true);
             jo["anchors"] = anchors;
             if (!layers.empty()) jo["paint"] = std::move(layers);
             if (!seams.empty()) jo["seams"] = std::move(seams);
+            if (!joins.empty()) jo["joins"] = std::move(joins);
         }
         if (!o.source_curve.empty()) {
             jo["source_curve"] = o.source_curve;
@@ -393,13 +398,20 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
                 for (const auto& jl : jo["paint"]) o.paint.push_back(paint_layer_from_json(jl));
             if (jo.contains("seams"))
                 for (const auto& js : jo["seams"]) o.seams.push_back(seam_from_json(js));
-            if (!o.paint.empty() || !o.seams.empty()) {
+            if (jo.contains("joins"))
+                for (const auto& js : jo["joins"]) {
+                    o.joins.push_back(seam_from_json(js));
+                    if (!o.joins.back().closed)
+                        throw IoError(name + ": object \"" + o.id + "\": join \"" + o.joins.back().id + "\" is not a closed loop");
+                }
+            if (!o.paint.empty() || !o.seams.empty() || !o.joins.empty()) {
                 const std::string where = name + ": " + jo.at("anchors").get<std::string>();
                 auto paths = anchors_from_bytes(zip.read(jo.at("anchors").get<std::string>()),
-                                                o.paint.size() + o.seams.size(), o.mesh->num_faces(), where);
+                                                o.paint.size() + o.seams.size() + o.joins.size(), o.mesh->num_faces(), where);
                 std::size_t k = 0;
                 for (PaintLayer& l : o.paint) l.path = std::move(paths[k++]);
                 for (Seam& sm : o.seams) sm.path = std::move(paths[k++]);
+                for (Seam& sm : o.joins) sm.path = std::move(paths[k++]);
             }
             objects.push_back(std::move(o));
         }

@@ -48,7 +48,13 @@ struct MergeResult {
     double volume_overlap = 0;         //!< vol(A ∩ B) = vol(A) + vol(B) − vol(A ∪ B) before blending
     double volume_union = 0;           //!< of the sharp union, before blending
     std::size_t curve_edges = 0;       //!< edges on the intersection curve
+    //! The intersection curve's closed loops on the sharp union (mm, the inputs' frame; the
+    //! first point not repeated), where the parts join: one loop where a leg meets a body, two
+    //! where a handle's ends do. Pieces of curve between points where it branches are left out.
+    //! The same loops, points and order in every run.
+    std::vector<std::vector<Vec3>> curves;
     bool blended = false;
+    double blend_radius_mm = 0;        //!< the fillet's half-width when blended, else 0
     std::vector<std::string> notes;    //!< facts worth telling the user (a skipped blend…)
 };
 

@@ -135,6 +135,7 @@ std::unique_ptr<Command> make_merge_command(const StepArgs& a, const Document& d
     for (const std::string& id : other_baked.drawn_from)
         if (std::find(drawn_from.begin(), drawn_from.end(), id) == drawn_from.end()) drawn_from.push_back(id);
     carry_merged(keep, other, other_to_keep, after.front());
+    add_merge_joins(after.front(), r.curves, r.blend_radius_mm);
     ctx.poll(1.0);
     return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(),
                                                    "Merge " + other.id + " into " + keep.id, false);

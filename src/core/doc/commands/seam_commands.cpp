@@ -1,6 +1,6 @@
 // src/core/doc/commands/seam_commands.cpp — sewing lines as commands (issue "2D sewing
 // patterns"): seam draws one on the surface (or takes an object's silhouette as the classic
-// front/back split), seam_edit removes one (and a saved opening it leaves stale). Seams snap to the ends of existing seams
+// front/back split, or the loops where parts were merged into it), seam_edit removes one (and a saved opening it leaves stale). Seams snap to the ends of existing seams
 // so loops close; the surface path is projected when the command is made.
 #include <nlohmann/json.hpp>
 
@@ -66,7 +66,34 @@ void join_ends_to_seams(std::vector<SurfaceAnchor>& path, const SeamEndSnap& sna
     if (!snapped.end) join(false);
 }
 
+// `{"op": "seam", "joins": OBJECT}`: a closed seam along every join of the object (where parts
+// were merged into it) that is not one already, so each limb, ear or head is its own piece.
+std::unique_ptr<Command> make_join_seams(const StepArgs& a, const Document& doc) {
+    a.allow_only({"joins"});
+    const SceneObject& o = doc.object(a.string("joins"));
+    if (o.joins.empty())
+        throw InvalidInput("object " + in_quotes(o.id) +
+                           " has no joins: only parts merged into it, and not cut or merged over since, have them");
+    SceneObject after = o;
+    std::string labels;
+    for (const Seam& j : o.joins) {
+        if (std::any_of(o.seams.begin(), o.seams.end(), [&](const Seam& s) { return s.path == j.path; })) continue;
+        Seam s;
+        s.closed = true;
+        s.view = doc.camera();
+        s.path = j.path;
+        s.id = doc.free_seam_label(after);
+        labels += (labels.empty() ? "" : ", ") + s.id;
+        after.seams.push_back(std::move(s));
+    }
+    if (labels.empty()) throw InvalidInput("every join of " + in_quotes(o.id) + " is a seam already");
+    std::vector<SceneObject> b{o}, c{std::move(after)};
+    return std::make_unique<ReplaceObjectsCommand>(std::move(b), std::move(c), a.json(),
+                                                   "Seams " + labels + " where parts join on " + o.id);
+}
+
 std::unique_ptr<Command> make_seam(const StepArgs& a, const Document& doc, const StepContext& ctx) {
+    if (a.has("joins")) return make_join_seams(a, doc);
     a.allow_only({"points", "closed", "outline", "object", "id"});
     ctx.poll(0);
     Seam s;

@@ -10,7 +10,7 @@ namespace easytoy {
 
 namespace {
 
-bool has_surface_data(const SceneObject& o) { return !o.paint.empty() || !o.seams.empty(); }
+bool has_surface_data(const SceneObject& o) { return !o.paint.empty() || !o.seams.empty() || !o.joins.empty(); }
 
 void reanchor_seams(std::vector<Seam>& seams, const Mesh& before, const Mesh& after, double tol) {
     std::vector<std::vector<SurfaceAnchor>*> paths;
@@ -19,6 +19,27 @@ void reanchor_seams(std::vector<Seam>& seams, const Mesh& before, const Mesh& af
     seams.erase(std::remove_if(seams.begin(), seams.end(),
                                [](const Seam& s) { return s.path.size() < (s.closed ? 3u : 2u); }),
                 seams.end());
+}
+
+// "join 1", "join 2"… in their order.
+void name_joins(std::vector<Seam>& joins) {
+    for (std::size_t i = 0; i < joins.size(); ++i) joins[i].id = "join " + std::to_string(i + 1);
+}
+
+// Joins are kept whole or not at all: a loop that lost any anchor (a later merge or cut over it)
+// no longer goes round where two parts meet.
+void reanchor_joins(std::vector<Seam>& joins, const Mesh& before, const Mesh& after, double tol) {
+    std::vector<std::size_t> sizes;
+    std::vector<std::vector<SurfaceAnchor>*> paths;
+    for (Seam& j : joins) {
+        sizes.push_back(j.path.size());
+        paths.push_back(&j.path);
+    }
+    reanchor_paths(paths, before, after, tol);
+    std::size_t k = 0;
+    joins.erase(std::remove_if(joins.begin(), joins.end(),
+                               [&](const Seam& j) { return j.path.size() != sizes[k++] || j.path.size() < 3; }),
+                joins.end());
 }
 
 void transform_path(std::vector<SurfaceAnchor>& path, const Affine& m) {
@@ -52,17 +73,27 @@ void carry_surface(const SceneObject& before, SceneObject& after) {
     const double tol = carry_tolerance(*after.mesh);
     reanchor_layers(after.paint, *before.mesh, *after.mesh, tol);
     reanchor_seams(after.seams, *before.mesh, *after.mesh, tol);
+    reanchor_joins(after.joins, *before.mesh, *after.mesh, tol);
+    name_joins(after.joins);
 }
 
 void carry_merged(const SceneObject& kept, const SceneObject& other, const Affine& other_to_kept, SceneObject& merged) {
     merged.paint = kept.paint;
     merged.seams = kept.seams;
+    merged.joins = kept.joins;
     const double tol = carry_tolerance(*merged.mesh);
     reanchor_layers(merged.paint, *kept.mesh, *merged.mesh, tol);
     reanchor_seams(merged.seams, *kept.mesh, *merged.mesh, tol);
+    reanchor_joins(merged.joins, *kept.mesh, *merged.mesh, tol);
+    name_joins(merged.joins);
     if (!has_surface_data(other)) return;
     Mesh moved = *other.mesh;
     moved.transform(other_to_kept);
+    std::vector<Seam> joins = other.joins;
+    for (Seam& j : joins) transform_path(j.path, other_to_kept);
+    reanchor_joins(joins, moved, *merged.mesh, tol);
+    for (Seam& j : joins) merged.joins.push_back(std::move(j));
+    name_joins(merged.joins);
     std::vector<PaintLayer> layers = other.paint;
     transform_layers(layers, other_to_kept);
     reanchor_layers(layers, moved, *merged.mesh, tol);
@@ -88,6 +119,7 @@ void carry_merged(const SceneObject& kept, const SceneObject& other, const Affin
 void carry_mirrored(const SceneObject& before, Vec3 point, Vec3 normal, SceneObject& after) {
     after.paint = before.paint;
     after.seams = before.seams;
+    after.joins = before.joins;
     if (!has_surface_data(before)) return;
     const Vec3 n = (1.0 / norm(normal)) * normal;
     // Reflection x' = x − 2((x − p)·n) n as an Affine.
@@ -159,6 +191,68 @@ void carry_mirrored(const SceneObject& before, Vec3 point, Vec3 normal, SceneObj
     }
     reanchor_seams(seams, *before.mesh, *after.mesh, tol);
     after.seams = std::move(seams);
+
+    // Joins: a loop on the kept side stays and gets its mirror image; a loop across the plane (a
+    // trunk on the middle of a head) becomes its kept arc closed by that arc's mirror image.
+    std::vector<Seam> joins, join_mirrors;
+    for (const Seam& j : before.joins) {
+        std::vector<SurfaceAnchor> p = j.path;
+        auto kept = [&](const SurfaceAnchor& a) { return dot(a.point - point, n) >= -1e-6; };
+        const std::size_t n_kept = static_cast<std::size_t>(std::count_if(p.begin(), p.end(), kept));
+        if (n_kept == p.size()) {
+            Seam m = j;
+            transform_path(m.path, mirror);
+            std::reverse(m.path.begin(), m.path.end());
+            joins.push_back(j);
+            join_mirrors.push_back(std::move(m));
+            continue;
+        }
+        if (n_kept < 2) continue;
+        // Start at the first kept anchor after a dropped one: the kept arc is then one run.
+        std::size_t first = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (kept(p[i]) && !kept(p[(i + p.size() - 1) % p.size()])) first = i;
+        std::rotate(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(first), p.end());
+        const std::size_t run = static_cast<std::size_t>(std::find_if_not(p.begin(), p.end(), kept) - p.begin());
+        if (run != n_kept) continue;  // across the plane more than twice: no one loop to make
+        p.resize(run);
+        std::vector<SurfaceAnchor> arc = p;
+        transform_path(arc, mirror);
+        p.insert(p.end(), arc.rbegin(), arc.rend());
+        Seam whole = j;
+        whole.path = std::move(p);
+        joins.push_back(std::move(whole));
+    }
+    for (Seam& m : join_mirrors) joins.push_back(std::move(m));
+    reanchor_joins(joins, *before.mesh, *after.mesh, tol);
+    name_joins(joins);
+    after.joins = std::move(joins);
+}
+
+void add_merge_joins(SceneObject& merged, const std::vector<std::vector<Vec3>>& curves, double blend_radius_mm,
+                     double spacing_mm) {
+    std::vector<Seam> joins;
+    for (const std::vector<Vec3>& c : curves) {
+        Seam j;
+        j.closed = true;
+        // Resampled every spacing_mm along the loop (the curve's own points bunch where it crosses
+        // the parts' edges), then put on the merged surface: the blend moved it a little.
+        double next = 0, start = 0;  // arc length of the next sample and of the segment's start
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            const Vec3 a = c[i], b = c[(i + 1) % c.size()];
+            const double len = norm(b - a);
+            for (; next < start + len; next += spacing_mm) {
+                SurfaceAnchor at;
+                at.point = a + ((next - start) / len) * (b - a);
+                j.path.push_back(at);
+            }
+            start += len;
+        }
+        if (j.path.size() >= 3) joins.push_back(std::move(j));
+    }
+    reanchor_joins(joins, Mesh{}, *merged.mesh, std::max(blend_radius_mm, carry_tolerance(*merged.mesh)));
+    for (Seam& j : joins) merged.joins.push_back(std::move(j));
+    name_joins(merged.joins);
 }
 
 }  // namespace easytoy

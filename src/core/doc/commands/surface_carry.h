@@ -1,4 +1,4 @@
-// src/core/doc/commands/surface_carry.h — keeps paint layers and seams on an object when its
+// src/core/doc/commands/surface_carry.h — keeps paint layers, seams and joins on an object when its
 // geometry changes (architecture: "layers re-anchor (closest point) and re-bake").
 //
 // ReplaceObjectsCommand calls carry_surface for every object whose mesh it replaces, so any
@@ -28,5 +28,13 @@ void carry_merged(const SceneObject& kept, const SceneObject& other, const Affin
 //! through `point` with normal `normal`) stay and get mirrored copies; those wholly on the other
 //! side are dropped; those crossing keep their kept part.
 void carry_mirrored(const SceneObject& before, Vec3 point, Vec3 normal, SceneObject& after);
+
+//! Merge: adds the merge's intersection loops (MergeResult::curves, in merged's local frame) to
+//! merged.joins, resampled every spacing_mm and anchored on merged.mesh by closest point: the
+//! blend filled the sharp crease in, by up to about half its radius, so a loop with a point
+//! farther than max(blend_radius_mm, carry_tolerance) from the surface is left out. Call after
+//! carry_merged. O(points log faces).
+void add_merge_joins(SceneObject& merged, const std::vector<std::vector<Vec3>>& curves, double blend_radius_mm,
+                     double spacing_mm = 1.0);
 
 }  // namespace easytoy
