@@ -77,8 +77,12 @@ endforeach()
 # Session 23: the bear joined both lists when flatten tried stiffer contacts where the default
 # could not part a crossing outline: the search goes another way and reaches 2.8 % in 14 pieces
 # (before, two thin strips were left at 3.2 %, too small to split without cutting slivers).
-set(EASYTOY_CLEAN_OUTLINES bear bear_mesh bird cat dinosaur fish octopus owl ring snowman star)
-foreach(toy bear bear_mesh bird cat dinosaur elephant fish octopus owl ring snowman star)
+# Session 25: the elephant joined them when it was sewn where its parts join (seam "joins")
+# instead of along its outline from the front, whose one piece of trunk, belly and legs' tops
+# crossed itself laid flat: 16 pieces at 2.8 %. The bunny came back to the full rules when its
+# joins were sewn beside its outline (20 pieces at 2.5 %; see below for session 24).
+set(EASYTOY_CLEAN_OUTLINES bear bear_mesh bird bunny cat dinosaur elephant fish octopus owl ring snowman star)
+foreach(toy bear bear_mesh bird bunny cat dinosaur elephant fish octopus owl ring snowman star)
   set(clean "")
   if(toy IN_LIST EASYTOY_CLEAN_OUTLINES)
     set(clean "--clean-outlines")
@@ -99,8 +103,9 @@ set_tests_properties(corpus.dino_mesh PROPERTIES LABELS corpus TIMEOUT ${recipe_
 # Session 24: the bunny joined it. Its foot piece crossed itself (three darts and four seams'
 # ends round the saddle where the foot meets the body); suggest_seams now takes those seams out
 # again (pattern/untangle_seams), and the pieces left reach 4.1 %, with a warning that says so.
-# Each is held to the strain it reaches (spot 3.3 %, the bunny 4.1 %) with some margin.
-foreach(toy_strain spot:3.5 bunny:4.5)
+# Session 25: the bunny left this list (above). Spot is held to the strain it reaches (3.3 %)
+# with some margin.
+foreach(toy_strain spot:3.5)
   string(REPLACE ":" ";" pair ${toy_strain})
   list(GET pair 0 toy)
   list(GET pair 1 strain)

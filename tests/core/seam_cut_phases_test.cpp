@@ -131,5 +131,41 @@ TEST(SeamCutPhases, MergeSliversJoinsASmallCapToItsNeighbour) {
             for (int s : loop) EXPECT_NE(s, 1);
 }
 
+TEST(SeamCutPhases, EverySliverIsMergedUnlessTheSearchsLimitSaysStop) {
+    // The equator (12 anchors, 30° apart) and twelve lenses on it: each an open seam from one
+    // equator anchor to the next, bulging 3 mm north, so it cuts off a lens of about
+    // (2/3)·26 mm·3 mm ≈ 52 mm², a sliver, and leaves every piece a disk. The patterns join
+    // every lens back; the search's trial cuts stop after kSearchSliverMerges (eight), leaving
+    // four.
+    const MeshPicker picker(sphere());
+    std::vector<Seam> seams{equator(picker)};
+    const double bulge_deg = 3.0 / R * 180 / kPi;
+    for (int k = 0; k < 12; ++k) {
+        Seam lens;
+        lens.id = seam_label(static_cast<std::size_t>(k) + 1);
+        lens.path.push_back(seams[0].path[static_cast<std::size_t>(k)]);
+        for (double f : {0.25, 0.5, 0.75}) lens.path.push_back(sphere_anchor(picker, bulge_deg * std::sin(kPi * f), 30.0 * (k + f)));
+        lens.path.push_back(seams[0].path[static_cast<std::size_t>((k + 1) % 12)]);
+        seams.push_back(std::move(lens));
+    }
+    auto small = [](const SeamCut& c) {
+        int n = 0;
+        for (const Patch& p : c.patches) n += patch_area(p) < 100;
+        return n;
+    };
+    const SeamCut all = cut_along_seams(sphere(), seams);
+    EXPECT_EQ(all.slivers_merged, 12);
+    EXPECT_EQ(small(all), 0);
+    double total = 0;
+    for (std::size_t i = 0; i < all.patches.size(); ++i) {
+        EXPECT_TRUE(all.topology[i].is_disk) << all.topology[i].message;
+        total += patch_area(all.patches[i]);
+    }
+    EXPECT_NEAR(total, 4 * kPi * R * R, 0.01 * 4 * kPi * R * R);
+    const SeamCut search = cut_along_seams(sphere(), seams, kSearchSliverMerges);
+    EXPECT_EQ(search.slivers_merged, 8);
+    EXPECT_EQ(small(search), 4);
+}
+
 }  // namespace
 }  // namespace easytoy::test

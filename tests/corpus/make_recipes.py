@@ -214,7 +214,9 @@ def bear():
 def bunny():
     """Bunny, 230 mm: body, head and long ears inflated, feet, arms and tail primitives; nine parts
     merged (the tail from the back view), symmetric, the right ear bent down with articulate,
-    painted; outline seam (the issue's failing case), suggest_seams on top of it, patterns with
+    painted; outline seam (the issue's failing case) and seams where the parts join (session 25:
+    with the outline alone, a foot piece crossed itself round the saddle where the foot meets the
+    body, and taking those seams out left 4.1 %), suggest_seams on top of them, patterns with
     auto_darts."""
     fur, pink = "#ece6dc", PINK
     s = [view("front"),
@@ -247,7 +249,7 @@ def bunny():
          curve("bunny", "mouth", [[-5, 66], [-2, 64], [0, 66], [2, 64], [5, 66]], BLACK, 1.0),
          fill("bunny", "inner_ear", ellipse(-19, 145, 6, 28, 14, 10), pink),
          fill("bunny", "belly", ellipse(0, -10, 24, 30), WHITE),
-         {"op": "seam", "outline": "bunny"}]
+         {"op": "seam", "outline": "bunny"}, {"op": "seam", "joins": "bunny"}]
     return s + suggest("bunny") + finish("bunny", auto_darts=True)
 
 
@@ -461,7 +463,10 @@ def elephant():
     """Elephant with a trunk, 185 mm tall: head and big ears inflated in the front view, body and a
     trunk sketched in the right view, four cylinder legs; nine parts merged (from the right, front and
     back views), made symmetric, the trunk tip curled with articulate; eyes, inner ears and toenails
-    painted. Outline seam from the front, suggest_seams on top of it, patterns with auto_darts."""
+    painted. Seams where the parts join (each leg, ear, the trunk and the head its own piece, as a
+    plush maker sews limbs on; session 25: the outline seam from the front left one piece, trunk,
+    belly and the legs' tops, whose outline crossed itself laid flat), suggest_seams on top of
+    them, patterns with auto_darts."""
     grey, pink, nail = "#9aa3ad", "#f0b8c0", "#f1ead8"
     trunk = tube([(-20, 64), (-40, 42), (-50, 16), (-52, -6), (-60, -22), (-74, -22)], [28, 26, 22, 18, 15, 13])
     s = [view("front"),
@@ -498,7 +503,7 @@ def elephant():
          fill("elephant", "inner_ear_r", egg(70, 76, 22, 30, 0.1), pink)]
     for i, x in enumerate([-38, -32, -26, 26, 32, 38]):
         s.append(fill("elephant", "nail_%d" % i, ellipse(x, -60, 2.5, 3, 8), nail))
-    s += [{"op": "seam", "outline": "elephant"}]
+    s += [{"op": "seam", "joins": "elephant"}]
     return s + suggest("elephant") + finish("elephant", auto_darts=True)
 
 

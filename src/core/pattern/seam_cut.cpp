@@ -1064,13 +1064,17 @@ namespace seam_cut_detail {
 
 struct CutMesh::Arrays : Cutter {};
 
-void merge_slivers(CutMesh& cut, SeamCut& result, const std::vector<std::uint32_t>& face_id) {
+void merge_slivers(CutMesh& cut, SeamCut& result, const std::vector<std::uint32_t>& face_id, std::size_t max_merges) {
     Cutter& c = cut.arrays();
     // Only a cut whose pieces are all disks, the one that gets flattened: the intermediate cuts
     // of suggest_seams, with pieces still to open, keep their structure.
     if (non_disks(result) > 0) return;
     std::vector<Vec3> given_up;  // a point of each sliver that could not be merged
-    for (int pass = 0; pass < 8; ++pass) {
+    // Until none is left or max_merges passes: every pass merges a sliver (one patch fewer) or
+    // gives one up, so there are at most as many passes as patches. (Eight passes, the limit
+    // before session 25, were too few for a merged toy whose limbs' soles, rims and seam ends
+    // leave a dozen small pieces: the elephant sewn at its joins.)
+    for (std::size_t pass = 0; pass < max_merges; ++pass) {
         std::vector<double> area(result.patches.size());
         double total = 0;
         for (std::size_t i = 0; i < area.size(); ++i) total += area[i] = patch_area(result.patches[i]);
@@ -1286,7 +1290,7 @@ SeamCut assemble(const CutMesh& cut, const std::vector<std::vector<std::uint32_t
 
 }  // namespace seam_cut_detail
 
-SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
+SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams, std::size_t max_sliver_merges) {
     using namespace seam_cut_detail;
     const InputFaces faces = checked_input(mesh, seams);
     CutMesh cut(mesh);
@@ -1294,7 +1298,7 @@ SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams) {
     std::vector<std::vector<std::uint32_t>> chains = trace_seams(cut, seams, anchors);
     tidy_seams(cut, seams, chains);
     SeamCut result = assemble(cut, chains, faces.id);
-    merge_slivers(cut, result, faces.id);
+    merge_slivers(cut, result, faces.id, max_sliver_merges);
     return result;
 }
 

@@ -9,6 +9,7 @@
 // the patches are its faces grouped into the connected regions that no seam edge crosses.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -84,7 +85,15 @@ struct SeamCut {
 //!        weights are not finite or do not sum to 1, naming the seam and the anchor
 //! \throw TopologyError if the mesh is open, or a seam segment cannot be followed on the surface
 //!        (anchors on different parts, or too far apart for the plane to join them), naming it
-SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams);
+//! `max_sliver_merges`: how many slivers are joined to a neighbour at most (each join assembles
+//! the whole cut again, O(n)). By default every one (the patterns: a merged toy's soles and seam
+//! ends can leave a dozen); suggest_seams' trial cuts stop at kSearchSliverMerges.
+SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams,
+                        std::size_t max_sliver_merges = std::numeric_limits<std::size_t>::max());
+
+//! The slivers suggest_seams' search (and its step 6) joins in each trial cut, at most: the
+//! search was tuned with it, and a trial that leaves more is not one it takes.
+inline constexpr std::size_t kSearchSliverMerges = 8;
 
 //! The 3D area of a patch, mm² (what the sliver rule measures).
 double patch_area(const Patch& p);

@@ -13,6 +13,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <limits>
 #include <vector>
 
 #include "core/mesh/mesh.h"
@@ -100,6 +101,7 @@ SeamCut assemble(const CutMesh& cut, const std::vector<std::vector<std::uint32_t
 //! its whole border uncut, else only that stretch, else only that stretch's longest seam — as long
 //! as every patch stays a disk; `cut`'s labels and `result` are updated and
 //! result.slivers_merged counts the joins. Up to 8 passes, each one assemble().
-void merge_slivers(CutMesh& cut, SeamCut& result, const std::vector<std::uint32_t>& face_id);
+void merge_slivers(CutMesh& cut, SeamCut& result, const std::vector<std::uint32_t>& face_id,
+                   std::size_t max_merges = std::numeric_limits<std::size_t>::max());
 
 }  // namespace easytoy::seam_cut_detail

@@ -840,7 +840,7 @@ bool Suggester::drop_crossing_dart(SeamCut& cut, const std::vector<FlatPatch>& f
             }
         SeamCut without;
         try {
-            without = cut_along_seams(mesh_, kept);
+            without = cut_along_seams(mesh_, kept, kSearchSliverMerges);
         } catch (const OperationCancelled&) {
             throw;
         } catch (const Error&) {
@@ -865,7 +865,7 @@ bool Suggester::drop_crossing_dart(SeamCut& cut, const std::vector<FlatPatch>& f
 double Suggester::evaluate(const Candidate& c, SeamCut& cut_out, double lo, double hi) {
     report(lo);
     try {
-        cut_out = cut_along_seams(mesh_, c.seams);
+        cut_out = cut_along_seams(mesh_, c.seams, kSearchSliverMerges);
     } catch (const OperationCancelled&) {
         throw;
     } catch (const Error&) {
@@ -915,13 +915,13 @@ SeamCut Suggester::creases_in() {
         for (Seam& s : creases_) with.push_back(std::move(s));
         if (with.size() > seams_.size()) {
             try {
-                (void)cut_along_seams(mesh_, with);
+                (void)cut_along_seams(mesh_, with, kSearchSliverMerges);
                 seams_ = std::move(with);
             } catch (const TopologyError&) {
             }
         }
     }
-    SeamCut cut = cut_along_seams(mesh_, seams_);  // bad existing seams: their error, as the user sees it
+    SeamCut cut = cut_along_seams(mesh_, seams_, kSearchSliverMerges);  // bad existing seams: their error, as the user sees it
     // Open crease arcs that only slit a closed part are dropped (the part gets its front/back
     // split in step 2 instead); closed crease loops, and arcs that join into pieces, stay.
     if (seams_.size() > n_user_ && std::any_of(cut.patches.begin(), cut.patches.end(), slits_only)) {
@@ -929,7 +929,7 @@ SeamCut Suggester::creases_in() {
         for (std::size_t i = n_user_; i < seams_.size(); ++i)
             if (seams_[i].closed) kept.push_back(seams_[i]);
         try {
-            SeamCut again = cut_along_seams(mesh_, kept);
+            SeamCut again = cut_along_seams(mesh_, kept, kSearchSliverMerges);
             seams_ = std::move(kept);
             cut = std::move(again);
         } catch (const TopologyError&) {
@@ -957,7 +957,7 @@ void Suggester::open_to_disks(SeamCut& cut) {
         if (c) {
             for (const DiskCheck& q : cut.topology) before += q.is_disk ? 0 : cuts_needed(q);
             try {
-                next = cut_along_seams(mesh_, c->seams);
+                next = cut_along_seams(mesh_, c->seams, kSearchSliverMerges);
                 for (const DiskCheck& q : next.topology) after += q.is_disk ? 0 : cuts_needed(q);
             } catch (const TopologyError&) {
                 c.reset();
@@ -1275,7 +1275,7 @@ std::optional<SuggestSeamsResult> Suggester::rerun_recutting(const Progress* pro
 // and not the other (the bird: 8 pieces on the copy, 17 on the mesh).
 bool cuts_the_same(const Mesh& mesh, const std::vector<Seam>& seams, int pieces) {
     try {
-        const SeamCut cut = cut_along_seams(mesh, seams);
+        const SeamCut cut = cut_along_seams(mesh, seams, kSearchSliverMerges);
         return static_cast<int>(cut.patches.size()) == pieces && cut.slivers_merged == 0 &&
                std::all_of(cut.topology.begin(), cut.topology.end(), [](const DiskCheck& t) { return t.is_disk; });
     } catch (const Error&) {

@@ -51,7 +51,7 @@ std::optional<LaidOut> trial(const Mesh& mesh, const std::vector<Seam>& existing
     std::vector<Seam> all = existing;
     all.insert(all.end(), proposals.begin(), proposals.end());
     try {
-        SeamCut cut = cut_along_seams(mesh, all);
+        SeamCut cut = cut_along_seams(mesh, all, kSearchSliverMerges);
         if (!std::all_of(cut.topology.begin(), cut.topology.end(), [](const DiskCheck& t) { return t.is_disk; }))
             return std::nullopt;
         if (new_piece_crosses(cut, before, flat_options)) return std::nullopt;
