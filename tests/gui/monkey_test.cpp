@@ -833,9 +833,10 @@ private:
             }
             default: {  // select a part and do something to all of it
                 select_a_part();
-                static const char* ops[] = {"seam_outline", "seam_suggest", "symmetrize_lr", "smooth", "simplify",
-                                            "copy", "rotate_ccw", "grow", "shrink", "paint_base", "edit_curve", "delete"};
-                const char* op = ops[uniform(0, 11)];
+                static const char* ops[] = {"seam_outline", "seam_joins", "seam_suggest", "symmetrize_lr", "smooth",
+                                            "simplify", "copy", "rotate_ccw", "grow", "shrink", "paint_base", "edit_curve",
+                                            "delete"};
+                const char* op = ops[uniform(0, static_cast<int>(std::size(ops)) - 1)];
                 QAction* a = w_.action(op);
                 if (!a || !a->isEnabled() || excluded(a) || over_budget(op)) return;
                 log("gesture", QString("then %1").arg(describe(a)));
