@@ -36,11 +36,6 @@ Mesh cube(double size, Vec3 centre = {}, double edge = 0) {
     return make_primitive(PrimitiveShape::Cube, centre, {size, size, size}, o);
 }
 
-json prim(const std::string& id, const std::string& shape, Vec3 c, Vec3 size, double edge) {
-    return {{"op", "primitive"}, {"id", id}, {"shape", shape}, {"center", {c.x, c.y, c.z}},
-            {"size", {size.x, size.y, size.z}}, {"edge_mm", edge}};
-}
-
 // The mirror image of `m` across the horizontal plane through its highest vertex: the two touch
 // at that vertex exactly (mirroring and the translation are exact in doubles there).
 Mesh mirrored_on_top(const Mesh& m) {

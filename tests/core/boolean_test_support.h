@@ -51,6 +51,12 @@ void expect_refused(Document& doc, const nlohmann::json& s, const std::string& p
     EXPECT_EQ(doc.history().undo_count(), undo_before);
 }
 
+//! A `primitive` recipe step: `shape` centred at `c`, `size` mm, edges of `edge` mm.
+inline nlohmann::json prim(const std::string& id, const std::string& shape, Vec3 c, Vec3 size, double edge) {
+    return {{"op", "primitive"}, {"id", id}, {"shape", shape}, {"center", {c.x, c.y, c.z}},
+            {"size", {size.x, size.y, size.z}}, {"edge_mm", edge}};
+}
+
 inline void add_object(Document& doc, const std::string& id, Mesh mesh, const Affine& transform = {}) {
     SceneObject o;
     o.id = id;

@@ -24,11 +24,6 @@ Mesh sphere(double diameter, Vec3 centre, double edge) {
     return make_primitive(PrimitiveShape::Sphere, centre, {diameter, diameter, diameter}, o);
 }
 
-json prim(const std::string& id, const std::string& shape, Vec3 c, Vec3 size, double edge) {
-    return {{"op", "primitive"}, {"id", id}, {"shape", shape}, {"center", {c.x, c.y, c.z}},
-            {"size", {size.x, size.y, size.z}}, {"edge_mm", edge}};
-}
-
 double loop_length(const std::vector<SurfaceAnchor>& path) {
     double l = 0;
     for (std::size_t i = 0; i < path.size(); ++i) l += norm(path[(i + 1) % path.size()].point - path[i].point);
