@@ -85,6 +85,20 @@ TEST(MergeCurves, ABarThroughABallMeetsItTwice) {
     EXPECT_LT(sides[0] * sides[1], 0);  // one at each end
 }
 
+TEST(MergeCurves, ASecondMergeFindsOnlyItsOwnLoop) {
+    // The first union is not blended, so its curve is still a crease; merging a third ball
+    // elsewhere (by the whole corefinement, which copies the first union's surface) reports only
+    // the new circle, not the first one again.
+    MergeOptions o;
+    o.blend = false;
+    const MergeResult first = merge(sphere(2 * kR1, {}, 1.5), sphere(2 * kR2, {0, kD, 0}, 1.5), o);
+    ASSERT_EQ(first.curves.size(), 1u);
+    o.whole_corefinement = true;
+    const MergeResult second = merge(first.mesh, sphere(20, {0, -30, 0}, 1.5), o);
+    ASSERT_EQ(second.curves.size(), 1u);
+    for (const Vec3& p : second.curves[0]) EXPECT_LT(p.y, 0);
+}
+
 TEST(MergeCurves, TheSameLoopsInEveryRun) {
     const auto run = [] { return merge(sphere(60, {}, 2.0), sphere(40, {0, 40, 0}, 2.0)).curves; };
     const auto a = run(), b = run();
@@ -124,17 +138,40 @@ TEST(Joins, AMergeRemembersWhereThePartsMet) {
     for (const SceneObject& p : doc.objects()) EXPECT_TRUE(p.joins.empty());
 }
 
-TEST(Joins, SurviveSavingAndOpening) {
+TEST(Joins, SurviveSavingAndOpeningBesidePaintAndSeams) {
     Document doc;
     snowman(doc);
+    set_view(doc, ViewPreset::Front);
+    step(doc, {{"op", "paint_stroke"}, {"object", "body"}, {"points", {{-10, 0}, {10, 0}}}, {"color", "#000000"}, {"width", 3}});
+    step(doc, {{"op", "seam"}, {"outline", "body"}});
     const auto bytes = project_to_bytes(doc);
     Document back;
     load_project_from_bytes(back, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), "snowman.etoy");
     ASSERT_EQ(back.objects().size(), 1u);
-    ASSERT_EQ(back.objects()[0].joins.size(), 1u);
-    EXPECT_EQ(back.objects()[0].joins[0].path, doc.objects()[0].joins[0].path);
-    EXPECT_EQ(back.objects()[0].joins[0].id, "join 1");
+    const SceneObject &o = doc.objects()[0], &b = back.objects()[0];
+    ASSERT_EQ(b.joins.size(), 1u);
+    EXPECT_EQ(b.joins[0].path, o.joins[0].path);
+    EXPECT_EQ(b.joins[0].id, "join 1");
+    ASSERT_EQ(b.paint.size(), 1u);
+    EXPECT_EQ(b.paint[0].path, o.paint[0].path);
+    ASSERT_EQ(b.seams.size(), 1u);
+    EXPECT_EQ(b.seams[0].path, o.seams[0].path);
     EXPECT_EQ(project_to_bytes(back), bytes);
+}
+
+TEST(Joins, GoWithACopyAndThroughARefine) {
+    Document doc;
+    snowman(doc);
+    step(doc, {{"op", "copy"}, {"object", "body"}, {"id", "twin"}, {"translate", {200, 0, 0}}});
+    ASSERT_EQ(doc.object("twin").joins.size(), 1u);
+    EXPECT_EQ(doc.object("twin").joins[0].path, doc.object("body").joins[0].path);
+    // Refined (new faces), the join is re-anchored, and a seam made of it before still counts
+    // as that join: a second "joins" is refused instead of sewing the same loop twice.
+    step(doc, {{"op", "seam"}, {"joins", "body"}});
+    step(doc, {{"op", "refine"}, {"object", "body"}});
+    ASSERT_EQ(doc.object("body").joins.size(), 1u);
+    EXPECT_NEAR(loop_length(doc.object("body").joins[0].path), loop_length(doc.object("twin").joins[0].path), 0.5);
+    expect_refused<InvalidInput>(doc, {{"op", "seam"}, {"joins", "body"}}, "is a seam already");
 }
 
 TEST(Joins, ALaterMergeOverAJoinDropsIt) {

@@ -241,7 +241,9 @@ std::vector<std::uint8_t> project_to_bytes(const ProjectSnapshot& doc) {
                              {"base_color", to_string(o.base_color)},
                              {"visible", o.visible}};
         if (!o.paint.empty() || !o.seams.empty() || !o.joins.empty()) {
-            std::vector<const std::vector<SurfaceAnchor>*> paths;
+            // Paint and seams in "anchors", joins in "join_anchors": a reader from before joins
+            // ignores the fields it does not know and opens the rest.
+            std::vector<const std::vector<SurfaceAnchor>*> paths, join_paths;
             // Mesh buffers hold the faces densely (garbage skipped): anchors follow the same
             // numbering, so a mesh with deleted faces gets its anchors renumbered.
             std::vector<std::vector<SurfaceAnchor>> renumbered;
@@ -252,28 +254,35 @@ std::vector<std::uint8_t> project_to_bytes(const ProjectSnapshot& doc) {
                 for (FaceId f : o.mesh->surface().faces()) dense[f.idx()] = k++;
                 renumbered.reserve(o.paint.size() + o.seams.size() + o.joins.size());
             }
-            auto add_path = [&](const std::vector<SurfaceAnchor>& path) {
-                if (dense.empty()) return paths.push_back(&path);
+            auto add_path = [&](const std::vector<SurfaceAnchor>& path, std::vector<const std::vector<SurfaceAnchor>*>& to) {
+                if (dense.empty()) return to.push_back(&path);
                 renumbered.push_back(path);
                 for (SurfaceAnchor& a : renumbered.back()) a.face = a.face < dense.size() ? dense[a.face] : 0;
-                paths.push_back(&renumbered.back());
+                to.push_back(&renumbered.back());
             };
             nlohmann::json layers = nlohmann::json::array(), seams = nlohmann::json::array(), joins = nlohmann::json::array();
             for (const PaintLayer& l : o.paint) {
                 layers.push_back(paint_layer_to_json(l));
-                add_path(l.path);
+                add_path(l.path, paths);
             }
             for (const Seam& sm : o.seams) {
                 seams.push_back(seam_to_json(sm));
-                add_path(sm.path);
+                add_path(sm.path, paths);
             }
-            for (const Seam& sm : o.joins) {  // after the seams: older files have none
+            for (const Seam& sm : o.joins) {
                 joins.push_back(seam_to_json(sm));
-                add_path(sm.path);
+                add_path(sm.path, join_paths);
             }
-            const std::string anchors = "anchors/" + std::to_string(index - 1) + ".bin";
-            zip.add(anchors, anchors_to_bytes(paths), true);
-            jo["anchors"] = anchors;
+            if (!paths.empty()) {
+                const std::string anchors = "anchors/" + std::to_string(index - 1) + ".bin";
+                zip.add(anchors, anchors_to_bytes(paths), true);
+                jo["anchors"] = anchors;
+            }
+            if (!join_paths.empty()) {
+                const std::string anchors = "join_anchors/" + std::to_string(index - 1) + ".bin";
+                zip.add(anchors, anchors_to_bytes(join_paths), true);
+                jo["join_anchors"] = anchors;
+            }
             if (!layers.empty()) jo["paint"] = std::move(layers);
             if (!seams.empty()) jo["seams"] = std::move(seams);
             if (!joins.empty()) jo["joins"] = std::move(joins);
@@ -404,14 +413,21 @@ void load_project_from_bytes(Document& doc, std::string_view bytes, const std::s
                     if (!o.joins.back().closed)
                         throw IoError(name + ": object \"" + o.id + "\": join \"" + o.joins.back().id + "\" is not a closed loop");
                 }
-            if (!o.paint.empty() || !o.seams.empty() || !o.joins.empty()) {
-                const std::string where = name + ": " + jo.at("anchors").get<std::string>();
-                auto paths = anchors_from_bytes(zip.read(jo.at("anchors").get<std::string>()),
-                                                o.paint.size() + o.seams.size() + o.joins.size(), o.mesh->num_faces(), where);
+            auto read_anchors = [&](const char* field, std::size_t count) {
+                if (!jo.contains(field) || !jo[field].is_string())
+                    throw IoError(name + ": object \"" + o.id + "\" has paint, seams or joins but no \"" + field + "\" entry");
+                const std::string buffer = jo[field].get<std::string>();
+                return anchors_from_bytes(zip.read(buffer), count, o.mesh->num_faces(), name + ": " + buffer);
+            };
+            if (!o.paint.empty() || !o.seams.empty()) {
+                auto paths = read_anchors("anchors", o.paint.size() + o.seams.size());
                 std::size_t k = 0;
                 for (PaintLayer& l : o.paint) l.path = std::move(paths[k++]);
                 for (Seam& sm : o.seams) sm.path = std::move(paths[k++]);
-                for (Seam& sm : o.joins) sm.path = std::move(paths[k++]);
+            }
+            if (!o.joins.empty()) {
+                auto paths = read_anchors("join_anchors", o.joins.size());
+                for (std::size_t k = 0; k < o.joins.size(); ++k) o.joins[k].path = std::move(paths[k]);
             }
             objects.push_back(std::move(o));
         }

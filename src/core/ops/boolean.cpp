@@ -723,6 +723,8 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
         visitor = make_visitor(0.2, 0.75);
         ca = a.surface();
         SurfaceMesh cb = b.surface();
+        // A part from an earlier merge that kept its curve marks would have them found again.
+        if (auto [old, found] = ca.property_map<EdgeId, bool>("e:_curve"); found) ca.remove_property_map(old);
         auto curve = ca.add_property_map<EdgeId, bool>("e:_curve", false).first;
         try {
             // The corefinement checks the faces near the intersection for self-intersections itself.
@@ -804,6 +806,8 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
         throw TopologyError("Wrong placement: " + na + " and " + nb +
                             " meet tangentially, so their union has no clean surface (" + why +
                             ") — move one so they cross clearly");
+    // The marks are this merge's (result.curves has them); a later merge of the union makes its own.
+    if (auto [marks, found] = u.surface().property_map<EdgeId, bool>("e:_curve"); found) u.surface().remove_property_map(marks);
     return result;
 }
 

@@ -85,9 +85,11 @@ struct SeamCut {
 //!        weights are not finite or do not sum to 1, naming the seam and the anchor
 //! \throw TopologyError if the mesh is open, or a seam segment cannot be followed on the surface
 //!        (anchors on different parts, or too far apart for the plane to join them), naming it
-//! `max_sliver_merges`: how many slivers are joined to a neighbour at most (each join assembles
-//! the whole cut again, O(n)). By default every one (the patterns: a merged toy's soles and seam
-//! ends can leave a dozen); suggest_seams' trial cuts stop at kSearchSliverMerges.
+//! `max_sliver_merges`: how many slivers are tried at most, each joined to a neighbour or given
+//! up when no join keeps every piece a disk (each try assembles the whole cut again, O(n)). By
+//! default every one (the patterns: a merged toy's soles and seam ends can leave a dozen);
+//! suggest_seams' trial cuts stop at kSearchSliverMerges, so with more slivers than that the
+//! pieces it scores are not quite those the patterns make.
 SeamCut cut_along_seams(const Mesh& mesh, const std::vector<Seam>& seams,
                         std::size_t max_sliver_merges = std::numeric_limits<std::size_t>::max());
 

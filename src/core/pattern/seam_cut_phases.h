@@ -100,7 +100,8 @@ SeamCut assemble(const CutMesh& cut, const std::vector<std::vector<std::uint32_t
 //! under 100 mm² and a tenth of it) is joined to the neighbour it shares the longest seam with —
 //! its whole border uncut, else only that stretch, else only that stretch's longest seam — as long
 //! as every patch stays a disk; `cut`'s labels and `result` are updated and
-//! result.slivers_merged counts the joins. Up to 8 passes, each one assemble().
+//! result.slivers_merged counts the joins. At most max_merges passes (each joins one sliver or
+//! gives one up), each one assemble().
 void merge_slivers(CutMesh& cut, SeamCut& result, const std::vector<std::uint32_t>& face_id,
                    std::size_t max_merges = std::numeric_limits<std::size_t>::max());
 

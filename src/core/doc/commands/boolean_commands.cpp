@@ -135,7 +135,10 @@ std::unique_ptr<Command> make_merge_command(const StepArgs& a, const Document& d
     for (const std::string& id : other_baked.drawn_from)
         if (std::find(drawn_from.begin(), drawn_from.end(), id) == drawn_from.end()) drawn_from.push_back(id);
     carry_merged(keep, other, other_to_keep, after.front());
-    add_merge_joins(after.front(), r.curves, r.blend_radius_mm);
+    if (const std::size_t lost = add_merge_joins(after.front(), r.curves, r.blend_radius_mm))
+        ctx.warn(std::to_string(lost) + " of the " + std::to_string(r.curves.size()) + " places where " + other.id + " meets " +
+                 keep.id + " could not be kept as a join (the fillet moved the surface too far from it): Seams where parts "
+                 "join will not sew there");
     ctx.poll(1.0);
     return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(),
                                                    "Merge " + other.id + " into " + keep.id, false);
@@ -238,7 +241,10 @@ std::unique_ptr<Command> make_symmetrize_command(const StepArgs& a, const Docume
     const Vec3 n = plane.normal;
     const Vec3 n_local{m.m[0] * n.x + m.m[3] * n.y + m.m[6] * n.z, m.m[1] * n.x + m.m[4] * n.y + m.m[7] * n.z,
                        m.m[2] * n.x + m.m[5] * n.y + m.m[8] * n.z};
-    carry_mirrored(o, p_local, n_local, after.front());
+    if (const std::size_t lost = carry_mirrored(o, p_local, n_local, after.front()))
+        ctx.warn(std::to_string(lost) + (lost == 1 ? " join" : " joins") + " of " + o.id +
+                 " (where parts were merged) could not be mirrored and went: it crossed the mirror plane more than twice "
+                 "or was cut away; Seams where parts join will not sew there");
     ctx.poll(1.0);
     return std::make_unique<ReplaceObjectsCommand>(std::move(before), std::move(after), a.json(), "Symmetrize " + o.id,
                                                    false);

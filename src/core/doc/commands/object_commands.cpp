@@ -22,8 +22,9 @@ std::size_t surface_bytes(const SceneObject& o) {
     for (const PaintLayer& l : o.paint)
         bytes += sizeof l + l.id.capacity() + l.path.capacity() * sizeof(SurfaceAnchor) + l.points.capacity() * sizeof(Vec2) +
                  static_cast<std::size_t>(l.curve.control_point_count()) * 3 * sizeof(double);
-    for (const Seam& s : o.seams)
-        bytes += sizeof s + s.id.capacity() + s.path.capacity() * sizeof(SurfaceAnchor) + s.points.capacity() * sizeof(Vec2);
+    for (const std::vector<Seam>* list : {&o.seams, &o.joins})
+        for (const Seam& s : *list)
+            bytes += sizeof s + s.id.capacity() + s.path.capacity() * sizeof(SurfaceAnchor) + s.points.capacity() * sizeof(Vec2);
     return bytes;
 }
 

@@ -76,8 +76,16 @@ std::unique_ptr<Command> make_join_seams(const StepArgs& a, const Document& doc)
                            " has no joins: only parts merged into it, and not cut or merged over since, have them");
     SceneObject after = o;
     std::string labels;
+    // A join is a seam already when a closed seam runs through the same points (the two are
+    // anchored apart, so their faces may differ where a point is on an edge).
+    auto same_points = [](const Seam& s, const Seam& j) {
+        if (!s.closed || s.path.size() != j.path.size()) return false;
+        for (std::size_t i = 0; i < j.path.size(); ++i)
+            if (norm(s.path[i].point - j.path[i].point) > 1e-3) return false;
+        return true;
+    };
     for (const Seam& j : o.joins) {
-        if (std::any_of(o.seams.begin(), o.seams.end(), [&](const Seam& s) { return s.path == j.path; })) continue;
+        if (std::any_of(after.seams.begin(), after.seams.end(), [&](const Seam& s) { return same_points(s, j); })) continue;
         Seam s;
         s.closed = true;
         s.view = doc.camera();

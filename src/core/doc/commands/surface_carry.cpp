@@ -116,11 +116,11 @@ void carry_merged(const SceneObject& kept, const SceneObject& other, const Affin
     }
 }
 
-void carry_mirrored(const SceneObject& before, Vec3 point, Vec3 normal, SceneObject& after) {
+std::size_t carry_mirrored(const SceneObject& before, Vec3 point, Vec3 normal, SceneObject& after) {
     after.paint = before.paint;
     after.seams = before.seams;
     after.joins = before.joins;
-    if (!has_surface_data(before)) return;
+    if (!has_surface_data(before)) return 0;
     const Vec3 n = (1.0 / norm(normal)) * normal;
     // Reflection x' = x − 2((x − p)·n) n as an Affine.
     Affine mirror;
@@ -195,6 +195,7 @@ void carry_mirrored(const SceneObject& before, Vec3 point, Vec3 normal, SceneObj
     // Joins: a loop on the kept side stays and gets its mirror image; a loop across the plane (a
     // trunk on the middle of a head) becomes its kept arc closed by that arc's mirror image.
     std::vector<Seam> joins, join_mirrors;
+    std::size_t crossing_more = 0;  // joins across the plane more than twice: no one loop to make
     for (const Seam& j : before.joins) {
         std::vector<SurfaceAnchor> p = j.path;
         auto kept = [&](const SurfaceAnchor& a) { return dot(a.point - point, n) >= -1e-6; };
@@ -207,14 +208,17 @@ void carry_mirrored(const SceneObject& before, Vec3 point, Vec3 normal, SceneObj
             join_mirrors.push_back(std::move(m));
             continue;
         }
-        if (n_kept < 2) continue;
+        if (n_kept < 2) continue;  // on the other side: its mirror image comes from this side
         // Start at the first kept anchor after a dropped one: the kept arc is then one run.
         std::size_t first = 0;
         for (std::size_t i = 0; i < p.size(); ++i)
             if (kept(p[i]) && !kept(p[(i + p.size() - 1) % p.size()])) first = i;
         std::rotate(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(first), p.end());
         const std::size_t run = static_cast<std::size_t>(std::find_if_not(p.begin(), p.end(), kept) - p.begin());
-        if (run != n_kept) continue;  // across the plane more than twice: no one loop to make
+        if (run != n_kept) {
+            ++crossing_more;
+            continue;
+        }
         p.resize(run);
         std::vector<SurfaceAnchor> arc = p;
         transform_path(arc, mirror);
@@ -224,24 +228,31 @@ void carry_mirrored(const SceneObject& before, Vec3 point, Vec3 normal, SceneObj
         joins.push_back(std::move(whole));
     }
     for (Seam& m : join_mirrors) joins.push_back(std::move(m));
+    const std::size_t carried = joins.size();
     reanchor_joins(joins, *before.mesh, *after.mesh, tol);
     name_joins(joins);
+    const std::size_t lost = crossing_more + (carried - joins.size());  // across more than twice, or cut
     after.joins = std::move(joins);
+    return lost;
 }
 
-void add_merge_joins(SceneObject& merged, const std::vector<std::vector<Vec3>>& curves, double blend_radius_mm,
-                     double spacing_mm) {
+std::size_t add_merge_joins(SceneObject& merged, const std::vector<std::vector<Vec3>>& curves, double blend_radius_mm,
+                            double spacing_mm) {
     std::vector<Seam> joins;
     for (const std::vector<Vec3>& c : curves) {
         Seam j;
         j.closed = true;
         // Resampled every spacing_mm along the loop (the curve's own points bunch where it crosses
         // the parts' edges), then put on the merged surface: the blend moved it a little.
+        double total = 0;
+        for (std::size_t i = 0; i < c.size(); ++i) total += norm(c[(i + 1) % c.size()] - c[i]);
+        // The last sample at least half a spacing before the first (no closing segment of ~0).
+        const double end = total - 0.5 * spacing_mm;
         double next = 0, start = 0;  // arc length of the next sample and of the segment's start
         for (std::size_t i = 0; i < c.size(); ++i) {
             const Vec3 a = c[i], b = c[(i + 1) % c.size()];
             const double len = norm(b - a);
-            for (; next < start + len; next += spacing_mm) {
+            for (; next < start + len && next < end; next += spacing_mm) {
                 SurfaceAnchor at;
                 at.point = a + ((next - start) / len) * (b - a);
                 j.path.push_back(at);
@@ -251,8 +262,10 @@ void add_merge_joins(SceneObject& merged, const std::vector<std::vector<Vec3>>& 
         if (j.path.size() >= 3) joins.push_back(std::move(j));
     }
     reanchor_joins(joins, Mesh{}, *merged.mesh, std::max(blend_radius_mm, carry_tolerance(*merged.mesh)));
+    const std::size_t kept = joins.size();
     for (Seam& j : joins) merged.joins.push_back(std::move(j));
     name_joins(merged.joins);
+    return curves.size() - kept;
 }
 
 }  // namespace easytoy

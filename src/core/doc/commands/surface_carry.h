@@ -26,15 +26,17 @@ void carry_merged(const SceneObject& kept, const SceneObject& other, const Affin
 
 //! Symmetrize: layers and seams wholly on the kept side (signed distance ≥ 0 from the local plane
 //! through `point` with normal `normal`) stay and get mirrored copies; those wholly on the other
-//! side are dropped; those crossing keep their kept part.
-void carry_mirrored(const SceneObject& before, Vec3 point, Vec3 normal, SceneObject& after);
+//! side are dropped; those crossing keep their kept part. Joins on the kept side stay and get
+//! mirrored copies; one across the plane becomes its kept arc closed by that arc's mirror image.
+//! Returns how many joins were lost (across the plane more than twice, or off the new surface).
+std::size_t carry_mirrored(const SceneObject& before, Vec3 point, Vec3 normal, SceneObject& after);
 
 //! Merge: adds the merge's intersection loops (MergeResult::curves, in merged's local frame) to
 //! merged.joins, resampled every spacing_mm and anchored on merged.mesh by closest point: the
 //! blend filled the sharp crease in, by up to about half its radius, so a loop with a point
 //! farther than max(blend_radius_mm, carry_tolerance) from the surface is left out. Call after
-//! carry_merged. O(points log faces).
-void add_merge_joins(SceneObject& merged, const std::vector<std::vector<Vec3>>& curves, double blend_radius_mm,
-                     double spacing_mm = 1.0);
+//! carry_merged. Returns how many loops were left out. O(points log faces).
+std::size_t add_merge_joins(SceneObject& merged, const std::vector<std::vector<Vec3>>& curves, double blend_radius_mm,
+                            double spacing_mm = 1.0);
 
 }  // namespace easytoy
