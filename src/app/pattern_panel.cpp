@@ -256,7 +256,12 @@ void PatternPanel::rebuild() {
         set_.reset();
         view_->set_patterns(nullptr);
         instructions_->clear();
-        status_->setText(tr("No seams yet: draw them with the Seam tool (N) or Outline seam (Shift+N)"));
+        // A part made of merged parts can be sewn where they join: say so when one is there.
+        const bool joins = std::any_of(editor_.doc().objects().begin(), editor_.doc().objects().end(),
+                                       [](const SceneObject& o) { return o.visible && !o.joins.empty(); });
+        status_->setText(joins ? tr("No seams yet: draw them with the Seam tool (N), Outline seam (Shift+N), or sew "
+                                    "where parts were merged with Seams where parts join (Shift+J)")
+                               : tr("No seams yet: draw them with the Seam tool (N) or Outline seam (Shift+N)"));
         viewport_.set_highlight({});
         show_strain_on_model();
         return;

@@ -164,7 +164,8 @@ void PatternView::paintEvent(QPaintEvent*) {
     if (!set_ || set_->layout.placements.empty()) {
         p.setPen(QColor(90, 90, 90));
         p.drawText(rect().adjusted(10, 10, -10, -10), Qt::AlignCenter | Qt::TextWordWrap,
-                   tr("Draw seams on the model (Seam tool, or Outline seam) and the pattern pieces appear here"));
+                   tr("Draw seams on the model (Seam tool, Outline seam, or Seams where parts join) and the pattern "
+                      "pieces appear here"));
         return;
     }
     const QTransform t = sheet_transform();
