@@ -23,6 +23,7 @@
 #include "core/mesh/validate.h"
 #include "core/ops/band.h"
 #include "core/ops/corefine_nodes.h"
+#include "core/ops/curve_loops.h"
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
 
@@ -168,46 +169,6 @@ std::vector<VertexId> curve_vertices(const Mesh& mesh, const SurfaceMesh::Proper
         }
     }
     return out;
-}
-
-// The intersection curve's closed loops as vertex indices: each loop starts at its smallest index
-// and goes on towards the smaller of that vertex's two neighbours, and the loops are sorted by
-// their first index, so the result follows from the mesh's numbering alone. A run that meets a
-// vertex with other than two curve edges (three parts meeting at a point) is left out.
-std::vector<std::vector<std::uint32_t>> curve_loops(const SurfaceMesh& sm, const SurfaceMesh::Property_map<EdgeId, bool>& curve) {
-    std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> next;
-    for (EdgeId e : sm.edges()) {
-        if (!curve[e]) continue;
-        const std::uint32_t v0 = sm.vertex(e, 0).idx(), v1 = sm.vertex(e, 1).idx();
-        next[v0].push_back(v1);
-        next[v1].push_back(v0);
-    }
-    std::vector<std::uint32_t> starts;
-    for (const auto& [v, n] : next) starts.push_back(v);
-    std::sort(starts.begin(), starts.end());
-    std::unordered_set<std::uint32_t> done;
-    std::vector<std::vector<std::uint32_t>> loops;
-    for (std::uint32_t start : starts) {
-        if (done.count(start)) continue;
-        std::vector<std::uint32_t> loop{start};
-        done.insert(start);
-        bool ok = next.at(start).size() == 2;
-        std::uint32_t prev = start, at = ok ? std::min(next.at(start)[0], next.at(start)[1]) : start;
-        while (ok && at != start) {
-            const std::vector<std::uint32_t>& n = next.at(at);
-            if (n.size() != 2 || done.count(at)) {
-                ok = false;
-                break;
-            }
-            loop.push_back(at);
-            done.insert(at);
-            const std::uint32_t to = n[0] == prev ? n[1] : n[0];
-            prev = at;
-            at = to;
-        }
-        if (ok && loop.size() >= 3) loops.push_back(std::move(loop));
-    }
-    return loops;
 }
 
 // Faces with a corner within `reach` of the curve (grown from `seeds`, vertices on it): where the
@@ -755,13 +716,9 @@ MergeResult merge(const Mesh& a, const Mesh& b, const MergeOptions& options) {
     if (!near) {
         const Renumbering renumber = canonical_order(u);
         for (VertexId& v : on_curve) v = VertexId(renumber.vertex[v.idx()]);
-        for (std::vector<std::uint32_t>& loop : loops) {
+        for (std::vector<std::uint32_t>& loop : loops)
             for (std::uint32_t& v : loop) v = renumber.vertex[v];
-            // Start again at the smallest index, towards its smaller neighbour.
-            std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
-            if (loop.back() < loop[1]) std::reverse(loop.begin() + 1, loop.end());
-        }
-        std::sort(loops.begin(), loops.end());
+        canonical_loops(loops);
     }
     for (const std::vector<std::uint32_t>& loop : loops) {
         std::vector<Vec3>& c = result.curves.emplace_back();
